@@ -1,0 +1,328 @@
+//! From a block description to a placed blocking and its mesh: choose the
+//! template's internal numbers, build the boundary curves, instantiate the
+//! template, solve for the block vertices, check validity, fill. No spans
+//! here; the evaluator turns `BuildError` into diagnostics.
+
+use crate::blocking::{Blocking, Curve, TopologyError, VertexId};
+use crate::divisions::{self, Bounds};
+use crate::edge_mesh::{EdgeMesh, EdgeMeshError};
+use crate::mesh::{self, Mesh};
+use crate::quality::{self, corner_angles, Quality};
+use crate::solve::{self, SolveError};
+use crate::template::{self, InstantiateError, Orientation, TemplateDef};
+use glam::DVec2;
+
+/// What to optimise when internal numbers are chosen.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Objective {
+    /// The paper's measure: largest minimum sub-block corner angle at the
+    /// singular vertices.
+    MaxMinAngle,
+    /// Largest minimum element corner angle.
+    MaxMinElementAngle,
+    /// Fewest elements.
+    MinElements,
+}
+
+impl Objective {
+    pub fn parse(s: &str) -> Option<Objective> {
+        Some(match s {
+            "max_min_angle" => Objective::MaxMinAngle,
+            "max_min_element_angle" => Objective::MaxMinElementAngle,
+            "min_elements" => Objective::MinElements,
+            _ => return None,
+        })
+    }
+    pub fn name(self) -> &'static str {
+        match self {
+            Objective::MaxMinAngle => "max_min_angle",
+            Objective::MaxMinElementAngle => "max_min_element_angle",
+            Objective::MinElements => "min_elements",
+        }
+    }
+    pub const ALL: [&'static str; 3] = ["max_min_angle", "max_min_element_angle", "min_elements"];
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum Internal {
+    /// The full internal vector, template labelling.
+    Given(Vec<u32>),
+    Choose {
+        objective: Objective,
+        min: u32,
+    },
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Refinement {
+    pub template: &'static TemplateDef,
+    pub internal: Internal,
+    pub orientation: Orientation,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct BlockSpec {
+    pub name: String,
+    pub corners: [DVec2; 4],
+    pub edges: [EdgeMesh; 4],
+    pub edge_names: [String; 4],
+    /// External division numbers, block edge order.
+    pub divisions: Option<[u32; 4]>,
+    pub refinement: Option<Refinement>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum BuildError {
+    /// Neither `divisions` nor a template with internal numbers.
+    NoDivisions,
+    /// A plain block needs N0 = N2 and N1 = N3.
+    PlainMismatch {
+        external: [u32; 4],
+    },
+    /// The given internal numbers give other external numbers than the
+    /// block's divisions.
+    Mismatch {
+        given: [u32; 4],
+        from_internal: [u32; 4],
+    },
+    /// No internal vector fits the block's divisions.
+    Infeasible {
+        external: [u32; 4],
+    },
+    EdgeMesh {
+        edge: usize,
+        error: EdgeMeshError,
+    },
+    Instantiate(InstantiateError),
+    Topology(TopologyError),
+    Solve(SolveError),
+    /// Sub-blocks that come out inverted or non-convex at the solved
+    /// positions (name, smallest/largest corner angle).
+    Inverted {
+        sub_blocks: Vec<(String, f64)>,
+    },
+    /// Blocking edges of (near) zero length between distinct vertices.
+    ZeroLength {
+        edges: Vec<(String, String)>,
+    },
+}
+
+#[derive(Debug, Clone)]
+pub struct Built {
+    pub template: &'static TemplateDef,
+    pub orientation: Orientation,
+    /// Full internal vector, template labelling.
+    pub internal: Vec<u32>,
+    /// Block edge order.
+    pub external: [u32; 4],
+    pub blocking: Blocking,
+    pub positions: Vec<DVec2>,
+    pub min_block_angle: f64,
+    /// Absent in check mode.
+    pub mesh: Option<Mesh>,
+    pub quality: Option<Quality>,
+    /// Number of feasible variants considered when internal numbers were chosen.
+    pub variants_considered: Option<usize>,
+}
+
+impl Built {
+    pub fn singular(&self) -> Vec<(VertexId, u32, DVec2)> {
+        let val = self.blocking.valences();
+        self.blocking
+            .singular_vertices()
+            .into_iter()
+            .map(|v| (v, val[v.0 as usize], self.positions[v.0 as usize]))
+            .collect()
+    }
+    pub fn elements(&self) -> u64 {
+        self.blocking.elements()
+    }
+}
+
+/// Boundary curves of the host block for block-order external numbers.
+pub fn curves(spec: &BlockSpec, ext: [u32; 4]) -> Result<[Curve; 4], BuildError> {
+    let mut out: Vec<Curve> = Vec::with_capacity(4);
+    for k in 0..4 {
+        let a = spec.corners[k];
+        let b = spec.corners[(k + 1) % 4];
+        let nodes = spec.edges[k]
+            .nodes(a, b, ext[k])
+            .map_err(|error| BuildError::EdgeMesh { edge: k, error })?;
+        out.push(Curve {
+            name: spec.edge_names[k].clone(),
+            nodes,
+        });
+    }
+    Ok(out
+        .try_into()
+        .unwrap_or_else(|_| unreachable!("four curves")))
+}
+
+/// A placed blocking: instantiated and solved, validity checked.
+pub struct Placed {
+    pub blocking: Blocking,
+    pub positions: Vec<DVec2>,
+}
+
+pub fn place(
+    def: &TemplateDef,
+    n: &[u32],
+    orient: Orientation,
+    curves: &[Curve; 4],
+) -> Result<Placed, BuildError> {
+    let blocking =
+        template::instantiate(def, n, orient, curves).map_err(BuildError::Instantiate)?;
+    blocking.edges().map_err(BuildError::Topology)?;
+    let positions = solve::solve_positions(&blocking).map_err(BuildError::Solve)?;
+    check_valid(&blocking, &positions)?;
+    Ok(Placed {
+        blocking,
+        positions,
+    })
+}
+
+/// Inverted or degenerate sub-blocks, and zero-length edges, are errors.
+pub fn check_valid(blocking: &Blocking, positions: &[DVec2]) -> Result<(), BuildError> {
+    let scale = positions.iter().fold(
+        (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
+        |(lo, hi), p| (lo.min(*p), hi.max(*p)),
+    );
+    let diag = (scale.1 - scale.0).length().max(f64::MIN_POSITIVE);
+    let mut short = Vec::new();
+    if let Ok(edges) = blocking.edges() {
+        for (a, b) in edges.keys() {
+            if (positions[a.0 as usize] - positions[b.0 as usize]).length() <= 1e-9 * diag {
+                short.push((
+                    blocking.vertex(*a).name.clone(),
+                    blocking.vertex(*b).name.clone(),
+                ));
+            }
+        }
+    }
+    if !short.is_empty() {
+        return Err(BuildError::ZeroLength { edges: short });
+    }
+    let mut bad = Vec::new();
+    for sb in &blocking.sub_blocks {
+        let q = sb.corners.map(|c| positions[c.0 as usize]);
+        let angles = corner_angles(q);
+        let area = 0.5 * (0..4).map(|k| q[k].perp_dot(q[(k + 1) % 4])).sum::<f64>();
+        let worst = angles.iter().cloned().fold(0.0, f64::max);
+        if area <= 0.0 || worst >= 180.0 {
+            bad.push((sb.name.clone(), worst));
+        }
+    }
+    if !bad.is_empty() {
+        return Err(BuildError::Inverted { sub_blocks: bad });
+    }
+    Ok(())
+}
+
+/// Resolves template, internal numbers and orientation, then places and
+/// (unless `check_only`) fills the mesh.
+pub fn build(spec: &BlockSpec, check_only: bool) -> Result<Built, BuildError> {
+    let (def, internal_choice, orient) = match &spec.refinement {
+        Some(r) => (r.template, r.internal.clone(), r.orientation),
+        None => {
+            let ext = spec.divisions.ok_or(BuildError::NoDivisions)?;
+            if ext[0] != ext[2] || ext[1] != ext[3] {
+                return Err(BuildError::PlainMismatch { external: ext });
+            }
+            (
+                &template::REGULAR,
+                Internal::Given(vec![ext[0], ext[1]]),
+                Orientation::default(),
+            )
+        }
+    };
+    let mut considered = None;
+    let (n, ext, placed) = match internal_choice {
+        Internal::Given(n) => {
+            let ext = orient.to_block(def.external_numbers(&n));
+            if let Some(given) = spec.divisions {
+                if given != ext {
+                    return Err(BuildError::Mismatch {
+                        given,
+                        from_internal: ext,
+                    });
+                }
+            }
+            let curves = curves(spec, ext)?;
+            let placed = place(def, &n, orient, &curves)?;
+            (n, ext, placed)
+        }
+        Internal::Choose { objective, min } => {
+            let ext = spec.divisions.ok_or(BuildError::NoDivisions)?;
+            let curves = curves(spec, ext)?;
+            let (best, count) = choose(def, orient, ext, &curves, objective, min)?;
+            considered = Some(count);
+            let placed = place(def, &best, orient, &curves)?;
+            (best, ext, placed)
+        }
+    };
+    let min_block_angle = quality::min_block_angle(&placed.blocking, &placed.positions);
+    let (mesh, quality) = if check_only {
+        (None, None)
+    } else {
+        let mesh = mesh::fill(&placed.blocking, &placed.positions).map_err(BuildError::Topology)?;
+        let q = quality::quality(&placed.blocking, &placed.positions, &mesh);
+        (Some(mesh), Some(q))
+    };
+    Ok(Built {
+        template: def,
+        orientation: orient,
+        internal: n,
+        external: ext,
+        blocking: placed.blocking,
+        positions: placed.positions,
+        min_block_angle,
+        mesh,
+        quality,
+        variants_considered: considered,
+    })
+}
+
+/// Score of one variant (higher is better) without making its mesh.
+pub fn score(def: &TemplateDef, n: &[u32], placed: &Placed, objective: Objective) -> f64 {
+    match objective {
+        Objective::MaxMinAngle => quality::min_block_angle(&placed.blocking, &placed.positions),
+        Objective::MaxMinElementAngle => {
+            quality::min_element_angle_bilinear(&placed.blocking, &placed.positions)
+        }
+        Objective::MinElements => -(def.elements(n) as f64),
+    }
+}
+
+/// Evaluates every feasible variant and returns the best. Ties (scores
+/// within 1e-9) go to the variant that comes first in enumeration order
+/// (lexicographically smallest internal vector).
+pub fn choose(
+    def: &TemplateDef,
+    orient: Orientation,
+    ext: [u32; 4],
+    curves: &[Curve; 4],
+    objective: Objective,
+    min: u32,
+) -> Result<(Vec<u32>, usize), BuildError> {
+    let mut best: Option<(f64, Vec<u32>)> = None;
+    let mut count = 0usize;
+    let mut last_err = None;
+    divisions::enumerate(def, orient.from_block(ext), Bounds { min }, &mut |n| {
+        count += 1;
+        match place(def, n, orient, curves) {
+            Ok(placed) => {
+                let s = score(def, n, &placed, objective);
+                if best.as_ref().is_none_or(|(b, _)| s > *b + 1e-9) {
+                    best = Some((s, n.to_vec()));
+                }
+            }
+            Err(e) => last_err = Some(e),
+        }
+        true
+    });
+    match best {
+        Some((_, n)) => Ok((n, count)),
+        None if count == 0 => Err(BuildError::Infeasible { external: ext }),
+        None => Err(last_err.unwrap_or(BuildError::Infeasible { external: ext })),
+    }
+}

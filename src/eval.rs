@@ -1,0 +1,2057 @@
+//! The evaluator: AST → values, blocks and effects (print, write). It
+//! collects every diagnostic it can: a failing statement poisons the names
+//! it binds, so later statements that use them stay quiet instead of
+//! cascading.
+
+use crate::build::{self, BlockSpec, BuildError, Built, Internal, Objective, Refinement};
+use crate::diag::{did_you_mean, Diagnostic, Span};
+use crate::divisions::{self, Bounds};
+use crate::edge_mesh::{Distribution, EdgeMesh, Shape};
+use crate::syntax::{self, BinOp, Call, CmpOp, Expr, ExprKind, Stmt, StmtKind};
+use crate::template::{self, Orientation, TemplateDef};
+use crate::write;
+use glam::DVec2;
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+use std::rc::Rc;
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum Value {
+    Number(f64),
+    Str(String),
+    Point(DVec2),
+    List(Vec<Value>),
+    EdgeMesh(EdgeMesh),
+    /// Corners of a block shape, from `quad(...)`.
+    Quad([DVec2; 4]),
+    /// A defined block, by name.
+    Block(String),
+    /// Edge k of a block (`B[k]`).
+    Edge(String, usize),
+}
+
+impl Value {
+    pub fn type_name(&self) -> &'static str {
+        match self {
+            Value::Number(_) => "a number",
+            Value::Str(_) => "a string",
+            Value::Point(_) => "a point",
+            Value::List(_) => "a list",
+            Value::EdgeMesh(_) => "an edge mesh",
+            Value::Quad(_) => "a block shape",
+            Value::Block(_) => "a block",
+            Value::Edge(..) => "a block edge",
+        }
+    }
+}
+
+/// Formats a number: integers without a fraction, others to 9 decimals.
+pub fn fmt_num(x: f64) -> String {
+    if x.is_finite() && x.fract() == 0.0 && x.abs() < 1e15 {
+        return format!("{}", x as i64);
+    }
+    let s = format!("{x:.9}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" {
+        "0".to_string()
+    } else {
+        s.to_string()
+    }
+}
+
+pub fn fmt_point(p: DVec2) -> String {
+    format!("({}, {})", fmt_num(p.x), fmt_num(p.y))
+}
+
+fn fmt_list(xs: &[u32]) -> String {
+    let parts: Vec<String> = xs.iter().map(|x| x.to_string()).collect();
+    format!("[{}]", parts.join(", "))
+}
+
+/// A block in the session: its description, where it was defined, and the
+/// last build (cleared whenever the description changes).
+#[derive(Debug, Clone)]
+pub struct BlockState {
+    pub spec: BlockSpec,
+    pub def_span: Span,
+    pub divisions_span: Option<Span>,
+    pub refine_span: Option<Span>,
+    pub built: Option<Rc<Built>>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+enum Binding {
+    Value(Value),
+    /// The statement that bound it failed; uses stay silent.
+    Poisoned,
+}
+
+/// Error of an expression: diagnostics, or a use of a poisoned name
+/// (already reported).
+#[derive(Debug)]
+enum Fail {
+    Diags(Vec<Diagnostic>),
+    Poisoned,
+}
+
+impl From<Diagnostic> for Fail {
+    fn from(d: Diagnostic) -> Fail {
+        Fail::Diags(vec![d])
+    }
+}
+
+type R<T> = Result<T, Fail>;
+
+#[derive(Debug, Clone)]
+pub struct Options {
+    pub out_dir: PathBuf,
+    pub allow_outside_out: bool,
+    /// `blk check`: no mesh, no files, no printing.
+    pub check_only: bool,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            out_dir: PathBuf::from("."),
+            allow_outside_out: false,
+            check_only: false,
+        }
+    }
+}
+
+#[derive(Debug, Clone)]
+pub struct Session {
+    bindings: BTreeMap<String, Binding>,
+    pub blocks: BTreeMap<String, BlockState>,
+    /// Block names in definition order.
+    pub block_order: Vec<String>,
+    pub options: Options,
+    output: String,
+    /// Files written so far (relative to the output directory).
+    pub written: Vec<PathBuf>,
+}
+
+pub const KEYWORDS: &[&str] = &[
+    "let",
+    "block",
+    "edge",
+    "refine",
+    "with",
+    "constrain",
+    "print",
+    "write",
+    "divisions",
+    "exact",
+    "named",
+    "variants",
+    "ascii",
+    "binary",
+];
+
+pub const BUILTINS: &[&str] = &[
+    "quad", "uniform", "graded", "nodes", "arc", "line", "sqrt", "sin", "cos", "tan", "atan2",
+    "abs", "min", "max", "round", "floor", "ceil", "len",
+];
+
+impl Session {
+    pub fn new(options: Options) -> Session {
+        let mut s = Session {
+            bindings: BTreeMap::new(),
+            blocks: BTreeMap::new(),
+            block_order: vec![],
+            options,
+            output: String::new(),
+            written: vec![],
+        };
+        s.bindings.insert(
+            "pi".into(),
+            Binding::Value(Value::Number(std::f64::consts::PI)),
+        );
+        s
+    }
+
+    pub fn take_output(&mut self) -> String {
+        std::mem::take(&mut self.output)
+    }
+
+    /// Names bound in the session (for completion).
+    pub fn names(&self) -> Vec<String> {
+        self.bindings.keys().cloned().collect()
+    }
+
+    /// Parses and runs a whole source; returns all diagnostics.
+    pub fn run_source(&mut self, source: &str) -> Vec<Diagnostic> {
+        let (program, mut diags) = syntax::parse_program(source);
+        // statements before the first parse error still run
+        for stmt in &program.stmts {
+            diags.extend(self.run_stmt(stmt, false));
+        }
+        diags.sort_by_key(|d| d.primary_span().map(|s| s.start).unwrap_or(0));
+        diags
+    }
+
+    /// Runs one statement. `echo`: print the value of bindings and bare
+    /// expressions (the REPL).
+    pub fn run_stmt(&mut self, stmt: &Stmt, echo: bool) -> Vec<Diagnostic> {
+        match self.stmt(stmt, echo) {
+            Ok(()) => vec![],
+            Err(Fail::Poisoned) => vec![],
+            Err(Fail::Diags(d)) => d,
+        }
+    }
+
+    fn emit(&mut self, text: &str) {
+        if !self.options.check_only {
+            self.output.push_str(text);
+            if !text.ends_with('\n') {
+                self.output.push('\n');
+            }
+        }
+    }
+
+    fn stmt(&mut self, stmt: &Stmt, echo: bool) -> R<()> {
+        match &stmt.kind {
+            StmtKind::Let { name, value } => {
+                let v = self.expr(value);
+                match v {
+                    Ok(v) => {
+                        if echo {
+                            let shown = self.show(&v)?;
+                            self.emit(&format!("{} = {}", name.name, shown));
+                        }
+                        self.bindings.insert(name.name.clone(), Binding::Value(v));
+                        Ok(())
+                    }
+                    Err(e) => {
+                        self.bindings.insert(name.name.clone(), Binding::Poisoned);
+                        Err(e)
+                    }
+                }
+            }
+            StmtKind::Block {
+                name,
+                value,
+                divisions,
+            } => {
+                let r =
+                    self.define_block(&name.name, name.span, value, divisions.as_ref(), stmt.span);
+                match r {
+                    Ok(()) => {
+                        if echo {
+                            let text = self.describe_block(&name.name)?;
+                            self.emit(&text);
+                        }
+                        Ok(())
+                    }
+                    Err(e) => {
+                        self.bindings.insert(name.name.clone(), Binding::Poisoned);
+                        self.blocks.remove(&name.name);
+                        self.block_order.retain(|b| b != &name.name);
+                        Err(e)
+                    }
+                }
+            }
+            StmtKind::Edge {
+                target,
+                value,
+                label,
+            } => {
+                let (block, k) = match self.expr(target)? {
+                    Value::Edge(b, k) => (b, k),
+                    other => return Err(Diagnostic::error(
+                        "blk::type",
+                        format!(
+                            "`edge` needs a block edge like B[0], found {}",
+                            other.type_name()
+                        ),
+                    )
+                    .label(target.span, "not a block edge")
+                    .help("block edges are numbered 0..3: edge k runs from corner k to corner k+1")
+                    .into()),
+                };
+                let mesh = match value {
+                    Some(v) => Some(self.edge_mesh_value(v)?),
+                    None => None,
+                };
+                let st = self.blocks.get_mut(&block).ok_or(Fail::Poisoned)?;
+                if let Some(m) = mesh {
+                    st.spec.edges[k] = m;
+                }
+                if let Some(l) = label {
+                    if l.value.is_empty()
+                        || l.value.chars().any(|c| c.is_whitespace() || c.is_control())
+                    {
+                        return Err(Diagnostic::error(
+                            "blk::edge-name",
+                            format!(
+                                "edge name {:?} must be non-empty and without spaces",
+                                l.value
+                            ),
+                        )
+                        .label(l.span, "invalid edge name")
+                        .help("use a name like \"inlet\" or \"wall_top\"")
+                        .into());
+                    }
+                    st.spec.edge_names[k] = l.value.clone();
+                }
+                st.built = None;
+                Ok(())
+            }
+            StmtKind::Refine {
+                block,
+                template,
+                exact,
+            } => {
+                let _ = exact;
+                self.refine(block, template, stmt.span)?;
+                if echo {
+                    let text = self.describe_block(&block.name)?;
+                    self.emit(&text);
+                }
+                Ok(())
+            }
+            StmtKind::Variants { block, template } => self.variants(block, template),
+            StmtKind::Constrain {
+                lhs,
+                op,
+                op_span,
+                rhs,
+            } => {
+                let l = self.expr(lhs);
+                let r = self.expr(rhs);
+                let (l, r) = match (l, r) {
+                    (Ok(l), Ok(r)) => (l, r),
+                    (Err(Fail::Diags(mut a)), Err(Fail::Diags(b))) => {
+                        a.extend(b);
+                        return Err(Fail::Diags(a));
+                    }
+                    (Err(e), _) | (_, Err(e)) => return Err(e),
+                };
+                let lv = self.number(&l, lhs.span)?;
+                let rv = self.number(&r, rhs.span)?;
+                let eps = 1e-9 * (1.0 + lv.abs().max(rv.abs()));
+                let holds = match op {
+                    CmpOp::Eq => (lv - rv).abs() <= eps,
+                    CmpOp::Ne => (lv - rv).abs() > eps,
+                    CmpOp::Le => lv <= rv + eps,
+                    CmpOp::Ge => lv + eps >= rv,
+                    CmpOp::Lt => lv < rv - eps,
+                    CmpOp::Gt => lv > rv + eps,
+                };
+                if holds {
+                    return Ok(());
+                }
+                Err(Diagnostic::error(
+                    "blk::constraint",
+                    format!(
+                        "constraint violated: {} {} {} is false",
+                        fmt_num(lv),
+                        op.symbol(),
+                        fmt_num(rv)
+                    ),
+                )
+                .label(lhs.span, format!("this is {}", fmt_num(lv)))
+                .label(rhs.span, format!("this is {}", fmt_num(rv)))
+                .label(*op_span, "")
+                .help(constraint_help(*op, lv, rv))
+                .into())
+            }
+            StmtKind::Print { value } => {
+                let v = self.expr(value)?;
+                let text = match &v {
+                    Value::Block(name) => self.describe_block(name)?,
+                    _ => self.show(&v)?,
+                };
+                self.emit(&text);
+                Ok(())
+            }
+            StmtKind::Write { value, path, mode } => {
+                let v = self.expr(value)?;
+                let Value::Block(name) = v else {
+                    return Err(Diagnostic::error(
+                        "blk::type",
+                        format!("`write` needs a block, found {}", v.type_name()),
+                    )
+                    .label(value.span, "not a block")
+                    .help("write a block defined with `block B = quad(...)`")
+                    .into());
+                };
+                self.write_block(&name, value.span, path, mode.as_ref())
+            }
+            StmtKind::Expr(e) => {
+                let v = self.expr(e)?;
+                if echo {
+                    let text = match &v {
+                        Value::Block(name) => self.describe_block(name)?,
+                        _ => self.show(&v)?,
+                    };
+                    self.emit(&text);
+                }
+                Ok(())
+            }
+        }
+    }
+
+    fn lookup(&self, name: &str, span: Span) -> R<Value> {
+        match self.bindings.get(name) {
+            Some(Binding::Value(v)) => Ok(v.clone()),
+            Some(Binding::Poisoned) => Err(Fail::Poisoned),
+            None => {
+                let cands: Vec<&str> = self.bindings.keys().map(|s| s.as_str()).collect();
+                let mut d =
+                    Diagnostic::error("blk::unknown-name", format!("unknown name `{name}`"))
+                        .label(span, "not defined");
+                d = match did_you_mean(name, cands.iter().copied().chain(BUILTINS.iter().copied()))
+                {
+                    Some(s) => d.help(format!("did you mean `{s}`?")),
+                    None => d.help("define it first, e.g. `let x = 1` or `block B = quad(...)`"),
+                };
+                Err(d.into())
+            }
+        }
+    }
+
+    fn expr(&mut self, e: &Expr) -> R<Value> {
+        match &e.kind {
+            ExprKind::Number(x) => Ok(Value::Number(*x)),
+            ExprKind::Str(s) => Ok(Value::Str(s.clone())),
+            ExprKind::Name(n) => self.lookup(n, e.span),
+            ExprKind::Tuple(items) => {
+                if items.len() != 2 {
+                    return Err(Diagnostic::error(
+                        "blk::arity",
+                        format!("a point has 2 coordinates, found {}", items.len()),
+                    )
+                    .label(e.span, "expected a point like (0, 1)")
+                    .help("2D points are written (x, y)")
+                    .into());
+                }
+                let x = self.expr(&items[0])?;
+                let y = self.expr(&items[1])?;
+                Ok(Value::Point(DVec2::new(
+                    self.number(&x, items[0].span)?,
+                    self.number(&y, items[1].span)?,
+                )))
+            }
+            ExprKind::List(items) => {
+                let mut out = Vec::with_capacity(items.len());
+                let mut diags = Vec::new();
+                for it in items {
+                    match self.expr(it) {
+                        Ok(v) => out.push(v),
+                        Err(Fail::Diags(d)) => diags.extend(d),
+                        Err(Fail::Poisoned) => return Err(Fail::Poisoned),
+                    }
+                }
+                if !diags.is_empty() {
+                    return Err(Fail::Diags(diags));
+                }
+                Ok(Value::List(out))
+            }
+            ExprKind::Neg(inner) => {
+                let v = self.expr(inner)?;
+                match v {
+                    Value::Number(x) => Ok(Value::Number(-x)),
+                    Value::Point(p) => Ok(Value::Point(-p)),
+                    other => Err(type_error(
+                        "a number or a point",
+                        &other,
+                        inner.span,
+                        "cannot be negated",
+                    )),
+                }
+            }
+            ExprKind::Binary(op, l, r) => {
+                let lv = self.expr(l)?;
+                let rv = self.expr(r)?;
+                binary(*op, lv, rv, l.span, r.span, e.span)
+            }
+            ExprKind::Call(call) => self.call(call),
+            ExprKind::Member(obj, field) => {
+                let v = self.expr(obj)?;
+                self.member(v, obj.span, &field.name, field.span)
+            }
+            ExprKind::Index(obj, idx) => {
+                let v = self.expr(obj)?;
+                let iv = self.expr(idx)?;
+                let i = self.index_number(&iv, idx.span)?;
+                match v {
+                    Value::List(items) => items.get(i).cloned().ok_or_else(|| {
+                        Diagnostic::error(
+                            "blk::index",
+                            format!("index {i} is out of range for a list of {}", items.len()),
+                        )
+                        .label(idx.span, "out of range")
+                        .help(format!(
+                            "valid indices are 0..{}",
+                            items.len().saturating_sub(1)
+                        ))
+                        .into()
+                    }),
+                    Value::Block(name) => {
+                        if i < 4 {
+                            Ok(Value::Edge(name, i))
+                        } else {
+                            Err(Diagnostic::error(
+                                "blk::index",
+                                format!("a quad block has edges 0..3, not {i}"),
+                            )
+                            .label(idx.span, "no such edge")
+                            .help("edge k runs from corner k to corner k+1")
+                            .into())
+                        }
+                    }
+                    other => Err(type_error(
+                        "a list or a block",
+                        &other,
+                        obj.span,
+                        "cannot be indexed",
+                    )),
+                }
+            }
+        }
+    }
+
+    fn number(&self, v: &Value, span: Span) -> R<f64> {
+        match v {
+            Value::Number(x) => Ok(*x),
+            other => Err(type_error("a number", other, span, "")),
+        }
+    }
+
+    fn index_number(&self, v: &Value, span: Span) -> R<usize> {
+        let x = self.number(v, span)?;
+        if x < 0.0 || x.fract() != 0.0 {
+            return Err(Diagnostic::error(
+                "blk::index",
+                format!("index must be a whole number ≥ 0, found {}", fmt_num(x)),
+            )
+            .label(span, "not a valid index")
+            .help("indices count from 0")
+            .into());
+        }
+        Ok(x as usize)
+    }
+
+    fn point(&self, v: &Value, span: Span) -> R<DVec2> {
+        match v {
+            Value::Point(p) => Ok(*p),
+            other => Err(Diagnostic::error(
+                "blk::type",
+                format!("expected a point like (0, 1), found {}", other.type_name()),
+            )
+            .label(span, "expected a point like (0, 1)")
+            .help("points are written (x, y)")
+            .into()),
+        }
+    }
+
+    /// Whole non-negative numbers (division numbers).
+    fn division_list(
+        &mut self,
+        e: &Expr,
+        what: &str,
+        len: Option<usize>,
+    ) -> R<(Vec<u32>, Vec<Span>)> {
+        let items: Vec<&Expr> = match &e.kind {
+            ExprKind::List(items) => items.iter().collect(),
+            _ => {
+                let v = self.expr(e)?;
+                return match v {
+                    Value::List(vals) => {
+                        let mut out = vec![];
+                        for x in &vals {
+                            out.push(division_number(x, e.span, what)?);
+                        }
+                        check_len(&out, len, e.span, what)?;
+                        Ok((out, vec![e.span; vals.len()]))
+                    }
+                    other => Err(type_error(
+                        "a list of division numbers like [4, 3, 1]",
+                        &other,
+                        e.span,
+                        "",
+                    )),
+                };
+            }
+        };
+        let mut out = vec![];
+        let mut spans = vec![];
+        let mut diags = vec![];
+        for it in items {
+            match self.expr(it) {
+                Ok(v) => match division_number(&v, it.span, what) {
+                    Ok(n) => {
+                        out.push(n);
+                        spans.push(it.span);
+                    }
+                    Err(Fail::Diags(d)) => diags.extend(d),
+                    Err(p) => return Err(p),
+                },
+                Err(Fail::Diags(d)) => diags.extend(d),
+                Err(p) => return Err(p),
+            }
+        }
+        if !diags.is_empty() {
+            return Err(Fail::Diags(diags));
+        }
+        check_len(&out, len, e.span, what)?;
+        Ok((out, spans))
+    }
+
+    fn call(&mut self, call: &Call) -> R<Value> {
+        let name = call.func.name.as_str();
+        let mut pos = Vec::new();
+        let mut named: BTreeMap<String, (Value, Span, Span)> = BTreeMap::new();
+        let mut diags = Vec::new();
+        for a in &call.args {
+            match self.expr(&a.value) {
+                Ok(v) => match &a.name {
+                    Some(n) => {
+                        named.insert(n.name.clone(), (v, a.value.span, n.span));
+                    }
+                    None => pos.push((v, a.value.span)),
+                },
+                Err(Fail::Diags(d)) => diags.extend(d),
+                Err(p) => return Err(p),
+            }
+        }
+        if !diags.is_empty() {
+            return Err(Fail::Diags(diags));
+        }
+        let arity = |n: usize, form: &str| -> R<()> {
+            if pos.len() != n {
+                Err(Diagnostic::error(
+                    "blk::arity",
+                    format!(
+                        "`{name}` takes {n} argument{}, found {}",
+                        if n == 1 { "" } else { "s" },
+                        pos.len()
+                    ),
+                )
+                .label(call.span, format!("expected {form}"))
+                .help(format!("write {form}"))
+                .into())
+            } else {
+                Ok(())
+            }
+        };
+        let unknown_named = |allowed: &[&str]| -> R<()> {
+            for (k, (_, _, ns)) in &named {
+                if !allowed.contains(&k.as_str()) {
+                    let mut d = Diagnostic::error(
+                        "blk::argument",
+                        format!("`{name}` has no argument `{k}`"),
+                    )
+                    .label(*ns, "unknown argument");
+                    d = match did_you_mean(k, allowed.iter().copied()) {
+                        Some(s) => d.help(format!("did you mean `{s}`?")),
+                        None if allowed.is_empty() => {
+                            d.help(format!("`{name}` takes no named arguments"))
+                        }
+                        None => d.help(format!("`{name}` takes {}", allowed.join(", "))),
+                    };
+                    return Err(d.into());
+                }
+            }
+            Ok(())
+        };
+        match name {
+            "quad" => {
+                arity(4, "quad((x0, y0), (x1, y1), (x2, y2), (x3, y3))")?;
+                unknown_named(&[])?;
+                let mut c = [DVec2::ZERO; 4];
+                let mut diags = vec![];
+                for (k, (v, sp)) in pos.iter().enumerate() {
+                    match self.point(v, *sp) {
+                        Ok(p) => c[k] = p,
+                        Err(Fail::Diags(d)) => diags.extend(d),
+                        Err(p) => return Err(p),
+                    }
+                }
+                if !diags.is_empty() {
+                    return Err(Fail::Diags(diags));
+                }
+                Ok(Value::Quad(c))
+            }
+            "uniform" | "graded" | "nodes" | "arc" | "line" => {
+                let mut em = EdgeMesh::default();
+                let allowed: &[&str] = match name {
+                    "arc" => &["through", "ratio", "nodes"],
+                    "line" => &["ratio", "nodes"],
+                    "graded" => &["ratio"],
+                    "nodes" => &[],
+                    _ => &[],
+                };
+                unknown_named(allowed)?;
+                let mut ratio: Option<(Value, Span)> =
+                    named.get("ratio").map(|(v, s, _)| (v.clone(), *s));
+                let mut list: Option<(Value, Span)> =
+                    named.get("nodes").map(|(v, s, _)| (v.clone(), *s));
+                match name {
+                    "uniform" => arity(0, "uniform()")?,
+                    "line" => arity(0, "line(ratio = 2) or line(nodes = [...])")?,
+                    "graded" => {
+                        if ratio.is_none() {
+                            arity(1, "graded(2.0)")?;
+                            ratio = Some(pos[0].clone());
+                        } else {
+                            arity(0, "graded(ratio = 2.0)")?;
+                        }
+                    }
+                    "nodes" => {
+                        arity(1, "nodes([0, 0.2, 0.5, 1])")?;
+                        list = Some(pos[0].clone());
+                    }
+                    _ => {
+                        let through = match named.get("through") {
+                            Some((v, s, _)) => {
+                                arity(0, "arc(through = (x, y))")?;
+                                self.point(v, *s)?
+                            }
+                            None => {
+                                arity(1, "arc((x, y))")?;
+                                self.point(&pos[0].0, pos[0].1)?
+                            }
+                        };
+                        em.shape = Shape::Arc { through };
+                    }
+                }
+                if let Some((v, sp)) = ratio {
+                    let r = self.number(&v, sp)?;
+                    if !(r.is_finite() && r > 0.0) {
+                        return Err(Diagnostic::error(
+                            "blk::edge-mesh",
+                            format!("grading ratio must be positive, found {}", fmt_num(r)),
+                        )
+                        .label(sp, "not a positive ratio")
+                        .help("ratio = last cell length / first cell length, e.g. 2 or 0.5")
+                        .into());
+                    }
+                    em.distribution = Distribution::Geometric { ratio: r };
+                }
+                if let Some((v, sp)) = list {
+                    let Value::List(items) = v else {
+                        return Err(type_error(
+                            "a list of parameters like [0, 0.3, 1]",
+                            &v,
+                            sp,
+                            "",
+                        ));
+                    };
+                    let mut ts = vec![];
+                    for it in &items {
+                        ts.push(self.number(it, sp)?);
+                    }
+                    let ok = ts.first() == Some(&0.0)
+                        && ts.last() == Some(&1.0)
+                        && ts.windows(2).all(|w| w[1] > w[0]);
+                    if !ok {
+                        return Err(Diagnostic::error(
+                            "blk::edge-mesh",
+                            "explicit node parameters must start at 0, end at 1 and increase strictly",
+                        )
+                        .label(sp, "not an increasing list from 0 to 1")
+                        .help("e.g. nodes([0, 0.1, 0.3, 0.6, 1]) for 4 divisions")
+                        .into());
+                    }
+                    em.distribution = Distribution::Explicit(ts);
+                }
+                Ok(Value::EdgeMesh(em))
+            }
+            "sqrt" | "sin" | "cos" | "tan" | "abs" | "round" | "floor" | "ceil" => {
+                arity(1, &format!("{name}(x)"))?;
+                unknown_named(&[])?;
+                let x = self.number(&pos[0].0, pos[0].1)?;
+                let y = match name {
+                    "sqrt" => {
+                        if x < 0.0 {
+                            return Err(Diagnostic::error(
+                                "blk::domain",
+                                format!("sqrt of a negative number ({})", fmt_num(x)),
+                            )
+                            .label(pos[0].1, "negative")
+                            .help("sqrt needs x ≥ 0")
+                            .into());
+                        }
+                        x.sqrt()
+                    }
+                    // angles in degrees, as engineers give them
+                    "sin" => x.to_radians().sin(),
+                    "cos" => x.to_radians().cos(),
+                    "tan" => x.to_radians().tan(),
+                    "abs" => x.abs(),
+                    "round" => x.round(),
+                    "floor" => x.floor(),
+                    _ => x.ceil(),
+                };
+                Ok(Value::Number(y))
+            }
+            "atan2" => {
+                arity(2, "atan2(y, x)")?;
+                unknown_named(&[])?;
+                let y = self.number(&pos[0].0, pos[0].1)?;
+                let x = self.number(&pos[1].0, pos[1].1)?;
+                Ok(Value::Number(y.atan2(x).to_degrees()))
+            }
+            "min" | "max" => {
+                unknown_named(&[])?;
+                let mut xs = vec![];
+                for (v, s) in &pos {
+                    match v {
+                        Value::List(items) => {
+                            for it in items {
+                                xs.push(self.number(it, *s)?);
+                            }
+                        }
+                        _ => xs.push(self.number(v, *s)?),
+                    }
+                }
+                if xs.is_empty() {
+                    return Err(Diagnostic::error(
+                        "blk::arity",
+                        format!("`{name}` needs at least one number"),
+                    )
+                    .label(call.span, "no numbers")
+                    .help(format!("write {name}(a, b) or {name}([a, b, c])"))
+                    .into());
+                }
+                let r = if name == "min" {
+                    xs.iter().cloned().fold(f64::INFINITY, f64::min)
+                } else {
+                    xs.iter().cloned().fold(f64::NEG_INFINITY, f64::max)
+                };
+                Ok(Value::Number(r))
+            }
+            "len" => {
+                arity(1, "len(list)")?;
+                match &pos[0].0 {
+                    Value::List(items) => Ok(Value::Number(items.len() as f64)),
+                    other => Err(type_error("a list", other, pos[0].1, "")),
+                }
+            }
+            _ => {
+                if let Some(t) = template::find(name) {
+                    return Err(Diagnostic::error(
+                        "blk::template-use",
+                        format!("`{}` is a refinement template, not a value", t.name),
+                    )
+                    .label(call.span, "template used as a value")
+                    .help(format!(
+                        "use it in a refine statement: `refine B with {}(...)`",
+                        t.name
+                    ))
+                    .into());
+                }
+                let mut d = Diagnostic::error(
+                    "blk::unknown-function",
+                    format!("unknown function `{name}`"),
+                )
+                .label(call.func.span, "no such function");
+                d = match did_you_mean(name, BUILTINS.iter().copied()) {
+                    Some(s) => d.help(format!("did you mean `{s}`?")),
+                    None => d.help(format!("functions: {}", BUILTINS.join(", "))),
+                };
+                Err(d.into())
+            }
+        }
+    }
+
+    fn edge_mesh_value(&mut self, e: &Expr) -> R<EdgeMesh> {
+        match self.expr(e)? {
+            Value::EdgeMesh(m) => Ok(m),
+            other => Err(type_error(
+                "an edge mesh like graded(2), arc((0.5, 1.2)) or nodes([...])",
+                &other,
+                e.span,
+                "",
+            )),
+        }
+    }
+
+    fn define_block(
+        &mut self,
+        name: &str,
+        name_span: Span,
+        value: &Expr,
+        divisions: Option<&Expr>,
+        stmt_span: Span,
+    ) -> R<()> {
+        let shape = self.expr(value);
+        let div = match divisions {
+            Some(d) => Some(self.division_list(d, "external division number", Some(4))),
+            None => None,
+        };
+        let corners = match shape {
+            Ok(Value::Quad(c)) => c,
+            Ok(other) => {
+                return Err(Diagnostic::error(
+                    "blk::type",
+                    format!(
+                        "a block is defined by quad(...), found {}",
+                        other.type_name()
+                    ),
+                )
+                .label(value.span, "not a block shape")
+                .help("write `block B = quad((0, 0), (1, 0), (1, 1), (0, 1))`")
+                .into())
+            }
+            Err(e) => {
+                if let Some(Err(Fail::Diags(d2))) = div {
+                    if let Fail::Diags(mut d1) = e {
+                        d1.extend(d2);
+                        return Err(Fail::Diags(d1));
+                    }
+                }
+                return Err(e);
+            }
+        };
+        check_corners(&corners, value)?;
+        let (divisions, divisions_span) = match div {
+            Some(Ok((n, _))) => {
+                if let Some(k) = n.iter().position(|&x| x == 0) {
+                    let d = divisions.map(|d| d.span).unwrap_or(stmt_span);
+                    return Err(Diagnostic::error(
+                        "blk::division",
+                        format!("external division number N{k} is 0; a block edge needs at least one division"),
+                    )
+                    .label(d, "N contains 0")
+                    .help("give every block edge at least 1 division")
+                    .into());
+                }
+                (Some([n[0], n[1], n[2], n[3]]), divisions.map(|d| d.span))
+            }
+            Some(Err(e)) => return Err(e),
+            None => (None, None),
+        };
+        let spec = BlockSpec {
+            name: name.to_string(),
+            corners,
+            edges: Default::default(),
+            edge_names: [0, 1, 2, 3].map(|k| format!("edge{k}")),
+            divisions,
+            refinement: None,
+        };
+        let _ = name_span;
+        if !self.blocks.contains_key(name) {
+            self.block_order.push(name.to_string());
+        }
+        self.blocks.insert(
+            name.to_string(),
+            BlockState {
+                spec,
+                def_span: stmt_span,
+                divisions_span,
+                refine_span: None,
+                built: None,
+            },
+        );
+        self.bindings.insert(
+            name.to_string(),
+            Binding::Value(Value::Block(name.to_string())),
+        );
+        Ok(())
+    }
+
+    fn block_state(&self, ident: &syntax::Ident) -> R<&BlockState> {
+        match self.lookup(&ident.name, ident.span)? {
+            Value::Block(b) => self.blocks.get(&b).ok_or(Fail::Poisoned),
+            other => Err(type_error("a block", &other, ident.span, "")),
+        }
+    }
+
+    /// Parses the template call of `refine`/`variants`.
+    fn template_args(
+        &mut self,
+        call: &Call,
+        divisions: Option<[u32; 4]>,
+    ) -> R<(Refinement, Option<Vec<Orientation>>)> {
+        let name = call.func.name.as_str();
+        let Some(def) = template::find(name) else {
+            let names: Vec<&str> = template::TEMPLATES.iter().map(|t| t.name).collect();
+            let mut d = Diagnostic::error(
+                "blk::unknown-template",
+                format!("unknown template `{name}`"),
+            )
+            .label(call.func.span, "no such template");
+            d = match did_you_mean(name, names.iter().copied()) {
+                Some(s) => d.help(format!(
+                    "did you mean `{s}`? templates: {}",
+                    names.join(", ")
+                )),
+                None => d.help(format!("templates: {}", names.join(", "))),
+            };
+            return Err(d.into());
+        };
+        let mut n_arg: Option<(Vec<u32>, Span, Vec<Span>)> = None;
+        let mut choose: Option<(Objective, Span)> = None;
+        let mut corner: Option<(Option<u8>, Span)> = None;
+        let mut mirror: Option<(Option<bool>, Span)> = None;
+        let mut min = 1u32;
+        let mut diags = vec![];
+        for a in &call.args {
+            let Some(an) = &a.name else {
+                diags.push(
+                    Diagnostic::error(
+                        "blk::argument",
+                        format!("`{name}` takes named arguments only"),
+                    )
+                    .label(a.value.span, "unnamed argument")
+                    .help(format!(
+                        "write `{name}(n = [...])` or `{name}(choose = max_min_angle)`"
+                    )),
+                );
+                continue;
+            };
+            match an.name.as_str() {
+                "n" => match self.division_list(&a.value, "internal division number", None) {
+                    Ok((v, spans)) => n_arg = Some((v, a.value.span, spans)),
+                    Err(Fail::Diags(d)) => diags.extend(d),
+                    Err(p) => return Err(p),
+                },
+                "choose" => {
+                    let word = match &a.value.kind {
+                        ExprKind::Name(w) => w.clone(),
+                        _ => String::new(),
+                    };
+                    match Objective::parse(&word) {
+                        Some(o) => choose = Some((o, a.value.span)),
+                        None => diags.push(
+                            Diagnostic::error("blk::argument", "unknown objective for `choose`")
+                                .label(a.value.span, "not an objective")
+                                .help(format!("objectives: {}", Objective::ALL.join(", "))),
+                        ),
+                    }
+                }
+                "corner" => match &a.value.kind {
+                    ExprKind::Name(w) if w == "auto" => corner = Some((None, a.value.span)),
+                    _ => match self
+                        .expr(&a.value)
+                        .and_then(|v| self.number(&v, a.value.span))
+                    {
+                        Ok(x) if (0.0..4.0).contains(&x) && x.fract() == 0.0 => {
+                            corner = Some((Some(x as u8), a.value.span))
+                        }
+                        Ok(x) => diags.push(
+                            Diagnostic::error(
+                                "blk::argument",
+                                format!("corner must be 0, 1, 2, 3 or auto, found {}", fmt_num(x)),
+                            )
+                            .label(a.value.span, "not a corner")
+                            .help("corner = k puts the template's corner 0 at block corner k"),
+                        ),
+                        Err(Fail::Diags(d)) => diags.extend(d),
+                        Err(p) => return Err(p),
+                    },
+                },
+                "mirror" => match &a.value.kind {
+                    ExprKind::Name(w) if w == "auto" => mirror = Some((None, a.value.span)),
+                    ExprKind::Name(w) if w == "true" || w == "yes" => {
+                        mirror = Some((Some(true), a.value.span))
+                    }
+                    ExprKind::Name(w) if w == "false" || w == "no" => {
+                        mirror = Some((Some(false), a.value.span))
+                    }
+                    _ => match self
+                        .expr(&a.value)
+                        .and_then(|v| self.number(&v, a.value.span))
+                    {
+                        Ok(x) if x == 0.0 || x == 1.0 => {
+                            mirror = Some((Some(x == 1.0), a.value.span))
+                        }
+                        _ => diags.push(
+                            Diagnostic::error(
+                                "blk::argument",
+                                "mirror must be true, false or auto",
+                            )
+                            .label(a.value.span, "not a mirror flag")
+                            .help("mirror = true reverses the template's winding"),
+                        ),
+                    },
+                },
+                "zeros" => match &a.value.kind {
+                    ExprKind::Name(w) if w == "true" => min = 0,
+                    ExprKind::Name(w) if w == "false" => min = 1,
+                    _ => diags.push(
+                        Diagnostic::error("blk::argument", "zeros must be true or false")
+                            .label(a.value.span, "not a flag")
+                            .help("zeros = true also considers internal numbers equal to 0"),
+                    ),
+                },
+                other => {
+                    let allowed = ["n", "choose", "corner", "mirror", "zeros"];
+                    let mut d = Diagnostic::error(
+                        "blk::argument",
+                        format!("template `{name}` has no argument `{other}`"),
+                    )
+                    .label(an.span, "unknown argument");
+                    d = match did_you_mean(other, allowed.iter().copied()) {
+                        Some(s) => d.help(format!("did you mean `{s}`?")),
+                        None => d.help("arguments: n, choose, corner, mirror, zeros"),
+                    };
+                    diags.push(d);
+                }
+            }
+        }
+        if !diags.is_empty() {
+            return Err(Fail::Diags(diags));
+        }
+        let free = def.free_params();
+        let internal = match (n_arg, choose) {
+            (Some(_), Some((_, sp))) => {
+                return Err(Diagnostic::error(
+                    "blk::argument",
+                    "give either `n` or `choose`, not both",
+                )
+                .label(sp, "remove this or `n`")
+                .help(
+                    "`n` fixes the internal numbers; `choose` picks them for the block's divisions",
+                )
+                .into())
+            }
+            (Some((v, sp, _)), None) => {
+                let full_len = def.params.len();
+                let n = if v.len() == free.len() {
+                    def.expand(&v)
+                } else if v.len() == full_len && !def.fixed.is_empty() {
+                    // full vector given: fixed entries must match
+                    for &(i, fv) in def.fixed {
+                        if v[i] != fv {
+                            return Err(Diagnostic::error(
+                                "blk::template-fixed",
+                                format!(
+                                    "`{name}` fixes {} = {fv}, but n gives {}",
+                                    def.params[i], v[i]
+                                ),
+                            )
+                            .label(sp, "conflicting internal numbers")
+                            .help(format!(
+                                "give the {} free numbers [{}]",
+                                free.len(),
+                                free.iter()
+                                    .map(|&i| def.params[i])
+                                    .collect::<Vec<_>>()
+                                    .join(", ")
+                            ))
+                            .into());
+                        }
+                    }
+                    v.clone()
+                } else {
+                    let names: Vec<&str> = free.iter().map(|&i| def.params[i]).collect();
+                    return Err(Diagnostic::error(
+                        "blk::arity",
+                        format!(
+                            "`{name}` has {} internal numbers, found {}",
+                            free.len(),
+                            v.len()
+                        ),
+                    )
+                    .label(sp, format!("expected [{}]", names.join(", ")))
+                    .help(format!("write {name}(n = [{}])", names.join(", ")))
+                    .into());
+                };
+                // zeros allowed only where a template can collapse them
+                Internal::Given(n)
+            }
+            (None, Some((o, _))) => Internal::Choose { objective: o, min },
+            (None, None) => {
+                if divisions.is_none() {
+                    return Err(Diagnostic::error(
+                        "blk::argument",
+                        format!("`{name}` needs internal numbers `n = [...]`, or block divisions to choose them from"),
+                    )
+                    .label(call.span, "no internal numbers")
+                    .help(format!("write {name}(n = [...]) or give the block `divisions [N0, N1, N2, N3]`"))
+                    .into());
+                }
+                Internal::Choose {
+                    objective: Objective::MaxMinAngle,
+                    min,
+                }
+            }
+        };
+        let corners: Vec<u8> = match corner {
+            Some((Some(k), _)) => vec![k],
+            Some((None, _)) => vec![0, 1, 2, 3],
+            None => vec![0],
+        };
+        let mirrors: Vec<bool> = match mirror {
+            Some((Some(m), _)) => vec![m],
+            Some((None, _)) => vec![false, true],
+            None => vec![false],
+        };
+        let orients: Vec<Orientation> = mirrors
+            .iter()
+            .flat_map(|&m| {
+                corners.iter().map(move |&c| Orientation {
+                    corner: c,
+                    mirror: m,
+                })
+            })
+            .collect();
+        let auto = if orients.len() > 1 {
+            Some(orients.clone())
+        } else {
+            None
+        };
+        Ok((
+            Refinement {
+                template: def,
+                internal,
+                orientation: orients[0],
+            },
+            auto,
+        ))
+    }
+
+    fn refine(&mut self, block: &syntax::Ident, call: &Call, stmt_span: Span) -> R<()> {
+        let st = self.block_state(block)?.clone();
+        let (mut refinement, auto) = self.template_args(call, st.spec.divisions)?;
+        let def = refinement.template;
+        // resolve automatic orientation: the first feasible one (or the best
+        // one when choosing) in the order corner 0..3, unmirrored first
+        if let Some(orients) = auto {
+            let ext = st.spec.divisions;
+            let mut best: Option<(f64, Orientation, Internal)> = None;
+            for o in orients {
+                let mut spec = st.spec.clone();
+                spec.refinement = Some(Refinement {
+                    orientation: o,
+                    ..refinement.clone()
+                });
+                if let Internal::Given(n) = &refinement.internal {
+                    if let Some(e) = ext {
+                        if o.to_block(def.external_numbers(n)) != e {
+                            continue;
+                        }
+                    }
+                }
+                if let Ok(b) = build::build(&spec, true) {
+                    let s = b.min_block_angle;
+                    if best.as_ref().is_none_or(|(bs, _, _)| s > *bs + 1e-9) {
+                        best = Some((s, o, Internal::Given(b.internal.clone())));
+                    }
+                }
+            }
+            match best {
+                Some((_, o, _)) => refinement.orientation = o,
+                None => {
+                    return Err(self.infeasible_diag(&st, def, None, call, stmt_span));
+                }
+            }
+        }
+        // validate now, so errors point at this statement
+        if let (Internal::Given(n), Some(given)) = (&refinement.internal, st.spec.divisions) {
+            let ext = refinement.orientation.to_block(def.external_numbers(n));
+            if ext != given {
+                return Err(self.mismatch_diag(
+                    &st,
+                    def,
+                    refinement.orientation,
+                    n,
+                    ext,
+                    given,
+                    call,
+                ));
+            }
+        }
+        if let Internal::Choose { min, .. } = refinement.internal {
+            if let Some(given) = st.spec.divisions {
+                if !divisions::feasible(
+                    def,
+                    refinement.orientation.from_block(given),
+                    Bounds { min },
+                ) {
+                    return Err(self.infeasible_diag(
+                        &st,
+                        def,
+                        Some(refinement.orientation),
+                        call,
+                        stmt_span,
+                    ));
+                }
+            }
+        }
+        let state = self.blocks.get_mut(&block.name).ok_or(Fail::Poisoned)?;
+        state.spec.refinement = Some(refinement);
+        state.refine_span = Some(stmt_span);
+        state.built = None;
+        // build once now (without the mesh) to report invalid blockings here
+        self.ensure_built(&block.name, true)?;
+        Ok(())
+    }
+
+    fn variants(&mut self, block: &syntax::Ident, call: &Call) -> R<()> {
+        let _ = (block, call);
+        Err(
+            Diagnostic::error("blk::unsupported", "`variants` is not available yet")
+                .label(call.span, "not available")
+                .help("use `refine B with pair(choose = max_min_angle)`")
+                .into(),
+        )
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn mismatch_diag(
+        &self,
+        st: &BlockState,
+        def: &TemplateDef,
+        orient: Orientation,
+        n: &[u32],
+        ext: [u32; 4],
+        given: [u32; 4],
+        call: &Call,
+    ) -> Fail {
+        let diffs: Vec<String> = (0..4)
+            .filter(|&k| ext[k] != given[k])
+            .map(|k| {
+                let te = (0..4u8)
+                    .find(|&e| orient.block_edge(e).0 as usize == k)
+                    .unwrap_or(0) as usize;
+                let f = def
+                    .external_formula(te)
+                    .replacen(&format!("N{te}"), &format!("N{k}"), 1);
+                let vals: Vec<String> =
+                    def.external[te].iter().map(|&i| n[i].to_string()).collect();
+                format!(
+                    "{f} = {} = {} (block has {})",
+                    vals.join(" + "),
+                    ext[k],
+                    given[k]
+                )
+            })
+            .collect();
+        let mut d = Diagnostic::error(
+            "blk::divisions-mismatch",
+            format!(
+                "{}(n = {}) gives external divisions {} but block {} has divisions {}",
+                def.name,
+                fmt_list(n),
+                fmt_list(&ext),
+                st.spec.name,
+                fmt_list(&given)
+            ),
+        )
+        .label(call.span, diffs.join("; "));
+        if let Some(s) = st.divisions_span {
+            d = d.label(s, "block divisions given here");
+        }
+        d.help(format!(
+            "change n, drop it to let blk choose (`{}(choose = max_min_angle)`), or change the block's divisions to {}",
+            def.name,
+            fmt_list(&ext)
+        ))
+        .into()
+    }
+
+    fn infeasible_diag(
+        &self,
+        st: &BlockState,
+        def: &TemplateDef,
+        orient: Option<Orientation>,
+        call: &Call,
+        stmt_span: Span,
+    ) -> Fail {
+        let given = st.spec.divisions.unwrap_or([0; 4]);
+        let o = orient.unwrap_or_default();
+        let t = o.from_block(given).map(|x| x as i64);
+        let relations = relation_failures(def, t);
+        let mut msg = format!(
+            "no internal division numbers of `{}` ({}) fit block {}'s divisions {}",
+            def.name,
+            if orient.is_some() {
+                o.to_string()
+            } else {
+                "any orientation".to_string()
+            },
+            st.spec.name,
+            fmt_list(&given)
+        );
+        if !relations.is_empty() {
+            msg.push_str(&format!(": {}", relations.join("; ")));
+        }
+        let mut d = Diagnostic::error("blk::infeasible", msg)
+            .label(call.span, "infeasible for these divisions");
+        if let Some(s) = st.divisions_span {
+            d = d.label(s, "external divisions");
+        }
+        let _ = stmt_span;
+        let mut help = vec![];
+        // other orientations and templates that fit as they are
+        let fits: Vec<String> = template::TEMPLATES
+            .iter()
+            .flat_map(|t| Orientation::all().map(move |o| (*t, o)))
+            .filter(|(t, o)| divisions::feasible(t, o.from_block(given), Bounds { min: 1 }))
+            .map(|(t, o)| format!("{}({o})", t.name))
+            .take(4)
+            .collect();
+        if !fits.is_empty() {
+            help.push(format!(
+                "these fit the divisions as they are: {}",
+                fits.join(", ")
+            ));
+        }
+        if let Some((dist, near)) = divisions::nearest_feasible(def, o, given, Bounds { min: 1 }, 6)
+        {
+            let list: Vec<String> = near.iter().take(4).map(|n| fmt_list(n)).collect();
+            help.push(format!(
+                "nearest feasible divisions for {}({o}) (total change {dist}): {}",
+                def.name,
+                list.join(" or ")
+            ));
+        }
+        if help.is_empty() {
+            help.push("change the block's divisions".into());
+        }
+        d.help(help.join("\n")).into()
+    }
+
+    /// Builds (or reuses) a block; maps build errors to diagnostics.
+    fn ensure_built(&mut self, name: &str, check_only: bool) -> R<Rc<Built>> {
+        let st = self.blocks.get(name).ok_or(Fail::Poisoned)?;
+        let check_only = check_only || self.options.check_only;
+        if let Some(b) = &st.built {
+            if b.mesh.is_some() || check_only {
+                return Ok(b.clone());
+            }
+        }
+        match build::build(&st.spec, check_only) {
+            Ok(b) => {
+                let b = Rc::new(b);
+                if let Some(st) = self.blocks.get_mut(name) {
+                    st.built = Some(b.clone());
+                }
+                Ok(b)
+            }
+            Err(e) => Err(build_diag(st, e).into()),
+        }
+    }
+
+    fn member(&mut self, v: Value, obj_span: Span, field: &str, field_span: Span) -> R<Value> {
+        match v {
+            Value::Point(p) => match field {
+                "x" => Ok(Value::Number(p.x)),
+                "y" => Ok(Value::Number(p.y)),
+                _ => Err(no_member("a point", field, field_span, &["x", "y"])),
+            },
+            Value::List(items) if field == "len" => Ok(Value::Number(items.len() as f64)),
+            Value::Block(name) => self.block_member(&name, obj_span, field, field_span),
+            other => Err(type_error(
+                "a block or a point",
+                &other,
+                obj_span,
+                "has no members",
+            )),
+        }
+    }
+
+    fn block_member(
+        &mut self,
+        name: &str,
+        obj_span: Span,
+        field: &str,
+        field_span: Span,
+    ) -> R<Value> {
+        let _ = obj_span;
+        let st = self.blocks.get(name).ok_or(Fail::Poisoned)?.clone();
+        let num = |x: f64| Ok(Value::Number(x));
+        let list = |xs: &[u32]| {
+            Ok(Value::List(
+                xs.iter().map(|&x| Value::Number(x as f64)).collect(),
+            ))
+        };
+        // corners and given divisions need no build
+        match field {
+            "C0" | "C1" | "C2" | "C3" => {
+                let k = (field.as_bytes()[1] - b'0') as usize;
+                return Ok(Value::Point(st.spec.corners[k]));
+            }
+            "corners" => {
+                return Ok(Value::List(
+                    st.spec.corners.iter().map(|&p| Value::Point(p)).collect(),
+                ))
+            }
+            _ => {}
+        }
+        let needs_mesh = matches!(
+            field,
+            "nodes" | "min_element_angle" | "max_element_angle" | "min_scaled_jacobian"
+        );
+        let b = self.ensure_built(name, !needs_mesh)?;
+        match field {
+            "N" => list(&b.external),
+            "N0" | "N1" | "N2" | "N3" => {
+                num(b.external[(field.as_bytes()[1] - b'0') as usize] as f64)
+            }
+            "n" => list(&b.internal),
+            "elements" => num(b.elements() as f64),
+            "nodes" => num(b.mesh.as_ref().map(|m| m.nodes.len()).unwrap_or(0) as f64),
+            "min_block_angle" => num(b.min_block_angle),
+            "min_element_angle" => num(b
+                .quality
+                .map(|q| q.min_element_angle_deg)
+                .unwrap_or(f64::NAN)),
+            "max_element_angle" => num(b
+                .quality
+                .map(|q| q.max_element_angle_deg)
+                .unwrap_or(f64::NAN)),
+            "min_scaled_jacobian" => {
+                num(b.quality.map(|q| q.min_scaled_jacobian).unwrap_or(f64::NAN))
+            }
+            "singular" => Ok(Value::List(
+                b.singular().iter().map(|s| Value::Point(s.2)).collect(),
+            )),
+            "n_regular" => {
+                let e = b.external;
+                num((e[0].max(e[2]) * e[1].max(e[3])) as f64)
+            }
+            _ => {
+                if let Some(i) = b.internal_index(field) {
+                    return num(b.internal[i] as f64);
+                }
+                if let Some(v) = b
+                    .blocking
+                    .vertices
+                    .iter()
+                    .position(|v| v.name.split('=').any(|n| n == field))
+                {
+                    return Ok(Value::Point(b.positions[v]));
+                }
+                let mut fields: Vec<&str> = vec![
+                    "N",
+                    "N0",
+                    "N1",
+                    "N2",
+                    "N3",
+                    "n",
+                    "elements",
+                    "nodes",
+                    "singular",
+                    "min_block_angle",
+                    "min_element_angle",
+                    "max_element_angle",
+                    "min_scaled_jacobian",
+                    "n_regular",
+                    "corners",
+                ];
+                let names: Vec<String> =
+                    b.blocking.vertices.iter().map(|v| v.name.clone()).collect();
+                fields.extend(names.iter().map(|s| s.as_str()));
+                Err(no_member("a block", field, field_span, &fields))
+            }
+        }
+    }
+
+    /// Text form of a value.
+    fn show(&mut self, v: &Value) -> R<String> {
+        Ok(match v {
+            Value::Number(x) => fmt_num(*x),
+            Value::Str(s) => format!("{s:?}"),
+            Value::Point(p) => fmt_point(*p),
+            Value::List(items) => {
+                let mut parts = vec![];
+                for it in items {
+                    parts.push(self.show(it)?);
+                }
+                format!("[{}]", parts.join(", "))
+            }
+            Value::EdgeMesh(m) => describe_edge_mesh(m),
+            Value::Quad(c) => format!(
+                "quad({}, {}, {}, {})",
+                fmt_point(c[0]),
+                fmt_point(c[1]),
+                fmt_point(c[2]),
+                fmt_point(c[3])
+            ),
+            Value::Block(name) => format!("block {name}"),
+            Value::Edge(b, k) => format!("edge {b}[{k}]"),
+        })
+    }
+
+    /// The `print B` text.
+    fn describe_block(&mut self, name: &str) -> R<String> {
+        let b = self.ensure_built(name, false)?;
+        let st = &self.blocks[name];
+        let mut s = String::new();
+        let orient = if b.template.name == "regular" {
+            String::new()
+        } else {
+            format!(" ({})", b.orientation)
+        };
+        s.push_str(&format!("block {name}: {}{orient}\n", b.template.name));
+        s.push_str(&format!("  external N = {}\n", fmt_list(&b.external)));
+        s.push_str(&format!("  internal n = {}", fmt_list(&b.internal)));
+        if let Some(c) = b.variants_considered {
+            let obj = match &st.spec.refinement {
+                Some(Refinement {
+                    internal: Internal::Choose { objective, .. },
+                    ..
+                }) => objective.name(),
+                _ => "",
+            };
+            s.push_str(&format!("  (chosen by {obj} from {c} variants)"));
+        }
+        s.push('\n');
+        let nodes = b.mesh.as_ref().map(|m| m.nodes.len()).unwrap_or(0);
+        s.push_str(&format!(
+            "  elements {}, nodes {}, sub-blocks {}, block vertices {}\n",
+            b.elements(),
+            nodes,
+            b.blocking.sub_blocks.len(),
+            b.blocking.vertices.len()
+        ));
+        let sing = b.singular();
+        if sing.is_empty() {
+            s.push_str("  singular: none\n");
+        } else {
+            let parts: Vec<String> = sing
+                .iter()
+                .map(|(v, val, p)| {
+                    format!(
+                        "{} ({val}-valent) at {}",
+                        b.blocking.vertex(*v).name,
+                        fmt_point(*p)
+                    )
+                })
+                .collect();
+            s.push_str(&format!("  singular: {}\n", parts.join(", ")));
+        }
+        if let Some(q) = b.quality {
+            s.push_str(&format!(
+                "  quality: min block angle {}°, element angles {}°..{}°, min scaled Jacobian {}\n",
+                fmt_fixed(q.min_block_angle_deg, 3),
+                fmt_fixed(q.min_element_angle_deg, 3),
+                fmt_fixed(q.max_element_angle_deg, 3),
+                fmt_fixed(q.min_scaled_jacobian, 4)
+            ));
+        }
+        Ok(s.trim_end().to_string())
+    }
+
+    fn write_block(
+        &mut self,
+        name: &str,
+        value_span: Span,
+        path: &syntax::StrLit,
+        mode: Option<&syntax::Ident>,
+    ) -> R<()> {
+        let format = write::Format::from_path(&path.value).map_err(|e| {
+            Fail::from(
+                Diagnostic::error("blk::format", e.to_string())
+                    .label(path.span, "unknown format")
+                    .help(format!(
+                        "supported: {}",
+                        write::Format::SUPPORTED.join(", ")
+                    )),
+            )
+        })?;
+        let encoding = match mode {
+            None => write::Encoding::Default,
+            Some(m) if m.name == "ascii" => write::Encoding::Ascii,
+            Some(m) => write::Encoding::Binary.checked(format).map_err(|e| {
+                Fail::from(
+                    Diagnostic::error("blk::format", e)
+                        .label(m.span, "not available for this format")
+                        .help("leave the mode out for the format's default"),
+                )
+            })?,
+        };
+        let target = write::resolve_path(&self.options.out_dir, &path.value, self.options.allow_outside_out)
+            .map_err(|e| {
+                Fail::from(
+                    Diagnostic::error("blk::path", e.to_string())
+                        .label(path.span, "outside the output directory")
+                        .help("give a path relative to the output directory, or run with --allow-outside-out"),
+                )
+            })?;
+        if self.options.check_only {
+            // still validate the block
+            self.ensure_built(name, true)?;
+            return Ok(());
+        }
+        let b = self.ensure_built(name, false)?;
+        let st = &self.blocks[name];
+        write::write_block(&target, format, encoding, &st.spec, &b).map_err(|e| {
+            Fail::from(
+                Diagnostic::error("blk::write", format!("could not write {}: {e}", path.value))
+                    .label(path.span, "write failed")
+                    .label(value_span, "")
+                    .help("check that the output directory exists and is writable; nothing was left half-written"),
+            )
+        })?;
+        self.written.push(PathBuf::from(&path.value));
+        Ok(())
+    }
+}
+
+impl Built {
+    fn internal_index(&self, field: &str) -> Option<usize> {
+        self.template.params.iter().position(|p| *p == field)
+    }
+}
+
+fn fmt_fixed(x: f64, digits: usize) -> String {
+    let s = format!("{x:.digits$}");
+    if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') {
+        s[1..].to_string()
+    } else {
+        s
+    }
+}
+
+fn describe_edge_mesh(m: &EdgeMesh) -> String {
+    let dist = match &m.distribution {
+        Distribution::Uniform => String::new(),
+        Distribution::Geometric { ratio } => format!("ratio = {}", fmt_num(*ratio)),
+        Distribution::Explicit(ts) => {
+            let parts: Vec<String> = ts.iter().map(|&t| fmt_num(t)).collect();
+            format!("nodes = [{}]", parts.join(", "))
+        }
+    };
+    match &m.shape {
+        Shape::Line if dist.is_empty() => "uniform()".into(),
+        Shape::Line => format!("line({dist})"),
+        Shape::Arc { through } if dist.is_empty() => format!("arc({})", fmt_point(*through)),
+        Shape::Arc { through } => format!("arc({}, {dist})", fmt_point(*through)),
+    }
+}
+
+fn type_error(expected: &str, found: &Value, span: Span, extra: &str) -> Fail {
+    let label = if extra.is_empty() {
+        format!("expected {expected}")
+    } else {
+        format!("{} {extra}", found.type_name())
+    };
+    Diagnostic::error(
+        "blk::type",
+        format!("expected {expected}, found {}", found.type_name()),
+    )
+    .label(span, label)
+    .help(format!("this needs {expected}"))
+    .into()
+}
+
+fn no_member(what: &str, field: &str, span: Span, fields: &[&str]) -> Fail {
+    let mut d = Diagnostic::error("blk::member", format!("{what} has no member `{field}`"))
+        .label(span, "unknown member");
+    d = match did_you_mean(field, fields.iter().copied()) {
+        Some(s) => d.help(format!("did you mean `{s}`?")),
+        None => d.help(format!("members: {}", fields.join(", "))),
+    };
+    d.into()
+}
+
+fn constraint_help(op: CmpOp, l: f64, r: f64) -> String {
+    match op {
+        CmpOp::Eq => format!("the two sides differ by {}", fmt_num(l - r)),
+        CmpOp::Le | CmpOp::Lt => format!("the left side is {} too large", fmt_num(l - r)),
+        CmpOp::Ge | CmpOp::Gt => format!("the left side is {} too small", fmt_num(r - l)),
+        CmpOp::Ne => "both sides are equal".into(),
+    }
+}
+
+fn check_len(v: &[u32], len: Option<usize>, span: Span, what: &str) -> R<()> {
+    if let Some(n) = len {
+        if v.len() != n {
+            return Err(Diagnostic::error(
+                "blk::arity",
+                format!("expected {n} {what}s, found {}", v.len()),
+            )
+            .label(span, format!("expected {n} numbers"))
+            .help("a quad block has 4 edges: divisions [N0, N1, N2, N3]")
+            .into());
+        }
+    }
+    Ok(())
+}
+
+fn division_number(v: &Value, span: Span, what: &str) -> R<u32> {
+    match v {
+        Value::Number(x) => {
+            if x.fract() != 0.0 || !x.is_finite() {
+                Err(Diagnostic::error(
+                    "blk::division",
+                    format!("{what} must be a whole number, found {}", fmt_num(*x)),
+                )
+                .label(span, "not a whole number")
+                .help(format!("use {} or {}", x.floor(), x.ceil()))
+                .into())
+            } else if *x < 0.0 {
+                Err(Diagnostic::error(
+                    "blk::division",
+                    format!("{what} must not be negative, found {}", fmt_num(*x)),
+                )
+                .label(span, "negative")
+                .help("division numbers count elements along an edge: 0, 1, 2, …")
+                .into())
+            } else if *x > 1e7 {
+                Err(Diagnostic::error(
+                    "blk::division",
+                    format!("{what} {} is too large", fmt_num(*x)),
+                )
+                .label(span, "too large")
+                .help("division numbers above 10,000,000 are refused")
+                .into())
+            } else {
+                Ok(*x as u32)
+            }
+        }
+        other => Err(type_error("a division number", other, span, "")),
+    }
+}
+
+fn binary(op: BinOp, l: Value, r: Value, ls: Span, rs: Span, whole: Span) -> R<Value> {
+    use Value::*;
+    let sym = match op {
+        BinOp::Add => "+",
+        BinOp::Sub => "-",
+        BinOp::Mul => "*",
+        BinOp::Div => "/",
+    };
+    let res = match (op, &l, &r) {
+        (BinOp::Add, Number(a), Number(b)) => Number(a + b),
+        (BinOp::Sub, Number(a), Number(b)) => Number(a - b),
+        (BinOp::Mul, Number(a), Number(b)) => Number(a * b),
+        (BinOp::Div, Number(a), Number(b)) => {
+            if *b == 0.0 {
+                return Err(Diagnostic::error("blk::domain", "division by zero")
+                    .label(rs, "this is 0")
+                    .help("the divisor must not be zero")
+                    .into());
+            }
+            Number(a / b)
+        }
+        (BinOp::Add, Point(a), Point(b)) => Point(*a + *b),
+        (BinOp::Sub, Point(a), Point(b)) => Point(*a - *b),
+        (BinOp::Mul, Number(a), Point(b)) => Point(*a * *b),
+        (BinOp::Mul, Point(a), Number(b)) => Point(*a * *b),
+        (BinOp::Div, Point(a), Number(b)) if *b != 0.0 => Point(*a / *b),
+        _ => {
+            return Err(Diagnostic::error(
+                "blk::type",
+                format!("cannot compute {} {sym} {}", l.type_name(), r.type_name()),
+            )
+            .label(ls, l.type_name())
+            .label(rs, r.type_name())
+            .label(whole, "")
+            .help("arithmetic works on numbers, and on points with + - and scaling by a number")
+            .into())
+        }
+    };
+    Ok(res)
+}
+
+/// Corners must be distinct, counter-clockwise and form a convex quad.
+fn check_corners(c: &[DVec2; 4], value: &Expr) -> R<()> {
+    let arg_spans: Vec<Span> = match &value.kind {
+        ExprKind::Call(call) => call.args.iter().map(|a| a.value.span).collect(),
+        _ => vec![value.span; 4],
+    };
+    let scale = c.iter().map(|p| p.length()).fold(1.0, f64::max);
+    for i in 0..4 {
+        for j in i + 1..4 {
+            if (c[i] - c[j]).length() <= 1e-12 * scale {
+                return Err(Diagnostic::error(
+                    "blk::degenerate-block",
+                    format!("corners {i} and {j} coincide"),
+                )
+                .label(arg_spans[i], format!("corner {i}"))
+                .label(arg_spans[j], format!("corner {j} is the same point"))
+                .help("a block needs four distinct corners")
+                .into());
+            }
+        }
+    }
+    let area = 0.5 * (0..4).map(|k| c[k].perp_dot(c[(k + 1) % 4])).sum::<f64>();
+    let turns: Vec<f64> = (0..4)
+        .map(|k| (c[(k + 1) % 4] - c[k]).perp_dot(c[(k + 2) % 4] - c[(k + 1) % 4]))
+        .collect();
+    if area.abs() <= 1e-12 * scale * scale || turns.iter().all(|t| t.abs() <= 1e-12 * scale * scale)
+    {
+        return Err(Diagnostic::error(
+            "blk::degenerate-block",
+            "the block's corners are collinear (zero area)",
+        )
+        .label(value.span, "zero area")
+        .help("give four corners that span an area")
+        .into());
+    }
+    if area < 0.0 {
+        return Err(
+            Diagnostic::error("blk::clockwise-block", "the block's corners are clockwise")
+                .label(value.span, "corners run clockwise")
+                .help("list the corners counter-clockwise, e.g. reverse them: quad(c0, c3, c2, c1)")
+                .into(),
+        );
+    }
+    if let Some(k) = turns.iter().position(|&t| t <= 0.0) {
+        let corner = (k + 1) % 4;
+        return Err(Diagnostic::error(
+            "blk::degenerate-block",
+            format!("the block is not convex at corner {corner}"),
+        )
+        .label(arg_spans[corner], "re-entrant or straight corner")
+        .help("a quad block needs four convex corners; split the region into several blocks")
+        .into());
+    }
+    Ok(())
+}
+
+/// The paper's relations for a template, with the values where they fail.
+pub fn relation_failures(def: &TemplateDef, t: [i64; 4]) -> Vec<String> {
+    let [a, b, c, d] = t;
+    let mut out = vec![];
+    match def.name {
+        "pair" | "refine3" | "refine2" | "quadtree" => {
+            if a - c != d - b {
+                out.push(format!(
+                    "N0 − N2 must equal N3 − N1, but N0 − N2 = {a} − {c} = {} and N3 − N1 = {d} − {b} = {}",
+                    a - c,
+                    d - b
+                ));
+            }
+            let fixed = |i: usize| def.fixed.iter().any(|(j, _)| *j == i);
+            let need_gap = (!fixed(2) as i64) + (!fixed(3) as i64);
+            if a - c < need_gap {
+                out.push(format!(
+                    "N0 − N2 = n2 + n3 must be at least {need_gap}, but it is {}",
+                    a - c
+                ));
+            }
+            let need1 = (!fixed(1) as i64) + (!fixed(5) as i64);
+            if b < need1 {
+                out.push(format!(
+                    "N1 = n1 + n5 must be at least {need1}, but it is {b}"
+                ));
+            }
+            let need2 = (!fixed(0) as i64) + (!fixed(4) as i64);
+            if c < need2 {
+                out.push(format!(
+                    "N2 = n0 + n4 must be at least {need2}, but it is {c}"
+                ));
+            }
+        }
+        "pair_apart" => {
+            let sum = a + b + c + d;
+            if sum % 2 != 0 {
+                out.push(format!("N0 + N1 + N2 + N3 must be even, but it is {sum}"));
+            }
+            let n2 = a - b - c + d;
+            let n1 = a + b - c - d;
+            let n45 = -a + b + c + d;
+            if n2 < 2 {
+                out.push(format!(
+                    "n2 = (N0 − N1 − N2 + N3)/2 must be ≥ 1, but N0 − N1 − N2 + N3 = {n2}"
+                ));
+            }
+            if n1 < 2 {
+                out.push(format!(
+                    "n1 = (N0 + N1 − N2 − N3)/2 must be ≥ 1, but N0 + N1 − N2 − N3 = {n1}"
+                ));
+            }
+            if n45 < 4 {
+                out.push(format!(
+                    "n4 + n5 = (−N0 + N1 + N2 + N3)/2 must be ≥ 2, but −N0 + N1 + N2 + N3 = {n45}"
+                ));
+            }
+            if c < 2 {
+                out.push(format!("N2 = n0 + n3 must be at least 2, but it is {c}"));
+            }
+        }
+        _ => {}
+    }
+    out
+}
+
+fn build_diag(st: &BlockState, e: BuildError) -> Diagnostic {
+    let at = st.refine_span.unwrap_or(st.def_span);
+    let name = &st.spec.name;
+    match e {
+        BuildError::NoDivisions => Diagnostic::error("blk::no-divisions", format!("block {name} has no division numbers"))
+            .label(st.def_span, "no divisions given")
+            .help("add `divisions [N0, N1, N2, N3]` or refine it with a template and `n = [...]`"),
+        BuildError::PlainMismatch { external } => {
+            let mut d = Diagnostic::error(
+                "blk::divisions-mismatch",
+                format!(
+                    "block {name} has divisions {} but without a template opposite edges must match (N0 = N2, N1 = N3)",
+                    fmt_list(&external)
+                ),
+            )
+            .label(st.divisions_span.unwrap_or(st.def_span), "opposite edges differ");
+            let fits: Vec<String> = template::TEMPLATES
+                .iter()
+                .flat_map(|t| Orientation::all().map(move |o| (*t, o)))
+                .filter(|(t, o)| divisions::feasible(t, o.from_block(external), Bounds { min: 1 }))
+                .map(|(t, o)| format!("`refine {name} with {}(choose = max_min_angle, {o})`", t.name))
+                .take(2)
+                .collect();
+            d = if fits.is_empty() {
+                d.help("make opposite edges equal, or refine the block with a template")
+            } else {
+                d.help(format!("a transition template fits: {}", fits.join(" or ")))
+            };
+            d
+        }
+        BuildError::Mismatch { given, from_internal } => Diagnostic::error(
+            "blk::divisions-mismatch",
+            format!(
+                "internal numbers give divisions {} but block {name} has {}",
+                fmt_list(&from_internal),
+                fmt_list(&given)
+            ),
+        )
+        .label(at, "")
+        .help("change n or the block's divisions"),
+        BuildError::Infeasible { external } => Diagnostic::error(
+            "blk::infeasible",
+            format!("no internal numbers fit divisions {}", fmt_list(&external)),
+        )
+        .label(at, "infeasible")
+        .help("change the block's divisions"),
+        BuildError::EdgeMesh { edge, error } => Diagnostic::error("blk::edge-mesh", format!("edge {edge} of block {name}: {error}"))
+            .label(at, "while meshing this block")
+            .help("fix the edge mesh given with `edge B[k] = ...`"),
+        BuildError::Instantiate(template::InstantiateError::MergeConflict { a, b }) => Diagnostic::error(
+            "blk::zero-divisions",
+            format!("zero division numbers would merge vertices {a} and {b}, which sit at different places"),
+        )
+        .label(at, "this template layout collapses badly")
+        .help("use other zero entries, or only positive internal numbers"),
+        BuildError::Instantiate(e) => Diagnostic::error("blk::template", format!("template could not be laid out: {e:?}"))
+            .label(at, "")
+            .help("check the internal numbers"),
+        BuildError::Topology(e) => Diagnostic::error("blk::topology", format!("inconsistent blocking: {e:?}"))
+            .label(at, "")
+            .help("this is a bug in the template data; please report it"),
+        BuildError::Solve(_) => Diagnostic::error(
+            "blk::singular-system",
+            "the block-vertex equations are singular: some interior vertices are not tied to the boundary",
+        )
+        .label(at, "")
+        .help("use positive internal division numbers"),
+        BuildError::Inverted { sub_blocks } => {
+            let parts: Vec<String> = sub_blocks
+                .iter()
+                .map(|(n, a)| format!("{n} (corner angle {}°)", fmt_fixed(*a, 1)))
+                .collect();
+            Diagnostic::error(
+                "blk::inverted",
+                format!("block {name}: sub-blocks {} are inverted or not convex", parts.join(", ")),
+            )
+            .label(at, "these internal numbers place block vertices badly")
+            .help("choose other internal numbers (try `choose = max_min_angle`) or another orientation")
+        }
+        BuildError::ZeroLength { edges } => {
+            let parts: Vec<String> = edges.iter().map(|(a, b)| format!("{a}–{b}")).collect();
+            Diagnostic::error(
+                "blk::zero-length",
+                format!("block {name}: blocking edges of zero length between distinct vertices: {}", parts.join(", ")),
+            )
+            .label(at, "degenerate layout")
+            .help("a zero-length edge needs a zero division number so that its vertices merge")
+        }
+    }
+}

@@ -1,0 +1,23 @@
+//! blkmesh: structured multiblock quad meshes with local refinement by
+//! singularity pairs (see ARCHITECTURE.md for the stage graph).
+//!
+//! Stages: `syntax` (pest → AST) → `eval` (AST → values, diagnostics) →
+//! `blocking` (topology, typed ids) → `solve` (block-vertex positions) →
+//! `mesh` (fine nodes and cells) → `write` (one file per format).
+
+pub mod blocking;
+pub mod build;
+pub mod diag;
+pub mod divisions;
+pub mod edge_mesh;
+pub mod eval;
+pub mod mesh;
+pub mod quality;
+pub mod repl;
+pub mod smoothing;
+pub mod solve;
+pub mod syntax;
+pub mod template;
+pub mod write;
+
+pub use glam::DVec2;

@@ -1,0 +1,264 @@
+//! The fine mesh: nodes and quad cells, filled sub-block by sub-block.
+//!
+//! Global node numbering is topological and deterministic: block vertices
+//! first (in blocking order), then the interior nodes of each blocking edge
+//! (in edge-key order), then each sub-block's interior nodes (row-major).
+//! Shared edges are meshed once, so the mesh is conformal by construction.
+//! Sub-block interiors are Coons patches (transfinite interpolation) from
+//! their four edge meshes; edges along a boundary curve take that curve's
+//! nodes, interior edges are straight and uniform (the explicit method).
+
+use crate::blocking::{edge_key, Blocking, EdgeKey, TopologyError, VertexId};
+use glam::DVec2;
+use std::collections::BTreeMap;
+
+/// The structured grid of one sub-block: node ids, row-major with `i`
+/// along corner 0→1 (dims[0]+1 nodes) and `j` along 0→3.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SubBlockGrid {
+    pub name: String,
+    pub dims: [u32; 2],
+    pub corners: [VertexId; 4],
+    pub nodes: Vec<u32>,
+    /// First cell of this sub-block in `Mesh::cells` (cells are contiguous).
+    pub first_cell: usize,
+}
+
+impl SubBlockGrid {
+    pub fn node(&self, i: u32, j: u32) -> u32 {
+        self.nodes[(j * (self.dims[0] + 1) + i) as usize]
+    }
+}
+
+/// A named run of boundary nodes (one host-block edge).
+#[derive(Debug, Clone, PartialEq)]
+pub struct BoundaryEdge {
+    pub name: String,
+    pub nodes: Vec<u32>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mesh {
+    pub nodes: Vec<DVec2>,
+    /// Counter-clockwise quads.
+    pub cells: Vec<[u32; 4]>,
+    pub grids: Vec<SubBlockGrid>,
+    /// Node id of each block vertex (block vertex i is node i).
+    pub block_vertex_count: usize,
+    /// Number of blocking edges at each block vertex.
+    pub valence: Vec<u32>,
+    pub boundary: Vec<BoundaryEdge>,
+}
+
+impl Mesh {
+    pub fn cell_sub_block(&self) -> Vec<u32> {
+        let mut out = vec![0u32; self.cells.len()];
+        for (g, grid) in self.grids.iter().enumerate() {
+            let n = (grid.dims[0] * grid.dims[1]) as usize;
+            out[grid.first_cell..grid.first_cell + n].fill(g as u32);
+        }
+        out
+    }
+
+    /// Whether node `i` lies on the outer boundary.
+    pub fn boundary_flags(&self) -> Vec<bool> {
+        let mut b = vec![false; self.nodes.len()];
+        for e in &self.boundary {
+            for &n in &e.nodes {
+                b[n as usize] = true;
+            }
+        }
+        b
+    }
+
+    pub fn mean_edge_length(&self) -> f64 {
+        let mut sum = 0.0;
+        for c in &self.cells {
+            for k in 0..4 {
+                sum += (self.nodes[c[k] as usize] - self.nodes[c[(k + 1) % 4] as usize]).length();
+            }
+        }
+        sum / (4 * self.cells.len()).max(1) as f64
+    }
+}
+
+/// Nodes of one blocking edge, from its lower-id vertex to its higher.
+struct EdgeNodes {
+    positions: Vec<DVec2>,
+    ids: Vec<u32>,
+}
+
+/// Fills every sub-block of `blocking` placed at `positions`.
+pub fn fill(blocking: &Blocking, positions: &[DVec2]) -> Result<Mesh, TopologyError> {
+    let edges = blocking.edges()?;
+    blocking.check_curve_spans()?;
+    let nv = blocking.vertices.len();
+    let mut nodes: Vec<DVec2> = positions.to_vec();
+    let mut edge_nodes: BTreeMap<EdgeKey, EdgeNodes> = BTreeMap::new();
+    for (&(a, b), &n) in &edges {
+        let pa = positions[a.0 as usize];
+        let pb = positions[b.0 as usize];
+        let pts: Vec<DVec2> = match blocking.shared_curve(a, b) {
+            Some((c, ia, ib)) => {
+                let curve = &blocking.curves[c.0 as usize].nodes;
+                if ia <= ib {
+                    curve[ia as usize..=ib as usize].to_vec()
+                } else {
+                    curve[ib as usize..=ia as usize]
+                        .iter()
+                        .rev()
+                        .copied()
+                        .collect()
+                }
+            }
+            None => (0..=n).map(|i| pa.lerp(pb, i as f64 / n as f64)).collect(),
+        };
+        let mut ids = Vec::with_capacity(pts.len());
+        ids.push(a.0);
+        for p in &pts[1..pts.len() - 1] {
+            ids.push(nodes.len() as u32);
+            nodes.push(*p);
+        }
+        ids.push(b.0);
+        edge_nodes.insert(
+            (a, b),
+            EdgeNodes {
+                positions: pts,
+                ids,
+            },
+        );
+    }
+    // side k of a sub-block, oriented from corner k to corner k+1
+    let side = |u: VertexId, v: VertexId| -> (Vec<DVec2>, Vec<u32>) {
+        let e = &edge_nodes[&edge_key(u, v)];
+        if u <= v {
+            (e.positions.clone(), e.ids.clone())
+        } else {
+            (
+                e.positions.iter().rev().copied().collect(),
+                e.ids.iter().rev().copied().collect(),
+            )
+        }
+    };
+    let mut cells = Vec::with_capacity(blocking.elements() as usize);
+    let mut grids = Vec::with_capacity(blocking.sub_blocks.len());
+    for sb in &blocking.sub_blocks {
+        let [a, b] = sb.dims;
+        let (bottom_p, bottom) = side(sb.corners[0], sb.corners[1]);
+        let (right_p, right) = side(sb.corners[1], sb.corners[2]);
+        let (top_rev_p, top_rev) = side(sb.corners[2], sb.corners[3]);
+        let (left_rev_p, left_rev) = side(sb.corners[3], sb.corners[0]);
+        // top and left, oriented with i and j increasing
+        let top_p: Vec<DVec2> = top_rev_p.into_iter().rev().collect();
+        let top: Vec<u32> = top_rev.into_iter().rev().collect();
+        let left_p: Vec<DVec2> = left_rev_p.into_iter().rev().collect();
+        let left: Vec<u32> = left_rev.into_iter().rev().collect();
+        let (w, h) = (a as usize + 1, b as usize + 1);
+        let mut ids = vec![0u32; w * h];
+        for i in 0..w {
+            ids[i] = bottom[i];
+            ids[(h - 1) * w + i] = top[i];
+        }
+        for j in 0..h {
+            ids[j * w] = left[j];
+            ids[j * w + w - 1] = right[j];
+        }
+        let sb_param = normalized_lengths(&bottom_p);
+        let st_param = normalized_lengths(&top_p);
+        let tl_param = normalized_lengths(&left_p);
+        let tr_param = normalized_lengths(&right_p);
+        let (p00, p10, p11, p01) = (bottom_p[0], bottom_p[w - 1], top_p[w - 1], top_p[0]);
+        for j in 1..h - 1 {
+            for i in 1..w - 1 {
+                let (s0, s1) = (sb_param[i], st_param[i]);
+                let (t0, t1) = (tl_param[j], tr_param[j]);
+                // intersect s = s0 + (s1 - s0) t with t = t0 + (t1 - t0) s
+                let den = 1.0 - (s1 - s0) * (t1 - t0);
+                let s = (s0 + t0 * (s1 - s0)) / den;
+                let t = (t0 + s0 * (t1 - t0)) / den;
+                let x =
+                    (1.0 - t) * bottom_p[i] + t * top_p[i] + (1.0 - s) * left_p[j] + s * right_p[j]
+                        - ((1.0 - s) * (1.0 - t) * p00
+                            + s * (1.0 - t) * p10
+                            + s * t * p11
+                            + (1.0 - s) * t * p01);
+                ids[j * w + i] = nodes.len() as u32;
+                nodes.push(x);
+            }
+        }
+        let first_cell = cells.len();
+        for j in 0..h - 1 {
+            for i in 0..w - 1 {
+                cells.push([
+                    ids[j * w + i],
+                    ids[j * w + i + 1],
+                    ids[(j + 1) * w + i + 1],
+                    ids[(j + 1) * w + i],
+                ]);
+            }
+        }
+        grids.push(SubBlockGrid {
+            name: sb.name.clone(),
+            dims: sb.dims,
+            corners: sb.corners,
+            nodes: ids,
+            first_cell,
+        });
+    }
+    // boundary runs: along each curve, the vertices on it in index order
+    let mut boundary = Vec::new();
+    for (c, curve) in blocking.curves.iter().enumerate() {
+        let mut on: Vec<(u32, VertexId)> = (0..nv)
+            .flat_map(|v| {
+                blocking.vertices[v]
+                    .on_curves
+                    .iter()
+                    .filter(|(cid, _)| cid.0 as usize == c)
+                    .map(move |&(_, idx)| (idx, VertexId(v as u32)))
+            })
+            .collect();
+        on.sort();
+        let mut run: Vec<u32> = Vec::with_capacity(curve.nodes.len());
+        for pair in on.windows(2) {
+            let (u, v) = (pair[0].1, pair[1].1);
+            if u == v {
+                continue;
+            }
+            let (_, ids) = side(u, v);
+            if run.is_empty() {
+                run.extend_from_slice(&ids);
+            } else {
+                run.extend_from_slice(&ids[1..]);
+            }
+        }
+        boundary.push(BoundaryEdge {
+            name: curve.name.clone(),
+            nodes: run,
+        });
+    }
+    Ok(Mesh {
+        nodes,
+        cells,
+        grids,
+        block_vertex_count: nv,
+        valence: blocking.valences(),
+        boundary,
+    })
+}
+
+/// Cumulative chord length along a polyline, scaled to [0, 1].
+fn normalized_lengths(pts: &[DVec2]) -> Vec<f64> {
+    let mut out = Vec::with_capacity(pts.len());
+    let mut acc = 0.0;
+    out.push(0.0);
+    for w in pts.windows(2) {
+        acc += (w[1] - w[0]).length();
+        out.push(acc);
+    }
+    if acc > 0.0 {
+        for x in &mut out {
+            *x /= acc;
+        }
+    }
+    out
+}

@@ -1,0 +1,276 @@
+//! The REPL: one session, cloned before each input and restored when the
+//! input fails; multi-line input while brackets are open; completion of
+//! keywords and bound names; history in ~/.blk_history. With piped stdin
+//! it reads lines plainly (no prompt editing) so it can be scripted.
+
+use crate::diag;
+use crate::eval::{Options, Session, BUILTINS, KEYWORDS};
+use crate::syntax;
+use crate::template;
+use rustyline::completion::{Completer, Pair};
+use rustyline::error::ReadlineError;
+use rustyline::highlight::Highlighter;
+use rustyline::hint::Hinter;
+use rustyline::validate::{ValidationContext, ValidationResult, Validator};
+use rustyline::{Context, Editor, Helper};
+use std::cell::RefCell;
+use std::io::{BufRead, IsTerminal, Write};
+use std::rc::Rc;
+
+const HELP: &str = "\
+blk REPL — statements are evaluated as you enter them.
+  block B = quad((0,0), (1,0), (1,1), (0,1))     define a block
+  refine B with pair(n = [4, 3, 1, 4, 3, 3])     apply a template
+  print B   /   B.N   /   B.elements            inspect
+  write B \"b.vtk\"                               write a file
+commands:
+  :help          this text
+  :load FILE     run a script file into the session
+  :reset         forget everything
+  :quit          leave (also Ctrl-D)";
+
+/// Whether brackets are still open (ignoring strings and comments).
+pub fn needs_more(input: &str) -> bool {
+    let mut depth: i64 = 0;
+    let mut in_str = false;
+    let mut in_comment = false;
+    for c in input.chars() {
+        if in_comment {
+            if c == '\n' {
+                in_comment = false;
+            }
+            continue;
+        }
+        if in_str {
+            if c == '"' || c == '\n' {
+                in_str = false;
+            }
+            continue;
+        }
+        match c {
+            '#' => in_comment = true,
+            '"' => in_str = true,
+            '(' | '[' => depth += 1,
+            ')' | ']' => depth -= 1,
+            _ => {}
+        }
+    }
+    depth > 0
+}
+
+struct BlkHelper {
+    names: Rc<RefCell<Vec<String>>>,
+}
+
+impl Completer for BlkHelper {
+    type Candidate = Pair;
+    fn complete(
+        &self,
+        line: &str,
+        pos: usize,
+        _ctx: &Context<'_>,
+    ) -> rustyline::Result<(usize, Vec<Pair>)> {
+        let start = line[..pos]
+            .rfind(|c: char| !(c.is_ascii_alphanumeric() || c == '_' || c == ':'))
+            .map(|i| i + 1)
+            .unwrap_or(0);
+        let word = &line[start..pos];
+        if word.is_empty() {
+            return Ok((start, vec![]));
+        }
+        let mut cands: Vec<String> = completions(word, &self.names.borrow());
+        cands.dedup();
+        Ok((
+            start,
+            cands
+                .into_iter()
+                .map(|c| Pair {
+                    display: c.clone(),
+                    replacement: c,
+                })
+                .collect(),
+        ))
+    }
+}
+
+/// Completion candidates for a word prefix.
+pub fn completions(word: &str, names: &[String]) -> Vec<String> {
+    let commands = [":help", ":load", ":reset", ":quit"];
+    let mut out: Vec<String> = KEYWORDS
+        .iter()
+        .chain(BUILTINS.iter())
+        .chain(commands.iter())
+        .map(|s| s.to_string())
+        .chain(template::TEMPLATES.iter().map(|t| t.name.to_string()))
+        .chain(names.iter().cloned())
+        .filter(|c| c.starts_with(word))
+        .collect();
+    out.sort();
+    out.dedup();
+    out
+}
+
+impl Hinter for BlkHelper {
+    type Hint = String;
+}
+impl Highlighter for BlkHelper {}
+impl Validator for BlkHelper {
+    fn validate(&self, ctx: &mut ValidationContext) -> rustyline::Result<ValidationResult> {
+        if needs_more(ctx.input()) {
+            Ok(ValidationResult::Incomplete)
+        } else {
+            Ok(ValidationResult::Valid(None))
+        }
+    }
+}
+impl Helper for BlkHelper {}
+
+/// Evaluates one REPL input against the session; on failure the session
+/// is restored. Returns (output, rendered diagnostics).
+pub fn eval_input(session: &mut Session, input: &str, color: bool) -> (String, String) {
+    let saved = session.clone();
+    let (program, mut diags) = syntax::parse_program(input);
+    if diags.is_empty() {
+        for stmt in &program.stmts {
+            let d = session.run_stmt(stmt, true);
+            if !d.is_empty() {
+                diags = d;
+                break;
+            }
+        }
+    }
+    let out = session.take_output();
+    if diags.iter().any(|d| d.severity == diag::Severity::Error) {
+        *session = saved;
+        return (out, diag::render(&diags, "<repl>", input, color));
+    }
+    (out, diag::render(&diags, "<repl>", input, color))
+}
+
+enum Action {
+    Continue,
+    Quit,
+}
+
+fn command(
+    session: &mut Session,
+    line: &str,
+    color: bool,
+    out: &mut dyn Write,
+) -> std::io::Result<Action> {
+    let mut parts = line.trim().splitn(2, char::is_whitespace);
+    let cmd = parts.next().unwrap_or("");
+    let arg = parts.next().unwrap_or("").trim();
+    match cmd {
+        ":quit" | ":q" | ":exit" => return Ok(Action::Quit),
+        ":help" | ":h" => writeln!(out, "{HELP}")?,
+        ":reset" => {
+            *session = Session::new(session.options.clone());
+            writeln!(out, "session reset")?;
+        }
+        ":load" => match std::fs::read_to_string(arg) {
+            Ok(src) => {
+                let saved = session.clone();
+                let diags = session.run_source(&src);
+                write!(out, "{}", session.take_output())?;
+                if diags.iter().any(|d| d.severity == diag::Severity::Error) {
+                    *session = saved;
+                    write!(out, "{}", diag::render(&diags, arg, &src, color))?;
+                    writeln!(out, "{arg}: not loaded (the session is unchanged)")?;
+                } else {
+                    writeln!(out, "loaded {arg}")?;
+                }
+            }
+            Err(e) => writeln!(out, "cannot read {arg:?}: {e}")?,
+        },
+        _ => writeln!(out, "unknown command {cmd}; try :help")?,
+    }
+    Ok(Action::Continue)
+}
+
+pub fn run(options: Options) -> Result<(), Box<dyn std::error::Error>> {
+    let mut session = Session::new(options);
+    if !std::io::stdin().is_terminal() {
+        return run_piped(&mut session);
+    }
+    let names = Rc::new(RefCell::new(Vec::new()));
+    let mut ed: Editor<BlkHelper, rustyline::history::DefaultHistory> = Editor::new()?;
+    ed.set_helper(Some(BlkHelper {
+        names: names.clone(),
+    }));
+    let history =
+        std::env::var_os("HOME").map(|h| std::path::PathBuf::from(h).join(".blk_history"));
+    if let Some(h) = &history {
+        let _ = ed.load_history(h);
+    }
+    println!(
+        "blk {} — :help for help, :quit to leave",
+        env!("CARGO_PKG_VERSION")
+    );
+    let color = std::env::var_os("NO_COLOR").is_none();
+    loop {
+        match ed.readline("blk> ") {
+            Ok(line) => {
+                if line.trim().is_empty() {
+                    continue;
+                }
+                let _ = ed.add_history_entry(line.as_str());
+                if line.trim_start().starts_with(':') {
+                    let mut so = std::io::stdout();
+                    if let Action::Quit = command(&mut session, &line, color, &mut so)? {
+                        break;
+                    }
+                } else {
+                    let (out, err) = eval_input(&mut session, &line, color);
+                    print!("{out}");
+                    eprint!("{err}");
+                }
+                *names.borrow_mut() = session.names();
+            }
+            Err(ReadlineError::Interrupted) => continue,
+            Err(ReadlineError::Eof) => break,
+            Err(e) => return Err(e.into()),
+        }
+    }
+    if let Some(h) = &history {
+        let _ = ed.save_history(h);
+    }
+    Ok(())
+}
+
+/// Piped stdin: accumulate lines until brackets close, evaluate, print.
+fn run_piped(session: &mut Session) -> Result<(), Box<dyn std::error::Error>> {
+    let stdin = std::io::stdin();
+    let mut so = std::io::stdout();
+    let mut pending = String::new();
+    for line in stdin.lock().lines() {
+        let line = line?;
+        if pending.is_empty() && line.trim_start().starts_with(':') {
+            if let Action::Quit = command(session, &line, false, &mut so)? {
+                return Ok(());
+            }
+            continue;
+        }
+        pending.push_str(&line);
+        pending.push('\n');
+        if needs_more(&pending) {
+            continue;
+        }
+        if pending.trim().is_empty() {
+            pending.clear();
+            continue;
+        }
+        let (out, err) = eval_input(session, &pending, false);
+        print!("{out}");
+        // diagnostics go to stdout too in piped mode, so a transcript
+        // keeps errors next to the input that caused them
+        print!("{err}");
+        so.flush()?;
+        pending.clear();
+    }
+    if !pending.trim().is_empty() {
+        let (out, err) = eval_input(session, &pending, false);
+        print!("{out}{err}");
+    }
+    Ok(())
+}

@@ -1,0 +1,132 @@
+//! The abstract syntax tree. Every node carries its source span.
+
+use crate::diag::Span;
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Ident {
+    pub name: String,
+    pub span: Span,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Program {
+    pub stmts: Vec<Stmt>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Stmt {
+    pub kind: StmtKind,
+    pub span: Span,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CmpOp {
+    Eq,
+    Ne,
+    Le,
+    Ge,
+    Lt,
+    Gt,
+}
+
+impl CmpOp {
+    pub fn symbol(self) -> &'static str {
+        match self {
+            CmpOp::Eq => "==",
+            CmpOp::Ne => "!=",
+            CmpOp::Le => "<=",
+            CmpOp::Ge => ">=",
+            CmpOp::Lt => "<",
+            CmpOp::Gt => ">",
+        }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum StmtKind {
+    Let {
+        name: Ident,
+        value: Expr,
+    },
+    Block {
+        name: Ident,
+        value: Expr,
+        divisions: Option<Expr>,
+    },
+    Edge {
+        target: Expr,
+        value: Option<Expr>,
+        label: Option<StrLit>,
+    },
+    Refine {
+        block: Ident,
+        template: Call,
+        exact: bool,
+    },
+    Variants {
+        block: Ident,
+        template: Call,
+    },
+    Constrain {
+        lhs: Expr,
+        op: CmpOp,
+        op_span: Span,
+        rhs: Expr,
+    },
+    Print {
+        value: Expr,
+    },
+    Write {
+        value: Expr,
+        path: StrLit,
+        mode: Option<Ident>,
+    },
+    Expr(Expr),
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct StrLit {
+    pub value: String,
+    pub span: Span,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Call {
+    pub func: Ident,
+    pub args: Vec<Arg>,
+    pub span: Span,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Arg {
+    pub name: Option<Ident>,
+    pub value: Expr,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BinOp {
+    Add,
+    Sub,
+    Mul,
+    Div,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Expr {
+    pub kind: ExprKind,
+    pub span: Span,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum ExprKind {
+    Number(f64),
+    Str(String),
+    Name(String),
+    Tuple(Vec<Expr>),
+    List(Vec<Expr>),
+    Neg(Box<Expr>),
+    Binary(BinOp, Box<Expr>, Box<Expr>),
+    Call(Call),
+    Member(Box<Expr>, Ident),
+    Index(Box<Expr>, Box<Expr>),
+}

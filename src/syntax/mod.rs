@@ -1,0 +1,9 @@
+//! Syntax: the pest grammar (`grammar/blk.pest`) lowered to our own AST with
+//! spans. Pest types never leave this module. Parsing goes statement by
+//! statement so that one bad statement does not hide the errors after it.
+
+pub mod ast;
+mod parse;
+
+pub use ast::*;
+pub use parse::parse_program;

@@ -1,0 +1,416 @@
+//! Lowering of pest pairs to the AST, and parse errors in words.
+
+use super::ast::*;
+use crate::diag::{Diagnostic, Span};
+use pest::iterators::Pair;
+use pest::Parser;
+
+#[derive(pest_derive::Parser)]
+#[grammar = "../grammar/blk.pest"]
+struct BlkParser;
+
+const STMT_KEYWORDS: &[&str] = &[
+    "let",
+    "block",
+    "edge",
+    "refine",
+    "variants",
+    "constrain",
+    "print",
+    "write",
+];
+
+/// Parses a whole program; returns the statements that parsed and a
+/// diagnostic for each statement that did not.
+pub fn parse_program(source: &str) -> (Program, Vec<Diagnostic>) {
+    let mut stmts = Vec::new();
+    let mut diags = Vec::new();
+    let mut pos = 0;
+    while pos <= source.len() {
+        let rest = &source[pos..];
+        match BlkParser::parse(Rule::next_stmt, rest) {
+            Ok(mut pairs) => {
+                let Some(pair) = pairs.next() else { break };
+                if pair.as_rule() == Rule::end_of_input {
+                    break;
+                }
+                let end = pair.as_span().end();
+                stmts.push(lower_stmt(pair, pos));
+                pos += end;
+            }
+            Err(e) => {
+                let at = match e.location {
+                    pest::error::InputLocation::Pos(p) => p,
+                    pest::error::InputLocation::Span((s, _)) => s,
+                };
+                diags.push(parse_error(&e, rest, at, pos));
+                match next_statement_start(source, pos + at) {
+                    Some(p) => pos = p,
+                    None => break,
+                }
+            }
+        }
+    }
+    (Program { stmts }, diags)
+}
+
+/// The start of the first line after `from` that begins with a statement
+/// keyword (error recovery).
+fn next_statement_start(source: &str, from: usize) -> Option<usize> {
+    let mut line_start = source[from..].find('\n').map(|i| from + i + 1)?;
+    loop {
+        let line = &source[line_start..];
+        let trimmed = line.trim_start_matches([' ', '\t']);
+        let indent = line.len() - trimmed.len();
+        let word: String = trimmed
+            .chars()
+            .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
+            .collect();
+        if STMT_KEYWORDS.contains(&word.as_str()) {
+            return Some(line_start + indent);
+        }
+        line_start += line.find('\n')? + 1;
+    }
+}
+
+fn describe(rule: Rule) -> Option<&'static str> {
+    Some(match rule {
+        Rule::expr | Rule::sum | Rule::product | Rule::unary | Rule::postfix | Rule::primary => {
+            "an expression"
+        }
+        Rule::ident | Rule::callee => "a name",
+        Rule::number => "a number",
+        Rule::string => "a file name in quotes, like \"mesh.vtk\"",
+        Rule::call => "a call like quad(...)",
+        Rule::tuple => "a point like (0, 1)",
+        Rule::list => "a list like [1, 2, 3]",
+        Rule::cmp_op => "a comparison (==, <=, >=)",
+        Rule::kw_with => "`with`",
+        Rule::divisions | Rule::kw_divisions => "`divisions`",
+        Rule::exact | Rule::kw_exact => "`exact`",
+        Rule::edge_name | Rule::kw_named => "`named`",
+        Rule::write_mode => "`ascii` or `binary`",
+        Rule::end_of_input => "the end of the script",
+        Rule::let_stmt
+        | Rule::block_stmt
+        | Rule::edge_stmt
+        | Rule::refine_stmt
+        | Rule::variants_stmt
+        | Rule::constrain_stmt
+        | Rule::print_stmt
+        | Rule::write_stmt
+        | Rule::expr_stmt => "a statement (let, block, edge, refine, constrain, print, write)",
+        Rule::add_op | Rule::mul_op => "an operator",
+        Rule::arg | Rule::named_arg => "an argument",
+        Rule::member => "`.name`",
+        Rule::index => "`[index]`",
+        _ => return None,
+    })
+}
+
+fn parse_error(e: &pest::error::Error<Rule>, rest: &str, at: usize, offset: usize) -> Diagnostic {
+    let found = found_text(rest, at);
+    let mut expected: Vec<&str> = Vec::new();
+    if let pest::error::ErrorVariant::ParsingError { positives, .. } = &e.variant {
+        for r in positives {
+            if let Some(d) = describe(*r) {
+                if !expected.contains(&d) {
+                    expected.push(d);
+                }
+            }
+        }
+    }
+    let want = match expected.len() {
+        0 => "something else".to_string(),
+        1 => expected[0].to_string(),
+        _ => {
+            let (last, init) = expected.split_last().unwrap_or((&"", &[]));
+            format!("{} or {}", init.join(", "), last)
+        }
+    };
+    let len = found.1.max(1);
+    let span = Span::new(
+        offset + at,
+        offset + at + len.min(rest.len().saturating_sub(at)).max(0),
+    );
+    let mut d = Diagnostic::error("blk::parse", format!("expected {want}, found {}", found.0))
+        .label(span, format!("expected {want} here"));
+    d = d.help(match expected.first().copied() {
+        Some("a point like (0, 1)") => "points are written (x, y)".to_string(),
+        Some("`with`") => "write `refine B with pair(n = [...])`".to_string(),
+        Some(s) if s.starts_with("a file name") => {
+            "write `write B \"out.vtk\"`; the format follows from the extension".to_string()
+        }
+        _ => "check the statement against the language tour in README.md".to_string(),
+    });
+    d
+}
+
+/// A short description of what is at `at`, and its length in bytes.
+fn found_text(rest: &str, at: usize) -> (String, usize) {
+    let tail = &rest[at.min(rest.len())..];
+    let Some(c) = tail.chars().next() else {
+        return ("the end of the script".to_string(), 0);
+    };
+    if c == '\n' || c == '\r' {
+        return ("the end of the line".to_string(), 1);
+    }
+    if c.is_ascii_alphanumeric() || c == '_' || c == '.' {
+        let word: String = tail
+            .chars()
+            .take_while(|c| c.is_ascii_alphanumeric() || *c == '_' || *c == '.')
+            .collect();
+        let n = word.len();
+        return (format!("`{word}`"), n);
+    }
+    (format!("`{c}`"), c.len_utf8())
+}
+
+fn span(p: &Pair<Rule>, offset: usize) -> Span {
+    let s = p.as_span();
+    Span::new(offset + s.start(), offset + s.end())
+}
+
+fn ident(p: Pair<Rule>, offset: usize) -> Ident {
+    Ident {
+        name: p.as_str().to_string(),
+        span: span(&p, offset),
+    }
+}
+
+fn lower_stmt(p: Pair<Rule>, off: usize) -> Stmt {
+    let sp = span(&p, off);
+    let rule = p.as_rule();
+    let mut it = p.into_inner();
+    let kind = match rule {
+        Rule::let_stmt => {
+            it.next(); // keyword
+            let name = ident(it.next().expect("let name"), off);
+            let value = lower_expr(it.next().expect("let value"), off);
+            StmtKind::Let { name, value }
+        }
+        Rule::block_stmt => {
+            it.next();
+            let name = ident(it.next().expect("block name"), off);
+            let value = lower_expr(it.next().expect("block value"), off);
+            let divisions = it
+                .next()
+                .map(|d| lower_expr(d.into_inner().nth(1).expect("divisions expr"), off));
+            StmtKind::Block {
+                name,
+                value,
+                divisions,
+            }
+        }
+        Rule::edge_stmt => {
+            it.next();
+            let target = lower_postfix(it.next().expect("edge target"), off);
+            let mut value = None;
+            let mut label = None;
+            for q in it {
+                match q.as_rule() {
+                    Rule::expr => value = Some(lower_expr(q, off)),
+                    Rule::edge_name => {
+                        let s = q.into_inner().nth(1).expect("edge name string");
+                        label = Some(lower_str(s, off));
+                    }
+                    _ => {}
+                }
+            }
+            StmtKind::Edge {
+                target,
+                value,
+                label,
+            }
+        }
+        Rule::refine_stmt => {
+            it.next();
+            let block = ident(it.next().expect("refine block"), off);
+            it.next(); // with
+            let template = lower_call(it.next().expect("refine call"), off);
+            let exact = it.next().is_some();
+            StmtKind::Refine {
+                block,
+                template,
+                exact,
+            }
+        }
+        Rule::variants_stmt => {
+            it.next();
+            let block = ident(it.next().expect("variants block"), off);
+            it.next();
+            let template = lower_call(it.next().expect("variants call"), off);
+            StmtKind::Variants { block, template }
+        }
+        Rule::constrain_stmt => {
+            it.next();
+            let lhs = lower_expr(it.next().expect("lhs"), off);
+            let op_pair = it.next().expect("cmp");
+            let op_span = span(&op_pair, off);
+            let op = match op_pair.as_str() {
+                "==" => CmpOp::Eq,
+                "!=" => CmpOp::Ne,
+                "<=" => CmpOp::Le,
+                ">=" => CmpOp::Ge,
+                "<" => CmpOp::Lt,
+                _ => CmpOp::Gt,
+            };
+            let rhs = lower_expr(it.next().expect("rhs"), off);
+            StmtKind::Constrain {
+                lhs,
+                op,
+                op_span,
+                rhs,
+            }
+        }
+        Rule::print_stmt => {
+            it.next();
+            StmtKind::Print {
+                value: lower_expr(it.next().expect("print value"), off),
+            }
+        }
+        Rule::write_stmt => {
+            it.next();
+            let value = lower_expr(it.next().expect("write value"), off);
+            let path = lower_str(it.next().expect("write path"), off);
+            let mode = it.next().map(|m| ident(m, off));
+            StmtKind::Write { value, path, mode }
+        }
+        _ => StmtKind::Expr(lower_expr(it.next().expect("expr"), off)),
+    };
+    Stmt { kind, span: sp }
+}
+
+fn lower_str(p: Pair<Rule>, off: usize) -> StrLit {
+    let sp = span(&p, off);
+    let body = p.into_inner().next().map(|b| b.as_str()).unwrap_or("");
+    StrLit {
+        value: body.to_string(),
+        span: sp,
+    }
+}
+
+fn lower_call(p: Pair<Rule>, off: usize) -> Call {
+    let sp = span(&p, off);
+    let mut it = p.into_inner();
+    let callee = it.next().expect("callee");
+    let func = ident(callee.into_inner().next().expect("callee ident"), off);
+    let args = it
+        .map(|a| {
+            let inner = a.into_inner().next().expect("arg");
+            match inner.as_rule() {
+                Rule::named_arg => {
+                    let mut jt = inner.into_inner();
+                    let name = ident(jt.next().expect("arg name"), off);
+                    let value = lower_expr(jt.next().expect("arg value"), off);
+                    Arg {
+                        name: Some(name),
+                        value,
+                    }
+                }
+                _ => Arg {
+                    name: None,
+                    value: lower_expr(inner, off),
+                },
+            }
+        })
+        .collect();
+    Call {
+        func,
+        args,
+        span: sp,
+    }
+}
+
+fn lower_expr(p: Pair<Rule>, off: usize) -> Expr {
+    match p.as_rule() {
+        Rule::expr => lower_expr(p.into_inner().next().expect("expr"), off),
+        Rule::sum | Rule::product => {
+            let mut it = p.into_inner();
+            let mut lhs = lower_expr(it.next().expect("operand"), off);
+            while let Some(op) = it.next() {
+                let rhs = lower_expr(it.next().expect("operand"), off);
+                let op = match op.as_str() {
+                    "+" => BinOp::Add,
+                    "-" => BinOp::Sub,
+                    "*" => BinOp::Mul,
+                    _ => BinOp::Div,
+                };
+                let sp = lhs.span.join(rhs.span);
+                lhs = Expr {
+                    kind: ExprKind::Binary(op, Box::new(lhs), Box::new(rhs)),
+                    span: sp,
+                };
+            }
+            lhs
+        }
+        Rule::unary => {
+            let sp = span(&p, off);
+            let mut negs = 0;
+            let mut inner = None;
+            for q in p.into_inner() {
+                if q.as_rule() == Rule::neg {
+                    negs += 1;
+                } else {
+                    inner = Some(lower_postfix(q, off));
+                }
+            }
+            let mut e = inner.expect("unary operand");
+            for _ in 0..negs {
+                e = Expr {
+                    kind: ExprKind::Neg(Box::new(e)),
+                    span: sp,
+                };
+            }
+            e
+        }
+        Rule::postfix => lower_postfix(p, off),
+        _ => lower_primary(p, off),
+    }
+}
+
+fn lower_postfix(p: Pair<Rule>, off: usize) -> Expr {
+    let mut it = p.into_inner();
+    let mut e = lower_primary(it.next().expect("primary"), off);
+    for q in it {
+        let qs = span(&q, off);
+        let sp = e.span.join(qs);
+        e = match q.as_rule() {
+            Rule::member => {
+                let name = ident(q.into_inner().next().expect("member"), off);
+                Expr {
+                    kind: ExprKind::Member(Box::new(e), name),
+                    span: sp,
+                }
+            }
+            _ => {
+                let idx = lower_expr(q.into_inner().next().expect("index"), off);
+                Expr {
+                    kind: ExprKind::Index(Box::new(e), Box::new(idx)),
+                    span: sp,
+                }
+            }
+        };
+    }
+    e
+}
+
+fn lower_primary(p: Pair<Rule>, off: usize) -> Expr {
+    let p = if p.as_rule() == Rule::primary {
+        p.into_inner().next().expect("primary inner")
+    } else {
+        p
+    };
+    let sp = span(&p, off);
+    let kind = match p.as_rule() {
+        Rule::number => ExprKind::Number(p.as_str().parse().unwrap_or(f64::NAN)),
+        Rule::string => ExprKind::Str(lower_str(p, off).value),
+        Rule::ident => ExprKind::Name(p.as_str().to_string()),
+        Rule::call => ExprKind::Call(lower_call(p, off)),
+        Rule::tuple => ExprKind::Tuple(p.into_inner().map(|q| lower_expr(q, off)).collect()),
+        Rule::list => ExprKind::List(p.into_inner().map(|q| lower_expr(q, off)).collect()),
+        Rule::paren => return lower_expr(p.into_inner().next().expect("paren"), off),
+        _ => ExprKind::Name(p.as_str().to_string()),
+    };
+    Expr { kind, span: sp }
+}

@@ -1,0 +1,70 @@
+//! The JSON summary (pinned form, see README): divisions, counts, block
+//! vertices, singular vertices, quality.
+
+use super::Output;
+use serde_json::{json, Value};
+use std::io::{self, Write};
+
+pub fn summary(out: &Output) -> Value {
+    let b = out.built;
+    let val = b.blocking.valences();
+    let vertices: Vec<Value> = b
+        .blocking
+        .vertices
+        .iter()
+        .enumerate()
+        .map(|(i, v)| {
+            json!({
+                "name": v.name,
+                "pos": [b.positions[i].x, b.positions[i].y],
+                "valence": val[i],
+                "boundary": v.is_boundary(),
+            })
+        })
+        .collect();
+    let singular: Vec<Value> = b
+        .singular()
+        .iter()
+        .map(|(v, valence, p)| json!({"name": b.blocking.vertex(*v).name, "valence": valence, "pos": [p.x, p.y]}))
+        .collect();
+    let sub_blocks: Vec<Value> = b
+        .blocking
+        .sub_blocks
+        .iter()
+        .map(|s| {
+            json!({
+                "name": s.name,
+                "corners": s.corners.iter().map(|c| b.blocking.vertex(*c).name.clone()).collect::<Vec<_>>(),
+                "dims": s.dims,
+            })
+        })
+        .collect();
+    let q = b.quality;
+    let e = b.external;
+    json!({
+        "name": out.spec.name,
+        "template": b.template.name,
+        "orientation": {"corner": b.orientation.corner, "mirror": b.orientation.mirror},
+        "external": e,
+        "internal": b.internal,
+        "elements": b.elements(),
+        "nodes": out.mesh.nodes.len(),
+        "n_regular": e[0].max(e[2]) as u64 * e[1].max(e[3]) as u64,
+        "block_vertices": vertices,
+        "singular": singular,
+        "sub_blocks": sub_blocks,
+        "quality": {
+            "min_block_angle_deg": q.map(|q| q.min_block_angle_deg),
+            "min_element_angle_deg": q.map(|q| q.min_element_angle_deg),
+            "max_element_angle_deg": q.map(|q| q.max_element_angle_deg),
+            "min_scaled_jacobian": q.map(|q| q.min_scaled_jacobian),
+        },
+        "edges": out.spec.edge_names,
+    })
+}
+
+pub fn write_summary(w: &mut dyn Write, out: &Output) -> io::Result<()> {
+    let v = summary(out);
+    serde_json::to_writer_pretty(&mut *w, &v).map_err(io::Error::other)?;
+    writeln!(w)
+}
