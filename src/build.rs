@@ -142,11 +142,11 @@ impl Built {
 /// Boundary curves of the host block for block-order external numbers.
 pub fn curves(spec: &BlockSpec, ext: [u32; 4]) -> Result<[Curve; 4], BuildError> {
     let mut out: Vec<Curve> = Vec::with_capacity(4);
-    for k in 0..4 {
+    for (k, &n) in ext.iter().enumerate() {
         let a = spec.corners[k];
         let b = spec.corners[(k + 1) % 4];
         let nodes = spec.edges[k]
-            .nodes(a, b, ext[k])
+            .nodes(a, b, n)
             .map_err(|error| BuildError::EdgeMesh { edge: k, error })?;
         out.push(Curve {
             name: spec.edge_names[k].clone(),

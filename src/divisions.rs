@@ -237,7 +237,7 @@ mod tests {
 
     #[test]
     fn pair_apart_parity() {
-        assert!(!feasible(&PAIR_APART, [12, 6, 7, 10], Bounds { min: 1 }));
-        assert!(feasible(&PAIR_APART, [12, 6, 7, 11], Bounds { min: 1 }));
+        assert!(!feasible(&PAIR_APART, [12, 8, 7, 10], Bounds { min: 1 }));
+        assert!(feasible(&PAIR_APART, [12, 8, 7, 11], Bounds { min: 1 }));
     }
 }

@@ -239,7 +239,7 @@ impl Session {
                 match r {
                     Ok(()) => {
                         if echo {
-                            let text = self.describe_block(&name.name)?;
+                            let text = self.echo_block(&name.name);
                             self.emit(&text);
                         }
                         Ok(())
@@ -879,10 +879,7 @@ impl Session {
         stmt_span: Span,
     ) -> R<()> {
         let shape = self.expr(value);
-        let div = match divisions {
-            Some(d) => Some(self.division_list(d, "external division number", Some(4))),
-            None => None,
-        };
+        let div = divisions.map(|d| self.division_list(d, "external division number", Some(4)));
         let corners = match shape {
             Ok(Value::Quad(c)) => c,
             Ok(other) => {
@@ -1568,6 +1565,28 @@ impl Session {
             Value::Block(name) => format!("block {name}"),
             Value::Edge(b, k) => format!("edge {b}[{k}]"),
         })
+    }
+
+    /// What the REPL shows after `block B = ...`: the full description when
+    /// the block can be built as it is, else its shape (a template may follow).
+    fn echo_block(&mut self, name: &str) -> String {
+        if let Ok(text) = self.describe_block(name) {
+            return text;
+        }
+        let st = &self.blocks[name];
+        let c = st.spec.corners;
+        let div = st
+            .spec
+            .divisions
+            .map(|d| format!(" divisions {}", fmt_list(&d)))
+            .unwrap_or_default();
+        format!(
+            "block {name} = quad({}, {}, {}, {}){div} (not meshed yet: refine it with a template)",
+            fmt_point(c[0]),
+            fmt_point(c[1]),
+            fmt_point(c[2]),
+            fmt_point(c[3])
+        )
     }
 
     /// The `print B` text.

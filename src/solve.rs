@@ -80,7 +80,7 @@ pub fn solve_positions(blocking: &Blocking) -> Result<Vec<DVec2>, SolveError> {
     let diag: Vec<f64> = (0..nf).map(|i| l[(i, i)]).collect();
     let dmax = diag.iter().cloned().fold(0.0, f64::max);
     let dmin = diag.iter().cloned().fold(f64::INFINITY, f64::min);
-    if !(dmin > 1e-7 * dmax) {
+    if dmin.is_nan() || dmin <= 1e-7 * dmax {
         return Err(SolveError::Singular { free });
     }
     let mut bx = DVector::<f64>::zeros(nf);

@@ -452,6 +452,12 @@ pub fn instantiate(
     })
 }
 
+impl PartialEq for TemplateDef {
+    fn eq(&self, other: &Self) -> bool {
+        self.name == other.name
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -488,11 +494,5 @@ mod tests {
             let x = [1, 2, 3, 4];
             assert_eq!(o.from_block(o.to_block(x)), x);
         }
-    }
-}
-
-impl PartialEq for TemplateDef {
-    fn eq(&self, other: &Self) -> bool {
-        self.name == other.name
     }
 }

@@ -44,7 +44,12 @@ pub fn parse_program(source: &str) -> (Program, Vec<Diagnostic>) {
                     pest::error::InputLocation::Span((s, _)) => s,
                 };
                 diags.push(parse_error(&e, rest, at, pos));
-                match next_statement_start(source, pos + at) {
+                let err_at = pos + at;
+                if at > 0 && starts_statement_line(source, err_at) {
+                    pos = err_at;
+                    continue;
+                }
+                match next_statement_start(source, err_at) {
                     Some(p) => pos = p,
                     None => break,
                 }
@@ -52,6 +57,22 @@ pub fn parse_program(source: &str) -> (Program, Vec<Diagnostic>) {
         }
     }
     (Program { stmts }, diags)
+}
+
+/// Whether `at` is a statement keyword with only blanks before it on its line.
+fn starts_statement_line(source: &str, at: usize) -> bool {
+    let line_start = source[..at].rfind('\n').map(|i| i + 1).unwrap_or(0);
+    if !source[line_start..at]
+        .chars()
+        .all(|c| c == ' ' || c == '\t')
+    {
+        return false;
+    }
+    let word: String = source[at..]
+        .chars()
+        .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
+        .collect();
+    STMT_KEYWORDS.contains(&word.as_str())
 }
 
 /// The start of the first line after `from` that begins with a statement
@@ -103,6 +124,9 @@ fn describe(rule: Rule) -> Option<&'static str> {
         Rule::add_op | Rule::mul_op => "an operator",
         Rule::arg | Rule::named_arg => "an argument",
         Rule::member => "`.name`",
+        Rule::comma => "`,`",
+        Rule::rparen => "`)`",
+        Rule::rbracket => "`]`",
         Rule::index => "`[index]`",
         _ => return None,
     })
@@ -120,6 +144,11 @@ fn parse_error(e: &pest::error::Error<Rule>, rest: &str, at: usize, offset: usiz
             }
         }
     }
+    // after a complete expression an operator is always possible; name it
+    // only when nothing more specific is expected
+    if expected.len() > 1 {
+        expected.retain(|d| !matches!(*d, "an operator" | "`.name`" | "`[index]`"));
+    }
     let want = match expected.len() {
         0 => "something else".to_string(),
         1 => expected[0].to_string(),
@@ -131,7 +160,7 @@ fn parse_error(e: &pest::error::Error<Rule>, rest: &str, at: usize, offset: usiz
     let len = found.1.max(1);
     let span = Span::new(
         offset + at,
-        offset + at + len.min(rest.len().saturating_sub(at)).max(0),
+        offset + at + len.min(rest.len().saturating_sub(at)),
     );
     let mut d = Diagnostic::error("blk::parse", format!("expected {want}, found {}", found.0))
         .label(span, format!("expected {want} here"));
@@ -296,6 +325,7 @@ fn lower_call(p: Pair<Rule>, off: usize) -> Call {
     let callee = it.next().expect("callee");
     let func = ident(callee.into_inner().next().expect("callee ident"), off);
     let args = it
+        .filter(|a| a.as_rule() == Rule::arg)
         .map(|a| {
             let inner = a.into_inner().next().expect("arg");
             match inner.as_rule() {
@@ -407,10 +437,17 @@ fn lower_primary(p: Pair<Rule>, off: usize) -> Expr {
         Rule::string => ExprKind::Str(lower_str(p, off).value),
         Rule::ident => ExprKind::Name(p.as_str().to_string()),
         Rule::call => ExprKind::Call(lower_call(p, off)),
-        Rule::tuple => ExprKind::Tuple(p.into_inner().map(|q| lower_expr(q, off)).collect()),
-        Rule::list => ExprKind::List(p.into_inner().map(|q| lower_expr(q, off)).collect()),
+        Rule::tuple => ExprKind::Tuple(exprs(p, off)),
+        Rule::list => ExprKind::List(exprs(p, off)),
         Rule::paren => return lower_expr(p.into_inner().next().expect("paren"), off),
         _ => ExprKind::Name(p.as_str().to_string()),
     };
     Expr { kind, span: sp }
+}
+
+fn exprs(p: Pair<Rule>, off: usize) -> Vec<Expr> {
+    p.into_inner()
+        .filter(|q| q.as_rule() == Rule::expr)
+        .map(|q| lower_expr(q, off))
+        .collect()
 }

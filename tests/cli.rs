@@ -1,0 +1,163 @@
+//! The CLI and the REPL driven as a user would.
+
+use std::io::Write;
+use std::process::{Command, Stdio};
+
+fn blk() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_blk"))
+}
+
+fn tmp(name: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("blk-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+#[test]
+fn exit_codes() {
+    let d = tmp("codes");
+    let ok = d.join("ok.blk");
+    std::fs::write(
+        &ok,
+        "block B = quad((0,0),(1,0),(1,1),(0,1)) divisions [2, 2, 2, 2]\nwrite B \"b.vtk\"\n",
+    )
+    .unwrap();
+    let bad = d.join("bad.blk");
+    std::fs::write(&bad, "block B = quad((0,0),(1,0),(1,1))\n").unwrap();
+    let run = |args: &[&str]| blk().args(args).output().unwrap();
+    let o = run(&["run", ok.to_str().unwrap(), "--out", d.to_str().unwrap()]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert!(d.join("b.vtk").exists());
+    let o = run(&["run", bad.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("blk::arity"));
+    assert_eq!(run(&["frobnicate"]).status.code(), Some(2));
+    assert_eq!(run(&["run"]).status.code(), Some(2));
+    assert_eq!(
+        run(&["run", d.join("missing.blk").to_str().unwrap()])
+            .status
+            .code(),
+        Some(2)
+    );
+    let o = run(&["--version"]);
+    assert_eq!(o.status.code(), Some(0));
+    assert!(String::from_utf8_lossy(&o.stdout).contains(env!("CARGO_PKG_VERSION")));
+    let o = run(&["--help"]);
+    assert!(String::from_utf8_lossy(&o.stdout).contains("demo"));
+    // check: no files, exit 0 / 1
+    let d2 = tmp("check");
+    let o = blk()
+        .current_dir(&d2)
+        .args(["check", ok.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(0));
+    assert!(
+        std::fs::read_dir(&d2).unwrap().next().is_none(),
+        "check wrote files"
+    );
+    assert_eq!(
+        run(&["check", bad.to_str().unwrap()]).status.code(),
+        Some(1)
+    );
+}
+
+#[test]
+fn demo_writes_its_files() {
+    let d = tmp("demo");
+    let o = blk()
+        .args(["demo", "--out", d.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(stdout.contains("external N = [12, 6, 7, 11]"));
+    for f in ["fig08.vtk", "fig08.json", "distorted.vtk", "distorted.json"] {
+        assert!(d.join(f).exists(), "{f} missing");
+    }
+}
+
+fn repl(input: &str) -> String {
+    let mut child = blk()
+        .args(["repl", "--out", tmp("repl").to_str().unwrap()])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(input.as_bytes())
+        .unwrap();
+    let o = child.wait_with_output().unwrap();
+    assert_eq!(o.status.code(), Some(0));
+    String::from_utf8_lossy(&o.stdout).to_string()
+}
+
+#[test]
+fn repl_prints_values_recovers_from_errors_and_continues_lines() {
+    let out = repl(
+        "let a = 2 * 3\n\
+         block B = quad((0, 0), (1, 0),\n  (1, 1), (0, 1))\n\
+         refine B with pair(n = [4, 3, 1, 4, 3, 3])\n\
+         refine B with pair(n = [4, 3])\n\
+         B.N\n\
+         B.elements + a\n\
+         let a = nope\n\
+         a\n\
+         :help\n\
+         :reset\n\
+         a\n\
+         :quit\n\
+         print 99\n",
+    );
+    assert!(out.contains("a = 6"), "{out}");
+    // the failed refine left the earlier refinement in place
+    assert!(out.contains("[12, 6, 7, 11]"), "{out}");
+    assert!(out.contains("blk::arity"), "{out}");
+    assert!(out.contains("83"), "{out}");
+    // the failed `let a = nope` did not clobber a
+    assert!(out.contains("unknown name `nope`"), "{out}");
+    let after = out.split("blk::unknown-name").nth(1).unwrap_or("");
+    assert!(after.contains("\n6\n"), "a kept its value: {out}");
+    assert!(out.contains(":load FILE"), "{out}");
+    assert!(out.contains("session reset"), "{out}");
+    assert!(
+        out.contains("unknown name `a`"),
+        "after :reset a is gone: {out}"
+    );
+    assert!(!out.contains("99"), ":quit stops reading: {out}");
+}
+
+#[test]
+fn repl_load_and_completion() {
+    let d = tmp("load");
+    let f = d.join("s.blk");
+    std::fs::write(
+        &f,
+        "block C = quad((0,0),(2,0),(2,1),(0,1)) divisions [3, 2, 3, 2]\n",
+    )
+    .unwrap();
+    let out = repl(&format!(":load {}\nC.elements\n", f.display()));
+    assert!(out.contains("loaded"), "{out}");
+    assert!(out.contains("\n6\n"), "{out}");
+    let c = blkmesh::repl::completions("ref", &[]);
+    assert!(c.contains(&"refine".to_string()));
+    let c = blkmesh::repl::completions("Bl", &["Block1".to_string()]);
+    assert_eq!(c, vec!["Block1".to_string()]);
+    assert!(blkmesh::repl::needs_more("block B = quad((0,0),"));
+    assert!(!blkmesh::repl::needs_more("print \"(\" # ("));
+}
