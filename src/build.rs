@@ -326,3 +326,97 @@ pub fn choose(
         None => Err(last_err.unwrap_or(BuildError::Infeasible { external: ext })),
     }
 }
+
+/// One member of a template's family for fixed external numbers.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Variant {
+    /// Full internal vector, template labelling.
+    pub internal: Vec<u32>,
+    /// None when the variant cannot be placed (inverted sub-block, …).
+    pub min_block_angle_deg: Option<f64>,
+    pub min_element_angle_deg: Option<f64>,
+    pub max_element_angle_deg: Option<f64>,
+    pub elements: u64,
+    /// n_transition / n_regular (paper §7).
+    pub size_ratio: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Family {
+    pub block: String,
+    pub template: String,
+    pub orientation: String,
+    pub external: [u32; 4],
+    pub n_regular: u64,
+    pub params: Vec<String>,
+    pub variants: Vec<Variant>,
+    /// Index of the best variant by the paper's measure (max min block angle).
+    pub best: Option<usize>,
+    pub worst: Option<usize>,
+}
+
+/// Evaluates every feasible variant (no mesh is made).
+pub fn family(
+    spec: &BlockSpec,
+    def: &'static TemplateDef,
+    orient: Orientation,
+    min: u32,
+) -> Result<Family, BuildError> {
+    let ext = spec.divisions.ok_or(BuildError::NoDivisions)?;
+    let curves = curves(spec, ext)?;
+    let n_regular = ext[0].max(ext[2]) as u64 * ext[1].max(ext[3]) as u64;
+    let mut variants = Vec::new();
+    divisions::enumerate(def, orient.from_block(ext), Bounds { min }, &mut |n| {
+        let elements = def.elements(n);
+        let (a, lo, hi) = match place(def, n, orient, &curves) {
+            Ok(p) => {
+                let (lo, hi) = quality::element_angle_range_bilinear(&p.blocking, &p.positions);
+                (
+                    Some(quality::min_block_angle(&p.blocking, &p.positions)),
+                    Some(lo),
+                    Some(hi),
+                )
+            }
+            Err(_) => (None, None, None),
+        };
+        variants.push(Variant {
+            internal: n.to_vec(),
+            min_block_angle_deg: a,
+            min_element_angle_deg: lo,
+            max_element_angle_deg: hi,
+            elements,
+            size_ratio: elements as f64 / n_regular.max(1) as f64,
+        });
+        true
+    });
+    if variants.is_empty() {
+        return Err(BuildError::Infeasible { external: ext });
+    }
+    let mut best: Option<usize> = None;
+    let mut worst: Option<usize> = None;
+    for (i, v) in variants.iter().enumerate() {
+        let Some(a) = v.min_block_angle_deg else {
+            continue;
+        };
+        if best
+            .is_none_or(|b| a > variants[b].min_block_angle_deg.unwrap_or(f64::NEG_INFINITY) + 1e-9)
+        {
+            best = Some(i);
+        }
+        if worst.is_none_or(|w| a < variants[w].min_block_angle_deg.unwrap_or(f64::INFINITY) - 1e-9)
+        {
+            worst = Some(i);
+        }
+    }
+    Ok(Family {
+        block: spec.name.clone(),
+        template: def.name.to_string(),
+        orientation: orient.to_string(),
+        external: ext,
+        n_regular,
+        params: def.params.iter().map(|s| s.to_string()).collect(),
+        variants,
+        best,
+        worst,
+    })
+}

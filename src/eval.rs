@@ -3,7 +3,7 @@
 //! it binds, so later statements that use them stay quiet instead of
 //! cascading.
 
-use crate::build::{self, BlockSpec, BuildError, Built, Internal, Objective, Refinement};
+use crate::build::{self, BlockSpec, BuildError, Built, Family, Internal, Objective, Refinement};
 use crate::diag::{did_you_mean, Diagnostic, Span};
 use crate::divisions::{self, Bounds};
 use crate::edge_mesh::{Distribution, EdgeMesh, Shape};
@@ -28,6 +28,8 @@ pub enum Value {
     Block(String),
     /// Edge k of a block (`B[k]`).
     Edge(String, usize),
+    /// A template's family of internal vectors (`variants B with …`).
+    Variants(Rc<Family>),
 }
 
 impl Value {
@@ -41,6 +43,7 @@ impl Value {
             Value::Quad(_) => "a block shape",
             Value::Block(_) => "a block",
             Value::Edge(..) => "a block edge",
+            Value::Variants(_) => "a variant family",
         }
     }
 }
@@ -77,6 +80,8 @@ pub struct BlockState {
     pub divisions_span: Option<Span>,
     pub refine_span: Option<Span>,
     pub built: Option<Rc<Built>>,
+    /// The last `variants` family of this block.
+    pub variants: Option<Rc<Family>>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -173,6 +178,15 @@ impl Session {
 
     pub fn take_output(&mut self) -> String {
         std::mem::take(&mut self.output)
+    }
+
+    /// The built block (with its mesh), building it if needed.
+    pub fn built(&mut self, name: &str) -> Result<Rc<Built>, Vec<Diagnostic>> {
+        match self.ensure_built(name, false) {
+            Ok(b) => Ok(b),
+            Err(Fail::Diags(d)) => Err(d),
+            Err(Fail::Poisoned) => Err(vec![]),
+        }
     }
 
     /// Names bound in the session (for completion).
@@ -328,6 +342,33 @@ impl Session {
                     }
                     (Err(e), _) | (_, Err(e)) => return Err(e),
                 };
+                // lists and points compare element-wise with == and !=
+                if !matches!(l, Value::Number(_)) && matches!(op, CmpOp::Eq | CmpOp::Ne) {
+                    let (a, b) = (flatten_numbers(&l), flatten_numbers(&r));
+                    if let (Some(a), Some(b)) = (a, b) {
+                        let equal = a.len() == b.len()
+                            && a.iter()
+                                .zip(&b)
+                                .all(|(x, y)| (x - y).abs() <= 1e-9 * (1.0 + x.abs().max(y.abs())));
+                        if equal == (*op == CmpOp::Eq) {
+                            return Ok(());
+                        }
+                        let ls = self.show(&l)?;
+                        let rs = self.show(&r)?;
+                        return Err(Diagnostic::error(
+                            "blk::constraint",
+                            format!("constraint violated: {ls} {} {rs} is false", op.symbol()),
+                        )
+                        .label(lhs.span, format!("this is {ls}"))
+                        .label(rhs.span, format!("this is {rs}"))
+                        .help(if equal {
+                            "both sides are equal".to_string()
+                        } else {
+                            "the two sides differ".to_string()
+                        })
+                        .into());
+                    }
+                }
                 let lv = self.number(&l, lhs.span)?;
                 let rv = self.number(&r, rhs.span)?;
                 let eps = 1e-9 * (1.0 + lv.abs().max(rv.abs()));
@@ -368,6 +409,9 @@ impl Session {
             }
             StmtKind::Write { value, path, mode } => {
                 let v = self.expr(value)?;
+                if let Value::Variants(f) = &v {
+                    return self.write_family(f, path);
+                }
                 let Value::Block(name) = v else {
                     return Err(Diagnostic::error(
                         "blk::type",
@@ -942,6 +986,7 @@ impl Session {
                 divisions_span,
                 refine_span: None,
                 built: None,
+                variants: None,
             },
         );
         self.bindings.insert(
@@ -1281,13 +1326,59 @@ impl Session {
     }
 
     fn variants(&mut self, block: &syntax::Ident, call: &Call) -> R<()> {
-        let _ = (block, call);
-        Err(
-            Diagnostic::error("blk::unsupported", "`variants` is not available yet")
-                .label(call.span, "not available")
-                .help("use `refine B with pair(choose = max_min_angle)`")
-                .into(),
-        )
+        let st = self.block_state(block)?.clone();
+        if st.spec.divisions.is_none() {
+            return Err(Diagnostic::error(
+                "blk::no-divisions",
+                format!(
+                    "`variants` needs block {}'s external divisions",
+                    st.spec.name
+                ),
+            )
+            .label(block.span, "no divisions")
+            .help("give the block `divisions [N0, N1, N2, N3]`")
+            .into());
+        }
+        let (refinement, auto) = self.template_args(call, st.spec.divisions)?;
+        if auto.is_some() {
+            return Err(Diagnostic::error(
+                "blk::argument",
+                "`variants` takes one orientation, not `auto`",
+            )
+            .label(call.span, "automatic orientation")
+            .help("give corner = k (and mirror = true) explicitly")
+            .into());
+        }
+        let min = match refinement.internal {
+            Internal::Choose { min, .. } => min,
+            Internal::Given(_) => {
+                return Err(Diagnostic::error(
+                    "blk::argument",
+                    "`variants` enumerates internal numbers; do not give `n`",
+                )
+                .label(call.span, "n given")
+                .help(format!(
+                    "write `variants {} with {}()`",
+                    st.spec.name, refinement.template.name
+                ))
+                .into())
+            }
+        };
+        let def = refinement.template;
+        let orient = refinement.orientation;
+        let fam = match build::family(&st.spec, def, orient, min) {
+            Ok(f) => Rc::new(f),
+            Err(BuildError::Infeasible { .. }) => {
+                return Err(self.infeasible_diag(&st, def, Some(orient), call, call.span));
+            }
+            Err(e) => return Err(build_diag(&st, e).into()),
+        };
+        let table = family_table(&fam, 200);
+        self.emit(&table);
+        if let Some(s) = self.blocks.get_mut(&block.name) {
+            s.variants = Some(fam);
+        }
+        Ok(())
     }
 
     #[allow(clippy::too_many_arguments)]
@@ -1434,6 +1525,45 @@ impl Session {
                 _ => Err(no_member("a point", field, field_span, &["x", "y"])),
             },
             Value::List(items) if field == "len" => Ok(Value::Number(items.len() as f64)),
+            Value::Variants(f) => {
+                let pick = |i: Option<usize>| -> R<Value> {
+                    let i = i.ok_or_else(|| {
+                        Fail::from(
+                            Diagnostic::error("blk::member", "no variant of this family can be placed")
+                                .label(field_span, "no valid variant")
+                                .help("every variant has an inverted sub-block; change the block's divisions"),
+                        )
+                    })?;
+                    Ok(Value::List(
+                        f.variants[i]
+                            .internal
+                            .iter()
+                            .map(|&x| Value::Number(x as f64))
+                            .collect(),
+                    ))
+                };
+                match field {
+                    "best" => pick(f.best),
+                    "worst" => pick(f.worst),
+                    "count" => Ok(Value::Number(f.variants.len() as f64)),
+                    "best_angle" => Ok(Value::Number(
+                        f.best
+                            .and_then(|i| f.variants[i].min_block_angle_deg)
+                            .unwrap_or(f64::NAN),
+                    )),
+                    "worst_angle" => Ok(Value::Number(
+                        f.worst
+                            .and_then(|i| f.variants[i].min_block_angle_deg)
+                            .unwrap_or(f64::NAN),
+                    )),
+                    _ => Err(no_member(
+                        "a variant family",
+                        field,
+                        field_span,
+                        &["best", "worst", "count", "best_angle", "worst_angle"],
+                    )),
+                }
+            }
             Value::Block(name) => self.block_member(&name, obj_span, field, field_span),
             other => Err(type_error(
                 "a block or a point",
@@ -1469,6 +1599,18 @@ impl Session {
                 return Ok(Value::List(
                     st.spec.corners.iter().map(|&p| Value::Point(p)).collect(),
                 ))
+            }
+            "variants" => {
+                return match &st.variants {
+                    Some(f) => Ok(Value::Variants(f.clone())),
+                    None => Err(Diagnostic::error(
+                        "blk::member",
+                        format!("block {name} has no variant family yet"),
+                    )
+                    .label(field_span, "no family")
+                    .help(format!("run `variants {name} with pair()` first"))
+                    .into()),
+                }
             }
             _ => {}
         }
@@ -1564,6 +1706,7 @@ impl Session {
             ),
             Value::Block(name) => format!("block {name}"),
             Value::Edge(b, k) => format!("edge {b}[{k}]"),
+            Value::Variants(f) => family_table(f, usize::MAX),
         })
     }
 
@@ -1647,6 +1790,35 @@ impl Session {
             ));
         }
         Ok(s.trim_end().to_string())
+    }
+
+    fn write_family(&mut self, fam: &Family, path: &syntax::StrLit) -> R<()> {
+        let kind = write::family::FamilyFormat::from_path(&path.value).ok_or_else(|| {
+            Fail::from(
+                Diagnostic::error("blk::format", format!("a variant family is written as .csv, .json or .svg, not {:?}", path.value))
+                    .label(path.span, "unknown family format")
+                    .help("write B.variants \"family.csv\" (table), \".json\" (all figures) or \".svg\" (chart like the paper's Fig. 13)"),
+            )
+        })?;
+        let target = write::resolve_path(&self.options.out_dir, &path.value, self.options.allow_outside_out).map_err(|e| {
+            Fail::from(
+                Diagnostic::error("blk::path", e.to_string())
+                    .label(path.span, "outside the output directory")
+                    .help("give a path relative to the output directory, or run with --allow-outside-out"),
+            )
+        })?;
+        if self.options.check_only {
+            return Ok(());
+        }
+        write::atomic_write(&target, |w| write::family::write(w, kind, fam)).map_err(|e| {
+            Fail::from(
+                Diagnostic::error("blk::write", format!("could not write {}: {e}", path.value))
+                    .label(path.span, "write failed")
+                    .help("check that the output directory is writable; nothing was left half-written"),
+            )
+        })?;
+        self.written.push(PathBuf::from(&path.value));
+        Ok(())
     }
 
     fn write_block(
@@ -2072,5 +2244,81 @@ fn build_diag(st: &BlockState, e: BuildError) -> Diagnostic {
             .label(at, "degenerate layout")
             .help("a zero-length edge needs a zero division number so that its vertices merge")
         }
+    }
+}
+
+/// The variant family as a text table (at most `max_rows` rows).
+pub fn family_table(f: &Family, max_rows: usize) -> String {
+    let mut s = format!(
+        "variants of {} with {} ({}), N = {}: {} variants, n_regular = {}\n",
+        f.block,
+        f.template,
+        f.orientation,
+        fmt_list(&f.external),
+        f.variants.len(),
+        f.n_regular
+    );
+    s.push_str("     #");
+    for p in &f.params {
+        s.push_str(&format!(" {p:>4}"));
+    }
+    s.push_str("  block angle  element angles      elements   size\n");
+    let opt = |x: Option<f64>| {
+        x.map(|v| format!("{v:.3}"))
+            .unwrap_or_else(|| "invalid".into())
+    };
+    for (i, v) in f.variants.iter().enumerate().take(max_rows) {
+        s.push_str(&format!("  {:>4}", i + 1));
+        for n in &v.internal {
+            s.push_str(&format!(" {n:>4}"));
+        }
+        let range = match (v.min_element_angle_deg, v.max_element_angle_deg) {
+            (Some(a), Some(b)) => format!("{a:.3}..{b:.3}"),
+            _ => "invalid".into(),
+        };
+        s.push_str(&format!(
+            "  {:>11}  {:<18} {:>8}  {:>5.3}\n",
+            opt(v.min_block_angle_deg),
+            range,
+            v.elements,
+            v.size_ratio
+        ));
+    }
+    if f.variants.len() > max_rows {
+        s.push_str(&format!(
+            "  … {} more (write {}.variants \"family.csv\" for all)\n",
+            f.variants.len() - max_rows,
+            f.block
+        ));
+    }
+    let show = |label: &str, i: Option<usize>| -> String {
+        match i {
+            Some(i) => format!(
+                "{label}: #{} n = {}, min block angle {}°\n",
+                i + 1,
+                fmt_list(&f.variants[i].internal),
+                opt(f.variants[i].min_block_angle_deg)
+            ),
+            None => format!("{label}: none valid\n"),
+        }
+    };
+    s.push_str(&show("best", f.best));
+    s.push_str(&show("worst", f.worst));
+    s.trim_end().to_string()
+}
+
+/// Numbers of a number, point or (nested) list, in order.
+fn flatten_numbers(v: &Value) -> Option<Vec<f64>> {
+    match v {
+        Value::Number(x) => Some(vec![*x]),
+        Value::Point(p) => Some(vec![p.x, p.y]),
+        Value::List(items) => {
+            let mut out = vec![];
+            for it in items {
+                out.extend(flatten_numbers(it)?);
+            }
+            Some(out)
+        }
+        _ => None,
     }
 }

@@ -96,7 +96,13 @@ pub fn quality(blocking: &Blocking, positions: &[DVec2], mesh: &Mesh) -> Quality
 /// computed from the sub-block corners alone (no mesh is made): the
 /// elements of a bilinear patch are evaluated on its grid.
 pub fn min_element_angle_bilinear(blocking: &Blocking, positions: &[DVec2]) -> f64 {
+    element_angle_range_bilinear(blocking, positions).0
+}
+
+/// (min, max) element corner angle of the bilinear fill of every sub-block.
+pub fn element_angle_range_bilinear(blocking: &Blocking, positions: &[DVec2]) -> (f64, f64) {
     let mut min = f64::INFINITY;
+    let mut max = f64::NEG_INFINITY;
     for sb in &blocking.sub_blocks {
         let [p00, p10, p11, p01] = sb.corners.map(|c| positions[c.0 as usize]);
         let (a, b) = (sb.dims[0], sb.dims[1]);
@@ -110,9 +116,10 @@ pub fn min_element_angle_bilinear(blocking: &Blocking, positions: &[DVec2]) -> f
                 let q = [at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)];
                 for ang in corner_angles(q) {
                     min = min.min(ang);
+                    max = max.max(ang);
                 }
             }
         }
     }
-    min
+    (min, max)
 }

@@ -4,6 +4,7 @@
 //! name beside the target and renamed when complete, so a failed write
 //! leaves the previous file untouched and no partial file behind.
 
+pub mod family;
 pub mod json;
 pub mod vtk;
 

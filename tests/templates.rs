@@ -1,0 +1,243 @@
+//! The 2D templates of the paper: pair_apart, zero-division variants,
+//! orientations, and the choice of internal numbers — checked on the
+//! meshes they make (exactness, conformity, singularities, validity).
+
+use blkmesh::eval::{Options, Session};
+use blkmesh::smoothing::max_smoothing_move;
+use proptest::prelude::*;
+use std::collections::HashMap;
+
+fn session() -> Session {
+    Session::new(Options {
+        out_dir: std::env::temp_dir(),
+        check_only: false,
+        ..Options::default()
+    })
+}
+
+fn built(script: &str) -> std::rc::Rc<blkmesh::build::Built> {
+    let mut s = session();
+    let d = s.run_source(script);
+    assert!(d.is_empty(), "{script}\n{d:?}");
+    s.built("B").unwrap_or_else(|d| panic!("{d:?}"))
+}
+
+/// Every cell edge is shared by at most two cells, boundary edges lie on
+/// the boundary runs, and no node is unused.
+fn assert_conformal(b: &blkmesh::build::Built) {
+    let m = b.mesh.as_ref().unwrap();
+    let mut count: HashMap<(u32, u32), u32> = HashMap::new();
+    for c in &m.cells {
+        for k in 0..4 {
+            let (a, bb) = (c[k].min(c[(k + 1) % 4]), c[k].max(c[(k + 1) % 4]));
+            *count.entry((a, bb)).or_default() += 1;
+        }
+    }
+    let flags = m.boundary_flags();
+    for (&(a, bb), &n) in &count {
+        assert!(n <= 2, "edge {a}-{bb} in {n} cells");
+        if n == 1 {
+            assert!(
+                flags[a as usize] && flags[bb as usize],
+                "free edge {a}-{bb} is not on the boundary"
+            );
+        }
+    }
+    let mut used = vec![false; m.nodes.len()];
+    for c in &m.cells {
+        for &i in c {
+            used[i as usize] = true;
+        }
+    }
+    assert!(used.iter().all(|&u| u), "unused nodes");
+    // no duplicate node positions
+    let mut pos: Vec<(i64, i64)> = m
+        .nodes
+        .iter()
+        .map(|p| ((p.x * 1e10).round() as i64, (p.y * 1e10).round() as i64))
+        .collect();
+    pos.sort();
+    let before = pos.len();
+    pos.dedup();
+    assert_eq!(before, pos.len(), "duplicate nodes");
+}
+
+fn relative_move(b: &blkmesh::build::Built) -> f64 {
+    let m = b.mesh.as_ref().unwrap();
+    max_smoothing_move(m) / m.mean_edge_length()
+}
+
+const SHAPES: &[&str] = &[
+    "quad((0, 0), (1, 0), (1, 1), (0, 1))",
+    "quad((0, 0), (2, 0.2), (1.8, 1.6), (0.1, 1.1))",
+];
+
+#[test]
+fn exactness_of_every_template_and_orientation() {
+    let cases = [
+        "pair_apart(n = [2, 3, 1, 4, 2, 1])",
+        "pair_apart(n = [2, 2, 2, 2, 1, 2])",
+        "pair_apart(n = [3, 1, 2, 2, 0, 2])",
+        "pair(n = [3, 3, 1, 2, 0, 3])",
+        "refine3(n = [3, 3, 1, 2])",
+        "refine2(n = [3, 3, 3])",
+        "quadtree(n = [2, 3, 4, 3])",
+    ];
+    for shape in SHAPES {
+        for t in cases {
+            for corner in 0..4 {
+                for mirror in ["false", "true"] {
+                    let t = t.replace(')', &format!(", corner = {corner}, mirror = {mirror})"));
+                    let b = built(&format!("block B = {shape}\nrefine B with {t}"));
+                    assert_conformal(&b);
+                    let r = relative_move(&b);
+                    assert!(r < 1e-12, "{shape} {t}: moves {r:e}");
+                    let q = b.quality.unwrap();
+                    assert!(q.min_scaled_jacobian > 0.0, "{t}: inverted element");
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn pair_apart_relations_and_counts() {
+    let b = built("block B = quad((0, 0), (1, 0), (1, 1), (0, 1))\nrefine B with pair_apart(n = [2, 3, 1, 4, 2, 1])");
+    let [n0, n1, n2, n3, n4, n5] = [2u64, 3, 1, 4, 2, 1];
+    assert_eq!(b.external, [10, 6, 6, 4]);
+    assert_eq!(
+        b.external.map(|x| x as u64),
+        [n0 + n1 + n2 + n3, n5 + n1 + n4, n3 + n0, n4 + n2 + n5]
+    );
+    // nine sub-blocks: M, T1, T2, F1, P1..P4, F2
+    let expected =
+        n2 * n1 + n1 * n5 + n5 * n2 + n5 * n3 + n1 * n3 + n3 * n4 + n4 * n0 + n0 * n2 + n0 * n5;
+    assert_eq!(b.elements(), expected);
+    assert_eq!(b.blocking.sub_blocks.len(), 9);
+    let interior = b
+        .blocking
+        .vertices
+        .iter()
+        .filter(|v| !v.is_boundary())
+        .count();
+    assert_eq!(interior, 4);
+    let sing: Vec<u32> = b.singular().iter().map(|s| s.1).collect();
+    assert_eq!(sing, vec![3, 5]);
+}
+
+#[test]
+fn zero_divisions_collapse_to_schneiders_templates() {
+    // Fig. 18: n4 = 0, then n5 = 0 (3-refinement), then n2 = 0 (2-refinement)
+    let a = built(
+        "block B = quad((0,0),(1,0),(1,1),(0,1))\nrefine B with pair(n = [3, 3, 1, 2, 0, 3])",
+    );
+    assert_eq!(a.blocking.sub_blocks.len(), 6);
+    let r3 =
+        built("block B = quad((0,0),(1,0),(1,1),(0,1))\nrefine B with refine3(n = [3, 3, 1, 2])");
+    assert_eq!(r3.blocking.sub_blocks.len(), 5);
+    let r2 = built("block B = quad((0,0),(1,0),(1,1),(0,1))\nrefine B with refine2(n = [3, 3, 3])");
+    assert_eq!(r2.blocking.sub_blocks.len(), 3);
+    assert_eq!(r2.external, [6, 3, 3, 6]);
+    // Fig. 19: quadtree — four regular sub-blocks, no singularity
+    let q =
+        built("block B = quad((0,0),(1,0),(1,1),(0,1))\nrefine B with quadtree(n = [2, 3, 4, 3])");
+    assert_eq!(q.blocking.sub_blocks.len(), 4);
+    assert!(q.singular().is_empty());
+    let val = q.blocking.valences();
+    assert!(q
+        .blocking
+        .vertices
+        .iter()
+        .enumerate()
+        .any(|(i, v)| !v.is_boundary() && val[i] == 4));
+}
+
+#[test]
+fn choose_takes_the_best_of_the_whole_family() {
+    let mut s = session();
+    let d = s.run_source(
+        "block B = quad((0, 0), (2, 0), (2, 1.1), (0, 1)) divisions [14, 6, 7, 13]\n\
+         variants B with pair()\nrefine B with pair(choose = max_min_angle)",
+    );
+    assert!(d.is_empty(), "{d:?}");
+    let fam = s.blocks["B"].variants.clone().unwrap();
+    // all internal vectors with every number >= 1: n0 in 1..=6, n1 in 1..=5, n2 in 1..=6
+    assert_eq!(fam.variants.len(), 6 * 5 * 6);
+    let best = fam
+        .variants
+        .iter()
+        .filter_map(|v| v.min_block_angle_deg)
+        .fold(f64::NEG_INFINITY, f64::max);
+    let b = s.built("B").unwrap();
+    assert!((b.min_block_angle - best).abs() < 1e-9);
+    assert_eq!(b.internal, fam.variants[fam.best.unwrap()].internal);
+    // other objectives
+    let mut s = session();
+    let d = s.run_source(
+        "block B = quad((0, 0), (2, 0), (2, 1.1), (0, 1)) divisions [14, 6, 7, 13]\n\
+         refine B with pair(choose = min_elements)",
+    );
+    assert!(d.is_empty(), "{d:?}");
+    let b = s.built("B").unwrap();
+    let min_el = fam.variants.iter().map(|v| v.elements).min().unwrap();
+    assert_eq!(b.elements(), min_el);
+}
+
+#[test]
+fn auto_orientation_finds_the_transition_direction() {
+    // N0 < N2: the unrotated pair cannot fit, corner = auto must
+    let mut s = session();
+    let d = s.run_source(
+        "block B = quad((0, 0), (1, 0), (1, 1), (0, 1)) divisions [7, 6, 12, 11]\n\
+         refine B with pair(choose = max_min_angle, corner = auto, mirror = auto)",
+    );
+    assert!(d.is_empty(), "{d:?}");
+    let b = s.built("B").unwrap();
+    assert_eq!(b.external, [7, 6, 12, 11]);
+    assert_ne!(b.orientation.corner, 0);
+    // and the fixed orientation is a diagnostic naming the relation
+    let mut s = session();
+    let d = s.run_source(
+        "block B = quad((0, 0), (1, 0), (1, 1), (0, 1)) divisions [7, 6, 12, 11]\n\
+         refine B with pair(choose = max_min_angle)",
+    );
+    assert_eq!(d.len(), 1);
+    assert_eq!(d[0].code, "blk::infeasible");
+    assert!(d[0].message.contains("N0 − N2"), "{}", d[0].message);
+    assert!(
+        d[0].help.as_ref().unwrap().contains("pair(corner = 3)"),
+        "{:?}",
+        d[0].help
+    );
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 48, .. ProptestConfig::default() })]
+    #[test]
+    fn random_convex_quads_and_feasible_numbers(
+        dx in proptest::collection::vec(-0.2f64..0.2, 8),
+        n in proptest::collection::vec(1u32..6, 6),
+        apart in proptest::bool::ANY,
+    ) {
+        let c = [(0.0 + dx[0], 0.0 + dx[1]), (1.0 + dx[2], 0.0 + dx[3]), (1.0 + dx[4], 1.0 + dx[5]), (0.0 + dx[6], 1.0 + dx[7])];
+        let def = if apart { &blkmesh::template::PAIR_APART } else { &blkmesh::template::PAIR };
+        let ext = def.external_numbers(&n);
+        let script = format!(
+            "block B = quad(({}, {}), ({}, {}), ({}, {}), ({}, {})) divisions [{}, {}, {}, {}]\nrefine B with {}(choose = max_min_angle)",
+            c[0].0, c[0].1, c[1].0, c[1].1, c[2].0, c[2].1, c[3].0, c[3].1, ext[0], ext[1], ext[2], ext[3], def.name
+        );
+        let mut s = session();
+        let d = s.run_source(&script);
+        // a feasible N always yields a mesh or an honest diagnostic (all variants inverted)
+        if d.is_empty() {
+            let b = s.built("B").unwrap();
+            assert_conformal(&b);
+            let sing: Vec<u32> = b.singular().iter().map(|s| s.1).collect();
+            prop_assert_eq!(sing, vec![3, 5]);
+            prop_assert!(b.quality.unwrap().min_scaled_jacobian > 0.0);
+            prop_assert_eq!(b.external, ext);
+        } else {
+            prop_assert!(d.iter().all(|x| x.code == "blk::inverted"), "{:?}", d);
+        }
+    }
+}
