@@ -63,11 +63,12 @@ pub struct Refinement {
 #[derive(Debug, Clone, PartialEq)]
 pub struct BlockSpec {
     pub name: String,
-    pub corners: [DVec2; 4],
-    pub edges: [EdgeMesh; 4],
-    pub edge_names: [String; 4],
+    /// Corners counter-clockwise (4 for quads, k for polygons).
+    pub corners: Vec<DVec2>,
+    pub edges: Vec<EdgeMesh>,
+    pub edge_names: Vec<String>,
     /// External division numbers, block edge order.
-    pub divisions: Option<[u32; 4]>,
+    pub divisions: Option<Vec<u32>>,
     pub refinement: Option<Refinement>,
 }
 
@@ -77,17 +78,17 @@ pub enum BuildError {
     NoDivisions,
     /// A plain block needs N0 = N2 and N1 = N3.
     PlainMismatch {
-        external: [u32; 4],
+        external: Vec<u32>,
     },
     /// The given internal numbers give other external numbers than the
     /// block's divisions.
     Mismatch {
-        given: [u32; 4],
-        from_internal: [u32; 4],
+        given: Vec<u32>,
+        from_internal: Vec<u32>,
     },
     /// No internal vector fits the block's divisions.
     Infeasible {
-        external: [u32; 4],
+        external: Vec<u32>,
     },
     EdgeMesh {
         edge: usize,
@@ -114,7 +115,7 @@ pub struct Built {
     /// Full internal vector, template labelling.
     pub internal: Vec<u32>,
     /// Block edge order.
-    pub external: [u32; 4],
+    pub external: Vec<u32>,
     pub blocking: Blocking,
     pub positions: Vec<DVec2>,
     pub min_block_angle: f64,
@@ -140,11 +141,12 @@ impl Built {
 }
 
 /// Boundary curves of the host block for block-order external numbers.
-pub fn curves(spec: &BlockSpec, ext: [u32; 4]) -> Result<[Curve; 4], BuildError> {
-    let mut out: Vec<Curve> = Vec::with_capacity(4);
+pub fn curves(spec: &BlockSpec, ext: &[u32]) -> Result<Vec<Curve>, BuildError> {
+    let k = spec.corners.len();
+    let mut out: Vec<Curve> = Vec::with_capacity(k);
     for (k, &n) in ext.iter().enumerate() {
         let a = spec.corners[k];
-        let b = spec.corners[(k + 1) % 4];
+        let b = spec.corners[(k + 1) % spec.corners.len()];
         let nodes = spec.edges[k]
             .nodes(a, b, n)
             .map_err(|error| BuildError::EdgeMesh { edge: k, error })?;
@@ -168,7 +170,7 @@ pub fn place(
     def: &TemplateDef,
     n: &[u32],
     orient: Orientation,
-    curves: &[Curve; 4],
+    curves: &[Curve],
 ) -> Result<Placed, BuildError> {
     let blocking =
         template::instantiate(def, n, orient, curves).map_err(BuildError::Instantiate)?;
@@ -223,8 +225,17 @@ pub fn check_valid(blocking: &Blocking, positions: &[DVec2]) -> Result<(), Build
 pub fn build(spec: &BlockSpec, check_only: bool) -> Result<Built, BuildError> {
     let (def, internal_choice, orient) = match &spec.refinement {
         Some(r) => (r.template, r.internal.clone(), r.orientation),
+        // a polygon block is split by midpoint subdivision
+        None if spec.corners.len() != 4 => (
+            template::midpoint(spec.corners.len()),
+            Internal::Choose {
+                objective: Objective::MaxMinAngle,
+                min: 1,
+            },
+            Orientation::new(0, false, spec.corners.len()),
+        ),
         None => {
-            let ext = spec.divisions.ok_or(BuildError::NoDivisions)?;
+            let ext = spec.divisions.clone().ok_or(BuildError::NoDivisions)?;
             if ext[0] != ext[2] || ext[1] != ext[3] {
                 return Err(BuildError::PlainMismatch { external: ext });
             }
@@ -238,8 +249,8 @@ pub fn build(spec: &BlockSpec, check_only: bool) -> Result<Built, BuildError> {
     let mut considered = None;
     let (n, ext, placed) = match internal_choice {
         Internal::Given(n) => {
-            let ext = orient.to_block(def.external_numbers(&n));
-            if let Some(given) = spec.divisions {
+            let ext = orient.to_block(&def.external_numbers(&n));
+            if let Some(given) = spec.divisions.clone() {
                 if given != ext {
                     return Err(BuildError::Mismatch {
                         given,
@@ -247,14 +258,14 @@ pub fn build(spec: &BlockSpec, check_only: bool) -> Result<Built, BuildError> {
                     });
                 }
             }
-            let curves = curves(spec, ext)?;
+            let curves = curves(spec, &ext)?;
             let placed = place(def, &n, orient, &curves)?;
             (n, ext, placed)
         }
         Internal::Choose { objective, min } => {
-            let ext = spec.divisions.ok_or(BuildError::NoDivisions)?;
-            let curves = curves(spec, ext)?;
-            let (best, count) = choose(def, orient, ext, &curves, objective, min)?;
+            let ext = spec.divisions.clone().ok_or(BuildError::NoDivisions)?;
+            let curves = curves(spec, &ext)?;
+            let (best, count) = choose(def, orient, &ext, &curves, objective, min)?;
             considered = Some(count);
             let placed = place(def, &best, orient, &curves)?;
             (best, ext, placed)
@@ -299,15 +310,15 @@ pub fn score(def: &TemplateDef, n: &[u32], placed: &Placed, objective: Objective
 pub fn choose(
     def: &TemplateDef,
     orient: Orientation,
-    ext: [u32; 4],
-    curves: &[Curve; 4],
+    ext: &[u32],
+    curves: &[Curve],
     objective: Objective,
     min: u32,
 ) -> Result<(Vec<u32>, usize), BuildError> {
     let mut best: Option<(f64, Vec<u32>)> = None;
     let mut count = 0usize;
     let mut last_err = None;
-    divisions::enumerate(def, orient.from_block(ext), Bounds { min }, &mut |n| {
+    divisions::enumerate(def, &orient.from_block(ext), Bounds { min }, &mut |n| {
         count += 1;
         match place(def, n, orient, curves) {
             Ok(placed) => {
@@ -322,8 +333,12 @@ pub fn choose(
     });
     match best {
         Some((_, n)) => Ok((n, count)),
-        None if count == 0 => Err(BuildError::Infeasible { external: ext }),
-        None => Err(last_err.unwrap_or(BuildError::Infeasible { external: ext })),
+        None if count == 0 => Err(BuildError::Infeasible {
+            external: ext.to_vec(),
+        }),
+        None => Err(last_err.unwrap_or(BuildError::Infeasible {
+            external: ext.to_vec(),
+        })),
     }
 }
 
@@ -346,7 +361,7 @@ pub struct Family {
     pub block: String,
     pub template: String,
     pub orientation: String,
-    pub external: [u32; 4],
+    pub external: Vec<u32>,
     pub n_regular: u64,
     pub params: Vec<String>,
     pub variants: Vec<Variant>,
@@ -362,11 +377,11 @@ pub fn family(
     orient: Orientation,
     min: u32,
 ) -> Result<Family, BuildError> {
-    let ext = spec.divisions.ok_or(BuildError::NoDivisions)?;
-    let curves = curves(spec, ext)?;
-    let n_regular = ext[0].max(ext[2]) as u64 * ext[1].max(ext[3]) as u64;
+    let ext = spec.divisions.clone().ok_or(BuildError::NoDivisions)?;
+    let curves = curves(spec, &ext)?;
+    let n_regular = n_regular(&ext);
     let mut variants = Vec::new();
-    divisions::enumerate(def, orient.from_block(ext), Bounds { min }, &mut |n| {
+    divisions::enumerate(def, &orient.from_block(&ext), Bounds { min }, &mut |n| {
         let elements = def.elements(n);
         let (a, lo, hi) = match place(def, n, orient, &curves) {
             Ok(p) => {
@@ -419,4 +434,17 @@ pub fn family(
         best,
         worst,
     })
+}
+
+/// Elements of a regular mesh with the same maximum density (paper §7):
+/// max(N0, N2) · max(N1, N3) for quads; for other polygons the product of
+/// the two largest edge numbers.
+pub fn n_regular(ext: &[u32]) -> u64 {
+    if ext.len() == 4 {
+        ext[0].max(ext[2]) as u64 * ext[1].max(ext[3]) as u64
+    } else {
+        let mut v: Vec<u64> = ext.iter().map(|&x| x as u64).collect();
+        v.sort_unstable_by(|a, b| b.cmp(a));
+        v.first().copied().unwrap_or(0) * v.get(1).copied().unwrap_or(0)
+    }
 }

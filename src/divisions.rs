@@ -22,7 +22,7 @@ pub struct Bounds {
 /// returns false to stop early.
 pub fn enumerate(
     def: &TemplateDef,
-    ext: [u32; 4],
+    ext: &[u32],
     bounds: Bounds,
     visit: &mut dyn FnMut(&[u32]) -> bool,
 ) {
@@ -40,7 +40,7 @@ pub fn enumerate(
 
 fn dfs(
     edges: &[Vec<usize>],
-    ext: [u32; 4],
+    ext: &[u32],
     min: u32,
     n: &mut Vec<u32>,
     set: &mut Vec<bool>,
@@ -55,8 +55,9 @@ fn dfs(
     let ok = loop {
         let mut changed = false;
         let mut bad = false;
-        let mut rem: [i64; 4] = [0; 4];
-        let mut unassigned: [Vec<usize>; 4] = Default::default();
+        let ne = edges.len();
+        let mut rem: Vec<i64> = vec![0; ne];
+        let mut unassigned: Vec<Vec<usize>> = vec![Vec::new(); ne];
         for (k, e) in edges.iter().enumerate() {
             let assigned: i64 = e.iter().filter(|&&i| set[i]).map(|&i| n[i] as i64).sum();
             rem[k] = ext[k] as i64 - assigned;
@@ -69,8 +70,8 @@ fn dfs(
         if bad {
             break false;
         }
-        for a in 0..4 {
-            for b in a + 1..4 {
+        for a in 0..ne {
+            for b in a + 1..ne {
                 if !unassigned[a].is_empty() && unassigned[a] == unassigned[b] && rem[a] != rem[b] {
                     bad = true;
                 }
@@ -82,7 +83,7 @@ fn dfs(
         if bad {
             break false;
         }
-        for k in 0..4 {
+        for k in 0..ne {
             if unassigned[k].len() == 1 {
                 let i = unassigned[k][0];
                 if !set[i] {
@@ -134,7 +135,7 @@ fn dfs(
 }
 
 /// Whether some internal vector fits.
-pub fn feasible(def: &TemplateDef, ext: [u32; 4], bounds: Bounds) -> bool {
+pub fn feasible(def: &TemplateDef, ext: &[u32], bounds: Bounds) -> bool {
     let mut found = false;
     enumerate(def, ext, bounds, &mut |_| {
         found = true;
@@ -144,7 +145,7 @@ pub fn feasible(def: &TemplateDef, ext: [u32; 4], bounds: Bounds) -> bool {
 }
 
 /// All feasible vectors (template labelling).
-pub fn all_variants(def: &TemplateDef, ext: [u32; 4], bounds: Bounds) -> Vec<Vec<u32>> {
+pub fn all_variants(def: &TemplateDef, ext: &[u32], bounds: Bounds) -> Vec<Vec<u32>> {
     let mut out = Vec::new();
     enumerate(def, ext, bounds, &mut |n| {
         out.push(n.to_vec());
@@ -159,10 +160,13 @@ pub fn all_variants(def: &TemplateDef, ext: [u32; 4], bounds: Bounds) -> Vec<Vec
 pub fn nearest_feasible(
     def: &TemplateDef,
     orient: Orientation,
-    block_ext: [u32; 4],
+    block_ext: &[u32],
     bounds: Bounds,
     max_change: u32,
-) -> Option<(u32, Vec<[u32; 4]>)> {
+) -> Option<(u32, Vec<Vec<u32>>)> {
+    if block_ext.len() != 4 {
+        return None;
+    }
     for dist in 1..=max_change as i64 {
         let mut found = Vec::new();
         let r = dist;
@@ -186,8 +190,8 @@ pub fn nearest_feasible(
                         if cand.iter().any(|&c| c < 1) {
                             continue;
                         }
-                        let cand = cand.map(|c| c as u32);
-                        if feasible(def, orient.from_block(cand), bounds) {
+                        let cand: Vec<u32> = cand.iter().map(|&c| c as u32).collect();
+                        if feasible(def, &orient.from_block(&cand), bounds) {
                             found.push(cand);
                         }
                     }
@@ -211,7 +215,7 @@ mod tests {
     #[test]
     fn pair_family_for_paper_numbers() {
         // N = [12, 6, 7, 11]: n0 in 1..=6, n1 in 1..=5, n2 in 1..=4
-        let v = all_variants(&PAIR, [12, 6, 7, 11], Bounds { min: 1 });
+        let v = all_variants(&PAIR, &[12, 6, 7, 11], Bounds { min: 1 });
         assert_eq!(v.len(), 6 * 5 * 4);
         assert!(v.contains(&vec![4, 3, 1, 4, 3, 3]));
         for n in &v {
@@ -221,23 +225,23 @@ mod tests {
 
     #[test]
     fn pair_infeasible_when_differences_disagree() {
-        assert!(!feasible(&PAIR, [12, 6, 7, 12], Bounds { min: 1 }));
+        assert!(!feasible(&PAIR, &[12, 6, 7, 12], Bounds { min: 1 }));
         let (d, near) = nearest_feasible(
             &PAIR,
             Orientation::default(),
-            [12, 6, 7, 12],
+            &[12, 6, 7, 12],
             Bounds { min: 1 },
             4,
         )
         .unwrap();
         assert_eq!(d, 1);
-        assert!(near.contains(&[12, 6, 7, 11]));
-        assert!(near.contains(&[13, 6, 7, 12]));
+        assert!(near.contains(&vec![12, 6, 7, 11]));
+        assert!(near.contains(&vec![13, 6, 7, 12]));
     }
 
     #[test]
     fn pair_apart_parity() {
-        assert!(!feasible(&PAIR_APART, [12, 8, 7, 10], Bounds { min: 1 }));
-        assert!(feasible(&PAIR_APART, [12, 8, 7, 11], Bounds { min: 1 }));
+        assert!(!feasible(&PAIR_APART, &[12, 8, 7, 10], Bounds { min: 1 }));
+        assert!(feasible(&PAIR_APART, &[12, 8, 7, 11], Bounds { min: 1 }));
     }
 }

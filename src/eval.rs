@@ -22,8 +22,8 @@ pub enum Value {
     Point(DVec2),
     List(Vec<Value>),
     EdgeMesh(EdgeMesh),
-    /// Corners of a block shape, from `quad(...)`.
-    Quad([DVec2; 4]),
+    /// Corners of a block shape, from `quad(...)` or `polygon(...)`.
+    Shape(Vec<DVec2>),
     /// A defined block, by name.
     Block(String),
     /// Edge k of a block (`B[k]`).
@@ -40,7 +40,7 @@ impl Value {
             Value::Point(_) => "a point",
             Value::List(_) => "a list",
             Value::EdgeMesh(_) => "an edge mesh",
-            Value::Quad(_) => "a block shape",
+            Value::Shape(_) => "a block shape",
             Value::Block(_) => "a block",
             Value::Edge(..) => "a block edge",
             Value::Variants(_) => "a variant family",
@@ -155,8 +155,8 @@ pub const KEYWORDS: &[&str] = &[
 ];
 
 pub const BUILTINS: &[&str] = &[
-    "quad", "uniform", "graded", "nodes", "arc", "line", "sqrt", "sin", "cos", "tan", "atan2",
-    "abs", "min", "max", "round", "floor", "ceil", "len",
+    "quad", "polygon", "uniform", "graded", "nodes", "arc", "line", "sqrt", "sin", "cos", "tan",
+    "atan2", "abs", "min", "max", "round", "floor", "ceil", "len",
 ];
 
 impl Session {
@@ -534,12 +534,17 @@ impl Session {
                         .into()
                     }),
                     Value::Block(name) => {
-                        if i < 4 {
+                        let sides = self
+                            .blocks
+                            .get(&name)
+                            .map(|b| b.spec.corners.len())
+                            .unwrap_or(4);
+                        if i < sides {
                             Ok(Value::Edge(name, i))
                         } else {
                             Err(Diagnostic::error(
                                 "blk::index",
-                                format!("a quad block has edges 0..3, not {i}"),
+                                format!("block {name} has edges 0..{}, not {i}", sides - 1),
                             )
                             .label(idx.span, "no such edge")
                             .help("edge k runs from corner k to corner k+1")
@@ -702,10 +707,28 @@ impl Session {
             Ok(())
         };
         match name {
-            "quad" => {
-                arity(4, "quad((x0, y0), (x1, y1), (x2, y2), (x3, y3))")?;
+            "quad" | "polygon" => {
+                if name == "quad" {
+                    arity(4, "quad((x0, y0), (x1, y1), (x2, y2), (x3, y3))")?;
+                } else if pos.len() < 3 {
+                    return Err(Diagnostic::error(
+                        "blk::arity",
+                        format!("a polygon needs at least 3 corners, found {}", pos.len()),
+                    )
+                    .label(call.span, "too few corners")
+                    .help("write polygon((x0, y0), (x1, y1), (x2, y2), ...) counter-clockwise")
+                    .into());
+                } else if pos.len() > 32 {
+                    return Err(Diagnostic::error(
+                        "blk::arity",
+                        format!("a polygon has at most 32 corners, found {}", pos.len()),
+                    )
+                    .label(call.span, "too many corners")
+                    .help("split the region into several blocks")
+                    .into());
+                }
                 unknown_named(&[])?;
-                let mut c = [DVec2::ZERO; 4];
+                let mut c = vec![DVec2::ZERO; pos.len()];
                 let mut diags = vec![];
                 for (k, (v, sp)) in pos.iter().enumerate() {
                     match self.point(v, *sp) {
@@ -717,7 +740,7 @@ impl Session {
                 if !diags.is_empty() {
                     return Err(Fail::Diags(diags));
                 }
-                Ok(Value::Quad(c))
+                Ok(Value::Shape(c.to_vec()))
             }
             "uniform" | "graded" | "nodes" | "arc" | "line" => {
                 let mut em = EdgeMesh::default();
@@ -923,9 +946,13 @@ impl Session {
         stmt_span: Span,
     ) -> R<()> {
         let shape = self.expr(value);
-        let div = divisions.map(|d| self.division_list(d, "external division number", Some(4)));
+        let sides = match &shape {
+            Ok(Value::Shape(c)) => c.len(),
+            _ => 4,
+        };
+        let div = divisions.map(|d| self.division_list(d, "external division number", Some(sides)));
         let corners = match shape {
-            Ok(Value::Quad(c)) => c,
+            Ok(Value::Shape(c)) => c,
             Ok(other) => {
                 return Err(Diagnostic::error(
                     "blk::type",
@@ -961,16 +988,16 @@ impl Session {
                     .help("give every block edge at least 1 division")
                     .into());
                 }
-                (Some([n[0], n[1], n[2], n[3]]), divisions.map(|d| d.span))
+                (Some(n), divisions.map(|d| d.span))
             }
             Some(Err(e)) => return Err(e),
             None => (None, None),
         };
         let spec = BlockSpec {
             name: name.to_string(),
+            edges: vec![EdgeMesh::default(); corners.len()],
+            edge_names: (0..corners.len()).map(|k| format!("edge{k}")).collect(),
             corners,
-            edges: Default::default(),
-            edge_names: [0, 1, 2, 3].map(|k| format!("edge{k}")),
             divisions,
             refinement: None,
         };
@@ -1007,11 +1034,17 @@ impl Session {
     fn template_args(
         &mut self,
         call: &Call,
-        divisions: Option<[u32; 4]>,
+        divisions: Option<Vec<u32>>,
+        sides: usize,
     ) -> R<(Refinement, Option<Vec<Orientation>>)> {
         let name = call.func.name.as_str();
-        let Some(def) = template::find(name) else {
-            let names: Vec<&str> = template::TEMPLATES.iter().map(|t| t.name).collect();
+        let found = if name == "midpoint" {
+            Some(template::midpoint(sides))
+        } else {
+            template::find(name)
+        };
+        let Some(def) = found else {
+            let names: Vec<&str> = template::template_names();
             let mut d = Diagnostic::error(
                 "blk::unknown-template",
                 format!("unknown template `{name}`"),
@@ -1026,6 +1059,19 @@ impl Session {
             };
             return Err(d.into());
         };
+        if def.sides != sides {
+            return Err(Diagnostic::error(
+                "blk::template-sides",
+                format!("template `{}` needs a {}-sided block, but this block has {sides} sides", def.name, def.sides),
+            )
+            .label(call.func.span, "wrong template for this block")
+            .help(if sides == 4 {
+                "quad blocks take pair, pair_apart, refine3, refine2, quadtree or midpoint".to_string()
+            } else {
+                format!("a {sides}-sided polygon block takes `midpoint(n = [...])` ({sides} radial numbers)")
+            })
+            .into());
+        }
         let mut n_arg: Option<(Vec<u32>, Span, Vec<Span>)> = None;
         let mut choose: Option<(Objective, Span)> = None;
         let mut corner: Option<(Option<u8>, Span)> = None;
@@ -1226,12 +1272,7 @@ impl Session {
         };
         let orients: Vec<Orientation> = mirrors
             .iter()
-            .flat_map(|&m| {
-                corners.iter().map(move |&c| Orientation {
-                    corner: c,
-                    mirror: m,
-                })
-            })
+            .flat_map(|&m| corners.iter().map(move |&c| Orientation::new(c, m, sides)))
             .collect();
         let auto = if orients.len() > 1 {
             Some(orients.clone())
@@ -1250,12 +1291,13 @@ impl Session {
 
     fn refine(&mut self, block: &syntax::Ident, call: &Call, stmt_span: Span) -> R<()> {
         let st = self.block_state(block)?.clone();
-        let (mut refinement, auto) = self.template_args(call, st.spec.divisions)?;
+        let (mut refinement, auto) =
+            self.template_args(call, st.spec.divisions.clone(), st.spec.corners.len())?;
         let def = refinement.template;
         // resolve automatic orientation: the first feasible one (or the best
         // one when choosing) in the order corner 0..3, unmirrored first
         if let Some(orients) = auto {
-            let ext = st.spec.divisions;
+            let ext = st.spec.divisions.clone();
             let mut best: Option<(f64, Orientation, Internal)> = None;
             for o in orients {
                 let mut spec = st.spec.clone();
@@ -1264,8 +1306,8 @@ impl Session {
                     ..refinement.clone()
                 });
                 if let Internal::Given(n) = &refinement.internal {
-                    if let Some(e) = ext {
-                        if o.to_block(def.external_numbers(n)) != e {
+                    if let Some(e) = &ext {
+                        if &o.to_block(&def.external_numbers(n)) != e {
                             continue;
                         }
                     }
@@ -1285,8 +1327,9 @@ impl Session {
             }
         }
         // validate now, so errors point at this statement
-        if let (Internal::Given(n), Some(given)) = (&refinement.internal, st.spec.divisions) {
-            let ext = refinement.orientation.to_block(def.external_numbers(n));
+        if let (Internal::Given(n), Some(given)) = (&refinement.internal, st.spec.divisions.clone())
+        {
+            let ext = refinement.orientation.to_block(&def.external_numbers(n));
             if ext != given {
                 return Err(self.mismatch_diag(
                     &st,
@@ -1300,10 +1343,10 @@ impl Session {
             }
         }
         if let Internal::Choose { min, .. } = refinement.internal {
-            if let Some(given) = st.spec.divisions {
+            if let Some(given) = st.spec.divisions.clone() {
                 if !divisions::feasible(
                     def,
-                    refinement.orientation.from_block(given),
+                    &refinement.orientation.from_block(&given),
                     Bounds { min },
                 ) {
                     return Err(self.infeasible_diag(
@@ -1339,7 +1382,8 @@ impl Session {
             .help("give the block `divisions [N0, N1, N2, N3]`")
             .into());
         }
-        let (refinement, auto) = self.template_args(call, st.spec.divisions)?;
+        let (refinement, auto) =
+            self.template_args(call, st.spec.divisions.clone(), st.spec.corners.len())?;
         if auto.is_some() {
             return Err(Diagnostic::error(
                 "blk::argument",
@@ -1388,8 +1432,8 @@ impl Session {
         def: &TemplateDef,
         orient: Orientation,
         n: &[u32],
-        ext: [u32; 4],
-        given: [u32; 4],
+        ext: Vec<u32>,
+        given: Vec<u32>,
         call: &Call,
     ) -> Fail {
         let diffs: Vec<String> = (0..4)
@@ -1442,10 +1486,10 @@ impl Session {
         call: &Call,
         stmt_span: Span,
     ) -> Fail {
-        let given = st.spec.divisions.unwrap_or([0; 4]);
+        let given = st.spec.divisions.clone().unwrap_or_default();
         let o = orient.unwrap_or_default();
-        let t = o.from_block(given).map(|x| x as i64);
-        let relations = relation_failures(def, t);
+        let t: Vec<i64> = o.from_block(&given).iter().map(|&x| x as i64).collect();
+        let relations = relation_failures(def, &t);
         let mut msg = format!(
             "no internal division numbers of `{}` ({}) fit block {}'s divisions {}",
             def.name,
@@ -1470,8 +1514,11 @@ impl Session {
         // other orientations and templates that fit as they are
         let fits: Vec<String> = template::TEMPLATES
             .iter()
-            .flat_map(|t| Orientation::all().map(move |o| (*t, o)))
-            .filter(|(t, o)| divisions::feasible(t, o.from_block(given), Bounds { min: 1 }))
+            .flat_map(|t| Orientation::all(given.len()).map(move |o| (*t, o)))
+            .filter(|(t, o)| {
+                t.sides == given.len()
+                    && divisions::feasible(t, &o.from_block(&given), Bounds { min: 1 })
+            })
             .map(|(t, o)| format!("{}({o})", t.name))
             .take(4)
             .collect();
@@ -1481,7 +1528,8 @@ impl Session {
                 fits.join(", ")
             ));
         }
-        if let Some((dist, near)) = divisions::nearest_feasible(def, o, given, Bounds { min: 1 }, 6)
+        if let Some((dist, near)) =
+            divisions::nearest_feasible(def, o, &given, Bounds { min: 1 }, 6)
         {
             let list: Vec<String> = near.iter().take(4).map(|n| fmt_list(n)).collect();
             help.push(format!(
@@ -1642,10 +1690,7 @@ impl Session {
             "singular" => Ok(Value::List(
                 b.singular().iter().map(|s| Value::Point(s.2)).collect(),
             )),
-            "n_regular" => {
-                let e = b.external;
-                num((e[0].max(e[2]) * e[1].max(e[3])) as f64)
-            }
+            "n_regular" => num(build::n_regular(&b.external) as f64),
             _ => {
                 if let Some(i) = b.internal_index(field) {
                     return num(b.internal[i] as f64);
@@ -1697,13 +1742,7 @@ impl Session {
                 format!("[{}]", parts.join(", "))
             }
             Value::EdgeMesh(m) => describe_edge_mesh(m),
-            Value::Quad(c) => format!(
-                "quad({}, {}, {}, {})",
-                fmt_point(c[0]),
-                fmt_point(c[1]),
-                fmt_point(c[2]),
-                fmt_point(c[3])
-            ),
+            Value::Shape(c) => shape_text(c),
             Value::Block(name) => format!("block {name}"),
             Value::Edge(b, k) => format!("edge {b}[{k}]"),
             Value::Variants(f) => family_table(f, usize::MAX),
@@ -1717,18 +1756,15 @@ impl Session {
             return text;
         }
         let st = &self.blocks[name];
-        let c = st.spec.corners;
         let div = st
             .spec
             .divisions
-            .map(|d| format!(" divisions {}", fmt_list(&d)))
+            .as_ref()
+            .map(|d| format!(" divisions {}", fmt_list(d)))
             .unwrap_or_default();
         format!(
-            "block {name} = quad({}, {}, {}, {}){div} (not meshed yet: refine it with a template)",
-            fmt_point(c[0]),
-            fmt_point(c[1]),
-            fmt_point(c[2]),
-            fmt_point(c[3])
+            "block {name} = {}{div} (not meshed yet: refine it with a template)",
+            shape_text(&st.spec.corners)
         )
     }
 
@@ -1751,7 +1787,7 @@ impl Session {
                     internal: Internal::Choose { objective, .. },
                     ..
                 }) => objective.name(),
-                _ => "",
+                _ => Objective::MaxMinAngle.name(),
             };
             s.push_str(&format!("  (chosen by {obj} from {c} variants)"));
         }
@@ -2035,14 +2071,17 @@ fn binary(op: BinOp, l: Value, r: Value, ls: Span, rs: Span, whole: Span) -> R<V
 }
 
 /// Corners must be distinct, counter-clockwise and form a convex quad.
-fn check_corners(c: &[DVec2; 4], value: &Expr) -> R<()> {
+fn check_corners(c: &[DVec2], value: &Expr) -> R<()> {
+    let k = c.len();
     let arg_spans: Vec<Span> = match &value.kind {
-        ExprKind::Call(call) => call.args.iter().map(|a| a.value.span).collect(),
-        _ => vec![value.span; 4],
+        ExprKind::Call(call) if call.args.len() == k => {
+            call.args.iter().map(|a| a.value.span).collect()
+        }
+        _ => vec![value.span; k],
     };
     let scale = c.iter().map(|p| p.length()).fold(1.0, f64::max);
-    for i in 0..4 {
-        for j in i + 1..4 {
+    for i in 0..k {
+        for j in i + 1..k {
             if (c[i] - c[j]).length() <= 1e-12 * scale {
                 return Err(Diagnostic::error(
                     "blk::degenerate-block",
@@ -2050,14 +2089,14 @@ fn check_corners(c: &[DVec2; 4], value: &Expr) -> R<()> {
                 )
                 .label(arg_spans[i], format!("corner {i}"))
                 .label(arg_spans[j], format!("corner {j} is the same point"))
-                .help("a block needs four distinct corners")
+                .help("a block needs distinct corners")
                 .into());
             }
         }
     }
-    let area = 0.5 * (0..4).map(|k| c[k].perp_dot(c[(k + 1) % 4])).sum::<f64>();
-    let turns: Vec<f64> = (0..4)
-        .map(|k| (c[(k + 1) % 4] - c[k]).perp_dot(c[(k + 2) % 4] - c[(k + 1) % 4]))
+    let area = 0.5 * (0..k).map(|i| c[i].perp_dot(c[(i + 1) % k])).sum::<f64>();
+    let turns: Vec<f64> = (0..k)
+        .map(|i| (c[(i + 1) % k] - c[i]).perp_dot(c[(i + 2) % k] - c[(i + 1) % k]))
         .collect();
     if area.abs() <= 1e-12 * scale * scale || turns.iter().all(|t| t.abs() <= 1e-12 * scale * scale)
     {
@@ -2066,7 +2105,7 @@ fn check_corners(c: &[DVec2; 4], value: &Expr) -> R<()> {
             "the block's corners are collinear (zero area)",
         )
         .label(value.span, "zero area")
-        .help("give four corners that span an area")
+        .help("give corners that span an area")
         .into());
     }
     if area < 0.0 {
@@ -2077,23 +2116,52 @@ fn check_corners(c: &[DVec2; 4], value: &Expr) -> R<()> {
                 .into(),
         );
     }
-    if let Some(k) = turns.iter().position(|&t| t <= 0.0) {
-        let corner = (k + 1) % 4;
+    if let Some(i) = turns.iter().position(|&t| t <= 0.0) {
+        let corner = (i + 1) % k;
         return Err(Diagnostic::error(
             "blk::degenerate-block",
             format!("the block is not convex at corner {corner}"),
         )
         .label(arg_spans[corner], "re-entrant or straight corner")
-        .help("a quad block needs four convex corners; split the region into several blocks")
+        .help("a block needs convex corners; split the region into several blocks")
         .into());
     }
     Ok(())
 }
 
 /// The paper's relations for a template, with the values where they fail.
-pub fn relation_failures(def: &TemplateDef, t: [i64; 4]) -> Vec<String> {
-    let [a, b, c, d] = t;
+pub fn relation_failures(def: &TemplateDef, t: &[i64]) -> Vec<String> {
     let mut out = vec![];
+    if def.name == "midpoint" {
+        // N_r = n_(r-1) + n_(r+1): the edge sums count every radial twice
+        let k = t.len();
+        if k % 2 == 1 {
+            let sum: i64 = t.iter().sum();
+            if sum % 2 != 0 {
+                out.push(format!(
+                    "the sum of all external numbers must be even, but it is {sum}"
+                ));
+            }
+        } else {
+            let even: i64 = t.iter().step_by(2).sum();
+            let odd: i64 = t.iter().skip(1).step_by(2).sum();
+            if even % 2 != 0 {
+                out.push(format!(
+                    "N0 + N2 + … (every other edge) must be even, but it is {even}"
+                ));
+            }
+            if odd % 2 != 0 {
+                out.push(format!(
+                    "N1 + N3 + … (every other edge) must be even, but it is {odd}"
+                ));
+            }
+        }
+        return out;
+    }
+    if t.len() != 4 {
+        return out;
+    }
+    let (a, b, c, d) = (t[0], t[1], t[2], t[3]);
     match def.name {
         "pair" | "refine3" | "refine2" | "quadtree" => {
             if a - c != d - b {
@@ -2174,8 +2242,8 @@ fn build_diag(st: &BlockState, e: BuildError) -> Diagnostic {
             .label(st.divisions_span.unwrap_or(st.def_span), "opposite edges differ");
             let fits: Vec<String> = template::TEMPLATES
                 .iter()
-                .flat_map(|t| Orientation::all().map(move |o| (*t, o)))
-                .filter(|(t, o)| divisions::feasible(t, o.from_block(external), Bounds { min: 1 }))
+                .flat_map(|t| Orientation::all(t.sides).map(move |o| (*t, o)))
+                .filter(|(t, o)| t.sides == external.len() && divisions::feasible(t, &o.from_block(&external), Bounds { min: 1 }))
                 .map(|(t, o)| format!("`refine {name} with {}(choose = max_min_angle, {o})`", t.name))
                 .take(2)
                 .collect();
@@ -2196,12 +2264,23 @@ fn build_diag(st: &BlockState, e: BuildError) -> Diagnostic {
         )
         .label(at, "")
         .help("change n or the block's divisions"),
-        BuildError::Infeasible { external } => Diagnostic::error(
-            "blk::infeasible",
-            format!("no internal numbers fit divisions {}", fmt_list(&external)),
-        )
-        .label(at, "infeasible")
-        .help("change the block's divisions"),
+        BuildError::Infeasible { external } => {
+            let def = st
+                .spec
+                .refinement
+                .as_ref()
+                .map(|r| r.template)
+                .unwrap_or_else(|| template::midpoint(external.len()));
+            let t: Vec<i64> = external.iter().map(|&x| x as i64).collect();
+            let why = relation_failures(def, &t);
+            let mut msg = format!("no internal numbers of `{}` fit divisions {}", def.name, fmt_list(&external));
+            if !why.is_empty() {
+                msg.push_str(&format!(": {}", why.join("; ")));
+            }
+            Diagnostic::error("blk::infeasible", msg)
+                .label(st.divisions_span.unwrap_or(at), "infeasible divisions")
+                .help("change the block's divisions so that the relation holds (e.g. add 1 to one edge)")
+        }
         BuildError::EdgeMesh { edge, error } => Diagnostic::error("blk::edge-mesh", format!("edge {edge} of block {name}: {error}"))
             .label(at, "while meshing this block")
             .help("fix the edge mesh given with `edge B[k] = ...`"),
@@ -2321,4 +2400,10 @@ fn flatten_numbers(v: &Value) -> Option<Vec<f64>> {
         }
         _ => None,
     }
+}
+
+fn shape_text(c: &[DVec2]) -> String {
+    let pts: Vec<String> = c.iter().map(|&p| fmt_point(p)).collect();
+    let f = if c.len() == 4 { "quad" } else { "polygon" };
+    format!("{f}({})", pts.join(", "))
 }

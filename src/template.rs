@@ -33,8 +33,10 @@ pub struct TemplateDef {
     pub params: &'static [&'static str],
     /// Internal numbers fixed by this template (e.g. zeros of refine3).
     pub fixed: &'static [(usize, u32)],
-    /// N_k = Σ n[i], template edge order.
-    pub external: [&'static [usize]; 4],
+    /// Number of block sides the template is laid out on.
+    pub sides: usize,
+    /// N_k = Σ n[i], template edge order (one entry per side).
+    pub external: &'static [&'static [usize]],
     pub vertices: &'static [(&'static str, Place)],
     pub sub_blocks: &'static [SubBlockDef],
 }
@@ -55,7 +57,8 @@ pub static REGULAR: TemplateDef = TemplateDef {
     summary: "one structured sub-block (no singularities)",
     params: &["n0", "n1"],
     fixed: &[],
-    external: [&[0], &[1], &[0], &[1]],
+    sides: 4,
+    external: &[&[0], &[1], &[0], &[1]],
     vertices: &[
         ("C0", Place::Corner(0)),
         ("C1", Place::Corner(1)),
@@ -94,7 +97,7 @@ const PAIR_SUB_BLOCKS: &[SubBlockDef] = &[
     sb!("P4", ["xp", "p4", "Q", "m"], [0, 3]),
 ];
 
-const PAIR_EXTERNAL: [&[usize]; 4] = [&[0, 2, 3, 4], &[1, 5], &[0, 4], &[1, 2, 3, 5]];
+const PAIR_EXTERNAL: &[&[usize]] = &[&[0, 2, 3, 4], &[1, 5], &[0, 4], &[1, 2, 3, 5]];
 const SIX: &[&str] = &["n0", "n1", "n2", "n3", "n4", "n5"];
 
 /// Paper Fig. 2: a 3-valent/5-valent pair, directly connected (DESIGN.md §2.3).
@@ -103,6 +106,7 @@ pub static PAIR: TemplateDef = TemplateDef {
     summary: "singularity pair, directly connected (paper Fig. 2)",
     params: SIX,
     fixed: &[],
+    sides: 4,
     external: PAIR_EXTERNAL,
     vertices: PAIR_VERTICES,
     sub_blocks: PAIR_SUB_BLOCKS,
@@ -114,7 +118,8 @@ pub static PAIR_APART: TemplateDef = TemplateDef {
     summary: "singularity pair, not directly connected (paper Fig. 14)",
     params: SIX,
     fixed: &[],
-    external: [&[0, 1, 2, 3], &[5, 1, 4], &[3, 0], &[4, 2, 5]],
+    sides: 4,
+    external: &[&[0, 1, 2, 3], &[5, 1, 4], &[3, 0], &[4, 2, 5]],
     vertices: &[
         ("C0", Place::Corner(0)),
         ("C1", Place::Corner(1)),
@@ -152,6 +157,7 @@ pub static REFINE3: TemplateDef = TemplateDef {
     summary: "3-refinement: pair with n4 = n5 = 0 (paper Fig. 18)",
     params: SIX,
     fixed: &[(4, 0), (5, 0)],
+    sides: 4,
     external: PAIR_EXTERNAL,
     vertices: PAIR_VERTICES,
     sub_blocks: PAIR_SUB_BLOCKS,
@@ -163,6 +169,7 @@ pub static REFINE2: TemplateDef = TemplateDef {
     summary: "2-refinement: pair with n2 = n4 = n5 = 0 (paper Fig. 18)",
     params: SIX,
     fixed: &[(2, 0), (4, 0), (5, 0)],
+    sides: 4,
     external: PAIR_EXTERNAL,
     vertices: PAIR_VERTICES,
     sub_blocks: PAIR_SUB_BLOCKS,
@@ -174,12 +181,83 @@ pub static QUADTREE: TemplateDef = TemplateDef {
     summary: "quadtree split: pair with n2 = n3 = 0 (paper Fig. 19)",
     params: SIX,
     fixed: &[(2, 0), (3, 0)],
+    sides: 4,
     external: PAIR_EXTERNAL,
     vertices: PAIR_VERTICES,
     sub_blocks: PAIR_SUB_BLOCKS,
 };
 
 pub static TEMPLATES: &[&TemplateDef] = &[&PAIR, &PAIR_APART, &REFINE3, &REFINE2, &QUADTREE];
+
+/// Names of all templates, including the generated `midpoint`.
+pub fn template_names() -> Vec<&'static str> {
+    let mut v: Vec<&str> = TEMPLATES.iter().map(|t| t.name).collect();
+    v.push("midpoint");
+    v
+}
+
+fn leak<T>(v: Vec<T>) -> &'static [T] {
+    Box::leak(v.into_boxed_slice())
+}
+
+/// Li's midpoint subdivision of a convex k-sided block (paper §2): the
+/// centre x joined to a point b_r on every edge r, one quad per corner.
+/// Radial numbers n_r (x to b_r); edge r (corner r → r+1) has
+/// N_r = n_(r−1) + n_(r+1), with b_r at node index n_(r−1). The quad at
+/// corner r+1 is (x, b_r, C_(r+1), b_(r+1)) with dims (n_r, n_(r+1)) — the
+/// paper's weight 1/(n_r n_(r+1)). Generated once per k and kept.
+pub fn midpoint(k: usize) -> &'static TemplateDef {
+    use std::collections::BTreeMap as Map;
+    use std::sync::{Mutex, OnceLock};
+    static CACHE: OnceLock<Mutex<Map<usize, &'static TemplateDef>>> = OnceLock::new();
+    let cache = CACHE.get_or_init(|| Mutex::new(Map::new()));
+    let mut guard = match cache.lock() {
+        Ok(g) => g,
+        Err(p) => p.into_inner(),
+    };
+    if let Some(d) = guard.get(&k) {
+        return d;
+    }
+    let name = |s: String| -> &'static str { Box::leak(s.into_boxed_str()) };
+    let params: Vec<&'static str> = (0..k).map(|r| name(format!("n{r}"))).collect();
+    let external: Vec<&'static [usize]> = (0..k)
+        .map(|r| leak(vec![(r + k - 1) % k, (r + 1) % k]))
+        .collect();
+    let mut vertices: Vec<(&'static str, Place)> = (0..k)
+        .map(|r| (name(format!("C{r}")), Place::Corner(r as u8)))
+        .collect();
+    for r in 0..k {
+        vertices.push((
+            name(format!("b{r}")),
+            Place::Edge(r as u8, leak(vec![(r + k - 1) % k])),
+        ));
+    }
+    vertices.push(("x", Place::Interior));
+    let sub_blocks: Vec<SubBlockDef> = (0..k)
+        .map(|r| SubBlockDef {
+            name: name(format!("Q{}", (r + 1) % k)),
+            corners: [
+                "x",
+                vertices[k + r].0,
+                vertices[(r + 1) % k].0,
+                vertices[k + (r + 1) % k].0,
+            ],
+            dims: [r, (r + 1) % k],
+        })
+        .collect();
+    let def: &'static TemplateDef = Box::leak(Box::new(TemplateDef {
+        name: "midpoint",
+        summary: "midpoint subdivision of a k-sided block (Li's method, paper §2)",
+        params: leak(params),
+        fixed: &[],
+        sides: k,
+        external: leak(external),
+        vertices: leak(vertices),
+        sub_blocks: leak(sub_blocks),
+    }));
+    guard.insert(k, def);
+    def
+}
 
 pub fn find(name: &str) -> Option<&'static TemplateDef> {
     TEMPLATES.iter().copied().find(|t| t.name == name)
@@ -206,12 +284,11 @@ impl TemplateDef {
     }
 
     /// External numbers in the template's own edge order.
-    pub fn external_numbers(&self, n: &[u32]) -> [u32; 4] {
-        let mut out = [0; 4];
-        for (k, terms) in self.external.iter().enumerate() {
-            out[k] = terms.iter().map(|&i| n[i]).sum();
-        }
-        out
+    pub fn external_numbers(&self, n: &[u32]) -> Vec<u32> {
+        self.external
+            .iter()
+            .map(|terms| terms.iter().map(|&i| n[i]).sum())
+            .collect()
     }
 
     /// Human form of the relation N_k = n_i + n_j …
@@ -230,42 +307,63 @@ impl TemplateDef {
 
 /// How a template is placed on its host block: the template's corner 0
 /// goes to block corner `corner`; `mirror` reverses the winding.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, PartialOrd, Ord, Hash)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub struct Orientation {
     pub corner: u8,
     pub mirror: bool,
+    /// Number of sides of the host block (4 for quads).
+    pub sides: u8,
+}
+
+impl Default for Orientation {
+    fn default() -> Self {
+        Orientation {
+            corner: 0,
+            mirror: false,
+            sides: 4,
+        }
+    }
 }
 
 impl Orientation {
-    pub fn all() -> impl Iterator<Item = Orientation> {
-        (0..8).map(|i| Orientation {
-            corner: (i % 4) as u8,
-            mirror: i >= 4,
-        })
+    pub fn new(corner: u8, mirror: bool, sides: usize) -> Orientation {
+        Orientation {
+            corner,
+            mirror,
+            sides: sides as u8,
+        }
+    }
+
+    /// Every orientation on a block with `sides` sides: unmirrored corners
+    /// 0.. first, then mirrored.
+    pub fn all(sides: usize) -> impl Iterator<Item = Orientation> {
+        (0..2 * sides).map(move |i| Orientation::new((i % sides) as u8, i >= sides, sides))
     }
 
     /// Block corner of template corner `c`.
     pub fn block_corner(&self, c: u8) -> u8 {
+        let k = self.sides;
         if self.mirror {
-            (self.corner + 4 - c % 4) % 4
+            (self.corner + k - c % k) % k
         } else {
-            (self.corner + c) % 4
+            (self.corner + c) % k
         }
     }
 
     /// Block edge of template edge `e`, and whether it is traversed
     /// backwards.
     pub fn block_edge(&self, e: u8) -> (u8, bool) {
+        let k = self.sides;
         if self.mirror {
-            ((self.corner + 8 - e % 4 - 1) % 4, true)
+            ((self.corner + 2 * k - e % k - 1) % k, true)
         } else {
-            ((self.corner + e) % 4, false)
+            ((self.corner + e) % k, false)
         }
     }
 
     /// External numbers in block edge order from template-order ones.
-    pub fn to_block(&self, template_external: [u32; 4]) -> [u32; 4] {
-        let mut out = [0; 4];
+    pub fn to_block(&self, template_external: &[u32]) -> Vec<u32> {
+        let mut out = vec![0; template_external.len()];
         for (e, &n) in template_external.iter().enumerate() {
             out[self.block_edge(e as u8).0 as usize] = n;
         }
@@ -273,12 +371,10 @@ impl Orientation {
     }
 
     /// Template-order external numbers from block-order ones.
-    pub fn from_block(&self, block_external: [u32; 4]) -> [u32; 4] {
-        let mut out = [0; 4];
-        for (e, o) in out.iter_mut().enumerate() {
-            *o = block_external[self.block_edge(e as u8).0 as usize];
-        }
-        out
+    pub fn from_block(&self, block_external: &[u32]) -> Vec<u32> {
+        (0..block_external.len())
+            .map(|e| block_external[self.block_edge(e as u8).0 as usize])
+            .collect()
     }
 }
 
@@ -313,10 +409,11 @@ pub fn instantiate(
     def: &TemplateDef,
     n: &[u32],
     orient: Orientation,
-    curves: &[Curve; 4],
+    curves: &[Curve],
 ) -> Result<Blocking, InstantiateError> {
-    let ext = orient.to_block(def.external_numbers(n));
-    for k in 0..4 {
+    let ext = orient.to_block(&def.external_numbers(n));
+    let sides = def.sides;
+    for k in 0..sides {
         if curves[k].divisions() != ext[k] {
             return Err(InstantiateError::CurveDivisions {
                 edge: k,
@@ -358,7 +455,7 @@ pub fn instantiate(
         match *place {
             Place::Corner(c) => {
                 let bc = orient.block_corner(c) as usize;
-                let prev = (bc + 3) % 4;
+                let prev = (bc + sides - 1) % sides;
                 vec![(CurveId(bc as u32), 0), (CurveId(prev as u32), ext[prev])]
             }
             Place::Edge(e, terms) => {
@@ -368,10 +465,10 @@ pub fn instantiate(
                 let be = be as usize;
                 // a vertex at an edge's end is also on the neighbouring edge
                 if idx == 0 {
-                    let prev = (be + 3) % 4;
+                    let prev = (be + sides - 1) % sides;
                     vec![(CurveId(be as u32), 0), (CurveId(prev as u32), ext[prev])]
                 } else if idx == ext[be] {
-                    let next = (be + 1) % 4;
+                    let next = (be + 1) % sides;
                     vec![(CurveId(next as u32), 0), (CurveId(be as u32), idx)]
                 } else {
                     vec![(CurveId(be as u32), idx)]
@@ -472,7 +569,12 @@ mod tests {
     #[test]
     fn pair_apart_solution_formulas() {
         let n = [2, 3, 1, 4, 2, 1];
-        let [n0, n1, n2, n3] = PAIR_APART.external_numbers(&n).map(|x| x as i64);
+        let e: Vec<i64> = PAIR_APART
+            .external_numbers(&n)
+            .iter()
+            .map(|&x| x as i64)
+            .collect();
+        let [n0, n1, n2, n3] = [e[0], e[1], e[2], e[3]];
         assert_eq!((n0 - n1 - n2 + n3) / 2, 1);
         assert_eq!((n0 + n1 - n2 - n3) / 2, 3);
         assert_eq!((-n0 + n1 + n2 + n3) / 2, 3);
@@ -480,19 +582,19 @@ mod tests {
 
     #[test]
     fn orientations_map_edges_consistently() {
-        for o in Orientation::all() {
+        for o in Orientation::all(4) {
             for e in 0..4u8 {
                 let (be, rev) = o.block_edge(e);
                 let a = o.block_corner(e);
                 let b = o.block_corner(e + 1);
                 if rev {
-                    assert_eq!((be, (be + 1) % 4), (b, a));
+                    assert_eq!((be, (be + 1) % 4), (b % 4, a % 4));
                 } else {
-                    assert_eq!((be, (be + 1) % 4), (a, b));
+                    assert_eq!((be, (be + 1) % 4), (a % 4, b % 4));
                 }
             }
             let x = [1, 2, 3, 4];
-            assert_eq!(o.from_block(o.to_block(x)), x);
+            assert_eq!(o.from_block(&o.to_block(&x)), x);
         }
     }
 }

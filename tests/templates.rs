@@ -101,12 +101,56 @@ fn exactness_of_every_template_and_orientation() {
 }
 
 #[test]
+fn midpoint_subdivision_of_polygons() {
+    for (shape, n) in [
+        ("polygon((0, 0), (2, 0), (0.8, 1.6))", "[2, 3, 4]"),
+        (
+            "polygon((0, 0), (2, 0), (2.6, 1.2), (1, 2.2), (-0.5, 1.1))",
+            "[2, 3, 2, 3, 2]",
+        ),
+        (
+            "polygon((0, 0), (2, 0), (3, 1.5), (2, 3), (0, 3), (-1, 1.5))",
+            "[1, 2, 3, 1, 2, 3]",
+        ),
+        (
+            "quad((0, 0), (2, 0.2), (1.8, 1.6), (0.1, 1.1))",
+            "[2, 3, 4, 5]",
+        ),
+    ] {
+        let b = built(&format!(
+            "block B = {shape}\nrefine B with midpoint(n = {n})"
+        ));
+        assert_conformal(&b);
+        let k = b.external.len();
+        assert_eq!(b.blocking.sub_blocks.len(), k);
+        // N_r = n_(r-1) + n_(r+1)
+        for r in 0..k {
+            assert_eq!(
+                b.external[r],
+                b.internal[(r + k - 1) % k] + b.internal[(r + 1) % k],
+                "{shape}"
+            );
+        }
+        let r = relative_move(&b);
+        assert!(r < 1e-12, "{shape}: moves {r:e}");
+        let sing: Vec<u32> = b.singular().iter().map(|s| s.1).collect();
+        if k == 4 {
+            assert!(sing.is_empty());
+        } else {
+            assert_eq!(sing, vec![k as u32]);
+        }
+        // the centre satisfies Li's eqn. (7) (the block-vertex energy minimum)
+        assert!(blkmesh::solve::stationarity_residual(&b.blocking, &b.positions) < 1e-12);
+    }
+}
+
+#[test]
 fn pair_apart_relations_and_counts() {
     let b = built("block B = quad((0, 0), (1, 0), (1, 1), (0, 1))\nrefine B with pair_apart(n = [2, 3, 1, 4, 2, 1])");
     let [n0, n1, n2, n3, n4, n5] = [2u64, 3, 1, 4, 2, 1];
-    assert_eq!(b.external, [10, 6, 6, 4]);
+    assert_eq!(b.external, vec![10, 6, 6, 4]);
     assert_eq!(
-        b.external.map(|x| x as u64),
+        b.external.iter().map(|&x| x as u64).collect::<Vec<_>>(),
         [n0 + n1 + n2 + n3, n5 + n1 + n4, n3 + n0, n4 + n2 + n5]
     );
     // nine sub-blocks: M, T1, T2, F1, P1..P4, F2
@@ -137,7 +181,7 @@ fn zero_divisions_collapse_to_schneiders_templates() {
     assert_eq!(r3.blocking.sub_blocks.len(), 5);
     let r2 = built("block B = quad((0,0),(1,0),(1,1),(0,1))\nrefine B with refine2(n = [3, 3, 3])");
     assert_eq!(r2.blocking.sub_blocks.len(), 3);
-    assert_eq!(r2.external, [6, 3, 3, 6]);
+    assert_eq!(r2.external, vec![6, 3, 3, 6]);
     // Fig. 19: quadtree — four regular sub-blocks, no singularity
     let q =
         built("block B = quad((0,0),(1,0),(1,1),(0,1))\nrefine B with quadtree(n = [2, 3, 4, 3])");
@@ -193,7 +237,7 @@ fn auto_orientation_finds_the_transition_direction() {
     );
     assert!(d.is_empty(), "{d:?}");
     let b = s.built("B").unwrap();
-    assert_eq!(b.external, [7, 6, 12, 11]);
+    assert_eq!(b.external, vec![7, 6, 12, 11]);
     assert_ne!(b.orientation.corner, 0);
     // and the fixed orientation is a diagnostic naming the relation
     let mut s = session();
@@ -235,7 +279,7 @@ proptest! {
             let sing: Vec<u32> = b.singular().iter().map(|s| s.1).collect();
             prop_assert_eq!(sing, vec![3, 5]);
             prop_assert!(b.quality.unwrap().min_scaled_jacobian > 0.0);
-            prop_assert_eq!(b.external, ext);
+            prop_assert_eq!(&b.external, &ext);
         } else {
             prop_assert!(d.iter().all(|x| x.code == "blk::inverted"), "{:?}", d);
         }

@@ -40,7 +40,7 @@ pub fn summary(out: &Output) -> Value {
         })
         .collect();
     let q = b.quality;
-    let e = b.external;
+    let e = &b.external;
     json!({
         "name": out.spec.name,
         "template": b.template.name,
@@ -49,7 +49,7 @@ pub fn summary(out: &Output) -> Value {
         "internal": b.internal,
         "elements": b.elements(),
         "nodes": out.mesh.nodes.len(),
-        "n_regular": e[0].max(e[2]) as u64 * e[1].max(e[3]) as u64,
+        "n_regular": crate::build::n_regular(e),
         "block_vertices": vertices,
         "singular": singular,
         "sub_blocks": sub_blocks,
