@@ -155,9 +155,7 @@ pub fn curves(spec: &BlockSpec, ext: &[u32]) -> Result<Vec<Curve>, BuildError> {
             nodes,
         });
     }
-    Ok(out
-        .try_into()
-        .unwrap_or_else(|_| unreachable!("four curves")))
+    Ok(out)
 }
 
 /// A placed blocking: instantiated and solved, validity checked.
