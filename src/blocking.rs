@@ -23,6 +23,8 @@ pub struct CurveId(pub u32);
 pub struct Curve {
     pub name: String,
     pub nodes: Vec<DVec2>,
+    /// Shared by two blocks of a network (not on the outer boundary).
+    pub interior: bool,
 }
 
 impl Curve {

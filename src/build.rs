@@ -153,6 +153,7 @@ pub fn curves(spec: &BlockSpec, ext: &[u32]) -> Result<Vec<Curve>, BuildError> {
         out.push(Curve {
             name: spec.edge_names[k].clone(),
             nodes,
+            interior: false,
         });
     }
     Ok(out)

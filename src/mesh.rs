@@ -94,25 +94,45 @@ pub fn fill(blocking: &Blocking, positions: &[DVec2]) -> Result<Mesh, TopologyEr
     blocking.check_curve_spans()?;
     let nv = blocking.vertices.len();
     let mut nodes: Vec<DVec2> = positions.to_vec();
+    // every boundary-curve node gets one id, shared by all edges along the
+    // curve (so blocks meeting on a curve with different block vertices on
+    // either side still share its nodes)
+    let mut curve_ids: Vec<Vec<u32>> = blocking
+        .curves
+        .iter()
+        .map(|c| vec![u32::MAX; c.nodes.len()])
+        .collect();
+    for (v, bv) in blocking.vertices.iter().enumerate() {
+        for &(c, i) in &bv.on_curves {
+            curve_ids[c.0 as usize][i as usize] = v as u32;
+        }
+    }
+    for (c, ids) in curve_ids.iter_mut().enumerate() {
+        for (i, id) in ids.iter_mut().enumerate() {
+            if *id == u32::MAX {
+                *id = nodes.len() as u32;
+                nodes.push(blocking.curves[c].nodes[i]);
+            }
+        }
+    }
     let mut edge_nodes: BTreeMap<EdgeKey, EdgeNodes> = BTreeMap::new();
     for (&(a, b), &n) in &edges {
         let pa = positions[a.0 as usize];
         let pb = positions[b.0 as usize];
-        let pts: Vec<DVec2> = match blocking.shared_curve(a, b) {
-            Some((c, ia, ib)) => {
-                let curve = &blocking.curves[c.0 as usize].nodes;
-                if ia <= ib {
-                    curve[ia as usize..=ib as usize].to_vec()
-                } else {
-                    curve[ib as usize..=ia as usize]
-                        .iter()
-                        .rev()
-                        .copied()
-                        .collect()
-                }
+        if let Some((c, ia, ib)) = blocking.shared_curve(a, b) {
+            let curve = &blocking.curves[c.0 as usize].nodes;
+            let ids_c = &curve_ids[c.0 as usize];
+            let (lo, hi) = (ia.min(ib) as usize, ia.max(ib) as usize);
+            let mut pts = curve[lo..=hi].to_vec();
+            let mut ids = ids_c[lo..=hi].to_vec();
+            if ia > ib {
+                pts.reverse();
+                ids.reverse();
             }
-            None => (0..=n).map(|i| pa.lerp(pb, i as f64 / n as f64)).collect(),
-        };
+            edge_nodes.insert((a, b), EdgeNodes { positions: pts, ids });
+            continue;
+        }
+        let pts: Vec<DVec2> = (0..=n).map(|i| pa.lerp(pb, i as f64 / n as f64)).collect();
         let mut ids = Vec::with_capacity(pts.len());
         ids.push(a.0);
         for p in &pts[1..pts.len() - 1] {
@@ -120,13 +140,7 @@ pub fn fill(blocking: &Blocking, positions: &[DVec2]) -> Result<Mesh, TopologyEr
             nodes.push(*p);
         }
         ids.push(b.0);
-        edge_nodes.insert(
-            (a, b),
-            EdgeNodes {
-                positions: pts,
-                ids,
-            },
-        );
+        edge_nodes.insert((a, b), EdgeNodes { positions: pts, ids });
     }
     // side k of a sub-block, oriented from corner k to corner k+1
     let side = |u: VertexId, v: VertexId| -> (Vec<DVec2>, Vec<u32>) {
@@ -205,37 +219,17 @@ pub fn fill(blocking: &Blocking, positions: &[DVec2]) -> Result<Mesh, TopologyEr
             first_cell,
         });
     }
-    // boundary runs: along each curve, the vertices on it in index order
-    let mut boundary = Vec::new();
-    for (c, curve) in blocking.curves.iter().enumerate() {
-        let mut on: Vec<(u32, VertexId)> = (0..nv)
-            .flat_map(|v| {
-                blocking.vertices[v]
-                    .on_curves
-                    .iter()
-                    .filter(|(cid, _)| cid.0 as usize == c)
-                    .map(move |&(_, idx)| (idx, VertexId(v as u32)))
-            })
-            .collect();
-        on.sort();
-        let mut run: Vec<u32> = Vec::with_capacity(curve.nodes.len());
-        for pair in on.windows(2) {
-            let (u, v) = (pair[0].1, pair[1].1);
-            if u == v {
-                continue;
-            }
-            let (_, ids) = side(u, v);
-            if run.is_empty() {
-                run.extend_from_slice(&ids);
-            } else {
-                run.extend_from_slice(&ids[1..]);
-            }
-        }
-        boundary.push(BoundaryEdge {
-            name: curve.name.clone(),
-            nodes: run,
-        });
-    }
+    // boundary runs: the node ids along each outer curve
+    let boundary = blocking
+        .curves
+        .iter()
+        .zip(&curve_ids)
+        .filter(|(c, _)| !c.interior)
+        .map(|(c, ids)| BoundaryEdge {
+            name: c.name.clone(),
+            nodes: ids.clone(),
+        })
+        .collect();
     Ok(Mesh {
         nodes,
         cells,
