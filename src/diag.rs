@@ -184,13 +184,20 @@ pub fn render(diags: &[Diagnostic], file_name: &str, source: &str, color: bool) 
     out
 }
 
-/// 1-based line and column of a byte offset.
+/// 1-based line and column of a byte offset: the line is the number of
+/// newlines before the offset plus one, the column the number of characters
+/// since the last newline plus one. Offsets past the end are clamped to the
+/// end; offsets inside a multi-byte character count as that character.
 pub fn line_col(source: &str, offset: usize) -> (usize, usize) {
-    let offset = offset.min(source.len());
+    let mut offset = offset.min(source.len());
+    while !source.is_char_boundary(offset) {
+        offset -= 1;
+    }
     let before = &source[..offset];
     let line = before.matches('\n').count() + 1;
-    let col = before.rfind('\n').map(|i| offset - i).unwrap_or(offset + 1);
-    (line, before[before.len() + 1 - col..].chars().count() + 1)
+    let line_start = before.rfind('\n').map(|i| i + 1).unwrap_or(0);
+    let col = before[line_start..].chars().count() + 1;
+    (line, col)
 }
 
 /// "Did you mean …?" by edit distance.
@@ -222,4 +229,43 @@ fn levenshtein(a: &str, b: &str) -> usize {
         prev = cur;
     }
     prev[b.len()]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::line_col;
+
+    #[test]
+    fn line_col_first_line() {
+        assert_eq!(line_col("abc", 0), (1, 1));
+        assert_eq!(line_col("abc", 2), (1, 3));
+        assert_eq!(line_col("abc", 3), (1, 4));
+    }
+
+    #[test]
+    fn line_col_after_newlines() {
+        let s = "ab\ncd\n\nxyz";
+        assert_eq!(line_col(s, 2), (1, 3)); // the newline itself
+        assert_eq!(line_col(s, 3), (2, 1));
+        assert_eq!(line_col(s, 4), (2, 2));
+        assert_eq!(line_col(s, 6), (3, 1));
+        assert_eq!(line_col(s, 7), (4, 1));
+        assert_eq!(line_col(s, 9), (4, 3));
+    }
+
+    #[test]
+    fn line_col_counts_chars_not_bytes() {
+        let s = "x\n\u{e9}\u{e9}z"; // two 2-byte characters
+        assert_eq!(line_col(s, 2), (2, 1));
+        assert_eq!(line_col(s, 4), (2, 2));
+        assert_eq!(line_col(s, 6), (2, 3));
+        // inside a character: that character
+        assert_eq!(line_col(s, 3), (2, 1));
+    }
+
+    #[test]
+    fn line_col_clamps_past_end() {
+        assert_eq!(line_col("a\nb", 100), (2, 2));
+        assert_eq!(line_col("", 5), (1, 1));
+    }
 }

@@ -175,6 +175,22 @@ impl Session {
         std::mem::take(&mut self.output)
     }
 
+    /// Every defined block in definition order, built with its mesh (the
+    /// cached build is reused). Blocks that cannot be built give their
+    /// diagnostics instead. Used by `blk test` snapshots.
+    pub fn built_blocks(&mut self) -> (Vec<(String, Rc<Built>)>, Vec<Diagnostic>) {
+        let mut built = Vec::new();
+        let mut diags = Vec::new();
+        for name in self.block_order.clone() {
+            match self.ensure_built(&name, false) {
+                Ok(b) => built.push((name, b)),
+                Err(Fail::Diags(d)) => diags.extend(d),
+                Err(Fail::Poisoned) => {}
+            }
+        }
+        (built, diags)
+    }
+
     /// Names bound in the session (for completion).
     pub fn names(&self) -> Vec<String> {
         self.bindings.keys().cloned().collect()

@@ -13,6 +13,7 @@ pub mod edge_mesh;
 pub mod eval;
 pub mod mesh;
 pub mod quality;
+pub mod recipe_test;
 pub mod repl;
 pub mod smoothing;
 pub mod solve;

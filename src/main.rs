@@ -2,6 +2,7 @@
 
 use blkmesh::diag;
 use blkmesh::eval::{Options, Session};
+use blkmesh::recipe_test;
 use clap::{Parser, Subcommand};
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -28,7 +29,24 @@ enum Command {
         allow_outside_out: bool,
     },
     /// Parse a script and check its constraints and templates, without meshing or writing.
-    Check { file: PathBuf },
+    Check {
+        file: PathBuf,
+        /// `json`: machine-readable diagnostics on stdout (file, code, message, help, spans).
+        #[arg(long, value_enum, default_value = "text")]
+        format: OutputFormat,
+    },
+    /// Snapshot-test recipes: run each `.blk` into a scratch folder and compare
+    /// what it produced with `NAME.blk.snap` beside it.
+    Test {
+        /// Recipe files or folders (walked recursively; default: the current folder).
+        paths: Vec<PathBuf>,
+        /// Write new snapshots and accept changed ones.
+        #[arg(long)]
+        update: bool,
+        /// `json`: machine-readable results on stdout.
+        #[arg(long, value_enum, default_value = "text")]
+        format: OutputFormat,
+    },
     /// Interactive session.
     Repl {
         /// Output directory for `write` statements.
@@ -40,6 +58,12 @@ enum Command {
         #[arg(long, default_value = "out")]
         out: PathBuf,
     },
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum OutputFormat {
+    Text,
+    Json,
 }
 
 pub const DEMO: &str = include_str!("../scripts/demo.blk");
@@ -59,7 +83,19 @@ fn main() -> ExitCode {
             out,
             allow_outside_out,
         } => run_file(&file, out, allow_outside_out, false),
-        Command::Check { file } => run_file(&file, PathBuf::from("."), false, true),
+        Command::Check {
+            file,
+            format: OutputFormat::Text,
+        } => run_file(&file, PathBuf::from("."), false, true),
+        Command::Check {
+            file,
+            format: OutputFormat::Json,
+        } => check_json(&file),
+        Command::Test {
+            paths,
+            update,
+            format,
+        } => test(paths, update, format),
         Command::Demo { out } => {
             if let Err(e) = std::fs::create_dir_all(&out) {
                 eprintln!("blk: cannot create {}: {e}", out.display());
@@ -119,5 +155,60 @@ fn run_source(name: &str, source: &str, out: PathBuf, allow: bool, check: bool) 
         ExitCode::from(1)
     } else {
         ExitCode::SUCCESS
+    }
+}
+
+fn check_json(file: &PathBuf) -> ExitCode {
+    let name = file.display().to_string();
+    let source = match std::fs::read_to_string(file) {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("blk: cannot read {name}: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    let mut session = Session::new(Options {
+        out_dir: PathBuf::from("."),
+        allow_outside_out: false,
+        check_only: true,
+    });
+    let diags = session.run_source(&source);
+    let report = recipe_test::check_json(&name, &source, &diags);
+    println!("{report:#}");
+    if report["ok"] == serde_json::Value::Bool(true) {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    }
+}
+
+fn test(paths: Vec<PathBuf>, update: bool, format: OutputFormat) -> ExitCode {
+    let paths = if paths.is_empty() {
+        vec![PathBuf::from(".")]
+    } else {
+        paths
+    };
+    let recipes = match recipe_test::collect_recipes(&paths) {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("blk: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    let results: Vec<_> = recipes
+        .iter()
+        .map(|r| recipe_test::test_recipe(r, update))
+        .collect();
+    match format {
+        OutputFormat::Json => println!("{:#}", recipe_test::results_json(&results)),
+        OutputFormat::Text => {
+            let color = std::io::stdout().is_terminal() && std::env::var_os("NO_COLOR").is_none();
+            print!("{}", recipe_test::results_text(&results, color));
+        }
+    }
+    if recipe_test::Counts::of(&results).ok() {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
     }
 }
