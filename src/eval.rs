@@ -102,6 +102,9 @@ impl From<Diagnostic> for Fail {
 
 type R<T> = Result<T, Fail>;
 
+/// A block's build, or the diagnostics of why it cannot be built.
+pub type BlockBuild = Result<Rc<Built>, Vec<Diagnostic>>;
+
 #[derive(Debug, Clone)]
 pub struct Options {
     pub out_dir: PathBuf,
@@ -176,19 +179,19 @@ impl Session {
     }
 
     /// Every defined block in definition order, built with its mesh (the
-    /// cached build is reused). Blocks that cannot be built give their
+    /// cached build is reused); a block that cannot be built gives its
     /// diagnostics instead. Used by `blk test` snapshots.
-    pub fn built_blocks(&mut self) -> (Vec<(String, Rc<Built>)>, Vec<Diagnostic>) {
-        let mut built = Vec::new();
-        let mut diags = Vec::new();
+    pub fn built_blocks(&mut self) -> Vec<(String, BlockBuild)> {
+        let mut out = Vec::new();
         for name in self.block_order.clone() {
-            match self.ensure_built(&name, false) {
-                Ok(b) => built.push((name, b)),
-                Err(Fail::Diags(d)) => diags.extend(d),
-                Err(Fail::Poisoned) => {}
-            }
+            let r = match self.ensure_built(&name, false) {
+                Ok(b) => Ok(b),
+                Err(Fail::Diags(d)) => Err(d),
+                Err(Fail::Poisoned) => Err(vec![]),
+            };
+            out.push((name, r));
         }
-        (built, diags)
+        out
     }
 
     /// Names bound in the session (for completion).

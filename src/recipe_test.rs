@@ -32,7 +32,6 @@ use crate::eval::{Options, Session};
 use serde_json::{json, Value as Json};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
-use std::rc::Rc;
 
 pub const DEFAULT_TOLERANCE: f64 = 1e-9;
 pub const SNAPSHOT_EXT: &str = "snap";
@@ -520,22 +519,25 @@ pub fn produce(source: &str, tolerance: f64) -> std::io::Result<Produced> {
         allow_outside_out: false,
         check_only: false,
     });
-    let mut diags = session.run_source(source);
+    let diags = session.run_source(source);
     let _ = session.take_output();
-    let mut fails = diags.iter().any(|d| d.severity == Severity::Error);
+    let fails = diags.iter().any(|d| d.severity == Severity::Error);
     let mut blocks = Vec::new();
     let mut files = Vec::new();
     if !fails {
-        let (built, build_diags) = session.built_blocks();
-        if !build_diags.is_empty() {
-            diags.extend(build_diags);
-            diags.sort_by_key(|d| d.primary_span().map(|s| s.start).unwrap_or(0));
-            fails = diags.iter().any(|d| d.severity == Severity::Error);
+        // Blocks the recipe never used are built too; one that cannot be
+        // is recorded as a figure (`blk run` would not fail on it either).
+        for (name, r) in session.built_blocks() {
+            let figs = match r {
+                Ok(b) => block_figures(&b),
+                Err(ds) => {
+                    let codes: Vec<String> =
+                        ds.iter().map(|d| diagnostic_line(d, source)).collect();
+                    vec![("build_error".into(), codes.join("; "))]
+                }
+            };
+            blocks.push((name, figs));
         }
-        blocks = built
-            .iter()
-            .map(|(name, b): &(String, Rc<Built>)| (name.clone(), block_figures(b)))
-            .collect();
         for (rel, path) in list_files(&scratch.path)? {
             let bytes = std::fs::read(&path)?;
             files.push(FileEntry {
