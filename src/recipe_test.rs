@@ -21,7 +21,8 @@
 //! file fig08.vtk 5030 fnv1a64:0123456789abcdef
 //! ```
 //!
-//! or, for an expected failure, `fails` followed by `error CODE at L:C`
+//! (a block that cannot be built: `build_error …`), or, for an expected
+//! failure, `fails` followed by `error CODE at L:C`
 //! lines. Numbers written in exponent form are floats and compare with the
 //! recorded relative tolerance (absolute floor 1: `|a-b| <= tol*max(1,|a|)`);
 //! everything else compares exactly.
