@@ -107,6 +107,9 @@ impl From<Diagnostic> for Fail {
 
 type R<T> = Result<T, Fail>;
 
+/// A block's build, or the diagnostics of why it cannot be built.
+pub type BlockBuild = Result<Rc<Built>, Vec<Diagnostic>>;
+
 #[derive(Debug, Clone)]
 pub struct Options {
     pub out_dir: PathBuf,
@@ -181,12 +184,26 @@ impl Session {
     }
 
     /// The built block (with its mesh), building it if needed.
-    pub fn built(&mut self, name: &str) -> Result<Rc<Built>, Vec<Diagnostic>> {
+    pub fn built(&mut self, name: &str) -> BlockBuild {
         match self.ensure_built(name, false) {
             Ok(b) => Ok(b),
             Err(Fail::Diags(d)) => Err(d),
             Err(Fail::Poisoned) => Err(vec![]),
         }
+    }
+
+    /// Every defined block in definition order, built with its mesh (the
+    /// cached build is reused); a block that cannot be built gives its
+    /// diagnostics instead. Used by `blk test` snapshots.
+    pub fn built_blocks(&mut self) -> Vec<(String, BlockBuild)> {
+        let names = self.block_order.clone();
+        names
+            .into_iter()
+            .map(|n| {
+                let r = self.built(&n);
+                (n, r)
+            })
+            .collect()
     }
 
     /// Names bound in the session (for completion).
@@ -197,8 +214,16 @@ impl Session {
     /// Parses and runs a whole source; returns all diagnostics.
     pub fn run_source(&mut self, source: &str) -> Vec<Diagnostic> {
         let (program, mut diags) = syntax::parse_program(source);
-        // statements before the first parse error still run
+        let mut failed = program.failed.iter().peekable();
         for stmt in &program.stmts {
+            // a statement that failed to parse poisons the name it targets
+            while let Some((pos, name)) = failed.peek() {
+                if *pos > stmt.span.start {
+                    break;
+                }
+                self.poison(name);
+                failed.next();
+            }
             diags.extend(self.run_stmt(stmt, false));
         }
         diags.sort_by_key(|d| d.primary_span().map(|s| s.start).unwrap_or(0));
@@ -213,6 +238,12 @@ impl Session {
             Err(Fail::Poisoned) => vec![],
             Err(Fail::Diags(d)) => d,
         }
+    }
+
+    fn poison(&mut self, name: &str) {
+        self.bindings.insert(name.to_string(), Binding::Poisoned);
+        self.blocks.remove(name);
+        self.block_order.retain(|b| b != name);
     }
 
     fn emit(&mut self, text: &str) {
@@ -424,6 +455,14 @@ impl Session {
                 self.write_block(&name, value.span, path, mode.as_ref())
             }
             StmtKind::Expr(e) => {
+                if !echo {
+                    // in a script a value on its own does nothing: most likely
+                    // a typo such as `let x = 3 3`
+                    return Err(Diagnostic::error("blk::bare-expression", "a value on its own does nothing in a script")
+                        .label(e.span, "this value is not used")
+                        .help("write `print …` to show it, or join it to the previous line with an operator")
+                        .into());
+                }
                 let v = self.expr(e)?;
                 if echo {
                     let text = match &v {

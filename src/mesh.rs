@@ -129,7 +129,13 @@ pub fn fill(blocking: &Blocking, positions: &[DVec2]) -> Result<Mesh, TopologyEr
                 pts.reverse();
                 ids.reverse();
             }
-            edge_nodes.insert((a, b), EdgeNodes { positions: pts, ids });
+            edge_nodes.insert(
+                (a, b),
+                EdgeNodes {
+                    positions: pts,
+                    ids,
+                },
+            );
             continue;
         }
         let pts: Vec<DVec2> = (0..=n).map(|i| pa.lerp(pb, i as f64 / n as f64)).collect();
@@ -140,7 +146,13 @@ pub fn fill(blocking: &Blocking, positions: &[DVec2]) -> Result<Mesh, TopologyEr
             nodes.push(*p);
         }
         ids.push(b.0);
-        edge_nodes.insert((a, b), EdgeNodes { positions: pts, ids });
+        edge_nodes.insert(
+            (a, b),
+            EdgeNodes {
+                positions: pts,
+                ids,
+            },
+        );
     }
     // side k of a sub-block, oriented from corner k to corner k+1
     let side = |u: VertexId, v: VertexId| -> (Vec<DVec2>, Vec<u32>) {

@@ -11,6 +11,10 @@ pub struct Ident {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Program {
     pub stmts: Vec<Stmt>,
+    /// Statements that failed to parse: (byte offset, the name they would
+    /// bind or change, when it can be told), so evaluation can silence
+    /// later uses of that name instead of reporting cascades.
+    pub failed: Vec<(usize, String)>,
 }
 
 #[derive(Debug, Clone, PartialEq)]

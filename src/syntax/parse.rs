@@ -25,6 +25,7 @@ const STMT_KEYWORDS: &[&str] = &[
 pub fn parse_program(source: &str) -> (Program, Vec<Diagnostic>) {
     let mut stmts = Vec::new();
     let mut diags = Vec::new();
+    let mut failed = Vec::new();
     let mut pos = 0;
     while pos <= source.len() {
         let rest = &source[pos..];
@@ -44,6 +45,9 @@ pub fn parse_program(source: &str) -> (Program, Vec<Diagnostic>) {
                     pest::error::InputLocation::Span((s, _)) => s,
                 };
                 diags.push(parse_error(&e, rest, at, pos));
+                if let Some(name) = target_name(rest) {
+                    failed.push((pos, name));
+                }
                 let err_at = pos + at;
                 if at > 0 && starts_statement_line(source, err_at) {
                     pos = err_at;
@@ -56,7 +60,21 @@ pub fn parse_program(source: &str) -> (Program, Vec<Diagnostic>) {
             }
         }
     }
-    (Program { stmts }, diags)
+    (Program { stmts, failed }, diags)
+}
+
+/// The name a statement binds or changes: `let x`, `block B`, `refine B`,
+/// `edge B[..]`, `variants B`.
+fn target_name(stmt: &str) -> Option<String> {
+    let mut words = stmt
+        .trim_start()
+        .split(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+        .filter(|w| !w.is_empty());
+    let kw = words.next()?;
+    if !["let", "block", "refine", "edge", "variants"].contains(&kw) {
+        return None;
+    }
+    words.next().map(|w| w.to_string())
 }
 
 /// Whether `at` is a statement keyword with only blanks before it on its line.
