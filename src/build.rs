@@ -222,6 +222,22 @@ pub fn check_valid(blocking: &Blocking, positions: &[DVec2]) -> Result<(), Build
 /// Resolves template, internal numbers and orientation, then places and
 /// (unless `check_only`) fills the mesh.
 pub fn build(spec: &BlockSpec, check_only: bool) -> Result<Built, BuildError> {
+    build_on(spec, None, check_only)
+}
+
+/// As `build`, on boundary curves made elsewhere (a network shares them
+/// between blocks) instead of the block's own edge meshes.
+pub fn build_on(
+    spec: &BlockSpec,
+    given: Option<&[Curve]>,
+    check_only: bool,
+) -> Result<Built, BuildError> {
+    let make_curves = |ext: &[u32]| -> Result<Vec<Curve>, BuildError> {
+        match given {
+            Some(c) => Ok(c.to_vec()),
+            None => curves(spec, ext),
+        }
+    };
     let (def, internal_choice, orient) = match &spec.refinement {
         Some(r) => (r.template, r.internal.clone(), r.orientation),
         // a polygon block is split by midpoint subdivision
@@ -257,13 +273,13 @@ pub fn build(spec: &BlockSpec, check_only: bool) -> Result<Built, BuildError> {
                     });
                 }
             }
-            let curves = curves(spec, &ext)?;
+            let curves = make_curves(&ext)?;
             let placed = place(def, &n, orient, &curves)?;
             (n, ext, placed)
         }
         Internal::Choose { objective, min } => {
             let ext = spec.divisions.clone().ok_or(BuildError::NoDivisions)?;
-            let curves = curves(spec, &ext)?;
+            let curves = make_curves(&ext)?;
             let (best, count) = choose(def, orient, &ext, &curves, objective, min)?;
             considered = Some(count);
             let placed = place(def, &best, orient, &curves)?;
