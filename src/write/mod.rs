@@ -4,8 +4,15 @@
 //! name beside the target and renamed when complete, so a failed write
 //! leaves the previous file untouched and no partial file behind.
 
+pub mod csv;
+pub mod foam;
+pub mod inp;
 pub mod json;
+pub mod msh;
+pub mod plot3d;
+pub mod svg;
 pub mod vtk;
+pub mod vtu;
 
 use crate::build::{BlockSpec, Built};
 use crate::mesh::Mesh;
@@ -16,6 +23,13 @@ use std::path::{Component, Path, PathBuf};
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Format {
     Vtk,
+    Vtu,
+    Msh,
+    Inp,
+    Plot3d,
+    Foam,
+    Svg,
+    Csv,
     Json,
 }
 
@@ -46,15 +60,35 @@ impl fmt::Display for UnknownFormat {
 }
 
 impl Format {
-    pub const SUPPORTED: &'static [&'static str] = &[".vtk (legacy VTK)", ".json (summary)"];
+    pub const SUPPORTED: &'static [&'static str] = &[
+        ".vtk (legacy VTK; ascii default, binary)",
+        ".vtu (VTK XML; binary default = appended raw, ascii)",
+        ".msh (Gmsh 4.1; ascii default, binary)",
+        ".inp (Abaqus, ascii)",
+        ".xyz (Plot3D multi-block 2D; ascii default, binary) + .xyz.json interfaces",
+        "blockMeshDict (OpenFOAM, ascii)",
+        ".svg (picture of blocking and mesh)",
+        ".csv (node table id,x,y)",
+        ".json (summary)",
+    ];
 
     pub fn from_path(path: &str) -> Result<Format, UnknownFormat> {
-        let ext = Path::new(path)
+        let p = Path::new(path);
+        if p.file_name().and_then(|n| n.to_str()) == Some("blockMeshDict") {
+            return Ok(Format::Foam);
+        }
+        let ext = p
             .extension()
             .and_then(|e| e.to_str())
             .map(|e| e.to_ascii_lowercase());
         match ext.as_deref() {
             Some("vtk") => Ok(Format::Vtk),
+            Some("vtu") => Ok(Format::Vtu),
+            Some("msh") => Ok(Format::Msh),
+            Some("inp") => Ok(Format::Inp),
+            Some("xyz") => Ok(Format::Plot3d),
+            Some("svg") => Ok(Format::Svg),
+            Some("csv") => Ok(Format::Csv),
             Some("json") => Ok(Format::Json),
             _ => Err(UnknownFormat(path.to_string())),
         }
@@ -63,12 +97,31 @@ impl Format {
     pub fn name(self) -> &'static str {
         match self {
             Format::Vtk => "legacy VTK",
+            Format::Vtu => "VTK XML",
+            Format::Msh => "Gmsh",
+            Format::Inp => "Abaqus",
+            Format::Plot3d => "Plot3D",
+            Format::Foam => "OpenFOAM blockMeshDict",
+            Format::Svg => "SVG",
+            Format::Csv => "CSV",
             Format::Json => "JSON",
         }
     }
 
     pub fn has_binary(self) -> bool {
-        matches!(self, Format::Vtk)
+        matches!(
+            self,
+            Format::Vtk | Format::Vtu | Format::Msh | Format::Plot3d
+        )
+    }
+
+    /// Whether `encoding` means binary for this format.
+    pub fn is_binary(self, encoding: Encoding) -> bool {
+        match encoding {
+            Encoding::Binary => true,
+            Encoding::Ascii => false,
+            Encoding::Default => self == Format::Vtu,
+        }
     }
 }
 
@@ -159,6 +212,74 @@ pub struct Output<'a> {
     pub mesh: &'a Mesh,
 }
 
+/// Element count above which a progress bar is shown (when stderr is a terminal).
+pub const PROGRESS_ELEMENTS: usize = 1_000_000;
+
+/// Counts bytes into a progress spinner.
+struct Progress<'w> {
+    inner: &'w mut dyn Write,
+    bar: indicatif::ProgressBar,
+}
+
+impl Write for Progress<'_> {
+    fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
+        let n = self.inner.write(buf)?;
+        self.bar.inc(n as u64);
+        Ok(n)
+    }
+    fn flush(&mut self) -> io::Result<()> {
+        self.inner.flush()
+    }
+}
+
+fn progress_bar(target: &Path, elements: usize) -> Option<indicatif::ProgressBar> {
+    use std::io::IsTerminal;
+    if elements <= PROGRESS_ELEMENTS || !io::stderr().is_terminal() {
+        return None;
+    }
+    let bar = indicatif::ProgressBar::new_spinner();
+    let style =
+        indicatif::ProgressStyle::with_template("{spinner} {msg} {bytes} ({bytes_per_sec})")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_spinner());
+    bar.set_style(style);
+    bar.set_message(format!("writing {}", target.display()));
+    Some(bar)
+}
+
+/// Writes one format's body.
+pub fn write_format(
+    w: &mut dyn Write,
+    format: Format,
+    encoding: Encoding,
+    out: &Output,
+) -> io::Result<()> {
+    let binary = format.is_binary(encoding);
+    match format {
+        Format::Vtk => vtk::write_legacy(w, out, binary),
+        Format::Vtu => vtu::write_vtu(w, out, binary),
+        Format::Msh => msh::write_msh(w, out, binary),
+        Format::Inp => inp::write_inp(w, out),
+        Format::Plot3d => plot3d::write_xyz(w, out, binary),
+        Format::Foam => foam::write_block_mesh_dict(w, out),
+        Format::Svg => svg::write_svg(w, out),
+        Format::Csv => csv::write_nodes(w, out),
+        Format::Json => json::write_summary(w, out),
+    }
+}
+
+/// The file written beside `target` for formats that have one (Plot3D's
+/// interface connectivity `X.xyz.json`).
+pub fn companion_path(target: &Path, format: Format) -> Option<PathBuf> {
+    match format {
+        Format::Plot3d => {
+            let mut s = target.as_os_str().to_os_string();
+            s.push(".json");
+            Some(PathBuf::from(s))
+        }
+        _ => None,
+    }
+}
+
 pub fn write_block(
     target: &Path,
     format: Format,
@@ -171,8 +292,22 @@ pub fn write_block(
         .as_ref()
         .ok_or_else(|| io::Error::other("the block has no mesh"))?;
     let out = Output { spec, built, mesh };
-    atomic_write(target, |w| match format {
-        Format::Vtk => vtk::write_legacy(w, &out, encoding == Encoding::Binary),
-        Format::Json => json::write_summary(w, &out),
-    })
+    let bar = progress_bar(target, mesh.cells.len());
+    atomic_write(target, |w| match &bar {
+        Some(bar) => {
+            let mut p = Progress {
+                inner: w,
+                bar: bar.clone(),
+            };
+            write_format(&mut p, format, encoding, &out)
+        }
+        None => write_format(w, format, encoding, &out),
+    })?;
+    if let Some(bar) = bar {
+        bar.finish_and_clear();
+    }
+    if let Some(c) = companion_path(target, format) {
+        atomic_write(&c, |w| plot3d::write_interfaces(w, &out))?;
+    }
+    Ok(())
 }

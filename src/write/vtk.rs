@@ -13,13 +13,11 @@ pub fn write_legacy(w: &mut dyn Write, out: &Output, binary: bool) -> io::Result
     writeln!(w, "DATASET UNSTRUCTURED_GRID")?;
     writeln!(w, "POINTS {} double", m.nodes.len())?;
     if binary {
-        let mut buf = Vec::with_capacity(m.nodes.len() * 24);
         for p in &m.nodes {
-            buf.extend_from_slice(&p.x.to_be_bytes());
-            buf.extend_from_slice(&p.y.to_be_bytes());
-            buf.extend_from_slice(&0f64.to_be_bytes());
+            w.write_all(&p.x.to_be_bytes())?;
+            w.write_all(&p.y.to_be_bytes())?;
+            w.write_all(&0f64.to_be_bytes())?;
         }
-        w.write_all(&buf)?;
         writeln!(w)?;
     } else {
         for p in &m.nodes {
@@ -29,14 +27,12 @@ pub fn write_legacy(w: &mut dyn Write, out: &Output, binary: bool) -> io::Result
     let nc = m.cells.len();
     writeln!(w, "CELLS {} {}", nc, nc * 5)?;
     if binary {
-        let mut buf = Vec::with_capacity(nc * 20);
         for c in &m.cells {
-            buf.extend_from_slice(&4i32.to_be_bytes());
+            w.write_all(&4i32.to_be_bytes())?;
             for &i in c {
-                buf.extend_from_slice(&(i as i32).to_be_bytes());
+                w.write_all(&(i as i32).to_be_bytes())?;
             }
         }
-        w.write_all(&buf)?;
         writeln!(w)?;
     } else {
         for c in &m.cells {
@@ -44,15 +40,7 @@ pub fn write_legacy(w: &mut dyn Write, out: &Output, binary: bool) -> io::Result
         }
     }
     writeln!(w, "CELL_TYPES {nc}")?;
-    if binary {
-        let buf: Vec<u8> = (0..nc).flat_map(|_| 9i32.to_be_bytes()).collect();
-        w.write_all(&buf)?;
-        writeln!(w)?;
-    } else {
-        for _ in 0..nc {
-            writeln!(w, "9")?;
-        }
-    }
+    write_ints(w, (0..nc).map(|_| 9), binary)?;
     writeln!(w, "CELL_DATA {nc}")?;
     writeln!(w, "SCALARS sub_block int 1")?;
     writeln!(w, "LOOKUP_TABLE default")?;
@@ -61,16 +49,28 @@ pub fn write_legacy(w: &mut dyn Write, out: &Output, binary: bool) -> io::Result
     writeln!(w, "POINT_DATA {}", m.nodes.len())?;
     writeln!(w, "SCALARS block_vertex int 1")?;
     writeln!(w, "LOOKUP_TABLE default")?;
-    let nv = m.block_vertex_count;
-    let valence = (0..m.nodes.len()).map(|i| if i < nv { m.valence[i] as i32 } else { 0 });
-    write_ints(w, valence, binary)?;
+    write_ints(w, block_vertex_valence(out), binary)?;
     Ok(())
+}
+
+/// Per node: the valence of a block vertex, 0 for every other node.
+pub fn block_vertex_valence<'a>(out: &'a Output) -> impl Iterator<Item = i32> + 'a {
+    let m = out.mesh;
+    let nv = m.block_vertex_count;
+    (0..m.nodes.len()).map(move |i| {
+        if i < nv {
+            m.valence.get(i).copied().unwrap_or(0) as i32
+        } else {
+            0
+        }
+    })
 }
 
 fn write_ints(w: &mut dyn Write, xs: impl Iterator<Item = i32>, binary: bool) -> io::Result<()> {
     if binary {
-        let buf: Vec<u8> = xs.flat_map(|x| x.to_be_bytes()).collect();
-        w.write_all(&buf)?;
+        for x in xs {
+            w.write_all(&x.to_be_bytes())?;
+        }
         writeln!(w)
     } else {
         for x in xs {

@@ -1,0 +1,214 @@
+//! Gmsh MSH 4.1 (`.msh`), ASCII (default) or binary (little-endian,
+//! `size_t` = 8 bytes). Physical groups: one 1D group per block edge (named
+//! by the edge name, line elements along the boundary run) and one 2D group
+//! per sub-block (named by the sub-block, its quads). Physical tags are
+//! unique over both dimensions: edges first (1..), then sub-blocks.
+//! Geometric entities mirror the groups (curve k+1, surface g+1); all nodes
+//! are listed in surface entity 1. Node tags are node id + 1, quad element
+//! tags cell index + 1, line elements follow.
+
+use super::Output;
+use glam::DVec2;
+use std::io::{self, Write};
+
+fn bbox(pts: impl Iterator<Item = DVec2>) -> [f64; 6] {
+    let mut lo = DVec2::splat(f64::INFINITY);
+    let mut hi = DVec2::splat(f64::NEG_INFINITY);
+    for p in pts {
+        lo = lo.min(p);
+        hi = hi.max(p);
+    }
+    if lo.x > hi.x {
+        return [0.0; 6];
+    }
+    [lo.x, lo.y, 0.0, hi.x, hi.y, 0.0]
+}
+
+fn quoted(name: &str) -> String {
+    name.replace('"', "'")
+}
+
+struct Writer<'w> {
+    w: &'w mut dyn Write,
+    binary: bool,
+}
+
+impl Writer<'_> {
+    fn i32s(&mut self, xs: &[i32]) -> io::Result<()> {
+        if self.binary {
+            for x in xs {
+                self.w.write_all(&x.to_le_bytes())?;
+            }
+            Ok(())
+        } else {
+            self.ascii_list(xs.iter().map(|x| x.to_string()))
+        }
+    }
+    fn u64s(&mut self, xs: &[u64]) -> io::Result<()> {
+        if self.binary {
+            for x in xs {
+                self.w.write_all(&x.to_le_bytes())?;
+            }
+            Ok(())
+        } else {
+            self.ascii_list(xs.iter().map(|x| x.to_string()))
+        }
+    }
+    fn ascii_list(&mut self, items: impl Iterator<Item = String>) -> io::Result<()> {
+        let mut first = true;
+        for s in items {
+            if !first {
+                self.w.write_all(b" ")?;
+            }
+            first = false;
+            self.w.write_all(s.as_bytes())?;
+        }
+        Ok(())
+    }
+    /// Ends an ASCII line (no-op in binary).
+    fn eol(&mut self) -> io::Result<()> {
+        if self.binary {
+            Ok(())
+        } else {
+            self.w.write_all(b"\n")
+        }
+    }
+    /// Separator between items on one ASCII line (no-op in binary).
+    fn sep(&mut self) -> io::Result<()> {
+        if self.binary {
+            Ok(())
+        } else {
+            self.w.write_all(b" ")
+        }
+    }
+    fn f64s(&mut self, xs: &[f64]) -> io::Result<()> {
+        if self.binary {
+            for x in xs {
+                self.w.write_all(&x.to_le_bytes())?;
+            }
+            Ok(())
+        } else {
+            self.ascii_list(xs.iter().map(|x| format!("{x:?}")))
+        }
+    }
+    fn section_end(&mut self, name: &str) -> io::Result<()> {
+        if self.binary {
+            writeln!(self.w)?;
+        }
+        writeln!(self.w, "$End{name}")
+    }
+}
+
+pub fn write_msh(w: &mut dyn Write, out: &Output, binary: bool) -> io::Result<()> {
+    let m = out.mesh;
+    let nb = m.boundary.len();
+    let ng = m.grids.len();
+    writeln!(w, "$MeshFormat")?;
+    if binary {
+        writeln!(w, "4.1 1 8")?;
+        w.write_all(&1i32.to_le_bytes())?;
+        writeln!(w)?;
+    } else {
+        writeln!(w, "4.1 0 8")?;
+    }
+    writeln!(w, "$EndMeshFormat")?;
+    writeln!(w, "$PhysicalNames")?;
+    writeln!(w, "{}", nb + ng)?;
+    for (k, e) in m.boundary.iter().enumerate() {
+        writeln!(w, "1 {} \"{}\"", k + 1, quoted(&e.name))?;
+    }
+    for (g, grid) in m.grids.iter().enumerate() {
+        writeln!(w, "2 {} \"{}\"", nb + g + 1, quoted(&grid.name))?;
+    }
+    writeln!(w, "$EndPhysicalNames")?;
+
+    let mut x = Writer { w, binary };
+    writeln!(x.w, "$Entities")?;
+    x.u64s(&[0, nb as u64, ng as u64, 0])?;
+    x.eol()?;
+    for (k, e) in m.boundary.iter().enumerate() {
+        x.i32s(&[k as i32 + 1])?;
+        x.sep()?;
+        x.f64s(&bbox(e.nodes.iter().map(|&n| m.nodes[n as usize])))?;
+        x.sep()?;
+        x.u64s(&[1])?;
+        x.sep()?;
+        x.i32s(&[k as i32 + 1])?;
+        x.sep()?;
+        x.u64s(&[0])?;
+        x.eol()?;
+    }
+    for (g, grid) in m.grids.iter().enumerate() {
+        x.i32s(&[g as i32 + 1])?;
+        x.sep()?;
+        x.f64s(&bbox(grid.nodes.iter().map(|&n| m.nodes[n as usize])))?;
+        x.sep()?;
+        x.u64s(&[1])?;
+        x.sep()?;
+        x.i32s(&[(nb + g) as i32 + 1])?;
+        x.sep()?;
+        x.u64s(&[0])?;
+        x.eol()?;
+    }
+    x.section_end("Entities")?;
+
+    let np = m.nodes.len() as u64;
+    writeln!(x.w, "$Nodes")?;
+    x.u64s(&[1, np, 1.min(np), np])?;
+    x.eol()?;
+    x.i32s(&[2, 1, 0])?;
+    x.sep()?;
+    x.u64s(&[np])?;
+    x.eol()?;
+    for t in 1..=np {
+        x.u64s(&[t])?;
+        x.eol()?;
+    }
+    for p in &m.nodes {
+        x.f64s(&[p.x, p.y, 0.0])?;
+        x.eol()?;
+    }
+    x.section_end("Nodes")?;
+
+    let nlines: usize = m
+        .boundary
+        .iter()
+        .map(|e| e.nodes.len().saturating_sub(1))
+        .sum();
+    let ne = (m.cells.len() + nlines) as u64;
+    writeln!(x.w, "$Elements")?;
+    x.u64s(&[(ng + nb) as u64, ne, 1.min(ne), ne])?;
+    x.eol()?;
+    for (g, grid) in m.grids.iter().enumerate() {
+        let n = (grid.dims[0] * grid.dims[1]) as usize;
+        x.i32s(&[2, g as i32 + 1, 3])?;
+        x.sep()?;
+        x.u64s(&[n as u64])?;
+        x.eol()?;
+        for c in grid.first_cell..grid.first_cell + n {
+            let q = m.cells[c];
+            x.u64s(&[
+                c as u64 + 1,
+                q[0] as u64 + 1,
+                q[1] as u64 + 1,
+                q[2] as u64 + 1,
+                q[3] as u64 + 1,
+            ])?;
+            x.eol()?;
+        }
+    }
+    let mut tag = m.cells.len() as u64;
+    for (k, e) in m.boundary.iter().enumerate() {
+        x.i32s(&[1, k as i32 + 1, 1])?;
+        x.sep()?;
+        x.u64s(&[e.nodes.len().saturating_sub(1) as u64])?;
+        x.eol()?;
+        for s in e.nodes.windows(2) {
+            tag += 1;
+            x.u64s(&[tag, s[0] as u64 + 1, s[1] as u64 + 1])?;
+            x.eol()?;
+        }
+    }
+    x.section_end("Elements")?;
+    Ok(())
+}

@@ -1,0 +1,247 @@
+//! SVG picture (`.svg`) in the style of a paper figure: the fine mesh in
+//! thin grey lines, sub-block outlines thick (following the boundary
+//! curves), each blocking edge labelled with its division number, block
+//! vertices labelled with their names, singular vertices marked by valence
+//! (filled circle = 3, filled square = 5, diamond = any other), regular block
+//! vertices as small open circles, and a legend. Scaled to fit 800 px wide,
+//! y up, coordinates with two decimals (deterministic).
+
+use super::Output;
+use crate::blocking::edge_key;
+use glam::DVec2;
+use std::collections::{BTreeMap, BTreeSet};
+use std::io::{self, Write};
+
+fn f(x: f64) -> String {
+    let s = format!("{x:.2}");
+    if s == "-0.00" {
+        "0.00".to_string()
+    } else {
+        s
+    }
+}
+
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+const WIDTH: f64 = 800.0;
+const MARGIN: f64 = 50.0;
+const LEGEND: f64 = 40.0;
+
+pub fn write_svg(w: &mut dyn Write, out: &Output) -> io::Result<()> {
+    let m = out.mesh;
+    let (lo, hi) = m.nodes.iter().fold(
+        (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
+        |(lo, hi), p| (lo.min(*p), hi.max(*p)),
+    );
+    let (lo, hi) = if lo.x <= hi.x {
+        (lo, hi)
+    } else {
+        (DVec2::ZERO, DVec2::ONE)
+    };
+    let ext = (hi - lo).max(DVec2::splat(1e-300));
+    let s = (WIDTH - 2.0 * MARGIN) / ext.x.max(ext.y);
+    let height = (ext.y * s + 2.0 * MARGIN + LEGEND).ceil();
+    let width = (ext.x * s + 2.0 * MARGIN).ceil().max(420.0);
+    let tx = |p: DVec2| (MARGIN + (p.x - lo.x) * s, MARGIN + (hi.y - p.y) * s);
+    let pt = |n: u32| tx(m.nodes[n as usize]);
+
+    writeln!(
+        w,
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\" font-family=\"Helvetica, Arial, sans-serif\">",
+        f(width),
+        f(height),
+        f(width),
+        f(height)
+    )?;
+    writeln!(w, "<title>blkmesh block {}</title>", esc(&out.spec.name))?;
+    writeln!(w, "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>")?;
+
+    // fine mesh: every cell side once
+    let mut sides = BTreeSet::new();
+    for c in &m.cells {
+        for k in 0..4 {
+            let (a, b) = (c[k], c[(k + 1) % 4]);
+            sides.insert((a.min(b), a.max(b)));
+        }
+    }
+    writeln!(
+        w,
+        "<g id=\"mesh\" stroke=\"#8c8c8c\" stroke-width=\"0.6\" fill=\"none\">"
+    )?;
+    for (a, b) in sides {
+        let (pa, pb) = (pt(a), pt(b));
+        writeln!(
+            w,
+            "<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\"/>",
+            f(pa.0),
+            f(pa.1),
+            f(pb.0),
+            f(pb.1)
+        )?;
+    }
+    writeln!(w, "</g>")?;
+
+    // blocking edges with their fine nodes (first occurrence), and outlines
+    let mut edges: BTreeMap<_, (Vec<u32>, u32)> = BTreeMap::new();
+    writeln!(
+        w,
+        "<g id=\"blocking\" stroke=\"black\" stroke-width=\"2.2\" fill=\"none\" stroke-linejoin=\"round\">"
+    )?;
+    for g in &m.grids {
+        let [a, b] = g.dims;
+        let mut ring: Vec<u32> = Vec::new();
+        let sides: [Vec<u32>; 4] = [
+            (0..=a).map(|i| g.node(i, 0)).collect(),
+            (0..=b).map(|j| g.node(a, j)).collect(),
+            (0..=a).rev().map(|i| g.node(i, b)).collect(),
+            (0..=b).rev().map(|j| g.node(0, j)).collect(),
+        ];
+        for (k, side) in sides.iter().enumerate() {
+            let key = edge_key(g.corners[k], g.corners[(k + 1) % 4]);
+            edges
+                .entry(key)
+                .or_insert_with(|| (side.clone(), g.dims[k % 2]));
+            ring.extend_from_slice(&side[..side.len() - 1]);
+        }
+        let d: Vec<String> = ring
+            .iter()
+            .map(|&n| {
+                let p = pt(n);
+                format!("{},{}", f(p.0), f(p.1))
+            })
+            .collect();
+        writeln!(
+            w,
+            "<polygon points=\"{}\"><title>{}</title></polygon>",
+            d.join(" "),
+            esc(&g.name)
+        )?;
+    }
+    writeln!(w, "</g>")?;
+
+    // division numbers at the middle of each blocking edge, pushed outward
+    // from the sub-block centroid side
+    let centre = tx((lo + hi) * 0.5);
+    writeln!(
+        w,
+        "<g id=\"divisions\" font-size=\"12\" fill=\"#1f4e9c\" text-anchor=\"middle\" dominant-baseline=\"central\" stroke=\"white\" stroke-width=\"3\" paint-order=\"stroke\">"
+    )?;
+    for (nodes, n) in edges.values() {
+        let k = nodes.len() / 2;
+        let (p, q) = if nodes.len() % 2 == 1 {
+            (pt(nodes[k]), pt(nodes[k]))
+        } else {
+            (pt(nodes[k - 1]), pt(nodes[k]))
+        };
+        let mid = ((p.0 + q.0) * 0.5, (p.1 + q.1) * 0.5);
+        let (a, b) = (pt(nodes[0]), pt(nodes[nodes.len() - 1]));
+        let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+        let len = (dx * dx + dy * dy).sqrt().max(1e-9);
+        let (mut nx, mut ny) = (-dy / len, dx / len);
+        if (mid.0 - centre.0) * nx + (mid.1 - centre.1) * ny < 0.0 {
+            nx = -nx;
+            ny = -ny;
+        }
+        writeln!(
+            w,
+            "<text x=\"{}\" y=\"{}\">{n}</text>",
+            f(mid.0 + 9.0 * nx),
+            f(mid.1 + 9.0 * ny)
+        )?;
+    }
+    writeln!(w, "</g>")?;
+
+    // block vertices: markers and names
+    let b = out.built;
+    let val = b.blocking.valences();
+    let singular: BTreeSet<u32> = b.blocking.singular_vertices().iter().map(|v| v.0).collect();
+    writeln!(w, "<g id=\"vertices\">")?;
+    for (i, v) in b.blocking.vertices.iter().enumerate() {
+        let Some(&p) = b.positions.get(i) else {
+            continue;
+        };
+        let (x, y) = tx(p);
+        let valence = val.get(i).copied().unwrap_or(0);
+        if singular.contains(&(i as u32)) {
+            writeln!(w, "{}", marker(x, y, valence))?;
+        } else {
+            writeln!(
+                w,
+                "<circle cx=\"{}\" cy=\"{}\" r=\"3\" fill=\"white\" stroke=\"black\" stroke-width=\"1.2\"/>",
+                f(x),
+                f(y)
+            )?;
+        }
+        writeln!(
+            w,
+            "<text x=\"{}\" y=\"{}\" font-size=\"11\" fill=\"#b00020\" stroke=\"white\" stroke-width=\"3\" paint-order=\"stroke\">{}</text>",
+            f(x + 6.0),
+            f(y - 6.0),
+            esc(&v.name)
+        )?;
+    }
+    writeln!(w, "</g>")?;
+
+    // legend
+    let ly = height - LEGEND * 0.5;
+    writeln!(
+        w,
+        "<g id=\"legend\" font-size=\"12\" dominant-baseline=\"central\">"
+    )?;
+    let items = [
+        (3, "3-valent singular vertex"),
+        (5, "5-valent singular vertex"),
+        (6, "other singular valence"),
+    ];
+    let mut x = MARGIN;
+    for (valence, text) in items {
+        writeln!(w, "{}", marker(x, ly, valence))?;
+        writeln!(
+            w,
+            "<text x=\"{}\" y=\"{}\">{text}</text>",
+            f(x + 10.0),
+            f(ly)
+        )?;
+        x += 175.0;
+    }
+    writeln!(
+        w,
+        "<text x=\"{}\" y=\"{}\" fill=\"#1f4e9c\">n = divisions</text>",
+        f(x),
+        f(ly)
+    )?;
+    writeln!(w, "</g>")?;
+    writeln!(w, "</svg>")?;
+    Ok(())
+}
+
+fn marker(x: f64, y: f64, valence: u32) -> String {
+    match valence {
+        3 => format!(
+            "<circle cx=\"{}\" cy=\"{}\" r=\"5.5\" fill=\"black\"/>",
+            f(x),
+            f(y)
+        ),
+        5 => format!(
+            "<rect x=\"{}\" y=\"{}\" width=\"10\" height=\"10\" fill=\"black\"/>",
+            f(x - 5.0),
+            f(y - 5.0)
+        ),
+        _ => format!(
+            "<polygon points=\"{},{} {},{} {},{} {},{}\" fill=\"black\"/>",
+            f(x),
+            f(y - 7.0),
+            f(x + 7.0),
+            f(y),
+            f(x),
+            f(y + 7.0),
+            f(x - 7.0),
+            f(y)
+        ),
+    }
+}

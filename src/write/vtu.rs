@@ -1,0 +1,203 @@
+//! VTK XML unstructured grid (`.vtu`). Binary (the default) is appended raw
+//! data (`<AppendedData encoding="raw">`, UInt32 byte-count header before
+//! each array, little-endian); `ascii` writes inline ASCII arrays. Same data
+//! as the legacy writer: cell data `sub_block`, point data `block_vertex`.
+
+use super::vtk::block_vertex_valence;
+use super::Output;
+use std::io::{self, Write};
+
+struct Array {
+    name: &'static str,
+    ty: &'static str,
+    comps: usize,
+    count: usize,
+    elem: usize,
+}
+
+pub fn write_vtu(w: &mut dyn Write, out: &Output, binary: bool) -> io::Result<()> {
+    let m = out.mesh;
+    let (np, nc) = (m.nodes.len(), m.cells.len());
+    let arrays = [
+        Array {
+            name: "block_vertex",
+            ty: "Int32",
+            comps: 1,
+            count: np,
+            elem: 4,
+        },
+        Array {
+            name: "sub_block",
+            ty: "Int32",
+            comps: 1,
+            count: nc,
+            elem: 4,
+        },
+        Array {
+            name: "Points",
+            ty: "Float64",
+            comps: 3,
+            count: np * 3,
+            elem: 8,
+        },
+        Array {
+            name: "connectivity",
+            ty: "Int64",
+            comps: 1,
+            count: nc * 4,
+            elem: 8,
+        },
+        Array {
+            name: "offsets",
+            ty: "Int64",
+            comps: 1,
+            count: nc,
+            elem: 8,
+        },
+        Array {
+            name: "types",
+            ty: "UInt8",
+            comps: 1,
+            count: nc,
+            elem: 1,
+        },
+    ];
+    let mut offsets = Vec::with_capacity(arrays.len());
+    let mut off = 0usize;
+    for a in &arrays {
+        offsets.push(off);
+        off += 4 + a.count * a.elem;
+    }
+    for a in &arrays {
+        if a.count * a.elem > u32::MAX as usize {
+            return Err(io::Error::other(format!(
+                "array {} is too large for a UInt32 header",
+                a.name
+            )));
+        }
+    }
+    writeln!(w, "<?xml version=\"1.0\"?>")?;
+    writeln!(
+        w,
+        "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt32\">"
+    )?;
+    writeln!(w, "<UnstructuredGrid>")?;
+    writeln!(w, "<Piece NumberOfPoints=\"{np}\" NumberOfCells=\"{nc}\">")?;
+    let open = |w: &mut dyn Write, k: usize| -> io::Result<()> {
+        let a = &arrays[k];
+        if binary {
+            writeln!(
+                w,
+                "<DataArray type=\"{}\" Name=\"{}\" NumberOfComponents=\"{}\" format=\"appended\" offset=\"{}\"/>",
+                a.ty, a.name, a.comps, offsets[k]
+            )
+        } else {
+            writeln!(
+                w,
+                "<DataArray type=\"{}\" Name=\"{}\" NumberOfComponents=\"{}\" format=\"ascii\">",
+                a.ty, a.name, a.comps
+            )
+        }
+    };
+    let close = |w: &mut dyn Write| -> io::Result<()> {
+        if binary {
+            Ok(())
+        } else {
+            writeln!(w, "</DataArray>")
+        }
+    };
+    writeln!(w, "<PointData Scalars=\"block_vertex\">")?;
+    open(w, 0)?;
+    if !binary {
+        for v in block_vertex_valence(out) {
+            writeln!(w, "{v}")?;
+        }
+    }
+    close(w)?;
+    writeln!(w, "</PointData>")?;
+    writeln!(w, "<CellData Scalars=\"sub_block\">")?;
+    open(w, 1)?;
+    if !binary {
+        for v in m.cell_sub_block() {
+            writeln!(w, "{v}")?;
+        }
+    }
+    close(w)?;
+    writeln!(w, "</CellData>")?;
+    writeln!(w, "<Points>")?;
+    open(w, 2)?;
+    if !binary {
+        for p in &m.nodes {
+            writeln!(w, "{:?} {:?} 0", p.x, p.y)?;
+        }
+    }
+    close(w)?;
+    writeln!(w, "</Points>")?;
+    writeln!(w, "<Cells>")?;
+    open(w, 3)?;
+    if !binary {
+        for c in &m.cells {
+            writeln!(w, "{} {} {} {}", c[0], c[1], c[2], c[3])?;
+        }
+    }
+    close(w)?;
+    open(w, 4)?;
+    if !binary {
+        for k in 1..=nc {
+            writeln!(w, "{}", 4 * k)?;
+        }
+    }
+    close(w)?;
+    open(w, 5)?;
+    if !binary {
+        for _ in 0..nc {
+            writeln!(w, "9")?;
+        }
+    }
+    close(w)?;
+    writeln!(w, "</Cells>")?;
+    writeln!(w, "</Piece>")?;
+    writeln!(w, "</UnstructuredGrid>")?;
+    if binary {
+        // meshio's raw parser needs the tag to end in `">` and a newline
+        // right before `</AppendedData>`.
+        writeln!(w, "<AppendedData encoding=\"raw\">")?;
+        w.write_all(b"_")?;
+        let header = |w: &mut dyn Write, k: usize| -> io::Result<()> {
+            let a = &arrays[k];
+            w.write_all(&((a.count * a.elem) as u32).to_le_bytes())
+        };
+        header(w, 0)?;
+        for v in block_vertex_valence(out) {
+            w.write_all(&v.to_le_bytes())?;
+        }
+        header(w, 1)?;
+        for v in m.cell_sub_block() {
+            w.write_all(&(v as i32).to_le_bytes())?;
+        }
+        header(w, 2)?;
+        for p in &m.nodes {
+            w.write_all(&p.x.to_le_bytes())?;
+            w.write_all(&p.y.to_le_bytes())?;
+            w.write_all(&0f64.to_le_bytes())?;
+        }
+        header(w, 3)?;
+        for c in &m.cells {
+            for &i in c {
+                w.write_all(&(i as i64).to_le_bytes())?;
+            }
+        }
+        header(w, 4)?;
+        for k in 1..=nc {
+            w.write_all(&(4 * k as i64).to_le_bytes())?;
+        }
+        header(w, 5)?;
+        for _ in 0..nc {
+            w.write_all(&[9u8])?;
+        }
+        writeln!(w)?;
+        writeln!(w, "</AppendedData>")?;
+    }
+    writeln!(w, "</VTKFile>")?;
+    Ok(())
+}
