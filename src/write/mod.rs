@@ -311,3 +311,204 @@ pub fn write_block(
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::build::{build, BlockSpec};
+    use crate::edge_mesh::{Distribution, EdgeMesh, Shape};
+    use glam::DVec2;
+
+    fn spec() -> BlockSpec {
+        let mut edges: [EdgeMesh; 4] = Default::default();
+        edges[0].distribution = Distribution::Geometric { ratio: 2.0 };
+        edges[2].shape = Shape::Arc {
+            through: DVec2::new(1.0, 1.3),
+        };
+        BlockSpec {
+            name: "B".into(),
+            corners: [
+                DVec2::new(0.0, 0.0),
+                DVec2::new(2.0, 0.1),
+                DVec2::new(1.9, 1.2),
+                DVec2::new(0.1, 1.0),
+            ],
+            edges,
+            edge_names: ["south".into(), "east".into(), "north".into(), "west".into()],
+            divisions: Some([6, 4, 6, 4]),
+            refinement: None,
+        }
+    }
+
+    const ALL: [Format; 9] = [
+        Format::Vtk,
+        Format::Vtu,
+        Format::Msh,
+        Format::Inp,
+        Format::Plot3d,
+        Format::Foam,
+        Format::Svg,
+        Format::Csv,
+        Format::Json,
+    ];
+
+    fn render(format: Format, encoding: Encoding) -> Vec<u8> {
+        let spec = spec();
+        let built = build(&spec, false).expect("builds");
+        let mesh = built.mesh.as_ref().expect("mesh");
+        let out = Output {
+            spec: &spec,
+            built: &built,
+            mesh,
+        };
+        let mut buf = Vec::new();
+        write_format(&mut buf, format, encoding, &out).expect("writes");
+        buf
+    }
+
+    #[test]
+    fn every_format_is_deterministic() {
+        for f in ALL {
+            let mut encodings = vec![Encoding::Default, Encoding::Ascii];
+            if f.has_binary() {
+                encodings.push(Encoding::Binary);
+            }
+            for e in encodings {
+                let a = render(f, e);
+                let b = render(f, e);
+                assert!(!a.is_empty(), "{f:?} {e:?} wrote nothing");
+                assert_eq!(a, b, "{f:?} {e:?} differs between two runs");
+            }
+        }
+    }
+
+    #[test]
+    fn binary_and_ascii_differ_where_offered() {
+        for f in ALL.iter().copied().filter(|f| f.has_binary()) {
+            assert_ne!(
+                render(f, Encoding::Ascii),
+                render(f, Encoding::Binary),
+                "{f:?}"
+            );
+        }
+        assert_eq!(
+            render(Format::Vtu, Encoding::Default),
+            render(Format::Vtu, Encoding::Binary)
+        );
+        assert_eq!(
+            render(Format::Msh, Encoding::Default),
+            render(Format::Msh, Encoding::Ascii)
+        );
+    }
+
+    #[test]
+    fn formats_from_paths() {
+        let cases = [
+            ("a.vtk", Format::Vtk),
+            ("a.VTU", Format::Vtu),
+            ("mesh.msh", Format::Msh),
+            ("a.inp", Format::Inp),
+            ("mesh.xyz", Format::Plot3d),
+            ("blockMeshDict", Format::Foam),
+            ("case/system/blockMeshDict", Format::Foam),
+            ("x.svg", Format::Svg),
+            ("x.csv", Format::Csv),
+            ("x.json", Format::Json),
+        ];
+        for (p, f) in cases {
+            assert_eq!(Format::from_path(p).ok(), Some(f), "{p}");
+        }
+        assert!(Format::from_path("x.stl").is_err());
+        assert!(Format::from_path("blockMeshDict.bak").is_err());
+        assert!(Encoding::Binary.checked(Format::Inp).is_err());
+        assert!(Encoding::Binary.checked(Format::Msh).is_ok());
+    }
+
+    /// Accepts `limit` bytes, then fails.
+    struct FailAfter<'a> {
+        inner: &'a mut dyn Write,
+        limit: usize,
+    }
+
+    impl Write for FailAfter<'_> {
+        fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
+            if self.limit == 0 {
+                return Err(io::Error::other("injected failure"));
+            }
+            let n = buf.len().min(self.limit);
+            self.limit -= n;
+            self.inner.write(&buf[..n])
+        }
+        fn flush(&mut self) -> io::Result<()> {
+            self.inner.flush()
+        }
+    }
+
+    fn scratch(name: &str) -> PathBuf {
+        let d = std::env::temp_dir().join(format!("blk-write-{name}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&d);
+        std::fs::create_dir_all(&d).expect("scratch dir");
+        d
+    }
+
+    fn entries(d: &Path) -> Vec<String> {
+        let mut v: Vec<String> = std::fs::read_dir(d)
+            .expect("read dir")
+            .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+            .collect();
+        v.sort();
+        v
+    }
+
+    #[test]
+    fn failed_write_keeps_previous_file_and_leaves_no_temp() {
+        let d = scratch("fail");
+        let target = d.join("mesh.msh");
+        std::fs::write(&target, b"previous contents").expect("seed");
+        // the body fails after 3 MiB, more than the 1 MiB buffer, so part
+        // of the data has reached the temporary file
+        let chunk = render(Format::Msh, Encoding::Ascii);
+        let r = atomic_write(&target, |w| {
+            let mut f = FailAfter {
+                inner: w,
+                limit: 3 << 20,
+            };
+            loop {
+                f.write_all(&chunk)?;
+            }
+        });
+        assert!(r.is_err());
+        assert_eq!(
+            std::fs::read(&target).expect("still there"),
+            b"previous contents"
+        );
+        assert_eq!(entries(&d), vec!["mesh.msh".to_string()]);
+        // a successful write replaces it and also leaves no temp file
+        atomic_write(&target, |w| w.write_all(b"new")).expect("writes");
+        assert_eq!(std::fs::read(&target).expect("read"), b"new");
+        assert_eq!(entries(&d), vec!["mesh.msh".to_string()]);
+        let _ = std::fs::remove_dir_all(&d);
+    }
+
+    #[test]
+    fn unwritable_targets_fail_cleanly() {
+        let d = scratch("unwritable");
+        // target is an existing non-empty directory: the rename fails
+        let target = d.join("out.vtk");
+        std::fs::create_dir(&target).expect("dir");
+        std::fs::write(target.join("keep"), b"keep").expect("seed");
+        assert!(atomic_write(&target, |w| w.write_all(b"data")).is_err());
+        assert_eq!(std::fs::read(target.join("keep")).expect("kept"), b"keep");
+        assert_eq!(entries(&d), vec!["out.vtk".to_string()]);
+        // parent is a regular file: nothing can be created
+        let file = d.join("plain");
+        std::fs::write(&file, b"plain").expect("seed");
+        assert!(atomic_write(&file.join("x.vtk"), |w| w.write_all(b"data")).is_err());
+        assert_eq!(std::fs::read(&file).expect("kept"), b"plain");
+        assert_eq!(
+            entries(&d),
+            vec!["out.vtk".to_string(), "plain".to_string()]
+        );
+        let _ = std::fs::remove_dir_all(&d);
+    }
+}
