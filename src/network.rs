@@ -260,6 +260,9 @@ fn overlaps(a: &[DVec2], b: &[DVec2], tol: f64) -> bool {
     b.iter().any(|&p| inside(p)) || inside(centroid)
 }
 
+/// Resolved external numbers of every block, and the shared edge pairs.
+pub type Resolved = (Vec<Vec<u32>>, Vec<(EdgeRef, EdgeRef)>);
+
 fn root(parent: &mut [usize], mut i: usize) -> usize {
     while parent[i] != i {
         parent[i] = parent[parent[i]];
@@ -269,17 +272,12 @@ fn root(parent: &mut [usize], mut i: usize) -> usize {
 }
 
 /// External numbers of every block from the chords.
-pub fn resolve_divisions(
-    specs: &[BlockSpec],
-) -> Result<(Vec<Vec<u32>>, Vec<(EdgeRef, EdgeRef)>), NetworkError> {
+pub fn resolve_divisions(specs: &[BlockSpec]) -> Result<Resolved, NetworkError> {
     let topo = topology(specs)?;
     resolve_on(specs, &topo)
 }
 
-fn resolve_on(
-    specs: &[BlockSpec],
-    topo: &Topology,
-) -> Result<(Vec<Vec<u32>>, Vec<(EdgeRef, EdgeRef)>), NetworkError> {
+fn resolve_on(specs: &[BlockSpec], topo: &Topology) -> Result<Resolved, NetworkError> {
     let mut offset = Vec::with_capacity(specs.len() + 1);
     offset.push(0);
     for s in specs {
@@ -343,8 +341,8 @@ fn resolve_on(
         }
     }
     let mut class_value: BTreeMap<usize, (usize, u32)> = BTreeMap::new();
-    for s in 0..total {
-        let Some(v) = source[s] else { continue };
+    for (s, src) in source.iter().enumerate() {
+        let Some(v) = *src else { continue };
         let r = root(&mut parent, s);
         match class_value.get(&r) {
             None => {

@@ -4,9 +4,16 @@
 //! name beside the target and renamed when complete, so a failed write
 //! leaves the previous file untouched and no partial file behind.
 
+pub mod csv;
 pub mod family;
+pub mod foam;
+pub mod inp;
 pub mod json;
+pub mod msh;
+pub mod plot3d;
+pub mod svg;
 pub mod vtk;
+pub mod vtu;
 
 use crate::build::{BlockSpec, Built};
 use crate::mesh::Mesh;
@@ -17,6 +24,13 @@ use std::path::{Component, Path, PathBuf};
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Format {
     Vtk,
+    Vtu,
+    Msh,
+    Inp,
+    Plot3d,
+    Foam,
+    Svg,
+    Csv,
     Json,
 }
 
@@ -47,15 +61,35 @@ impl fmt::Display for UnknownFormat {
 }
 
 impl Format {
-    pub const SUPPORTED: &'static [&'static str] = &[".vtk (legacy VTK)", ".json (summary)"];
+    pub const SUPPORTED: &'static [&'static str] = &[
+        ".vtk (legacy VTK; ascii default, binary)",
+        ".vtu (VTK XML; binary default = appended raw, ascii)",
+        ".msh (Gmsh 4.1; ascii default, binary)",
+        ".inp (Abaqus, ascii)",
+        ".xyz (Plot3D multi-block 2D; ascii default, binary) + .xyz.json interfaces",
+        "blockMeshDict (OpenFOAM, ascii)",
+        ".svg (picture of blocking and mesh)",
+        ".csv (node table id,x,y)",
+        ".json (summary)",
+    ];
 
     pub fn from_path(path: &str) -> Result<Format, UnknownFormat> {
-        let ext = Path::new(path)
+        let p = Path::new(path);
+        if p.file_name().and_then(|n| n.to_str()) == Some("blockMeshDict") {
+            return Ok(Format::Foam);
+        }
+        let ext = p
             .extension()
             .and_then(|e| e.to_str())
             .map(|e| e.to_ascii_lowercase());
         match ext.as_deref() {
             Some("vtk") => Ok(Format::Vtk),
+            Some("vtu") => Ok(Format::Vtu),
+            Some("msh") => Ok(Format::Msh),
+            Some("inp") => Ok(Format::Inp),
+            Some("xyz") => Ok(Format::Plot3d),
+            Some("svg") => Ok(Format::Svg),
+            Some("csv") => Ok(Format::Csv),
             Some("json") => Ok(Format::Json),
             _ => Err(UnknownFormat(path.to_string())),
         }
@@ -64,12 +98,31 @@ impl Format {
     pub fn name(self) -> &'static str {
         match self {
             Format::Vtk => "legacy VTK",
+            Format::Vtu => "VTK XML",
+            Format::Msh => "Gmsh",
+            Format::Inp => "Abaqus",
+            Format::Plot3d => "Plot3D",
+            Format::Foam => "OpenFOAM blockMeshDict",
+            Format::Svg => "SVG",
+            Format::Csv => "CSV",
             Format::Json => "JSON",
         }
     }
 
     pub fn has_binary(self) -> bool {
-        matches!(self, Format::Vtk)
+        matches!(
+            self,
+            Format::Vtk | Format::Vtu | Format::Msh | Format::Plot3d
+        )
+    }
+
+    /// Whether `encoding` means binary for this format.
+    pub fn is_binary(self, encoding: Encoding) -> bool {
+        match encoding {
+            Encoding::Binary => true,
+            Encoding::Ascii => false,
+            Encoding::Default => self == Format::Vtu,
+        }
     }
 }
 
@@ -160,6 +213,74 @@ pub struct Output<'a> {
     pub mesh: &'a Mesh,
 }
 
+/// Element count above which a progress bar is shown (when stderr is a terminal).
+pub const PROGRESS_ELEMENTS: usize = 1_000_000;
+
+/// Counts bytes into a progress spinner.
+struct Progress<'w> {
+    inner: &'w mut dyn Write,
+    bar: indicatif::ProgressBar,
+}
+
+impl Write for Progress<'_> {
+    fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
+        let n = self.inner.write(buf)?;
+        self.bar.inc(n as u64);
+        Ok(n)
+    }
+    fn flush(&mut self) -> io::Result<()> {
+        self.inner.flush()
+    }
+}
+
+fn progress_bar(target: &Path, elements: usize) -> Option<indicatif::ProgressBar> {
+    use std::io::IsTerminal;
+    if elements <= PROGRESS_ELEMENTS || !io::stderr().is_terminal() {
+        return None;
+    }
+    let bar = indicatif::ProgressBar::new_spinner();
+    let style =
+        indicatif::ProgressStyle::with_template("{spinner} {msg} {bytes} ({bytes_per_sec})")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_spinner());
+    bar.set_style(style);
+    bar.set_message(format!("writing {}", target.display()));
+    Some(bar)
+}
+
+/// Writes one format's body.
+pub fn write_format(
+    w: &mut dyn Write,
+    format: Format,
+    encoding: Encoding,
+    out: &Output,
+) -> io::Result<()> {
+    let binary = format.is_binary(encoding);
+    match format {
+        Format::Vtk => vtk::write_legacy(w, out, binary),
+        Format::Vtu => vtu::write_vtu(w, out, binary),
+        Format::Msh => msh::write_msh(w, out, binary),
+        Format::Inp => inp::write_inp(w, out),
+        Format::Plot3d => plot3d::write_xyz(w, out, binary),
+        Format::Foam => foam::write_block_mesh_dict(w, out),
+        Format::Svg => svg::write_svg(w, out),
+        Format::Csv => csv::write_nodes(w, out),
+        Format::Json => json::write_summary(w, out),
+    }
+}
+
+/// The file written beside `target` for formats that have one (Plot3D's
+/// interface connectivity `X.xyz.json`).
+pub fn companion_path(target: &Path, format: Format) -> Option<PathBuf> {
+    match format {
+        Format::Plot3d => {
+            let mut s = target.as_os_str().to_os_string();
+            s.push(".json");
+            Some(PathBuf::from(s))
+        }
+        _ => None,
+    }
+}
+
 pub fn write_block(
     target: &Path,
     format: Format,
@@ -172,8 +293,223 @@ pub fn write_block(
         .as_ref()
         .ok_or_else(|| io::Error::other("the block has no mesh"))?;
     let out = Output { spec, built, mesh };
-    atomic_write(target, |w| match format {
-        Format::Vtk => vtk::write_legacy(w, &out, encoding == Encoding::Binary),
-        Format::Json => json::write_summary(w, &out),
-    })
+    let bar = progress_bar(target, mesh.cells.len());
+    atomic_write(target, |w| match &bar {
+        Some(bar) => {
+            let mut p = Progress {
+                inner: w,
+                bar: bar.clone(),
+            };
+            write_format(&mut p, format, encoding, &out)
+        }
+        None => write_format(w, format, encoding, &out),
+    })?;
+    if let Some(bar) = bar {
+        bar.finish_and_clear();
+    }
+    if let Some(c) = companion_path(target, format) {
+        atomic_write(&c, |w| plot3d::write_interfaces(w, &out))?;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::build::{build, BlockSpec};
+    use crate::edge_mesh::{Distribution, EdgeMesh, Shape};
+    use glam::DVec2;
+
+    fn spec() -> BlockSpec {
+        let mut edges: Vec<EdgeMesh> = vec![EdgeMesh::default(); 4];
+        edges[0].distribution = Distribution::Geometric { ratio: 2.0 };
+        edges[2].shape = Shape::Arc {
+            through: DVec2::new(1.0, 1.3),
+        };
+        BlockSpec {
+            name: "B".into(),
+            corners: vec![
+                DVec2::new(0.0, 0.0),
+                DVec2::new(2.0, 0.1),
+                DVec2::new(1.9, 1.2),
+                DVec2::new(0.1, 1.0),
+            ],
+            edges,
+            edge_names: vec!["south".into(), "east".into(), "north".into(), "west".into()],
+            divisions: Some(vec![6, 4, 6, 4]),
+            refinement: None,
+        }
+    }
+
+    const ALL: [Format; 9] = [
+        Format::Vtk,
+        Format::Vtu,
+        Format::Msh,
+        Format::Inp,
+        Format::Plot3d,
+        Format::Foam,
+        Format::Svg,
+        Format::Csv,
+        Format::Json,
+    ];
+
+    fn render(format: Format, encoding: Encoding) -> Vec<u8> {
+        let spec = spec();
+        let built = build(&spec, false).expect("builds");
+        let mesh = built.mesh.as_ref().expect("mesh");
+        let out = Output {
+            spec: &spec,
+            built: &built,
+            mesh,
+        };
+        let mut buf = Vec::new();
+        write_format(&mut buf, format, encoding, &out).expect("writes");
+        buf
+    }
+
+    #[test]
+    fn every_format_is_deterministic() {
+        for f in ALL {
+            let mut encodings = vec![Encoding::Default, Encoding::Ascii];
+            if f.has_binary() {
+                encodings.push(Encoding::Binary);
+            }
+            for e in encodings {
+                let a = render(f, e);
+                let b = render(f, e);
+                assert!(!a.is_empty(), "{f:?} {e:?} wrote nothing");
+                assert_eq!(a, b, "{f:?} {e:?} differs between two runs");
+            }
+        }
+    }
+
+    #[test]
+    fn binary_and_ascii_differ_where_offered() {
+        for f in ALL.iter().copied().filter(|f| f.has_binary()) {
+            assert_ne!(
+                render(f, Encoding::Ascii),
+                render(f, Encoding::Binary),
+                "{f:?}"
+            );
+        }
+        assert_eq!(
+            render(Format::Vtu, Encoding::Default),
+            render(Format::Vtu, Encoding::Binary)
+        );
+        assert_eq!(
+            render(Format::Msh, Encoding::Default),
+            render(Format::Msh, Encoding::Ascii)
+        );
+    }
+
+    #[test]
+    fn formats_from_paths() {
+        let cases = [
+            ("a.vtk", Format::Vtk),
+            ("a.VTU", Format::Vtu),
+            ("mesh.msh", Format::Msh),
+            ("a.inp", Format::Inp),
+            ("mesh.xyz", Format::Plot3d),
+            ("blockMeshDict", Format::Foam),
+            ("case/system/blockMeshDict", Format::Foam),
+            ("x.svg", Format::Svg),
+            ("x.csv", Format::Csv),
+            ("x.json", Format::Json),
+        ];
+        for (p, f) in cases {
+            assert_eq!(Format::from_path(p).ok(), Some(f), "{p}");
+        }
+        assert!(Format::from_path("x.stl").is_err());
+        assert!(Format::from_path("blockMeshDict.bak").is_err());
+        assert!(Encoding::Binary.checked(Format::Inp).is_err());
+        assert!(Encoding::Binary.checked(Format::Msh).is_ok());
+    }
+
+    /// Accepts `limit` bytes, then fails.
+    struct FailAfter<'a> {
+        inner: &'a mut dyn Write,
+        limit: usize,
+    }
+
+    impl Write for FailAfter<'_> {
+        fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
+            if self.limit == 0 {
+                return Err(io::Error::other("injected failure"));
+            }
+            let n = buf.len().min(self.limit);
+            self.limit -= n;
+            self.inner.write(&buf[..n])
+        }
+        fn flush(&mut self) -> io::Result<()> {
+            self.inner.flush()
+        }
+    }
+
+    fn scratch(name: &str) -> PathBuf {
+        let d = std::env::temp_dir().join(format!("blk-write-{name}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&d);
+        std::fs::create_dir_all(&d).expect("scratch dir");
+        d
+    }
+
+    fn entries(d: &Path) -> Vec<String> {
+        let mut v: Vec<String> = std::fs::read_dir(d)
+            .expect("read dir")
+            .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+            .collect();
+        v.sort();
+        v
+    }
+
+    #[test]
+    fn failed_write_keeps_previous_file_and_leaves_no_temp() {
+        let d = scratch("fail");
+        let target = d.join("mesh.msh");
+        std::fs::write(&target, b"previous contents").expect("seed");
+        // the body fails after 3 MiB, more than the 1 MiB buffer, so part
+        // of the data has reached the temporary file
+        let chunk = render(Format::Msh, Encoding::Ascii);
+        let r = atomic_write(&target, |w| {
+            let mut f = FailAfter {
+                inner: w,
+                limit: 3 << 20,
+            };
+            loop {
+                f.write_all(&chunk)?;
+            }
+        });
+        assert!(r.is_err());
+        assert_eq!(
+            std::fs::read(&target).expect("still there"),
+            b"previous contents"
+        );
+        assert_eq!(entries(&d), vec!["mesh.msh".to_string()]);
+        // a successful write replaces it and also leaves no temp file
+        atomic_write(&target, |w| w.write_all(b"new")).expect("writes");
+        assert_eq!(std::fs::read(&target).expect("read"), b"new");
+        assert_eq!(entries(&d), vec!["mesh.msh".to_string()]);
+        let _ = std::fs::remove_dir_all(&d);
+    }
+
+    #[test]
+    fn unwritable_targets_fail_cleanly() {
+        let d = scratch("unwritable");
+        // target is an existing non-empty directory: the rename fails
+        let target = d.join("out.vtk");
+        std::fs::create_dir(&target).expect("dir");
+        std::fs::write(target.join("keep"), b"keep").expect("seed");
+        assert!(atomic_write(&target, |w| w.write_all(b"data")).is_err());
+        assert_eq!(std::fs::read(target.join("keep")).expect("kept"), b"keep");
+        assert_eq!(entries(&d), vec!["out.vtk".to_string()]);
+        // parent is a regular file: nothing can be created
+        let file = d.join("plain");
+        std::fs::write(&file, b"plain").expect("seed");
+        assert!(atomic_write(&file.join("x.vtk"), |w| w.write_all(b"data")).is_err());
+        assert_eq!(std::fs::read(&file).expect("kept"), b"plain");
+        assert_eq!(
+            entries(&d),
+            vec!["out.vtk".to_string(), "plain".to_string()]
+        );
+        let _ = std::fs::remove_dir_all(&d);
+    }
 }
