@@ -7,6 +7,7 @@ use crate::build::{self, BlockSpec, BuildError, Built, Family, Internal, Objecti
 use crate::diag::{did_you_mean, Diagnostic, Span};
 use crate::divisions::{self, Bounds};
 use crate::edge_mesh::{Distribution, EdgeMesh, Shape};
+use crate::network;
 use crate::syntax::{self, BinOp, Call, CmpOp, Expr, ExprKind, Stmt, StmtKind};
 use crate::template::{self, Orientation, TemplateDef};
 use crate::write;
@@ -30,6 +31,8 @@ pub enum Value {
     Edge(String, usize),
     /// A template's family of internal vectors (`variants B with …`).
     Variants(Rc<Family>),
+    /// Blocks joined into one conformal mesh (`network(A, B, …)`), by name.
+    Network(Rc<Vec<String>>),
 }
 
 impl Value {
@@ -44,6 +47,7 @@ impl Value {
             Value::Block(_) => "a block",
             Value::Edge(..) => "a block edge",
             Value::Variants(_) => "a variant family",
+            Value::Network(_) => "a network",
         }
     }
 }
@@ -159,7 +163,7 @@ pub const KEYWORDS: &[&str] = &[
 
 pub const BUILTINS: &[&str] = &[
     "quad", "polygon", "uniform", "graded", "nodes", "arc", "line", "sqrt", "sin", "cos", "tan",
-    "atan2", "abs", "min", "max", "round", "floor", "ceil", "len",
+    "atan2", "abs", "min", "max", "round", "floor", "ceil", "len", "network",
 ];
 
 impl Session {
@@ -433,6 +437,7 @@ impl Session {
                 let v = self.expr(value)?;
                 let text = match &v {
                     Value::Block(name) => self.describe_block(name)?,
+                    Value::Network(names) => self.describe_network(names, value.span)?,
                     _ => self.show(&v)?,
                 };
                 self.emit(&text);
@@ -442,6 +447,9 @@ impl Session {
                 let v = self.expr(value)?;
                 if let Value::Variants(f) = &v {
                     return self.write_family(f, path);
+                }
+                if let Value::Network(names) = &v {
+                    return self.write_network(names, value.span, path, mode.as_ref());
                 }
                 let Value::Block(name) = v else {
                     return Err(Diagnostic::error(
@@ -929,6 +937,50 @@ impl Session {
                     xs.iter().cloned().fold(f64::NEG_INFINITY, f64::max)
                 };
                 Ok(Value::Number(r))
+            }
+            "network" => {
+                unknown_named(&[])?;
+                let mut names: Vec<String> = Vec::new();
+                let add = |v: &Value, sp: Span, names: &mut Vec<String>| -> R<()> {
+                    match v {
+                        Value::Block(b) => {
+                            if names.contains(b) {
+                                return Err(Diagnostic::error(
+                                    "blk::network",
+                                    format!("block {b} is listed twice"),
+                                )
+                                .label(sp, "again")
+                                .help("list every block of the network once")
+                                .into());
+                            }
+                            names.push(b.clone());
+                            Ok(())
+                        }
+                        other => Err(type_error("a block", other, sp, "")),
+                    }
+                };
+                for (v, sp) in &pos {
+                    match v {
+                        Value::List(items) => {
+                            for it in items {
+                                add(it, *sp, &mut names)?;
+                            }
+                        }
+                        _ => add(v, *sp, &mut names)?,
+                    }
+                }
+                if names.is_empty() {
+                    return Err(Diagnostic::error(
+                        "blk::arity",
+                        "a network needs at least one block",
+                    )
+                    .label(call.span, "no blocks")
+                    .help("write network(A, B, C)")
+                    .into());
+                }
+                // build it now (no mesh), so errors point at this call
+                self.network(&names, call.span, true)?;
+                Ok(Value::Network(Rc::new(names)))
             }
             "len" => {
                 arity(1, "len(list)")?;
@@ -1652,6 +1704,7 @@ impl Session {
                 }
             }
             Value::Block(name) => self.block_member(&name, obj_span, field, field_span),
+            Value::Network(names) => self.network_member(&names, obj_span, field, field_span),
             other => Err(type_error(
                 "a block or a point",
                 &other,
@@ -1785,6 +1838,7 @@ impl Session {
             Value::Block(name) => format!("block {name}"),
             Value::Edge(b, k) => format!("edge {b}[{k}]"),
             Value::Variants(f) => family_table(f, usize::MAX),
+            Value::Network(names) => format!("network({})", names.join(", ")),
         })
     }
 
@@ -1896,13 +1950,12 @@ impl Session {
         Ok(())
     }
 
-    fn write_block(
-        &mut self,
-        name: &str,
-        value_span: Span,
+    /// Format, encoding and file of a `write` statement.
+    fn write_target(
+        &self,
         path: &syntax::StrLit,
         mode: Option<&syntax::Ident>,
-    ) -> R<()> {
+    ) -> R<(write::Format, write::Encoding, PathBuf)> {
         let format = write::Format::from_path(&path.value).map_err(|e| {
             Fail::from(
                 Diagnostic::error("blk::format", e.to_string())
@@ -1932,6 +1985,17 @@ impl Session {
                         .help("give a path relative to the output directory, or run with --allow-outside-out"),
                 )
             })?;
+        Ok((format, encoding, target))
+    }
+
+    fn write_block(
+        &mut self,
+        name: &str,
+        value_span: Span,
+        path: &syntax::StrLit,
+        mode: Option<&syntax::Ident>,
+    ) -> R<()> {
+        let (format, encoding, target) = self.write_target(path, mode)?;
         if self.options.check_only {
             // still validate the block
             self.ensure_built(name, true)?;
@@ -1944,6 +2008,325 @@ impl Session {
                 Diagnostic::error("blk::write", format!("could not write {}: {e}", path.value))
                     .label(path.span, "write failed")
                     .label(value_span, "")
+                    .help("check that the output directory exists and is writable; nothing was left half-written"),
+            )
+        })?;
+        self.written.push(PathBuf::from(&path.value));
+        Ok(())
+    }
+}
+
+impl Session {
+    /// Builds a network of the named blocks; errors get the blocks' spans.
+    fn network(
+        &mut self,
+        names: &[String],
+        use_span: Span,
+        check_only: bool,
+    ) -> R<network::Network> {
+        let mut specs = Vec::with_capacity(names.len());
+        for n in names {
+            specs.push(self.blocks.get(n).ok_or(Fail::Poisoned)?.spec.clone());
+        }
+        network::build_network(&specs, check_only || self.options.check_only)
+            .map_err(|e| Fail::from(self.network_diag(names, e, use_span)))
+    }
+
+    fn network_member(
+        &mut self,
+        names: &[String],
+        span: Span,
+        field: &str,
+        field_span: Span,
+    ) -> R<Value> {
+        let needs_mesh = matches!(
+            field,
+            "nodes" | "min_element_angle" | "max_element_angle" | "min_scaled_jacobian"
+        );
+        let net = self.network(names, span, !needs_mesh)?;
+        let num = |x: f64| Ok(Value::Number(x));
+        let q = net.quality;
+        match field {
+            "elements" => num(net.blocking.elements() as f64),
+            "nodes" => num(net.mesh.as_ref().map(|m| m.nodes.len()).unwrap_or(0) as f64),
+            "blocks" => num(names.len() as f64),
+            "shared" => num(net.shared.len() as f64),
+            "min_block_angle" => num(net.min_block_angle),
+            "min_element_angle" => num(q.map(|q| q.min_element_angle_deg).unwrap_or(f64::NAN)),
+            "max_element_angle" => num(q.map(|q| q.max_element_angle_deg).unwrap_or(f64::NAN)),
+            "min_scaled_jacobian" => num(q.map(|q| q.min_scaled_jacobian).unwrap_or(f64::NAN)),
+            "singular" => Ok(Value::List(
+                net.blocking
+                    .singular_vertices()
+                    .iter()
+                    .map(|v| Value::Point(net.positions[v.0 as usize]))
+                    .collect(),
+            )),
+            "N" => Ok(Value::List(
+                net.external
+                    .iter()
+                    .map(|e| Value::List(e.iter().map(|&x| Value::Number(x as f64)).collect()))
+                    .collect(),
+            )),
+            _ => Err(no_member(
+                "a network",
+                field,
+                field_span,
+                &[
+                    "elements",
+                    "nodes",
+                    "blocks",
+                    "shared",
+                    "singular",
+                    "N",
+                    "min_block_angle",
+                    "min_element_angle",
+                    "max_element_angle",
+                    "min_scaled_jacobian",
+                ],
+            )),
+        }
+    }
+
+    fn network_diag(
+        &self,
+        names: &[String],
+        e: network::NetworkError,
+        use_span: Span,
+    ) -> Diagnostic {
+        use network::{Link, NetworkError as E};
+        let st = |b: usize| &self.blocks[&names[b]];
+        let edge = |r: network::EdgeRef| format!("{}[{}]", names[r.block], r.edge);
+        match e {
+            E::Block { block, error } => {
+                let mut d = build_diag(st(block), error);
+                d.message = format!("in the network, {}", d.message);
+                d.label(use_span, "network used here")
+            }
+            E::Unresolved { edges } => {
+                let list: Vec<String> = edges.iter().map(|r| edge(*r)).collect();
+                let mut d = Diagnostic::error(
+                    "blk::unresolved-divisions",
+                    format!("no division number reaches edges {} (one chord)", list.join(", ")),
+                );
+                let mut seen = vec![];
+                for r in &edges {
+                    if !seen.contains(&r.block) {
+                        seen.push(r.block);
+                        d = d.label(
+                            st(r.block).def_span,
+                            format!("block {} has no number on this chord", names[r.block]),
+                        );
+                    }
+                }
+                d.label(use_span, "network used here").help(
+                    "give `divisions [...]` to one block on the chord, or `n = [...]` to a template block",
+                )
+            }
+            E::ChordConflict { chain, first, second } => {
+                let steps: Vec<String> = chain
+                    .iter()
+                    .map(|(r, l)| match l {
+                        Some(Link::Shared) => format!("{} =shared=", edge(*r)),
+                        Some(Link::Opposite) => format!("{} =opposite=", edge(*r)),
+                        None => edge(*r),
+                    })
+                    .collect();
+                let mut d = Diagnostic::error(
+                    "blk::chord-conflict",
+                    format!(
+                        "two division numbers on one chord: {} has {} but {} has {}; the chord: {}",
+                        edge(first.0),
+                        first.1,
+                        edge(second.0),
+                        second.1,
+                        steps.join(" ")
+                    ),
+                );
+                let mut seen = vec![];
+                for (r, _) in &chain {
+                    if seen.contains(&r.block) {
+                        continue;
+                    }
+                    seen.push(r.block);
+                    let s = st(r.block);
+                    let text = if r.block == first.0.block {
+                        format!("{} = {} here", edge(first.0), first.1)
+                    } else if r.block == second.0.block {
+                        format!("{} = {} here", edge(second.0), second.1)
+                    } else {
+                        format!("block {} carries the chord", names[r.block])
+                    };
+                    d = d.label(s.divisions_span.or(s.refine_span).unwrap_or(s.def_span), text);
+                }
+                d.label(use_span, "network used here").help(format!(
+                    "give both the same number (e.g. {}), or refine a block on the chord with a transition template",
+                    first.1.min(second.1)
+                ))
+            }
+            E::EdgeMeshConflict { a, b } => Diagnostic::error(
+                "blk::network-edge-mesh",
+                format!("shared edge {} = {} has an edge mesh on both sides", edge(a), edge(b)),
+            )
+            .label(st(a.block).def_span, format!("block {}", names[a.block]))
+            .label(st(b.block).def_span, format!("block {}", names[b.block]))
+            .label(use_span, "network used here")
+            .help("give the edge mesh on one side only; the other block uses it"),
+            E::TJunction {
+                edge: er,
+                block,
+                corner,
+            } => Diagnostic::error(
+                "blk::non-matching-edge",
+                format!(
+                    "corner {corner} of block {} lies inside edge {} of block {}: the edges do not match",
+                    names[block], er.edge, names[er.block]
+                ),
+            )
+            .label(st(er.block).def_span, format!("edge {} of {}", er.edge, names[er.block]))
+            .label(st(block).def_span, format!("corner {corner} of {}", names[block]))
+            .label(use_span, "network used here")
+            .help("split the longer edge's block so that blocks meet corner to corner"),
+            E::Overlap { a, b } => {
+                Diagnostic::error("blk::overlap", format!("blocks {} and {} overlap", names[a], names[b]))
+                    .label(st(a).def_span, format!("block {}", names[a]))
+                    .label(st(b).def_span, format!("block {}", names[b]))
+                    .label(use_span, "network used here")
+                    .help("blocks of a network may touch along edges but not overlap")
+            }
+            E::Gap { a, b, distance } => Diagnostic::error(
+                "blk::gap",
+                format!(
+                    "corner {} of {} and corner {} of {} are {} apart: a gap between the blocks",
+                    a.1,
+                    names[a.0],
+                    b.1,
+                    names[b.0],
+                    fmt_num(distance)
+                ),
+            )
+            .label(st(a.0).def_span, format!("block {}", names[a.0]))
+            .label(st(b.0).def_span, format!("block {}", names[b.0]))
+            .label(use_span, "network used here")
+            .help("give shared corners exactly the same coordinates (e.g. bind them with `let`)"),
+            E::BadSharing { edges } => {
+                let list: Vec<String> = edges.iter().map(|r| edge(*r)).collect();
+                let mut d = Diagnostic::error(
+                    "blk::overlap",
+                    format!(
+                        "edges {} coincide but the blocks do not lie on opposite sides",
+                        list.join(", ")
+                    ),
+                );
+                for r in &edges {
+                    d = d.label(st(r.block).def_span, format!("block {}", names[r.block]));
+                }
+                d.label(use_span, "network used here").help(
+                    "two blocks may share an edge only from opposite sides (both counter-clockwise)",
+                )
+            }
+        }
+    }
+
+    fn describe_network(&mut self, names: &[String], span: Span) -> R<String> {
+        let net = self.network(names, span, false)?;
+        let mut s = format!("network of {} blocks: {}\n", names.len(), names.join(", "));
+        for (b, name) in names.iter().enumerate() {
+            let built = &net.blocks[b];
+            let tmpl = if built.template.name == "regular" {
+                "regular".to_string()
+            } else {
+                format!("{} ({})", built.template.name, built.orientation)
+            };
+            s.push_str(&format!(
+                "  {name}: {tmpl}, N = {}, n = {}, elements {}\n",
+                fmt_list(&net.external[b]),
+                fmt_list(&built.internal),
+                built.elements()
+            ));
+        }
+        let nodes = net.mesh.as_ref().map(|m| m.nodes.len()).unwrap_or(0);
+        s.push_str(&format!(
+            "  shared edges {}, elements {}, nodes {}, sub-blocks {}, block vertices {}\n",
+            net.shared.len(),
+            net.blocking.elements(),
+            nodes,
+            net.blocking.sub_blocks.len(),
+            net.blocking.vertices.len()
+        ));
+        let val = net.blocking.valences();
+        let sing: Vec<String> = net
+            .blocking
+            .singular_vertices()
+            .iter()
+            .map(|v| {
+                format!(
+                    "{} ({}-valent) at {}",
+                    net.blocking.vertex(*v).name,
+                    val[v.0 as usize],
+                    fmt_point(net.positions[v.0 as usize])
+                )
+            })
+            .collect();
+        s.push_str(&format!(
+            "  singular: {}\n",
+            if sing.is_empty() {
+                "none".to_string()
+            } else {
+                sing.join(", ")
+            }
+        ));
+        if let Some(q) = net.quality {
+            s.push_str(&format!(
+                "  quality: min block angle {}°, element angles {}°..{}°, min scaled Jacobian {}\n",
+                fmt_fixed(q.min_block_angle_deg, 3),
+                fmt_fixed(q.min_element_angle_deg, 3),
+                fmt_fixed(q.max_element_angle_deg, 3),
+                fmt_fixed(q.min_scaled_jacobian, 4)
+            ));
+        }
+        Ok(s.trim_end().to_string())
+    }
+
+    fn write_network(
+        &mut self,
+        names: &[String],
+        span: Span,
+        path: &syntax::StrLit,
+        mode: Option<&syntax::Ident>,
+    ) -> R<()> {
+        let (format, encoding, target) = self.write_target(path, mode)?;
+        let net = self.network(names, span, false)?;
+        if self.options.check_only {
+            return Ok(());
+        }
+        let Some(mesh) = net.mesh.clone() else {
+            return Err(Fail::Poisoned);
+        };
+        let spec = BlockSpec {
+            name: names.join("+"),
+            corners: vec![],
+            edges: vec![],
+            edge_names: mesh.boundary.iter().map(|b| b.name.clone()).collect(),
+            divisions: None,
+            refinement: None,
+        };
+        let built = Built {
+            template: &template::NETWORK,
+            orientation: Orientation::default(),
+            internal: vec![],
+            external: vec![],
+            blocking: net.blocking.clone(),
+            positions: net.positions.clone(),
+            min_block_angle: net.min_block_angle,
+            mesh: Some(mesh),
+            quality: net.quality,
+            variants_considered: None,
+        };
+        write::write_block(&target, format, encoding, &spec, &built).map_err(|e| {
+            Fail::from(
+                Diagnostic::error("blk::write", format!("could not write {}: {e}", path.value))
+                    .label(path.span, "write failed")
                     .help("check that the output directory exists and is writable; nothing was left half-written"),
             )
         })?;

@@ -1,0 +1,230 @@
+//! Networks of blocks: one conformal mesh, chords carrying division
+//! numbers, templates that change only their own block.
+
+use blkmesh::eval::{Options, Session};
+use std::collections::HashMap;
+
+fn tmp() -> std::path::PathBuf {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    static N: AtomicUsize = AtomicUsize::new(0);
+    let d = std::env::temp_dir().join(format!(
+        "blk-net-{}-{}",
+        std::process::id(),
+        N.fetch_add(1, Ordering::SeqCst)
+    ));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// Nodes and quads read back from the legacy VTK we write.
+fn read_vtk(path: &std::path::Path) -> (Vec<(f64, f64)>, Vec<[usize; 4]>) {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let (mut nodes, mut cells) = (vec![], vec![]);
+    while let Some(l) = lines.next() {
+        if let Some(n) = l.strip_prefix("POINTS ") {
+            let n: usize = n.split_whitespace().next().unwrap().parse().unwrap();
+            for _ in 0..n {
+                let v: Vec<f64> = lines
+                    .next()
+                    .unwrap()
+                    .split_whitespace()
+                    .map(|x| x.parse().unwrap())
+                    .collect();
+                nodes.push((v[0], v[1]));
+            }
+        } else if let Some(n) = l.strip_prefix("CELLS ") {
+            let n: usize = n.split_whitespace().next().unwrap().parse().unwrap();
+            for _ in 0..n {
+                let v: Vec<usize> = lines
+                    .next()
+                    .unwrap()
+                    .split_whitespace()
+                    .map(|x| x.parse().unwrap())
+                    .collect();
+                cells.push([v[1], v[2], v[3], v[4]]);
+            }
+        }
+    }
+    (nodes, cells)
+}
+
+/// Conformal: every edge in one or two cells, no duplicate node positions,
+/// every cell counter-clockwise; returns the number of boundary edges.
+fn check_conformal(nodes: &[(f64, f64)], cells: &[[usize; 4]]) -> usize {
+    let mut count: HashMap<(usize, usize), u32> = HashMap::new();
+    for c in cells {
+        let area: f64 = (0..4)
+            .map(|k| {
+                let (a, b) = (nodes[c[k]], nodes[c[(k + 1) % 4]]);
+                a.0 * b.1 - a.1 * b.0
+            })
+            .sum();
+        assert!(area > 0.0, "cell {c:?} is not counter-clockwise");
+        for k in 0..4 {
+            let (a, b) = (c[k].min(c[(k + 1) % 4]), c[k].max(c[(k + 1) % 4]));
+            *count.entry((a, b)).or_default() += 1;
+        }
+    }
+    assert!(
+        count.values().all(|&n| n <= 2),
+        "an edge in more than two cells"
+    );
+    let mut keys: Vec<(i64, i64)> = nodes
+        .iter()
+        .map(|p| ((p.0 * 1e9).round() as i64, (p.1 * 1e9).round() as i64))
+        .collect();
+    keys.sort();
+    let n = keys.len();
+    keys.dedup();
+    assert_eq!(n, keys.len(), "duplicate nodes: the blocks are not joined");
+    count.values().filter(|&&n| n == 1).count()
+}
+
+fn run(script: &str) -> (Session, std::path::PathBuf, Vec<blkmesh::diag::Diagnostic>) {
+    let dir = tmp();
+    let mut s = Session::new(Options {
+        out_dir: dir.clone(),
+        ..Options::default()
+    });
+    let d = s.run_source(script);
+    (s, dir, d)
+}
+
+#[test]
+fn channel_is_one_conformal_mesh_with_local_refinement() {
+    let src = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scripts/channel.blk"))
+        .unwrap();
+    let (mut s, dir, d) = run(&src);
+    assert!(d.is_empty(), "{d:?}");
+    let vtu = dir.join("channel.vtk");
+    let d = s.run_source("write channel \"channel.vtk\"");
+    assert!(d.is_empty(), "{d:?}");
+    let (nodes, cells) = read_vtk(&vtu);
+    let boundary_edges = check_conformal(&nodes, &cells);
+    // outer boundary: 4 columns × (16 wall + 8 top) + 2 sides × (4 + 8 + 5)
+    assert_eq!(boundary_edges, 4 * (16 + 8) + 2 * (4 + 8 + 5));
+    // blocks outside the templates keep their division numbers
+    let order = [
+        "W0", "W1", "W2", "W3", "T0", "T1", "T2", "T3", "F0", "F1", "F2", "F3",
+    ];
+    for (b, n) in [
+        ("W1", [16, 4, 16, 4]),
+        ("W3", [16, 4, 16, 4]),
+        ("F1", [8, 5, 8, 5]),
+        ("F3", [8, 5, 8, 5]),
+    ] {
+        let i = order.iter().position(|x| *x == b).unwrap();
+        let d = s.run_source(&format!("constrain channel.N[{i}] == {n:?}"));
+        assert!(d.is_empty(), "{b}: {d:?}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn shared_edges_are_meshed_once_and_match_both_sides() {
+    let (_, dir, d) = run(
+        "block A = quad((0, 0), (1, 0), (1, 1), (0, 1)) divisions [4, 11, 4, 11]\n\
+         block B = quad((1, 0), (2, 0), (2, 1), (1, 1))\n\
+         edge B[0] = graded(2)\n\
+         block C = quad((2, 0), (3, 0), (3, 1.2), (2, 1)) divisions [12, 6, 7, 11]\n\
+         refine C with pair(choose = max_min_angle)\n\
+         block D = quad((1, 1), (2, 1), (2, 2), (1, 2)) divisions [5, 4, 5, 4]\n\
+         let W = network(A, B, C, D)\n\
+         write W \"w.vtk\"\nwrite W \"w.json\"",
+    );
+    assert!(d.is_empty(), "{d:?}");
+    let (nodes, cells) = read_vtk(&dir.join("w.vtk"));
+    check_conformal(&nodes, &cells);
+    assert_eq!(cells.len(), 44 + 55 + 62 + 20);
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("w.json")).unwrap()).unwrap();
+    assert_eq!(json["template"], "network");
+    assert_eq!(json["singular"].as_array().unwrap().len(), 2);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn plain_networks_are_smoothing_fixed_points() {
+    // a parallelogram grid: every block vertex is already where the
+    // energy wants it, so the whole network is a fixed point
+    let (mut s, _, d) = run(
+        "block A = quad((0, 0), (1, 0.2), (1.3, 1.2), (0.3, 1)) divisions [4, 3, 4, 3]\n\
+         block B = quad((1, 0.2), (2, 0.4), (2.3, 1.4), (1.3, 1.2)) divisions [4, 3, 4, 3]\n\
+         block C = quad((0.3, 1), (1.3, 1.2), (1.6, 2.2), (0.6, 2)) divisions [4, 3, 4, 3]\n\
+         block D = quad((1.3, 1.2), (2.3, 1.4), (2.6, 2.4), (1.6, 2.2)) divisions [4, 3, 4, 3]\n\
+         let W = network(A, B, C, D)",
+    );
+    assert!(d.is_empty(), "{d:?}");
+    let dir = tmp();
+    s.options.out_dir = dir.clone();
+    assert!(s.run_source("write W \"w.vtk\"").is_empty());
+    let (nodes, cells) = read_vtk(&dir.join("w.vtk"));
+    check_conformal(&nodes, &cells);
+    // iso-parametric smoothing moves nothing (interior nodes only)
+    let pts: Vec<blkmesh::DVec2> = nodes
+        .iter()
+        .map(|p| blkmesh::DVec2::new(p.0, p.1))
+        .collect();
+    let cells32: Vec<[u32; 4]> = cells.iter().map(|c| c.map(|x| x as u32)).collect();
+    let mut count: HashMap<(u32, u32), u32> = HashMap::new();
+    for c in &cells32 {
+        for k in 0..4 {
+            *count
+                .entry((c[k].min(c[(k + 1) % 4]), c[k].max(c[(k + 1) % 4])))
+                .or_default() += 1;
+        }
+    }
+    let mut boundary = vec![false; pts.len()];
+    for ((a, b), n) in count {
+        if n == 1 {
+            boundary[a as usize] = true;
+            boundary[b as usize] = true;
+        }
+    }
+    let t = blkmesh::smoothing::smoothing_targets(&pts, &cells32, &boundary);
+    let moved = t
+        .iter()
+        .zip(&pts)
+        .filter_map(|(t, p)| t.map(|t| (t - *p).length()))
+        .fold(0.0, f64::max);
+    assert!(moved < 1e-12, "moved {moved:e}");
+}
+
+#[test]
+fn network_diagnostics_name_blocks_and_edges() {
+    let cases = [
+        (
+            "chord_conflict",
+            "blk::chord-conflict",
+            vec!["A[1]", "C[1]", "B[3]"],
+        ),
+        ("unresolved", "blk::unresolved-divisions", vec!["B[0]"]),
+        (
+            "t_junction",
+            "blk::non-matching-edge",
+            vec!["block A", "block B"],
+        ),
+        ("overlap", "blk::overlap", vec!["A and B"]),
+        ("gap", "blk::gap", vec!["of A", "of B"]),
+    ];
+    for (file, code, words) in cases {
+        let src = std::fs::read_to_string(format!(
+            "{}/scripts/errors/networks/{file}.blk",
+            env!("CARGO_MANIFEST_DIR")
+        ))
+        .unwrap();
+        let (_, _, d) = run(&src);
+        assert_eq!(d.len(), 1, "{file}: {d:?}");
+        assert_eq!(d[0].code, code, "{file}");
+        for w in words {
+            assert!(
+                d[0].message.contains(w),
+                "{file}: {:?} lacks {w}",
+                d[0].message
+            );
+        }
+        // every block involved is labelled
+        assert!(d[0].labels.len() >= 2, "{file}: {:?}", d[0].labels);
+    }
+}
