@@ -11,6 +11,7 @@ pub mod diag;
 pub mod divisions;
 pub mod edge_mesh;
 pub mod eval;
+pub mod exact;
 pub mod mesh;
 pub mod quality;
 pub mod repl;
