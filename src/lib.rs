@@ -19,6 +19,7 @@ pub mod smoothing;
 pub mod solve;
 pub mod syntax;
 pub mod template;
+pub mod variant_eval;
 pub mod write;
 
 pub use glam::DVec2;

@@ -1,0 +1,101 @@
+//! The fast variant evaluator agrees with the generic path
+//! (build::place + quality::min_block_angle) on every variant.
+
+use blkmesh::build::{self, BlockSpec, Objective};
+use blkmesh::divisions::{all_variants, Bounds};
+use blkmesh::edge_mesh::{Distribution, EdgeMesh, Shape};
+use blkmesh::quality;
+use blkmesh::template::{Orientation, TemplateDef, PAIR, PAIR_APART};
+use blkmesh::variant_eval::{self, Outcome, VariantEvaluator};
+use blkmesh::DVec2;
+
+fn spec(curved: bool) -> BlockSpec {
+    let mut edges: [EdgeMesh; 4] = Default::default();
+    if curved {
+        edges[0].distribution = Distribution::Geometric { ratio: 2.0 };
+        edges[2].shape = Shape::Arc {
+            through: DVec2::new(1.0, 1.55),
+        };
+    }
+    BlockSpec {
+        name: "B".into(),
+        corners: [
+            DVec2::new(0.0, 0.0),
+            DVec2::new(2.0, 0.2),
+            DVec2::new(1.8, 1.6),
+            DVec2::new(0.1, 1.1),
+        ],
+        edges,
+        edge_names: ["e0".into(), "e1".into(), "e2".into(), "e3".into()],
+        divisions: None,
+        refinement: None,
+    }
+}
+
+fn compare(def: &TemplateDef, ext_block: [u32; 4], orient: Orientation, curved: bool, min: u32) {
+    let spec = spec(curved);
+    let curves = build::curves(&spec, ext_block).expect("curves");
+    let mut ev = VariantEvaluator::new(def, orient, &curves);
+    let variants = all_variants(def, orient.from_block(ext_block), Bounds { min });
+    assert!(!variants.is_empty());
+    let (mut scored, mut invalid, mut generic) = (0, 0, 0);
+    for n in &variants {
+        let fast = ev.evaluate(n);
+        let slow = build::place(def, n, orient, &curves);
+        match (fast, slow) {
+            (Outcome::Scored(s), Ok(p)) => {
+                scored += 1;
+                let g = quality::min_block_angle(&p.blocking, &p.positions);
+                assert!(
+                    (s - g).abs() <= 1e-12 * g.abs().max(1.0),
+                    "{n:?}: {s} vs {g}"
+                );
+                assert_eq!(ev.positions().len(), p.positions.len());
+                for (a, b) in ev.positions().iter().zip(&p.positions) {
+                    assert!((*a - *b).length() < 1e-12, "{n:?}: {a} vs {b}");
+                }
+            }
+            (Outcome::Invalid, Err(_)) => invalid += 1,
+            (Outcome::Generic, _) => generic += 1,
+            (f, s) => panic!("{n:?}: fast {f:?}, generic ok = {}", s.is_ok()),
+        }
+    }
+    println!(
+        "{} {ext_block:?} {orient:?} curved={curved}: {scored} scored, {invalid} invalid, {generic} generic",
+        def.name
+    );
+    assert!(scored > 0);
+    let fast = variant_eval::choose(def, orient, ext_block, &curves, Objective::MaxMinAngle, min);
+    let slow = build::choose(def, orient, ext_block, &curves, Objective::MaxMinAngle, min);
+    assert_eq!(fast, slow);
+}
+
+#[test]
+fn pair_all_variants_all_orientations() {
+    for orient in Orientation::all() {
+        for curved in [false, true] {
+            // N in template order [14, 6, 7, 13]
+            let ext = orient.to_block([14, 6, 7, 13]);
+            compare(&PAIR, ext, orient, curved, 1);
+        }
+    }
+}
+
+#[test]
+fn zero_divisions_fall_back() {
+    compare(&PAIR, [14, 6, 7, 13], Orientation::default(), true, 0);
+}
+
+#[test]
+fn pair_apart_variants() {
+    for orient in [
+        Orientation::default(),
+        Orientation {
+            corner: 1,
+            mirror: true,
+        },
+    ] {
+        let ext = orient.to_block([12, 8, 7, 11]);
+        compare(&PAIR_APART, ext, orient, true, 1);
+    }
+}
