@@ -33,8 +33,19 @@ fn spec(curved: bool) -> BlockSpec {
 }
 
 fn compare(def: &TemplateDef, ext_block: [u32; 4], orient: Orientation, curved: bool, min: u32) {
-    let spec = spec(curved);
-    let curves = build::curves(&spec, ext_block).expect("curves");
+    let (scored, _) = compare_spec(&spec(curved), def, ext_block, orient, curved, min);
+    assert!(scored > 0);
+}
+
+fn compare_spec(
+    spec: &BlockSpec,
+    def: &TemplateDef,
+    ext_block: [u32; 4],
+    orient: Orientation,
+    curved: bool,
+    min: u32,
+) -> (usize, usize) {
+    let curves = build::curves(spec, ext_block).expect("curves");
     let mut ev = VariantEvaluator::new(def, orient, &curves);
     let variants = all_variants(def, orient.from_block(ext_block), Bounds { min });
     assert!(!variants.is_empty());
@@ -64,10 +75,10 @@ fn compare(def: &TemplateDef, ext_block: [u32; 4], orient: Orientation, curved: 
         "{} {ext_block:?} {orient:?} curved={curved}: {scored} scored, {invalid} invalid, {generic} generic",
         def.name
     );
-    assert!(scored > 0);
     let fast = variant_eval::choose(def, orient, ext_block, &curves, Objective::MaxMinAngle, min);
     let slow = build::choose(def, orient, ext_block, &curves, Objective::MaxMinAngle, min);
     assert_eq!(fast, slow);
+    (scored, invalid)
 }
 
 #[test]
@@ -98,4 +109,27 @@ fn pair_apart_variants() {
         let ext = orient.to_block([12, 8, 7, 11]);
         compare(&PAIR_APART, ext, orient, true, 1);
     }
+}
+
+#[test]
+fn invalid_variants_are_classified_like_generic() {
+    // a strongly distorted block: many variants invert a sub-block
+    let (mut scored, mut invalid) = (0, 0);
+    for c2 in [0.8, 1.5, 1.8, 2.1, 2.5] {
+        let mut s = spec(false);
+        s.corners = [
+            DVec2::new(0.0, 0.0),
+            DVec2::new(4.0, 0.0),
+            DVec2::new(c2, c2),
+            DVec2::new(0.0, 4.0),
+        ];
+        for orient in Orientation::all() {
+            let ext = orient.to_block([14, 6, 7, 13]);
+            let (s, i) = compare_spec(&s, &PAIR, ext, orient, false, 1);
+            scored += s;
+            invalid += i;
+        }
+    }
+    println!("distorted: {scored} scored, {invalid} invalid");
+    assert!(invalid > 0 && scored > 0);
 }
