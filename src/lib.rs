@@ -11,6 +11,7 @@ pub mod diag;
 pub mod divisions;
 pub mod edge_mesh;
 pub mod eval;
+pub mod exact;
 pub mod mesh;
 pub mod network;
 pub mod quality;
@@ -20,6 +21,7 @@ pub mod smoothing;
 pub mod solve;
 pub mod syntax;
 pub mod template;
+pub mod variant_eval;
 pub mod write;
 
 pub use glam::DVec2;
