@@ -15,31 +15,31 @@ use blkmesh::{mesh, quality, DVec2};
 use std::hint::black_box;
 use std::time::{Duration, Instant};
 
-fn curves(ext: [u32; 4]) -> [Curve; 4] {
-    let mut edges: [EdgeMesh; 4] = Default::default();
+fn curves(ext: [u32; 4]) -> Vec<Curve> {
+    let mut edges: Vec<EdgeMesh> = vec![EdgeMesh::default(); 4];
     edges[0].distribution = Distribution::Geometric { ratio: 2.0 };
     edges[2].shape = Shape::Arc {
         through: DVec2::new(1.0, 1.55),
     };
     let spec = BlockSpec {
         name: "B".into(),
-        corners: [
+        corners: vec![
             DVec2::new(0.0, 0.0),
             DVec2::new(2.0, 0.2),
             DVec2::new(1.8, 1.6),
             DVec2::new(0.1, 1.1),
         ],
         edges,
-        edge_names: ["e0".into(), "e1".into(), "e2".into(), "e3".into()],
+        edge_names: vec!["e0".into(), "e1".into(), "e2".into(), "e3".into()],
         divisions: None,
         refinement: None,
     };
-    build::curves(&spec, ext).expect("curves")
+    build::curves(&spec, &ext).expect("curves")
 }
 
 fn variants(ext: [u32; 4], limit: usize) -> Vec<Vec<u32>> {
     let mut out = Vec::new();
-    enumerate(&PAIR, ext, Bounds { min: 1 }, &mut |n| {
+    enumerate(&PAIR, &ext, Bounds { min: 1 }, &mut |n| {
         out.push(n.to_vec());
         out.len() < limit
     });
@@ -64,7 +64,7 @@ fn rate(vs: &[Vec<u32>], min_time: Duration, mut f: impl FnMut(&[u32]) -> f64) -
     count as f64 / start.elapsed().as_secs_f64()
 }
 
-fn generic(c: &[Curve; 4]) -> impl FnMut(&[u32]) -> f64 + '_ {
+fn generic(c: &[Curve]) -> impl FnMut(&[u32]) -> f64 + '_ {
     move |n| match build::place(&PAIR, n, Orientation::default(), c) {
         Ok(p) => quality::min_block_angle(&p.blocking, &p.positions),
         Err(_) => 0.0,
@@ -72,7 +72,7 @@ fn generic(c: &[Curve; 4]) -> impl FnMut(&[u32]) -> f64 + '_ {
 }
 
 /// Naive: fill the fine mesh and solve it to the smoothing fixed point.
-fn naive(c: &[Curve; 4], n: &[u32], max_iterations: usize) -> (f64, usize, bool) {
+fn naive(c: &[Curve], n: &[u32], max_iterations: usize) -> (f64, usize, bool) {
     let t = Instant::now();
     let mut it = 0;
     let mut converged = false;

@@ -58,6 +58,9 @@ pub struct Refinement {
     pub template: &'static TemplateDef,
     pub internal: Internal,
     pub orientation: Orientation,
+    /// Replace the explicit mesh by the exact fine-level solution
+    /// (the fixed point of iso-parametric smoothing), `refine … exact`.
+    pub exact: bool,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -106,6 +109,8 @@ pub enum BuildError {
     ZeroLength {
         edges: Vec<(String, String)>,
     },
+    /// The exact fine-level solve failed.
+    Exact(String),
 }
 
 #[derive(Debug, Clone)]
@@ -124,6 +129,10 @@ pub struct Built {
     pub quality: Option<Quality>,
     /// Number of feasible variants considered when internal numbers were chosen.
     pub variants_considered: Option<usize>,
+    /// With `exact`: the largest node distance between the explicit and
+    /// the exact fine-level mesh, relative to the mean edge length, and
+    /// the CG iterations it took.
+    pub exact: Option<(f64, usize)>,
 }
 
 impl Built {
@@ -280,20 +289,35 @@ pub fn build_on(
         Internal::Choose { objective, min } => {
             let ext = spec.divisions.clone().ok_or(BuildError::NoDivisions)?;
             let curves = make_curves(&ext)?;
-            let (best, count) = choose(def, orient, &ext, &curves, objective, min)?;
+            // the allocation-free evaluator for the paper's measure
+            let (best, count) =
+                crate::variant_eval::choose(def, orient, &ext, &curves, objective, min)?;
             considered = Some(count);
             let placed = place(def, &best, orient, &curves)?;
             (best, ext, placed)
         }
     };
-    let min_block_angle = quality::min_block_angle(&placed.blocking, &placed.positions);
+    let exact_wanted = spec.refinement.as_ref().is_some_and(|r| r.exact);
+    let mut placed = placed;
+    let mut exact = None;
     let (mesh, quality) = if check_only {
         (None, None)
     } else {
-        let mesh = mesh::fill(&placed.blocking, &placed.positions).map_err(BuildError::Topology)?;
+        let mut mesh =
+            mesh::fill(&placed.blocking, &placed.positions).map_err(BuildError::Topology)?;
+        if exact_wanted {
+            let (m, r) =
+                crate::exact::exact_mesh(&mesh).map_err(|e| BuildError::Exact(e.to_string()))?;
+            exact = Some((r.relative_deviation(), r.iterations));
+            mesh = m;
+            // block vertices are the first nodes of the mesh
+            let nv = placed.positions.len();
+            placed.positions.copy_from_slice(&mesh.nodes[..nv]);
+        }
         let q = quality::quality(&placed.blocking, &placed.positions, &mesh);
         (Some(mesh), Some(q))
     };
+    let min_block_angle = quality::min_block_angle(&placed.blocking, &placed.positions);
     Ok(Built {
         template: def,
         orientation: orient,
@@ -305,6 +329,7 @@ pub fn build_on(
         mesh,
         quality,
         variants_considered: considered,
+        exact,
     })
 }
 

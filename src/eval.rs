@@ -352,8 +352,7 @@ impl Session {
                 template,
                 exact,
             } => {
-                let _ = exact;
-                self.refine(block, template, stmt.span)?;
+                self.refine(block, template, stmt.span, *exact)?;
                 if echo {
                     let text = self.describe_block(&block.name)?;
                     self.emit(&text);
@@ -1375,15 +1374,23 @@ impl Session {
                 template: def,
                 internal,
                 orientation: orients[0],
+                exact: false,
             },
             auto,
         ))
     }
 
-    fn refine(&mut self, block: &syntax::Ident, call: &Call, stmt_span: Span) -> R<()> {
+    fn refine(
+        &mut self,
+        block: &syntax::Ident,
+        call: &Call,
+        stmt_span: Span,
+        exact: bool,
+    ) -> R<()> {
         let st = self.block_state(block)?.clone();
         let (mut refinement, auto) =
             self.template_args(call, st.spec.divisions.clone(), st.spec.corners.len())?;
+        refinement.exact = exact;
         let def = refinement.template;
         // resolve automatic orientation: the first feasible one (or the best
         // one when choosing) in the order corner 0..3, unmirrored first
@@ -1909,6 +1916,12 @@ impl Session {
                 .collect();
             s.push_str(&format!("  singular: {}\n", parts.join(", ")));
         }
+        if let Some((dev, it)) = b.exact {
+            s.push_str(&format!(
+                "  exact: fine-level smoothing fixed point ({it} CG iterations), {} × mean edge length from the explicit mesh\n",
+                fmt_sig(dev)
+            ));
+        }
         if let Some(q) = b.quality {
             s.push_str(&format!(
                 "  quality: min block angle {}°, element angles {}°..{}°, min scaled Jacobian {}\n",
@@ -2322,6 +2335,7 @@ impl Session {
             mesh: Some(mesh),
             quality: net.quality,
             variants_considered: None,
+            exact: None,
         };
         write::write_block(&target, format, encoding, &spec, &built).map_err(|e| {
             Fail::from(
@@ -2745,6 +2759,9 @@ fn build_diag(st: &BlockState, e: BuildError) -> Diagnostic {
             .label(at, "degenerate layout")
             .help("a zero-length edge needs a zero division number so that its vertices merge")
         }
+        BuildError::Exact(msg) => Diagnostic::error("blk::exact", format!("block {name}: the exact fine-level solve failed: {msg}"))
+            .label(at, "refined with `exact`")
+            .help("drop `exact` to keep the explicit mesh, or use fewer divisions"),
     }
 }
 
@@ -2828,4 +2845,15 @@ fn shape_text(c: &[DVec2]) -> String {
     let pts: Vec<String> = c.iter().map(|&p| fmt_point(p)).collect();
     let f = if c.len() == 4 { "quad" } else { "polygon" };
     format!("{f}({})", pts.join(", "))
+}
+
+/// Four significant digits, for small relative figures.
+fn fmt_sig(x: f64) -> String {
+    if x == 0.0 {
+        "0".into()
+    } else if x.abs() >= 1e-3 {
+        format!("{x:.4}")
+    } else {
+        format!("{x:.3e}")
+    }
 }

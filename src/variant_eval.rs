@@ -57,7 +57,7 @@ struct Sb {
 pub struct VariantEvaluator<'a> {
     def: &'a TemplateDef,
     orient: Orientation,
-    curves: &'a [Curve; 4],
+    curves: &'a [Curve],
     supported: bool,
     nv: usize,
     /// Unknown index of each vertex (u8::MAX when pinned).
@@ -72,7 +72,7 @@ pub struct VariantEvaluator<'a> {
 }
 
 impl<'a> VariantEvaluator<'a> {
-    pub fn new(def: &'a TemplateDef, orient: Orientation, curves: &'a [Curve; 4]) -> Self {
+    pub fn new(def: &'a TemplateDef, orient: Orientation, curves: &'a [Curve]) -> Self {
         let nv = def.vertices.len();
         let nsb = def.sub_blocks.len();
         let mut ev = VariantEvaluator {
@@ -160,11 +160,12 @@ impl<'a> VariantEvaluator<'a> {
 
     /// Pinned node of a boundary template vertex, chosen as
     /// `Blocking::pinned` does (first of its sorted curve memberships).
-    fn pin(&self, place: &Place, n: &[u32], ext: &[u32; 4]) -> Option<DVec2> {
+    fn pin(&self, place: &Place, n: &[u32], ext: &[u32]) -> Option<DVec2> {
+        let k = ext.len();
         let (curve, idx) = match *place {
             Place::Corner(c) => {
                 let bc = self.orient.block_corner(c) as usize;
-                let prev = (bc + 3) % 4;
+                let prev = (bc + k - 1) % k;
                 if bc < prev {
                     (bc, 0)
                 } else {
@@ -177,14 +178,14 @@ impl<'a> VariantEvaluator<'a> {
                 let t: u32 = terms.iter().map(|&i| n[i]).sum();
                 let idx = if rev { ext[be].checked_sub(t)? } else { t };
                 if idx == 0 {
-                    let prev = (be + 3) % 4;
+                    let prev = (be + k - 1) % k;
                     if be < prev {
                         (be, 0)
                     } else {
                         (prev, ext[prev])
                     }
                 } else if idx == ext[be] {
-                    let next = (be + 1) % 4;
+                    let next = (be + 1) % k;
                     if next < be {
                         (next, 0)
                     } else {
@@ -206,7 +207,7 @@ impl<'a> VariantEvaluator<'a> {
         if !self.supported || n.len() != def.params.len() || n.contains(&0) {
             return Outcome::Generic;
         }
-        let ext = self.orient.to_block(def.external_numbers(n));
+        let ext = self.orient.to_block(&def.external_numbers(n));
         for (k, &e) in ext.iter().enumerate() {
             if self.curves[k].divisions() != e {
                 return Outcome::Generic;
@@ -362,8 +363,8 @@ pub fn evaluate_variant(ev: &mut VariantEvaluator<'_>, n: &[u32]) -> Outcome {
 pub fn choose(
     def: &TemplateDef,
     orient: Orientation,
-    ext: [u32; 4],
-    curves: &[Curve; 4],
+    ext: &[u32],
+    curves: &[Curve],
     objective: Objective,
     min: u32,
 ) -> Result<(Vec<u32>, usize), BuildError> {
@@ -377,7 +378,7 @@ pub fn choose(
     let mut count = 0usize;
     let mut last_err: Option<BuildError> = None;
     let mut last_invalid: Option<Vec<u32>> = None;
-    divisions::enumerate(def, orient.from_block(ext), Bounds { min }, &mut |n| {
+    divisions::enumerate(def, &orient.from_block(ext), Bounds { min }, &mut |n| {
         count += 1;
         let s = match ev.evaluate(n) {
             Outcome::Scored(s) => Some(s),
@@ -414,10 +415,14 @@ pub fn choose(
         return Ok((best_n, count));
     }
     if count == 0 {
-        return Err(BuildError::Infeasible { external: ext });
+        return Err(BuildError::Infeasible {
+            external: ext.to_vec(),
+        });
     }
     if let Some(n) = last_invalid {
         build::place(def, &n, orient, curves)?;
     }
-    Err(last_err.unwrap_or(BuildError::Infeasible { external: ext }))
+    Err(last_err.unwrap_or(BuildError::Infeasible {
+        external: ext.to_vec(),
+    }))
 }

@@ -22,14 +22,15 @@ const CORNERS: [DVec2; 4] = [
 fn pair_mesh(edges: [EdgeMesh; 4]) -> Mesh {
     let spec = BlockSpec {
         name: "B".into(),
-        corners: CORNERS,
-        edges,
-        edge_names: ["e0".into(), "e1".into(), "e2".into(), "e3".into()],
+        corners: CORNERS.to_vec(),
+        edges: edges.to_vec(),
+        edge_names: vec!["e0".into(), "e1".into(), "e2".into(), "e3".into()],
         divisions: None,
         refinement: Some(Refinement {
             template: &PAIR,
             internal: Internal::Given(vec![4, 3, 1, 4, 3, 3]),
             orientation: Orientation::default(),
+            exact: false,
         }),
     };
     build(&spec, false)
@@ -143,4 +144,39 @@ fn straight_uniform_pair_recovered_from_perturbed_start() {
             (*a - *e).length() / h
         );
     }
+}
+
+/// A property found while wiring `exact`: writing any fine mesh as the
+/// bilinear fill of its block vertices plus a correction that vanishes at
+/// them, the cross term of the energy telescopes to zero in every
+/// sub-block, so the fine energy splits into E_block(vertices) + E(correction).
+/// Hence the exact solution keeps the explicit block-vertex positions even
+/// on curved and graded blocks; only the other fine nodes move.
+#[test]
+fn exact_solution_keeps_the_explicit_block_vertices() {
+    let mut s = blkmesh::eval::Session::new(blkmesh::eval::Options::default());
+    let d = s.run_source(
+        "block E = quad((0, 0), (2, 0.2), (1.8, 1.6), (0.1, 1.1))\n\
+         edge E[0] = graded(1.5)\nedge E[1] = arc((2.05, 0.9))\nedge E[2] = arc((1.0, 1.55))\n\
+         refine E with pair(n = [4, 3, 1, 4, 3, 3]) exact\n\
+         block X = quad((0, 0), (2, 0.2), (1.8, 1.6), (0.1, 1.1))\n\
+         edge X[0] = graded(1.5)\nedge X[1] = arc((2.05, 0.9))\nedge X[2] = arc((1.0, 1.55))\n\
+         refine X with pair(n = [4, 3, 1, 4, 3, 3])",
+    );
+    assert!(d.is_empty(), "{d:?}");
+    let e = s.built("E").unwrap();
+    let x = s.built("X").unwrap();
+    let (me, mx) = (e.mesh.as_ref().unwrap(), x.mesh.as_ref().unwrap());
+    let (dev, _) = e.exact.unwrap();
+    assert!(dev > 0.05, "the fine nodes do move: {dev}");
+    let nv = e.blocking.vertices.len();
+    let scale = mx.mean_edge_length();
+    for i in 0..nv {
+        let d = (me.nodes[i] - mx.nodes[i]).length();
+        assert!(d < 1e-10 * scale, "block vertex {i} moved by {d:e}");
+    }
+    let moved = (nv..mx.nodes.len())
+        .filter(|&i| (me.nodes[i] - mx.nodes[i]).length() > 1e-6 * scale)
+        .count();
+    assert!(moved > 10, "only {moved} fine nodes moved");
 }

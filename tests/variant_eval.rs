@@ -10,7 +10,7 @@ use blkmesh::variant_eval::{self, Outcome, VariantEvaluator};
 use blkmesh::DVec2;
 
 fn spec(curved: bool) -> BlockSpec {
-    let mut edges: [EdgeMesh; 4] = Default::default();
+    let mut edges: Vec<EdgeMesh> = vec![EdgeMesh::default(); 4];
     if curved {
         edges[0].distribution = Distribution::Geometric { ratio: 2.0 };
         edges[2].shape = Shape::Arc {
@@ -19,20 +19,20 @@ fn spec(curved: bool) -> BlockSpec {
     }
     BlockSpec {
         name: "B".into(),
-        corners: [
+        corners: vec![
             DVec2::new(0.0, 0.0),
             DVec2::new(2.0, 0.2),
             DVec2::new(1.8, 1.6),
             DVec2::new(0.1, 1.1),
         ],
         edges,
-        edge_names: ["e0".into(), "e1".into(), "e2".into(), "e3".into()],
+        edge_names: vec!["e0".into(), "e1".into(), "e2".into(), "e3".into()],
         divisions: None,
         refinement: None,
     }
 }
 
-fn compare(def: &TemplateDef, ext_block: [u32; 4], orient: Orientation, curved: bool, min: u32) {
+fn compare(def: &TemplateDef, ext_block: Vec<u32>, orient: Orientation, curved: bool, min: u32) {
     let (scored, _) = compare_spec(&spec(curved), def, ext_block, orient, curved, min);
     assert!(scored > 0);
 }
@@ -40,14 +40,14 @@ fn compare(def: &TemplateDef, ext_block: [u32; 4], orient: Orientation, curved: 
 fn compare_spec(
     spec: &BlockSpec,
     def: &TemplateDef,
-    ext_block: [u32; 4],
+    ext_block: Vec<u32>,
     orient: Orientation,
     curved: bool,
     min: u32,
 ) -> (usize, usize) {
-    let curves = build::curves(spec, ext_block).expect("curves");
+    let curves = build::curves(spec, &ext_block).expect("curves");
     let mut ev = VariantEvaluator::new(def, orient, &curves);
-    let variants = all_variants(def, orient.from_block(ext_block), Bounds { min });
+    let variants = all_variants(def, &orient.from_block(&ext_block), Bounds { min });
     assert!(!variants.is_empty());
     let (mut scored, mut invalid, mut generic) = (0, 0, 0);
     for n in &variants {
@@ -75,18 +75,32 @@ fn compare_spec(
         "{} {ext_block:?} {orient:?} curved={curved}: {scored} scored, {invalid} invalid, {generic} generic",
         def.name
     );
-    let fast = variant_eval::choose(def, orient, ext_block, &curves, Objective::MaxMinAngle, min);
-    let slow = build::choose(def, orient, ext_block, &curves, Objective::MaxMinAngle, min);
+    let fast = variant_eval::choose(
+        def,
+        orient,
+        &ext_block,
+        &curves,
+        Objective::MaxMinAngle,
+        min,
+    );
+    let slow = build::choose(
+        def,
+        orient,
+        &ext_block,
+        &curves,
+        Objective::MaxMinAngle,
+        min,
+    );
     assert_eq!(fast, slow);
     (scored, invalid)
 }
 
 #[test]
 fn pair_all_variants_all_orientations() {
-    for orient in Orientation::all() {
+    for orient in Orientation::all(4) {
         for curved in [false, true] {
             // N in template order [14, 6, 7, 13]
-            let ext = orient.to_block([14, 6, 7, 13]);
+            let ext = orient.to_block(&[14, 6, 7, 13]);
             compare(&PAIR, ext, orient, curved, 1);
         }
     }
@@ -94,19 +108,13 @@ fn pair_all_variants_all_orientations() {
 
 #[test]
 fn zero_divisions_fall_back() {
-    compare(&PAIR, [14, 6, 7, 13], Orientation::default(), true, 0);
+    compare(&PAIR, vec![14, 6, 7, 13], Orientation::default(), true, 0);
 }
 
 #[test]
 fn pair_apart_variants() {
-    for orient in [
-        Orientation::default(),
-        Orientation {
-            corner: 1,
-            mirror: true,
-        },
-    ] {
-        let ext = orient.to_block([12, 8, 7, 11]);
+    for orient in [Orientation::default(), Orientation::new(1, true, 4)] {
+        let ext = orient.to_block(&[12, 8, 7, 11]);
         compare(&PAIR_APART, ext, orient, true, 1);
     }
 }
@@ -117,14 +125,14 @@ fn invalid_variants_are_classified_like_generic() {
     let (mut scored, mut invalid) = (0, 0);
     for c2 in [0.8, 1.5, 1.8, 2.1, 2.5] {
         let mut s = spec(false);
-        s.corners = [
+        s.corners = vec![
             DVec2::new(0.0, 0.0),
             DVec2::new(4.0, 0.0),
             DVec2::new(c2, c2),
             DVec2::new(0.0, 4.0),
         ];
-        for orient in Orientation::all() {
-            let ext = orient.to_block([14, 6, 7, 13]);
+        for orient in Orientation::all(4) {
+            let ext = orient.to_block(&[14, 6, 7, 13]);
             let (s, i) = compare_spec(&s, &PAIR, ext, orient, false, 1);
             scored += s;
             invalid += i;

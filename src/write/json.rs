@@ -60,6 +60,7 @@ pub fn summary(out: &Output) -> Value {
             "min_scaled_jacobian": q.map(|q| q.min_scaled_jacobian),
         },
         "edges": out.spec.edge_names,
+        "exact_deviation": b.exact.map(|e| e.0),
     })
 }
 
