@@ -10,6 +10,7 @@ use crate::edge_mesh::{Distribution, EdgeMesh, Shape};
 use crate::network;
 use crate::syntax::{self, BinOp, Call, CmpOp, Expr, ExprKind, Stmt, StmtKind};
 use crate::template::{self, Orientation, TemplateDef};
+use crate::user_blocking::{self, UserBlocking, UserBlockingError};
 use crate::write;
 use glam::DVec2;
 use std::collections::BTreeMap;
@@ -33,6 +34,8 @@ pub enum Value {
     Variants(Rc<Family>),
     /// Blocks joined into one conformal mesh (`network(A, B, …)`), by name.
     Network(Rc<Vec<String>>),
+    /// A blocking given vertex by vertex (`blocking(vertices = …, quads = …)`).
+    UserBlocking(Rc<UserBlocking>),
 }
 
 impl Value {
@@ -48,6 +51,7 @@ impl Value {
             Value::Edge(..) => "a block edge",
             Value::Variants(_) => "a variant family",
             Value::Network(_) => "a network",
+            Value::UserBlocking(_) => "a blocking",
         }
     }
 }
@@ -163,7 +167,7 @@ pub const KEYWORDS: &[&str] = &[
 
 pub const BUILTINS: &[&str] = &[
     "quad", "polygon", "uniform", "graded", "nodes", "arc", "line", "sqrt", "sin", "cos", "tan",
-    "atan2", "abs", "min", "max", "round", "floor", "ceil", "len", "network",
+    "atan2", "abs", "min", "max", "round", "floor", "ceil", "len", "network", "blocking",
 ];
 
 impl Session {
@@ -437,6 +441,7 @@ impl Session {
                 let text = match &v {
                     Value::Block(name) => self.describe_block(name)?,
                     Value::Network(names) => self.describe_network(names, value.span)?,
+                    Value::UserBlocking(u) => self.describe_user_blocking(u, value.span)?,
                     _ => self.show(&v)?,
                 };
                 self.emit(&text);
@@ -449,6 +454,24 @@ impl Session {
                 }
                 if let Value::Network(names) = &v {
                     return self.write_network(names, value.span, path, mode.as_ref());
+                }
+                if let Value::UserBlocking(u) = &v {
+                    let u = u.clone();
+                    let (format, encoding, target) = self.write_target(path, mode.as_ref())?;
+                    let placed = user_build(&u, value.span, self.options.check_only)?;
+                    if self.options.check_only {
+                        return Ok(());
+                    }
+                    return self.write_merged(
+                        "blocking",
+                        &placed.blocking,
+                        &placed.positions,
+                        placed.mesh,
+                        placed.quality,
+                        placed.min_block_angle,
+                        (format, encoding, target),
+                        path,
+                    );
                 }
                 let Value::Block(name) = v else {
                     return Err(Diagnostic::error(
@@ -936,6 +959,118 @@ impl Session {
                     xs.iter().cloned().fold(f64::NEG_INFINITY, f64::max)
                 };
                 Ok(Value::Number(r))
+            }
+            "blocking" => {
+                unknown_named(&["vertices", "quads", "dims", "fixed"])?;
+                arity(0, "blocking(vertices = [...], quads = [...], dims = [...])")?;
+                let get = |k: &str| named.get(k).map(|(v, s, _)| (v.clone(), *s));
+                let need = |k: &str| -> R<(Value, Span)> {
+                    get(k).ok_or_else(|| {
+                        Fail::from(
+                            Diagnostic::error("blk::argument", format!("`blocking` needs `{k} = [...]`"))
+                                .label(call.span, format!("no {k}"))
+                                .help("write blocking(vertices = [(0, 0), …], quads = [[0, 1, 4, 3], …], dims = [4, 4])"),
+                        )
+                    })
+                };
+                let (vs, vspan) = need("vertices")?;
+                let (qs, qspan) = need("quads")?;
+                let Value::List(vs) = vs else {
+                    return Err(type_error("a list of points", &vs, vspan, ""));
+                };
+                let mut vertices = vec![];
+                for v in &vs {
+                    vertices.push(self.point(v, vspan)?);
+                }
+                let Value::List(qs) = qs else {
+                    return Err(type_error(
+                        "a list of quads like [[0, 1, 4, 3]]",
+                        &qs,
+                        qspan,
+                        "",
+                    ));
+                };
+                let idx = |v: &Value| -> R<Vec<usize>> {
+                    match v {
+                        Value::List(items) => {
+                            items.iter().map(|x| self.index_number(x, qspan)).collect()
+                        }
+                        other => Err(type_error("a list of vertex indices", other, qspan, "")),
+                    }
+                };
+                let mut quads = vec![];
+                for q in &qs {
+                    let c = idx(q)?;
+                    if c.len() != 4 {
+                        return Err(Diagnostic::error(
+                            "blk::arity",
+                            format!("a sub-block has 4 corners, found {}", c.len()),
+                        )
+                        .label(qspan, "expected [v0, v1, v2, v3]")
+                        .help("list each sub-block's vertex indices counter-clockwise")
+                        .into());
+                    }
+                    quads.push([c[0], c[1], c[2], c[3]]);
+                }
+                // dims: one number for all, [a, b] for all, or one [a, b] per quad
+                let dims: Vec<[u32; 2]> = match get("dims") {
+                    None => vec![[4, 4]; quads.len()],
+                    Some((Value::Number(x), s)) => {
+                        let n = division_number(&Value::Number(x), s, "division number")?;
+                        vec![[n, n]; quads.len()]
+                    }
+                    Some((Value::List(items), s)) => {
+                        if items.len() == 2 && items.iter().all(|x| matches!(x, Value::Number(_))) {
+                            let a = division_number(&items[0], s, "division number")?;
+                            let b = division_number(&items[1], s, "division number")?;
+                            vec![[a, b]; quads.len()]
+                        } else if items.len() == quads.len() {
+                            let mut out = vec![];
+                            for it in &items {
+                                match it {
+                                    Value::List(ab) if ab.len() == 2 => out.push([
+                                        division_number(&ab[0], s, "division number")?,
+                                        division_number(&ab[1], s, "division number")?,
+                                    ]),
+                                    other => {
+                                        return Err(type_error(
+                                            "[a, b] divisions of a sub-block",
+                                            other,
+                                            s,
+                                            "",
+                                        ))
+                                    }
+                                }
+                            }
+                            out
+                        } else {
+                            return Err(Diagnostic::error(
+                                "blk::arity",
+                                format!(
+                                    "dims has {} entries but there are {} sub-blocks",
+                                    items.len(),
+                                    quads.len()
+                                ),
+                            )
+                            .label(s, "wrong count")
+                            .help("give one [a, b] per sub-block, or one [a, b] for all")
+                            .into());
+                        }
+                    }
+                    Some((other, s)) => return Err(type_error("division numbers", &other, s, "")),
+                };
+                let fixed = match get("fixed") {
+                    None => None,
+                    Some((v, _)) => Some(idx(&v)?),
+                };
+                let u = UserBlocking {
+                    vertices,
+                    quads,
+                    dims,
+                    fixed,
+                };
+                user_build(&u, call.span, true)?;
+                Ok(Value::UserBlocking(Rc::new(u)))
             }
             "network" => {
                 unknown_named(&[])?;
@@ -1712,6 +1847,7 @@ impl Session {
             }
             Value::Block(name) => self.block_member(&name, obj_span, field, field_span),
             Value::Network(names) => self.network_member(&names, obj_span, field, field_span),
+            Value::UserBlocking(u) => self.user_blocking_member(&u, obj_span, field, field_span),
             other => Err(type_error(
                 "a block or a point",
                 &other,
@@ -1846,6 +1982,11 @@ impl Session {
             Value::Edge(b, k) => format!("edge {b}[{k}]"),
             Value::Variants(f) => family_table(f, usize::MAX),
             Value::Network(names) => format!("network({})", names.join(", ")),
+            Value::UserBlocking(u) => format!(
+                "blocking of {} vertices and {} sub-blocks",
+                u.vertices.len(),
+                u.quads.len()
+            ),
         })
     }
 
@@ -2241,6 +2382,68 @@ impl Session {
         }
     }
 
+    fn describe_user_blocking(&mut self, u: &UserBlocking, span: Span) -> R<String> {
+        let p = user_build(u, span, self.options.check_only)?;
+        let mut s = format!(
+            "blocking: {} block vertices ({} solved), {} sub-blocks\n",
+            u.vertices.len(),
+            p.free,
+            u.quads.len()
+        );
+        s.push_str(&merged_summary(
+            &p.blocking,
+            &p.positions,
+            p.mesh.as_ref(),
+            p.quality,
+        ));
+        Ok(s.trim_end().to_string())
+    }
+
+    fn user_blocking_member(
+        &mut self,
+        u: &UserBlocking,
+        span: Span,
+        field: &str,
+        field_span: Span,
+    ) -> R<Value> {
+        let p = user_build(u, span, false)?;
+        let num = |x: f64| Ok(Value::Number(x));
+        let q = p.quality;
+        match field {
+            "elements" => num(p.blocking.elements() as f64),
+            "nodes" => num(p.mesh.as_ref().map(|m| m.nodes.len()).unwrap_or(0) as f64),
+            "vertices" => Ok(Value::List(
+                p.positions.iter().map(|&x| Value::Point(x)).collect(),
+            )),
+            "singular" => Ok(Value::List(
+                p.blocking
+                    .singular_vertices()
+                    .iter()
+                    .map(|v| Value::Point(p.positions[v.0 as usize]))
+                    .collect(),
+            )),
+            "min_block_angle" => num(p.min_block_angle),
+            "min_element_angle" => num(q.map(|q| q.min_element_angle_deg).unwrap_or(f64::NAN)),
+            "max_element_angle" => num(q.map(|q| q.max_element_angle_deg).unwrap_or(f64::NAN)),
+            "min_scaled_jacobian" => num(q.map(|q| q.min_scaled_jacobian).unwrap_or(f64::NAN)),
+            _ => Err(no_member(
+                "a blocking",
+                field,
+                field_span,
+                &[
+                    "elements",
+                    "nodes",
+                    "vertices",
+                    "singular",
+                    "min_block_angle",
+                    "min_element_angle",
+                    "max_element_angle",
+                    "min_scaled_jacobian",
+                ],
+            )),
+        }
+    }
+
     fn describe_network(&mut self, names: &[String], span: Span) -> R<String> {
         let net = self.network(names, span, false)?;
         let mut s = format!("network of {} blocks: {}\n", names.len(), names.join(", "));
@@ -2313,11 +2516,37 @@ impl Session {
         if self.options.check_only {
             return Ok(());
         }
-        let Some(mesh) = net.mesh.clone() else {
+        self.write_merged(
+            &names.join("+"),
+            &net.blocking,
+            &net.positions,
+            net.mesh,
+            net.quality,
+            net.min_block_angle,
+            (format, encoding, target),
+            path,
+        )
+    }
+
+    /// Writes a merged blocking (network or user blocking) through the
+    /// block writers.
+    #[allow(clippy::too_many_arguments)]
+    fn write_merged(
+        &mut self,
+        name: &str,
+        blocking: &crate::blocking::Blocking,
+        positions: &[DVec2],
+        mesh: Option<crate::mesh::Mesh>,
+        quality: Option<crate::quality::Quality>,
+        min_block_angle: f64,
+        (format, encoding, target): (write::Format, write::Encoding, PathBuf),
+        path: &syntax::StrLit,
+    ) -> R<()> {
+        let Some(mesh) = mesh else {
             return Err(Fail::Poisoned);
         };
         let spec = BlockSpec {
-            name: names.join("+"),
+            name: name.to_string(),
             corners: vec![],
             edges: vec![],
             edge_names: mesh.boundary.iter().map(|b| b.name.clone()).collect(),
@@ -2329,11 +2558,11 @@ impl Session {
             orientation: Orientation::default(),
             internal: vec![],
             external: vec![],
-            blocking: net.blocking.clone(),
-            positions: net.positions.clone(),
-            min_block_angle: net.min_block_angle,
+            blocking: blocking.clone(),
+            positions: positions.to_vec(),
+            min_block_angle,
             mesh: Some(mesh),
-            quality: net.quality,
+            quality,
             variants_considered: None,
             exact: None,
         };
@@ -2856,4 +3085,96 @@ fn fmt_sig(x: f64) -> String {
     } else {
         format!("{x:.3e}")
     }
+}
+
+/// Builds a user blocking, mapping its errors to diagnostics at `span`.
+fn user_build(u: &UserBlocking, span: Span, check_only: bool) -> R<user_blocking::PlacedBlocking> {
+    use UserBlockingError as E;
+    user_blocking::build_user(u, check_only).map_err(|e| {
+        let (code, msg, help) = match e {
+            E::BadIndex { quad, index } => (
+                "blk::index",
+                format!("sub-block {quad} uses vertex {index}, but there are only {} vertices", u.vertices.len()),
+                "vertex indices count from 0".to_string(),
+            ),
+            E::RepeatedCorner { quad } => ("blk::degenerate-block", format!("sub-block {quad} uses a vertex twice"), "give four distinct vertices".into()),
+            E::ZeroDims { quad } => ("blk::division", format!("sub-block {quad} has a zero division number"), "every sub-block needs at least 1 × 1 elements".into()),
+            E::Clockwise { quad } => (
+                "blk::clockwise-block",
+                format!("sub-block {quad} is clockwise at the given vertex positions"),
+                "list its vertices counter-clockwise".into(),
+            ),
+            E::EdgeDivisions { a, b } => (
+                "blk::divisions-mismatch",
+                format!(
+                    "the edge shared by sub-block {} (side {}) and sub-block {} (side {}) has {} and {} divisions",
+                    a.0, a.1, b.0, b.1, a.2, b.2
+                ),
+                "opposite sides of a sub-block share a division number; make the chord's numbers equal".into(),
+            ),
+            E::NonManifold { quads } => (
+                "blk::overlap",
+                format!("sub-blocks {quads:?} meet at one edge from the same side or more than two at once"),
+                "every interior edge joins exactly two sub-blocks from opposite sides".into(),
+            ),
+            E::Unused { vertex } => ("blk::unused-vertex", format!("vertex {vertex} is in no sub-block"), "remove it or use it".into()),
+            E::Singular => (
+                "blk::singular-system",
+                "the block-vertex equations are singular".to_string(),
+                "fix at least the boundary vertices".into(),
+            ),
+            E::Inverted { quads } => (
+                "blk::inverted",
+                format!("sub-blocks {quads:?} come out inverted or non-convex after the solve"),
+                "change division numbers or fix more vertices".into(),
+            ),
+            E::Topology(t) => ("blk::topology", format!("inconsistent blocking: {t:?}"), "check the quads".into()),
+        };
+        Fail::from(Diagnostic::error(code, msg).label(span, "in this blocking").help(help))
+    })
+}
+
+/// Counts, singular vertices and quality of a merged blocking.
+fn merged_summary(
+    blocking: &crate::blocking::Blocking,
+    positions: &[DVec2],
+    mesh: Option<&crate::mesh::Mesh>,
+    quality: Option<crate::quality::Quality>,
+) -> String {
+    let mut s = format!(
+        "  elements {}, nodes {}\n",
+        blocking.elements(),
+        mesh.map(|m| m.nodes.len()).unwrap_or(0)
+    );
+    let val = blocking.valences();
+    let sing: Vec<String> = blocking
+        .singular_vertices()
+        .iter()
+        .map(|v| {
+            format!(
+                "{} ({}-valent) at {}",
+                blocking.vertex(*v).name,
+                val[v.0 as usize],
+                fmt_point(positions[v.0 as usize])
+            )
+        })
+        .collect();
+    s.push_str(&format!(
+        "  singular: {}\n",
+        if sing.is_empty() {
+            "none".to_string()
+        } else {
+            sing.join(", ")
+        }
+    ));
+    if let Some(q) = quality {
+        s.push_str(&format!(
+            "  quality: min block angle {}°, element angles {}°..{}°, min scaled Jacobian {}\n",
+            fmt_fixed(q.min_block_angle_deg, 3),
+            fmt_fixed(q.min_element_angle_deg, 3),
+            fmt_fixed(q.max_element_angle_deg, 3),
+            fmt_fixed(q.min_scaled_jacobian, 4)
+        ));
+    }
+    s
 }

@@ -21,6 +21,7 @@ pub mod smoothing;
 pub mod solve;
 pub mod syntax;
 pub mod template;
+pub mod user_blocking;
 pub mod variant_eval;
 pub mod write;
 

@@ -10,7 +10,7 @@
 
 use crate::blocking::{Blocking, VertexId};
 use glam::DVec2;
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DMatrix;
 
 const SIGN: [f64; 4] = [1.0, -1.0, 1.0, -1.0];
 
@@ -42,8 +42,9 @@ pub fn solve_positions(blocking: &Blocking) -> Result<Vec<DVec2>, SolveError> {
         return Ok(pos);
     }
     let nf = free.len();
-    let mut a = DMatrix::<f64>::zeros(nf, nf);
-    let mut rhs = DVector::<f64>::zeros(2 * nf);
+    // assemble: each quad adds w s sᵀ over its free corners
+    let mut entries: Vec<(usize, usize, f64)> = Vec::new();
+    let mut rhs = vec![DVec2::ZERO; nf];
     for sb in &blocking.sub_blocks {
         let dims = sb.dims[0] as f64 * sb.dims[1] as f64;
         if dims == 0.0 {
@@ -64,37 +65,83 @@ pub fn solve_positions(blocking: &Blocking) -> Result<Vec<DVec2>, SolveError> {
             for (j, cj) in sb.corners.iter().enumerate() {
                 let uj = unknown[cj.0 as usize];
                 if uj != usize::MAX {
-                    a[(ui, uj)] += w * SIGN[i] * SIGN[j];
+                    entries.push((ui, uj, w * SIGN[i] * SIGN[j]));
                 }
             }
-            rhs[2 * ui] -= w * SIGN[i] * known.x;
-            rhs[2 * ui + 1] -= w * SIGN[i] * known.y;
+            rhs[ui] -= w * SIGN[i] * known;
         }
     }
-    let chol = a
-        .clone()
-        .cholesky()
-        .ok_or(SolveError::Singular { free: free.clone() })?;
+    let solution = if nf <= DENSE_LIMIT {
+        solve_dense(nf, &entries, &rhs)
+    } else {
+        solve_sparse(nf, &entries, &rhs)
+    }
+    .ok_or(SolveError::Singular { free: free.clone() })?;
+    for (k, v) in free.iter().enumerate() {
+        pos[v.0 as usize] = solution[k];
+    }
+    Ok(pos)
+}
+
+/// Up to this many unknowns a dense Cholesky is fastest.
+const DENSE_LIMIT: usize = 64;
+
+fn solve_dense(nf: usize, entries: &[(usize, usize, f64)], rhs: &[DVec2]) -> Option<Vec<DVec2>> {
+    let mut a = DMatrix::<f64>::zeros(nf, nf);
+    for &(i, j, v) in entries {
+        a[(i, j)] += v;
+    }
+    let chol = a.cholesky()?;
     // Cholesky succeeds on nearly singular matrices; guard the pivot ratio.
     let l = chol.l();
     let diag: Vec<f64> = (0..nf).map(|i| l[(i, i)]).collect();
     let dmax = diag.iter().cloned().fold(0.0, f64::max);
     let dmin = diag.iter().cloned().fold(f64::INFINITY, f64::min);
     if dmin.is_nan() || dmin <= 1e-7 * dmax {
-        return Err(SolveError::Singular { free });
+        return None;
     }
-    let mut bx = DVector::<f64>::zeros(nf);
-    let mut by = DVector::<f64>::zeros(nf);
-    for i in 0..nf {
-        bx[i] = rhs[2 * i];
-        by[i] = rhs[2 * i + 1];
+    let mut b = DMatrix::<f64>::zeros(nf, 2);
+    for (i, r) in rhs.iter().enumerate() {
+        b[(i, 0)] = r.x;
+        b[(i, 1)] = r.y;
     }
-    let x = chol.solve(&bx);
-    let y = chol.solve(&by);
-    for (k, v) in free.iter().enumerate() {
-        pos[v.0 as usize] = DVec2::new(x[k], y[k]);
+    let x = chol.solve(&b);
+    Some((0..nf).map(|i| DVec2::new(x[(i, 0)], x[(i, 1)])).collect())
+}
+
+/// Sparse Cholesky for large blockings (networks of thousands of blocks).
+fn solve_sparse(nf: usize, entries: &[(usize, usize, f64)], rhs: &[DVec2]) -> Option<Vec<DVec2>> {
+    use nalgebra_sparse::{factorization::CscCholesky, CooMatrix, CscMatrix};
+    let mut coo = CooMatrix::new(nf, nf);
+    for &(i, j, v) in entries {
+        coo.push(i, j, v);
     }
-    Ok(pos)
+    let csc = CscMatrix::from(&coo);
+    let chol = CscCholesky::factor(&csc).ok()?;
+    let l = chol.l();
+    let mut dmin = f64::INFINITY;
+    let mut dmax: f64 = 0.0;
+    for (j, col) in (0..nf).map(|j| (j, l.col(j))) {
+        let d = col
+            .row_indices()
+            .iter()
+            .zip(col.values())
+            .find(|(r, _)| **r == j)
+            .map(|(_, v)| *v)
+            .unwrap_or(0.0);
+        dmin = dmin.min(d);
+        dmax = dmax.max(d);
+    }
+    if dmin.is_nan() || dmin <= 1e-7 * dmax {
+        return None;
+    }
+    let mut b = DMatrix::<f64>::zeros(nf, 2);
+    for (i, r) in rhs.iter().enumerate() {
+        b[(i, 0)] = r.x;
+        b[(i, 1)] = r.y;
+    }
+    let x = chol.solve(&b);
+    Some((0..nf).map(|i| DVec2::new(x[(i, 0)], x[(i, 1)])).collect())
 }
 
 /// Residual of the stationarity condition at each free vertex (for tests):
