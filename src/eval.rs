@@ -1523,8 +1523,11 @@ impl Session {
         exact: bool,
     ) -> R<()> {
         let st = self.block_state(block)?.clone();
-        let (mut refinement, auto) =
-            self.template_args(call, st.spec.divisions.clone(), st.spec.corners.len())?;
+        let (mut refinement, auto) = if call.func.name == "replica" {
+            (self.replica(&st, call)?, None)
+        } else {
+            self.template_args(call, st.spec.divisions.clone(), st.spec.corners.len())?
+        };
         refinement.exact = exact;
         let def = refinement.template;
         // resolve automatic orientation: the first feasible one (or the best
@@ -1599,6 +1602,94 @@ impl Session {
         // build once now (without the mesh) to report invalid blockings here
         self.ensure_built(&block.name, true)?;
         Ok(())
+    }
+
+    /// `replica(A)`: A's template and internal numbers, reflected across the
+    /// edge this block shares with A (a mirror image of A's refinement, so
+    /// that the pair can confine a refinement to their interface).
+    fn replica(&mut self, st: &BlockState, call: &Call) -> R<Refinement> {
+        let arg = match call.args.as_slice() {
+            [a] if a.name.is_none() => a,
+            _ => {
+                return Err(Diagnostic::error(
+                    "blk::arity",
+                    "`replica` takes one block: replica(A)",
+                )
+                .label(call.span, "expected replica(A)")
+                .help("name the refined neighbour whose template is mirrored onto this block")
+                .into())
+            }
+        };
+        let Value::Block(other) = self.expr(&arg.value)? else {
+            return Err(type_error(
+                "a block",
+                &self.expr(&arg.value)?,
+                arg.value.span,
+                "",
+            ));
+        };
+        let a = self.blocks.get(&other).ok_or(Fail::Poisoned)?.clone();
+        // A's resolved refinement (with chosen internal numbers)
+        let built = self.ensure_built(&other, true)?;
+        let Some(ar) = a.spec.refinement.clone() else {
+            return Err(Diagnostic::error(
+                "blk::replica",
+                format!("block {other} has no template to mirror"),
+            )
+            .label(arg.value.span, "not refined")
+            .help(format!(
+                "refine {other} first, e.g. `refine {other} with pair(...)`"
+            ))
+            .into());
+        };
+        let (ka, kb) = (a.spec.corners.len(), st.spec.corners.len());
+        let tol = 1e-9
+            * a.spec
+                .corners
+                .iter()
+                .chain(&st.spec.corners)
+                .map(|p| p.length())
+                .fold(1.0, f64::max);
+        let same = |p: DVec2, q: DVec2| (p - q).length() <= tol;
+        let mut shared = None;
+        for k in 0..ka {
+            for j in 0..kb {
+                let (a0, a1) = (a.spec.corners[k], a.spec.corners[(k + 1) % ka]);
+                let (b0, b1) = (st.spec.corners[j], st.spec.corners[(j + 1) % kb]);
+                if same(a0, b1) && same(a1, b0) {
+                    shared = Some((k, j));
+                }
+            }
+        }
+        let Some((k, j)) = shared else {
+            return Err(Diagnostic::error(
+                "blk::replica",
+                format!("blocks {other} and {} share no edge", st.spec.name),
+            )
+            .label(arg.value.span, "not a neighbour")
+            .label(st.def_span, "this block")
+            .help("a replica mirrors a template across a shared edge; the blocks must meet edge to edge")
+            .into());
+        };
+        if ka != kb {
+            return Err(Diagnostic::error(
+                "blk::replica",
+                "a replica needs a block with as many sides",
+            )
+            .label(arg.value.span, "different number of sides")
+            .help("mirror onto a block of the same kind")
+            .into());
+        }
+        // reflection across the shared edge: A's corner i ↦ B's corner j+1+k−i
+        let oa = ar.orientation;
+        let n = kb as i64;
+        let corner = (j as i64 + 1 + k as i64 - oa.corner as i64).rem_euclid(n) as u8;
+        Ok(Refinement {
+            template: ar.template,
+            internal: Internal::Given(built.internal.clone()),
+            orientation: Orientation::new(corner, !oa.mirror, kb),
+            exact: false,
+        })
     }
 
     fn variants(&mut self, block: &syntax::Ident, call: &Call) -> R<()> {
