@@ -111,6 +111,12 @@ pub enum BuildError {
     },
     /// The exact fine-level solve failed.
     Exact(String),
+    /// The fine mesh has inverted (or degenerate) elements: how many, and
+    /// the sub-blocks they lie in.
+    InvertedElements {
+        count: usize,
+        sub_blocks: Vec<String>,
+    },
 }
 
 #[derive(Debug, Clone)]
@@ -314,6 +320,7 @@ pub fn build_on(
             let nv = placed.positions.len();
             placed.positions.copy_from_slice(&mesh.nodes[..nv]);
         }
+        check_elements(&placed.blocking, &mesh)?;
         let q = quality::quality(&placed.blocking, &placed.positions, &mesh);
         (Some(mesh), Some(q))
     };
@@ -487,4 +494,19 @@ pub fn n_regular(ext: &[u32]) -> u64 {
         v.sort_unstable_by(|a, b| b.cmp(a));
         v.first().copied().unwrap_or(0) * v.get(1).copied().unwrap_or(0)
     }
+}
+
+/// A mesh with inverted elements is an error, never written.
+pub fn check_elements(blocking: &Blocking, mesh: &Mesh) -> Result<(), BuildError> {
+    let (count, blocks) = quality::inverted_cells(mesh);
+    if count == 0 {
+        return Ok(());
+    }
+    Err(BuildError::InvertedElements {
+        count,
+        sub_blocks: blocks
+            .iter()
+            .map(|&b| blocking.sub_blocks[b as usize].name.clone())
+            .collect(),
+    })
 }

@@ -3079,6 +3079,17 @@ fn build_diag(st: &BlockState, e: BuildError) -> Diagnostic {
             .label(at, "degenerate layout")
             .help("a zero-length edge needs a zero division number so that its vertices merge")
         }
+        BuildError::InvertedElements { count, sub_blocks } => Diagnostic::error(
+            "blk::inverted-elements",
+            format!(
+                "block {name}: {count} element{} would be inverted or degenerate, in sub-block{} {}",
+                if count == 1 { "" } else { "s" },
+                if sub_blocks.len() == 1 { "" } else { "s" },
+                sub_blocks.join(", ")
+            ),
+        )
+        .label(at, "this layout folds the mesh over")
+        .help("a strongly curved or graded edge pulls elements across each other: use more divisions, milder grading or a flatter arc, or other internal numbers"),
         BuildError::Exact(msg) => Diagnostic::error("blk::exact", format!("block {name}: the exact fine-level solve failed: {msg}"))
             .label(at, "refined with `exact`")
             .help("drop `exact` to keep the explicit mesh, or use fewer divisions"),

@@ -594,6 +594,8 @@ pub fn build_network(specs: &[BlockSpec], check_only: bool) -> Result<Network, N
             block: 0,
             error: BuildError::Topology(e),
         })?;
+        build::check_elements(&blocking, &m)
+            .map_err(|error| NetworkError::Block { block: 0, error })?;
         let q = quality::quality(&blocking, &positions, &m);
         (Some(m), Some(q))
     };

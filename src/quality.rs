@@ -123,3 +123,27 @@ pub fn element_angle_range_bilinear(blocking: &Blocking, positions: &[DVec2]) ->
     }
     (min, max)
 }
+
+/// Cells with a corner whose signed angle is not strictly convex (zero or
+/// negative cross product): their count and the sub-blocks they lie in.
+pub fn inverted_cells(mesh: &Mesh) -> (usize, Vec<u32>) {
+    let sb = mesh.cell_sub_block();
+    let mut count = 0;
+    let mut blocks: Vec<u32> = Vec::new();
+    for (i, c) in mesh.cells.iter().enumerate() {
+        let q = c.map(|k| mesh.nodes[k as usize]);
+        let bad = (0..4).any(|k| {
+            let next = q[(k + 1) % 4] - q[k];
+            let prev = q[(k + 3) % 4] - q[k];
+            next.perp_dot(prev) <= 0.0
+        });
+        if bad {
+            count += 1;
+            if !blocks.contains(&sb[i]) {
+                blocks.push(sb[i]);
+            }
+        }
+    }
+    blocks.sort_unstable();
+    (count, blocks)
+}

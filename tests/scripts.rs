@@ -63,6 +63,29 @@ fn example_scripts() {
         let diags = session.run_source(&source);
         let rendered = diag::render(&diags, &stem, &source, false);
         assert!(diags.is_empty(), "{} failed:\n{rendered}", path.display());
+        // no inverted element in any block of any example
+        for (name, built) in session.built_blocks() {
+            // a block that gets its divisions only from a network's chords,
+            // or that only holds the divisions of a `variants` family, is
+            // never meshed on its own
+            let b = match built {
+                Ok(b) => b,
+                Err(d)
+                    if d.iter().all(|x| {
+                        x.code == "blk::no-divisions" || x.code == "blk::divisions-mismatch"
+                    }) =>
+                {
+                    continue
+                }
+                Err(d) => panic!("{}: block {name}: {d:?}", path.display()),
+            };
+            let q = b.quality.expect("quality");
+            assert!(
+                q.min_scaled_jacobian > 0.0,
+                "{}: block {name} has an inverted element",
+                path.display()
+            );
+        }
         let mut snap = String::new();
         snap.push_str("--- stdout\n");
         snap.push_str(&session.take_output());
