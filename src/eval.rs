@@ -36,6 +36,8 @@ pub enum Value {
     Network(Rc<Vec<String>>),
     /// A blocking given vertex by vertex (`blocking(vertices = …, quads = …)`).
     UserBlocking(Rc<UserBlocking>),
+    /// An expression in `x` and `y`, evaluated where it is used (`field(…)`).
+    Field(Rc<Expr>),
 }
 
 impl Value {
@@ -52,6 +54,7 @@ impl Value {
             Value::Variants(_) => "a variant family",
             Value::Network(_) => "a network",
             Value::UserBlocking(_) => "a blocking",
+            Value::Field(_) => "a field",
         }
     }
 }
@@ -146,6 +149,8 @@ pub struct Session {
     output: String,
     /// Files written so far (relative to the output directory).
     pub written: Vec<PathBuf>,
+    /// Element size of a network (by its block list): a number or a field.
+    network_sizes: BTreeMap<String, (Value, Span)>,
 }
 
 pub const KEYWORDS: &[&str] = &[
@@ -167,7 +172,7 @@ pub const KEYWORDS: &[&str] = &[
 
 pub const BUILTINS: &[&str] = &[
     "quad", "polygon", "uniform", "graded", "nodes", "arc", "line", "sqrt", "sin", "cos", "tan",
-    "atan2", "abs", "min", "max", "round", "floor", "ceil", "len", "network", "blocking",
+    "atan2", "abs", "min", "max", "round", "floor", "ceil", "len", "network", "blocking", "field",
 ];
 
 impl Session {
@@ -179,6 +184,7 @@ impl Session {
             options,
             output: String::new(),
             written: vec![],
+            network_sizes: BTreeMap::new(),
         };
         s.bindings.insert(
             "pi".into(),
@@ -720,6 +726,23 @@ impl Session {
 
     fn call(&mut self, call: &Call) -> R<Value> {
         let name = call.func.name.as_str();
+        if name == "field" {
+            // kept unevaluated: x and y are bound where the field is used
+            return match call.args.as_slice() {
+                [a] if a.name.is_none() => {
+                    // evaluate once at the origin to report errors here
+                    self.eval_field(&a.value, DVec2::ZERO)?;
+                    Ok(Value::Field(Rc::new(a.value.clone())))
+                }
+                _ => Err(Diagnostic::error(
+                    "blk::arity",
+                    "`field` takes one expression in x and y",
+                )
+                .label(call.span, "expected field(expression)")
+                .help("write e.g. field(0.02 + 0.1 * y)")
+                .into()),
+            };
+        }
         let mut pos = Vec::new();
         let mut named: BTreeMap<String, (Value, Span, Span)> = BTreeMap::new();
         let mut diags = Vec::new();
@@ -1073,7 +1096,7 @@ impl Session {
                 Ok(Value::UserBlocking(Rc::new(u)))
             }
             "network" => {
-                unknown_named(&[])?;
+                unknown_named(&["size"])?;
                 let mut names: Vec<String> = Vec::new();
                 let add = |v: &Value, sp: Span, names: &mut Vec<String>| -> R<()> {
                     match v {
@@ -1111,6 +1134,23 @@ impl Session {
                     .label(call.span, "no blocks")
                     .help("write network(A, B, C)")
                     .into());
+                }
+                if let Some((v, sp, _)) = named.get("size") {
+                    match v {
+                        Value::Number(x) if *x > 0.0 => {}
+                        Value::Field(_) => {}
+                        other => {
+                            return Err(type_error(
+                                "a positive element size or a field(…) of x and y",
+                                other,
+                                *sp,
+                                "",
+                            ));
+                        }
+                    }
+                    self.network_sizes.insert(names.join(","), (v.clone(), *sp));
+                } else {
+                    self.network_sizes.remove(&names.join(","));
                 }
                 // build it now (no mesh), so errors point at this call
                 self.network(&names, call.span, true)?;
@@ -2078,6 +2118,7 @@ impl Session {
                 u.vertices.len(),
                 u.quads.len()
             ),
+            Value::Field(_) => "field(…)".to_string(),
         })
     }
 
@@ -2263,6 +2304,7 @@ impl Session {
 
 impl Session {
     /// Builds a network of the named blocks; errors get the blocks' spans.
+    /// Builds a network of the named blocks; errors get the blocks' spans.
     fn network(
         &mut self,
         names: &[String],
@@ -2273,8 +2315,80 @@ impl Session {
         for n in names {
             specs.push(self.blocks.get(n).ok_or(Fail::Poisoned)?.spec.clone());
         }
-        network::build_network(&specs, check_only || self.options.check_only)
-            .map_err(|e| Fail::from(self.network_diag(names, e, use_span)))
+        let targets = match self.network_sizes.get(&names.join(",")).cloned() {
+            Some((size, _)) => Some(self.edge_targets(&specs, &size)?),
+            None => None,
+        };
+        network::build_network_sized(
+            &specs,
+            targets.as_deref(),
+            check_only || self.options.check_only,
+        )
+        .map_err(|e| Fail::from(self.network_diag(names, e, use_span)))
+    }
+
+    /// Wanted element counts on every block edge: its length over the
+    /// element size at its midpoint (a number or a field of x, y).
+    fn edge_targets(&mut self, specs: &[BlockSpec], size: &Value) -> R<Vec<Vec<f64>>> {
+        let mut out = Vec::with_capacity(specs.len());
+        for s in specs {
+            let k = s.corners.len();
+            let mut t = Vec::with_capacity(k);
+            for e in 0..k {
+                let (a, b) = (s.corners[e], s.corners[(e + 1) % k]);
+                // mean of the size at five points along the edge
+                let mut h = 0.0;
+                for i in 0..5 {
+                    let p = a.lerp(b, (i as f64 + 0.5) / 5.0);
+                    h += match size {
+                        Value::Field(expr) => {
+                            let expr = expr.clone();
+                            self.eval_field(&expr, p)?
+                        }
+                        Value::Number(x) => *x,
+                        _ => 1.0,
+                    } / 5.0;
+                }
+                t.push((b - a).length() / h);
+            }
+            out.push(t);
+        }
+        Ok(out)
+    }
+
+    /// Evaluates a field expression at a point: a positive number.
+    fn eval_field(&mut self, expr: &Expr, p: DVec2) -> R<f64> {
+        let saved = (
+            self.bindings.get("x").cloned(),
+            self.bindings.get("y").cloned(),
+        );
+        self.bindings
+            .insert("x".into(), Binding::Value(Value::Number(p.x)));
+        self.bindings
+            .insert("y".into(), Binding::Value(Value::Number(p.y)));
+        let r = self.expr(expr);
+        for (k, v) in [("x", saved.0), ("y", saved.1)] {
+            match v {
+                Some(v) => {
+                    self.bindings.insert(k.into(), v);
+                }
+                None => {
+                    self.bindings.remove(k);
+                }
+            }
+        }
+        let v = r?;
+        let h = self.number(&v, expr.span)?;
+        if !(h.is_finite() && h > 0.0) {
+            return Err(Diagnostic::error(
+                "blk::size-field",
+                format!("the element size is {} at {}; it must be positive", fmt_num(h), fmt_point(p)),
+            )
+            .label(expr.span, "not a positive size here")
+            .help("a size field gives the wanted element length at (x, y), e.g. field(0.02 + 0.1 * y)")
+            .into());
+        }
+        Ok(h)
     }
 
     fn network_member(
@@ -2551,6 +2665,36 @@ impl Session {
                 fmt_list(&built.internal),
                 built.elements()
             ));
+        }
+        if let Some((size, _)) = self.network_sizes.get(&names.join(",")).cloned() {
+            // target versus achieved element counts, edge by edge
+            let specs: Vec<BlockSpec> = names.iter().map(|n| self.blocks[n].spec.clone()).collect();
+            let targets = self.edge_targets(&specs, &size)?;
+            let mut worst = (0.0f64, String::new(), 0.0, 0);
+            let mut sum = 0.0;
+            let mut count = 0;
+            for (b, t) in targets.iter().enumerate() {
+                for (k, &want) in t.iter().enumerate() {
+                    let got = net.external[b][k];
+                    let dev = (got as f64 - want).abs() / want.max(1e-300);
+                    sum += dev;
+                    count += 1;
+                    if dev > worst.0 + 1e-12 {
+                        worst = (dev, format!("{}[{k}]", names[b]), want, got);
+                    }
+                }
+            }
+            if worst.1.is_empty() {
+                s.push_str("  size: every edge has exactly the element count the size asks for\n");
+            } else {
+                s.push_str(&format!(
+                    "  size: element counts vs the size field: mean deviation {:.1}%, worst {} (wanted {}, has {})\n",
+                    100.0 * sum / count.max(1) as f64,
+                    worst.1,
+                    fmt_fixed(worst.2, 2),
+                    worst.3
+                ));
+            }
         }
         let nodes = net.mesh.as_ref().map(|m| m.nodes.len()).unwrap_or(0);
         s.push_str(&format!(

@@ -274,10 +274,14 @@ fn root(parent: &mut [usize], mut i: usize) -> usize {
 /// External numbers of every block from the chords.
 pub fn resolve_divisions(specs: &[BlockSpec]) -> Result<Resolved, NetworkError> {
     let topo = topology(specs)?;
-    resolve_on(specs, &topo)
+    resolve_on(specs, &topo, None)
 }
 
-fn resolve_on(specs: &[BlockSpec], topo: &Topology) -> Result<Resolved, NetworkError> {
+fn resolve_on(
+    specs: &[BlockSpec],
+    topo: &Topology,
+    targets: Option<&[Vec<f64>]>,
+) -> Result<Resolved, NetworkError> {
     let mut offset = Vec::with_capacity(specs.len() + 1);
     offset.push(0);
     for s in specs {
@@ -398,8 +402,16 @@ fn resolve_on(specs: &[BlockSpec], topo: &Topology) -> Result<Resolved, NetworkE
             None => unresolved.entry(r).or_default().push(e),
         }
     }
-    if let Some((_, edges)) = unresolved.into_iter().next() {
-        return Err(NetworkError::Unresolved { edges });
+    for (_, edges) in unresolved {
+        let Some(t) = targets else {
+            return Err(NetworkError::Unresolved { edges });
+        };
+        // the chord's number: the rounded mean of its edges' targets
+        let mean = edges.iter().map(|e| t[e.block][e.edge]).sum::<f64>() / edges.len() as f64;
+        let v = mean.round().max(1.0) as u32;
+        for e in edges {
+            external[e.block][e.edge] = v;
+        }
     }
     Ok((external, shared))
 }
@@ -407,8 +419,19 @@ fn resolve_on(specs: &[BlockSpec], topo: &Topology) -> Result<Resolved, NetworkE
 /// Builds the network: divisions, shared curves, each block on them, one
 /// merged blocking, one fill.
 pub fn build_network(specs: &[BlockSpec], check_only: bool) -> Result<Network, NetworkError> {
+    build_network_sized(specs, None, check_only)
+}
+
+/// As `build_network`; `targets[b][k]`, when given, is the wanted number of
+/// elements on edge k of block b (from a size field): chords that no
+/// division number reaches take the rounded mean of their edges' targets.
+pub fn build_network_sized(
+    specs: &[BlockSpec],
+    targets: Option<&[Vec<f64>]>,
+    check_only: bool,
+) -> Result<Network, NetworkError> {
     let topo = topology(specs)?;
-    let (external, shared) = resolve_on(specs, &topo)?;
+    let (external, shared) = resolve_on(specs, &topo, targets)?;
     // one global curve per topological edge, in first-appearance order
     let mut curve_of: BTreeMap<(usize, usize), usize> = BTreeMap::new();
     let mut curves: Vec<Curve> = Vec::new();
