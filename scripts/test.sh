@@ -4,4 +4,4 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/ci/install-deps.sh
-cargo test --all-targets "$@"
+cargo test "$@"
