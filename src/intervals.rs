@@ -1,0 +1,686 @@
+//! Interval assignment: integer division numbers for structured multiblock
+//! meshes.
+//!
+//! The caller describes one integer variable per chord (and per internal
+//! template number), hard linear constraints tagged with caller ids, and
+//! soft goals. [`solve`] returns integer values that minimise the total
+//! relative deviation `Σ |x − goal| / goal`, or, when no integer vector
+//! satisfies the constraints, an irreducible conflicting subset of the
+//! constraints and bounds (by tag / variable index). This module knows
+//! nothing about spans or the language: the caller maps tags back.
+//!
+//! Method: presolve (canonical rows, singleton rows become bounds, fixed
+//! variables are substituted, rows split into independent components), then
+//! per component a depth-first branch and bound over LP relaxations solved
+//! by `minilp` (sparse revised simplex with warm-started dual simplex for
+//! the branching constraints). `|x − g|` is modelled as `p + m` with
+//! `x − p + m = g`, `p, m ≥ 0`.
+//!
+//! Tie rule (deterministic): among vectors whose deviation is within
+//! `1e-7` of the optimum, the one with the smallest total `Σ x` over the
+//! component's free variables is chosen (a second branch and bound); any
+//! remaining tie is decided by the fixed search order (lowest variable
+//! index first, down-branch first). Constraints are sorted into a canonical
+//! order before solving, so the answer does not depend on the order in
+//! which constraints are given (only on the variable order).
+//!
+//! Infeasibility: a deletion filter over the members (constraint tags,
+//! lower bounds, upper bounds), dropping chunks first and single members
+//! last; bounds are tried before constraints, so conflicts prefer to name
+//! the caller's constraints. Each feasibility test is the same branch and
+//! bound (zero objective) with a node limit; if a test hits the limit the
+//! member is kept and the result is flagged `minimal: false`.
+
+use minilp::{ComparisonOp, OptimizationDirection, Variable};
+use std::collections::BTreeMap;
+
+/// One integer unknown.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Var {
+    pub name: String,
+    /// Hard lower bound (e.g. 1 for a division number, 0 for a template
+    /// number that may vanish).
+    pub min: i64,
+    /// Hard upper bound, if any.
+    pub max: Option<i64>,
+    /// Soft target count (must be > 0); its deviation weighs `1/goal`.
+    pub goal: Option<f64>,
+}
+
+impl Var {
+    pub fn new(name: impl Into<String>, min: i64) -> Self {
+        Var {
+            name: name.into(),
+            min,
+            max: None,
+            goal: None,
+        }
+    }
+    pub fn goal(mut self, goal: f64) -> Self {
+        self.goal = Some(goal);
+        self
+    }
+    pub fn max(mut self, max: i64) -> Self {
+        self.max = Some(max);
+        self
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Relation {
+    Eq,
+    Le,
+    Ge,
+}
+
+/// `Σ c_i x_i (relation) rhs`. Several constraints may share a tag; a
+/// conflict names the tag and stands for all of them.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Constraint {
+    pub tag: usize,
+    pub terms: Vec<(usize, i64)>,
+    pub relation: Relation,
+    pub rhs: i64,
+}
+
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Problem {
+    pub vars: Vec<Var>,
+    pub constraints: Vec<Constraint>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Solution {
+    pub values: Vec<i64>,
+    /// `Σ |x − goal| / goal`, computed from the integer values.
+    pub objective: f64,
+    /// LP relaxations solved (all components, both phases).
+    pub nodes_explored: usize,
+}
+
+/// A member of a conflict set.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Conflict {
+    /// All constraints with this tag.
+    Constraint(usize),
+    /// `x_var ≥ vars[var].min`.
+    Min(usize),
+    /// `x_var ≤ vars[var].max`.
+    Max(usize),
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum SolveError {
+    /// No integer vector satisfies the constraints. `conflict` is itself
+    /// infeasible; if `minimal`, removing any one member makes the rest
+    /// feasible (otherwise a feasibility test hit the node limit).
+    Infeasible {
+        conflict: Vec<Conflict>,
+        minimal: bool,
+    },
+    /// The branch and bound hit its node limit before proving optimality
+    /// (or infeasibility).
+    TooLarge { nodes_explored: usize, limit: usize },
+}
+
+impl std::fmt::Display for SolveError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SolveError::Infeasible { conflict, .. } => {
+                write!(
+                    f,
+                    "no integer division numbers satisfy {} constraints",
+                    conflict.len()
+                )
+            }
+            SolveError::TooLarge { limit, .. } => {
+                write!(f, "interval assignment needs more than {limit} LP solves")
+            }
+        }
+    }
+}
+
+impl std::error::Error for SolveError {}
+
+#[derive(Debug, Clone, Copy)]
+pub struct Options {
+    /// LP solves per branch and bound (per component and phase).
+    pub node_limit: usize,
+    /// Do the second phase (smallest `Σ x` among optimal vectors).
+    pub tie_break: bool,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            node_limit: 20_000,
+            tie_break: true,
+        }
+    }
+}
+
+/// Solve with [`Options::default`].
+pub fn solve(p: &Problem) -> Result<Solution, SolveError> {
+    solve_with(p, &Options::default())
+}
+
+pub fn solve_with(p: &Problem, opts: &Options) -> Result<Solution, SolveError> {
+    let bounds: Vec<(Option<i64>, Option<i64>)> =
+        p.vars.iter().map(|v| (Some(v.min), v.max)).collect();
+    let rows: Vec<&Constraint> = p.constraints.iter().collect();
+    match run(p, &bounds, &rows, Mode::Optimize(*opts), opts.node_limit) {
+        Outcome::Solved(values, nodes) => Ok(Solution {
+            objective: objective(p, &values),
+            values,
+            nodes_explored: nodes,
+        }),
+        Outcome::Limit(nodes) => Err(SolveError::TooLarge {
+            nodes_explored: nodes,
+            limit: opts.node_limit,
+        }),
+        Outcome::Infeasible => {
+            let (conflict, minimal) = conflict_set(p, opts.node_limit);
+            Err(SolveError::Infeasible { conflict, minimal })
+        }
+    }
+}
+
+/// `Σ |x − goal| / goal` of a full vector.
+pub fn objective(p: &Problem, values: &[i64]) -> f64 {
+    p.vars
+        .iter()
+        .zip(values)
+        .filter_map(|(v, &x)| v.goal.map(|g| (x as f64 - g).abs() / g))
+        .sum()
+}
+
+/// Does `values` satisfy every constraint and bound of `p`?
+pub fn is_feasible(p: &Problem, values: &[i64]) -> bool {
+    values.len() == p.vars.len()
+        && p.vars
+            .iter()
+            .zip(values)
+            .all(|(v, &x)| x >= v.min && v.max.is_none_or(|m| x <= m))
+        && p.constraints.iter().all(|c| {
+            let lhs: i64 = c.terms.iter().map(|&(i, a)| a * values[i]).sum();
+            match c.relation {
+                Relation::Eq => lhs == c.rhs,
+                Relation::Le => lhs <= c.rhs,
+                Relation::Ge => lhs >= c.rhs,
+            }
+        })
+}
+
+// ---------------------------------------------------------------------------
+
+#[derive(Clone, Copy)]
+enum Mode {
+    Optimize(Options),
+    Feasible,
+}
+
+enum Outcome {
+    Solved(Vec<i64>, usize),
+    Infeasible,
+    Limit(usize),
+}
+
+/// A canonical row: merged, sorted terms without zeros.
+#[derive(Clone, PartialEq, Eq, PartialOrd, Ord)]
+struct Row {
+    terms: Vec<(usize, i64)>,
+    rel: Relation,
+    rhs: i64,
+}
+
+fn canonical(c: &Constraint) -> Row {
+    let mut m: BTreeMap<usize, i64> = BTreeMap::new();
+    for &(i, a) in &c.terms {
+        *m.entry(i).or_insert(0) += a;
+    }
+    Row {
+        terms: m.into_iter().filter(|&(_, a)| a != 0).collect(),
+        rel: c.relation,
+        rhs: c.rhs,
+    }
+}
+
+fn div_floor(a: i64, b: i64) -> i64 {
+    let q = a / b;
+    if (a % b != 0) && ((a < 0) != (b < 0)) {
+        q - 1
+    } else {
+        q
+    }
+}
+
+fn div_ceil(a: i64, b: i64) -> i64 {
+    -div_floor(-a, b)
+}
+
+/// Presolve, split into components, solve each.
+fn run(
+    p: &Problem,
+    bounds: &[(Option<i64>, Option<i64>)],
+    constraints: &[&Constraint],
+    mode: Mode,
+    node_limit: usize,
+) -> Outcome {
+    let n = p.vars.len();
+    for c in constraints {
+        for &(i, _) in &c.terms {
+            assert!(i < n, "constraint {} names variable {i} of {n}", c.tag);
+        }
+    }
+    let mut rows: Vec<Row> = constraints.iter().map(|c| canonical(c)).collect();
+    rows.sort();
+    rows.dedup();
+    let mut lo: Vec<Option<i64>> = bounds.iter().map(|b| b.0).collect();
+    let mut hi: Vec<Option<i64>> = bounds.iter().map(|b| b.1).collect();
+    let fixed = |lo: &[Option<i64>], hi: &[Option<i64>], i: usize| match (lo[i], hi[i]) {
+        (Some(a), Some(b)) if a == b => Some(a),
+        _ => None,
+    };
+
+    // Singleton rows → bounds, until nothing changes.
+    let mut live = vec![true; rows.len()];
+    loop {
+        let mut changed = false;
+        for (r, row) in rows.iter().enumerate() {
+            if !live[r] {
+                continue;
+            }
+            let mut rhs = row.rhs;
+            let mut free = Vec::new();
+            for &(i, a) in &row.terms {
+                match fixed(&lo, &hi, i) {
+                    Some(v) => rhs -= a * v,
+                    None => free.push((i, a)),
+                }
+            }
+            match free.len() {
+                0 => {
+                    let ok = match row.rel {
+                        Relation::Eq => rhs == 0,
+                        Relation::Le => 0 <= rhs,
+                        Relation::Ge => 0 >= rhs,
+                    };
+                    if !ok {
+                        return Outcome::Infeasible;
+                    }
+                    live[r] = false;
+                }
+                1 => {
+                    let (i, a) = free[0];
+                    // a x (rel) rhs  →  bounds on x.
+                    let (up, down) = match (row.rel, a > 0) {
+                        (Relation::Eq, _) => {
+                            if rhs % a != 0 {
+                                return Outcome::Infeasible;
+                            }
+                            (Some(rhs / a), Some(rhs / a))
+                        }
+                        (Relation::Le, true) | (Relation::Ge, false) => {
+                            (Some(div_floor(rhs, a)), None)
+                        }
+                        (Relation::Le, false) | (Relation::Ge, true) => {
+                            (None, Some(div_ceil(rhs, a)))
+                        }
+                    };
+                    if let Some(u) = up {
+                        hi[i] = Some(hi[i].map_or(u, |h| h.min(u)));
+                    }
+                    if let Some(d) = down {
+                        lo[i] = Some(lo[i].map_or(d, |l| l.max(d)));
+                    }
+                    if let (Some(l), Some(h)) = (lo[i], hi[i]) {
+                        if l > h {
+                            return Outcome::Infeasible;
+                        }
+                    }
+                    live[r] = false;
+                    changed = true;
+                }
+                _ => {}
+            }
+        }
+        if !changed {
+            break;
+        }
+    }
+
+    // Components of the free variables linked by live rows.
+    let mut parent: Vec<usize> = (0..n).collect();
+    fn find(parent: &mut [usize], mut i: usize) -> usize {
+        while parent[i] != i {
+            parent[i] = parent[parent[i]];
+            i = parent[i];
+        }
+        i
+    }
+    let is_fixed: Vec<Option<i64>> = (0..n).map(|i| fixed(&lo, &hi, i)).collect();
+    for (r, row) in rows.iter().enumerate() {
+        if !live[r] {
+            continue;
+        }
+        let mut first = None;
+        for &(i, _) in &row.terms {
+            if is_fixed[i].is_some() {
+                continue;
+            }
+            match first {
+                None => first = Some(i),
+                Some(f) => {
+                    let (a, b) = (find(&mut parent, f), find(&mut parent, i));
+                    if a != b {
+                        parent[a.max(b)] = a.min(b);
+                    }
+                }
+            }
+        }
+    }
+    let mut comp_vars: BTreeMap<usize, Vec<usize>> = BTreeMap::new();
+    for (i, f) in is_fixed.iter().enumerate() {
+        if f.is_none() {
+            let root = find(&mut parent, i);
+            comp_vars.entry(root).or_default().push(i);
+        }
+    }
+    let mut comp_rows: BTreeMap<usize, Vec<usize>> = BTreeMap::new();
+    for (r, row) in rows.iter().enumerate() {
+        if live[r] {
+            let i = row
+                .terms
+                .iter()
+                .find(|t| is_fixed[t.0].is_none())
+                .expect("live rows have two free variables")
+                .0;
+            let root = find(&mut parent, i);
+            comp_rows.entry(root).or_default().push(r);
+        }
+    }
+
+    let mut values: Vec<i64> = is_fixed.iter().map(|v| v.unwrap_or(0)).collect();
+    let mut nodes = 0;
+    for (root, vars) in &comp_vars {
+        let sub = Sub {
+            vars,
+            rows: comp_rows.get(root).map_or(&[][..], |v| &v[..]),
+            all_rows: &rows,
+            fixed: &is_fixed,
+            lo: &lo,
+            hi: &hi,
+            goals: &p.vars,
+        };
+        match sub.solve(mode, node_limit) {
+            Outcome::Solved(v, k) => {
+                nodes += k;
+                for (&i, x) in vars.iter().zip(v) {
+                    values[i] = x;
+                }
+            }
+            Outcome::Infeasible => return Outcome::Infeasible,
+            Outcome::Limit(k) => return Outcome::Limit(nodes + k),
+        }
+    }
+    Outcome::Solved(values, nodes)
+}
+
+/// One independent component after presolve.
+struct Sub<'a> {
+    vars: &'a [usize],
+    rows: &'a [usize],
+    all_rows: &'a [Row],
+    fixed: &'a [Option<i64>],
+    lo: &'a [Option<i64>],
+    hi: &'a [Option<i64>],
+    goals: &'a [Var],
+}
+
+impl Sub<'_> {
+    fn solve(&self, mode: Mode, node_limit: usize) -> Outcome {
+        let with_goals = matches!(mode, Mode::Optimize(_));
+        let (lp, xs, devs) = self.build(with_goals, None);
+        let (best, nodes) = match branch_and_bound(&lp, &xs, node_limit, !with_goals) {
+            Bb::Found(v, k) => (v, k),
+            Bb::Infeasible(_) => return Outcome::Infeasible,
+            Bb::Limit(k) => return Outcome::Limit(k),
+        };
+        let Mode::Optimize(opts) = mode else {
+            return Outcome::Solved(best, nodes);
+        };
+        if !opts.tie_break || devs.is_empty() {
+            return Outcome::Solved(best, nodes);
+        }
+        // Phase 2: smallest Σ x among (near-)optimal vectors.
+        let dev: f64 = self.deviation(&best);
+        let (lp2, xs2, _) = self.build(true, Some(dev + 1e-7));
+        match branch_and_bound(&lp2, &xs2, node_limit, false) {
+            Bb::Found(v, k) => {
+                // Guard against LP tolerances: keep phase 1 unless phase 2 is
+                // really as good.
+                if self.deviation(&v) <= dev + 1e-7 {
+                    Outcome::Solved(v, nodes + k)
+                } else {
+                    Outcome::Solved(best, nodes + k)
+                }
+            }
+            Bb::Infeasible(k) | Bb::Limit(k) => Outcome::Solved(best, nodes + k),
+        }
+    }
+
+    fn deviation(&self, x: &[i64]) -> f64 {
+        self.vars
+            .iter()
+            .zip(x)
+            .filter_map(|(&i, &v)| self.goals[i].goal.map(|g| (v as f64 - g).abs() / g))
+            .sum()
+    }
+
+    /// The LP relaxation. Phase 1 (`cap == None`): minimise the deviation.
+    /// Phase 2: deviation ≤ cap, minimise Σ x.
+    fn build(
+        &self,
+        with_goals: bool,
+        cap: Option<f64>,
+    ) -> (
+        minilp::Problem,
+        Vec<Variable>,
+        Vec<(Variable, Variable, f64)>,
+    ) {
+        let mut lp = minilp::Problem::new(OptimizationDirection::Minimize);
+        let mut local = BTreeMap::new();
+        let x_cost = if cap.is_some() { 1.0 } else { 0.0 };
+        let xs: Vec<Variable> = self
+            .vars
+            .iter()
+            .enumerate()
+            .map(|(k, &i)| {
+                local.insert(i, k);
+                let l = self.lo[i].map_or(f64::NEG_INFINITY, |v| v as f64);
+                let h = self.hi[i].map_or(f64::INFINITY, |v| v as f64);
+                lp.add_var(x_cost, (l, h))
+            })
+            .collect();
+        let mut devs = Vec::new();
+        if with_goals {
+            for (k, &i) in self.vars.iter().enumerate() {
+                if let Some(g) = self.goals[i].goal {
+                    assert!(g > 0.0, "goal of {} must be positive", self.goals[i].name);
+                    let w = if cap.is_some() { 0.0 } else { 1.0 / g };
+                    let pv = lp.add_var(w, (0.0, f64::INFINITY));
+                    let mv = lp.add_var(w, (0.0, f64::INFINITY));
+                    lp.add_constraint([(xs[k], 1.0), (pv, -1.0), (mv, 1.0)], ComparisonOp::Eq, g);
+                    devs.push((pv, mv, g));
+                }
+            }
+        }
+        if let Some(cap) = cap {
+            let expr: Vec<(Variable, f64)> = devs
+                .iter()
+                .flat_map(|&(pv, mv, g)| [(pv, 1.0 / g), (mv, 1.0 / g)])
+                .collect();
+            lp.add_constraint(&expr[..], ComparisonOp::Le, cap);
+        }
+        for &r in self.rows {
+            let row = &self.all_rows[r];
+            let mut rhs = row.rhs;
+            let mut expr = Vec::new();
+            for &(i, a) in &row.terms {
+                match self.fixed[i] {
+                    Some(v) => rhs -= a * v,
+                    None => expr.push((xs[local[&i]], a as f64)),
+                }
+            }
+            let op = match row.rel {
+                Relation::Eq => ComparisonOp::Eq,
+                Relation::Le => ComparisonOp::Le,
+                Relation::Ge => ComparisonOp::Ge,
+            };
+            lp.add_constraint(&expr[..], op, rhs as f64);
+        }
+        (lp, xs, devs)
+    }
+}
+
+enum Bb {
+    /// Values, nodes.
+    Found(Vec<i64>, usize),
+    Infeasible(usize),
+    Limit(usize),
+}
+
+const INT_TOL: f64 = 1e-6;
+/// Node limit of one feasibility test in the deletion filter.
+const IIS_NODE_LIMIT: usize = 2_000;
+
+/// Depth-first branch and bound. Branches on the most fractional variable
+/// (lowest index on ties), nearer side first. `first` stops at the first
+/// integer vector (feasibility test).
+fn branch_and_bound(lp: &minilp::Problem, xs: &[Variable], limit: usize, first: bool) -> Bb {
+    let mut nodes = 1;
+    let root = match lp.solve() {
+        Ok(s) => s,
+        Err(_) => return Bb::Infeasible(nodes),
+    };
+    let mut best: Option<(Vec<i64>, f64)> = None;
+    let mut stack = vec![root];
+    while let Some(sol) = stack.pop() {
+        let obj = sol.objective();
+        if let Some((_, b)) = &best {
+            if obj >= b - 1e-9 {
+                continue;
+            }
+        }
+        let mut pick: Option<(usize, f64, f64)> = None; // (k, value, fractionality)
+        for (k, &x) in xs.iter().enumerate() {
+            let v = *sol.var_value(x);
+            let f = (v - v.round()).abs();
+            if f > INT_TOL && pick.is_none_or(|p| f > p.2 + 1e-12) {
+                pick = Some((k, v, f));
+            }
+        }
+        let Some((k, v, _)) = pick else {
+            let vals: Vec<i64> = xs
+                .iter()
+                .map(|&x| sol.var_value(x).round() as i64)
+                .collect();
+            best = Some((vals, obj));
+            if first {
+                break;
+            }
+            continue;
+        };
+        if nodes >= limit {
+            return Bb::Limit(nodes);
+        }
+        let (fl, ce) = (v.floor(), v.ceil());
+        let down_first = v - fl <= 0.5;
+        let mut children = Vec::with_capacity(2);
+        for down in [!down_first, down_first] {
+            // pushed in this order: the preferred side is popped first
+            nodes += 1;
+            let child = if down {
+                sol.clone()
+                    .add_constraint([(xs[k], 1.0)], ComparisonOp::Le, fl)
+            } else {
+                sol.clone()
+                    .add_constraint([(xs[k], 1.0)], ComparisonOp::Ge, ce)
+            };
+            if let Ok(c) = child {
+                children.push(c);
+            }
+        }
+        stack.extend(children);
+    }
+    match best {
+        Some((v, _)) => Bb::Found(v, nodes),
+        None => Bb::Infeasible(nodes),
+    }
+}
+
+/// Deletion filter: an irreducible infeasible subset of the members.
+fn conflict_set(p: &Problem, limit: usize) -> (Vec<Conflict>, bool) {
+    // Constraints are tried first: dropping bounds early would leave
+    // unbounded variables, where branch and bound cannot prove integer
+    // infeasibility.
+    let mut tags: Vec<usize> = p.constraints.iter().map(|c| c.tag).collect();
+    tags.sort_unstable();
+    tags.dedup();
+    let mut members: Vec<Conflict> = tags.into_iter().map(Conflict::Constraint).collect();
+    for (i, v) in p.vars.iter().enumerate() {
+        if v.max.is_some() {
+            members.push(Conflict::Max(i));
+        }
+    }
+    members.extend((0..p.vars.len()).map(Conflict::Min));
+
+    let mut minimal = true;
+    // Is the problem restricted to `keep` feasible? None: node limit.
+    let feasible = |keep: &[Conflict]| -> Option<bool> {
+        let mut bounds = vec![(None, None); p.vars.len()];
+        let mut tags = Vec::new();
+        for m in keep {
+            // (`keep` lists tags in ascending order)
+            match *m {
+                Conflict::Min(i) => bounds[i].0 = Some(p.vars[i].min),
+                Conflict::Max(i) => bounds[i].1 = p.vars[i].max,
+                Conflict::Constraint(t) => tags.push(t),
+            }
+        }
+        let rows: Vec<&Constraint> = p
+            .constraints
+            .iter()
+            .filter(|c| tags.binary_search(&c.tag).is_ok())
+            .collect();
+        match run(p, &bounds, &rows, Mode::Feasible, limit.min(IIS_NODE_LIMIT)) {
+            Outcome::Solved(..) => Some(true),
+            Outcome::Infeasible => Some(false),
+            Outcome::Limit(_) => None,
+        }
+    };
+
+    let mut keep = members;
+    let mut idx = 0;
+    let mut chunk = (keep.len() / 2).max(1);
+    while idx < keep.len() {
+        let end = (idx + chunk).min(keep.len());
+        let trial: Vec<Conflict> = keep[..idx].iter().chain(&keep[end..]).copied().collect();
+        match feasible(&trial) {
+            Some(false) => keep = trial,
+            r => {
+                if chunk > 1 {
+                    chunk = (chunk / 2).max(1);
+                } else {
+                    if r.is_none() {
+                        minimal = false;
+                    }
+                    idx += 1;
+                    chunk = ((keep.len() - idx) / 4).max(1);
+                }
+            }
+        }
+    }
+    keep.sort();
+    (keep, minimal)
+}

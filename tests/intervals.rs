@@ -1,0 +1,373 @@
+//! Interval assignment (src/intervals.rs): optimality, infeasibility
+//! explanations, determinism.
+
+use blkmesh::intervals::{
+    is_feasible, objective, solve, Conflict, Constraint, Problem, Relation, SolveError, Var,
+};
+
+fn eq(tag: usize, terms: &[(usize, i64)], rhs: i64) -> Constraint {
+    Constraint {
+        tag,
+        terms: terms.to_vec(),
+        relation: Relation::Eq,
+        rhs,
+    }
+}
+
+fn rel(tag: usize, terms: &[(usize, i64)], relation: Relation, rhs: i64) -> Constraint {
+    Constraint {
+        tag,
+        terms: terms.to_vec(),
+        relation,
+        rhs,
+    }
+}
+
+/// Chords N0..N3 are vars 0..3 (min 1), the template numbers n0..n5 are
+/// vars 4..9 (min `nmin`); one tagged equality `N_k = Σ n_i` per side
+/// (tags `tag0 + k`).
+fn template(p: &mut Problem, chords: [usize; 4], external: &[&[usize]], nmin: i64, tag0: usize) {
+    let base = p.vars.len();
+    for i in 0..6 {
+        p.vars.push(Var::new(format!("n{i}"), nmin));
+    }
+    for (k, side) in external.iter().enumerate() {
+        let mut terms = vec![(chords[k], 1)];
+        terms.extend(side.iter().map(|&i| (base + i, -1)));
+        p.constraints.push(eq(tag0 + k, &terms, 0));
+    }
+}
+
+const PAIR: &[&[usize]] = &[&[0, 2, 3, 4], &[1, 5], &[0, 4], &[1, 2, 3, 5]];
+const PAIR_APART: &[&[usize]] = &[&[0, 1, 2, 3], &[5, 1, 4], &[3, 0], &[4, 2, 5]];
+
+fn chords(goals: &[f64]) -> Problem {
+    Problem {
+        vars: goals
+            .iter()
+            .enumerate()
+            .map(|(i, &g)| Var::new(format!("N{i}"), 1).goal(g))
+            .collect(),
+        constraints: vec![],
+    }
+}
+
+/// Irreducibility by the definition: the conflict set alone is infeasible,
+/// and dropping any member makes it feasible.
+fn check_irreducible(p: &Problem, conflict: &[Conflict]) {
+    let restrict = |drop: Option<Conflict>| -> Problem {
+        let keep = |m: Conflict| conflict.contains(&m) && Some(m) != drop;
+        let mut q = p.clone();
+        for (i, v) in q.vars.iter_mut().enumerate() {
+            if !keep(Conflict::Min(i)) {
+                v.min = -1_000_000;
+            }
+            if !keep(Conflict::Max(i)) {
+                v.max = None;
+            }
+            v.goal = None;
+        }
+        q.constraints.retain(|c| keep(Conflict::Constraint(c.tag)));
+        q
+    };
+    assert!(
+        matches!(solve(&restrict(None)), Err(SolveError::Infeasible { .. })),
+        "conflict {conflict:?} alone is feasible"
+    );
+    for &m in conflict {
+        let q = restrict(Some(m));
+        assert!(
+            solve(&q).is_ok(),
+            "conflict {conflict:?} without {m:?} is still infeasible"
+        );
+    }
+}
+
+#[test]
+fn single_chord_rounds_to_nearest() {
+    let p = chords(&[10.4]);
+    let s = solve(&p).unwrap();
+    assert_eq!(s.values, vec![10]);
+    assert!((s.objective - 0.4 / 10.4).abs() < 1e-12);
+    let s = solve(&chords(&[10.6])).unwrap();
+    assert_eq!(s.values, vec![11]);
+}
+
+#[test]
+fn exact_tie_prefers_smaller_total() {
+    let s = solve(&chords(&[10.5, 3.5])).unwrap();
+    assert_eq!(s.values, vec![10, 3]);
+}
+
+#[test]
+fn bounds_are_hard() {
+    let mut p = chords(&[0.3, 50.0]);
+    p.vars[1].max = Some(20);
+    let s = solve(&p).unwrap();
+    assert_eq!(s.values, vec![1, 20]);
+}
+
+/// Brute force over a box: the minimal deviation of feasible vectors.
+fn brute_force(p: &Problem, hi: i64) -> f64 {
+    let mut x: Vec<i64> = p.vars.iter().map(|v| v.min).collect();
+    let mut best = f64::INFINITY;
+    'outer: loop {
+        if is_feasible(p, &x) {
+            best = best.min(objective(p, &x));
+        }
+        for (xi, v) in x.iter_mut().zip(&p.vars) {
+            if *xi < hi {
+                *xi += 1;
+                continue 'outer;
+            }
+            *xi = v.min;
+        }
+        break;
+    }
+    best
+}
+
+#[test]
+fn pair_template_is_optimal() {
+    let mut p = chords(&[12.3, 6.2, 7.4, 11.1]);
+    template(&mut p, [0, 1, 2, 3], PAIR, 1, 0);
+    let s = solve(&p).unwrap();
+    assert!(is_feasible(&p, &s.values), "{:?}", s.values);
+    let n = &s.values;
+    assert_eq!(n[0] - n[2], n[3] - n[1]);
+    // Brute force over the chords only: the chords are feasible iff
+    // N0 − N2 = N3 − N1 = n2 + n3 with n2, n3 ≥ 1, N2 ≥ 2, N1 ≥ 2.
+    let mut best = f64::INFINITY;
+    let goals = [12.3, 6.2, 7.4, 11.1];
+    for a in 1..30i64 {
+        for b in 1..30i64 {
+            for c in 1..30i64 {
+                for d in 1..30i64 {
+                    if a - c == d - b && a - c >= 2 && c >= 2 && b >= 2 {
+                        let dev: f64 = [a, b, c, d]
+                            .iter()
+                            .zip(goals)
+                            .map(|(&x, g)| (x as f64 - g).abs() / g)
+                            .sum();
+                        best = best.min(dev);
+                    }
+                }
+            }
+        }
+    }
+    assert!(
+        (s.objective - best).abs() < 1e-9,
+        "{} vs {best}",
+        s.objective
+    );
+}
+
+#[test]
+fn small_problem_matches_brute_force() {
+    // Three chords with a ≤ and a ≥ relation and a 2x coupling.
+    let mut p = chords(&[4.4, 7.7, 2.6]);
+    p.constraints
+        .push(rel(0, &[(0, 1), (1, 1)], Relation::Le, 11));
+    p.constraints
+        .push(rel(1, &[(2, 2), (0, -1)], Relation::Ge, 1));
+    p.constraints
+        .push(rel(2, &[(1, 1), (2, -3)], Relation::Le, 0));
+    let s = solve(&p).unwrap();
+    assert!(is_feasible(&p, &s.values));
+    let best = brute_force(&p, 15);
+    assert!(
+        (s.objective - best).abs() < 1e-9,
+        "{:?} {} vs {best}",
+        s.values,
+        s.objective
+    );
+}
+
+#[test]
+fn le_and_ge_constraints() {
+    let mut p = chords(&[10.0, 10.0]);
+    // N0 + N1 ≤ 15, N0 ≥ N1 + 3
+    p.constraints
+        .push(rel(7, &[(0, 1), (1, 1)], Relation::Le, 15));
+    p.constraints
+        .push(rel(8, &[(0, 1), (1, -1)], Relation::Ge, 3));
+    let s = solve(&p).unwrap();
+    assert!(is_feasible(&p, &s.values));
+    assert_eq!(s.values[0] + s.values[1], 15);
+    assert!(s.values[0] - s.values[1] >= 3);
+    assert!((s.objective - 0.5).abs() < 1e-9);
+    // Contradicting pair.
+    p.constraints.push(rel(9, &[(0, 1)], Relation::Le, 2));
+    match solve(&p) {
+        Err(SolveError::Infeasible { conflict, minimal }) => {
+            assert!(minimal);
+            check_irreducible(&p, &conflict);
+            assert!(conflict.contains(&Conflict::Constraint(9)), "{conflict:?}");
+        }
+        r => panic!("{r:?}"),
+    }
+}
+
+#[test]
+fn fixed_values_contradicting_template() {
+    let mut p = chords(&[12.0, 6.0, 7.0, 12.0]);
+    template(&mut p, [0, 1, 2, 3], PAIR, 1, 0);
+    // divisions fix every chord: N = [12, 6, 7, 12] (N0 − N2 = 5 ≠ 6 = N3 − N1)
+    for (k, v) in [12, 6, 7, 12].into_iter().enumerate() {
+        p.constraints.push(eq(100 + k, &[(k, 1)], v));
+    }
+    match solve(&p) {
+        Err(SolveError::Infeasible { conflict, minimal }) => {
+            assert!(minimal);
+            check_irreducible(&p, &conflict);
+            for tag in 0..4 {
+                assert!(
+                    conflict.contains(&Conflict::Constraint(tag)),
+                    "{conflict:?}"
+                );
+            }
+            for tag in 100..104 {
+                assert!(
+                    conflict.contains(&Conflict::Constraint(tag)),
+                    "{conflict:?}"
+                );
+            }
+        }
+        r => panic!("{r:?}"),
+    }
+    // With N3 = 11 (N3 − N1 = 5 = N0 − N2) it is feasible.
+    p.constraints[7].rhs = 11;
+    let s = solve(&p).unwrap();
+    assert!(is_feasible(&p, &s.values));
+    assert_eq!(&s.values[..4], &[12, 6, 7, 11]);
+}
+
+#[test]
+fn parity_infeasibility() {
+    // pair_apart: N0 + N1 + N2 + N3 = 2 Σ n_i is even.
+    let mut p = chords(&[9.0, 7.0, 4.0, 7.0]);
+    template(&mut p, [0, 1, 2, 3], PAIR_APART, 0, 0);
+    for (k, v) in [9, 7, 4, 7].into_iter().enumerate() {
+        p.constraints.push(eq(10 + k, &[(k, 1)], v));
+    }
+    // The LP relaxation is feasible; only integers fail.
+    match solve(&p) {
+        Err(SolveError::Infeasible { conflict, minimal }) => {
+            assert!(minimal);
+            check_irreducible(&p, &conflict);
+            for tag in [0, 1, 2, 3, 10, 11, 12, 13] {
+                assert!(
+                    conflict.contains(&Conflict::Constraint(tag)),
+                    "{conflict:?}"
+                );
+            }
+        }
+        r => panic!("{r:?}"),
+    }
+    // Free chord N3 → it takes an even-sum value nearest 7.
+    p.constraints.pop();
+    let s = solve(&p).unwrap();
+    assert!(is_feasible(&p, &s.values));
+    assert_eq!(
+        (s.values[0] + s.values[1] + s.values[2] + s.values[3]) % 2,
+        0
+    );
+    assert!(s.values[3] == 6 || s.values[3] == 8);
+}
+
+#[test]
+fn bound_conflict_names_min() {
+    // N0 = n0 + n1 with n_i ≥ 1, but divisions fix N0 = 1.
+    let mut p = chords(&[1.0]);
+    p.vars.push(Var::new("n0", 1));
+    p.vars.push(Var::new("n1", 1));
+    p.constraints.push(eq(0, &[(0, 1), (1, -1), (2, -1)], 0));
+    p.constraints.push(eq(1, &[(0, 1)], 1));
+    match solve(&p) {
+        Err(SolveError::Infeasible { conflict, .. }) => {
+            check_irreducible(&p, &conflict);
+            assert_eq!(
+                conflict,
+                vec![
+                    Conflict::Constraint(0),
+                    Conflict::Constraint(1),
+                    Conflict::Min(1),
+                    Conflict::Min(2)
+                ]
+            );
+        }
+        r => panic!("{r:?}"),
+    }
+}
+
+fn network(ntemplates: usize, nchords: usize) -> Problem {
+    // Chords with goals; each template ties four chords chosen by a fixed
+    // pseudo-random walk. Most combinations are feasible.
+    let mut p = Problem::default();
+    for i in 0..nchords {
+        p.vars
+            .push(Var::new(format!("N{i}"), 1).goal(8.0 + (i * 37 % 23) as f64 * 0.37));
+    }
+    let mut seed = 12345u64;
+    let mut next = |m: usize| {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (seed >> 33) as usize % m
+    };
+    for t in 0..ntemplates {
+        let c = [next(nchords), next(nchords), next(nchords), next(nchords)];
+        if c[0] == c[2]
+            || c[1] == c[3]
+            || c.iter().collect::<std::collections::BTreeSet<_>>().len() < 4
+        {
+            continue;
+        }
+        template(&mut p, c, PAIR, 0, 4 * t);
+    }
+    p
+}
+
+#[test]
+fn deterministic_and_order_independent() {
+    let p = network(12, 30);
+    let a = solve(&p);
+    let b = solve(&p);
+    assert_eq!(a, b);
+    let mut q = p.clone();
+    q.constraints.reverse();
+    let c = solve(&q);
+    match (&a, &c) {
+        (Ok(a), Ok(c)) => assert_eq!(a.values, c.values),
+        (Err(a), Err(c)) => assert_eq!(a, c),
+        _ => panic!("{a:?} vs {c:?}"),
+    }
+    if let Ok(s) = &a {
+        assert!(is_feasible(&p, &s.values));
+    }
+}
+
+/// ~200 chords, 500 pair templates × 6 internal numbers (min 0).
+/// `cargo test --release --test intervals -- --ignored --nocapture`
+#[test]
+#[ignore]
+fn timing_network_500_templates() {
+    let p = network(500, 200);
+    let t = std::time::Instant::now();
+    let r = solve(&p);
+    let dt = t.elapsed();
+    match &r {
+        Ok(s) => {
+            assert!(is_feasible(&p, &s.values));
+            println!(
+                "vars {} rows {}: objective {:.4}, {} nodes, {:?}",
+                p.vars.len(),
+                p.constraints.len(),
+                s.objective,
+                s.nodes_explored,
+                dt
+            );
+        }
+        Err(e) => println!("{e:?} in {dt:?}"),
+    }
+}
