@@ -16,13 +16,16 @@
 //! the branching constraints). `|x − g|` is modelled as `p + m` with
 //! `x − p + m = g`, `p, m ≥ 0`.
 //!
-//! Tie rule (deterministic): among vectors whose deviation is within
-//! `1e-7` of the optimum, the one with the smallest total `Σ x` over the
-//! component's free variables is chosen (a second branch and bound); any
-//! remaining tie is decided by the fixed search order (lowest variable
-//! index first, down-branch first). Constraints are sorted into a canonical
-//! order before solving, so the answer does not depend on the order in
-//! which constraints are given (only on the variable order).
+//! Tie rule (deterministic): by default the first optimum (within `1e-9`)
+//! met by the fixed depth-first search order wins: branch on the most
+//! fractional variable (lowest index on equal fractionality), nearer side
+//! first, down first at exactly one half, so a goal of 10.5 gives 10. With
+//! [`Options::tie_break`] a second branch and bound picks, among vectors
+//! within `1e-7` of the optimal deviation, one with the smallest `Σ x`
+//! (about 2.5× the time on large components, since the LP is rebuilt).
+//! Constraints are sorted into a canonical order before solving, so the
+//! answer does not depend on the order in which constraints are given
+//! (only on the variable order).
 //!
 //! Infeasibility: a deletion filter over the members (constraint tags,
 //! lower bounds, upper bounds), dropping chunks first and single members
@@ -147,6 +150,7 @@ pub struct Options {
     /// LP solves per branch and bound (per component and phase).
     pub node_limit: usize,
     /// Do the second phase (smallest `Σ x` among optimal vectors).
+    /// Off by default.
     pub tie_break: bool,
 }
 
@@ -154,7 +158,7 @@ impl Default for Options {
     fn default() -> Self {
         Options {
             node_limit: 20_000,
-            tie_break: true,
+            tie_break: false,
         }
     }
 }

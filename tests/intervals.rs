@@ -371,3 +371,56 @@ fn timing_network_500_templates() {
         Err(e) => println!("{e:?} in {dt:?}"),
     }
 }
+
+#[test]
+fn tie_break_option_keeps_optimum_and_lowers_total() {
+    use blkmesh::intervals::{solve_with, Options};
+    let mut p = chords(&[12.5, 6.5, 7.5, 11.5]);
+    template(&mut p, [0, 1, 2, 3], PAIR, 1, 0);
+    let a = solve(&p).unwrap();
+    let opts = Options {
+        tie_break: true,
+        ..Options::default()
+    };
+    let b = solve_with(&p, &opts).unwrap();
+    assert!(is_feasible(&p, &b.values));
+    assert!((a.objective - b.objective).abs() < 1e-7);
+    let sum = |v: &[i64]| v.iter().sum::<i64>();
+    assert!(
+        sum(&b.values) <= sum(&a.values),
+        "{:?} {:?}",
+        a.values,
+        b.values
+    );
+    // Brute force over the box: no optimal vector has a smaller total.
+    let best = brute_force_total(&p, b.objective, 14);
+    assert_eq!(sum(&b.values), best);
+}
+
+/// Smallest Σ x over feasible vectors with deviation ≤ dev + 1e-7 (box
+/// search on the chords; the template numbers follow greedily).
+fn brute_force_total(p: &Problem, dev: f64, hi: i64) -> i64 {
+    let mut best = i64::MAX;
+    for a in 1..=hi {
+        for b in 1..=hi {
+            for c in 1..=hi {
+                for d in 1..=hi {
+                    let n = [a, b, c, d];
+                    let goal_dev: f64 = (0..4)
+                        .map(|k| {
+                            (n[k] as f64 - p.vars[k].goal.unwrap()).abs() / p.vars[k].goal.unwrap()
+                        })
+                        .sum();
+                    if goal_dev > dev + 1e-7 || a - c != d - b {
+                        continue;
+                    }
+                    // PAIR: n2 + n3 = a − c, n0 + n4 = c, n1 + n5 = b, all ≥ 1.
+                    if a - c >= 2 && c >= 2 && b >= 2 {
+                        best = best.min(a + b + c + d + (a - c) + c + b);
+                    }
+                }
+            }
+        }
+    }
+    best
+}
