@@ -495,28 +495,23 @@ impl Sub<'_> {
         let mut lp = minilp::Problem::new(OptimizationDirection::Minimize);
         let mut local = BTreeMap::new();
         let x_cost = if cap.is_some() { 1.0 } else { 0.0 };
-        let xs: Vec<Variable> = self
-            .vars
-            .iter()
-            .enumerate()
-            .map(|(k, &i)| {
-                local.insert(i, k);
-                let l = self.lo[i].map_or(f64::NEG_INFINITY, |v| v as f64);
-                let h = self.hi[i].map_or(f64::INFINITY, |v| v as f64);
-                lp.add_var(x_cost, (l, h))
-            })
-            .collect();
+        // Each goal's slacks right after its variable (this order makes
+        // minilp's root solve about 3× faster than all slacks last).
+        let mut xs = Vec::with_capacity(self.vars.len());
         let mut devs = Vec::new();
-        if with_goals {
-            for (k, &i) in self.vars.iter().enumerate() {
-                if let Some(g) = self.goals[i].goal {
-                    assert!(g > 0.0, "goal of {} must be positive", self.goals[i].name);
-                    let w = if cap.is_some() { 0.0 } else { 1.0 / g };
-                    let pv = lp.add_var(w, (0.0, f64::INFINITY));
-                    let mv = lp.add_var(w, (0.0, f64::INFINITY));
-                    lp.add_constraint([(xs[k], 1.0), (pv, -1.0), (mv, 1.0)], ComparisonOp::Eq, g);
-                    devs.push((pv, mv, g));
-                }
+        for (k, &i) in self.vars.iter().enumerate() {
+            local.insert(i, k);
+            let l = self.lo[i].map_or(f64::NEG_INFINITY, |v| v as f64);
+            let h = self.hi[i].map_or(f64::INFINITY, |v| v as f64);
+            let x = lp.add_var(x_cost, (l, h));
+            xs.push(x);
+            if let (true, Some(g)) = (with_goals, self.goals[i].goal) {
+                assert!(g > 0.0, "goal of {} must be positive", self.goals[i].name);
+                let w = if cap.is_some() { 0.0 } else { 1.0 / g };
+                let pv = lp.add_var(w, (0.0, f64::INFINITY));
+                let mv = lp.add_var(w, (0.0, f64::INFINITY));
+                lp.add_constraint([(x, 1.0), (pv, -1.0), (mv, 1.0)], ComparisonOp::Eq, g);
+                devs.push((pv, mv, g));
             }
         }
         if let Some(cap) = cap {
