@@ -424,3 +424,44 @@ fn brute_force_total(p: &Problem, dev: f64, hi: i64) -> i64 {
     }
     best
 }
+
+/// The same network made infeasible by fixing the four chords of one
+/// template inconsistently; measures the deletion filter.
+/// `cargo test --release --test intervals -- --ignored --nocapture`
+#[test]
+#[ignore]
+fn timing_network_conflict() {
+    use blkmesh::intervals::{solve_with, Options};
+    let mut p = network(500, 200);
+    let t = std::time::Instant::now();
+    let opts = Options {
+        tie_break: true,
+        ..Options::default()
+    };
+    let s = solve_with(&p, &opts).unwrap();
+    println!(
+        "with tie_break: {} nodes, {:?}",
+        s.nodes_explored,
+        t.elapsed()
+    );
+    // The first template's chords: from its first equality N0 − Σ n = 0.
+    let c: Vec<usize> = (0..4).map(|k| p.constraints[k].terms[0].0).collect();
+    for (k, v) in [12, 6, 7, 12].into_iter().enumerate() {
+        p.constraints.push(eq(1_000_000 + k, &[(c[k], 1)], v));
+    }
+    let t = std::time::Instant::now();
+    let r = solve(&p);
+    println!("deletion filter {:?}", t.elapsed());
+    match r {
+        Err(SolveError::Infeasible { conflict, minimal }) => {
+            // Any irreducible set is correct; the one found depends on the
+            // deletion order and may run through many templates.
+            assert!(minimal);
+            assert!(conflict
+                .iter()
+                .any(|m| matches!(m, Conflict::Constraint(t) if *t >= 1_000_000)));
+            println!("conflict size {}", conflict.len());
+        }
+        r => panic!("{r:?}"),
+    }
+}
