@@ -151,6 +151,10 @@ pub struct Session {
     pub written: Vec<PathBuf>,
     /// Element size of a network (by its block list): a number or a field.
     network_sizes: BTreeMap<String, (Value, Span)>,
+    /// Automatic transitions of a network: the size ratio that triggers one.
+    network_transitions: BTreeMap<String, f64>,
+    /// Last build of each network, with the block descriptions it came from.
+    network_cache: BTreeMap<String, (Vec<BlockSpec>, Rc<network::Network>)>,
 }
 
 pub const KEYWORDS: &[&str] = &[
@@ -185,6 +189,8 @@ impl Session {
             output: String::new(),
             written: vec![],
             network_sizes: BTreeMap::new(),
+            network_transitions: BTreeMap::new(),
+            network_cache: BTreeMap::new(),
         };
         s.bindings.insert(
             "pi".into(),
@@ -1096,7 +1102,7 @@ impl Session {
                 Ok(Value::UserBlocking(Rc::new(u)))
             }
             "network" => {
-                unknown_named(&["size"])?;
+                unknown_named(&["size", "transitions"])?;
                 let mut names: Vec<String> = Vec::new();
                 let add = |v: &Value, sp: Span, names: &mut Vec<String>| -> R<()> {
                     match v {
@@ -1151,6 +1157,32 @@ impl Session {
                     self.network_sizes.insert(names.join(","), (v.clone(), *sp));
                 } else {
                     self.network_sizes.remove(&names.join(","));
+                }
+                match named.get("transitions") {
+                    Some((Value::Number(r), sp, _)) => {
+                        if r.is_nan() || *r <= 1.0 {
+                            return Err(Diagnostic::error("blk::argument", "transitions must be a size ratio above 1")
+                                .label(*sp, "not a ratio above 1")
+                                .help("transitions = 1.5 inserts a transition where opposite edges want counts differing by more than 1.5×")
+                                .into());
+                        }
+                        if !named.contains_key("size") {
+                            return Err(Diagnostic::error(
+                                "blk::argument",
+                                "automatic transitions need a size",
+                            )
+                            .label(*sp, "no size field")
+                            .help("write network(..., size = field(...), transitions = 1.5)")
+                            .into());
+                        }
+                        self.network_transitions.insert(names.join(","), *r);
+                    }
+                    Some((other, sp, _)) => {
+                        return Err(type_error("a size ratio like 1.5", other, *sp, ""))
+                    }
+                    None => {
+                        self.network_transitions.remove(&names.join(","));
+                    }
                 }
                 // build it now (no mesh), so errors point at this call
                 self.network(&names, call.span, true)?;
@@ -1639,8 +1671,19 @@ impl Session {
         state.spec.refinement = Some(refinement);
         state.refine_span = Some(stmt_span);
         state.built = None;
-        // build once now (without the mesh) to report invalid blockings here
-        self.ensure_built(&block.name, true)?;
+        // build once now (without the mesh) to report invalid blockings
+        // here — unless the divisions are to come from a network's chords
+        let deferred = st.spec.divisions.is_none()
+            && matches!(
+                self.blocks
+                    .get(&block.name)
+                    .and_then(|b| b.spec.refinement.as_ref())
+                    .map(|r| &r.internal),
+                Some(Internal::Choose { .. })
+            );
+        if !deferred {
+            self.ensure_built(&block.name, true)?;
+        }
         Ok(())
     }
 
@@ -2319,12 +2362,32 @@ impl Session {
             Some((size, _)) => Some(self.edge_targets(&specs, &size)?),
             None => None,
         };
-        network::build_network_sized(
-            &specs,
-            targets.as_deref(),
-            check_only || self.options.check_only,
-        )
-        .map_err(|e| Fail::from(self.network_diag(names, e, use_span)))
+        if let (Some(t), Some(ratio)) = (
+            &targets,
+            self.network_transitions.get(&names.join(",")).copied(),
+        ) {
+            network::auto_transitions(&mut specs, t, ratio);
+        }
+        // a network is rebuilt only when one of its blocks changed
+        let key = names.join(",");
+        let want_mesh = !(check_only || self.options.check_only);
+        let mut resolved_specs = specs.clone();
+        if let Some((cached_specs, net)) = self.network_cache.get(&key) {
+            if *cached_specs == specs {
+                if net.mesh.is_some() || !want_mesh {
+                    return Ok((**net).clone());
+                }
+                // same blocks: keep the division numbers already assigned
+                for (s, e) in resolved_specs.iter_mut().zip(&net.external) {
+                    s.divisions = Some(e.clone());
+                }
+            }
+        }
+        let net = network::build_network_sized(&resolved_specs, targets.as_deref(), !want_mesh)
+            .map_err(|e| Fail::from(self.network_diag(names, e, use_span)))?;
+        self.network_cache
+            .insert(key, (specs, Rc::new(net.clone())));
+        Ok(net)
     }
 
     /// Wanted element counts on every block edge: its length over the
@@ -2568,6 +2631,44 @@ impl Session {
             .label(st(b.0).def_span, format!("block {}", names[b.0]))
             .label(use_span, "network used here")
             .help("give shared corners exactly the same coordinates (e.g. bind them with `let`)"),
+            E::Infeasible { templates, fixed, minimal } => {
+                let mut parts: Vec<String> = templates
+                    .iter()
+                    .map(|&b| {
+                        let t = self.blocks[&names[b]].spec.refinement.as_ref().map(|r| r.template.name).unwrap_or("template");
+                        format!("the {t} template of {}", names[b])
+                    })
+                    .collect();
+                parts.extend(fixed.iter().map(|(e, v)| format!("{} = {v}", edge(*e))));
+                let mut d = Diagnostic::error(
+                    "blk::interval-infeasible",
+                    format!(
+                        "no division numbers satisfy {}: {}",
+                        if minimal { "this smallest set of conflicting constraints" } else { "these conflicting constraints" },
+                        parts.join(", ")
+                    ),
+                );
+                let mut seen = vec![];
+                for &b in &templates {
+                    if !seen.contains(&b) {
+                        seen.push(b);
+                        let st = st(b);
+                        d = d.label(st.refine_span.unwrap_or(st.def_span), format!("template of {}", names[b]));
+                    }
+                }
+                for (e, v) in &fixed {
+                    if !seen.contains(&e.block) {
+                        seen.push(e.block);
+                        let st = st(e.block);
+                        d = d.label(st.divisions_span.unwrap_or(st.def_span), format!("{} = {v}", edge(*e)));
+                    }
+                }
+                d.label(use_span, "network used here")
+                    .help("change one of these numbers, or give a transition template another orientation")
+            }
+            E::TooLarge => Diagnostic::error("blk::interval-too-large", "the interval assignment is too large to solve")
+                .label(use_span, "network used here")
+                .help("give more division numbers explicitly"),
             E::BadSharing { edges } => {
                 let list: Vec<String> = edges.iter().map(|r| edge(*r)).collect();
                 let mut d = Diagnostic::error(

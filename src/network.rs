@@ -14,6 +14,7 @@
 use crate::blocking::{BlockVertex, Blocking, Curve, CurveId, SubBlock, VertexId};
 use crate::build::{self, BlockSpec, BuildError, Built, Internal};
 use crate::edge_mesh::EdgeMesh;
+use crate::intervals;
 use crate::mesh::{self, Mesh};
 use crate::quality::{self, Quality};
 use glam::DVec2;
@@ -68,6 +69,15 @@ pub enum NetworkError {
     /// Both blocks lie on the same side of a shared edge, or more than two
     /// blocks meet at one edge.
     BadSharing { edges: Vec<EdgeRef> },
+    /// The interval assignment has no solution: a smallest set of blocks
+    /// whose templates, and of edges whose given numbers, conflict.
+    Infeasible {
+        templates: Vec<usize>,
+        fixed: Vec<(EdgeRef, u32)>,
+        minimal: bool,
+    },
+    /// The interval assignment was too large for the search limit.
+    TooLarge,
 }
 
 /// A network placed and (unless check-only) meshed.
@@ -260,6 +270,9 @@ fn overlaps(a: &[DVec2], b: &[DVec2], tol: f64) -> bool {
     b.iter().any(|&p| inside(p)) || inside(centroid)
 }
 
+/// One linear relation: terms, relation, right-hand side.
+type Row = (Vec<(usize, i64)>, intervals::Relation, i64);
+
 /// Resolved external numbers of every block, and the shared edge pairs.
 pub type Resolved = (Vec<Vec<u32>>, Vec<(EdgeRef, EdgeRef)>);
 
@@ -402,18 +415,202 @@ fn resolve_on(
             None => unresolved.entry(r).or_default().push(e),
         }
     }
-    for (_, edges) in unresolved {
-        let Some(t) = targets else {
+    // template blocks whose internal numbers are to be chosen and that have
+    // no divisions of their own tie their chords together: that, and size
+    // goals, make an interval assignment
+    let choosing: Vec<usize> = specs
+        .iter()
+        .enumerate()
+        .filter(|(_, s)| {
+            s.divisions.is_none()
+                && matches!(
+                    s.refinement.as_ref().map(|r| &r.internal),
+                    Some(Internal::Choose { .. })
+                )
+        })
+        .map(|(b, _)| b)
+        .collect();
+    if unresolved.is_empty() && choosing.is_empty() {
+        return Ok((external, shared));
+    }
+    if targets.is_none() {
+        // without goals every chord needs a number: from a source, or
+        // fixed through a template's relations is not enough to choose one
+        if let Some((_, edges)) = unresolved.into_iter().next() {
             return Err(NetworkError::Unresolved { edges });
-        };
-        // the chord's number: the rounded mean of its edges' targets
-        let mean = edges.iter().map(|e| t[e.block][e.edge]).sum::<f64>() / edges.len() as f64;
-        let v = mean.round().max(1.0) as u32;
-        for e in edges {
-            external[e.block][e.edge] = v;
         }
     }
-    Ok((external, shared))
+    let mut roots: Vec<usize> = (0..total).map(|s| root(&mut parent, s)).collect();
+    roots.sort_unstable();
+    roots.dedup();
+    let var_of: BTreeMap<usize, usize> = roots.iter().enumerate().map(|(i, &r)| (r, i)).collect();
+    let mut vars: Vec<intervals::Var> = Vec::new();
+    for &r in &roots {
+        let members: Vec<EdgeRef> = (0..total)
+            .filter(|&s| root(&mut parent, s) == r)
+            .map(slot_ref)
+            .collect();
+        let name = format!("{}[{}]", specs[members[0].block].name, members[0].edge);
+        let mut v = intervals::Var::new(name, 1);
+        if let Some(t) = targets {
+            let mean =
+                members.iter().map(|e| t[e.block][e.edge]).sum::<f64>() / members.len() as f64;
+            if mean > 0.0 && mean.is_finite() {
+                v = v.goal(mean);
+            }
+        }
+        vars.push(v);
+    }
+    let mut constraints = Vec::new();
+    // given numbers: tag = slot + the fixed-tag base
+    const FIXED: usize = 1 << 40;
+    for (&r, &(s, v)) in &class_value {
+        constraints.push(intervals::Constraint {
+            tag: FIXED + s,
+            terms: vec![(var_of[&r], 1)],
+            relation: intervals::Relation::Eq,
+            rhs: v as i64,
+        });
+    }
+    for &b in &choosing {
+        let Some(r) = &specs[b].refinement else {
+            continue;
+        };
+        let Internal::Choose { min, .. } = r.internal else {
+            continue;
+        };
+        let def = r.template;
+        // chord variable of template edge e
+        let chord_of = |e: usize, parent: &mut Vec<usize>| {
+            let (k, _) = r.orientation.block_edge(e as u8);
+            var_of[&root(parent, offset[b] + k as usize)]
+        };
+        // the paper's templates with all numbers >= 1 have exact closed-form
+        // feasibility conditions on their external numbers (DESIGN.md §2.3,
+        // §2.4); they make a much tighter problem than the internal numbers
+        if min == 1 && (def.name == "pair" || def.name == "pair_apart") {
+            let n: Vec<usize> = (0..4).map(|e| chord_of(e, &mut parent)).collect();
+            let rows: Vec<Row> = if def.name == "pair" {
+                vec![
+                    // N0 − N2 = N3 − N1 = n2 + n3 >= 2, N1 = n1 + n5 >= 2, N2 = n0 + n4 >= 2
+                    (
+                        vec![(n[0], 1), (n[2], -1), (n[3], -1), (n[1], 1)],
+                        intervals::Relation::Eq,
+                        0,
+                    ),
+                    (vec![(n[0], 1), (n[2], -1)], intervals::Relation::Ge, 2),
+                    (vec![(n[1], 1)], intervals::Relation::Ge, 2),
+                    (vec![(n[2], 1)], intervals::Relation::Ge, 2),
+                ]
+            } else {
+                let k = vars.len();
+                vars.push(intervals::Var::new(
+                    format!("{}.half_sum", specs[b].name),
+                    2,
+                ));
+                vec![
+                    // the sum is even; n2, n1 >= 1; n4 + n5 >= 2; n0 + n3 = N2 >= 2
+                    (
+                        vec![(n[0], 1), (n[1], 1), (n[2], 1), (n[3], 1), (k, -2)],
+                        intervals::Relation::Eq,
+                        0,
+                    ),
+                    (
+                        vec![(n[0], 1), (n[1], -1), (n[2], -1), (n[3], 1)],
+                        intervals::Relation::Ge,
+                        2,
+                    ),
+                    (
+                        vec![(n[0], 1), (n[1], 1), (n[2], -1), (n[3], -1)],
+                        intervals::Relation::Ge,
+                        2,
+                    ),
+                    (
+                        vec![(n[0], -1), (n[1], 1), (n[2], 1), (n[3], 1)],
+                        intervals::Relation::Ge,
+                        4,
+                    ),
+                    (vec![(n[2], 1)], intervals::Relation::Ge, 2),
+                ]
+            };
+            for (terms, relation, rhs) in rows {
+                constraints.push(intervals::Constraint {
+                    tag: b,
+                    terms,
+                    relation,
+                    rhs,
+                });
+            }
+            continue;
+        }
+        let base = vars.len();
+        for (i, p) in def.params.iter().enumerate() {
+            let fixed = def
+                .fixed
+                .iter()
+                .find(|(j, _)| *j == i)
+                .map(|(_, v)| *v as i64);
+            let mut v = intervals::Var::new(
+                format!("{}.{p}", specs[b].name),
+                fixed.unwrap_or(min as i64),
+            );
+            if let Some(f) = fixed {
+                v = v.max(f);
+            }
+            vars.push(v);
+        }
+        for e in 0..def.sides {
+            let (k, _) = r.orientation.block_edge(e as u8);
+            let chord = var_of[&root(&mut parent, offset[b] + k as usize)];
+            let mut terms = vec![(chord, 1)];
+            for &i in def.external[e] {
+                terms.push((base + i, -1));
+            }
+            constraints.push(intervals::Constraint {
+                tag: b,
+                terms,
+                relation: intervals::Relation::Eq,
+                rhs: 0,
+            });
+        }
+    }
+    let problem = intervals::Problem { vars, constraints };
+    // the search limit: generous, the problems are small but the template
+    // parities make the relaxations weak
+    let options = intervals::Options {
+        node_limit: 400_000,
+        tie_break: false,
+    };
+    match intervals::solve_with(&problem, &options) {
+        Ok(sol) => {
+            for s in 0..total {
+                let r = root(&mut parent, s);
+                let e = slot_ref(s);
+                external[e.block][e.edge] = sol.values[var_of[&r]].max(1) as u32;
+            }
+            Ok((external, shared))
+        }
+        Err(intervals::SolveError::Infeasible { conflict, minimal }) => {
+            let mut templates = Vec::new();
+            let mut fixed = Vec::new();
+            for c in conflict {
+                if let intervals::Conflict::Constraint(tag) = c {
+                    if tag >= FIXED {
+                        let e = slot_ref(tag - FIXED);
+                        fixed.push((e, source[tag - FIXED].unwrap_or(0)));
+                    } else if !templates.contains(&tag) {
+                        templates.push(tag);
+                    }
+                }
+            }
+            Err(NetworkError::Infeasible {
+                templates,
+                fixed,
+                minimal,
+            })
+        }
+        Err(_) => Err(NetworkError::TooLarge),
+    }
 }
 
 /// Builds the network: divisions, shared curves, each block on them, one
@@ -642,4 +839,50 @@ fn outer_name(spec: &BlockSpec, e: usize) -> String {
     } else {
         n.clone()
     }
+}
+
+/// Size-driven refinement: every plain quad block whose wanted element
+/// counts on opposite edges differ by more than `ratio` becomes a
+/// `pair_apart` transition (choose = max_min_angle) with its dense edge at
+/// the template's edge 0, so the division numbers on its two sides are
+/// decoupled and the interval assignment can follow the size field.
+/// Returns the blocks changed.
+pub fn auto_transitions(specs: &mut [BlockSpec], targets: &[Vec<f64>], ratio: f64) -> Vec<usize> {
+    use crate::build::{Objective, Refinement};
+    use crate::template::{Orientation, PAIR_APART};
+    let mut changed = Vec::new();
+    for (b, s) in specs.iter_mut().enumerate() {
+        if s.refinement.is_some() || s.corners.len() != 4 || s.divisions.is_some() {
+            continue;
+        }
+        let t = &targets[b];
+        let r02 = t[0].max(t[2]) / t[0].min(t[2]).max(1e-300);
+        let r13 = t[1].max(t[3]) / t[1].min(t[3]).max(1e-300);
+        if r02.max(r13) <= ratio {
+            continue;
+        }
+        // the dense edge goes to the template's edge 0
+        let corner = if r02 >= r13 {
+            if t[0] >= t[2] {
+                0
+            } else {
+                2
+            }
+        } else if t[1] >= t[3] {
+            1
+        } else {
+            3
+        };
+        s.refinement = Some(Refinement {
+            template: &PAIR_APART,
+            internal: Internal::Choose {
+                objective: Objective::MaxMinAngle,
+                min: 1,
+            },
+            orientation: Orientation::new(corner, false, 4),
+            exact: false,
+        });
+        changed.push(b);
+    }
+    changed
 }
