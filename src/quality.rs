@@ -13,12 +13,52 @@ pub fn corner_angles(q: [DVec2; 4]) -> [f64; 4] {
     let mut out = [0.0; 4];
     for k in 0..4 {
         let p = q[k];
-        let next = q[(k + 1) % 4] - p;
-        let prev = q[(k + 3) % 4] - p;
-        let ang = next.perp_dot(prev).atan2(next.dot(prev)).to_degrees();
-        out[k] = if ang < 0.0 { ang + 360.0 } else { ang };
+        out[k] = corner_angle(q[(k + 1) % 4] - p, q[(k + 3) % 4] - p);
     }
     out
+}
+
+/// The interior angle (degrees) between the edge vectors `next` and `prev`
+/// leaving one corner.
+#[inline]
+fn corner_angle(next: DVec2, prev: DVec2) -> f64 {
+    let ang = next.perp_dot(prev).atan2(next.dot(prev)).to_degrees();
+    if ang < 0.0 {
+        ang + 360.0
+    } else {
+        ang
+    }
+}
+
+/// Margin (degrees) by which a corner's angle must clear the running
+/// extremes before `element_quality` skips its exact `atan2`.
+const ANGLE_MARGIN: f64 = 1e-3;
+
+/// cot of an angle in degrees.
+fn cot_deg(d: f64) -> f64 {
+    let r = d.to_radians();
+    r.cos() / r.sin()
+}
+
+/// Thresholds for convex corners (cross > 0), where the angle decreases
+/// with dot/cross: a corner with `dot < lo_cot * cross` has an angle above
+/// lo + margin, one with `dot > hi_cot * cross` an angle below hi − margin.
+fn angle_cots(lo: f64, hi: f64) -> (f64, f64) {
+    let l = lo + ANGLE_MARGIN;
+    let lo_cot = if l < 180.0 {
+        cot_deg(l)
+    } else {
+        f64::NEG_INFINITY
+    };
+    let h = hi - ANGLE_MARGIN;
+    let hi_cot = if h <= 0.0 {
+        f64::INFINITY
+    } else if h >= 180.0 {
+        f64::NEG_INFINITY
+    } else {
+        cot_deg(h)
+    };
+    (lo_cot, hi_cot)
 }
 
 /// Minimum over corners of sin(angle) — the scaled Jacobian of a quad.
@@ -68,6 +108,55 @@ pub fn min_block_angle(blocking: &Blocking, positions: &[DVec2]) -> f64 {
 
 /// Element angle range and min scaled Jacobian over a mesh.
 pub fn element_quality(mesh: &Mesh) -> (f64, f64, f64) {
+    // Same values as `corner_angles` + `scaled_jacobian` per cell, but the
+    // exact atan2, sqrt and division are only evaluated for corners that
+    // can change a running extreme: convex corners are tested against
+    // thresholds (see `angle_cots`) with multiplications only, and the
+    // scaled Jacobian cross/(|next||prev|) against the running minimum in
+    // squares, with a relative margin far above rounding.
+    let mut lo = f64::INFINITY;
+    let mut hi = f64::NEG_INFINITY;
+    let mut sj = f64::INFINITY;
+    let (mut lo_cot, mut hi_cot) = angle_cots(lo, hi);
+    let nodes = &mesh.nodes;
+    for c in &mesh.cells {
+        let q = c.map(|i| nodes[i as usize]);
+        // this cell's scaled Jacobian, over the corners not skipped
+        let mut m = f64::INFINITY;
+        for k in 0..4 {
+            let p = q[k];
+            let next = q[(k + 1) % 4] - p;
+            let prev = q[(k + 3) % 4] - p;
+            let cross = next.perp_dot(prev);
+            let dot = next.dot(prev);
+            // (far from underflow, so the products below are accurate)
+            let convex = cross > 1e-280;
+            if !(convex && dot < lo_cot * cross && dot > hi_cot * cross) {
+                let a = corner_angle(next, prev);
+                let (l, h) = (lo.min(a), hi.max(a));
+                if l.to_bits() != lo.to_bits() || h.to_bits() != hi.to_bits() {
+                    (lo_cot, hi_cot) = angle_cots(l, h);
+                }
+                (lo, hi) = (l, h);
+            }
+            // skipped only if cross/(|next||prev|) > sj for sure
+            let (ln2, lp2) = (next.dot(next), prev.dot(prev));
+            let bound = sj * sj * (ln2 * lp2) * (1.0 + 1e-9);
+            let skip = convex && sj > 1e-100 && bound >= f64::MIN_POSITIVE && cross * cross > bound;
+            if !skip {
+                let l = next.length() * prev.length();
+                let j = if l > 0.0 { cross / l } else { 0.0 };
+                m = m.min(j);
+            }
+        }
+        sj = sj.min(m);
+    }
+    (lo, hi, sj)
+}
+
+/// The straightforward `element_quality` (reference for tests).
+#[cfg(test)]
+fn element_quality_naive(mesh: &Mesh) -> (f64, f64, f64) {
     let mut lo = f64::INFINITY;
     let mut hi = f64::NEG_INFINITY;
     let mut sj = f64::INFINITY;
@@ -122,4 +211,67 @@ pub fn element_angle_range_bilinear(blocking: &Blocking, positions: &[DVec2]) ->
         }
     }
     (min, max)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mesh::Mesh;
+
+    fn mesh_of(nodes: Vec<DVec2>, cells: Vec<[u32; 4]>) -> Mesh {
+        Mesh {
+            nodes,
+            cells,
+            grids: Vec::new(),
+            block_vertex_count: 0,
+            valence: Vec::new(),
+            boundary: Vec::new(),
+        }
+    }
+
+    #[test]
+    fn element_quality_equals_the_naive_walk() {
+        // a distorted grid with a few degenerate, inverted and re-entrant cells
+        let (w, h) = (40u32, 30u32);
+        let mut nodes = Vec::new();
+        let mut seed = 12345u64;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for j in 0..=h {
+            for i in 0..=w {
+                nodes.push(DVec2::new(i as f64 + 0.4 * rnd(), j as f64 + 0.4 * rnd()));
+            }
+        }
+        let id = |i: u32, j: u32| j * (w + 1) + i;
+        let mut cells = Vec::new();
+        for j in 0..h {
+            for i in 0..w {
+                cells.push([id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)]);
+            }
+        }
+        let m = mesh_of(nodes.clone(), cells.clone());
+        assert_eq!(element_quality(&m), element_quality_naive(&m));
+        // a regular grid: every corner exactly 90 degrees
+        let reg: Vec<DVec2> = (0..=h)
+            .flat_map(|j| (0..=w).map(move |i| DVec2::new(i as f64, j as f64)))
+            .collect();
+        let m = mesh_of(reg, cells.clone());
+        assert_eq!(element_quality(&m), element_quality_naive(&m));
+        // degenerate: repeated node, inverted and bow-tie cells
+        nodes[5] = nodes[6];
+        nodes.swap(100, 101);
+        nodes[200] += DVec2::new(3.0, 2.0);
+        for scale in [1.0, 1e-150, 1e-300, 1e150] {
+            let scaled: Vec<DVec2> = nodes.iter().map(|p| *p * scale).collect();
+            let m = mesh_of(scaled, cells.clone());
+            let (a, b) = (element_quality(&m), element_quality_naive(&m));
+            assert_eq!(a.0.to_bits(), b.0.to_bits(), "{scale}");
+            assert_eq!(a.1.to_bits(), b.1.to_bits(), "{scale}");
+            assert_eq!(a.2.to_bits(), b.2.to_bits(), "{scale}");
+        }
+    }
 }

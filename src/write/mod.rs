@@ -206,6 +206,42 @@ pub fn atomic_write(
     result
 }
 
+/// Size of the chunks binary writers assemble before one `write_all`: at
+/// least the `BufWriter` capacity of `atomic_write`, so a full chunk goes
+/// straight to the file without a second copy.
+pub(crate) const CHUNK: usize = 1 << 20;
+
+/// Collects small binary records into `CHUNK`-sized blocks, so big arrays
+/// cost one dynamic `write_all` per chunk instead of one per number.
+pub(crate) struct Chunked<'w> {
+    w: &'w mut dyn Write,
+    buf: Vec<u8>,
+}
+
+impl<'w> Chunked<'w> {
+    pub(crate) fn new(w: &'w mut dyn Write) -> Self {
+        Chunked {
+            w,
+            buf: Vec::with_capacity(CHUNK),
+        }
+    }
+    #[inline]
+    pub(crate) fn put(&mut self, bytes: &[u8]) -> io::Result<()> {
+        if self.buf.len() + bytes.len() > CHUNK {
+            self.w.write_all(&self.buf)?;
+            self.buf.clear();
+        }
+        self.buf.extend_from_slice(bytes);
+        Ok(())
+    }
+    /// Writes what is left; the inner writer is then free again.
+    pub(crate) fn finish(mut self) -> io::Result<()> {
+        self.w.write_all(&self.buf)?;
+        self.buf.clear();
+        Ok(())
+    }
+}
+
 /// Everything a writer may use.
 pub struct Output<'a> {
     pub spec: &'a BlockSpec,

@@ -7,7 +7,7 @@
 //! are listed in surface entity 1. Node tags are node id + 1, quad element
 //! tags cell index + 1, line elements follow.
 
-use super::Output;
+use super::{Chunked, Output};
 use glam::DVec2;
 use std::io::{self, Write};
 
@@ -160,13 +160,27 @@ pub fn write_msh(w: &mut dyn Write, out: &Output, binary: bool) -> io::Result<()
     x.sep()?;
     x.u64s(&[np])?;
     x.eol()?;
-    for t in 1..=np {
-        x.u64s(&[t])?;
-        x.eol()?;
-    }
-    for p in &m.nodes {
-        x.f64s(&[p.x, p.y, 0.0])?;
-        x.eol()?;
+    if binary {
+        let mut c = Chunked::new(x.w);
+        for t in 1..=np {
+            c.put(&t.to_le_bytes())?;
+        }
+        for p in &m.nodes {
+            let mut rec = [0u8; 24];
+            rec[..8].copy_from_slice(&p.x.to_le_bytes());
+            rec[8..16].copy_from_slice(&p.y.to_le_bytes());
+            c.put(&rec)?;
+        }
+        c.finish()?;
+    } else {
+        for t in 1..=np {
+            x.u64s(&[t])?;
+            x.eol()?;
+        }
+        for p in &m.nodes {
+            x.f64s(&[p.x, p.y, 0.0])?;
+            x.eol()?;
+        }
     }
     x.section_end("Nodes")?;
 
@@ -185,16 +199,29 @@ pub fn write_msh(w: &mut dyn Write, out: &Output, binary: bool) -> io::Result<()
         x.sep()?;
         x.u64s(&[n as u64])?;
         x.eol()?;
-        for c in grid.first_cell..grid.first_cell + n {
-            let q = m.cells[c];
-            x.u64s(&[
-                c as u64 + 1,
-                q[0] as u64 + 1,
-                q[1] as u64 + 1,
-                q[2] as u64 + 1,
-                q[3] as u64 + 1,
-            ])?;
-            x.eol()?;
+        let cells = &m.cells[grid.first_cell..grid.first_cell + n];
+        if binary {
+            let mut ch = Chunked::new(x.w);
+            for (c, q) in (grid.first_cell as u64 + 1..).zip(cells) {
+                let mut rec = [0u8; 40];
+                rec[..8].copy_from_slice(&c.to_le_bytes());
+                for k in 0..4 {
+                    rec[8 + 8 * k..16 + 8 * k].copy_from_slice(&(q[k] as u64 + 1).to_le_bytes());
+                }
+                ch.put(&rec)?;
+            }
+            ch.finish()?;
+        } else {
+            for (c, q) in (grid.first_cell as u64 + 1..).zip(cells) {
+                x.u64s(&[
+                    c,
+                    q[0] as u64 + 1,
+                    q[1] as u64 + 1,
+                    q[2] as u64 + 1,
+                    q[3] as u64 + 1,
+                ])?;
+                x.eol()?;
+            }
         }
     }
     let mut tag = m.cells.len() as u64;
@@ -203,10 +230,23 @@ pub fn write_msh(w: &mut dyn Write, out: &Output, binary: bool) -> io::Result<()
         x.sep()?;
         x.u64s(&[e.nodes.len().saturating_sub(1) as u64])?;
         x.eol()?;
-        for s in e.nodes.windows(2) {
-            tag += 1;
-            x.u64s(&[tag, s[0] as u64 + 1, s[1] as u64 + 1])?;
-            x.eol()?;
+        if binary {
+            let mut ch = Chunked::new(x.w);
+            for s in e.nodes.windows(2) {
+                tag += 1;
+                let mut rec = [0u8; 24];
+                rec[..8].copy_from_slice(&tag.to_le_bytes());
+                rec[8..16].copy_from_slice(&(s[0] as u64 + 1).to_le_bytes());
+                rec[16..].copy_from_slice(&(s[1] as u64 + 1).to_le_bytes());
+                ch.put(&rec)?;
+            }
+            ch.finish()?;
+        } else {
+            for s in e.nodes.windows(2) {
+                tag += 1;
+                x.u64s(&[tag, s[0] as u64 + 1, s[1] as u64 + 1])?;
+                x.eol()?;
+            }
         }
     }
     x.section_end("Elements")?;

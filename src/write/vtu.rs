@@ -4,7 +4,7 @@
 //! as the legacy writer: cell data `sub_block`, point data `block_vertex`.
 
 use super::vtk::block_vertex_valence;
-use super::Output;
+use super::{Chunked, Output};
 use std::io::{self, Write};
 
 struct Array {
@@ -163,38 +163,69 @@ pub fn write_vtu(w: &mut dyn Write, out: &Output, binary: bool) -> io::Result<()
         // right before `</AppendedData>`.
         writeln!(w, "<AppendedData encoding=\"raw\">")?;
         w.write_all(b"_")?;
-        let header = |w: &mut dyn Write, k: usize| -> io::Result<()> {
+        let mut c = Chunked::new(w);
+        let header = |c: &mut Chunked, k: usize| -> io::Result<()> {
             let a = &arrays[k];
-            w.write_all(&((a.count * a.elem) as u32).to_le_bytes())
+            c.put(&((a.count * a.elem) as u32).to_le_bytes())
         };
-        header(w, 0)?;
+        header(&mut c, 0)?;
         for v in block_vertex_valence(out) {
-            w.write_all(&v.to_le_bytes())?;
+            c.put(&v.to_le_bytes())?;
         }
-        header(w, 1)?;
-        for v in m.cell_sub_block() {
-            w.write_all(&(v as i32).to_le_bytes())?;
-        }
-        header(w, 2)?;
-        for p in &m.nodes {
-            w.write_all(&p.x.to_le_bytes())?;
-            w.write_all(&p.y.to_le_bytes())?;
-            w.write_all(&0f64.to_le_bytes())?;
-        }
-        header(w, 3)?;
-        for c in &m.cells {
-            for &i in c {
-                w.write_all(&(i as i64).to_le_bytes())?;
+        header(&mut c, 1)?;
+        // sub-block index per cell, grid by grid when the grids' cells are
+        // contiguous and in order (as `mesh::fill` makes them), otherwise
+        // from `cell_sub_block`
+        let mut in_order = m.grids.iter().scan(0usize, |end, g| {
+            let ok = g.first_cell >= *end;
+            *end = g.first_cell + (g.dims[0] * g.dims[1]) as usize;
+            Some(ok && *end <= nc)
+        });
+        if in_order.all(|ok| ok) {
+            let mut next = 0;
+            for (g, grid) in m.grids.iter().enumerate() {
+                for _ in next..grid.first_cell {
+                    c.put(&0i32.to_le_bytes())?;
+                }
+                let n = (grid.dims[0] * grid.dims[1]) as usize;
+                let gb = (g as i32).to_le_bytes();
+                for _ in 0..n {
+                    c.put(&gb)?;
+                }
+                next = grid.first_cell + n;
+            }
+            for _ in next..nc {
+                c.put(&0i32.to_le_bytes())?;
+            }
+        } else {
+            for v in m.cell_sub_block() {
+                c.put(&(v as i32).to_le_bytes())?;
             }
         }
-        header(w, 4)?;
+        header(&mut c, 2)?;
+        for p in &m.nodes {
+            let mut rec = [0u8; 24];
+            rec[..8].copy_from_slice(&p.x.to_le_bytes());
+            rec[8..16].copy_from_slice(&p.y.to_le_bytes());
+            c.put(&rec)?;
+        }
+        header(&mut c, 3)?;
+        for q in &m.cells {
+            let mut rec = [0u8; 32];
+            for k in 0..4 {
+                rec[8 * k..8 * k + 8].copy_from_slice(&(q[k] as i64).to_le_bytes());
+            }
+            c.put(&rec)?;
+        }
+        header(&mut c, 4)?;
         for k in 1..=nc {
-            w.write_all(&(4 * k as i64).to_le_bytes())?;
+            c.put(&(4 * k as i64).to_le_bytes())?;
         }
-        header(w, 5)?;
+        header(&mut c, 5)?;
         for _ in 0..nc {
-            w.write_all(&[9u8])?;
+            c.put(&[9u8])?;
         }
+        c.finish()?;
         writeln!(w)?;
         writeln!(w, "</AppendedData>")?;
     }
