@@ -6,6 +6,7 @@
 #   bash bench/large_mesh.sh          # ~1M elements
 #   bash bench/large_mesh.sh --10m    # ~10M elements
 #   REPS=5 bash bench/large_mesh.sh   # repetitions per timing (default 3, median taken)
+#   SKIP_FOAM=1 / SKIP_GMSH=1          # leave a tool out (blockMesh needs ~1.2 GB per 1M cells)
 #
 # Every timing is a whole process, wall clock (bash EPOCHREALTIME around
 # `/usr/bin/time -v`, which gives the peak RSS). For Gmsh the table also
@@ -43,7 +44,8 @@ BLK="$ROOT/target/release/blk"
 # shellcheck source=../scripts/ci/openfoam-env.sh
 . "$ROOT/scripts/ci/openfoam-env.sh"
 HAVE_GMSH=0
-"$PY" -c 'import gmsh' 2>/dev/null && HAVE_GMSH=1
+[ "${SKIP_GMSH:-0}" = 1 ] || { "$PY" -c 'import gmsh' 2>/dev/null && HAVE_GMSH=1; }
+[ "${SKIP_FOAM:-0}" = 1 ] && OPENFOAM_ENV_OK=0
 
 SCRATCH=$(mktemp -d /tmp/blk-large-mesh.XXXXXX)
 trap 'rm -rf "$SCRATCH"' EXIT
@@ -142,7 +144,7 @@ if [ "$HAVE_GMSH" = 1 ]; then
   F_gmsh=$(fsize gmsh.msh)
   rm -f gmsh.msh
 else
-  echo "gmsh python module not found: skipped" >&2
+  echo "Gmsh skipped (SKIP_GMSH=1 or no gmsh python module)" >&2
 fi
 
 # --- OpenFOAM blockMesh -----------------------------------------------------
@@ -178,7 +180,7 @@ EOF
   F_foam=$(du -sb foam/constant/polyMesh | awk '{ print $1 }')
   rm -rf foam
 else
-  echo "OpenFOAM blockMesh not usable: skipped" >&2
+  echo "blockMesh skipped (SKIP_FOAM=1 or OpenFOAM not usable)" >&2
 fi
 
 # --- dd: the write-bandwidth limit for blk's .msh size ----------------------
