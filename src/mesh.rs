@@ -166,71 +166,53 @@ pub fn fill(blocking: &Blocking, positions: &[DVec2]) -> Result<Mesh, TopologyEr
             )
         }
     };
-    let mut cells = Vec::with_capacity(blocking.elements() as usize);
-    let mut grids = Vec::with_capacity(blocking.sub_blocks.len());
+    // Sub-block interiors are independent: their node ids and cell ranges
+    // are fixed up front, then they are filled in parallel (rayon) into
+    // disjoint slices, so the result does not depend on the thread count.
+    let base = nodes.len();
+    let mut node_off = Vec::with_capacity(blocking.sub_blocks.len());
+    let mut cell_off = Vec::with_capacity(blocking.sub_blocks.len());
+    let (mut nn, mut nc) = (0usize, 0usize);
     for sb in &blocking.sub_blocks {
-        let [a, b] = sb.dims;
-        let (bottom_p, bottom) = side(sb.corners[0], sb.corners[1]);
-        let (right_p, right) = side(sb.corners[1], sb.corners[2]);
-        let (top_rev_p, top_rev) = side(sb.corners[2], sb.corners[3]);
-        let (left_rev_p, left_rev) = side(sb.corners[3], sb.corners[0]);
-        // top and left, oriented with i and j increasing
-        let top_p: Vec<DVec2> = top_rev_p.into_iter().rev().collect();
-        let top: Vec<u32> = top_rev.into_iter().rev().collect();
-        let left_p: Vec<DVec2> = left_rev_p.into_iter().rev().collect();
-        let left: Vec<u32> = left_rev.into_iter().rev().collect();
-        let (w, h) = (a as usize + 1, b as usize + 1);
-        let mut ids = vec![0u32; w * h];
-        for i in 0..w {
-            ids[i] = bottom[i];
-            ids[(h - 1) * w + i] = top[i];
-        }
-        for j in 0..h {
-            ids[j * w] = left[j];
-            ids[j * w + w - 1] = right[j];
-        }
-        let sb_param = normalized_lengths(&bottom_p);
-        let st_param = normalized_lengths(&top_p);
-        let tl_param = normalized_lengths(&left_p);
-        let tr_param = normalized_lengths(&right_p);
-        let (p00, p10, p11, p01) = (bottom_p[0], bottom_p[w - 1], top_p[w - 1], top_p[0]);
-        for j in 1..h - 1 {
-            for i in 1..w - 1 {
-                let (s0, s1) = (sb_param[i], st_param[i]);
-                let (t0, t1) = (tl_param[j], tr_param[j]);
-                // intersect s = s0 + (s1 - s0) t with t = t0 + (t1 - t0) s
-                let den = 1.0 - (s1 - s0) * (t1 - t0);
-                let s = (s0 + t0 * (s1 - s0)) / den;
-                let t = (t0 + s0 * (t1 - t0)) / den;
-                let x =
-                    (1.0 - t) * bottom_p[i] + t * top_p[i] + (1.0 - s) * left_p[j] + s * right_p[j]
-                        - ((1.0 - s) * (1.0 - t) * p00
-                            + s * (1.0 - t) * p10
-                            + s * t * p11
-                            + (1.0 - s) * t * p01);
-                ids[j * w + i] = nodes.len() as u32;
-                nodes.push(x);
-            }
-        }
-        let first_cell = cells.len();
-        for j in 0..h - 1 {
-            for i in 0..w - 1 {
-                cells.push([
-                    ids[j * w + i],
-                    ids[j * w + i + 1],
-                    ids[(j + 1) * w + i + 1],
-                    ids[(j + 1) * w + i],
-                ]);
-            }
-        }
-        grids.push(SubBlockGrid {
-            name: sb.name.clone(),
-            dims: sb.dims,
-            corners: sb.corners,
-            nodes: ids,
-            first_cell,
-        });
+        node_off.push(nn);
+        cell_off.push(nc);
+        nn += (sb.dims[0] as usize - 1) * (sb.dims[1] as usize - 1);
+        nc += sb.dims[0] as usize * sb.dims[1] as usize;
     }
+    nodes.resize(base + nn, DVec2::ZERO);
+    let mut cells = vec![[0u32; 4]; nc];
+    let mut node_slices: Vec<&mut [DVec2]> = Vec::with_capacity(node_off.len());
+    let mut rest = &mut nodes[base..];
+    for sb in &blocking.sub_blocks {
+        let (head, tail) = rest.split_at_mut((sb.dims[0] as usize - 1) * (sb.dims[1] as usize - 1));
+        node_slices.push(head);
+        rest = tail;
+    }
+    let mut cell_slices: Vec<&mut [[u32; 4]]> = Vec::with_capacity(cell_off.len());
+    let mut rest = &mut cells[..];
+    for sb in &blocking.sub_blocks {
+        let (head, tail) = rest.split_at_mut(sb.dims[0] as usize * sb.dims[1] as usize);
+        cell_slices.push(head);
+        rest = tail;
+    }
+    use rayon::prelude::*;
+    let grids: Vec<SubBlockGrid> = blocking
+        .sub_blocks
+        .par_iter()
+        .zip(node_slices.into_par_iter())
+        .zip(cell_slices.into_par_iter())
+        .enumerate()
+        .map(|(s, ((sb, out_nodes), out_cells))| {
+            fill_sub_block(
+                sb,
+                &side,
+                (base + node_off[s]) as u32,
+                out_nodes,
+                out_cells,
+                cell_off[s],
+            )
+        })
+        .collect();
     // boundary runs: the node ids along each outer curve
     let boundary = blocking
         .curves
@@ -267,4 +249,79 @@ fn normalized_lengths(pts: &[DVec2]) -> Vec<f64> {
         }
     }
     out
+}
+
+/// Fills one sub-block: its interior nodes (ids from `first_node`) into
+/// `out_nodes`, its cells into `out_cells`.
+fn fill_sub_block(
+    sb: &crate::blocking::SubBlock,
+    side: &(dyn Fn(VertexId, VertexId) -> (Vec<DVec2>, Vec<u32>) + Sync),
+    first_node: u32,
+    out_nodes: &mut [DVec2],
+    out_cells: &mut [[u32; 4]],
+    first_cell: usize,
+) -> SubBlockGrid {
+    let [a, b] = sb.dims;
+    let (bottom_p, bottom) = side(sb.corners[0], sb.corners[1]);
+    let (right_p, right) = side(sb.corners[1], sb.corners[2]);
+    let (top_rev_p, top_rev) = side(sb.corners[2], sb.corners[3]);
+    let (left_rev_p, left_rev) = side(sb.corners[3], sb.corners[0]);
+    // top and left, oriented with i and j increasing
+    let top_p: Vec<DVec2> = top_rev_p.into_iter().rev().collect();
+    let top: Vec<u32> = top_rev.into_iter().rev().collect();
+    let left_p: Vec<DVec2> = left_rev_p.into_iter().rev().collect();
+    let left: Vec<u32> = left_rev.into_iter().rev().collect();
+    let (w, h) = (a as usize + 1, b as usize + 1);
+    let mut ids = vec![0u32; w * h];
+    for i in 0..w {
+        ids[i] = bottom[i];
+        ids[(h - 1) * w + i] = top[i];
+    }
+    for j in 0..h {
+        ids[j * w] = left[j];
+        ids[j * w + w - 1] = right[j];
+    }
+    let sb_param = normalized_lengths(&bottom_p);
+    let st_param = normalized_lengths(&top_p);
+    let tl_param = normalized_lengths(&left_p);
+    let tr_param = normalized_lengths(&right_p);
+    let (p00, p10, p11, p01) = (bottom_p[0], bottom_p[w - 1], top_p[w - 1], top_p[0]);
+    let mut next = 0usize;
+    for j in 1..h - 1 {
+        for i in 1..w - 1 {
+            let (s0, s1) = (sb_param[i], st_param[i]);
+            let (t0, t1) = (tl_param[j], tr_param[j]);
+            // intersect s = s0 + (s1 - s0) t with t = t0 + (t1 - t0) s
+            let den = 1.0 - (s1 - s0) * (t1 - t0);
+            let s = (s0 + t0 * (s1 - s0)) / den;
+            let t = (t0 + s0 * (t1 - t0)) / den;
+            let x = (1.0 - t) * bottom_p[i] + t * top_p[i] + (1.0 - s) * left_p[j] + s * right_p[j]
+                - ((1.0 - s) * (1.0 - t) * p00
+                    + s * (1.0 - t) * p10
+                    + s * t * p11
+                    + (1.0 - s) * t * p01);
+            ids[j * w + i] = first_node + next as u32;
+            out_nodes[next] = x;
+            next += 1;
+        }
+    }
+    let mut k = 0;
+    for j in 0..h - 1 {
+        for i in 0..w - 1 {
+            out_cells[k] = [
+                ids[j * w + i],
+                ids[j * w + i + 1],
+                ids[(j + 1) * w + i + 1],
+                ids[(j + 1) * w + i],
+            ];
+            k += 1;
+        }
+    }
+    SubBlockGrid {
+        name: sb.name.clone(),
+        dims: sb.dims,
+        corners: sb.corners,
+        nodes: ids,
+        first_cell,
+    }
 }
