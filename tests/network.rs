@@ -228,3 +228,51 @@ fn network_diagnostics_name_blocks_and_edges() {
         assert!(d[0].labels.len() >= 2, "{file}: {:?}", d[0].labels);
     }
 }
+
+/// The same conformity check by a third-party reader: meshio reads the
+/// channel's mesh; every interior edge is in exactly two quads, no two nodes
+/// coincide. Needs `scripts/ci/install-deps.sh` (BLK_SKIP_READERS=1 skips).
+#[test]
+fn channel_is_conformal_as_read_by_meshio() {
+    if std::env::var_os("BLK_SKIP_READERS").is_some() {
+        eprintln!("!!! BLK_SKIP_READERS set: meshio conformity check SKIPPED");
+        return;
+    }
+    let src = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scripts/channel.blk"))
+        .unwrap();
+    let (_, dir, d) = run(&src);
+    assert!(d.is_empty(), "{d:?}");
+    let script = r#"
+import sys, collections
+import meshio, numpy as np
+m = meshio.read(sys.argv[1])
+quads = np.concatenate([c.data for c in m.cells if c.type == "quad"])
+count = collections.Counter()
+for q in quads:
+    for k in range(4):
+        a, b = int(q[k]), int(q[(k + 1) % 4])
+        count[(min(a, b), max(a, b))] += 1
+assert max(count.values()) <= 2, "an edge in more than two cells"
+boundary = sum(1 for v in count.values() if v == 1)
+pts = np.round(m.points[:, :2] * 1e9).astype(np.int64)
+assert len({tuple(p) for p in pts}) == len(pts), "duplicate nodes"
+print(len(m.points), len(quads), boundary)
+"#;
+    let out = std::process::Command::new("python3")
+        .arg("-c")
+        .arg(script)
+        .arg(dir.join("channel.vtu"))
+        .output()
+        .expect("python3 (run scripts/ci/install-deps.sh)");
+    assert!(
+        out.status.success(),
+        "meshio check failed (run `bash scripts/ci/install-deps.sh`): {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: Vec<usize> = String::from_utf8_lossy(&out.stdout)
+        .split_whitespace()
+        .map(|x| x.parse().unwrap())
+        .collect();
+    assert_eq!(v[2], 4 * (16 + 8) + 2 * (4 + 8 + 5), "boundary edges");
+    let _ = std::fs::remove_dir_all(&dir);
+}
