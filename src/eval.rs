@@ -2239,13 +2239,7 @@ impl Session {
             ));
         }
         if let Some(q) = b.quality {
-            s.push_str(&format!(
-                "  quality: min block angle {}°, element angles {}°..{}°, min scaled Jacobian {}\n",
-                fmt_fixed(q.min_block_angle_deg, 3),
-                fmt_fixed(q.min_element_angle_deg, 3),
-                fmt_fixed(q.max_element_angle_deg, 3),
-                fmt_fixed(q.min_scaled_jacobian, 4)
-            ));
+            s.push_str(&quality_line(&q));
         }
         Ok(s.trim_end().to_string())
     }
@@ -2797,46 +2791,18 @@ impl Session {
                 ));
             }
         }
-        let nodes = net.mesh.as_ref().map(|m| m.nodes.len()).unwrap_or(0);
         s.push_str(&format!(
-            "  shared edges {}, elements {}, nodes {}, sub-blocks {}, block vertices {}\n",
+            "  shared edges {}, sub-blocks {}, block vertices {}\n",
             net.shared.len(),
-            net.blocking.elements(),
-            nodes,
             net.blocking.sub_blocks.len(),
             net.blocking.vertices.len()
         ));
-        let val = net.blocking.valences();
-        let sing: Vec<String> = net
-            .blocking
-            .singular_vertices()
-            .iter()
-            .map(|v| {
-                format!(
-                    "{} ({}-valent) at {}",
-                    net.blocking.vertex(*v).name,
-                    val[v.0 as usize],
-                    fmt_point(net.positions[v.0 as usize])
-                )
-            })
-            .collect();
-        s.push_str(&format!(
-            "  singular: {}\n",
-            if sing.is_empty() {
-                "none".to_string()
-            } else {
-                sing.join(", ")
-            }
+        s.push_str(&merged_summary(
+            &net.blocking,
+            &net.positions,
+            net.mesh.as_ref(),
+            net.quality,
         ));
-        if let Some(q) = net.quality {
-            s.push_str(&format!(
-                "  quality: min block angle {}°, element angles {}°..{}°, min scaled Jacobian {}\n",
-                fmt_fixed(q.min_block_angle_deg, 3),
-                fmt_fixed(q.min_element_angle_deg, 3),
-                fmt_fixed(q.max_element_angle_deg, 3),
-                fmt_fixed(q.min_scaled_jacobian, 4)
-            ));
-        }
         Ok(s.trim_end().to_string())
     }
 
@@ -3515,13 +3481,18 @@ fn merged_summary(
         }
     ));
     if let Some(q) = quality {
-        s.push_str(&format!(
-            "  quality: min block angle {}°, element angles {}°..{}°, min scaled Jacobian {}\n",
-            fmt_fixed(q.min_block_angle_deg, 3),
-            fmt_fixed(q.min_element_angle_deg, 3),
-            fmt_fixed(q.max_element_angle_deg, 3),
-            fmt_fixed(q.min_scaled_jacobian, 4)
-        ));
+        s.push_str(&quality_line(&q));
     }
     s
+}
+
+/// The quality line of `print`.
+fn quality_line(q: &crate::quality::Quality) -> String {
+    format!(
+        "  quality: min block angle {}°, element angles {}°..{}°, min scaled Jacobian {}\n",
+        fmt_fixed(q.min_block_angle_deg, 3),
+        fmt_fixed(q.min_element_angle_deg, 3),
+        fmt_fixed(q.max_element_angle_deg, 3),
+        fmt_fixed(q.min_scaled_jacobian, 4)
+    )
 }

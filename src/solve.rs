@@ -100,13 +100,7 @@ fn solve_dense(nf: usize, entries: &[(usize, usize, f64)], rhs: &[DVec2]) -> Opt
     if dmin.is_nan() || dmin <= 1e-7 * dmax {
         return None;
     }
-    let mut b = DMatrix::<f64>::zeros(nf, 2);
-    for (i, r) in rhs.iter().enumerate() {
-        b[(i, 0)] = r.x;
-        b[(i, 1)] = r.y;
-    }
-    let x = chol.solve(&b);
-    Some((0..nf).map(|i| DVec2::new(x[(i, 0)], x[(i, 1)])).collect())
+    Some(to_points(&chol.solve(&rhs_matrix(rhs))))
 }
 
 /// Sparse Cholesky for large blockings (networks of thousands of blocks).
@@ -135,13 +129,7 @@ fn solve_sparse(nf: usize, entries: &[(usize, usize, f64)], rhs: &[DVec2]) -> Op
     if dmin.is_nan() || dmin <= 1e-7 * dmax {
         return None;
     }
-    let mut b = DMatrix::<f64>::zeros(nf, 2);
-    for (i, r) in rhs.iter().enumerate() {
-        b[(i, 0)] = r.x;
-        b[(i, 1)] = r.y;
-    }
-    let x = chol.solve(&b);
-    Some((0..nf).map(|i| DVec2::new(x[(i, 0)], x[(i, 1)])).collect())
+    Some(to_points(&chol.solve(&rhs_matrix(rhs))))
 }
 
 /// Residual of the stationarity condition at each free vertex (for tests):
@@ -162,4 +150,20 @@ pub fn stationarity_residual(blocking: &Blocking, pos: &[DVec2]) -> f64 {
         .filter(|&i| !blocking.vertices[i].is_boundary())
         .map(|i| g[i].length())
         .fold(0.0, f64::max)
+}
+
+/// The right-hand sides as an n × 2 matrix (x and y columns).
+fn rhs_matrix(rhs: &[DVec2]) -> DMatrix<f64> {
+    let mut b = DMatrix::<f64>::zeros(rhs.len(), 2);
+    for (i, r) in rhs.iter().enumerate() {
+        b[(i, 0)] = r.x;
+        b[(i, 1)] = r.y;
+    }
+    b
+}
+
+fn to_points(x: &DMatrix<f64>) -> Vec<DVec2> {
+    (0..x.nrows())
+        .map(|i| DVec2::new(x[(i, 0)], x[(i, 1)]))
+        .collect()
 }
