@@ -12,6 +12,7 @@ pub mod divisions;
 pub mod edge_mesh;
 pub mod eval;
 pub mod exact;
+pub mod hex;
 pub mod mesh;
 pub mod network;
 pub mod quality;

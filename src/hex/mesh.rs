@@ -1,0 +1,375 @@
+//! The fine hex mesh of a hex blocking.
+//!
+//! Node numbering is topological and deterministic: block vertices first,
+//! then the interior nodes of each blocking edge (edge-key order), of each
+//! blocking face (face-key order, in the face's canonical frame: origin at
+//! its smallest vertex, first axis towards the smaller of its two
+//! neighbours), then each hex's interior nodes (k, j, i order). Shared edges
+//! and faces are meshed once, so the mesh is conformal by construction.
+//! Edges along a boundary curve take the curve's nodes, other edges are
+//! straight and uniform; faces are Coons patches of their four edges (the
+//! 2D fill, arc-length parameters) and hex interiors trilinearly blended
+//! transfinite interpolation of their six faces.
+
+use super::blocking::{face_key, FaceKey, HexBlocking, HexTopologyError};
+use super::HEX_FACES;
+use crate::blocking::{edge_key, EdgeKey, VertexId};
+use glam::DVec3;
+use std::collections::BTreeMap;
+
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct HexMesh {
+    pub nodes: Vec<DVec3>,
+    /// VTK hex order.
+    pub cells: Vec<[u32; 8]>,
+    /// Sub-block (hex of the blocking, or extruded quad sub-block) of each cell.
+    pub cell_block: Vec<u32>,
+    pub block_names: Vec<String>,
+    /// Nodes 0..block_vertex_count are the block vertices.
+    pub block_vertex_count: usize,
+    /// Whether each node lies on the outer boundary.
+    pub boundary: Vec<bool>,
+}
+
+impl HexMesh {
+    pub fn mean_edge_length(&self) -> f64 {
+        let mut sum = 0.0;
+        for c in &self.cells {
+            for &(a, b) in &super::HEX_EDGES {
+                sum += (self.nodes[c[a] as usize] - self.nodes[c[b] as usize]).length();
+            }
+        }
+        sum / (12 * self.cells.len()).max(1) as f64
+    }
+}
+
+struct Line {
+    pos: Vec<DVec3>,
+    ids: Vec<u32>,
+}
+
+/// A face grid in its canonical frame: (p+1) × (q+1), row-major in i.
+struct FaceGrid {
+    corners: [VertexId; 4],
+    p: u32,
+    pos: Vec<DVec3>,
+    ids: Vec<u32>,
+}
+
+/// Canonical cyclic order of a face: smallest vertex first, then its
+/// smaller neighbour.
+fn canonical(c: [VertexId; 4]) -> ([VertexId; 4], usize, bool) {
+    let r = (0..4).min_by_key(|&i| c[i]).unwrap_or(0);
+    let fwd = c[(r + 1) % 4] < c[(r + 3) % 4];
+    let out = if fwd {
+        [c[r], c[(r + 1) % 4], c[(r + 2) % 4], c[(r + 3) % 4]]
+    } else {
+        [c[r], c[(r + 3) % 4], c[(r + 2) % 4], c[(r + 1) % 4]]
+    };
+    (out, r, fwd)
+}
+
+/// Maps local face grid index (i, j) (dims m × n, corner 0 at (0,0),
+/// corner 1 at (m,0), corner 3 at (0,n)) to canonical (I, J).
+fn local_to_canonical(r: usize, fwd: bool, m: u32, n: u32) -> impl Fn(u32, u32) -> (u32, u32) {
+    let lpos = [
+        (0i64, 0i64),
+        (m as i64, 0),
+        (m as i64, n as i64),
+        (0, n as i64),
+    ];
+    let o = lpos[r];
+    let (c1, c3) = if fwd {
+        (lpos[(r + 1) % 4], lpos[(r + 3) % 4])
+    } else {
+        (lpos[(r + 3) % 4], lpos[(r + 1) % 4])
+    };
+    let unit = |p: (i64, i64)| ((p.0 - o.0).signum(), (p.1 - o.1).signum());
+    let (ei, ej) = (unit(c1), unit(c3));
+    move |i, j| {
+        let (x, y) = (i as i64 - o.0, j as i64 - o.1);
+        ((x * ei.0 + y * ei.1) as u32, (x * ej.0 + y * ej.1) as u32)
+    }
+}
+
+fn normalized_lengths(pts: &[DVec3]) -> Vec<f64> {
+    let mut out = Vec::with_capacity(pts.len());
+    let mut acc = 0.0;
+    out.push(0.0);
+    for w in pts.windows(2) {
+        acc += (w[1] - w[0]).length();
+        out.push(acc);
+    }
+    if acc > 0.0 {
+        for x in &mut out {
+            *x /= acc;
+        }
+    }
+    out
+}
+
+/// Coons patch of four sides (bottom, top along i; left, right along j),
+/// arc-length parameters as in the 2D fill.
+pub fn coons(
+    bottom: &[DVec3],
+    top: &[DVec3],
+    left: &[DVec3],
+    right: &[DVec3],
+    i: usize,
+    j: usize,
+) -> DVec3 {
+    let (w, h) = (bottom.len(), left.len());
+    let sb = normalized_lengths(bottom);
+    let st = normalized_lengths(top);
+    let tl = normalized_lengths(left);
+    let tr = normalized_lengths(right);
+    let (s0, s1, t0, t1) = (sb[i], st[i], tl[j], tr[j]);
+    let den = 1.0 - (s1 - s0) * (t1 - t0);
+    let s = (s0 + t0 * (s1 - s0)) / den;
+    let t = (t0 + s0 * (t1 - t0)) / den;
+    let (p00, p10, p11, p01) = (bottom[0], bottom[w - 1], top[w - 1], top[0]);
+    let _ = h;
+    (1.0 - t) * bottom[i] + t * top[i] + (1.0 - s) * left[j] + s * right[j]
+        - ((1.0 - s) * (1.0 - t) * p00 + s * (1.0 - t) * p10 + s * t * p11 + (1.0 - s) * t * p01)
+}
+
+/// Fills every hex of `blocking` placed at `positions`.
+pub fn fill(blocking: &HexBlocking, positions: &[DVec3]) -> Result<HexMesh, HexTopologyError> {
+    let edges = blocking.edges()?;
+    blocking.check_curve_spans()?;
+    blocking.check_faces()?;
+    let nv = blocking.vertices.len();
+    let mut nodes: Vec<DVec3> = positions.to_vec();
+    // curve nodes get one id each, shared by all edges along the curve
+    let mut curve_ids: Vec<Vec<u32>> = blocking
+        .curves
+        .iter()
+        .map(|c| vec![u32::MAX; c.nodes.len()])
+        .collect();
+    for (v, bv) in blocking.vertices.iter().enumerate() {
+        for &(c, i) in &bv.on_curves {
+            curve_ids[c as usize][i as usize] = v as u32;
+        }
+    }
+    let mut lines: BTreeMap<EdgeKey, Line> = BTreeMap::new();
+    for (&(a, b), &n) in &edges {
+        if let Some((c, ia, ib)) = blocking.shared_curve(a, b) {
+            let curve = &blocking.curves[c as usize].nodes;
+            let (lo, hi) = (ia.min(ib) as usize, ia.max(ib) as usize);
+            let mut pos = curve[lo..=hi].to_vec();
+            let mut ids = Vec::with_capacity(pos.len());
+            for k in lo..=hi {
+                let id = &mut curve_ids[c as usize][k];
+                if *id == u32::MAX {
+                    *id = nodes.len() as u32;
+                    nodes.push(curve[k]);
+                }
+                ids.push(*id);
+            }
+            if ia > ib {
+                pos.reverse();
+                ids.reverse();
+            }
+            lines.insert((a, b), Line { pos, ids });
+            continue;
+        }
+        let (pa, pb) = (positions[a.0 as usize], positions[b.0 as usize]);
+        let pos: Vec<DVec3> = (0..=n).map(|i| pa.lerp(pb, i as f64 / n as f64)).collect();
+        let mut ids = Vec::with_capacity(pos.len());
+        ids.push(a.0);
+        for p in &pos[1..pos.len() - 1] {
+            ids.push(nodes.len() as u32);
+            nodes.push(*p);
+        }
+        ids.push(b.0);
+        lines.insert((a, b), Line { pos, ids });
+    }
+    let side = |u: VertexId, v: VertexId| -> (Vec<DVec3>, Vec<u32>) {
+        let e = &lines[&edge_key(u, v)];
+        if u <= v {
+            (e.pos.clone(), e.ids.clone())
+        } else {
+            (
+                e.pos.iter().rev().copied().collect(),
+                e.ids.iter().rev().copied().collect(),
+            )
+        }
+    };
+    // faces, canonical frames
+    let mut faces: BTreeMap<FaceKey, FaceGrid> = BTreeMap::new();
+    let mut boundary_faces: Vec<FaceKey> = Vec::new();
+    for (key, users) in blocking.faces() {
+        let (h, f) = users[0];
+        let hex = &blocking.hexes[h];
+        let face = &HEX_FACES[f];
+        let local = face.0.map(|i| hex.corners[i]);
+        let (m, n) = (hex.dims[face.3[0]], hex.dims[face.3[1]]);
+        if users.len() == 2 {
+            let (h2, f2) = users[1];
+            let face2 = &HEX_FACES[f2];
+            let hex2 = &blocking.hexes[h2];
+            let (c1, r1, fw1) = canonical(local);
+            let (_, r2, fw2) = canonical(face2.0.map(|i| hex2.corners[i]));
+            let map1 = local_to_canonical(r1, fw1, m, n);
+            let map2 = local_to_canonical(r2, fw2, hex2.dims[face2.3[0]], hex2.dims[face2.3[1]]);
+            let d1 = map1(m, n);
+            let d2 = map2(hex2.dims[face2.3[0]], hex2.dims[face2.3[1]]);
+            if d1 != d2 || c1 != canonical(face2.0.map(|i| hex2.corners[i])).0 {
+                return Err(HexTopologyError::Face { face: key });
+            }
+        } else {
+            boundary_faces.push(key);
+        }
+        let (c, r, fwd) = canonical(local);
+        let map = local_to_canonical(r, fwd, m, n);
+        let (p, q) = map(m, n);
+        let (bottom_p, bottom) = side(c[0], c[1]);
+        let (right_p, right) = side(c[1], c[2]);
+        let (top_p, top) = side(c[3], c[2]);
+        let (left_p, left) = side(c[0], c[3]);
+        let (w, hgt) = (p as usize + 1, q as usize + 1);
+        let mut pos = vec![DVec3::ZERO; w * hgt];
+        let mut ids = vec![0u32; w * hgt];
+        for i in 0..w {
+            pos[i] = bottom_p[i];
+            ids[i] = bottom[i];
+            pos[(hgt - 1) * w + i] = top_p[i];
+            ids[(hgt - 1) * w + i] = top[i];
+        }
+        for j in 0..hgt {
+            pos[j * w] = left_p[j];
+            ids[j * w] = left[j];
+            pos[j * w + w - 1] = right_p[j];
+            ids[j * w + w - 1] = right[j];
+        }
+        for j in 1..hgt - 1 {
+            for i in 1..w - 1 {
+                let x = coons(&bottom_p, &top_p, &left_p, &right_p, i, j);
+                pos[j * w + i] = x;
+                ids[j * w + i] = nodes.len() as u32;
+                nodes.push(x);
+            }
+        }
+        faces.insert(
+            key,
+            FaceGrid {
+                corners: c,
+                p,
+                pos,
+                ids,
+            },
+        );
+    }
+    let mut boundary = vec![false; nodes.len()];
+    for key in &boundary_faces {
+        for &id in &faces[key].ids {
+            boundary[id as usize] = true;
+        }
+    }
+    // hexes
+    let mut cells = Vec::with_capacity(blocking.elements() as usize);
+    let mut cell_block = Vec::with_capacity(blocking.elements() as usize);
+    for (hidx, hex) in blocking.hexes.iter().enumerate() {
+        let [a, b, c] = hex.dims;
+        let (wa, wb, wc) = (a as usize + 1, b as usize + 1, c as usize + 1);
+        let at = |i: usize, j: usize, k: usize| (k * wb + j) * wa + i;
+        let mut pos = vec![DVec3::ZERO; wa * wb * wc];
+        let mut ids = vec![u32::MAX; wa * wb * wc];
+        for face in HEX_FACES.iter() {
+            let local = face.0.map(|i| hex.corners[i]);
+            let fg = &faces[&face_key(local)];
+            let (m, n) = (hex.dims[face.3[0]], hex.dims[face.3[1]]);
+            let (_, r, fwd) = canonical(local);
+            debug_assert_eq!(canonical(local).0, fg.corners);
+            let map = local_to_canonical(r, fwd, m, n);
+            let fw = fg.p as usize + 1;
+            for jj in 0..=n {
+                for ii in 0..=m {
+                    let (ci, cj) = map(ii, jj);
+                    let src = cj as usize * fw + ci as usize;
+                    let mut ijk = [0usize; 3];
+                    ijk[face.1] = if face.2 == 0 {
+                        0
+                    } else {
+                        hex.dims[face.1] as usize
+                    };
+                    ijk[face.3[0]] = ii as usize;
+                    ijk[face.3[1]] = jj as usize;
+                    let dst = at(ijk[0], ijk[1], ijk[2]);
+                    pos[dst] = fg.pos[src];
+                    ids[dst] = fg.ids[src];
+                }
+            }
+        }
+        let (fa, fb, fc) = (a as f64, b as f64, c as f64);
+        let (ia, ib, ic) = (a as usize, b as usize, c as usize);
+        for k in 1..ic {
+            for j in 1..ib {
+                for i in 1..ia {
+                    let (s, t, u) = (i as f64 / fa, j as f64 / fb, k as f64 / fc);
+                    let p = |i, j, k| pos[at(i, j, k)];
+                    let faces_term = (1.0 - s) * p(0, j, k)
+                        + s * p(ia, j, k)
+                        + (1.0 - t) * p(i, 0, k)
+                        + t * p(i, ib, k)
+                        + (1.0 - u) * p(i, j, 0)
+                        + u * p(i, j, ic);
+                    let mut edges_term = DVec3::ZERO;
+                    for (wj, jj) in [(1.0 - t, 0), (t, ib)] {
+                        for (wk, kk) in [(1.0 - u, 0), (u, ic)] {
+                            edges_term += wj * wk * p(i, jj, kk);
+                        }
+                    }
+                    for (wi, ii) in [(1.0 - s, 0), (s, ia)] {
+                        for (wk, kk) in [(1.0 - u, 0), (u, ic)] {
+                            edges_term += wi * wk * p(ii, j, kk);
+                        }
+                        for (wj, jj) in [(1.0 - t, 0), (t, ib)] {
+                            edges_term += wi * wj * p(ii, jj, k);
+                        }
+                    }
+                    let mut corners_term = DVec3::ZERO;
+                    for (wi, ii) in [(1.0 - s, 0), (s, ia)] {
+                        for (wj, jj) in [(1.0 - t, 0), (t, ib)] {
+                            for (wk, kk) in [(1.0 - u, 0), (u, ic)] {
+                                corners_term += wi * wj * wk * p(ii, jj, kk);
+                            }
+                        }
+                    }
+                    let x = faces_term - edges_term + corners_term;
+                    let d = at(i, j, k);
+                    pos[d] = x;
+                    ids[d] = nodes.len() as u32;
+                    nodes.push(x);
+                    boundary.push(false);
+                }
+            }
+        }
+        for k in 0..ic {
+            for j in 0..ib {
+                for i in 0..ia {
+                    cells.push([
+                        ids[at(i, j, k)],
+                        ids[at(i + 1, j, k)],
+                        ids[at(i + 1, j + 1, k)],
+                        ids[at(i, j + 1, k)],
+                        ids[at(i, j, k + 1)],
+                        ids[at(i + 1, j, k + 1)],
+                        ids[at(i + 1, j + 1, k + 1)],
+                        ids[at(i, j + 1, k + 1)],
+                    ]);
+                    cell_block.push(hidx as u32);
+                }
+            }
+        }
+    }
+    boundary.resize(nodes.len(), false);
+    Ok(HexMesh {
+        nodes,
+        cells,
+        cell_block,
+        block_names: blocking.hexes.iter().map(|h| h.name.clone()).collect(),
+        block_vertex_count: nv,
+        boundary,
+    })
+}

@@ -1,0 +1,151 @@
+//! Hex quality (minimum scaled Jacobian, OpenFOAM-style non-orthogonality
+//! and skewness) and fine-level 3D iso-parametric smoothing, the exactness
+//! check of DESIGN.md §2.2: each interior node moves to the mean over its
+//! incident hexes of the trilinear prediction from the other seven corners
+//! (the position that makes the hex's stu coefficient vanish).
+
+use super::mesh::HexMesh;
+use super::SIGN3;
+use glam::DVec3;
+use std::collections::HashMap;
+
+/// The three edge neighbours of each corner, ordered so that their triple
+/// product is positive for a valid (right-handed) hex.
+const CORNER_NEIGHBOURS: [[usize; 3]; 8] = [
+    [1, 3, 4],
+    [2, 0, 5],
+    [3, 1, 6],
+    [0, 2, 7],
+    [7, 5, 0],
+    [4, 6, 1],
+    [5, 7, 2],
+    [6, 4, 3],
+];
+
+/// Minimum over the 8 corners of the normalised corner Jacobian
+/// det[e1 e2 e3] / (|e1||e2||e3|); 1 for a box, ≤ 0 for an inverted corner.
+pub fn scaled_jacobian(x: &[DVec3; 8]) -> f64 {
+    let mut min = f64::INFINITY;
+    for (i, nb) in CORNER_NEIGHBOURS.iter().enumerate() {
+        let e1 = x[nb[0]] - x[i];
+        let e2 = x[nb[1]] - x[i];
+        let e3 = x[nb[2]] - x[i];
+        let l = e1.length() * e2.length() * e3.length();
+        let j = if l > 0.0 {
+            e1.cross(e2).dot(e3) / l
+        } else {
+            0.0
+        };
+        min = min.min(j);
+    }
+    min
+}
+
+pub fn corners(mesh: &HexMesh, c: &[u32; 8]) -> [DVec3; 8] {
+    c.map(|i| mesh.nodes[i as usize])
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HexQuality {
+    pub min_scaled_jacobian: f64,
+    /// Largest angle (degrees) between the cell-centre join and the face
+    /// normal over internal faces.
+    pub max_non_orthogonality: f64,
+    /// Largest |face centre − intersection of the centre join with the
+    /// face| / |centre join| over internal faces.
+    pub max_skewness: f64,
+    /// Number of hexes with a non-positive scaled Jacobian.
+    pub inverted: usize,
+}
+
+pub fn min_scaled_jacobian(mesh: &HexMesh) -> (f64, usize) {
+    let mut min = f64::INFINITY;
+    let mut bad = 0;
+    for c in &mesh.cells {
+        let j = scaled_jacobian(&corners(mesh, c));
+        if j <= 0.0 {
+            bad += 1;
+        }
+        min = min.min(j);
+    }
+    (min, bad)
+}
+
+/// Faces of a VTK hex with outward orientation.
+pub const OUTWARD_FACES: [[usize; 4]; 6] = [
+    [0, 3, 2, 1],
+    [4, 5, 6, 7],
+    [0, 1, 5, 4],
+    [3, 7, 6, 2],
+    [0, 4, 7, 3],
+    [1, 2, 6, 5],
+];
+
+pub fn quality(mesh: &HexMesh) -> HexQuality {
+    let (min_sj, inverted) = min_scaled_jacobian(mesh);
+    let centre =
+        |c: &[u32; 8]| -> DVec3 { c.iter().map(|&i| mesh.nodes[i as usize]).sum::<DVec3>() / 8.0 };
+    let mut seen: HashMap<[u32; 4], usize> = HashMap::with_capacity(mesh.cells.len() * 3);
+    let mut max_no: f64 = 0.0;
+    let mut max_sk: f64 = 0.0;
+    for (ci, c) in mesh.cells.iter().enumerate() {
+        for f in OUTWARD_FACES {
+            let mut key = f.map(|k| c[k]);
+            key.sort_unstable();
+            if let Some(other) = seen.remove(&key) {
+                let q = f.map(|k| mesh.nodes[c[k] as usize]);
+                let fc = (q[0] + q[1] + q[2] + q[3]) / 4.0;
+                let s = 0.5 * (q[2] - q[0]).cross(q[3] - q[1]);
+                let (pc, nc) = (centre(&mesh.cells[other]), centre(c));
+                let d = pc - nc; // from this cell (owner of the outward normal) to the other
+                let cos = (d.dot(s) / (d.length() * s.length())).clamp(-1.0, 1.0);
+                max_no = max_no.max(cos.acos().to_degrees());
+                let denom = d.dot(s);
+                if denom.abs() > 0.0 {
+                    let t = (fc - nc).dot(s) / denom;
+                    let ip = nc + t * d;
+                    max_sk = max_sk.max((fc - ip).length() / d.length());
+                }
+            } else {
+                seen.insert(key, ci);
+            }
+        }
+    }
+    HexQuality {
+        min_scaled_jacobian: min_sj,
+        max_non_orthogonality: max_no,
+        max_skewness: max_sk,
+        inverted,
+    }
+}
+
+/// The 3D smoothing target of every interior node.
+pub fn smoothing_targets(
+    nodes: &[DVec3],
+    cells: &[[u32; 8]],
+    boundary: &[bool],
+) -> Vec<Option<DVec3>> {
+    let mut sum = vec![DVec3::ZERO; nodes.len()];
+    let mut count = vec![0u32; nodes.len()];
+    for c in cells {
+        let d: DVec3 = (0..8).map(|j| SIGN3[j] * nodes[c[j] as usize]).sum();
+        for i in 0..8 {
+            let v = c[i] as usize;
+            // x_i such that the stu coefficient vanishes
+            sum[v] += nodes[v] - SIGN3[i] * d;
+            count[v] += 1;
+        }
+    }
+    (0..nodes.len())
+        .map(|i| (!boundary[i] && count[i] > 0).then(|| sum[i] / count[i] as f64))
+        .collect()
+}
+
+/// Largest move of an interior node under one 3D smoothing sweep.
+pub fn max_smoothing_move(mesh: &HexMesh) -> f64 {
+    smoothing_targets(&mesh.nodes, &mesh.cells, &mesh.boundary)
+        .iter()
+        .enumerate()
+        .filter_map(|(i, t)| t.map(|t| (t - mesh.nodes[i]).length()))
+        .fold(0.0, f64::max)
+}
