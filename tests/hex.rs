@@ -82,3 +82,56 @@ fn conformal_numbering_has_no_duplicate_nodes() {
     }
     assert!(used.iter().all(|&u| u));
 }
+
+#[test]
+fn extruded_pair_is_a_fixed_point_and_matches_the_extruded_blocking() {
+    use blkmesh::build::{build, BlockSpec, Internal, Refinement};
+    use blkmesh::hex::extrude::{extrude_blocking, extrude_mesh, layer_levels};
+    use blkmesh::template::{Orientation, PAIR};
+    use glam::DVec2;
+    let spec = BlockSpec {
+        name: "B".into(),
+        corners: vec![
+            DVec2::ZERO,
+            DVec2::new(1.0, 0.0),
+            DVec2::new(1.1, 1.0),
+            DVec2::new(0.0, 0.9),
+        ],
+        edges: vec![Default::default(); 4],
+        edge_names: vec![String::new(); 4],
+        divisions: None,
+        refinement: Some(Refinement {
+            template: &PAIR,
+            internal: Internal::Given(vec![4, 3, 1, 4, 3, 3]),
+            orientation: Orientation::new(0, false, 4),
+            exact: false,
+        }),
+    };
+    let built = build(&spec, false).unwrap();
+    let m2 = built.mesh.as_ref().unwrap();
+    let z = layer_levels(0.0, 0.5, 4, 2.0);
+    let m3 = extrude_mesh(m2, &z);
+    assert_eq!(m3.cells.len(), 77 * 4);
+    assert_eq!(m3.nodes.len(), m2.nodes.len() * 5);
+    let mv = max_smoothing_move(&m3);
+    println!("extruded pair: smoothing move {mv:e}");
+    assert!(mv < 1e-12 * m3.mean_edge_length());
+    assert_eq!(min_scaled_jacobian(&m3).1, 0);
+    // the extruded blocking, filled, gives the same node set
+    let hb = extrude_blocking(&built.blocking, &built.positions, &z);
+    let pos = solve_positions(&hb).unwrap();
+    let m3b = fill(&hb, &pos).unwrap();
+    assert_eq!(m3b.cells.len(), m3.cells.len());
+    let key = |p: &DVec3| {
+        [
+            (p.x * 1e9).round() as i64,
+            (p.y * 1e9).round() as i64,
+            (p.z * 1e9).round() as i64,
+        ]
+    };
+    let mut a: Vec<_> = m3.nodes.iter().map(key).collect();
+    let mut b: Vec<_> = m3b.nodes.iter().map(key).collect();
+    a.sort();
+    b.sort();
+    assert_eq!(a, b);
+}

@@ -92,6 +92,16 @@ fn local_to_canonical(r: usize, fwd: bool, m: u32, n: u32) -> impl Fn(u32, u32) 
     }
 }
 
+/// Canonical dims (p, q) of a face with local dims (m, n).
+fn canonical_dims(r: usize, fwd: bool, m: u32, n: u32) -> (u32, u32) {
+    let along_first = r.is_multiple_of(2) == fwd;
+    if along_first {
+        (m, n)
+    } else {
+        (n, m)
+    }
+}
+
 fn normalized_lengths(pts: &[DVec3]) -> Vec<f64> {
     let mut out = Vec::with_capacity(pts.len());
     let mut acc = 0.0;
@@ -210,10 +220,8 @@ pub fn fill(blocking: &HexBlocking, positions: &[DVec3]) -> Result<HexMesh, HexT
             let hex2 = &blocking.hexes[h2];
             let (c1, r1, fw1) = canonical(local);
             let (_, r2, fw2) = canonical(face2.0.map(|i| hex2.corners[i]));
-            let map1 = local_to_canonical(r1, fw1, m, n);
-            let map2 = local_to_canonical(r2, fw2, hex2.dims[face2.3[0]], hex2.dims[face2.3[1]]);
-            let d1 = map1(m, n);
-            let d2 = map2(hex2.dims[face2.3[0]], hex2.dims[face2.3[1]]);
+            let d1 = canonical_dims(r1, fw1, m, n);
+            let d2 = canonical_dims(r2, fw2, hex2.dims[face2.3[0]], hex2.dims[face2.3[1]]);
             if d1 != d2 || c1 != canonical(face2.0.map(|i| hex2.corners[i])).0 {
                 return Err(HexTopologyError::Face { face: key });
             }
@@ -221,8 +229,7 @@ pub fn fill(blocking: &HexBlocking, positions: &[DVec3]) -> Result<HexMesh, HexT
             boundary_faces.push(key);
         }
         let (c, r, fwd) = canonical(local);
-        let map = local_to_canonical(r, fwd, m, n);
-        let (p, q) = map(m, n);
+        let (p, q) = canonical_dims(r, fwd, m, n);
         let (bottom_p, bottom) = side(c[0], c[1]);
         let (right_p, right) = side(c[1], c[2]);
         let (top_p, top) = side(c[3], c[2]);
