@@ -69,7 +69,34 @@ pub fn extrude_mesh(mesh: &Mesh, z: &[f64]) -> HexMesh {
         let cap = k == 0 || k + 1 == z.len();
         boundary.extend(b2.iter().map(|&b| b || cap));
     }
+    // cells are layer-major; a sub-block's cells are contiguous only per
+    // layer, so each zone is (sub-block, layer)
+    let mut grids = Vec::with_capacity(mesh.grids.len() * layers);
+    for k in 0..layers {
+        for g in &mesh.grids {
+            let [a, b] = g.dims;
+            let mut ids = Vec::with_capacity(((a + 1) * (b + 1) * 2) as usize);
+            for kk in k..=k + 1 {
+                for j in 0..=b {
+                    for i in 0..=a {
+                        ids.push(g.node(i, j) + (kk * n2) as u32);
+                    }
+                }
+            }
+            grids.push(super::mesh::HexGrid {
+                name: if layers > 1 {
+                    format!("{}_L{k}", g.name)
+                } else {
+                    g.name.clone()
+                },
+                dims: [a, b, 1],
+                nodes: ids,
+                first_cell: k * mesh.cells.len() + g.first_cell,
+            });
+        }
+    }
     HexMesh {
+        grids,
         nodes,
         cells,
         cell_block,

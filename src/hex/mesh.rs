@@ -29,6 +29,25 @@ pub struct HexMesh {
     pub block_vertex_count: usize,
     /// Whether each node lies on the outer boundary.
     pub boundary: Vec<bool>,
+    /// The structured grid of each sub-block.
+    pub grids: Vec<HexGrid>,
+}
+
+/// Node ids of one sub-block, (k, j, i) order with i fastest; its cells are
+/// `first_cell..first_cell + a·b·c` in the same order.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct HexGrid {
+    pub name: String,
+    pub dims: [u32; 3],
+    pub nodes: Vec<u32>,
+    pub first_cell: usize,
+}
+
+impl HexGrid {
+    pub fn node(&self, i: u32, j: u32, k: u32) -> u32 {
+        let [a, b, _] = self.dims;
+        self.nodes[((k * (b + 1) + j) * (a + 1) + i) as usize]
+    }
 }
 
 impl HexMesh {
@@ -276,6 +295,7 @@ pub fn fill(blocking: &HexBlocking, positions: &[DVec3]) -> Result<HexMesh, HexT
     // hexes
     let mut cells = Vec::with_capacity(blocking.elements() as usize);
     let mut cell_block = Vec::with_capacity(blocking.elements() as usize);
+    let mut grids = Vec::with_capacity(blocking.hexes.len());
     for (hidx, hex) in blocking.hexes.iter().enumerate() {
         let [a, b, c] = hex.dims;
         let (wa, wb, wc) = (a as usize + 1, b as usize + 1, c as usize + 1);
@@ -352,6 +372,7 @@ pub fn fill(blocking: &HexBlocking, positions: &[DVec3]) -> Result<HexMesh, HexT
                 }
             }
         }
+        let first_cell = cells.len();
         for k in 0..ic {
             for j in 0..ib {
                 for i in 0..ia {
@@ -369,6 +390,12 @@ pub fn fill(blocking: &HexBlocking, positions: &[DVec3]) -> Result<HexMesh, HexT
                 }
             }
         }
+        grids.push(HexGrid {
+            name: hex.name.clone(),
+            dims: hex.dims,
+            nodes: ids,
+            first_cell,
+        });
     }
     boundary.resize(nodes.len(), false);
     Ok(HexMesh {
@@ -378,5 +405,30 @@ pub fn fill(blocking: &HexBlocking, positions: &[DVec3]) -> Result<HexMesh, HexT
         block_names: blocking.hexes.iter().map(|h| h.name.clone()).collect(),
         block_vertex_count: nv,
         boundary,
+        grids,
     })
+}
+
+/// Fine node positions along the blocking edge a → b with `n` divisions, as
+/// the fill places them (the boundary curve's nodes, else straight uniform).
+pub fn edge_points(
+    blocking: &HexBlocking,
+    positions: &[DVec3],
+    a: VertexId,
+    b: VertexId,
+    n: u32,
+) -> Vec<DVec3> {
+    if let Some((c, ia, ib)) = blocking.shared_curve(a, b) {
+        let curve = &blocking.curves[c as usize].nodes;
+        let (lo, hi) = (ia.min(ib) as usize, ia.max(ib) as usize);
+        let mut p = curve[lo..=hi].to_vec();
+        if ia > ib {
+            p.reverse();
+        }
+        return p;
+    }
+    let (pa, pb) = (positions[a.0 as usize], positions[b.0 as usize]);
+    (0..=n)
+        .map(|i| pa.lerp(pb, i as f64 / n.max(1) as f64))
+        .collect()
 }

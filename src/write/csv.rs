@@ -20,3 +20,13 @@ pub fn write_nodes(w: &mut dyn Write, out: &Output) -> io::Result<()> {
     }
     Ok(())
 }
+
+/// Node table of a hex mesh: `id,x,y,z,block_vertex` (1 at block vertices).
+pub fn write_nodes_hex(w: &mut dyn Write, out: &super::HexOutput) -> io::Result<()> {
+    writeln!(w, "id,x,y,z,block_vertex")?;
+    let nv = out.mesh.block_vertex_count;
+    for (i, p) in out.mesh.nodes.iter().enumerate() {
+        writeln!(w, "{i},{:?},{:?},{:?},{}", p.x, p.y, p.z, (i < nv) as i32)?;
+    }
+    Ok(())
+}

@@ -241,3 +241,132 @@ pub fn write_block_mesh_dict(w: &mut dyn Write, out: &Output) -> io::Result<()> 
     writeln!(w, "mergePatchPairs ();")?;
     Ok(())
 }
+
+fn lengths3(p: &[glam::DVec3]) -> Vec<f64> {
+    p.windows(2).map(|w| (w[1] - w[0]).length()).collect()
+}
+
+fn grading3(p: &[glam::DVec3]) -> String {
+    let l = lengths3(p);
+    let total: f64 = l.iter().sum();
+    let n = l.len().max(1) as f64;
+    if l.iter().all(|&x| (x - total / n).abs() <= 1e-12 * total) {
+        return "1".to_string();
+    }
+    let secs: Vec<String> = l.iter().map(|l| format!("({l:?} 1 1)")).collect();
+    format!("({})", secs.join(" "))
+}
+
+fn is_straight3(p: &[glam::DVec3]) -> bool {
+    let (Some(&a), Some(&b)) = (p.first(), p.last()) else {
+        return true;
+    };
+    let d = b - a;
+    let len = d.length();
+    p.iter()
+        .all(|&q| (q - a).cross(d).length() <= 1e-12 * len * len.max(f64::MIN_POSITIVE))
+}
+
+/// OpenFOAM `blockMeshDict` of a hex blocking: one `hex` per sub-block
+/// (VTK corner order is blockMesh's), `edgeGrading` per edge as in 2D
+/// (multi-section grading reproducing our nodes where they are not
+/// uniform), `polyLine`s for curved edges, and every boundary face in the
+/// default patch `walls` (type wall).
+pub fn write_block_mesh_dict_hex(w: &mut dyn Write, out: &super::HexOutput) -> io::Result<()> {
+    use crate::hex::mesh::edge_points;
+    let bl = out.blocking;
+    let pos = out.positions;
+    writeln!(
+        w,
+        "FoamFile\n{{\n    version     2.0;\n    format      ascii;\n    class       dictionary;\n    object      blockMeshDict;\n}}"
+    )?;
+    writeln!(
+        w,
+        "// blkmesh block {}: hex blocking ({})",
+        word(out.name),
+        word(out.template)
+    )?;
+    writeln!(w, "scale 1;")?;
+    writeln!(w, "vertices\n(")?;
+    for (i, p) in pos.iter().enumerate() {
+        writeln!(
+            w,
+            "    ({:?} {:?} {:?}) // {} {}",
+            p.x,
+            p.y,
+            p.z,
+            i,
+            bl.vertices.get(i).map(|v| v.name.as_str()).unwrap_or("")
+        )?;
+    }
+    writeln!(w, ");")?;
+    // blockMesh edge order: x (0-1 3-2 7-6 4-5), y (0-3 1-2 5-6 4-7), z (0-4 1-5 2-6 3-7)
+    const ORDER: [(usize, usize, usize); 12] = [
+        (0, 1, 0),
+        (3, 2, 0),
+        (7, 6, 0),
+        (4, 5, 0),
+        (0, 3, 1),
+        (1, 2, 1),
+        (5, 6, 1),
+        (4, 7, 1),
+        (0, 4, 2),
+        (1, 5, 2),
+        (2, 6, 2),
+        (3, 7, 2),
+    ];
+    let mut curved: BTreeMap<EdgeKey, Vec<glam::DVec3>> = BTreeMap::new();
+    writeln!(w, "blocks\n(")?;
+    for h in &bl.hexes {
+        let c = h.corners.map(|v| v.0);
+        let mut gr = Vec::with_capacity(12);
+        for &(a, b, axis) in &ORDER {
+            let p = edge_points(bl, pos, h.corners[a], h.corners[b], h.dims[axis]);
+            gr.push(grading3(&p));
+            if p.len() > 2 && !is_straight3(&p) {
+                let key = edge_key(h.corners[a], h.corners[b]);
+                curved.entry(key).or_insert_with(|| {
+                    if h.corners[a] <= h.corners[b] {
+                        p.clone()
+                    } else {
+                        p.iter().rev().copied().collect()
+                    }
+                });
+            }
+        }
+        writeln!(
+            w,
+            "    // {}\n    hex ({} {} {} {} {} {} {} {}) ({} {} {})\n        edgeGrading ({})",
+            word(&h.name),
+            c[0],
+            c[1],
+            c[2],
+            c[3],
+            c[4],
+            c[5],
+            c[6],
+            c[7],
+            h.dims[0],
+            h.dims[1],
+            h.dims[2],
+            gr.join(" ")
+        )?;
+    }
+    writeln!(w, ");")?;
+    writeln!(w, "edges\n(")?;
+    for (key, p) in &curved {
+        write!(w, "    polyLine {} {} (", key.0 .0, key.1 .0)?;
+        for (k, q) in p[1..p.len() - 1].iter().enumerate() {
+            if k > 0 {
+                w.write_all(b" ")?;
+            }
+            write!(w, "({:?} {:?} {:?})", q.x, q.y, q.z)?;
+        }
+        writeln!(w, ")")?;
+    }
+    writeln!(w, ");")?;
+    writeln!(w, "boundary\n(\n);")?;
+    writeln!(w, "defaultPatch\n{{\n    name walls;\n    type wall;\n}}")?;
+    writeln!(w, "mergePatchPairs ();")?;
+    Ok(())
+}

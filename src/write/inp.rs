@@ -90,3 +90,37 @@ pub fn write_inp(w: &mut dyn Write, out: &Output) -> io::Result<()> {
     }
     Ok(())
 }
+
+/// Abaqus input for hexes: `*NODE` (x, y, z), `*ELEMENT, TYPE=C3D8` per
+/// sub-block with `ELSET=<sub-block>` (node order as Abaqus wants: bottom
+/// face counter-clockwise seen from the top, then the top face), and an
+/// `*NSET` of the boundary nodes.
+pub fn write_inp_hex(w: &mut dyn Write, out: &super::HexOutput) -> io::Result<()> {
+    let m = out.mesh;
+    writeln!(w, "*HEADING")?;
+    writeln!(w, "blkmesh block {}", set_name(out.name))?;
+    writeln!(w, "*NODE")?;
+    for (i, p) in m.nodes.iter().enumerate() {
+        writeln!(w, "{}, {:?}, {:?}, {:?}", i + 1, p.x, p.y, p.z)?;
+    }
+    for grid in &m.grids {
+        writeln!(w, "*ELEMENT, TYPE=C3D8, ELSET={}", set_name(&grid.name))?;
+        let n = grid.dims.iter().map(|&d| d as usize).product::<usize>();
+        for c in grid.first_cell..grid.first_cell + n {
+            let q = m.cells[c];
+            write!(w, "{}", c + 1)?;
+            for &i in &q {
+                write!(w, ", {}", i + 1)?;
+            }
+            writeln!(w)?;
+        }
+    }
+    writeln!(w, "*NSET, NSET=boundary")?;
+    id_lines(
+        w,
+        (0..m.nodes.len())
+            .filter(|&i| m.boundary[i])
+            .map(|i| i as u64 + 1),
+    )?;
+    Ok(())
+}

@@ -69,3 +69,39 @@ pub fn write_summary(w: &mut dyn Write, out: &Output) -> io::Result<()> {
     serde_json::to_writer_pretty(&mut *w, &v).map_err(io::Error::other)?;
     writeln!(w)
 }
+
+/// Summary of a hex result: `{"name", "template", "external" (12),
+/// "internal", "elements", "nodes", "sub_blocks", "block_vertices":
+/// [{"name", "pos": [x, y, z]}], "quality": {"min_scaled_jacobian",
+/// "max_non_orthogonality_deg", "max_skewness", "inverted"}}`.
+pub fn summary_hex(out: &super::HexOutput) -> Value {
+    let q = crate::hex::quality::quality(out.mesh);
+    let vertices: Vec<Value> = out
+        .blocking
+        .vertices
+        .iter()
+        .zip(out.positions)
+        .map(|(v, p)| json!({"name": v.name, "pos": [p.x, p.y, p.z]}))
+        .collect();
+    json!({
+        "name": out.name,
+        "template": out.template,
+        "external": out.external,
+        "internal": out.internal,
+        "elements": out.mesh.cells.len(),
+        "nodes": out.mesh.nodes.len(),
+        "sub_blocks": out.mesh.grids.len(),
+        "block_vertices": vertices,
+        "quality": {
+            "min_scaled_jacobian": q.min_scaled_jacobian,
+            "max_non_orthogonality_deg": q.max_non_orthogonality,
+            "max_skewness": q.max_skewness,
+            "inverted": q.inverted,
+        }
+    })
+}
+
+pub fn write_summary_hex(w: &mut dyn Write, out: &super::HexOutput) -> io::Result<()> {
+    let s = serde_json::to_string_pretty(&summary_hex(out)).map_err(io::Error::other)?;
+    writeln!(w, "{s}")
+}

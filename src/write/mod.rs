@@ -313,6 +313,50 @@ pub fn write_block(
     Ok(())
 }
 
+/// Everything a hex writer may use (3D results: `box`/`hex` blocks,
+/// `pair3d`, extrusions).
+pub struct HexOutput<'a> {
+    pub name: &'a str,
+    pub template: &'a str,
+    /// External division numbers (the 12 host edges, VTK order) if any.
+    pub external: &'a [u32],
+    pub internal: &'a [u32],
+    pub mesh: &'a crate::hex::HexMesh,
+    pub blocking: &'a crate::hex::HexBlocking,
+    pub positions: &'a [glam::DVec3],
+}
+
+/// Writes one format's body for a hex mesh; SVG has no 3D form.
+pub fn write_hex_format(
+    w: &mut dyn Write,
+    format: Format,
+    encoding: Encoding,
+    out: &HexOutput,
+) -> io::Result<()> {
+    let binary = format.is_binary(encoding);
+    match format {
+        Format::Vtk => vtk::write_legacy_hex(w, out, binary),
+        Format::Vtu => vtu::write_vtu_hex(w, out, binary),
+        Format::Msh => msh::write_msh_hex(w, out, binary),
+        Format::Inp => inp::write_inp_hex(w, out),
+        Format::Plot3d => plot3d::write_xyz_hex(w, out, binary),
+        Format::Foam => foam::write_block_mesh_dict_hex(w, out),
+        Format::Csv => csv::write_nodes_hex(w, out),
+        Format::Json => json::write_summary_hex(w, out),
+        Format::Svg => Err(io::Error::other("the SVG writer draws 2D blocks only")),
+    }
+}
+
+/// Writes a hex mesh file atomically.
+pub fn write_hex(
+    target: &Path,
+    format: Format,
+    encoding: Encoding,
+    out: &HexOutput,
+) -> io::Result<()> {
+    atomic_write(target, |w| write_hex_format(w, format, encoding, out))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

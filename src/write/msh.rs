@@ -212,3 +212,105 @@ pub fn write_msh(w: &mut dyn Write, out: &Output, binary: bool) -> io::Result<()
     x.section_end("Elements")?;
     Ok(())
 }
+
+/// Gmsh MSH 4.1 for hexes (element type 5): one volume entity and 3D
+/// physical group per sub-block (named by it), all nodes in volume 1.
+pub fn write_msh_hex(w: &mut dyn Write, out: &super::HexOutput, binary: bool) -> io::Result<()> {
+    let m = out.mesh;
+    let ng = m.grids.len();
+    writeln!(w, "$MeshFormat")?;
+    if binary {
+        writeln!(w, "4.1 1 8")?;
+        w.write_all(&1i32.to_le_bytes())?;
+        writeln!(w)?;
+    } else {
+        writeln!(w, "4.1 0 8")?;
+    }
+    writeln!(w, "$EndMeshFormat")?;
+    writeln!(w, "$PhysicalNames")?;
+    writeln!(w, "{ng}")?;
+    for (g, grid) in m.grids.iter().enumerate() {
+        writeln!(w, "3 {} \"{}\"", g + 1, quoted(&grid.name))?;
+    }
+    writeln!(w, "$EndPhysicalNames")?;
+    let bbox3 = |ids: &[u32]| -> [f64; 6] {
+        let mut lo = glam::DVec3::splat(f64::INFINITY);
+        let mut hi = glam::DVec3::splat(f64::NEG_INFINITY);
+        for &n in ids {
+            let p = m.nodes[n as usize];
+            lo = lo.min(p);
+            hi = hi.max(p);
+        }
+        if lo.x > hi.x {
+            return [0.0; 6];
+        }
+        [lo.x, lo.y, lo.z, hi.x, hi.y, hi.z]
+    };
+    let mut x = Writer { w, binary };
+    writeln!(x.w, "$Entities")?;
+    x.u64s(&[0, 0, 0, ng as u64])?;
+    x.eol()?;
+    for (g, grid) in m.grids.iter().enumerate() {
+        x.i32s(&[g as i32 + 1])?;
+        x.sep()?;
+        x.f64s(&bbox3(&grid.nodes))?;
+        x.sep()?;
+        x.u64s(&[1])?;
+        x.sep()?;
+        x.i32s(&[g as i32 + 1])?;
+        x.sep()?;
+        x.u64s(&[0])?;
+        x.eol()?;
+    }
+    x.section_end("Entities")?;
+    let np = m.nodes.len() as u64;
+    writeln!(x.w, "$Nodes")?;
+    x.u64s(&[1, np, 1.min(np), np])?;
+    x.eol()?;
+    x.i32s(&[3, 1, 0])?;
+    x.sep()?;
+    x.u64s(&[np])?;
+    x.eol()?;
+    if binary {
+        let tags: Vec<u64> = (1..=np).collect();
+        x.u64s(&tags)?;
+        let mut xs = Vec::with_capacity(m.nodes.len() * 3);
+        for p in &m.nodes {
+            xs.extend_from_slice(&[p.x, p.y, p.z]);
+        }
+        x.f64s(&xs)?;
+    } else {
+        for t in 1..=np {
+            x.u64s(&[t])?;
+            x.eol()?;
+        }
+        for p in &m.nodes {
+            x.f64s(&[p.x, p.y, p.z])?;
+            x.eol()?;
+        }
+    }
+    x.section_end("Nodes")?;
+    let ne = m.cells.len() as u64;
+    writeln!(x.w, "$Elements")?;
+    x.u64s(&[ng as u64, ne, 1.min(ne), ne])?;
+    x.eol()?;
+    for (g, grid) in m.grids.iter().enumerate() {
+        let n = grid.dims.iter().map(|&d| d as usize).product::<usize>();
+        x.i32s(&[3, g as i32 + 1, 5])?;
+        x.sep()?;
+        x.u64s(&[n as u64])?;
+        x.eol()?;
+        for c in grid.first_cell..grid.first_cell + n {
+            let q = m.cells[c];
+            let mut row = [0u64; 9];
+            row[0] = c as u64 + 1;
+            for k in 0..8 {
+                row[k + 1] = q[k] as u64 + 1;
+            }
+            x.u64s(&row)?;
+            x.eol()?;
+        }
+    }
+    x.section_end("Elements")?;
+    Ok(())
+}

@@ -122,3 +122,41 @@ pub fn write_interfaces(w: &mut dyn Write, out: &Output) -> io::Result<()> {
     serde_json::to_writer_pretty(&mut *w, &interfaces(out)).map_err(io::Error::other)?;
     writeln!(w)
 }
+
+/// Plot3D multi-block 3D whole format: `nblocks`, `idim jdim kdim` per zone,
+/// then per zone all x, all y, all z (i fastest, then j, then k); one zone
+/// per hex sub-block. ASCII or raw little-endian binary as in 2D.
+pub fn write_xyz_hex(w: &mut dyn Write, out: &super::HexOutput, binary: bool) -> io::Result<()> {
+    let m = out.mesh;
+    let dims: Vec<[i32; 3]> = m
+        .grids
+        .iter()
+        .map(|g| g.dims.map(|d| d as i32 + 1))
+        .collect();
+    if binary {
+        w.write_all(&(m.grids.len() as i32).to_le_bytes())?;
+        for d in &dims {
+            for v in d {
+                w.write_all(&v.to_le_bytes())?;
+            }
+        }
+    } else {
+        writeln!(w, "{}", m.grids.len())?;
+        for d in &dims {
+            writeln!(w, "{} {} {}", d[0], d[1], d[2])?;
+        }
+    }
+    for g in &m.grids {
+        for comp in 0..3 {
+            for &n in &g.nodes {
+                let v = m.nodes[n as usize][comp];
+                if binary {
+                    w.write_all(&v.to_le_bytes())?;
+                } else {
+                    writeln!(w, "{v:?}")?;
+                }
+            }
+        }
+    }
+    Ok(())
+}

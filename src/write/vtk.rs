@@ -79,3 +79,57 @@ fn write_ints(w: &mut dyn Write, xs: impl Iterator<Item = i32>, binary: bool) ->
         Ok(())
     }
 }
+
+/// Legacy VTK for hexes (cell type 12), cell data `sub_block`, point data
+/// `block_vertex` (1 at block vertices).
+pub fn write_legacy_hex(w: &mut dyn Write, out: &super::HexOutput, binary: bool) -> io::Result<()> {
+    let m = out.mesh;
+    writeln!(w, "# vtk DataFile Version 3.0")?;
+    writeln!(w, "blkmesh block {}", out.name)?;
+    writeln!(w, "{}", if binary { "BINARY" } else { "ASCII" })?;
+    writeln!(w, "DATASET UNSTRUCTURED_GRID")?;
+    writeln!(w, "POINTS {} double", m.nodes.len())?;
+    if binary {
+        for p in &m.nodes {
+            for v in [p.x, p.y, p.z] {
+                w.write_all(&v.to_be_bytes())?;
+            }
+        }
+        writeln!(w)?;
+    } else {
+        for p in &m.nodes {
+            writeln!(w, "{:?} {:?} {:?}", p.x, p.y, p.z)?;
+        }
+    }
+    let nc = m.cells.len();
+    writeln!(w, "CELLS {} {}", nc, nc * 9)?;
+    if binary {
+        for c in &m.cells {
+            w.write_all(&8i32.to_be_bytes())?;
+            for &i in c {
+                w.write_all(&(i as i32).to_be_bytes())?;
+            }
+        }
+        writeln!(w)?;
+    } else {
+        for c in &m.cells {
+            writeln!(
+                w,
+                "8 {} {} {} {} {} {} {} {}",
+                c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]
+            )?;
+        }
+    }
+    writeln!(w, "CELL_TYPES {nc}")?;
+    write_ints(w, (0..nc).map(|_| 12), binary)?;
+    writeln!(w, "CELL_DATA {nc}")?;
+    writeln!(w, "SCALARS sub_block int 1")?;
+    writeln!(w, "LOOKUP_TABLE default")?;
+    write_ints(w, m.cell_block.iter().map(|&x| x as i32), binary)?;
+    writeln!(w, "POINT_DATA {}", m.nodes.len())?;
+    writeln!(w, "SCALARS block_vertex int 1")?;
+    writeln!(w, "LOOKUP_TABLE default")?;
+    let nv = m.block_vertex_count;
+    write_ints(w, (0..m.nodes.len()).map(|i| (i < nv) as i32), binary)?;
+    Ok(())
+}

@@ -201,3 +201,152 @@ pub fn write_vtu(w: &mut dyn Write, out: &Output, binary: bool) -> io::Result<()
     writeln!(w, "</VTKFile>")?;
     Ok(())
 }
+
+/// VTK XML for hexes (cell type 12), UInt64 block headers (10⁷ hexes
+/// exceed the UInt32 limit); same data arrays as the 2D writer.
+pub fn write_vtu_hex(w: &mut dyn Write, out: &super::HexOutput, binary: bool) -> io::Result<()> {
+    let m = out.mesh;
+    let (np, nc) = (m.nodes.len(), m.cells.len());
+    let nv = m.block_vertex_count;
+    // (name, type, components, count, element size)
+    let arrays: [(&str, &str, usize, usize, usize); 6] = [
+        ("block_vertex", "Int32", 1, np, 4),
+        ("sub_block", "Int32", 1, nc, 4),
+        ("Points", "Float64", 3, np * 3, 8),
+        ("connectivity", "Int64", 1, nc * 8, 8),
+        ("offsets", "Int64", 1, nc, 8),
+        ("types", "UInt8", 1, nc, 1),
+    ];
+    let mut offsets = Vec::with_capacity(6);
+    let mut off = 0usize;
+    for a in &arrays {
+        offsets.push(off);
+        off += 8 + a.3 * a.4;
+    }
+    writeln!(w, "<?xml version=\"1.0\"?>")?;
+    writeln!(
+        w,
+        "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">"
+    )?;
+    writeln!(w, "<UnstructuredGrid>")?;
+    writeln!(w, "<Piece NumberOfPoints=\"{np}\" NumberOfCells=\"{nc}\">")?;
+    let open = |w: &mut dyn Write, k: usize| -> io::Result<()> {
+        let a = &arrays[k];
+        if binary {
+            writeln!(
+                w,
+                "<DataArray type=\"{}\" Name=\"{}\" NumberOfComponents=\"{}\" format=\"appended\" offset=\"{}\"/>",
+                a.1, a.0, a.2, offsets[k]
+            )
+        } else {
+            writeln!(
+                w,
+                "<DataArray type=\"{}\" Name=\"{}\" NumberOfComponents=\"{}\" format=\"ascii\">",
+                a.1, a.0, a.2
+            )
+        }
+    };
+    let close = |w: &mut dyn Write| -> io::Result<()> {
+        if binary {
+            Ok(())
+        } else {
+            writeln!(w, "</DataArray>")
+        }
+    };
+    writeln!(w, "<PointData Scalars=\"block_vertex\">")?;
+    open(w, 0)?;
+    if !binary {
+        for i in 0..np {
+            writeln!(w, "{}", (i < nv) as i32)?;
+        }
+    }
+    close(w)?;
+    writeln!(w, "</PointData>")?;
+    writeln!(w, "<CellData Scalars=\"sub_block\">")?;
+    open(w, 1)?;
+    if !binary {
+        for v in &m.cell_block {
+            writeln!(w, "{v}")?;
+        }
+    }
+    close(w)?;
+    writeln!(w, "</CellData>")?;
+    writeln!(w, "<Points>")?;
+    open(w, 2)?;
+    if !binary {
+        for p in &m.nodes {
+            writeln!(w, "{:?} {:?} {:?}", p.x, p.y, p.z)?;
+        }
+    }
+    close(w)?;
+    writeln!(w, "</Points>")?;
+    writeln!(w, "<Cells>")?;
+    open(w, 3)?;
+    if !binary {
+        for c in &m.cells {
+            let s: Vec<String> = c.iter().map(|i| i.to_string()).collect();
+            writeln!(w, "{}", s.join(" "))?;
+        }
+    }
+    close(w)?;
+    open(w, 4)?;
+    if !binary {
+        for k in 1..=nc {
+            writeln!(w, "{}", 8 * k)?;
+        }
+    }
+    close(w)?;
+    open(w, 5)?;
+    if !binary {
+        for _ in 0..nc {
+            writeln!(w, "12")?;
+        }
+    }
+    close(w)?;
+    writeln!(w, "</Cells>")?;
+    writeln!(w, "</Piece>")?;
+    writeln!(w, "</UnstructuredGrid>")?;
+    if binary {
+        writeln!(w, "<AppendedData encoding=\"raw\">")?;
+        w.write_all(b"_")?;
+        let header = |w: &mut dyn Write, k: usize| -> io::Result<()> {
+            let a = &arrays[k];
+            w.write_all(&((a.3 * a.4) as u64).to_le_bytes())
+        };
+        let mut buf: Vec<u8> = Vec::with_capacity(1 << 16);
+        header(w, 0)?;
+        for i in 0..np {
+            w.write_all(&((i < nv) as i32).to_le_bytes())?;
+        }
+        header(w, 1)?;
+        for &v in &m.cell_block {
+            w.write_all(&(v as i32).to_le_bytes())?;
+        }
+        header(w, 2)?;
+        for p in &m.nodes {
+            buf.clear();
+            for v in [p.x, p.y, p.z] {
+                buf.extend_from_slice(&v.to_le_bytes());
+            }
+            w.write_all(&buf)?;
+        }
+        header(w, 3)?;
+        for c in &m.cells {
+            buf.clear();
+            for &i in c {
+                buf.extend_from_slice(&(i as i64).to_le_bytes());
+            }
+            w.write_all(&buf)?;
+        }
+        header(w, 4)?;
+        for k in 1..=nc {
+            w.write_all(&(8 * k as i64).to_le_bytes())?;
+        }
+        header(w, 5)?;
+        w.write_all(&vec![12u8; nc])?;
+        writeln!(w)?;
+        writeln!(w, "</AppendedData>")?;
+    }
+    writeln!(w, "</VTKFile>")?;
+    Ok(())
+}

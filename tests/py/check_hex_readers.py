@@ -1,0 +1,93 @@
+#!/usr/bin/env python3
+"""Reads the hex files blk wrote for one case with meshio (and our own
+Plot3D 3D reader) and compares them with NAME.csv (node table) and
+NAME.json (counts). Usage: check_hex_readers.py DIR NAME
+Files: NAME.{csv,json,vtk,bin.vtk,vtu,ascii.vtu,msh,bin.msh,inp,xyz,bin.xyz}.
+Prints one JSON line, or exits 1 naming the first failed check."""
+import json
+import sys
+
+import meshio
+import numpy as np
+
+TOL = 1e-12
+
+
+def fail(msg):
+    print(f"check_hex_readers: FAIL: {msg}", file=sys.stderr)
+    sys.exit(1)
+
+
+d, name = sys.argv[1], sys.argv[2]
+ref = np.loadtxt(f"{d}/{name}.csv", delimiter=",", skiprows=1)
+xyz = ref[:, 1:4]
+summary = json.load(open(f"{d}/{name}.json"))
+ne, nn = summary["elements"], summary["nodes"]
+if len(xyz) != nn:
+    fail("csv node count")
+scale = max(1.0, float(np.abs(xyz).max()))
+results = {}
+for suffix in ["vtk", "bin.vtk", "vtu", "ascii.vtu", "msh", "bin.msh", "inp"]:
+    path = f"{d}/{name}.{suffix}"
+    try:
+        m = meshio.read(path)
+    except Exception as e:  # noqa: BLE001
+        fail(f"meshio could not read {path}: {type(e).__name__}: {e}")
+    hexes = [c.data for c in m.cells if c.type == "hexahedron"]
+    others = [c.type for c in m.cells if c.type != "hexahedron"]
+    if others:
+        fail(f"{path}: unexpected cell types {others}")
+    cells = np.concatenate(hexes) if hexes else np.zeros((0, 8), int)
+    if len(cells) != ne:
+        fail(f"{path}: {len(cells)} hexes, expected {ne}")
+    if len(m.points) != nn:
+        fail(f"{path}: {len(m.points)} points, expected {nn}")
+    err = float(np.abs(m.points[:, :3] - xyz).max())
+    if err > TOL * scale:
+        fail(f"{path}: coordinates differ by {err}")
+    # positive volumes: corner Jacobian at corner 0 of every hex
+    p = m.points
+    e1 = p[cells[:, 1]] - p[cells[:, 0]]
+    e2 = p[cells[:, 3]] - p[cells[:, 0]]
+    e3 = p[cells[:, 4]] - p[cells[:, 0]]
+    det = np.einsum("ij,ij->i", np.cross(e1, e2), e3)
+    if (det <= 0).any():
+        fail(f"{path}: {(det <= 0).sum()} hexes with non-positive corner Jacobian")
+    results[suffix] = {"hexes": int(len(cells)), "points": int(len(m.points)), "max_coord_err": err}
+
+
+def read_p3d(path, binary):
+    if binary:
+        raw = open(path, "rb").read()
+        nb = int(np.frombuffer(raw, "<i4", 1)[0])
+        dims = np.frombuffer(raw, "<i4", 3 * nb, 4).reshape(nb, 3)
+        vals = np.frombuffer(raw, "<f8", offset=4 + 12 * nb)
+    else:
+        toks = open(path).read().split()
+        nb = int(toks[0])
+        dims = np.array([int(t) for t in toks[1 : 1 + 3 * nb]]).reshape(nb, 3)
+        vals = np.array([float(t) for t in toks[1 + 3 * nb :]])
+    pts, off = [], 0
+    for dd in dims:
+        n = int(np.prod(dd))
+        pts.append(vals[off : off + 3 * n].reshape(3, n).T)
+        off += 3 * n
+    if off != len(vals):
+        fail(f"{path}: {len(vals) - off} trailing values")
+    return dims, pts
+
+
+for suffix, binary in [("xyz", False), ("bin.xyz", True)]:
+    path = f"{d}/{name}.{suffix}"
+    dims, pts = read_p3d(path, binary)
+    cells = int(sum(np.prod(dd - 1) for dd in dims))
+    if cells != ne:
+        fail(f"{path}: {cells} cells, expected {ne}")
+    allp = np.concatenate(pts)
+    # every zone point is a mesh node
+    key = {tuple(np.round(q / scale * 1e9).astype(np.int64)) for q in xyz}
+    miss = sum(tuple(np.round(q / scale * 1e9).astype(np.int64)) not in key for q in allp)
+    if miss:
+        fail(f"{path}: {miss} zone points are not mesh nodes")
+    results[suffix] = {"zones": int(len(dims)), "cells": cells}
+print(json.dumps(results))
