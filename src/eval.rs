@@ -3,6 +3,9 @@
 //! it binds, so later statements that use them stay quiet instead of
 //! cascading.
 
+#[path = "hex/eval3.rs"]
+mod eval3;
+
 use crate::build::{self, BlockSpec, BuildError, Built, Family, Internal, Objective, Refinement};
 use crate::diag::{did_you_mean, Diagnostic, Span};
 use crate::divisions::{self, Bounds};
@@ -33,6 +36,14 @@ pub enum Value {
     Variants(Rc<Family>),
     /// Blocks joined into one conformal mesh (`network(A, B, …)`), by name.
     Network(Rc<Vec<String>>),
+    /// A 3D point `(x, y, z)`.
+    Point3(glam::DVec3),
+    /// Corners of a hex block shape, from `box(...)` or `hex(...)`.
+    Shape3(Rc<[glam::DVec3; 8]>),
+    /// A defined 3D block, by name (src/hex/lang.rs).
+    Block3(String),
+    /// A built 3D result (`extrude(...)`).
+    Solid(Rc<crate::hex::lang::Solid>),
 }
 
 impl Value {
@@ -48,6 +59,10 @@ impl Value {
             Value::Edge(..) => "a block edge",
             Value::Variants(_) => "a variant family",
             Value::Network(_) => "a network",
+            Value::Point3(_) => "a 3D point",
+            Value::Shape3(_) => "a hex block shape",
+            Value::Block3(_) => "a 3D block",
+            Value::Solid(_) => "a 3D mesh",
         }
     }
 }
@@ -136,6 +151,8 @@ impl Default for Options {
 pub struct Session {
     bindings: BTreeMap<String, Binding>,
     pub blocks: BTreeMap<String, BlockState>,
+    /// 3D blocks (`box`, `hex`, `extrude`), see src/hex/lang.rs.
+    pub blocks3: BTreeMap<String, crate::hex::lang::Block3>,
     /// Block names in definition order.
     pub block_order: Vec<String>,
     pub options: Options,
@@ -163,7 +180,8 @@ pub const KEYWORDS: &[&str] = &[
 
 pub const BUILTINS: &[&str] = &[
     "quad", "polygon", "uniform", "graded", "nodes", "arc", "line", "sqrt", "sin", "cos", "tan",
-    "atan2", "abs", "min", "max", "round", "floor", "ceil", "len", "network",
+    "atan2", "abs", "min", "max", "round", "floor", "ceil", "len", "network", "box", "hex",
+    "extrude",
 ];
 
 impl Session {
@@ -171,6 +189,7 @@ impl Session {
         let mut s = Session {
             bindings: BTreeMap::new(),
             blocks: BTreeMap::new(),
+            blocks3: BTreeMap::new(),
             block_order: vec![],
             options,
             output: String::new(),
@@ -437,6 +456,10 @@ impl Session {
                 let text = match &v {
                     Value::Block(name) => self.describe_block(name)?,
                     Value::Network(names) => self.describe_network(names, value.span)?,
+                    Value::Block3(_) | Value::Solid(_) => {
+                        let s = self.solid(&v, value.span)?;
+                        crate::hex::lang::describe(&s)
+                    }
                     _ => self.show(&v)?,
                 };
                 self.emit(&text);
@@ -449,6 +472,9 @@ impl Session {
                 }
                 if let Value::Network(names) = &v {
                     return self.write_network(names, value.span, path, mode.as_ref());
+                }
+                if let Value::Block3(_) | Value::Solid(_) = &v {
+                    return self.write3(&v, value.span, path, mode.as_ref());
                 }
                 let Value::Block(name) = v else {
                     return Err(Diagnostic::error(
@@ -507,14 +533,22 @@ impl Session {
             ExprKind::Number(x) => Ok(Value::Number(*x)),
             ExprKind::Str(s) => Ok(Value::Str(s.clone())),
             ExprKind::Name(n) => self.lookup(n, e.span),
+            ExprKind::Tuple(items) if items.len() == 3 => {
+                let mut c = [0.0; 3];
+                for (k, it) in items.iter().enumerate() {
+                    let v = self.expr(it)?;
+                    c[k] = self.number(&v, it.span)?;
+                }
+                Ok(Value::Point3(glam::DVec3::from(c)))
+            }
             ExprKind::Tuple(items) => {
                 if items.len() != 2 {
                     return Err(Diagnostic::error(
                         "blk::arity",
-                        format!("a point has 2 coordinates, found {}", items.len()),
+                        format!("a point has 2 or 3 coordinates, found {}", items.len()),
                     )
                     .label(e.span, "expected a point like (0, 1)")
-                    .help("2D points are written (x, y)")
+                    .help("points are written (x, y) or (x, y, z)")
                     .into());
                 }
                 let x = self.expr(&items[0])?;
@@ -753,6 +787,7 @@ impl Session {
             Ok(())
         };
         match name {
+            "box" | "hex" | "extrude" => self.call3(name, &pos, &named, call.span),
             "quad" | "polygon" => {
                 if name == "quad" {
                     arity(4, "quad((x0, y0), (x1, y1), (x2, y2), (x3, y3))")?;
@@ -1036,6 +1071,10 @@ impl Session {
         stmt_span: Span,
     ) -> R<()> {
         let shape = self.expr(value);
+        if let Ok(Value::Shape3(_) | Value::Solid(_)) = &shape {
+            let v = shape?;
+            return self.define_block3(name, v, divisions, stmt_span);
+        }
         let sides = match &shape {
             Ok(Value::Shape(c)) => c.len(),
             _ => 4,
@@ -1387,6 +1426,9 @@ impl Session {
         stmt_span: Span,
         exact: bool,
     ) -> R<()> {
+        if let Ok(Value::Block3(b)) = self.lookup(&block.name, block.span) {
+            return self.refine3(&b, call, stmt_span);
+        }
         let st = self.block_state(block)?.clone();
         let (mut refinement, auto) =
             self.template_args(call, st.spec.divisions.clone(), st.spec.corners.len())?;
@@ -1712,6 +1754,13 @@ impl Session {
             }
             Value::Block(name) => self.block_member(&name, obj_span, field, field_span),
             Value::Network(names) => self.network_member(&names, obj_span, field, field_span),
+            Value::Block3(_) | Value::Solid(_) => self.member3(&v, obj_span, field, field_span),
+            Value::Point3(p) => match field {
+                "x" => Ok(Value::Number(p.x)),
+                "y" => Ok(Value::Number(p.y)),
+                "z" => Ok(Value::Number(p.z)),
+                _ => Err(no_member("a 3D point", field, field_span, &["x", "y", "z"])),
+            },
             other => Err(type_error(
                 "a block or a point",
                 &other,
@@ -1846,6 +1895,16 @@ impl Session {
             Value::Edge(b, k) => format!("edge {b}[{k}]"),
             Value::Variants(f) => family_table(f, usize::MAX),
             Value::Network(names) => format!("network({})", names.join(", ")),
+            Value::Point3(p) => format!("({}, {}, {})", fmt_num(p.x), fmt_num(p.y), fmt_num(p.z)),
+            Value::Shape3(c) => format!(
+                "hex({})",
+                c.iter()
+                    .map(|p| format!("({}, {}, {})", fmt_num(p.x), fmt_num(p.y), fmt_num(p.z)))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+            Value::Block3(name) => format!("3D block {name}"),
+            Value::Solid(s) => format!("3D mesh {} ({} hexes)", s.name, s.mesh.cells.len()),
         })
     }
 

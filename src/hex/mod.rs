@@ -10,6 +10,7 @@
 
 pub mod blocking;
 pub mod extrude;
+pub mod lang;
 pub mod mesh;
 pub mod quality;
 pub mod solve;

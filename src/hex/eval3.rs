@@ -1,0 +1,357 @@
+//! The evaluator's 3D statements and builtins (a child module of
+//! `eval`, so it reaches the session's private helpers; the logic lives in
+//! `crate::hex::lang`).
+
+use super::*;
+use crate::hex::lang::{self, Block3, LangError, Member, Objective3, Refine3, Solid};
+use crate::hex::template3d::Pair3d;
+use glam::DVec3;
+
+fn lang_diag(e: LangError, span: Span, label: &str) -> Fail {
+    Diagnostic::error("blk::hex", e.message)
+        .label(span, label)
+        .help(e.help)
+        .into()
+}
+
+impl Session {
+    fn point3(&self, v: &Value, span: Span) -> R<DVec3> {
+        match v {
+            Value::Point3(p) => Ok(*p),
+            other => Err(Diagnostic::error(
+                "blk::type",
+                format!(
+                    "expected a 3D point like (0, 1, 2), found {}",
+                    other.type_name()
+                ),
+            )
+            .label(span, "expected (x, y, z)")
+            .help("3D points are written (x, y, z)")
+            .into()),
+        }
+    }
+
+    /// `box(p0, p1)`, `hex(p0, …, p7)`, `extrude(B, layers, height, ratio)`.
+    pub(super) fn call3(
+        &mut self,
+        name: &str,
+        pos: &[(Value, Span)],
+        named: &BTreeMap<String, (Value, Span, Span)>,
+        span: Span,
+    ) -> R<Value> {
+        let allowed: &[&str] = if name == "extrude" {
+            &["layers", "height", "ratio"]
+        } else {
+            &[]
+        };
+        if let Some((k, (_, _, ns))) = named.iter().find(|(k, _)| !allowed.contains(&k.as_str())) {
+            return Err(Diagnostic::error(
+                "blk::argument",
+                format!("`{name}` has no argument `{k}`"),
+            )
+            .label(*ns, "unknown argument")
+            .help(if allowed.is_empty() {
+                format!("`{name}` takes no named arguments")
+            } else {
+                format!("`{name}` takes {}", allowed.join(", "))
+            })
+            .into());
+        }
+        let want = match name {
+            "box" => 2,
+            "hex" => 8,
+            _ => 1,
+        };
+        if pos.len() != want {
+            let form = match name {
+                "box" => "box((x0, y0, z0), (x1, y1, z1))",
+                "hex" => "hex(p0, …, p7): bottom face counter-clockwise, then the top face",
+                _ => "extrude(B, layers = 4, height = 1.0, ratio = 1.0)",
+            };
+            return Err(Diagnostic::error(
+                "blk::arity",
+                format!(
+                    "`{name}` takes {want} positional argument{}, found {}",
+                    if want == 1 { "" } else { "s" },
+                    pos.len()
+                ),
+            )
+            .label(span, format!("expected {form}"))
+            .help(format!("write {form}"))
+            .into());
+        }
+        match name {
+            "box" => {
+                let p0 = self.point3(&pos[0].0, pos[0].1)?;
+                let p1 = self.point3(&pos[1].0, pos[1].1)?;
+                let c = lang::box_corners(p0, p1).map_err(|e| lang_diag(e, span, "not a box"))?;
+                Ok(Value::Shape3(Rc::new(c)))
+            }
+            "hex" => {
+                let mut c = [DVec3::ZERO; 8];
+                for (k, (v, sp)) in pos.iter().enumerate() {
+                    c[k] = self.point3(v, *sp)?;
+                }
+                lang::check_hex_corners(&c).map_err(|e| lang_diag(e, span, "inverted hex"))?;
+                Ok(Value::Shape3(Rc::new(c)))
+            }
+            _ => {
+                let Value::Block(b) = &pos[0].0 else {
+                    return Err(type_error("a 2D block", &pos[0].0, pos[0].1, ""));
+                };
+                let get = |k: &str, default: f64| -> R<f64> {
+                    match named.get(k) {
+                        Some((Value::Number(x), _, _)) => Ok(*x),
+                        Some((v, sp, _)) => Err(type_error("a number", v, *sp, "")),
+                        None => Ok(default),
+                    }
+                };
+                let layers = get("layers", 1.0)?;
+                let height = get("height", 1.0)?;
+                let ratio = get("ratio", 1.0)?;
+                if layers < 1.0 || layers.fract() != 0.0 {
+                    let sp = named.get("layers").map(|x| x.1).unwrap_or(span);
+                    return Err(Diagnostic::error(
+                        "blk::argument",
+                        format!(
+                            "layers must be a whole number ≥ 1, found {}",
+                            fmt_num(layers)
+                        ),
+                    )
+                    .label(sp, "not a layer count")
+                    .help("e.g. layers = 4")
+                    .into());
+                }
+                let built = self.ensure_built(b, false)?;
+                let s = lang::extrude_built(
+                    &format!("{b}_extruded"),
+                    &built,
+                    layers as u32,
+                    height,
+                    ratio,
+                )
+                .map_err(|e| lang_diag(e, span, "cannot extrude"))?;
+                Ok(Value::Solid(Rc::new(s)))
+            }
+        }
+    }
+
+    /// `block H = box(...) [divisions [...]]` or `block E = extrude(...)`.
+    pub(super) fn define_block3(
+        &mut self,
+        name: &str,
+        v: Value,
+        divisions: Option<&Expr>,
+        stmt_span: Span,
+    ) -> R<()> {
+        let block = match v {
+            Value::Shape3(c) => {
+                let div = match divisions {
+                    Some(d) => {
+                        let (n, _) = self.division_list(d, "external division number", None)?;
+                        Some(
+                            lang::expand_divisions(&n)
+                                .map_err(|e| lang_diag(e, d.span, "wrong number of divisions"))?,
+                        )
+                    }
+                    None => None,
+                };
+                Block3 {
+                    corners: *c,
+                    divisions: div,
+                    refinement: None,
+                    built: None,
+                }
+            }
+            Value::Solid(s) => {
+                if let Some(d) = divisions {
+                    return Err(Diagnostic::error(
+                        "blk::division",
+                        "an extruded block takes its divisions from the 2D block and `layers`",
+                    )
+                    .label(d.span, "not allowed here")
+                    .help("remove `divisions`")
+                    .into());
+                }
+                let mut s = (*s).clone();
+                s.name = name.to_string();
+                Block3 {
+                    corners: [DVec3::ZERO; 8],
+                    divisions: None,
+                    refinement: None,
+                    built: Some(Rc::new(s)),
+                }
+            }
+            _ => return Err(Fail::Poisoned),
+        };
+        let _ = stmt_span;
+        self.blocks.remove(name);
+        self.block_order.retain(|b| b != name);
+        self.blocks3.insert(name.to_string(), block);
+        self.bindings.insert(
+            name.to_string(),
+            Binding::Value(Value::Block3(name.to_string())),
+        );
+        Ok(())
+    }
+
+    /// `refine H with pair3d(n = [7 numbers] | choose = objective)`.
+    pub(super) fn refine3(&mut self, name: &str, call: &Call, stmt_span: Span) -> R<()> {
+        if call.func.name != "pair3d" {
+            return Err(Diagnostic::error("blk::unknown-template", format!("`{}` is not a 3D template", call.func.name))
+                .label(call.func.span, "not a 3D template")
+                .help("3D blocks are refined with pair3d(n = [t_x, t_y, t_z, s_x, s_y, s_z, c]) or pair3d(choose = max_min_jacobian)")
+                .into());
+        }
+        let mut refinement = None;
+        for a in &call.args {
+            let Some(an) = &a.name else {
+                return Err(
+                    Diagnostic::error("blk::argument", "pair3d takes named arguments")
+                        .label(a.value.span, "unnamed")
+                        .help("write pair3d(n = [...]) or pair3d(choose = max_min_jacobian)")
+                        .into(),
+                );
+            };
+            match an.name.as_str() {
+                "n" => {
+                    let (n, _) = self.division_list(&a.value, "radial number", None)?;
+                    let p = Pair3d::from_numbers(&n).map_err(|e| {
+                        lang_diag(
+                            LangError {
+                                message: e.to_string(),
+                                help: "n = [t_x, t_y, t_z, s_x, s_y, s_z, c]: t, s ≥ 1, c ≥ 2 (optionally [.., c_t, c_c])".into(),
+                            },
+                            a.value.span,
+                            "invalid radial numbers",
+                        )
+                    })?;
+                    refinement = Some(Refine3::Given(p));
+                }
+                "choose" => {
+                    let word = match &a.value.kind {
+                        ExprKind::Name(w) => w.clone(),
+                        _ => String::new(),
+                    };
+                    let o = Objective3::parse(&word).ok_or_else(|| {
+                        Fail::from(
+                            Diagnostic::error("blk::argument", "unknown objective for `choose`")
+                                .label(a.value.span, "not an objective")
+                                .help(format!("objectives: {}", Objective3::ALL.join(", "))),
+                        )
+                    })?;
+                    refinement = Some(Refine3::Choose(o));
+                }
+                other => {
+                    return Err(Diagnostic::error(
+                        "blk::argument",
+                        format!("template `pair3d` has no argument `{other}`"),
+                    )
+                    .label(an.span, "unknown argument")
+                    .help("arguments: n, choose")
+                    .into())
+                }
+            }
+        }
+        let Some(r) = refinement else {
+            return Err(Diagnostic::error(
+                "blk::argument",
+                "pair3d needs `n = [...]` or `choose = …`",
+            )
+            .label(call.span, "no internal numbers")
+            .help("e.g. pair3d(n = [4, 3, 3, 3, 4, 3, 4])")
+            .into());
+        };
+        let block = self.blocks3.get_mut(name).ok_or(Fail::Poisoned)?;
+        if block.built.is_some() && block.refinement.is_none() && block.corners == [DVec3::ZERO; 8]
+        {
+            return Err(Diagnostic::error(
+                "blk::hex",
+                "an extruded block cannot be refined with pair3d",
+            )
+            .label(call.span, "not a hex block")
+            .help("refine a block defined by box(...) or hex(...)")
+            .into());
+        }
+        block.refinement = Some(r);
+        block.built = None;
+        let b = block.clone();
+        let s =
+            lang::build_block3(name, &b).map_err(|e| lang_diag(e, stmt_span, "cannot refine"))?;
+        if let Some(block) = self.blocks3.get_mut(name) {
+            block.built = Some(Rc::new(s));
+        }
+        Ok(())
+    }
+
+    /// The built 3D result of a `Block3` or `Solid` value.
+    pub(super) fn solid(&mut self, v: &Value, span: Span) -> R<Rc<Solid>> {
+        match v {
+            Value::Solid(s) => Ok(s.clone()),
+            Value::Block3(name) => {
+                let block = self.blocks3.get(name).ok_or(Fail::Poisoned)?;
+                if let Some(s) = &block.built {
+                    return Ok(s.clone());
+                }
+                let s = Rc::new(
+                    lang::build_block3(name, block)
+                        .map_err(|e| lang_diag(e, span, "cannot be built"))?,
+                );
+                if let Some(block) = self.blocks3.get_mut(name) {
+                    block.built = Some(s.clone());
+                }
+                Ok(s)
+            }
+            other => Err(type_error("a 3D block", other, span, "")),
+        }
+    }
+
+    pub(super) fn member3(
+        &mut self,
+        v: &Value,
+        span: Span,
+        field: &str,
+        field_span: Span,
+    ) -> R<Value> {
+        let s = self.solid(v, span)?;
+        match lang::member(&s, field) {
+            Some(Member::Num(x)) => Ok(Value::Number(x)),
+            Some(Member::List(xs)) => Ok(Value::List(xs.into_iter().map(Value::Number).collect())),
+            Some(Member::Point(p)) => Ok(Value::Point3(p)),
+            None => Err(no_member("a 3D block", field, field_span, lang::MEMBERS)),
+        }
+    }
+
+    pub(super) fn write3(
+        &mut self,
+        v: &Value,
+        span: Span,
+        path: &syntax::StrLit,
+        mode: Option<&syntax::Ident>,
+    ) -> R<()> {
+        let (format, encoding, target) = self.write_target(path, mode)?;
+        let s = self.solid(v, span)?;
+        if self.options.check_only {
+            return Ok(());
+        }
+        let out = write::HexOutput {
+            name: &s.name,
+            template: &s.template,
+            external: &s.external,
+            internal: &s.internal,
+            mesh: &s.mesh,
+            blocking: &s.blocking,
+            positions: &s.positions,
+        };
+        write::write_hex(&target, format, encoding, &out).map_err(|e| {
+            Fail::from(
+                Diagnostic::error("blk::write", format!("could not write {}: {e}", path.value))
+                    .label(path.span, "write failed")
+                    .label(span, "")
+                    .help("3D blocks write .vtk, .vtu, .msh, .inp, .xyz, blockMeshDict, .csv and .json; nothing was left half-written"),
+            )
+        })?;
+        self.written.push(PathBuf::from(&path.value));
+        Ok(())
+    }
+}

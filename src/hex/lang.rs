@@ -1,0 +1,428 @@
+//! 3D blocks for the language: `box`/`hex` blocks with 12 (or 3) external
+//! divisions, `refine H with pair3d(n = [...] | choose = ...)`, extrusion of
+//! 2D results, their summaries and members. Span-free: the evaluator turns
+//! a [`LangError`] into a diagnostic at the right place.
+
+use super::blocking::structured;
+use super::quality::{quality, scaled_jacobian, HexQuality};
+use super::template3d::{Pair3d, Pair3dError};
+use super::{fill, solve_positions, HexBlocking, HexMesh};
+use crate::build::Built;
+use glam::DVec3;
+use std::rc::Rc;
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Objective3 {
+    /// Largest minimum scaled Jacobian of the 14 sub-blocks (default).
+    MaxMinJacobian,
+    MinElements,
+}
+
+impl Objective3 {
+    pub const ALL: [&'static str; 2] = ["max_min_jacobian", "min_elements"];
+    pub fn parse(s: &str) -> Option<Objective3> {
+        match s {
+            "max_min_jacobian" => Some(Objective3::MaxMinJacobian),
+            "min_elements" => Some(Objective3::MinElements),
+            _ => None,
+        }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum Refine3 {
+    Given(Pair3d),
+    Choose(Objective3),
+}
+
+/// A 3D block as defined in a script (before or after `refine`).
+#[derive(Debug, Clone)]
+pub struct Block3 {
+    pub corners: [DVec3; 8],
+    pub divisions: Option<[u32; 12]>,
+    pub refinement: Option<Refine3>,
+    pub built: Option<Rc<Solid>>,
+}
+
+/// A built 3D result.
+#[derive(Debug, Clone)]
+pub struct Solid {
+    pub name: String,
+    pub template: String,
+    pub external: Vec<u32>,
+    pub internal: Vec<u32>,
+    pub blocking: HexBlocking,
+    pub positions: Vec<DVec3>,
+    pub mesh: HexMesh,
+    pub quality: HexQuality,
+    /// Feasible variants considered by `choose`.
+    pub variants: Option<usize>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct LangError {
+    pub message: String,
+    pub help: String,
+}
+
+fn err(message: impl Into<String>, help: impl Into<String>) -> LangError {
+    LangError {
+        message: message.into(),
+        help: help.into(),
+    }
+}
+
+/// `box(p0, p1)`: the axis-aligned box with opposite corners p0, p1.
+pub fn box_corners(p0: DVec3, p1: DVec3) -> Result<[DVec3; 8], LangError> {
+    let lo = p0.min(p1);
+    let hi = p0.max(p1);
+    if (hi - lo).min_element() <= 0.0 {
+        return Err(err(
+            format!(
+                "box corners ({}, {}, {}) and ({}, {}, {}) do not span a volume",
+                p0.x, p0.y, p0.z, p1.x, p1.y, p1.z
+            ),
+            "give two opposite corners that differ in x, y and z",
+        ));
+    }
+    Ok(super::CORNER_STU.map(|c| {
+        DVec3::new(
+            if c[0] == 0 { lo.x } else { hi.x },
+            if c[1] == 0 { lo.y } else { hi.y },
+            if c[2] == 0 { lo.z } else { hi.z },
+        )
+    }))
+}
+
+/// `hex(p0, …, p7)`: checks the corners make a right-handed, uninverted hex.
+pub fn check_hex_corners(c: &[DVec3; 8]) -> Result<(), LangError> {
+    let j = scaled_jacobian(c);
+    if j <= 0.0 {
+        return Err(err(
+            format!("the hex corners give an inverted or degenerate hex (minimum corner scaled Jacobian {j:.3})"),
+            "list the bottom face counter-clockwise seen from above (from the top face's side), then the top face in the same order",
+        ));
+    }
+    Ok(())
+}
+
+/// 12 external numbers from 3 (`[nx, ny, nz]`) or 12 (VTK edge order).
+pub fn expand_divisions(n: &[u32]) -> Result<[u32; 12], LangError> {
+    match n.len() {
+        3 => {
+            let [x, y, z] = [n[0], n[1], n[2]];
+            Ok([x, y, x, y, x, y, x, y, z, z, z, z])
+        }
+        12 => {
+            let mut out = [0u32; 12];
+            out.copy_from_slice(n);
+            Ok(out)
+        }
+        k => Err(err(
+            format!("a 3D block takes 3 divisions [nx, ny, nz] or 12 (one per edge), found {k}"),
+            "edges in VTK order: 0-1, 1-2, 2-3, 3-0, 4-5, 5-6, 6-7, 7-4, 0-4, 1-5, 2-6, 3-7",
+        )),
+    }
+}
+
+fn pair3d_error(e: Pair3dError) -> LangError {
+    match e {
+        Pair3dError::Infeasible { reason, nearest } => err(
+            format!("pair3d cannot meet these divisions: {reason}"),
+            format!("the nearest feasible divisions are {nearest:?} (three parallel edges t + s, the edge through corner 0 one more by the cut sum c ≥ 2)"),
+        ),
+        other => err(other.to_string(), "n = [t_x, t_y, t_z, s_x, s_y, s_z, c]: all ≥ 1, c ≥ 2"),
+    }
+}
+
+fn block_level_min_jacobian(b: &HexBlocking, pos: &[DVec3]) -> f64 {
+    b.hexes
+        .iter()
+        .map(|h| scaled_jacobian(&h.corners.map(|v| pos[v.0 as usize])))
+        .fold(f64::INFINITY, f64::min)
+}
+
+fn finish(
+    name: &str,
+    template: &str,
+    external: Vec<u32>,
+    internal: Vec<u32>,
+    blocking: HexBlocking,
+    variants: Option<usize>,
+) -> Result<Solid, LangError> {
+    let positions = solve_positions(&blocking).map_err(|e| {
+        err(
+            format!("the block-vertex solve failed: {e:?}"),
+            "check the block's divisions",
+        )
+    })?;
+    let mesh = fill(&blocking, &positions).map_err(|e| {
+        err(
+            format!("the blocking is inconsistent: {e}"),
+            "this is a bug in the template data",
+        )
+    })?;
+    let quality = quality(&mesh);
+    if quality.inverted > 0 {
+        return Err(err(
+            format!("{} of {} hexes are inverted (minimum scaled Jacobian {:.3}); nothing is written", quality.inverted, mesh.cells.len(), quality.min_scaled_jacobian),
+            "move the block corners apart or choose other internal numbers (choose = max_min_jacobian)",
+        ));
+    }
+    Ok(Solid {
+        name: name.to_string(),
+        template: template.to_string(),
+        external,
+        internal,
+        blocking,
+        positions,
+        mesh,
+        quality,
+        variants,
+    })
+}
+
+pub fn build_block3(name: &str, b: &Block3) -> Result<Solid, LangError> {
+    match &b.refinement {
+        None => {
+            let Some(n) = b.divisions else {
+                return Err(err(
+                    format!("block {name} has no divisions"),
+                    "add `divisions [nx, ny, nz]` or refine it with pair3d(n = [...])",
+                ));
+            };
+            for (axis, edges) in [
+                ("x", [0, 2, 4, 6]),
+                ("y", [1, 3, 5, 7]),
+                ("z", [8, 9, 10, 11]),
+            ] {
+                let v = edges.map(|e| n[e]);
+                if v.iter().any(|&x| x != v[0]) {
+                    return Err(err(
+                        format!("a structured block needs equal divisions on its four {axis} edges {edges:?}, found {v:?}"),
+                        "refine it with pair3d(choose = max_min_jacobian) to meet different divisions",
+                    ));
+                }
+            }
+            if n.contains(&0) {
+                return Err(err(
+                    "a block edge has 0 divisions",
+                    "give every edge at least 1 division",
+                ));
+            }
+            let bl = structured(b.corners, [&[n[0]], &[n[1]], &[n[8]]], None);
+            finish(
+                name,
+                "regular",
+                n.to_vec(),
+                vec![n[0], n[1], n[8]],
+                bl,
+                None,
+            )
+        }
+        Some(Refine3::Given(p)) => {
+            if let Some(n) = b.divisions {
+                if n != p.external() {
+                    return Err(err(
+                        format!("pair3d n = {:?} gives divisions {:?}, but the block has {:?}", p.radial(), p.external(), n),
+                        "leave out `divisions`, or use pair3d(choose = …) to pick the internal numbers",
+                    ));
+                }
+            }
+            let bl = p.blocking(b.corners, None);
+            let mut internal = p.radial();
+            internal.extend_from_slice(&p.cut);
+            finish(name, "pair3d", p.external().to_vec(), internal, bl, None)
+        }
+        Some(Refine3::Choose(obj)) => {
+            let Some(n) = b.divisions else {
+                return Err(err(
+                    format!("pair3d(choose = …) needs the divisions of block {name}"),
+                    "add `divisions [N0, …, N11]` to the block",
+                ));
+            };
+            let fam = Pair3d::family(&n).map_err(pair3d_error)?;
+            let mut best: Option<(f64, Pair3d)> = None;
+            for p in &fam {
+                let score = match obj {
+                    Objective3::MinElements => -(p.blocking(b.corners, None).elements() as f64),
+                    Objective3::MaxMinJacobian => {
+                        let bl = p.blocking(b.corners, None);
+                        match solve_positions(&bl) {
+                            Ok(pos) => block_level_min_jacobian(&bl, &pos),
+                            Err(_) => f64::NEG_INFINITY,
+                        }
+                    }
+                };
+                if best.as_ref().is_none_or(|(s, _)| score > s + 1e-9) {
+                    best = Some((score, *p));
+                }
+            }
+            let Some((_, p)) = best else {
+                return Err(err(
+                    "pair3d has no feasible internal numbers for these divisions",
+                    "change the divisions",
+                ));
+            };
+            let bl = p.blocking(b.corners, None);
+            let mut internal = p.radial();
+            internal.extend_from_slice(&p.cut);
+            finish(name, "pair3d", n.to_vec(), internal, bl, Some(fam.len()))
+        }
+    }
+}
+
+/// `extrude(B, layers, height, ratio)`: a 2D block's mesh and blocking swept
+/// along z from z = 0.
+pub fn extrude_built(
+    name: &str,
+    built: &Built,
+    layers: u32,
+    height: f64,
+    ratio: f64,
+) -> Result<Solid, LangError> {
+    if layers == 0 || !height.is_finite() || height <= 0.0 || !ratio.is_finite() || ratio <= 0.0 {
+        return Err(err(
+            format!("extrude needs layers ≥ 1, height > 0 and ratio > 0 (got {layers}, {height}, {ratio})"),
+            "e.g. extrude(B, layers = 4, height = 1.0, ratio = 1.0)",
+        ));
+    }
+    let Some(m2) = built.mesh.as_ref() else {
+        return Err(err("the 2D block has no mesh", "build the block first"));
+    };
+    let z = super::extrude::layer_levels(0.0, height, layers, ratio);
+    let mesh = super::extrude::extrude_mesh(m2, &z);
+    let blocking = super::extrude::extrude_blocking(&built.blocking, &built.positions, &z);
+    let (z0, z1) = (z[0], z[z.len() - 1]);
+    let positions: Vec<DVec3> = [z0, z1]
+        .iter()
+        .flat_map(|&zk| {
+            built
+                .positions
+                .iter()
+                .map(move |p| DVec3::new(p.x, p.y, zk))
+        })
+        .collect();
+    let quality = quality(&mesh);
+    if quality.inverted > 0 {
+        return Err(err(
+            format!("{} extruded hexes are inverted", quality.inverted),
+            "check the 2D block",
+        ));
+    }
+    let mut external = built.external.clone();
+    external.push(layers);
+    Ok(Solid {
+        name: name.to_string(),
+        template: format!("extrude({})", built.template.name),
+        external,
+        internal: built.internal.clone(),
+        blocking,
+        positions,
+        mesh,
+        quality,
+        variants: None,
+    })
+}
+
+fn fmt3(p: DVec3) -> String {
+    format!(
+        "({}, {}, {})",
+        crate::eval::fmt_num(p.x),
+        crate::eval::fmt_num(p.y),
+        crate::eval::fmt_num(p.z)
+    )
+}
+
+pub fn describe(s: &Solid) -> String {
+    let mut out = format!(
+        "block {} ({}): {} sub-blocks, {} hexes, {} nodes\n",
+        s.name,
+        s.template,
+        s.blocking.hexes.len(),
+        s.mesh.cells.len(),
+        s.mesh.nodes.len()
+    );
+    out += &format!("  external N = {:?}\n", s.external);
+    if s.template == "pair3d" && s.internal.len() == 9 {
+        out += &format!(
+            "  radial n = {:?} [t_x, t_y, t_z, s_x, s_y, s_z, c], cut split c_t = {}, c_c = {}\n",
+            &s.internal[..7],
+            s.internal[7],
+            s.internal[8]
+        );
+    } else if !s.internal.is_empty() {
+        out += &format!("  internal n = {:?}\n", s.internal);
+    }
+    if let Some(v) = s.variants {
+        out += &format!("  chosen among {v} feasible variants\n");
+    }
+    let boundary = s.blocking.boundary_vertices();
+    let interior: Vec<String> = s
+        .blocking
+        .vertices
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| !boundary[*i])
+        .map(|(i, v)| format!("{} {}", v.name, fmt3(s.positions[i])))
+        .collect();
+    if !interior.is_empty() {
+        out += &format!("  interior block vertices: {}\n", interior.join(", "));
+    }
+    out += &format!(
+        "  quality: min scaled Jacobian {:.4}, max non-orthogonality {:.2}°, max skewness {:.3}",
+        s.quality.min_scaled_jacobian, s.quality.max_non_orthogonality, s.quality.max_skewness
+    );
+    out
+}
+
+/// A member value: a number, a list of numbers, or a 3D point.
+pub enum Member {
+    Num(f64),
+    List(Vec<f64>),
+    Point(DVec3),
+}
+
+pub const MEMBERS: &[&str] = &[
+    "elements",
+    "nodes",
+    "sub_blocks",
+    "N",
+    "n",
+    "min_scaled_jacobian",
+    "max_non_orthogonality",
+    "max_skewness",
+];
+
+pub fn member(s: &Solid, field: &str) -> Option<Member> {
+    let q = &s.quality;
+    Some(match field {
+        "elements" => Member::Num(s.mesh.cells.len() as f64),
+        "nodes" => Member::Num(s.mesh.nodes.len() as f64),
+        "sub_blocks" => Member::Num(s.blocking.hexes.len() as f64),
+        "N" => Member::List(s.external.iter().map(|&x| x as f64).collect()),
+        "n" => Member::List(s.internal.iter().map(|&x| x as f64).collect()),
+        "min_scaled_jacobian" => Member::Num(q.min_scaled_jacobian),
+        "max_non_orthogonality" => Member::Num(q.max_non_orthogonality),
+        "max_skewness" => Member::Num(q.max_skewness),
+        f if f.starts_with('N') && f[1..].parse::<usize>().is_ok() => {
+            let k: usize = f[1..].parse().ok()?;
+            Member::Num(*s.external.get(k)? as f64)
+        }
+        f => {
+            let v = s.blocking.vertex_id(f)?;
+            Member::Point(*s.positions.get(v.0 as usize)?)
+        }
+    })
+}
+
+impl PartialEq for Solid {
+    /// Same name, divisions and block-vertex positions (meshes follow).
+    fn eq(&self, o: &Solid) -> bool {
+        self.name == o.name
+            && self.template == o.template
+            && self.external == o.external
+            && self.internal == o.internal
+            && self.positions == o.positions
+    }
+}
