@@ -195,3 +195,45 @@ fn pair_faces_equal_the_2d_template() {
         assert!(dmax < 1e-12);
     }
 }
+
+/// Face-interior boundary vertices whose boundary valence is not 4.
+fn singular_on_boundary(b: &blkmesh::hex::HexBlocking) -> usize {
+    let quads = b.boundary_quads();
+    let mut count = vec![0u32; b.vertices.len()];
+    for (c, _) in &quads {
+        for v in c {
+            count[v.0 as usize] += 1;
+        }
+    }
+    (0..b.vertices.len())
+        .filter(|&i| b.vertices[i].on_curves.is_empty() && count[i] > 0 && count[i] != 4)
+        .count()
+}
+
+#[test]
+fn symmetric_patterns_confine_the_refinement() {
+    use blkmesh::hex::mirror::mirror_union;
+    let p = Pair3d::from_numbers(&[3, 2, 2, 2, 3, 2, 3]).unwrap();
+    let mut b = p.blocking(unit(), None);
+    let mut pos = solve_positions(&b).unwrap();
+    let mut expect = vec![6usize];
+    assert_eq!(singular_on_boundary(&b), 6);
+    for (axis, singular) in [(0usize, 8usize), (1, 8), (2, 0)] {
+        let (u, r) = mirror_union(&b, &pos, axis, 0.0, 1e-12);
+        b = u;
+        pos = blkmesh::hex::solve::solve_positions_near(&b, Some(&r)).unwrap();
+        let m = fill(&b, &pos).unwrap();
+        let mv = max_smoothing_move(&m);
+        let (sj, bad) = min_scaled_jacobian(&m);
+        println!(
+            "{} blocks: {} hexes, {} boundary singular points, smoothing move {mv:e}, min scaled Jacobian {sj:.4}",
+            b.hexes.len() / 14,
+            m.cells.len(),
+            singular_on_boundary(&b)
+        );
+        assert_eq!(bad, 0);
+        assert!(mv < 1e-12 * m.mean_edge_length());
+        assert_eq!(singular_on_boundary(&b), singular);
+        expect.push(singular);
+    }
+}

@@ -12,6 +12,7 @@ pub mod blocking;
 pub mod extrude;
 pub mod lang;
 pub mod mesh;
+pub mod mirror;
 pub mod quality;
 pub mod solve;
 pub mod template3d;

@@ -31,6 +31,7 @@ fn solve_stage(
     pos: &mut [DVec3],
     free_flag: &[bool],
     cells: &[(Vec<VertexId>, &[f64], f64)],
+    reference: Option<&[DVec3]>,
 ) -> Result<(), HexSolveError> {
     let mut unknown = vec![usize::MAX; pos.len()];
     let mut free = Vec::new();
@@ -73,16 +74,45 @@ fn solve_stage(
             }
         }
     }
-    let chol = a
-        .cholesky()
-        .ok_or(HexSolveError::Singular { free: free.clone() })?;
-    let l = chol.l();
-    let diag: Vec<f64> = (0..nf).map(|i| l[(i, i)]).collect();
-    let dmax = diag.iter().cloned().fold(0.0, f64::max);
-    let dmin = diag.iter().cloned().fold(f64::INFINITY, f64::min);
-    if dmin.is_nan() || dmin <= 1e-7 * dmax {
-        return Err(HexSolveError::Singular { free });
-    }
+    let chol = a.clone().cholesky();
+    let ok = chol.as_ref().is_some_and(|c| {
+        let l = c.l();
+        let diag: Vec<f64> = (0..nf).map(|i| l[(i, i)]).collect();
+        let dmax = diag.iter().cloned().fold(0.0, f64::max);
+        let dmin = diag.iter().cloned().fold(f64::INFINITY, f64::min);
+        !dmin.is_nan() && dmin > 1e-7 * dmax
+    });
+    let Some(chol) = chol.filter(|_| ok) else {
+        // A singular energy (e.g. the 4- and 8-block patterns, where the
+        // cut faces around the shared line can slide together without
+        // twisting any hex): every minimiser is exact; take the one closest
+        // to the reference positions, x = x_ref + A⁺ (b − A x_ref).
+        let Some(r) = reference else {
+            return Err(HexSolveError::Singular { free });
+        };
+        let eig = a.clone().symmetric_eigen();
+        let lmax = eig.eigenvalues.iter().cloned().fold(0.0, f64::max);
+        for (d, rh) in rhs.iter().enumerate() {
+            let mut x = DVector::<f64>::from_iterator(nf, free.iter().map(|v| r[v.0 as usize][d]));
+            // three passes: the pseudo-inverse, then iterative refinement
+            for _ in 0..3 {
+                let res = rh - &a * &x;
+                let proj = eig.eigenvectors.transpose() * res;
+                let mut y = DVector::<f64>::zeros(nf);
+                for k in 0..nf {
+                    let l = eig.eigenvalues[k];
+                    if l > 1e-10 * lmax {
+                        y[k] = proj[k] / l;
+                    }
+                }
+                x += &eig.eigenvectors * y;
+            }
+            for (k, v) in free.iter().enumerate() {
+                pos[v.0 as usize][d] = x[k];
+            }
+        }
+        return Ok(());
+    };
     let sol: Vec<DVector<f64>> = rhs.iter().map(|r| chol.solve(r)).collect();
     for (k, v) in free.iter().enumerate() {
         pos[v.0 as usize] = DVec3::new(sol[0][k], sol[1][k], sol[2][k]);
@@ -93,6 +123,15 @@ fn solve_stage(
 /// Positions of all block vertices: pinned ones from the curves, boundary
 /// face vertices from the face energy, interior ones from the hex energy.
 pub fn solve_positions(blocking: &HexBlocking) -> Result<Vec<DVec3>, HexSolveError> {
+    solve_positions_near(blocking, None)
+}
+
+/// As [`solve_positions`]; where the energy does not determine the free
+/// vertices, the minimiser closest to `reference` is taken.
+pub fn solve_positions_near(
+    blocking: &HexBlocking,
+    reference: Option<&[DVec3]>,
+) -> Result<Vec<DVec3>, HexSolveError> {
     let nv = blocking.vertices.len();
     let boundary = blocking.boundary_vertices();
     let mut pos = vec![DVec3::ZERO; nv];
@@ -110,7 +149,7 @@ pub fn solve_positions(blocking: &HexBlocking) -> Result<Vec<DVec3>, HexSolveErr
         .map(|(c, d)| (c.to_vec(), &SIGN2[..], 1.0 / (d[0] as f64 * d[1] as f64)))
         .collect();
     let free1: Vec<bool> = (0..nv).map(|i| boundary[i] && !pinned[i]).collect();
-    solve_stage(&mut pos, &free1, &quads)?;
+    solve_stage(&mut pos, &free1, &quads, reference)?;
     // stage 2: the body
     let hexes: Vec<(Vec<VertexId>, &[f64], f64)> = blocking
         .hexes
@@ -118,7 +157,7 @@ pub fn solve_positions(blocking: &HexBlocking) -> Result<Vec<DVec3>, HexSolveErr
         .map(|h| (h.corners.to_vec(), &SIGN3[..], 1.0 / h.elements() as f64))
         .collect();
     let free2: Vec<bool> = (0..nv).map(|i| !boundary[i] && !pinned[i]).collect();
-    solve_stage(&mut pos, &free2, &hexes)?;
+    solve_stage(&mut pos, &free2, &hexes, reference)?;
     Ok(pos)
 }
 
