@@ -160,6 +160,7 @@ impl Session {
                     corners: *c,
                     divisions: div,
                     refinement: None,
+                    pattern: 1,
                     built: None,
                 }
             }
@@ -179,6 +180,7 @@ impl Session {
                     corners: [DVec3::ZERO; 8],
                     divisions: None,
                     refinement: None,
+                    pattern: 1,
                     built: Some(Rc::new(s)),
                 }
             }
@@ -204,6 +206,7 @@ impl Session {
                 .into());
         }
         let mut refinement = None;
+        let mut pattern = 1u32;
         for a in &call.args {
             let Some(an) = &a.name else {
                 return Err(
@@ -242,13 +245,27 @@ impl Session {
                     })?;
                     refinement = Some(Refine3::Choose(o));
                 }
+                "pattern" => {
+                    let v = self.expr(&a.value)?;
+                    let x = self.number(&v, a.value.span)?;
+                    if ![1.0, 2.0, 4.0, 8.0].contains(&x) {
+                        return Err(Diagnostic::error(
+                            "blk::argument",
+                            format!("pattern must be 1, 2, 4 or 8, found {}", fmt_num(x)),
+                        )
+                        .label(a.value.span, "not a pattern")
+                        .help("2: singularities on two outer faces, 4: on one, 8: none (paper §9)")
+                        .into());
+                    }
+                    pattern = x as u32;
+                }
                 other => {
                     return Err(Diagnostic::error(
                         "blk::argument",
                         format!("template `pair3d` has no argument `{other}`"),
                     )
                     .label(an.span, "unknown argument")
-                    .help("arguments: n, choose")
+                    .help("arguments: n, choose, pattern")
                     .into())
                 }
             }
@@ -274,6 +291,7 @@ impl Session {
             .into());
         }
         block.refinement = Some(r);
+        block.pattern = pattern;
         block.built = None;
         let b = block.clone();
         let s =

@@ -41,6 +41,11 @@ pub struct Block3 {
     pub corners: [DVec3; 8],
     pub divisions: Option<[u32; 12]>,
     pub refinement: Option<Refine3>,
+    /// 1, or the symmetric 2-, 4-, 8-block pattern (paper §9): the box is
+    /// split at its mid-planes normal to x (2), x and y (4), x, y and z (8)
+    /// and `pair3d` placed in each part, mirrored so that corner 0 of every
+    /// part is at the split; divisions and `n` are those of one part.
+    pub pattern: u32,
     pub built: Option<Rc<Solid>>,
 }
 
@@ -150,7 +155,20 @@ fn finish(
     blocking: HexBlocking,
     variants: Option<usize>,
 ) -> Result<Solid, LangError> {
-    let positions = solve_positions(&blocking).map_err(|e| {
+    finish_near(name, template, external, internal, blocking, variants, None)
+}
+
+#[allow(clippy::too_many_arguments)]
+fn finish_near(
+    name: &str,
+    template: &str,
+    external: Vec<u32>,
+    internal: Vec<u32>,
+    blocking: HexBlocking,
+    variants: Option<usize>,
+    reference: Option<&[DVec3]>,
+) -> Result<Solid, LangError> {
+    let positions = super::solve::solve_positions_near(&blocking, reference).map_err(|e| {
         err(
             format!("the block-vertex solve failed: {e:?}"),
             "check the block's divisions",
@@ -229,10 +247,9 @@ pub fn build_block3(name: &str, b: &Block3) -> Result<Solid, LangError> {
                     ));
                 }
             }
-            let bl = p.blocking(b.corners, None);
             let mut internal = p.radial();
             internal.extend_from_slice(&p.cut);
-            finish(name, "pair3d", p.external().to_vec(), internal, bl, None)
+            place(name, b, p, internal, None)
         }
         Some(Refine3::Choose(obj)) => {
             let Some(n) = b.divisions else {
@@ -242,12 +259,13 @@ pub fn build_block3(name: &str, b: &Block3) -> Result<Solid, LangError> {
                 ));
             };
             let fam = Pair3d::family(&n).map_err(pair3d_error)?;
+            let host = part_corners(b)?;
             let mut best: Option<(f64, Pair3d)> = None;
             for p in &fam {
                 let score = match obj {
-                    Objective3::MinElements => -(p.blocking(b.corners, None).elements() as f64),
+                    Objective3::MinElements => -(p.blocking(host, None).elements() as f64),
                     Objective3::MaxMinJacobian => {
-                        let bl = p.blocking(b.corners, None);
+                        let bl = p.blocking(host, None);
                         match solve_positions(&bl) {
                             Ok(pos) => block_level_min_jacobian(&bl, &pos),
                             Err(_) => f64::NEG_INFINITY,
@@ -264,12 +282,98 @@ pub fn build_block3(name: &str, b: &Block3) -> Result<Solid, LangError> {
                     "change the divisions",
                 ));
             };
-            let bl = p.blocking(b.corners, None);
             let mut internal = p.radial();
             internal.extend_from_slice(&p.cut);
-            finish(name, "pair3d", n.to_vec(), internal, bl, Some(fam.len()))
+            place(name, b, &p, internal, Some(fam.len()))
         }
     }
+}
+
+/// Corners of the part that carries corner 0 of the template.
+fn part_corners(b: &Block3) -> Result<[DVec3; 8], LangError> {
+    if b.pattern == 1 {
+        return Ok(b.corners);
+    }
+    let (lo, hi) = (b.corners[0], b.corners[6]);
+    let is_box = box_corners(lo, hi).map(|c| c == b.corners).unwrap_or(false);
+    if !is_box {
+        return Err(err(
+            format!(
+                "pattern = {} needs an axis-aligned block from box(...)",
+                b.pattern
+            ),
+            "define the block with box((x0, y0, z0), (x1, y1, z1))",
+        ));
+    }
+    let mid = (lo + hi) / 2.0;
+    let mut plo = lo;
+    for d in 0..mirrored_axes(b.pattern) {
+        plo[d] = mid[d];
+    }
+    box_corners(plo, hi)
+}
+
+fn mirrored_axes(pattern: u32) -> usize {
+    match pattern {
+        2 => 1,
+        4 => 2,
+        8 => 3,
+        _ => 0,
+    }
+}
+
+/// Builds `pair3d` numbers `p` on the block (or its pattern of parts).
+fn place(
+    name: &str,
+    b: &Block3,
+    p: &Pair3d,
+    internal: Vec<u32>,
+    variants: Option<usize>,
+) -> Result<Solid, LangError> {
+    let host = part_corners(b)?;
+    let bl = p.blocking(host, None);
+    if b.pattern == 1 {
+        return finish(
+            name,
+            "pair3d",
+            p.external().to_vec(),
+            internal,
+            bl,
+            variants,
+        );
+    }
+    let mut pos = solve_positions(&bl).map_err(|e| {
+        err(
+            format!("the block-vertex solve failed: {e:?}"),
+            "check the block's divisions",
+        )
+    })?;
+    let mut union = bl;
+    let tol = 1e-12 * (b.corners[6] - b.corners[0]).length();
+    for (d, &plane) in host[0]
+        .to_array()
+        .iter()
+        .enumerate()
+        .take(mirrored_axes(b.pattern))
+    {
+        let (u, r) = super::mirror::mirror_union(&union, &pos, d, plane, tol);
+        pos = super::solve::solve_positions_near(&u, Some(&r)).map_err(|e| {
+            err(
+                format!("the block-vertex solve failed: {e:?}"),
+                "check the block's divisions",
+            )
+        })?;
+        union = u;
+    }
+    finish_near(
+        name,
+        &format!("pair3d, pattern {}", b.pattern),
+        p.external().to_vec(),
+        internal,
+        union,
+        variants,
+        Some(&pos),
+    )
 }
 
 /// `extrude(B, layers, height, ratio)`: a 2D block's mesh and blocking swept
@@ -344,7 +448,10 @@ pub fn describe(s: &Solid) -> String {
         s.mesh.nodes.len()
     );
     out += &format!("  external N = {:?}\n", s.external);
-    if s.template == "pair3d" && s.internal.len() == 9 {
+    if s.template.starts_with("pair3d") && s.internal.len() == 9 {
+        if s.template != "pair3d" {
+            out += "  (divisions and numbers of one part)\n";
+        }
         out += &format!(
             "  radial n = {:?} [t_x, t_y, t_z, s_x, s_y, s_z, c], cut split c_t = {}, c_c = {}\n",
             &s.internal[..7],
@@ -366,7 +473,13 @@ pub fn describe(s: &Solid) -> String {
         .filter(|(i, _)| !boundary[*i])
         .map(|(i, v)| format!("{} {}", v.name, fmt3(s.positions[i])))
         .collect();
-    if !interior.is_empty() {
+    if interior.len() > 8 {
+        out += &format!(
+            "  interior block vertices ({}): {}, …\n",
+            interior.len(),
+            interior[..6].join(", ")
+        );
+    } else if !interior.is_empty() {
         out += &format!("  interior block vertices: {}\n", interior.join(", "));
     }
     out += &format!(

@@ -10,6 +10,9 @@ use super::blocking::{Curve3, Hex, HexBlocking, HexVertex};
 use crate::blocking::VertexId;
 use glam::DVec3;
 
+/// Name suffix of mirrored copies per axis.
+const TAG: [&str; 3] = ["'x", "'y", "'z"];
+
 /// The union of `b` (placed at `pos`) and its mirror image across the plane
 /// x_axis = `plane`, with the reflected positions (a reference for
 /// [`super::solve::solve_positions_near`]: the 4- and 8-block unions have
@@ -37,7 +40,7 @@ pub fn mirror_union(
         } else {
             curve_map.push(curves.len() as u32);
             curves.push(Curve3 {
-                name: format!("{}'", c.name),
+                name: format!("{}{}", c.name, TAG[axis]),
                 nodes: c.nodes.iter().map(|&p| reflect(p)).collect(),
             });
         }
@@ -58,7 +61,7 @@ pub fn mirror_union(
             vmap.push(VertexId(vertices.len() as u32));
             refpos.push(reflect(pos[i]));
             vertices.push(HexVertex {
-                name: format!("{}'", v.name),
+                name: format!("{}{}", v.name, TAG[axis]),
                 on_curves: v
                     .on_curves
                     .iter()
@@ -71,7 +74,7 @@ pub fn mirror_union(
     for h in &b.hexes {
         let c = h.corners.map(|v| vmap[v.0 as usize]);
         hexes.push(Hex {
-            name: format!("{}'", h.name),
+            name: format!("{}{}", h.name, TAG[axis]),
             // a reflection reverses orientation: swap along local s
             corners: [c[1], c[0], c[3], c[2], c[5], c[4], c[7], c[6]],
             dims: h.dims,
