@@ -85,29 +85,86 @@ pub fn quality(mesh: &HexMesh) -> HexQuality {
     let (min_sj, inverted) = min_scaled_jacobian(mesh);
     let centre =
         |c: &[u32; 8]| -> DVec3 { c.iter().map(|&i| mesh.nodes[i as usize]).sum::<DVec3>() / 8.0 };
-    let mut seen: HashMap<[u32; 4], usize> = HashMap::with_capacity(mesh.cells.len() * 3);
     let mut max_no: f64 = 0.0;
     let mut max_sk: f64 = 0.0;
-    for (ci, c) in mesh.cells.iter().enumerate() {
-        for f in OUTWARD_FACES {
-            let mut key = f.map(|k| c[k]);
-            key.sort_unstable();
-            if let Some(other) = seen.remove(&key) {
-                let q = f.map(|k| mesh.nodes[c[k] as usize]);
-                let fc = (q[0] + q[1] + q[2] + q[3]) / 4.0;
-                let s = 0.5 * (q[2] - q[0]).cross(q[3] - q[1]);
-                let (pc, nc) = (centre(&mesh.cells[other]), centre(c));
-                let d = pc - nc; // from this cell (owner of the outward normal) to the other
-                let cos = (d.dot(s) / (d.length() * s.length())).clamp(-1.0, 1.0);
-                max_no = max_no.max(cos.acos().to_degrees());
-                let denom = d.dot(s);
-                if denom.abs() > 0.0 {
-                    let t = (fc - nc).dot(s) / denom;
-                    let ip = nc + t * d;
-                    max_sk = max_sk.max((fc - ip).length() / d.length());
+    // face f of cell `own` (outward) shared with cell `other`
+    let mut face = |own: usize, f: usize, other: usize| {
+        let c = &mesh.cells[own];
+        let q = OUTWARD_FACES[f].map(|k| mesh.nodes[c[k] as usize]);
+        let fc = (q[0] + q[1] + q[2] + q[3]) / 4.0;
+        let s = 0.5 * (q[2] - q[0]).cross(q[3] - q[1]);
+        let (oc, nc) = (centre(c), centre(&mesh.cells[other]));
+        let d = nc - oc;
+        let cos = (d.dot(s) / (d.length() * s.length())).clamp(-1.0, 1.0);
+        max_no = max_no.max(cos.acos().to_degrees());
+        let denom = d.dot(s);
+        if denom.abs() > 0.0 {
+            let t = (fc - oc).dot(s) / denom;
+            let ip = oc + t * d;
+            max_sk = max_sk.max((fc - ip).length() / d.length());
+        }
+    };
+    // inside each sub-block grid the neighbours are structural; faces on
+    // sub-block boundaries are matched through a (small) map
+    let mut seen: HashMap<[u32; 4], usize> = HashMap::new();
+    let covered: usize = mesh
+        .grids
+        .iter()
+        .map(|g| g.dims.iter().map(|&d| d as usize).product::<usize>())
+        .sum();
+    if covered != mesh.cells.len() {
+        seen.reserve(mesh.cells.len() * 3);
+        for (ci, c) in mesh.cells.iter().enumerate() {
+            for (f, of) in OUTWARD_FACES.iter().enumerate() {
+                let mut key = of.map(|k| c[k]);
+                key.sort_unstable();
+                if let Some(other) = seen.remove(&key) {
+                    face(ci, f, other);
+                } else {
+                    seen.insert(key, ci);
                 }
-            } else {
-                seen.insert(key, ci);
+            }
+        }
+    } else {
+        for g in &mesh.grids {
+            let [a, b, c] = g.dims.map(|d| d as usize);
+            let at = |i: usize, j: usize, k: usize| g.first_cell + (k * b + j) * a + i;
+            for k in 0..c {
+                for j in 0..b {
+                    for i in 0..a {
+                        let ci = at(i, j, k);
+                        // +s face (5), +t face (3), +u face (1); −s (4), −t (2), −u (0)
+                        let nb = [
+                            (5, i + 1 < a, 0),
+                            (3, j + 1 < b, 1),
+                            (1, k + 1 < c, 2),
+                            (4, i > 0, 3),
+                            (2, j > 0, 4),
+                            (0, k > 0, 5),
+                        ];
+                        for (f, inside, dir) in nb {
+                            if inside {
+                                if dir < 3 {
+                                    let other = match dir {
+                                        0 => at(i + 1, j, k),
+                                        1 => at(i, j + 1, k),
+                                        _ => at(i, j, k + 1),
+                                    };
+                                    face(ci, f, other);
+                                }
+                                continue;
+                            }
+                            let cell = &mesh.cells[ci];
+                            let mut key = OUTWARD_FACES[f].map(|q| cell[q]);
+                            key.sort_unstable();
+                            if let Some(other) = seen.remove(&key) {
+                                face(ci, f, other);
+                            } else {
+                                seen.insert(key, ci);
+                            }
+                        }
+                    }
+                }
             }
         }
     }
