@@ -342,6 +342,15 @@ impl Session {
                     Some(v) => Some(self.edge_mesh_value(v)?),
                     None => None,
                 };
+                if self.blocks3.contains_key(&block) {
+                    return self.edge3(
+                        &block,
+                        k,
+                        mesh,
+                        value.as_ref().map(|v| v.span),
+                        label.as_ref(),
+                    );
+                }
                 let st = self.blocks.get_mut(&block).ok_or(Fail::Poisoned)?;
                 if let Some(m) = mesh {
                     st.spec.edges[k] = m;
@@ -613,6 +622,7 @@ impl Session {
                         ))
                         .into()
                     }),
+                    Value::Block3(name) if i < 12 => Ok(Value::Edge(name, i)),
                     Value::Block(name) => {
                         let sides = self
                             .blocks

@@ -211,3 +211,33 @@ fn user_errors_are_diagnostics() {
     let e = errors("block G = box((0, 0, 0), (1, 1, 1)) divisions [11, 7, 7, 11, 7, 7, 7, 7, 10, 6, 6, 6]\nwrite G \"g.vtu\"\n");
     assert!(e.contains("equal divisions"), "{e}");
 }
+
+#[test]
+fn graded_edges_are_meshed_and_not_a_fixed_point() {
+    let (mut s, dir) = session("graded");
+    let d = s.run_source(
+        "block H = box((0, 0, 0), (1, 1, 1))\n\
+         edge H[0] = graded(3)\n\
+         edge H[8] = nodes([0, 0.05, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 1])\n\
+         refine H with pair3d(n = [4, 3, 3, 3, 4, 3, 4])\n\
+         constrain H.min_scaled_jacobian > 0\n\
+         write H \"g.vtk\"\n",
+    );
+    assert!(d.is_empty(), "{d:?}");
+    let (p, c) = read_vtk(&dir.join("g.vtk"));
+    // the explicit z nodes of edge 8 (x = y = 0) are in the mesh
+    for z in [0.05, 0.1, 0.2] {
+        assert!(
+            p.iter()
+                .any(|q| q.x.abs() < 1e-14 && q.y.abs() < 1e-14 && (q.z - z).abs() < 1e-14),
+            "z = {z}"
+        );
+    }
+    let mv = smoothing_move(&p, &c);
+    println!("graded pair3d: smoothing move / mean edge = {mv:e}");
+    assert!(mv > 1e-6);
+    let e = errors(
+        "block H = box((0, 0, 0), (1, 1, 1)) divisions [2, 2, 2]\nedge H[0] = arc((0.5, 0.2))\n",
+    );
+    assert!(e.contains("straight"), "{e}");
+}

@@ -161,6 +161,7 @@ impl Session {
                     divisions: div,
                     refinement: None,
                     pattern: 1,
+                    edges: Default::default(),
                     built: None,
                 }
             }
@@ -181,6 +182,7 @@ impl Session {
                     divisions: None,
                     refinement: None,
                     pattern: 1,
+                    edges: Default::default(),
                     built: Some(Rc::new(s)),
                 }
             }
@@ -299,6 +301,46 @@ impl Session {
         if let Some(block) = self.blocks3.get_mut(name) {
             block.built = Some(Rc::new(s));
         }
+        Ok(())
+    }
+
+    /// `edge H[k] = graded(r) | nodes([...]) | line` on a 3D block (edges
+    /// in VTK order); arcs are 2D only.
+    pub(super) fn edge3(
+        &mut self,
+        block: &str,
+        k: usize,
+        mesh: Option<crate::edge_mesh::EdgeMesh>,
+        span: Option<Span>,
+        label: Option<&syntax::StrLit>,
+    ) -> R<()> {
+        if let Some(l) = label {
+            return Err(Diagnostic::error("blk::edge-name", "3D block edges cannot be named yet")
+                .label(l.span, "not supported for 3D blocks")
+                .help("all boundary faces of a 3D block go to one patch (`walls` in blockMeshDict)")
+                .into());
+        }
+        let Some(m) = mesh else { return Ok(()) };
+        if !matches!(m.shape, crate::edge_mesh::Shape::Line) {
+            return Err(
+                Diagnostic::error("blk::edge", "3D block edges are straight")
+                    .label(span.unwrap_or_default(), "not a straight edge mesh")
+                    .help("use uniform, graded(r) or nodes([...]) on 3D blocks")
+                    .into(),
+            );
+        }
+        let b = self.blocks3.get_mut(block).ok_or(Fail::Poisoned)?;
+        if b.built.is_some() && b.refinement.is_none() && b.corners == [DVec3::ZERO; 8] {
+            return Err(Diagnostic::error(
+                "blk::edge",
+                "an extruded block takes its edges from the 2D block",
+            )
+            .label(span.unwrap_or_default(), "not allowed here")
+            .help("set the 2D block's edges before extruding")
+            .into());
+        }
+        b.edges[k] = Some(m);
+        b.built = None;
         Ok(())
     }
 

@@ -46,7 +46,26 @@ pub struct Block3 {
     /// and `pair3d` placed in each part, mirrored so that corner 0 of every
     /// part is at the split; divisions and `n` are those of one part.
     pub pattern: u32,
+    /// Edge meshes of the 12 edges (VTK order; straight shapes only).
+    pub edges: [Option<crate::edge_mesh::EdgeMesh>; 12],
     pub built: Option<Rc<Solid>>,
+}
+
+/// Node parameters of the 12 host edges for external numbers `n`.
+fn edge_params(b: &Block3, n: &[u32; 12]) -> Result<[Vec<f64>; 12], LangError> {
+    let mut out: [Vec<f64>; 12] = Default::default();
+    for (k, p) in out.iter_mut().enumerate() {
+        *p = match &b.edges[k] {
+            Some(m) => m.parameters(n[k]).map_err(|e| {
+                err(
+                    format!("edge {k}: {e}"),
+                    "give the edge mesh as many nodes as the edge has divisions + 1",
+                )
+            })?,
+            None => super::blocking::uniform_params(n[k]),
+        };
+    }
+    Ok(out)
 }
 
 /// A built 3D result.
@@ -228,7 +247,8 @@ pub fn build_block3(name: &str, b: &Block3) -> Result<Solid, LangError> {
                     "give every edge at least 1 division",
                 ));
             }
-            let bl = structured(b.corners, [&[n[0]], &[n[1]], &[n[8]]], None);
+            let params = edge_params(b, &n)?;
+            let bl = structured(b.corners, [&[n[0]], &[n[1]], &[n[8]]], Some(&params));
             finish(
                 name,
                 "regular",
@@ -260,12 +280,13 @@ pub fn build_block3(name: &str, b: &Block3) -> Result<Solid, LangError> {
             };
             let fam = Pair3d::family(&n).map_err(pair3d_error)?;
             let host = part_corners(b)?;
+            let params = edge_params(b, &n)?;
             let mut best: Option<(f64, Pair3d)> = None;
             for p in &fam {
                 let score = match obj {
-                    Objective3::MinElements => -(p.blocking(host, None).elements() as f64),
+                    Objective3::MinElements => -(p.blocking(host, Some(&params)).elements() as f64),
                     Objective3::MaxMinJacobian => {
-                        let bl = p.blocking(host, None);
+                        let bl = p.blocking(host, Some(&params));
                         match solve_positions(&bl) {
                             Ok(pos) => block_level_min_jacobian(&bl, &pos),
                             Err(_) => f64::NEG_INFINITY,
@@ -331,7 +352,8 @@ fn place(
     variants: Option<usize>,
 ) -> Result<Solid, LangError> {
     let host = part_corners(b)?;
-    let bl = p.blocking(host, None);
+    let params = edge_params(b, &p.external())?;
+    let bl = p.blocking(host, Some(&params));
     if b.pattern == 1 {
         return finish(
             name,
