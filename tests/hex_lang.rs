@@ -241,3 +241,31 @@ fn graded_edges_are_meshed_and_not_a_fixed_point() {
     );
     assert!(e.contains("straight"), "{e}");
 }
+
+#[test]
+fn networks_extrude() {
+    let (mut s, dir) = session("network");
+    let mut src =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scripts/channel.blk"))
+            .unwrap();
+    src = src
+        .lines()
+        .filter(|l| !l.starts_with("write") && !l.starts_with("print"))
+        .collect::<Vec<_>>()
+        .join("\n");
+    src.push_str("\nlet E = extrude(network(W0, W1, W2, W3, T0, T1, T2, T3, F0, F1, F2, F3), layers = 3, height = 0.6)\nprint E.elements\nwrite E \"e.vtk\"\n");
+    let d = s.run_source(&src);
+    assert!(d.is_empty(), "{d:?}");
+    let (p, c) = read_vtk(&dir.join("e.vtk"));
+    let out = s.take_output();
+    assert_eq!(
+        out.trim().lines().last().unwrap().parse::<usize>().unwrap(),
+        c.len()
+    );
+    assert!(smoothing_move(&p, &c) < 1e-12);
+    println!(
+        "extruded channel network: {} hexes, {} nodes",
+        c.len(),
+        p.len()
+    );
+}

@@ -96,9 +96,9 @@ impl Session {
                 Ok(Value::Shape3(Rc::new(c)))
             }
             _ => {
-                let Value::Block(b) = &pos[0].0 else {
-                    return Err(type_error("a 2D block", &pos[0].0, pos[0].1, ""));
-                };
+                if !matches!(&pos[0].0, Value::Block(_) | Value::Network(_)) {
+                    return Err(type_error("a 2D block or network", &pos[0].0, pos[0].1, ""));
+                }
                 let get = |k: &str, default: f64| -> R<f64> {
                     match named.get(k) {
                         Some((Value::Number(x), _, _)) => Ok(*x),
@@ -122,14 +122,29 @@ impl Session {
                     .help("e.g. layers = 4")
                     .into());
                 }
-                let built = self.ensure_built(b, false)?;
-                let s = lang::extrude_built(
-                    &format!("{b}_extruded"),
-                    &built,
-                    layers as u32,
-                    height,
-                    ratio,
-                )
+                let s = match &pos[0].0 {
+                    Value::Block(b) => {
+                        let built = self.ensure_built(b, false)?;
+                        lang::extrude_built(
+                            &format!("{b}_extruded"),
+                            &built,
+                            layers as u32,
+                            height,
+                            ratio,
+                        )
+                    }
+                    Value::Network(names) => {
+                        let net = self.network(names, pos[0].1, false)?;
+                        lang::extrude_network(
+                            "network_extruded",
+                            &net,
+                            layers as u32,
+                            height,
+                            ratio,
+                        )
+                    }
+                    _ => return Err(Fail::Poisoned),
+                }
                 .map_err(|e| lang_diag(e, span, "cannot extrude"))?;
                 Ok(Value::Solid(Rc::new(s)))
             }

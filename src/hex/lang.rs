@@ -407,27 +407,77 @@ pub fn extrude_built(
     height: f64,
     ratio: f64,
 ) -> Result<Solid, LangError> {
+    let Some(m2) = built.mesh.as_ref() else {
+        return Err(err("the 2D block has no mesh", "build the block first"));
+    };
+    let mut external = built.external.clone();
+    external.push(layers);
+    let template = format!("extrude({})", built.template.name);
+    extrude_2d(
+        name,
+        &template,
+        &built.blocking,
+        &built.positions,
+        m2,
+        external,
+        built.internal.clone(),
+        layers,
+        height,
+        ratio,
+    )
+}
+
+/// The same for a network of 2D blocks (`extrude(network(A, B), …)`).
+pub fn extrude_network(
+    name: &str,
+    net: &crate::network::Network,
+    layers: u32,
+    height: f64,
+    ratio: f64,
+) -> Result<Solid, LangError> {
+    let Some(m2) = net.mesh.as_ref() else {
+        return Err(err("the network has no mesh", "build the network first"));
+    };
+    extrude_2d(
+        name,
+        "extrude(network)",
+        &net.blocking,
+        &net.positions,
+        m2,
+        vec![layers],
+        vec![],
+        layers,
+        height,
+        ratio,
+    )
+}
+
+#[allow(clippy::too_many_arguments)]
+fn extrude_2d(
+    name: &str,
+    template: &str,
+    blocking: &crate::blocking::Blocking,
+    pos2: &[glam::DVec2],
+    m2: &crate::mesh::Mesh,
+    external: Vec<u32>,
+    internal: Vec<u32>,
+    layers: u32,
+    height: f64,
+    ratio: f64,
+) -> Result<Solid, LangError> {
     if layers == 0 || !height.is_finite() || height <= 0.0 || !ratio.is_finite() || ratio <= 0.0 {
         return Err(err(
             format!("extrude needs layers ≥ 1, height > 0 and ratio > 0 (got {layers}, {height}, {ratio})"),
             "e.g. extrude(B, layers = 4, height = 1.0, ratio = 1.0)",
         ));
     }
-    let Some(m2) = built.mesh.as_ref() else {
-        return Err(err("the 2D block has no mesh", "build the block first"));
-    };
     let z = super::extrude::layer_levels(0.0, height, layers, ratio);
     let mesh = super::extrude::extrude_mesh(m2, &z);
-    let blocking = super::extrude::extrude_blocking(&built.blocking, &built.positions, &z);
+    let hb = super::extrude::extrude_blocking(blocking, pos2, &z);
     let (z0, z1) = (z[0], z[z.len() - 1]);
     let positions: Vec<DVec3> = [z0, z1]
         .iter()
-        .flat_map(|&zk| {
-            built
-                .positions
-                .iter()
-                .map(move |p| DVec3::new(p.x, p.y, zk))
-        })
+        .flat_map(|&zk| pos2.iter().map(move |p| DVec3::new(p.x, p.y, zk)))
         .collect();
     let quality = quality(&mesh);
     if quality.inverted > 0 {
@@ -436,14 +486,12 @@ pub fn extrude_built(
             "check the 2D block",
         ));
     }
-    let mut external = built.external.clone();
-    external.push(layers);
     Ok(Solid {
         name: name.to_string(),
-        template: format!("extrude({})", built.template.name),
+        template: template.to_string(),
         external,
-        internal: built.internal.clone(),
-        blocking,
+        internal,
+        blocking: hb,
         positions,
         mesh,
         quality,
