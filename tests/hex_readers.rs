@@ -96,38 +96,8 @@ fn pair3d_files_read_back() {
         String::from_utf8_lossy(&out.stderr)
     );
     println!("{}", String::from_utf8_lossy(&out.stdout));
-    // blockMesh + checkMesh
     let case = dir.join("p3");
-    let sys = case.join("system");
-    std::fs::write(sys.join("controlDict"), CONTROL).unwrap();
-    std::fs::write(sys.join("fvSchemes"), SCHEMES).unwrap();
-    std::fs::write(sys.join("fvSolution"), SOLUTION).unwrap();
-    let out = Command::new("bash")
-        .arg("-c")
-        .arg(
-            ". scripts/ci/openfoam-env.sh; blockMesh -case \"$1\" > \"$1/blockMesh.log\" 2>&1 \
-             || { cat \"$1/blockMesh.log\"; exit 1; }; checkMesh -case \"$1\" -constant",
-        )
-        .arg("bash")
-        .arg(&case)
-        .current_dir(ROOT)
-        .output()
-        .expect("bash");
-    let text =
-        String::from_utf8_lossy(&out.stdout).to_string() + &String::from_utf8_lossy(&out.stderr);
-    assert!(out.status.success(), "blockMesh/checkMesh failed:\n{text}");
-    assert!(
-        text.lines().any(|l| l.trim_end() == "Mesh OK."),
-        "checkMesh:\n{text}"
-    );
-    let cells: u64 = text
-        .lines()
-        .find_map(|l| l.trim().strip_prefix("cells:"))
-        .and_then(|s| s.trim().parse().ok())
-        .unwrap_or(0);
-    let summary: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.join("p3.json")).unwrap()).unwrap();
-    assert_eq!(cells, summary["elements"].as_u64().unwrap());
+    let text = run_foam(&case, dir.join("p3.json").as_path());
     for l in text.lines() {
         let t = l.trim();
         if t.starts_with("Mesh non-orthogonality")
@@ -173,4 +143,105 @@ fn pair3d_files_read_back() {
     theirs.sort();
     assert_eq!(theirs.len(), ours.len(), "blockMesh point count");
     assert_eq!(theirs, ours, "blockMesh points differ from ours");
+}
+
+/// blockMesh + checkMesh on `case`; asserts "Mesh OK." and the cell count
+/// of the JSON summary; returns checkMesh's output.
+fn run_foam(case: &Path, summary: &Path) -> String {
+    let sys = case.join("system");
+    std::fs::write(sys.join("controlDict"), CONTROL).unwrap();
+    std::fs::write(sys.join("fvSchemes"), SCHEMES).unwrap();
+    std::fs::write(sys.join("fvSolution"), SOLUTION).unwrap();
+    let out = Command::new("bash")
+        .arg("-c")
+        .arg(
+            ". scripts/ci/openfoam-env.sh; blockMesh -case \"$1\" > \"$1/blockMesh.log\" 2>&1 \
+             || { cat \"$1/blockMesh.log\"; exit 1; }; checkMesh -case \"$1\" -constant",
+        )
+        .arg("bash")
+        .arg(case)
+        .current_dir(ROOT)
+        .output()
+        .expect("bash");
+    let text =
+        String::from_utf8_lossy(&out.stdout).to_string() + &String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "blockMesh/checkMesh failed:\n{text}");
+    assert!(
+        text.lines().any(|l| l.trim_end() == "Mesh OK."),
+        "checkMesh:\n{text}"
+    );
+    let cells: u64 = text
+        .lines()
+        .find_map(|l| l.trim().strip_prefix("cells:"))
+        .and_then(|s| s.trim().parse().ok())
+        .unwrap_or(0);
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(summary).unwrap()).unwrap();
+    assert_eq!(cells, summary["elements"].as_u64().unwrap());
+    text
+}
+
+#[test]
+fn script_cases_read_back_and_pass_check_mesh() {
+    if skip() {
+        return;
+    }
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("hex-readers-scripts");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let cases = [
+        ("fig16", "block H = box((0, 0, 0), (1, 1, 1))\nrefine H with pair3d(n = [4, 3, 3, 3, 4, 3, 4])\n"),
+        ("pattern8", "block H = box((0, 0, 0), (2, 2, 2))\nrefine H with pair3d(n = [3, 2, 2, 2, 3, 2, 3], pattern = 8)\n"),
+        ("graded", "block H = box((0, 0, 0), (1, 1, 1))\nedge H[0] = graded(3)\nrefine H with pair3d(n = [4, 3, 3, 3, 4, 3, 4])\n"),
+        ("extruded", "block B = quad((0, 0), (1, 0), (1.1, 1), (0, 0.9))\nrefine B with pair(n = [4, 3, 1, 4, 3, 3])\nblock H = extrude(B, layers = 5, height = 0.5, ratio = 2)\n"),
+    ];
+    for (name, src) in cases {
+        let mut s = blkmesh::eval::Session::new(blkmesh::eval::Options {
+            out_dir: dir.clone(),
+            ..Default::default()
+        });
+        let mut script = src.to_string();
+        for (suffix, mode) in [
+            ("csv", ""),
+            ("json", ""),
+            ("vtk", ""),
+            ("bin.vtk", "binary"),
+            ("vtu", ""),
+            ("ascii.vtu", "ascii"),
+            ("msh", ""),
+            ("bin.msh", "binary"),
+            ("inp", ""),
+            ("xyz", ""),
+            ("bin.xyz", "binary"),
+        ] {
+            script.push_str(&format!("write H \"{name}.{suffix}\" {mode}\n"));
+        }
+        script.push_str(&format!("write H \"{name}/system/blockMeshDict\"\n"));
+        let d = s.run_source(&script);
+        assert!(d.is_empty(), "{name}: {d:?}");
+        let py = std::env::var("PYTHON").unwrap_or_else(|_| "python3".into());
+        let out = Command::new(py)
+            .arg(Path::new(ROOT).join("tests/py/check_hex_readers.py"))
+            .arg(&dir)
+            .arg(name)
+            .output()
+            .expect("python");
+        assert!(
+            out.status.success(),
+            "{name}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let text = run_foam(&dir.join(name), &dir.join(format!("{name}.json")));
+        let pick: Vec<&str> = text
+            .lines()
+            .map(str::trim)
+            .filter(|t| {
+                t.starts_with("cells:")
+                    || t.starts_with("Mesh non-orthogonality")
+                    || t.starts_with("Max skewness")
+                    || *t == "Mesh OK."
+            })
+            .collect();
+        println!("{name}: {}", pick.join(" | "));
+    }
 }
