@@ -382,7 +382,11 @@ impl Session {
             } => {
                 self.refine(block, template, stmt.span, *exact)?;
                 if echo {
-                    let text = self.describe_block(&block.name)?;
+                    let text = if self.blocks3.contains_key(&block.name) {
+                        self.echo3(&block.name)
+                    } else {
+                        self.describe_block(&block.name)?
+                    };
                     self.emit(&text);
                 }
                 Ok(())
@@ -509,6 +513,7 @@ impl Session {
                 if echo {
                     let text = match &v {
                         Value::Block(name) => self.describe_block(name)?,
+                        Value::Block3(name) => self.echo3(name),
                         _ => self.show(&v)?,
                     };
                     self.emit(&text);
@@ -1921,6 +1926,9 @@ impl Session {
     /// What the REPL shows after `block B = ...`: the full description when
     /// the block can be built as it is, else its shape (a template may follow).
     fn echo_block(&mut self, name: &str) -> String {
+        if self.blocks3.contains_key(name) {
+            return self.echo3(name);
+        }
         if let Ok(text) = self.describe_block(name) {
             return text;
         }

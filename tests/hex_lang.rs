@@ -269,3 +269,35 @@ fn networks_extrude() {
         p.len()
     );
 }
+
+#[test]
+fn repl_echoes_3d_blocks() {
+    use std::io::Write;
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_blk"))
+        .args(["repl", "--out", std::env::temp_dir().to_str().unwrap()])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(b"block H = box((0,0,0),(1,1,1))\nrefine H with pair3d(n = [2,2,2,2,2,2,2])\nH\nH.N0\nlet p = (1, 2, 3)\n")
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{text}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        text.contains("block H (pair3d): 14 sub-blocks, 88 hexes"),
+        "{text}"
+    );
+    assert!(text.contains("\n6\n"), "{text}");
+    assert!(text.contains("p = (1, 2, 3)"), "{text}");
+}

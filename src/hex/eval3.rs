@@ -359,6 +359,25 @@ impl Session {
         Ok(())
     }
 
+    /// What the REPL shows for a 3D block: its summary when it can be
+    /// built as it is, else its shape.
+    pub(super) fn echo3(&mut self, name: &str) -> String {
+        let Some(b) = self.blocks3.get(name).cloned() else {
+            return format!("3D block {name}");
+        };
+        if b.built.is_some() || b.divisions.is_some() || b.refinement.is_some() {
+            if let Ok(s) = self.solid(&Value::Block3(name.to_string()), Span::default()) {
+                return lang::describe(&s);
+            }
+        }
+        let shape = self
+            .show(&Value::Shape3(Rc::new(b.corners)))
+            .unwrap_or_default();
+        format!(
+            "3D block {name} = {shape} (refine it with pair3d(...) or give divisions [nx, ny, nz])"
+        )
+    }
+
     /// The built 3D result of a `Block3` or `Solid` value.
     pub(super) fn solid(&mut self, v: &Value, span: Span) -> R<Rc<Solid>> {
         match v {
