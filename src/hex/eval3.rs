@@ -122,9 +122,10 @@ impl Session {
                     .help("e.g. layers = 4")
                     .into());
                 }
-                let s = match &pos[0].0 {
-                    Value::Block(b) => {
-                        let built = self.ensure_built(b, false)?;
+                // the sweep needs the 2D mesh, also under `blk check`
+                let check = std::mem::replace(&mut self.options.check_only, false);
+                let r = match &pos[0].0 {
+                    Value::Block(b) => self.ensure_built(b, false).map(|built| {
                         lang::extrude_built(
                             &format!("{b}_extruded"),
                             &built,
@@ -132,9 +133,8 @@ impl Session {
                             height,
                             ratio,
                         )
-                    }
-                    Value::Network(names) => {
-                        let net = self.network(names, pos[0].1, false)?;
+                    }),
+                    Value::Network(names) => self.network(names, pos[0].1, false).map(|net| {
                         lang::extrude_network(
                             "network_extruded",
                             &net,
@@ -142,10 +142,11 @@ impl Session {
                             height,
                             ratio,
                         )
-                    }
-                    _ => return Err(Fail::Poisoned),
-                }
-                .map_err(|e| lang_diag(e, span, "cannot extrude"))?;
+                    }),
+                    _ => Err(Fail::Poisoned),
+                };
+                self.options.check_only = check;
+                let s = r?.map_err(|e| lang_diag(e, span, "cannot extrude"))?;
                 Ok(Value::Solid(Rc::new(s)))
             }
         }
