@@ -3,6 +3,9 @@
 //! it binds, so later statements that use them stay quiet instead of
 //! cascading.
 
+#[path = "hex/eval3.rs"]
+mod eval3;
+
 use crate::build::{self, BlockSpec, BuildError, Built, Family, Internal, Objective, Refinement};
 use crate::diag::{did_you_mean, Diagnostic, Span};
 use crate::divisions::{self, Bounds};
@@ -38,6 +41,14 @@ pub enum Value {
     UserBlocking(Rc<UserBlocking>),
     /// An expression in `x` and `y`, evaluated where it is used (`field(…)`).
     Field(Rc<Expr>),
+    /// A 3D point `(x, y, z)`.
+    Point3(glam::DVec3),
+    /// Corners of a hex block shape, from `box(...)` or `hex(...)`.
+    Shape3(Rc<[glam::DVec3; 8]>),
+    /// A defined 3D block, by name (src/hex/lang.rs).
+    Block3(String),
+    /// A built 3D result (`extrude(...)`).
+    Solid(Rc<crate::hex::lang::Solid>),
 }
 
 impl Value {
@@ -55,6 +66,10 @@ impl Value {
             Value::Network(_) => "a network",
             Value::UserBlocking(_) => "a blocking",
             Value::Field(_) => "a field",
+            Value::Point3(_) => "a 3D point",
+            Value::Shape3(_) => "a hex block shape",
+            Value::Block3(_) => "a 3D block",
+            Value::Solid(_) => "a 3D mesh",
         }
     }
 }
@@ -143,6 +158,8 @@ impl Default for Options {
 pub struct Session {
     bindings: BTreeMap<String, Binding>,
     pub blocks: BTreeMap<String, BlockState>,
+    /// 3D blocks (`box`, `hex`, `extrude`), see src/hex/lang.rs.
+    pub blocks3: BTreeMap<String, crate::hex::lang::Block3>,
     /// Block names in definition order.
     pub block_order: Vec<String>,
     pub options: Options,
@@ -177,6 +194,7 @@ pub const KEYWORDS: &[&str] = &[
 pub const BUILTINS: &[&str] = &[
     "quad", "polygon", "uniform", "graded", "nodes", "arc", "line", "sqrt", "sin", "cos", "tan",
     "atan2", "abs", "min", "max", "round", "floor", "ceil", "len", "network", "blocking", "field",
+    "box", "hex", "extrude",
 ];
 
 impl Session {
@@ -184,6 +202,7 @@ impl Session {
         let mut s = Session {
             bindings: BTreeMap::new(),
             blocks: BTreeMap::new(),
+            blocks3: BTreeMap::new(),
             block_order: vec![],
             options,
             output: String::new(),
@@ -339,6 +358,15 @@ impl Session {
                     Some(v) => Some(self.edge_mesh_value(v)?),
                     None => None,
                 };
+                if self.blocks3.contains_key(&block) {
+                    return self.edge3(
+                        &block,
+                        k,
+                        mesh,
+                        value.as_ref().map(|v| v.span),
+                        label.as_ref(),
+                    );
+                }
                 let st = self.blocks.get_mut(&block).ok_or(Fail::Poisoned)?;
                 if let Some(m) = mesh {
                     st.spec.edges[k] = m;
@@ -370,7 +398,11 @@ impl Session {
             } => {
                 self.refine(block, template, stmt.span, *exact)?;
                 if echo {
-                    let text = self.describe_block(&block.name)?;
+                    let text = if self.blocks3.contains_key(&block.name) {
+                        self.echo3(&block.name)
+                    } else {
+                        self.describe_block(&block.name)?
+                    };
                     self.emit(&text);
                 }
                 Ok(())
@@ -454,6 +486,10 @@ impl Session {
                     Value::Block(name) => self.describe_block(name)?,
                     Value::Network(names) => self.describe_network(names, value.span)?,
                     Value::UserBlocking(u) => self.describe_user_blocking(u, value.span)?,
+                    Value::Block3(_) | Value::Solid(_) => {
+                        let s = self.solid(&v, value.span)?;
+                        crate::hex::lang::describe(&s)
+                    }
                     _ => self.show(&v)?,
                 };
                 self.emit(&text);
@@ -485,6 +521,9 @@ impl Session {
                         path,
                     );
                 }
+                if let Value::Block3(_) | Value::Solid(_) = &v {
+                    return self.write3(&v, value.span, path, mode.as_ref());
+                }
                 let Value::Block(name) = v else {
                     return Err(Diagnostic::error(
                         "blk::type",
@@ -509,6 +548,7 @@ impl Session {
                 if echo {
                     let text = match &v {
                         Value::Block(name) => self.describe_block(name)?,
+                        Value::Block3(name) => self.echo3(name),
                         _ => self.show(&v)?,
                     };
                     self.emit(&text);
@@ -542,14 +582,22 @@ impl Session {
             ExprKind::Number(x) => Ok(Value::Number(*x)),
             ExprKind::Str(s) => Ok(Value::Str(s.clone())),
             ExprKind::Name(n) => self.lookup(n, e.span),
+            ExprKind::Tuple(items) if items.len() == 3 => {
+                let mut c = [0.0; 3];
+                for (k, it) in items.iter().enumerate() {
+                    let v = self.expr(it)?;
+                    c[k] = self.number(&v, it.span)?;
+                }
+                Ok(Value::Point3(glam::DVec3::from(c)))
+            }
             ExprKind::Tuple(items) => {
                 if items.len() != 2 {
                     return Err(Diagnostic::error(
                         "blk::arity",
-                        format!("a point has 2 coordinates, found {}", items.len()),
+                        format!("a point has 2 or 3 coordinates, found {}", items.len()),
                     )
                     .label(e.span, "expected a point like (0, 1)")
-                    .help("2D points are written (x, y)")
+                    .help("points are written (x, y) or (x, y, z)")
                     .into());
                 }
                 let x = self.expr(&items[0])?;
@@ -614,6 +662,7 @@ impl Session {
                         ))
                         .into()
                     }),
+                    Value::Block3(name) if i < 12 => Ok(Value::Edge(name, i)),
                     Value::Block(name) => {
                         let sides = self
                             .blocks
@@ -805,6 +854,7 @@ impl Session {
             Ok(())
         };
         match name {
+            "box" | "hex" | "extrude" => self.call3(name, &pos, &named, call.span),
             "quad" | "polygon" => {
                 if name == "quad" {
                     arity(4, "quad((x0, y0), (x1, y1), (x2, y2), (x3, y3))")?;
@@ -1243,6 +1293,10 @@ impl Session {
         stmt_span: Span,
     ) -> R<()> {
         let shape = self.expr(value);
+        if let Ok(Value::Shape3(_) | Value::Solid(_)) = &shape {
+            let v = shape?;
+            return self.define_block3(name, v, divisions, stmt_span);
+        }
         let sides = match &shape {
             Ok(Value::Shape(c)) => c.len(),
             _ => 4,
@@ -1594,6 +1648,9 @@ impl Session {
         stmt_span: Span,
         exact: bool,
     ) -> R<()> {
+        if let Ok(Value::Block3(b)) = self.lookup(&block.name, block.span) {
+            return self.refine3(&b, call, stmt_span);
+        }
         let st = self.block_state(block)?.clone();
         let (mut refinement, auto) = if call.func.name == "replica" {
             (self.replica(&st, call)?, None)
@@ -2022,6 +2079,13 @@ impl Session {
             Value::Block(name) => self.block_member(&name, obj_span, field, field_span),
             Value::Network(names) => self.network_member(&names, obj_span, field, field_span),
             Value::UserBlocking(u) => self.user_blocking_member(&u, obj_span, field, field_span),
+            Value::Block3(_) | Value::Solid(_) => self.member3(&v, obj_span, field, field_span),
+            Value::Point3(p) => match field {
+                "x" => Ok(Value::Number(p.x)),
+                "y" => Ok(Value::Number(p.y)),
+                "z" => Ok(Value::Number(p.z)),
+                _ => Err(no_member("a 3D point", field, field_span, &["x", "y", "z"])),
+            },
             other => Err(type_error(
                 "a block or a point",
                 &other,
@@ -2162,12 +2226,25 @@ impl Session {
                 u.quads.len()
             ),
             Value::Field(_) => "field(…)".to_string(),
+            Value::Point3(p) => format!("({}, {}, {})", fmt_num(p.x), fmt_num(p.y), fmt_num(p.z)),
+            Value::Shape3(c) => format!(
+                "hex({})",
+                c.iter()
+                    .map(|p| format!("({}, {}, {})", fmt_num(p.x), fmt_num(p.y), fmt_num(p.z)))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+            Value::Block3(name) => format!("3D block {name}"),
+            Value::Solid(s) => format!("3D mesh {} ({} hexes)", s.name, s.mesh.cells.len()),
         })
     }
 
     /// What the REPL shows after `block B = ...`: the full description when
     /// the block can be built as it is, else its shape (a template may follow).
     fn echo_block(&mut self, name: &str) -> String {
+        if self.blocks3.contains_key(name) {
+            return self.echo3(name);
+        }
         if let Ok(text) = self.describe_block(name) {
             return text;
         }
