@@ -4,43 +4,8 @@
 //! and shown to fail on a graded block (so the check can fail).
 
 use blkmesh::eval::{Options, Session};
-use blkmesh::DVec2;
-use std::path::Path;
-
-/// Reads nodes and quads back from our ASCII legacy VTK.
-fn read_vtk(path: &Path) -> (Vec<DVec2>, Vec<[u32; 4]>) {
-    let text = std::fs::read_to_string(path).expect("vtk file");
-    let mut lines = text.lines();
-    let mut nodes = vec![];
-    let mut cells = vec![];
-    while let Some(l) = lines.next() {
-        if let Some(n) = l.strip_prefix("POINTS ") {
-            let n: usize = n.split_whitespace().next().unwrap().parse().unwrap();
-            for _ in 0..n {
-                let v: Vec<f64> = lines
-                    .next()
-                    .unwrap()
-                    .split_whitespace()
-                    .map(|x| x.parse().unwrap())
-                    .collect();
-                nodes.push(DVec2::new(v[0], v[1]));
-            }
-        } else if let Some(n) = l.strip_prefix("CELLS ") {
-            let n: usize = n.split_whitespace().next().unwrap().parse().unwrap();
-            for _ in 0..n {
-                let v: Vec<u32> = lines
-                    .next()
-                    .unwrap()
-                    .split_whitespace()
-                    .map(|x| x.parse().unwrap())
-                    .collect();
-                assert_eq!(v[0], 4);
-                cells.push([v[1], v[2], v[3], v[4]]);
-            }
-        }
-    }
-    (nodes, cells)
-}
+mod common;
+use common::read_vtk;
 
 /// Boundary nodes = nodes on an edge used by exactly one cell.
 fn boundary(nodes: usize, cells: &[[u32; 4]]) -> Vec<bool> {

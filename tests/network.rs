@@ -1,6 +1,8 @@
 //! Networks of blocks: one conformal mesh, chords carrying division
 //! numbers, templates that change only their own block.
 
+mod common;
+
 use blkmesh::eval::{Options, Session};
 use std::collections::HashMap;
 
@@ -18,35 +20,11 @@ fn tmp() -> std::path::PathBuf {
 
 /// Nodes and quads read back from the legacy VTK we write.
 fn read_vtk(path: &std::path::Path) -> (Vec<(f64, f64)>, Vec<[usize; 4]>) {
-    let text = std::fs::read_to_string(path).unwrap();
-    let mut lines = text.lines();
-    let (mut nodes, mut cells) = (vec![], vec![]);
-    while let Some(l) = lines.next() {
-        if let Some(n) = l.strip_prefix("POINTS ") {
-            let n: usize = n.split_whitespace().next().unwrap().parse().unwrap();
-            for _ in 0..n {
-                let v: Vec<f64> = lines
-                    .next()
-                    .unwrap()
-                    .split_whitespace()
-                    .map(|x| x.parse().unwrap())
-                    .collect();
-                nodes.push((v[0], v[1]));
-            }
-        } else if let Some(n) = l.strip_prefix("CELLS ") {
-            let n: usize = n.split_whitespace().next().unwrap().parse().unwrap();
-            for _ in 0..n {
-                let v: Vec<usize> = lines
-                    .next()
-                    .unwrap()
-                    .split_whitespace()
-                    .map(|x| x.parse().unwrap())
-                    .collect();
-                cells.push([v[1], v[2], v[3], v[4]]);
-            }
-        }
-    }
-    (nodes, cells)
+    let (n, c) = common::read_vtk(path);
+    (
+        n.iter().map(|p| (p.x, p.y)).collect(),
+        c.iter().map(|q| q.map(|x| x as usize)).collect(),
+    )
 }
 
 /// Conformal: every edge in one or two cells, no duplicate node positions,
