@@ -108,6 +108,26 @@ pub struct BlockState {
     pub built: Option<Rc<Built>>,
     /// The last `variants` family of this block.
     pub variants: Option<Rc<Family>>,
+    /// `edge B[k] count n / >= n / <= n`, with their spans.
+    pub edge_limits: Vec<EdgeLimits>,
+}
+
+/// What an edge statement asked of one edge's division number.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct EdgeLimits {
+    pub count: Option<(u32, Span)>,
+    pub min: Option<(u32, Span)>,
+    pub max: Option<(u32, Span)>,
+}
+
+impl EdgeLimits {
+    fn plain(&self) -> network::EdgeLimit {
+        network::EdgeLimit {
+            count: self.count.map(|c| c.0 as f64),
+            min: self.min.map(|c| c.0),
+            max: self.max.map(|c| c.0),
+        }
+    }
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -340,6 +360,7 @@ impl Session {
                 target,
                 value,
                 label,
+                limits,
             } => {
                 let (block, k) = match self.expr(target)? {
                     Value::Edge(b, k) => (b, k),
@@ -367,7 +388,31 @@ impl Session {
                         label.as_ref(),
                     );
                 }
+                // `count n`, `>= n`, `<= n`: whole numbers >= 1
+                let mut parsed = Vec::with_capacity(limits.len());
+                for l in limits {
+                    let v = self.expr(&l.value)?;
+                    let n = division_number(&v, l.value.span, "edge division number")?;
+                    if n == 0 {
+                        return Err(Diagnostic::error(
+                            "blk::division",
+                            "an edge needs at least one division",
+                        )
+                        .label(l.value.span, "0 here")
+                        .help("give a count or bound of at least 1")
+                        .into());
+                    }
+                    parsed.push((l.kind, n, l.span));
+                }
                 let st = self.blocks.get_mut(&block).ok_or(Fail::Poisoned)?;
+                for (kind, n, sp) in parsed {
+                    let lim = &mut st.edge_limits[k];
+                    match kind {
+                        syntax::LimitKind::Count => lim.count = Some((n, sp)),
+                        syntax::LimitKind::AtLeast => lim.min = Some((n, sp)),
+                        syntax::LimitKind::AtMost => lim.max = Some((n, sp)),
+                    }
+                }
                 if let Some(m) = mesh {
                     st.spec.edges[k] = m;
                 }
@@ -1344,6 +1389,7 @@ impl Session {
             Some(Err(e)) => return Err(e),
             None => (None, None),
         };
+        let sides_of_block = corners.len();
         let spec = BlockSpec {
             name: name.to_string(),
             edges: vec![EdgeMesh::default(); corners.len()],
@@ -1365,6 +1411,7 @@ impl Session {
                 refine_span: None,
                 built: None,
                 variants: None,
+                edge_limits: vec![EdgeLimits::default(); sides_of_block],
             },
         );
         self.bindings.insert(
@@ -2019,6 +2066,25 @@ impl Session {
         }
         match build::build(&st.spec, check_only) {
             Ok(b) => {
+                // hard bounds from `edge B[k] >= n` / `<= n`
+                for (k, lim) in st.edge_limits.iter().enumerate() {
+                    let n = b.external.get(k).copied().unwrap_or(0);
+                    let bad = match (lim.min, lim.max) {
+                        (Some((m, sp)), _) if n < m => Some((sp, format!(">= {m}"))),
+                        (_, Some((m, sp))) if n > m => Some((sp, format!("<= {m}"))),
+                        _ => None,
+                    };
+                    if let Some((sp, rel)) = bad {
+                        return Err(Diagnostic::error(
+                            "blk::edge-bound",
+                            format!("edge {name}[{k}] has {n} divisions, but it must be {rel}"),
+                        )
+                        .label(sp, format!("{name}[{k}] {rel}"))
+                        .label(st.refine_span.or(st.divisions_span).unwrap_or(st.def_span), format!("this gives {n}"))
+                        .help("change the divisions or internal numbers, or put the block in a network so the numbers can be assigned")
+                        .into());
+                    }
+                }
                 let b = Rc::new(b);
                 if let Some(st) = self.blocks.get_mut(name) {
                     st.built = Some(b.clone());
@@ -2454,8 +2520,23 @@ impl Session {
                 }
             }
         }
-        let net = network::build_network_sized(&resolved_specs, targets.as_deref(), !want_mesh)
-            .map_err(|e| Fail::from(self.network_diag(names, e, use_span)))?;
+        let limits: Vec<Vec<network::EdgeLimit>> = names
+            .iter()
+            .map(|n| {
+                self.blocks[n]
+                    .edge_limits
+                    .iter()
+                    .map(EdgeLimits::plain)
+                    .collect()
+            })
+            .collect();
+        let net = network::build_network_limited(
+            &resolved_specs,
+            targets.as_deref(),
+            Some(&limits),
+            !want_mesh,
+        )
+        .map_err(|e| Fail::from(self.network_diag(names, e, use_span)))?;
         self.network_cache
             .insert(key, (specs, Rc::new(net.clone())));
         Ok(net)
@@ -2702,7 +2783,12 @@ impl Session {
             .label(st(b.0).def_span, format!("block {}", names[b.0]))
             .label(use_span, "network used here")
             .help("give shared corners exactly the same coordinates (e.g. bind them with `let`)"),
-            E::Infeasible { templates, fixed, minimal } => {
+            E::Infeasible {
+                templates,
+                fixed,
+                bounds,
+                minimal,
+            } => {
                 let mut parts: Vec<String> = templates
                     .iter()
                     .map(|&b| {
@@ -2711,6 +2797,11 @@ impl Session {
                     })
                     .collect();
                 parts.extend(fixed.iter().map(|(e, v)| format!("{} = {v}", edge(*e))));
+                parts.extend(
+                    bounds
+                        .iter()
+                        .map(|(e, lower, v)| format!("{} {} {v}", edge(*e), if *lower { ">=" } else { "<=" })),
+                );
                 let mut d = Diagnostic::error(
                     "blk::interval-infeasible",
                     format!(
@@ -2726,6 +2817,11 @@ impl Session {
                         let st = st(b);
                         d = d.label(st.refine_span.unwrap_or(st.def_span), format!("template of {}", names[b]));
                     }
+                }
+                for (e, lower, v) in &bounds {
+                    let lim = &self.blocks[&names[e.block]].edge_limits[e.edge];
+                    let sp = if *lower { lim.min } else { lim.max }.map(|x| x.1).unwrap_or(use_span);
+                    d = d.label(sp, format!("{} {} {v}", edge(*e), if *lower { ">=" } else { "<=" }));
                 }
                 for (e, v) in &fixed {
                     if !seen.contains(&e.block) {

@@ -27,6 +27,15 @@ pub struct EdgeRef {
     pub edge: usize,
 }
 
+/// What the user asked of one block edge's division number: a soft target
+/// count and hard bounds.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct EdgeLimit {
+    pub count: Option<f64>,
+    pub min: Option<u32>,
+    pub max: Option<u32>,
+}
+
 /// Why two edges are linked in one chord.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Link {
@@ -74,6 +83,8 @@ pub enum NetworkError {
     Infeasible {
         templates: Vec<usize>,
         fixed: Vec<(EdgeRef, u32)>,
+        /// Bounds `>= n` / `<= n` involved: (edge, is a lower bound, n).
+        bounds: Vec<(EdgeRef, bool, u32)>,
         minimal: bool,
     },
     /// The interval assignment was too large for the search limit.
@@ -287,13 +298,14 @@ fn root(parent: &mut [usize], mut i: usize) -> usize {
 /// External numbers of every block from the chords.
 pub fn resolve_divisions(specs: &[BlockSpec]) -> Result<Resolved, NetworkError> {
     let topo = topology(specs)?;
-    resolve_on(specs, &topo, None)
+    resolve_on(specs, &topo, None, None)
 }
 
 fn resolve_on(
     specs: &[BlockSpec],
     topo: &Topology,
     targets: Option<&[Vec<f64>]>,
+    limits: Option<&[Vec<EdgeLimit>]>,
 ) -> Result<Resolved, NetworkError> {
     let mut offset = Vec::with_capacity(specs.len() + 1);
     offset.push(0);
@@ -430,15 +442,39 @@ fn resolve_on(
         })
         .map(|(b, _)| b)
         .collect();
-    if unresolved.is_empty() && choosing.is_empty() {
+    let limit = |e: EdgeRef| {
+        limits
+            .and_then(|l| l.get(e.block))
+            .and_then(|l| l.get(e.edge))
+            .copied()
+            .unwrap_or_default()
+    };
+    // the wanted count of an edge: its own `count`, else the size field's
+    // (a bound alone asks for as few — or as many — elements as it allows)
+    let goal = |e: EdgeRef| {
+        let l = limit(e);
+        l.count
+            .or_else(|| targets.map(|t| t[e.block][e.edge]))
+            .or(l.min.map(f64::from))
+            .or(l.max.map(f64::from))
+    };
+    let bounded = (0..total).any(|s| {
+        let l = limit(slot_ref(s));
+        l.min.is_some() || l.max.is_some()
+    });
+    if unresolved.is_empty() && choosing.is_empty() && !bounded {
         return Ok((external, shared));
     }
-    if targets.is_none() {
-        // without goals every chord needs a number: from a source, or
-        // fixed through a template's relations is not enough to choose one
-        if let Some((_, edges)) = unresolved.into_iter().next() {
-            return Err(NetworkError::Unresolved { edges });
-        }
+    // every chord needs a number: from a source, a goal, or a choosing
+    // template it ends at
+    let touches_choosing = |edges: &[EdgeRef]| edges.iter().any(|e| choosing.contains(&e.block));
+    if let Some((_, edges)) = unresolved
+        .iter()
+        .find(|(_, edges)| !touches_choosing(edges) && edges.iter().all(|&e| goal(e).is_none()))
+    {
+        return Err(NetworkError::Unresolved {
+            edges: edges.clone(),
+        });
     }
     let mut roots: Vec<usize> = (0..total).map(|s| root(&mut parent, s)).collect();
     roots.sort_unstable();
@@ -452,9 +488,9 @@ fn resolve_on(
             .collect();
         let name = format!("{}[{}]", specs[members[0].block].name, members[0].edge);
         let mut v = intervals::Var::new(name, 1);
-        if let Some(t) = targets {
-            let mean =
-                members.iter().map(|e| t[e.block][e.edge]).sum::<f64>() / members.len() as f64;
+        let goals: Vec<f64> = members.iter().filter_map(|&e| goal(e)).collect();
+        if !goals.is_empty() {
+            let mean = goals.iter().sum::<f64>() / goals.len() as f64;
             if mean > 0.0 && mean.is_finite() {
                 v = v.goal(mean);
             }
@@ -471,6 +507,29 @@ fn resolve_on(
             relation: intervals::Relation::Eq,
             rhs: v as i64,
         });
+    }
+    // hard bounds: tag = slot + the lower- or upper-bound tag base
+    const LOWER: usize = 1 << 42;
+    const UPPER: usize = 1 << 43;
+    for s in 0..total {
+        let l = limit(slot_ref(s));
+        let var = var_of[&root(&mut parent, s)];
+        if let Some(m) = l.min {
+            constraints.push(intervals::Constraint {
+                tag: LOWER + s,
+                terms: vec![(var, 1)],
+                relation: intervals::Relation::Ge,
+                rhs: m as i64,
+            });
+        }
+        if let Some(m) = l.max {
+            constraints.push(intervals::Constraint {
+                tag: UPPER + s,
+                terms: vec![(var, 1)],
+                relation: intervals::Relation::Le,
+                rhs: m as i64,
+            });
+        }
     }
     for &b in &choosing {
         let Some(r) = &specs[b].refinement else {
@@ -593,9 +652,16 @@ fn resolve_on(
         Err(intervals::SolveError::Infeasible { conflict, minimal }) => {
             let mut templates = Vec::new();
             let mut fixed = Vec::new();
+            let mut bounds = Vec::new();
             for c in conflict {
                 if let intervals::Conflict::Constraint(tag) = c {
-                    if tag >= FIXED {
+                    if tag >= UPPER {
+                        let e = slot_ref(tag - UPPER);
+                        bounds.push((e, false, limit(e).max.unwrap_or(0)));
+                    } else if tag >= LOWER {
+                        let e = slot_ref(tag - LOWER);
+                        bounds.push((e, true, limit(e).min.unwrap_or(0)));
+                    } else if tag >= FIXED {
                         let e = slot_ref(tag - FIXED);
                         fixed.push((e, source[tag - FIXED].unwrap_or(0)));
                     } else if !templates.contains(&tag) {
@@ -606,6 +672,7 @@ fn resolve_on(
             Err(NetworkError::Infeasible {
                 templates,
                 fixed,
+                bounds,
                 minimal,
             })
         }
@@ -627,8 +694,19 @@ pub fn build_network_sized(
     targets: Option<&[Vec<f64>]>,
     check_only: bool,
 ) -> Result<Network, NetworkError> {
+    build_network_limited(specs, targets, None, check_only)
+}
+
+/// As `build_network_sized`, with per-edge target counts and bounds
+/// (`edge B[k] count n`, `>= n`, `<= n`) in the interval assignment.
+pub fn build_network_limited(
+    specs: &[BlockSpec],
+    targets: Option<&[Vec<f64>]>,
+    limits: Option<&[Vec<EdgeLimit>]>,
+    check_only: bool,
+) -> Result<Network, NetworkError> {
     let topo = topology(specs)?;
-    let (external, shared) = resolve_on(specs, &topo, targets)?;
+    let (external, shared) = resolve_on(specs, &topo, targets, limits)?;
     // one global curve per topological edge, in first-appearance order
     let mut curve_of: BTreeMap<(usize, usize), usize> = BTreeMap::new();
     let mut curves: Vec<Curve> = Vec::new();

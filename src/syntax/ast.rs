@@ -61,6 +61,8 @@ pub enum StmtKind {
         target: Expr,
         value: Option<Expr>,
         label: Option<StrLit>,
+        /// `count n` (soft goal), `>= n`, `<= n` (hard bounds).
+        limits: Vec<EdgeLimitExpr>,
     },
     Refine {
         block: Ident,
@@ -86,6 +88,20 @@ pub enum StmtKind {
         mode: Option<Ident>,
     },
     Expr(Expr),
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LimitKind {
+    Count,
+    AtLeast,
+    AtMost,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct EdgeLimitExpr {
+    pub kind: LimitKind,
+    pub value: Expr,
+    pub span: Span,
 }
 
 #[derive(Debug, Clone, PartialEq)]

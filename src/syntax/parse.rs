@@ -128,6 +128,7 @@ fn describe(rule: Rule) -> Option<&'static str> {
         Rule::divisions | Rule::kw_divisions => "`divisions`",
         Rule::exact | Rule::kw_exact => "`exact`",
         Rule::edge_name | Rule::kw_named => "`named`",
+        Rule::edge_limit | Rule::kw_count | Rule::limit_op => "`count n`, `>= n` or `<= n`",
         Rule::write_mode => "`ascii` or `binary`",
         Rule::end_of_input => "the end of the script",
         Rule::let_stmt
@@ -254,12 +255,29 @@ fn lower_stmt(p: Pair<Rule>, off: usize) -> Stmt {
             let target = lower_postfix(it.next().expect("edge target"), off);
             let mut value = None;
             let mut label = None;
+            let mut limits = Vec::new();
             for q in it {
                 match q.as_rule() {
                     Rule::expr => value = Some(lower_expr(q, off)),
                     Rule::edge_name => {
                         let s = q.into_inner().nth(1).expect("edge name string");
                         label = Some(lower_str(s, off));
+                    }
+                    Rule::edge_limit => {
+                        let sp = span(&q, off);
+                        let mut jt = q.into_inner();
+                        let head = jt.next().expect("limit kind");
+                        let kind = match head.as_str() {
+                            ">=" => LimitKind::AtLeast,
+                            "<=" => LimitKind::AtMost,
+                            _ => LimitKind::Count,
+                        };
+                        let value = lower_expr(jt.next().expect("limit value"), off);
+                        limits.push(EdgeLimitExpr {
+                            kind,
+                            value,
+                            span: sp,
+                        });
                     }
                     _ => {}
                 }
@@ -268,6 +286,7 @@ fn lower_stmt(p: Pair<Rule>, off: usize) -> Stmt {
                 target,
                 value,
                 label,
+                limits,
             }
         }
         Rule::refine_stmt => {
