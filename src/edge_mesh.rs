@@ -27,6 +27,11 @@ pub enum Shape {
     Arc {
         through: DVec2,
     },
+    /// Circular arc of a 3D block edge through a 3D point (see
+    /// [`crate::hex::arc3::Arc3`]); 2D blocks reject it.
+    Arc3 {
+        through: glam::DVec3,
+    },
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -55,6 +60,8 @@ pub enum EdgeMeshError {
     BadRatio(f64),
     /// Arc through a point collinear with its ends (or coincident with one).
     CollinearArc,
+    /// A 3D arc (through (x, y, z)) on a 2D block edge.
+    Arc3In2D,
 }
 
 impl std::fmt::Display for EdgeMeshError {
@@ -73,6 +80,10 @@ impl std::fmt::Display for EdgeMeshError {
             EdgeMeshError::CollinearArc => write!(
                 f,
                 "the arc's through-point is on the straight line between the edge's corners"
+            ),
+            EdgeMeshError::Arc3In2D => write!(
+                f,
+                "a 2D block edge needs a 2D through-point (x, y), not a 3D one"
             ),
         }
     }
@@ -130,6 +141,7 @@ impl EdgeMesh {
                 let arc = Arc::through(a, *through, b).ok_or(EdgeMeshError::CollinearArc)?;
                 Ok(ts.iter().map(|&t| arc.at(t)).collect())
             }
+            Shape::Arc3 { .. } => Err(EdgeMeshError::Arc3In2D),
         }
     }
 

@@ -388,6 +388,17 @@ impl Session {
                         label.as_ref(),
                     );
                 }
+                if let Some(m) = &mesh {
+                    if matches!(m.shape, Shape::Arc3 { .. }) {
+                        return Err(Diagnostic::error(
+                            "blk::edge",
+                            "a 2D block edge needs a 2D arc through-point",
+                        )
+                        .label(value.as_ref().map(|v| v.span).unwrap_or_default(), "3D point on a 2D block")
+                        .help("write arc((x, y)) on 2D blocks; arc((x, y, z)) is for box(...)/hex(...) blocks")
+                        .into());
+                    }
+                }
                 // `count n`, `>= n`, `<= n`: whole numbers >= 1
                 let mut parsed = Vec::with_capacity(limits.len());
                 for l in limits {
@@ -965,17 +976,23 @@ impl Session {
                         list = Some(pos[0].clone());
                     }
                     _ => {
-                        let through = match named.get("through") {
+                        let (v, s) = match named.get("through") {
                             Some((v, s, _)) => {
                                 arity(0, "arc(through = (x, y))")?;
-                                self.point(v, *s)?
+                                (v.clone(), *s)
                             }
                             None => {
                                 arity(1, "arc((x, y))")?;
-                                self.point(&pos[0].0, pos[0].1)?
+                                pos[0].clone()
                             }
                         };
-                        em.shape = Shape::Arc { through };
+                        em.shape = match v {
+                            // 3D block edges: an arc through (x, y, z)
+                            Value::Point3(through) => Shape::Arc3 { through },
+                            v => Shape::Arc {
+                                through: self.point(&v, s)?,
+                            },
+                        };
                     }
                 }
                 if let Some((v, sp)) = ratio {
@@ -3082,6 +3099,19 @@ fn describe_edge_mesh(m: &EdgeMesh) -> String {
         Shape::Line => format!("line({dist})"),
         Shape::Arc { through } if dist.is_empty() => format!("arc({})", fmt_point(*through)),
         Shape::Arc { through } => format!("arc({}, {dist})", fmt_point(*through)),
+        Shape::Arc3 { through } => {
+            let p = format!(
+                "({}, {}, {})",
+                fmt_num(through.x),
+                fmt_num(through.y),
+                fmt_num(through.z)
+            );
+            if dist.is_empty() {
+                format!("arc({p})")
+            } else {
+                format!("arc({p}, {dist})")
+            }
+        }
     }
 }
 

@@ -239,7 +239,8 @@ fn graded_edges_are_meshed_and_not_a_fixed_point() {
     let e = errors(
         "block H = box((0, 0, 0), (1, 1, 1)) divisions [2, 2, 2]\nedge H[0] = arc((0.5, 0.2))\n",
     );
-    assert!(e.contains("straight"), "{e}");
+    // 3D arcs take a 3D through-point (tests/hex_arcs.rs)
+    assert!(e.contains("3D arc through-point"), "{e}");
 }
 
 #[test]

@@ -193,6 +193,7 @@ fn script_cases_read_back_and_pass_check_mesh() {
         ("fig16", "block H = box((0, 0, 0), (1, 1, 1))\nrefine H with pair3d(n = [4, 3, 3, 3, 4, 3, 4])\n"),
         ("pattern8", "block H = box((0, 0, 0), (2, 2, 2))\nrefine H with pair3d(n = [3, 2, 2, 2, 3, 2, 3], pattern = 8)\n"),
         ("graded", "block H = box((0, 0, 0), (1, 1, 1))\nedge H[0] = graded(3)\nrefine H with pair3d(n = [4, 3, 3, 3, 4, 3, 4])\n"),
+        ("arc", "block H = box((0, 0, 0), (1, 1, 1))\nedge H[0] = arc((0.5, -0.3, 0))\nrefine H with pair3d(n = [4, 3, 3, 3, 4, 3, 4])\n"),
         ("extruded", "block B = quad((0, 0), (1, 0), (1.1, 1), (0, 0.9))\nrefine B with pair(n = [4, 3, 1, 4, 3, 3])\nblock H = extrude(B, layers = 5, height = 0.5, ratio = 2)\n"),
     ];
     for (name, src) in cases {

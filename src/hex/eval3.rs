@@ -320,8 +320,8 @@ impl Session {
         Ok(())
     }
 
-    /// `edge H[k] = graded(r) | nodes([...]) | line` on a 3D block (edges
-    /// in VTK order); arcs are 2D only.
+    /// `edge H[k] = graded(r) | nodes([...]) | line | arc((x, y, z))` on a
+    /// 3D block (edges in VTK order).
     pub(super) fn edge3(
         &mut self,
         block: &str,
@@ -337,15 +337,20 @@ impl Session {
                 .into());
         }
         let Some(m) = mesh else { return Ok(()) };
-        if !matches!(m.shape, crate::edge_mesh::Shape::Line) {
-            return Err(
-                Diagnostic::error("blk::edge", "3D block edges are straight")
-                    .label(span.unwrap_or_default(), "not a straight edge mesh")
-                    .help("use uniform, graded(r) or nodes([...]) on 3D blocks")
-                    .into(),
-            );
+        if matches!(m.shape, crate::edge_mesh::Shape::Arc { .. }) {
+            return Err(Diagnostic::error(
+                "blk::edge",
+                "a 3D block edge needs a 3D arc through-point",
+            )
+            .label(span.unwrap_or_default(), "2D through-point on a 3D block")
+            .help("write arc((x, y, z)) (optionally with ratio = r) on 3D blocks")
+            .into());
         }
         let b = self.blocks3.get_mut(block).ok_or(Fail::Poisoned)?;
+        if let crate::edge_mesh::Shape::Arc3 { through } = m.shape {
+            lang::edge_arc(&b.corners, k, through)
+                .map_err(|e| lang_diag(e, span.unwrap_or_default(), "not an arc"))?;
+        }
         if b.built.is_some() && b.refinement.is_none() && b.corners == [DVec3::ZERO; 8] {
             return Err(Diagnostic::error(
                 "blk::edge",

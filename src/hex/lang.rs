@@ -46,7 +46,8 @@ pub struct Block3 {
     /// and `pair3d` placed in each part, mirrored so that corner 0 of every
     /// part is at the split; divisions and `n` are those of one part.
     pub pattern: u32,
-    /// Edge meshes of the 12 edges (VTK order; straight shapes only).
+    /// Edge meshes of the 12 edges (VTK order): straight, or `Shape::Arc3`
+    /// circular arcs (node parameters are angle fractions).
     pub edges: [Option<crate::edge_mesh::EdgeMesh>; 12],
     pub built: Option<Rc<Solid>>,
 }
@@ -66,6 +67,61 @@ fn edge_params(b: &Block3, n: &[u32; 12]) -> Result<[Vec<f64>; 12], LangError> {
         };
     }
     Ok(out)
+}
+
+/// The arc of host edge `k` of a block with `corners` through `through`.
+pub fn edge_arc(
+    corners: &[DVec3; 8],
+    k: usize,
+    through: DVec3,
+) -> Result<super::arc3::Arc3, LangError> {
+    let (a, b) = super::HEX_EDGES[k];
+    super::arc3::Arc3::through(corners[a], through, corners[b]).ok_or_else(|| {
+        err(
+            format!(
+                "edge {k}: the arc's through-point {} is on the straight line from corner {a} to corner {b}",
+                fmt3(through)
+            ),
+            "move the through-point off the edge (or use line / graded(r) for a straight edge)",
+        )
+    })
+}
+
+/// Puts the nodes of arc host edges on their circles: curve `k` of the
+/// blocking is host edge `k`, its nodes at the edge mesh's parameters
+/// (angle fractions). Block vertices on the edge are pinned to these nodes,
+/// so they sit at the arc node with their cumulative index.
+fn apply_arcs(b: &Block3, host: &[DVec3; 8], bl: &mut HexBlocking) -> Result<(), LangError> {
+    let arcs: Vec<(usize, DVec3)> = b
+        .edges
+        .iter()
+        .enumerate()
+        .filter_map(|(k, m)| match m.as_ref().map(|m| &m.shape) {
+            Some(crate::edge_mesh::Shape::Arc3 { through }) => Some((k, *through)),
+            _ => None,
+        })
+        .collect();
+    if arcs.is_empty() {
+        return Ok(());
+    }
+    if b.pattern != 1 {
+        return Err(err(
+            format!("pattern = {} cannot be combined with arc edges", b.pattern),
+            "use pattern = 1 (the default) on a block with arc edges",
+        ));
+    }
+    for (k, through) in arcs {
+        let arc = edge_arc(host, k, through)?;
+        let (a, e) = super::HEX_EDGES[k];
+        let c = &mut bl.curves[k];
+        let len = (host[e] - host[a]).length();
+        for p in &mut c.nodes {
+            // the straight node's parameter along the chord
+            let t = ((*p - host[a]).dot(host[e] - host[a]) / (len * len)).clamp(0.0, 1.0);
+            *p = arc.at(t);
+        }
+    }
+    Ok(())
 }
 
 /// A built 3D result.
@@ -248,7 +304,8 @@ pub fn build_block3(name: &str, b: &Block3) -> Result<Solid, LangError> {
                 ));
             }
             let params = edge_params(b, &n)?;
-            let bl = structured(b.corners, [&[n[0]], &[n[1]], &[n[8]]], Some(&params));
+            let mut bl = structured(b.corners, [&[n[0]], &[n[1]], &[n[8]]], Some(&params));
+            apply_arcs(b, &b.corners, &mut bl)?;
             finish(
                 name,
                 "regular",
@@ -286,7 +343,8 @@ pub fn build_block3(name: &str, b: &Block3) -> Result<Solid, LangError> {
                 let score = match obj {
                     Objective3::MinElements => -(p.blocking(host, Some(&params)).elements() as f64),
                     Objective3::MaxMinJacobian => {
-                        let bl = p.blocking(host, Some(&params));
+                        let mut bl = p.blocking(host, Some(&params));
+                        apply_arcs(b, &host, &mut bl)?;
                         match solve_positions(&bl) {
                             Ok(pos) => block_level_min_jacobian(&bl, &pos),
                             Err(_) => f64::NEG_INFINITY,
@@ -353,7 +411,8 @@ fn place(
 ) -> Result<Solid, LangError> {
     let host = part_corners(b)?;
     let params = edge_params(b, &p.external())?;
-    let bl = p.blocking(host, Some(&params));
+    let mut bl = p.blocking(host, Some(&params));
+    apply_arcs(b, &host, &mut bl)?;
     if b.pattern == 1 {
         return finish(
             name,

@@ -8,6 +8,7 @@
 //! (s, t, u) ∈ [0,1]³: corner i sits at [`CORNER_STU`]`[i]`; `dims[0]` runs
 //! along 0→1, `dims[1]` along 0→3, `dims[2]` along 0→4.
 
+pub mod arc3;
 pub mod blocking;
 pub mod extrude;
 pub mod lang;
