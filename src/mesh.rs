@@ -236,11 +236,17 @@ pub fn fill(blocking: &Blocking, positions: &[DVec2]) -> Result<Mesh, TopologyEr
 
 /// Cumulative chord length along a polyline, scaled to [0, 1].
 fn normalized_lengths(pts: &[DVec2]) -> Vec<f64> {
-    let mut out = Vec::with_capacity(pts.len());
+    normalized_cumulative(pts.windows(2).map(|w| (w[1] - w[0]).length()))
+}
+
+/// Running sums of segment lengths, scaled to [0, 1] (the arc-length
+/// parameters of the Coons patches, 2D and 3D).
+pub fn normalized_cumulative(segments: impl ExactSizeIterator<Item = f64>) -> Vec<f64> {
+    let mut out = Vec::with_capacity(segments.len() + 1);
     let mut acc = 0.0;
     out.push(0.0);
-    for w in pts.windows(2) {
-        acc += (w[1] - w[0]).length();
+    for l in segments {
+        acc += l;
         out.push(acc);
     }
     if acc > 0.0 {

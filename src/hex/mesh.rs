@@ -122,19 +122,7 @@ fn canonical_dims(r: usize, fwd: bool, m: u32, n: u32) -> (u32, u32) {
 }
 
 fn normalized_lengths(pts: &[DVec3]) -> Vec<f64> {
-    let mut out = Vec::with_capacity(pts.len());
-    let mut acc = 0.0;
-    out.push(0.0);
-    for w in pts.windows(2) {
-        acc += (w[1] - w[0]).length();
-        out.push(acc);
-    }
-    if acc > 0.0 {
-        for x in &mut out {
-            *x /= acc;
-        }
-    }
-    out
+    crate::mesh::normalized_cumulative(pts.windows(2).map(|w| (w[1] - w[0]).length()))
 }
 
 /// Coons patch of four sides (bottom, top along i; left, right along j),
