@@ -64,6 +64,7 @@ fn specs(n: usize) -> Vec<BlockSpec> {
                 corners,
                 edges: vec![EdgeMesh::default(); 4],
                 edge_names: (0..4).map(|k| format!("edge{k}")).collect(),
+                edge_named: vec![false; 4],
                 divisions,
                 refinement,
             });

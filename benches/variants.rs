@@ -31,6 +31,7 @@ fn curves(ext: [u32; 4]) -> Vec<Curve> {
         ],
         edges,
         edge_names: vec!["e0".into(), "e1".into(), "e2".into(), "e3".into()],
+        edge_named: vec![false; 4],
         divisions: None,
         refinement: None,
     };

@@ -25,6 +25,9 @@ pub struct Curve {
     pub nodes: Vec<DVec2>,
     /// Shared by two blocks of a network (not on the outer boundary).
     pub interior: bool,
+    /// Named by the user (`edge B[k] named "…"`): its own boundary patch;
+    /// otherwise its edges go to the default patch.
+    pub named: bool,
 }
 
 impl Curve {

@@ -70,6 +70,8 @@ pub struct BlockSpec {
     pub corners: Vec<DVec2>,
     pub edges: Vec<EdgeMesh>,
     pub edge_names: Vec<String>,
+    /// Which edges the user named (the others go to the default patch).
+    pub edge_named: Vec<bool>,
     /// External division numbers, block edge order.
     pub divisions: Option<Vec<u32>>,
     pub refinement: Option<Refinement>,
@@ -169,6 +171,7 @@ pub fn curves(spec: &BlockSpec, ext: &[u32]) -> Result<Vec<Curve>, BuildError> {
             name: spec.edge_names[k].clone(),
             nodes,
             interior: false,
+            named: spec.edge_named.get(k).copied().unwrap_or(false),
         });
     }
     Ok(out)

@@ -192,6 +192,10 @@ pub struct Session {
     network_transitions: BTreeMap<String, f64>,
     /// Last build of each network, with the block descriptions it came from.
     network_cache: BTreeMap<String, (Vec<BlockSpec>, Rc<network::Network>)>,
+    /// Patch types given to boundary names, and the default patch.
+    pub boundary: crate::boundary::BoundaryNames,
+    /// Where each name's type was given (for conflicts).
+    patch_type_spans: BTreeMap<String, Span>,
 }
 
 pub const KEYWORDS: &[&str] = &[
@@ -206,6 +210,11 @@ pub const KEYWORDS: &[&str] = &[
     "divisions",
     "exact",
     "named",
+    "count",
+    "type",
+    "face",
+    "boundary",
+    "default",
     "variants",
     "ascii",
     "binary",
@@ -230,6 +239,8 @@ impl Session {
             network_sizes: BTreeMap::new(),
             network_transitions: BTreeMap::new(),
             network_cache: BTreeMap::new(),
+            boundary: Default::default(),
+            patch_type_spans: BTreeMap::new(),
         };
         s.bindings.insert(
             "pi".into(),
@@ -356,10 +367,64 @@ impl Session {
                     }
                 }
             }
+            StmtKind::Face {
+                target,
+                label,
+                patch_type,
+            } => {
+                let (block, k) = match self.expr(target)? {
+                    Value::Edge(b, k) if self.blocks3.contains_key(&b) => (b, k),
+                    other => {
+                        return Err(Diagnostic::error(
+                            "blk::type",
+                            format!(
+                                "`face` needs a face of a 3D block like H[0], found {}",
+                                other.type_name()
+                            ),
+                        )
+                        .label(target.span, "not a 3D block face")
+                        .help("2D blocks name their edges: edge B[k] named \"wall\"; box/hex blocks their faces 0..5")
+                        .into())
+                    }
+                };
+                if let Some(t) = patch_type {
+                    self.set_patch_type(&label.value, t)?;
+                }
+                self.face3(&block, k, target.span, label)
+            }
+            StmtKind::Boundary {
+                default,
+                name,
+                patch_type,
+            } => {
+                check_patch_name(&name.value, name.span)?;
+                if *default {
+                    let kind = match patch_type {
+                        Some(t) => self.patch_kind(t)?,
+                        None => self.boundary.default.kind.clone(),
+                    };
+                    self.boundary.default = crate::boundary::Patch {
+                        name: name.value.clone(),
+                        kind,
+                    };
+                    return Ok(());
+                }
+                match patch_type {
+                    Some(t) => self.set_patch_type(&name.value, t),
+                    None => Err(Diagnostic::error(
+                        "blk::patch-type",
+                        format!("`boundary \"{}\"` needs a type", name.value),
+                    )
+                    .label(name.span, "no type given")
+                    .help(format!("e.g. boundary \"{}\" type empty", name.value))
+                    .into()),
+                }
+            }
             StmtKind::Edge {
                 target,
                 value,
                 label,
+                patch_type,
                 limits,
             } => {
                 let (block, k) = match self.expr(target)? {
@@ -415,6 +480,12 @@ impl Session {
                     }
                     parsed.push((l.kind, n, l.span));
                 }
+                if let Some(l) = label {
+                    check_patch_name(&l.value, l.span)?;
+                    if let Some(t) = patch_type {
+                        self.set_patch_type(&l.value, t)?;
+                    }
+                }
                 let st = self.blocks.get_mut(&block).ok_or(Fail::Poisoned)?;
                 for (kind, n, sp) in parsed {
                     let lim = &mut st.edge_limits[k];
@@ -428,21 +499,9 @@ impl Session {
                     st.spec.edges[k] = m;
                 }
                 if let Some(l) = label {
-                    if l.value.is_empty()
-                        || l.value.chars().any(|c| c.is_whitespace() || c.is_control())
-                    {
-                        return Err(Diagnostic::error(
-                            "blk::edge-name",
-                            format!(
-                                "edge name {:?} must be non-empty and without spaces",
-                                l.value
-                            ),
-                        )
-                        .label(l.span, "invalid edge name")
-                        .help("use a name like \"inlet\" or \"wall_top\"")
-                        .into());
-                    }
+                    check_patch_name(&l.value, l.span)?;
                     st.spec.edge_names[k] = l.value.clone();
+                    st.spec.edge_named[k] = true;
                 }
                 st.built = None;
                 Ok(())
@@ -1411,6 +1470,7 @@ impl Session {
             name: name.to_string(),
             edges: vec![EdgeMesh::default(); corners.len()],
             edge_names: (0..corners.len()).map(|k| format!("edge{k}")).collect(),
+            edge_named: vec![false; corners.len()],
             corners,
             divisions,
             refinement: None,
@@ -2434,6 +2494,111 @@ impl Session {
     }
 
     /// Format, encoding and file of a `write` statement.
+    /// The patch kind of `type word` / `type cyclic("partner")`.
+    fn patch_kind(&self, t: &syntax::PatchTypeExpr) -> R<crate::boundary::PatchKind> {
+        use crate::boundary::PatchKind;
+        let partner = t.partner.as_ref().map(|p| p.value.as_str());
+        if let Some(p) = &t.partner {
+            check_patch_name(&p.value, p.span)?;
+            if t.word.name != "cyclic" {
+                return Err(Diagnostic::error(
+                    "blk::patch-type",
+                    format!("only `cyclic` names a partner, not `{}`", t.word.name),
+                )
+                .label(p.span, "partner given here")
+                .help(format!("write `type {}` alone", t.word.name))
+                .into());
+            }
+        }
+        PatchKind::from_word(&t.word.name, partner).ok_or_else(|| {
+            let d = if t.word.name == "cyclic" {
+                Diagnostic::error("blk::patch-type", "a cyclic patch needs its partner")
+                    .label(t.word.span, "no partner")
+                    .help("write type cyclic(\"outlet\") on the inlet, naming the patch it repeats")
+            } else {
+                let mut d = Diagnostic::error(
+                    "blk::patch-type",
+                    format!("unknown patch type `{}`", t.word.name),
+                )
+                .label(t.word.span, "not a patch type");
+                d = match did_you_mean(&t.word.name, PatchKind::WORDS.iter().copied()) {
+                    Some(s) => d.help(format!(
+                        "did you mean `{s}`? types: {}",
+                        PatchKind::WORDS.join(", ")
+                    )),
+                    None => d.help(format!("types: {}", PatchKind::WORDS.join(", "))),
+                };
+                d
+            };
+            Fail::from(d)
+        })
+    }
+
+    /// Gives boundary name `name` a type; one name has one type.
+    fn set_patch_type(&mut self, name: &str, t: &syntax::PatchTypeExpr) -> R<()> {
+        let kind = self.patch_kind(t)?;
+        if let crate::boundary::PatchKind::Cyclic { partner } = &kind {
+            if partner == name {
+                return Err(Diagnostic::error(
+                    "blk::patch-type",
+                    format!("cyclic patch {name:?} cannot be its own partner"),
+                )
+                .label(t.span, "partner is itself")
+                .help("name the opposite patch, e.g. type cyclic(\"outlet\") on \"inlet\"")
+                .into());
+            }
+            // a cyclic pair: the partner must not pair with a third patch
+            let back = crate::boundary::PatchKind::Cyclic {
+                partner: name.to_string(),
+            };
+            match self.boundary.kinds.get(partner) {
+                Some(k) if *k != back => {
+                    let mut d = Diagnostic::error(
+                        "blk::patch-type",
+                        format!("{partner:?} is already of type {} and cannot be the cyclic partner of {name:?}", describe_kind(k)),
+                    )
+                    .label(t.span, "second partner");
+                    if let Some(sp) = self.patch_type_spans.get(partner) {
+                        d = d.label(*sp, "its type was given here");
+                    }
+                    return Err(d.help("a cyclic patch has exactly one partner, and the partner is cyclic back").into());
+                }
+                Some(_) => {}
+                None => {
+                    self.boundary.kinds.insert(partner.clone(), back);
+                    self.patch_type_spans.insert(partner.clone(), t.span);
+                }
+            }
+        }
+        match self.boundary.kinds.get(name) {
+            Some(k) if *k != kind => {
+                let mut d = Diagnostic::error(
+                    "blk::patch-type",
+                    format!(
+                        "boundary name {name:?} has type {} and cannot also be {}",
+                        describe_kind(k),
+                        describe_kind(&kind)
+                    ),
+                )
+                .label(t.span, "second type");
+                if let Some(sp) = self.patch_type_spans.get(name) {
+                    d = d.label(*sp, "first type given here");
+                }
+                Err(d
+                    .help(
+                        "one name is one patch with one type; use another name for the other faces",
+                    )
+                    .into())
+            }
+            Some(_) => Ok(()),
+            None => {
+                self.boundary.kinds.insert(name.to_string(), kind);
+                self.patch_type_spans.insert(name.to_string(), t.span);
+                Ok(())
+            }
+        }
+    }
+
     fn write_target(
         &self,
         path: &syntax::StrLit,
@@ -2486,7 +2651,7 @@ impl Session {
         }
         let b = self.ensure_built(name, false)?;
         let st = &self.blocks[name];
-        write::write_block(&target, format, encoding, &st.spec, &b).map_err(|e| {
+        write::write_block(&target, format, encoding, &st.spec, &b, &self.boundary).map_err(|e| {
             Fail::from(
                 Diagnostic::error("blk::write", format!("could not write {}: {e}", path.value))
                     .label(path.span, "write failed")
@@ -3042,6 +3207,7 @@ impl Session {
             corners: vec![],
             edges: vec![],
             edge_names: mesh.boundary.iter().map(|b| b.name.clone()).collect(),
+            edge_named: mesh.boundary.iter().map(|b| b.named).collect(),
             divisions: None,
             refinement: None,
         };
@@ -3058,7 +3224,7 @@ impl Session {
             variants_considered: None,
             exact: None,
         };
-        write::write_block(&target, format, encoding, &spec, &built).map_err(|e| {
+        write::write_block(&target, format, encoding, &spec, &built, &self.boundary).map_err(|e| {
             Fail::from(
                 Diagnostic::error("blk::write", format!("could not write {}: {e}", path.value))
                     .label(path.span, "write failed")
@@ -3698,4 +3864,33 @@ fn quality_line(q: &crate::quality::Quality) -> String {
         fmt_fixed(q.max_element_angle_deg, 3),
         fmt_fixed(q.min_scaled_jacobian, 4)
     )
+}
+
+fn describe_kind(k: &crate::boundary::PatchKind) -> String {
+    match k {
+        crate::boundary::PatchKind::Cyclic { partner } => format!("cyclic({partner:?})"),
+        k => k.word().to_string(),
+    }
+}
+
+/// A boundary name: a word that every format can carry unchanged (Gmsh,
+/// Abaqus and OpenFOAM all accept letters, digits, `_`, `-` and `.`).
+fn check_patch_name(name: &str, span: Span) -> R<()> {
+    let ok = name
+        .chars()
+        .next()
+        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+        && name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '-' | '.'));
+    if ok {
+        return Ok(());
+    }
+    Err(Diagnostic::error(
+        "blk::edge-name",
+        format!("boundary name {name:?} must start with a letter and use only letters, digits, `_`, `-` and `.`"),
+    )
+    .label(span, "invalid boundary name")
+    .help("use a name like \"inlet\" or \"wall_top\"; every format writes it unchanged")
+    .into())
 }

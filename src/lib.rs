@@ -6,6 +6,7 @@
 //! `mesh` (fine nodes and cells) → `write` (one file per format).
 
 pub mod blocking;
+pub mod boundary;
 pub mod build;
 pub mod diag;
 pub mod divisions;

@@ -34,6 +34,8 @@ impl SubBlockGrid {
 #[derive(Debug, Clone, PartialEq)]
 pub struct BoundaryEdge {
     pub name: String,
+    /// Named by the user; unnamed runs belong to the default patch.
+    pub named: bool,
     pub nodes: Vec<u32>,
 }
 
@@ -221,6 +223,7 @@ pub fn fill(blocking: &Blocking, positions: &[DVec2]) -> Result<Mesh, TopologyEr
         .filter(|(c, _)| !c.interior)
         .map(|(c, ids)| BoundaryEdge {
             name: c.name.clone(),
+            named: c.named,
             nodes: ids.clone(),
         })
         .collect();

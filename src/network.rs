@@ -779,6 +779,7 @@ pub fn build_network_limited(
                 },
                 nodes,
                 interior: list.len() == 2,
+                named: list.len() == 1 && specs[b].edge_named.get(e).copied().unwrap_or(false),
             });
             curve_of.insert(key, g);
             edge_curve[b][e] = (g, false);

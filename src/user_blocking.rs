@@ -166,6 +166,7 @@ pub fn build_user(u: &UserBlocking, check_only: bool) -> Result<PlacedBlocking, 
                 .map(|i| ps.lerp(pt, i as f64 / *n as f64))
                 .collect(),
             interior: false,
+            named: false,
         });
         let _ = (a, b);
         if fixed[s] && fixed[t] {
@@ -184,6 +185,7 @@ pub fn build_user(u: &UserBlocking, check_only: bool) -> Result<PlacedBlocking, 
                 name: format!("pin{i}"),
                 nodes: vec![u.vertices[i]],
                 interior: true,
+                named: false,
             });
             vertices[i].on_curves.push((id, 0));
         }

@@ -25,6 +25,7 @@ fn pair_mesh(edges: [EdgeMesh; 4]) -> Mesh {
         corners: CORNERS.to_vec(),
         edges: edges.to_vec(),
         edge_names: vec!["e0".into(), "e1".into(), "e2".into(), "e3".into()],
+        edge_named: vec![false; 4],
         divisions: None,
         refinement: Some(Refinement {
             template: &PAIR,

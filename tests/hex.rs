@@ -99,6 +99,7 @@ fn extruded_pair_is_a_fixed_point_and_matches_the_extruded_blocking() {
         ],
         edges: vec![Default::default(); 4],
         edge_names: vec![String::new(); 4],
+        edge_named: vec![false; 4],
         divisions: None,
         refinement: Some(Refinement {
             template: &PAIR,
@@ -110,7 +111,7 @@ fn extruded_pair_is_a_fixed_point_and_matches_the_extruded_blocking() {
     let built = build(&spec, false).unwrap();
     let m2 = built.mesh.as_ref().unwrap();
     let z = layer_levels(0.0, 0.5, 4, 2.0);
-    let m3 = extrude_mesh(m2, &z);
+    let m3 = extrude_mesh(m2, &z, [None, None]);
     assert_eq!(m3.cells.len(), 77 * 4);
     assert_eq!(m3.nodes.len(), m2.nodes.len() * 5);
     let mv = max_smoothing_move(&m3);

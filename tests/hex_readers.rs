@@ -27,6 +27,7 @@ fn write_case(dir: &Path, name: &str, corners: [DVec3; 8], n: &[u32]) {
     let mesh = fill(&b, &pos).unwrap();
     let ext = p.external();
     let internal = p.radial();
+    let names = blkmesh::boundary::BoundaryNames::default();
     let out = HexOutput {
         name,
         template: "pair3d",
@@ -35,6 +36,7 @@ fn write_case(dir: &Path, name: &str, corners: [DVec3; 8], n: &[u32]) {
         mesh: &mesh,
         blocking: &b,
         positions: &pos,
+        names: &names,
     };
     for (suffix, enc) in [
         ("csv", Encoding::Default),

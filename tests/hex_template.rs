@@ -138,6 +138,7 @@ fn pair2d(n: [u32; 6], w: f64, h: f64) -> Vec<DVec2> {
         ],
         edges: vec![Default::default(); 4],
         edge_names: vec![String::new(); 4],
+        edge_named: vec![false; 4],
         divisions: None,
         refinement: Some(Refinement {
             template: &PAIR,

@@ -27,6 +27,7 @@ fn spec(curved: bool) -> BlockSpec {
         ],
         edges,
         edge_names: vec!["e0".into(), "e1".into(), "e2".into(), "e3".into()],
+        edge_named: vec![false; 4],
         divisions: None,
         refinement: None,
     }

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Install the third-party mesh readers used by blkmesh's test suite:
-#   PyPI:   meshio, gmsh (Python API wheel, ships libgmsh.so), numpy
+#   PyPI:   meshio, gmsh (Python API wheel, ships libgmsh.so), numpy,
+#           scikit-fem (module skfem; pulls in scipy) for tests/py/fem_convergence.py
 #   Debian: openfoam (blockMesh, checkMesh) + the X/GL runtime libs libgmsh needs
 # Idempotent: every step is skipped when its result is already there.
 # Usage: bash scripts/ci/install-deps.sh        (as root, or with sudo available)
@@ -61,16 +62,16 @@ apt_install_missing "${GMSH_LIBS[@]}"
 
 # ---- Python packages -------------------------------------------------------
 if [ "${BLK_SKIP_PY:-0}" != 1 ]; then
-  if "$PY" -c 'import meshio, gmsh, numpy' >/dev/null 2>&1; then
-    log "python: meshio/gmsh/numpy already importable"
+  if "$PY" -c 'import meshio, gmsh, numpy, skfem' >/dev/null 2>&1; then
+    log "python: meshio/gmsh/numpy/skfem already importable"
   else
-    log "pip install meshio gmsh numpy"
+    log "pip install meshio gmsh numpy scikit-fem"
     pipout=$(mktemp)
     if ! PIP_ROOT_USER_ACTION=ignore "$PY" -m pip install --quiet --disable-pip-version-check \
-         meshio gmsh numpy >"$pipout" 2>&1; then
+         meshio gmsh numpy scikit-fem >"$pipout" 2>&1; then
       if grep -q externally-managed "$pipout"; then   # Debian system python (PEP 668)
         PIP_ROOT_USER_ACTION=ignore "$PY" -m pip install --quiet --disable-pip-version-check \
-          --break-system-packages meshio gmsh numpy
+          --break-system-packages meshio gmsh numpy scikit-fem
       else
         cat "$pipout" >&2; rm -f "$pipout"; exit 1
       fi

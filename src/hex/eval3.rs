@@ -40,7 +40,7 @@ impl Session {
         span: Span,
     ) -> R<Value> {
         let allowed: &[&str] = if name == "extrude" {
-            &["layers", "height", "ratio"]
+            &["layers", "height", "ratio", "back", "front"]
         } else {
             &[]
         };
@@ -109,6 +109,19 @@ impl Session {
                 let layers = get("layers", 1.0)?;
                 let height = get("height", 1.0)?;
                 let ratio = get("ratio", 1.0)?;
+                // cap names: `back` at z = 0, `front` at the top
+                let cap = |k: &str, default: &str| -> R<String> {
+                    match named.get(k) {
+                        Some((Value::Str(x), sp, _)) => {
+                            check_patch_name(x, *sp)?;
+                            Ok(x.clone())
+                        }
+                        Some((v, sp, _)) => Err(type_error("a name in quotes", v, *sp, "")),
+                        None => Ok(default.to_string()),
+                    }
+                };
+                let caps = [cap("back", "back")?, cap("front", "front")?];
+                let caps = [caps[0].as_str(), caps[1].as_str()];
                 if layers < 1.0 || layers.fract() != 0.0 {
                     let sp = named.get("layers").map(|x| x.1).unwrap_or(span);
                     return Err(Diagnostic::error(
@@ -132,6 +145,7 @@ impl Session {
                             layers as u32,
                             height,
                             ratio,
+                            caps,
                         )
                     }),
                     Value::Network(names) => self.network(names, pos[0].1, false).map(|net| {
@@ -141,6 +155,7 @@ impl Session {
                             layers as u32,
                             height,
                             ratio,
+                            caps,
                         )
                     }),
                     _ => Err(Fail::Poisoned),
@@ -178,6 +193,7 @@ impl Session {
                     refinement: None,
                     pattern: 1,
                     edges: Default::default(),
+                    face_names: Default::default(),
                     built: None,
                 }
             }
@@ -199,6 +215,7 @@ impl Session {
                     refinement: None,
                     pattern: 1,
                     edges: Default::default(),
+                    face_names: Default::default(),
                     built: Some(Rc::new(s)),
                 }
             }
@@ -320,6 +337,39 @@ impl Session {
         Ok(())
     }
 
+    /// `face H[k] named "…"`: names host face k (VTK order) of a 3D block.
+    pub(super) fn face3(
+        &mut self,
+        block: &str,
+        k: usize,
+        target: Span,
+        label: &syntax::StrLit,
+    ) -> R<()> {
+        check_patch_name(&label.value, label.span)?;
+        let b = self.blocks3.get_mut(block).ok_or(Fail::Poisoned)?;
+        if b.built.is_some() && b.refinement.is_none() && b.corners == [DVec3::ZERO; 8] {
+            return Err(Diagnostic::error(
+                "blk::face-name",
+                "an extruded block takes its face names from the 2D block",
+            )
+            .label(target, "faces of an extruded block")
+            .help("name the 2D block's edges before extruding, and the caps with extrude(…, back = \"…\", front = \"…\")")
+            .into());
+        }
+        if k >= 6 {
+            return Err(Diagnostic::error(
+                "blk::face-name",
+                format!("a hex block has faces 0..5, not {k}"),
+            )
+            .label(target, "no such face")
+            .help("faces 0..5 = x-min, x-max, y-min, y-max, z-min, z-max (VTK order, see docs/formats.md)")
+            .into());
+        }
+        b.face_names[k] = Some(label.value.clone());
+        b.built = None;
+        Ok(())
+    }
+
     /// `edge H[k] = graded(r) | nodes([...]) | line | arc((x, y, z))` on a
     /// 3D block (edges in VTK order).
     pub(super) fn edge3(
@@ -331,9 +381,9 @@ impl Session {
         label: Option<&syntax::StrLit>,
     ) -> R<()> {
         if let Some(l) = label {
-            return Err(Diagnostic::error("blk::edge-name", "3D block edges cannot be named yet")
-                .label(l.span, "not supported for 3D blocks")
-                .help("all boundary faces of a 3D block go to one patch (`walls` in blockMeshDict)")
+            return Err(Diagnostic::error("blk::edge-name", "an edge of a 3D block is not a boundary patch")
+                .label(l.span, "edges of 3D blocks cannot be named")
+                .help("name its faces instead: face H[k] named \"inlet\" (faces 0..5 = x-min, x-max, y-min, y-max, z-min, z-max)")
                 .into());
         }
         let Some(m) = mesh else { return Ok(()) };
@@ -442,6 +492,7 @@ impl Session {
             mesh: &s.mesh,
             blocking: &s.blocking,
             positions: &s.positions,
+            names: &self.boundary,
         };
         write::write_hex(&target, format, encoding, &out).map_err(|e| {
             Fail::from(

@@ -7,6 +7,7 @@
 use super::blocking::{Curve3, Hex, HexBlocking, HexVertex};
 use super::mesh::HexMesh;
 use crate::blocking::{Blocking, VertexId};
+use crate::boundary::FaceTag;
 use crate::mesh::Mesh;
 use glam::DVec3;
 
@@ -36,8 +37,10 @@ pub fn layer_levels(z0: f64, height: f64, layers: u32, ratio: f64) -> Vec<f64> {
 }
 
 /// Extrudes a 2D mesh over the z levels; node (n, k) is k·nodes + n, cells
-/// keep the 2D sub-block ids.
-pub fn extrude_mesh(mesh: &Mesh, z: &[f64]) -> HexMesh {
+/// keep the 2D sub-block ids. Each 2D boundary edge's name goes to the side
+/// faces swept from it; the caps at z[0] and z[last] get `caps` (`None`:
+/// the default patch).
+pub fn extrude_mesh(mesh: &Mesh, z: &[f64], caps: [Option<&str>; 2]) -> HexMesh {
     let n2 = mesh.nodes.len();
     let layers = z.len().saturating_sub(1);
     let mut nodes = Vec::with_capacity(n2 * z.len());
@@ -95,7 +98,10 @@ pub fn extrude_mesh(mesh: &Mesh, z: &[f64]) -> HexMesh {
             });
         }
     }
+    let (face_tags, face_tag_names) = extruded_face_tags(mesh, layers, caps);
     HexMesh {
+        face_tags,
+        face_tag_names,
         grids,
         nodes,
         cells,
@@ -175,4 +181,60 @@ pub fn extrude_blocking(blocking: &Blocking, positions: &[glam::DVec2], z: &[f64
         hexes,
         curves,
     }
+}
+
+/// Face tags of an extruded mesh: side faces from the named 2D boundary
+/// runs (one tag per run, its name or `None`), then the two caps.
+fn extruded_face_tags(
+    mesh: &Mesh,
+    layers: usize,
+    caps: [Option<&str>; 2],
+) -> (Vec<FaceTag>, Vec<Option<String>>) {
+    let mut names: Vec<Option<String>> = mesh
+        .boundary
+        .iter()
+        .map(|r| r.named.then(|| r.name.clone()))
+        .collect();
+    let mut run_of = std::collections::HashMap::new();
+    for (t, r) in mesh.boundary.iter().enumerate() {
+        for w in r.nodes.windows(2) {
+            run_of.insert((w[0].min(w[1]), w[0].max(w[1])), t as u32);
+        }
+    }
+    let nc = mesh.cells.len();
+    let mut tags = Vec::new();
+    let back = names.len() as u32;
+    names.push(caps[0].map(str::to_string));
+    let front = names.len() as u32;
+    names.push(caps[1].map(str::to_string));
+    for k in 0..layers {
+        for (c, q) in mesh.cells.iter().enumerate() {
+            let cell = (k * nc + c) as u32;
+            for s in 0..4 {
+                let (a, b) = (q[s], q[(s + 1) % 4]);
+                if let Some(&t) = run_of.get(&(a.min(b), a.max(b))) {
+                    tags.push(FaceTag {
+                        cell,
+                        face: 2 + s as u8,
+                        tag: t,
+                    });
+                }
+            }
+            if k == 0 {
+                tags.push(FaceTag {
+                    cell,
+                    face: 0,
+                    tag: back,
+                });
+            }
+            if k + 1 == layers {
+                tags.push(FaceTag {
+                    cell,
+                    face: 1,
+                    tag: front,
+                });
+            }
+        }
+    }
+    (tags, names)
 }

@@ -49,6 +49,9 @@ pub struct Block3 {
     /// Edge meshes of the 12 edges (VTK order): straight, or `Shape::Arc3`
     /// circular arcs (node parameters are angle fractions).
     pub edges: [Option<crate::edge_mesh::EdgeMesh>; 12],
+    /// Names of the six faces (`face H[k] named …`, VTK face order, see
+    /// src/hex/faces.rs); `None`: the default patch.
+    pub face_names: [Option<String>; 6],
     pub built: Option<Rc<Solid>>,
 }
 
@@ -275,7 +278,22 @@ fn finish_near(
     })
 }
 
+/// Builds a 3D block and labels its boundary faces by host face (the names
+/// given with `face H[k] named …`; unnamed faces go to the default patch).
 pub fn build_block3(name: &str, b: &Block3) -> Result<Solid, LangError> {
+    let mut s = build_block3_mesh(name, b)?;
+    s.mesh.face_tags = super::faces::host_face_tags(
+        &s.blocking,
+        &s.positions,
+        &s.mesh,
+        &b.corners,
+        b.pattern == 1,
+    );
+    s.mesh.face_tag_names = b.face_names.to_vec();
+    Ok(s)
+}
+
+fn build_block3_mesh(name: &str, b: &Block3) -> Result<Solid, LangError> {
     match &b.refinement {
         None => {
             let Some(n) = b.divisions else {
@@ -465,6 +483,7 @@ pub fn extrude_built(
     layers: u32,
     height: f64,
     ratio: f64,
+    caps: [&str; 2],
 ) -> Result<Solid, LangError> {
     let Some(m2) = built.mesh.as_ref() else {
         return Err(err("the 2D block has no mesh", "build the block first"));
@@ -483,6 +502,7 @@ pub fn extrude_built(
         layers,
         height,
         ratio,
+        caps,
     )
 }
 
@@ -493,6 +513,7 @@ pub fn extrude_network(
     layers: u32,
     height: f64,
     ratio: f64,
+    caps: [&str; 2],
 ) -> Result<Solid, LangError> {
     let Some(m2) = net.mesh.as_ref() else {
         return Err(err("the network has no mesh", "build the network first"));
@@ -508,6 +529,7 @@ pub fn extrude_network(
         layers,
         height,
         ratio,
+        caps,
     )
 }
 
@@ -523,6 +545,7 @@ fn extrude_2d(
     layers: u32,
     height: f64,
     ratio: f64,
+    caps: [&str; 2],
 ) -> Result<Solid, LangError> {
     if layers == 0 || !height.is_finite() || height <= 0.0 || !ratio.is_finite() || ratio <= 0.0 {
         return Err(err(
@@ -531,7 +554,7 @@ fn extrude_2d(
         ));
     }
     let z = super::extrude::layer_levels(0.0, height, layers, ratio);
-    let mesh = super::extrude::extrude_mesh(m2, &z);
+    let mesh = super::extrude::extrude_mesh(m2, &z, caps.map(Some));
     let hb = super::extrude::extrude_blocking(blocking, pos2, &z);
     let (z0, z1) = (z[0], z[z.len() - 1]);
     let positions: Vec<DVec3> = [z0, z1]

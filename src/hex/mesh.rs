@@ -31,6 +31,10 @@ pub struct HexMesh {
     pub boundary: Vec<bool>,
     /// The structured grid of each sub-block.
     pub grids: Vec<HexGrid>,
+    /// Boundary faces with a name (the rest go to the default patch).
+    pub face_tags: Vec<crate::boundary::FaceTag>,
+    /// The name of each face tag; `None` = the default patch.
+    pub face_tag_names: Vec<Option<String>>,
 }
 
 /// Node ids of one sub-block, (k, j, i) order with i fastest; its cells are
@@ -394,6 +398,8 @@ pub fn fill(blocking: &HexBlocking, positions: &[DVec3]) -> Result<HexMesh, HexT
         block_vertex_count: nv,
         boundary,
         grids,
+        face_tags: Vec::new(),
+        face_tag_names: Vec::new(),
     })
 }
 

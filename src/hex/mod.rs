@@ -11,6 +11,7 @@
 pub mod arc3;
 pub mod blocking;
 pub mod extrude;
+pub mod faces;
 pub mod lang;
 pub mod mesh;
 pub mod mirror;

@@ -61,8 +61,22 @@ pub enum StmtKind {
         target: Expr,
         value: Option<Expr>,
         label: Option<StrLit>,
+        /// `type …` after the name.
+        patch_type: Option<PatchTypeExpr>,
         /// `count n` (soft goal), `>= n`, `<= n` (hard bounds).
         limits: Vec<EdgeLimitExpr>,
+    },
+    /// `face H[k] named "…" [type …]`.
+    Face {
+        target: Expr,
+        label: StrLit,
+        patch_type: Option<PatchTypeExpr>,
+    },
+    /// `boundary [default] "name" [type …]`.
+    Boundary {
+        default: bool,
+        name: StrLit,
+        patch_type: Option<PatchTypeExpr>,
     },
     Refine {
         block: Ident,
@@ -101,6 +115,14 @@ pub enum LimitKind {
 pub struct EdgeLimitExpr {
     pub kind: LimitKind,
     pub value: Expr,
+    pub span: Span,
+}
+
+/// `type word` or `type cyclic("partner")`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PatchTypeExpr {
+    pub word: Ident,
+    pub partner: Option<StrLit>,
     pub span: Span,
 }
 

@@ -13,6 +13,8 @@ const STMT_KEYWORDS: &[&str] = &[
     "let",
     "block",
     "edge",
+    "face",
+    "boundary",
     "refine",
     "variants",
     "constrain",
@@ -128,12 +130,18 @@ fn describe(rule: Rule) -> Option<&'static str> {
         Rule::divisions | Rule::kw_divisions => "`divisions`",
         Rule::exact | Rule::kw_exact => "`exact`",
         Rule::edge_name | Rule::kw_named => "`named`",
+        Rule::patch_type | Rule::kw_type => {
+            "`type wall` (or patch, symmetry, symmetryPlane, empty, wedge, cyclic(\"partner\"))"
+        }
+        Rule::kw_default => "`default`",
         Rule::edge_limit | Rule::kw_count | Rule::limit_op => "`count n`, `>= n` or `<= n`",
         Rule::write_mode => "`ascii` or `binary`",
         Rule::end_of_input => "the end of the script",
         Rule::let_stmt
         | Rule::block_stmt
         | Rule::edge_stmt
+        | Rule::face_stmt
+        | Rule::boundary_stmt
         | Rule::refine_stmt
         | Rule::variants_stmt
         | Rule::constrain_stmt
@@ -255,13 +263,15 @@ fn lower_stmt(p: Pair<Rule>, off: usize) -> Stmt {
             let target = lower_postfix(it.next().expect("edge target"), off);
             let mut value = None;
             let mut label = None;
+            let mut patch_type = None;
             let mut limits = Vec::new();
             for q in it {
                 match q.as_rule() {
                     Rule::expr => value = Some(lower_expr(q, off)),
                     Rule::edge_name => {
-                        let s = q.into_inner().nth(1).expect("edge name string");
-                        label = Some(lower_str(s, off));
+                        let (l, t) = lower_edge_name(q, off);
+                        label = Some(l);
+                        patch_type = t;
                     }
                     Rule::edge_limit => {
                         let sp = span(&q, off);
@@ -286,7 +296,37 @@ fn lower_stmt(p: Pair<Rule>, off: usize) -> Stmt {
                 target,
                 value,
                 label,
+                patch_type,
                 limits,
+            }
+        }
+        Rule::face_stmt => {
+            it.next();
+            let target = lower_postfix(it.next().expect("face target"), off);
+            let (label, patch_type) = lower_edge_name(it.next().expect("face name"), off);
+            StmtKind::Face {
+                target,
+                label,
+                patch_type,
+            }
+        }
+        Rule::boundary_stmt => {
+            it.next();
+            let mut default = false;
+            let mut name = None;
+            let mut patch_type = None;
+            for q in it {
+                match q.as_rule() {
+                    Rule::kw_default => default = true,
+                    Rule::string => name = Some(lower_str(q, off)),
+                    Rule::patch_type => patch_type = Some(lower_patch_type(q, off)),
+                    _ => {}
+                }
+            }
+            StmtKind::Boundary {
+                default,
+                name: name.expect("boundary name"),
+                patch_type,
             }
         }
         Rule::refine_stmt => {
@@ -345,6 +385,27 @@ fn lower_stmt(p: Pair<Rule>, off: usize) -> Stmt {
         _ => StmtKind::Expr(lower_expr(it.next().expect("expr"), off)),
     };
     Stmt { kind, span: sp }
+}
+
+/// `named "…" [type …]`.
+fn lower_edge_name(p: Pair<Rule>, off: usize) -> (StrLit, Option<PatchTypeExpr>) {
+    let mut it = p.into_inner();
+    it.next(); // named
+    let label = lower_str(it.next().expect("name string"), off);
+    (label, it.next().map(|t| lower_patch_type(t, off)))
+}
+
+fn lower_patch_type(p: Pair<Rule>, off: usize) -> PatchTypeExpr {
+    let sp = span(&p, off);
+    let mut it = p.into_inner();
+    it.next(); // type
+    let word = ident(it.next().expect("type word"), off);
+    let partner = it.next().map(|s| lower_str(s, off));
+    PatchTypeExpr {
+        word,
+        partner,
+        span: sp,
+    }
 }
 
 fn lower_str(p: Pair<Rule>, off: usize) -> StrLit {

@@ -12,15 +12,18 @@
 //! sub-block it interpolates by itself, which equals our fill wherever the
 //! sub-block's four sides are straight and uniform.
 //!
-//! Patches: one `patch` per block edge name, and `frontAndBack` (`empty`).
+//! Networks: a plain block next to a template meets several of its
+//! sub-blocks along one edge; blockMesh only merges block faces that match
+//! one to one, so the sub-blocks are cut into pieces that do (see
+//! `conforming_pieces`). Patches: one per boundary name, with its type;
+//! unnamed boundary in the default patch; `frontAndBack` (`empty`).
 
 use super::Output;
-use crate::blocking::{edge_key, EdgeKey};
 use glam::DVec2;
 use std::collections::BTreeMap;
 use std::io::{self, Write};
 
-fn word(name: &str) -> String {
+pub(crate) fn word(name: &str) -> String {
     let s: String = name
         .chars()
         .map(|c| {
@@ -67,55 +70,122 @@ fn grading(p: &[DVec2]) -> String {
     format!("({})", secs.join(" "))
 }
 
-pub fn write_block_mesh_dict(w: &mut dyn Write, out: &Output) -> io::Result<()> {
-    let m = out.mesh;
-    let bl = &out.built.blocking;
-    let pos = &out.built.positions;
-    let nv = pos.len();
-    let (lo, hi) = pos.iter().fold(
-        (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
-        |(lo, hi), p| (lo.min(*p), hi.max(*p)),
-    );
-    let extent = (hi - lo).max_element();
-    let dz = if extent.is_finite() && extent > 0.0 {
-        0.1 * extent
-    } else {
-        1.0
-    };
-    // node positions of every blocking edge, from key.0 to key.1
-    let mut edge_pts: BTreeMap<EdgeKey, Vec<DVec2>> = BTreeMap::new();
-    let mut edge_use: BTreeMap<EdgeKey, usize> = BTreeMap::new();
-    let side_pts = |g: &crate::mesh::SubBlockGrid, k: usize| -> Vec<DVec2> {
-        let [a, b] = g.dims;
-        let ids: Vec<u32> = match k {
-            0 => (0..=a).map(|i| g.node(i, 0)).collect(),
-            1 => (0..=b).map(|j| g.node(a, j)).collect(),
-            2 => (0..=a).rev().map(|i| g.node(i, b)).collect(),
-            _ => (0..=b).rev().map(|j| g.node(0, j)).collect(),
-        };
-        ids.iter().map(|&n| m.nodes[n as usize]).collect()
-    };
+/// A blockMesh block: the index range `[i0, i1] × [j0, j1]` of one
+/// sub-block grid.
+#[derive(Debug, Clone, Copy)]
+struct Piece {
+    grid: usize,
+    i: [u32; 2],
+    j: [u32; 2],
+}
+
+/// Splits the sub-block grids into pieces that meet face to face: wherever
+/// a corner of one piece lies inside another piece's side (a template's
+/// block vertex on a plain neighbour's edge, or the end of a named
+/// boundary run), that piece is cut there, straight across its grid, and
+/// the cut's far end becomes a corner too, so the split travels along the
+/// chord until it reaches a boundary or a vertex that is already a corner.
+fn conforming_pieces(m: &crate::mesh::Mesh) -> (Vec<Piece>, Vec<bool>) {
+    let mut corner = vec![false; m.nodes.len()];
     for g in &m.grids {
-        for k in 0..4 {
-            let (u, v) = (g.corners[k], g.corners[(k + 1) % 4]);
-            let key = edge_key(u, v);
-            *edge_use.entry(key).or_default() += 1;
-            edge_pts.entry(key).or_insert_with(|| {
-                let mut p = side_pts(g, k);
-                if u > v {
-                    p.reverse();
-                }
-                p
-            });
+        let [a, b] = g.dims;
+        for (i, j) in [(0, 0), (a, 0), (a, b), (0, b)] {
+            corner[g.node(i, j) as usize] = true;
         }
     }
-    // along hex edge u -> v
-    let directed = |u: crate::blocking::VertexId, v: crate::blocking::VertexId| -> Vec<DVec2> {
-        let mut p = edge_pts.get(&edge_key(u, v)).cloned().unwrap_or_default();
-        if u > v {
-            p.reverse();
+    for run in &m.boundary {
+        for n in [run.nodes.first(), run.nodes.last()].into_iter().flatten() {
+            corner[*n as usize] = true;
         }
-        p
+    }
+    let mut pieces: Vec<Piece> = m
+        .grids
+        .iter()
+        .enumerate()
+        .map(|(g, grid)| Piece {
+            grid: g,
+            i: [0, grid.dims[0]],
+            j: [0, grid.dims[1]],
+        })
+        .collect();
+    loop {
+        let mut next = Vec::with_capacity(pieces.len());
+        let mut changed = false;
+        for p in pieces {
+            let g = &m.grids[p.grid];
+            let cut_i = (p.i[0] + 1..p.i[1]).find(|&i| {
+                corner[g.node(i, p.j[0]) as usize] || corner[g.node(i, p.j[1]) as usize]
+            });
+            let cut_j = (p.j[0] + 1..p.j[1]).find(|&j| {
+                corner[g.node(p.i[0], j) as usize] || corner[g.node(p.i[1], j) as usize]
+            });
+            if let Some(i) = cut_i {
+                corner[g.node(i, p.j[0]) as usize] = true;
+                corner[g.node(i, p.j[1]) as usize] = true;
+                next.push(Piece {
+                    i: [p.i[0], i],
+                    ..p
+                });
+                next.push(Piece {
+                    i: [i, p.i[1]],
+                    ..p
+                });
+                changed = true;
+            } else if let Some(j) = cut_j {
+                corner[g.node(p.i[0], j) as usize] = true;
+                corner[g.node(p.i[1], j) as usize] = true;
+                next.push(Piece {
+                    j: [p.j[0], j],
+                    ..p
+                });
+                next.push(Piece {
+                    j: [j, p.j[1]],
+                    ..p
+                });
+                changed = true;
+            } else {
+                next.push(p);
+            }
+        }
+        pieces = next;
+        if !changed {
+            return (pieces, corner);
+        }
+    }
+}
+
+/// OpenFOAM `blockMeshDict` of a 2D mesh, one cell thick: one `hex` per
+/// piece of a sub-block (see [`conforming_pieces`]), so blockMesh makes
+/// exactly blk's points and one connected region; patches by boundary
+/// name with their types, unnamed boundary in the default patch, the caps
+/// in `frontAndBack` (`empty`).
+pub fn write_block_mesh_dict(w: &mut dyn Write, out: &Output) -> io::Result<()> {
+    let m = out.mesh;
+    let (pieces, corner) = conforming_pieces(m);
+    // block vertices: the corner nodes, in node order
+    let mut vertex_of = vec![u32::MAX; m.nodes.len()];
+    let mut vertices = Vec::new();
+    for (n, &c) in corner.iter().enumerate() {
+        if c {
+            vertex_of[n] = vertices.len() as u32;
+            vertices.push(n as u32);
+        }
+    }
+    let nv = vertices.len();
+    let dz = super::polymesh::thickness_2d(&m.nodes);
+    let run_pts = |g: &crate::mesh::SubBlockGrid, from: (u32, u32), to: (u32, u32)| -> Vec<DVec2> {
+        let steps = from.0.abs_diff(to.0).max(from.1.abs_diff(to.1));
+        (0..=steps)
+            .map(|k| {
+                let t = |a: u32, b: u32| if b >= a { a + k } else { a - k };
+                let (i, j) = if from.0 == to.0 {
+                    (from.0, t(from.1, to.1))
+                } else {
+                    (t(from.0, to.0), from.1)
+                };
+                m.nodes[g.node(i, j) as usize]
+            })
+            .collect()
     };
 
     writeln!(
@@ -124,13 +194,24 @@ pub fn write_block_mesh_dict(w: &mut dyn Write, out: &Output) -> io::Result<()> 
     )?;
     writeln!(
         w,
-        "// blkmesh block {}: the 2D blocking extruded one cell thick",
+        "// blkmesh {}: the 2D mesh extruded one cell thick, blocks meeting face to face",
         word(&out.spec.name)
     )?;
     writeln!(w, "scale 1;")?;
     writeln!(w, "vertices\n(")?;
     for (z, zv) in [(0, 0.0), (1, dz)] {
-        for (i, p) in pos.iter().enumerate() {
+        for (i, &n) in vertices.iter().enumerate() {
+            let p = m.nodes[n as usize];
+            let label = if (n as usize) < m.block_vertex_count {
+                out.built
+                    .blocking
+                    .vertices
+                    .get(n as usize)
+                    .map(|v| v.name.as_str())
+                    .unwrap_or("")
+            } else {
+                ""
+            };
             writeln!(
                 w,
                 "    ({:?} {:?} {:?}) // {} {}",
@@ -138,18 +219,45 @@ pub fn write_block_mesh_dict(w: &mut dyn Write, out: &Output) -> io::Result<()> 
                 p.y,
                 zv,
                 i + z * nv,
-                bl.vertices.get(i).map(|v| v.name.as_str()).unwrap_or("")
+                label
             )?;
         }
     }
     writeln!(w, ");")?;
     writeln!(w, "blocks\n(")?;
-    for g in &m.grids {
-        let c = g.corners.map(|v| v.0 as usize);
-        let bottom = grading(&directed(g.corners[0], g.corners[1]));
-        let top = grading(&directed(g.corners[3], g.corners[2]));
-        let left = grading(&directed(g.corners[0], g.corners[3]));
-        let right = grading(&directed(g.corners[1], g.corners[2]));
+    let mut curved: BTreeMap<(u32, u32), Vec<DVec2>> = BTreeMap::new();
+    for p in &pieces {
+        let g = &m.grids[p.grid];
+        let ([i0, i1], [j0, j1]) = (p.i, p.j);
+        let c = [(i0, j0), (i1, j0), (i1, j1), (i0, j1)]
+            .map(|(i, j)| vertex_of[g.node(i, j) as usize] as usize);
+        let bottom_p = run_pts(g, (i0, j0), (i1, j0));
+        let top_p = run_pts(g, (i0, j1), (i1, j1));
+        let left_p = run_pts(g, (i0, j0), (i0, j1));
+        let right_p = run_pts(g, (i1, j0), (i1, j1));
+        for (pts, a, b) in [
+            (&bottom_p, c[0], c[1]),
+            (&top_p, c[3], c[2]),
+            (&left_p, c[0], c[3]),
+            (&right_p, c[1], c[2]),
+        ] {
+            if pts.len() > 2 && !is_straight(pts) {
+                let (a, b) = (a as u32, b as u32);
+                curved.entry((a.min(b), a.max(b))).or_insert_with(|| {
+                    if a <= b {
+                        pts.clone()
+                    } else {
+                        pts.iter().rev().copied().collect()
+                    }
+                });
+            }
+        }
+        let (bottom, top, left, right) = (
+            grading(&bottom_p),
+            grading(&top_p),
+            grading(&left_p),
+            grading(&right_p),
+        );
         writeln!(
             w,
             "    // {}\n    hex ({} {} {} {} {} {} {} {}) ({} {} 1)\n        edgeGrading ({bottom} {top} {top} {bottom}  {left} {right} {right} {left}  1 1 1 1)",
@@ -162,73 +270,75 @@ pub fn write_block_mesh_dict(w: &mut dyn Write, out: &Output) -> io::Result<()> 
             c[1] + nv,
             c[2] + nv,
             c[3] + nv,
-            g.dims[0],
-            g.dims[1]
+            i1 - i0,
+            j1 - j0
         )?;
     }
     writeln!(w, ");")?;
     writeln!(w, "edges\n(")?;
-    for (key, p) in &edge_pts {
-        if p.len() <= 2 || is_straight(p) {
-            continue;
-        }
-        for (z, zv) in [(0, 0.0), (1, dz)] {
-            write!(
-                w,
-                "    polyLine {} {} (",
-                key.0 .0 as usize + z * nv,
-                key.1 .0 as usize + z * nv
-            )?;
+    for (&(a, b), p) in &curved {
+        for z in [0, nv] {
+            write!(w, "    polyLine {} {} (", a as usize + z, b as usize + z)?;
             for (k, q) in p[1..p.len() - 1].iter().enumerate() {
                 if k > 0 {
                     w.write_all(b" ")?;
                 }
-                write!(w, "({:?} {:?} {:?})", q.x, q.y, zv)?;
+                write!(
+                    w,
+                    "({:?} {:?} {:?})",
+                    q.x,
+                    q.y,
+                    if z == 0 { 0.0 } else { dz }
+                )?;
             }
             writeln!(w, ")")?;
         }
     }
     writeln!(w, ");")?;
-    // patches per block edge (curve) name, merged by name, in curve order
-    let mut patches: Vec<(String, Vec<[usize; 4]>)> = bl
-        .curves
-        .iter()
-        .map(|c| (word(&c.name), Vec::new()))
-        .collect();
-    for g in &m.grids {
-        for k in 0..4 {
-            let (u, v) = (g.corners[k], g.corners[(k + 1) % 4]);
-            if edge_use.get(&edge_key(u, v)) != Some(&1) {
-                continue;
+    // boundary faces: piece sides whose fine edges are on the boundary
+    let p2 = out.patches();
+    let sides = p2.side_map(m);
+    let mut faces: Vec<Vec<[usize; 4]>> = vec![Vec::new(); p2.patches().len()];
+    for p in &pieces {
+        let g = &m.grids[p.grid];
+        let ([i0, i1], [j0, j1]) = (p.i, p.j);
+        // counter-clockwise sides: (from, to, a neighbour node along it)
+        for (from, to, next) in [
+            ((i0, j0), (i1, j0), (i0 + 1, j0)),
+            ((i1, j0), (i1, j1), (i1, j0 + 1)),
+            ((i1, j1), (i0, j1), (i1 - 1, j1)),
+            ((i0, j1), (i0, j0), (i0, j1 - 1)),
+        ] {
+            let (a, n) = (g.node(from.0, from.1), g.node(next.0, next.1));
+            if let Some(&patch) = sides.get(&(a.min(n), a.max(n))) {
+                let u = vertex_of[a as usize] as usize;
+                let v = vertex_of[g.node(to.0, to.1) as usize] as usize;
+                faces[patch].push([u, v, v + nv, u + nv]);
             }
-            if let Some((c, _, _)) = bl.shared_curve(u, v) {
-                if let Some(patch) = patches.get_mut(c.0 as usize) {
-                    let (u, v) = (u.0 as usize, v.0 as usize);
-                    patch.1.push([u, v, v + nv, u + nv]);
-                }
-            }
-        }
-    }
-    let mut merged: Vec<(String, Vec<[usize; 4]>)> = Vec::new();
-    for (name, faces) in patches {
-        match merged.iter_mut().find(|(n, _)| *n == name) {
-            Some((_, f)) => f.extend(faces),
-            None => merged.push((name, faces)),
         }
     }
     writeln!(w, "boundary\n(")?;
     let face = |f: &[usize; 4]| format!("({} {} {} {})", f[0], f[1], f[2], f[3]);
-    for (name, faces) in &merged {
-        let fs: Vec<String> = faces.iter().map(face).collect();
+    for (patch, list) in p2.patches().iter().zip(&faces) {
+        if list.is_empty() {
+            continue;
+        }
+        let fs: Vec<String> = list.iter().map(face).collect();
         writeln!(
             w,
-            "    {name}\n    {{\n        type patch;\n        faces ( {} );\n    }}",
+            "    {}\n    {{\n        type {};\n{}        faces ( {} );\n    }}",
+            word(&patch.name),
+            patch.kind.word(),
+            neighbour_line(&patch.kind),
             fs.join(" ")
         )?;
     }
     let mut fb = Vec::new();
-    for g in &m.grids {
-        let c = g.corners.map(|v| v.0 as usize);
+    for p in &pieces {
+        let g = &m.grids[p.grid];
+        let ([i0, i1], [j0, j1]) = (p.i, p.j);
+        let c = [(i0, j0), (i1, j0), (i1, j1), (i0, j1)]
+            .map(|(i, j)| vertex_of[g.node(i, j) as usize] as usize);
         fb.push(face(&[c[0], c[3], c[2], c[1]]));
         fb.push(face(&[c[0] + nv, c[1] + nv, c[2] + nv, c[3] + nv]));
     }
@@ -240,6 +350,16 @@ pub fn write_block_mesh_dict(w: &mut dyn Write, out: &Output) -> io::Result<()> 
     writeln!(w, ");")?;
     writeln!(w, "mergePatchPairs ();")?;
     Ok(())
+}
+
+/// `neighbourPatch` of a cyclic patch (blockMesh matches the faces).
+fn neighbour_line(kind: &crate::boundary::PatchKind) -> String {
+    match kind {
+        crate::boundary::PatchKind::Cyclic { partner } => {
+            format!("        neighbourPatch {};\n", word(partner))
+        }
+        _ => String::new(),
+    }
 }
 
 fn lengths3(p: &[glam::DVec3]) -> Vec<f64> {
@@ -267,37 +387,140 @@ fn is_straight3(p: &[glam::DVec3]) -> bool {
         .all(|&q| (q - a).cross(d).length() <= 1e-12 * len * len.max(f64::MIN_POSITIVE))
 }
 
-/// OpenFOAM `blockMeshDict` of a hex blocking: one `hex` per sub-block
-/// (VTK corner order is blockMesh's), `edgeGrading` per edge as in 2D
-/// (multi-section grading reproducing our nodes where they are not
-/// uniform), `polyLine`s for curved edges, and every boundary face in the
-/// default patch `walls` (type wall).
+/// A blockMesh block of a hex mesh: index ranges of one sub-block grid.
+#[derive(Debug, Clone, Copy)]
+struct Piece3 {
+    grid: usize,
+    r: [[u32; 2]; 3],
+}
+
+/// The 3D form of [`conforming_pieces`]: a piece is cut at index x of axis
+/// d wherever a corner of any piece lies on its surface at that index (on
+/// an edge or inside a face), and the four nodes of the cut at the piece's
+/// edges become corners, until every piece face matches one other face.
+fn conforming_pieces3(m: &crate::hex::HexMesh) -> (Vec<Piece3>, Vec<bool>) {
+    let mut corner = vec![false; m.nodes.len()];
+    let mut pieces = Vec::with_capacity(m.grids.len());
+    for (g, grid) in m.grids.iter().enumerate() {
+        let [a, b, c] = grid.dims;
+        for k in [0, c] {
+            for j in [0, b] {
+                for i in [0, a] {
+                    corner[grid.node(i, j, k) as usize] = true;
+                }
+            }
+        }
+        pieces.push(Piece3 {
+            grid: g,
+            r: [[0, a], [0, b], [0, c]],
+        });
+    }
+    loop {
+        let mut next = Vec::with_capacity(pieces.len());
+        let mut changed = false;
+        for p in pieces {
+            let g = &m.grids[p.grid];
+            let node = |idx: [u32; 3]| g.node(idx[0], idx[1], idx[2]) as usize;
+            let mut cut = None;
+            'axes: for d in 0..3 {
+                let (e, f) = ((d + 1) % 3, (d + 2) % 3);
+                for x in p.r[d][0] + 1..p.r[d][1] {
+                    let mut idx = [0u32; 3];
+                    idx[d] = x;
+                    // the ring of surface nodes at index x of axis d
+                    for &ye in &p.r[e] {
+                        for yf in p.r[f][0]..=p.r[f][1] {
+                            idx[e] = ye;
+                            idx[f] = yf;
+                            if corner[node(idx)] {
+                                cut = Some((d, x));
+                                break 'axes;
+                            }
+                        }
+                    }
+                    for &yf in &p.r[f] {
+                        for ye in p.r[e][0]..=p.r[e][1] {
+                            idx[e] = ye;
+                            idx[f] = yf;
+                            if corner[node(idx)] {
+                                cut = Some((d, x));
+                                break 'axes;
+                            }
+                        }
+                    }
+                }
+            }
+            match cut {
+                Some((d, x)) => {
+                    let (e, f) = ((d + 1) % 3, (d + 2) % 3);
+                    for &ye in &p.r[e] {
+                        for &yf in &p.r[f] {
+                            let mut idx = [0u32; 3];
+                            idx[d] = x;
+                            idx[e] = ye;
+                            idx[f] = yf;
+                            corner[node(idx)] = true;
+                        }
+                    }
+                    let (mut lo, mut hi) = (p, p);
+                    lo.r[d][1] = x;
+                    hi.r[d][0] = x;
+                    next.push(lo);
+                    next.push(hi);
+                    changed = true;
+                }
+                None => next.push(p),
+            }
+        }
+        pieces = next;
+        if !changed {
+            return (pieces, corner);
+        }
+    }
+}
+
+/// OpenFOAM `blockMeshDict` of a hex mesh: one `hex` per piece of a
+/// sub-block grid (see [`conforming_pieces3`]; pair3d blockings are
+/// conforming as they are, extruded networks with templates get cut), an
+/// `edgeGrading` per edge that reproduces blk's nodes (multi-section where
+/// they are not uniform), `polyLine`s for curved edges, and one patch per
+/// boundary name with its type (unnamed faces in the default patch).
 pub fn write_block_mesh_dict_hex(w: &mut dyn Write, out: &super::HexOutput) -> io::Result<()> {
-    use crate::hex::mesh::edge_points;
-    let bl = out.blocking;
-    let pos = out.positions;
+    use super::polymesh::OUTWARD_FACES;
+    let m = out.mesh;
+    let (pieces, corner) = conforming_pieces3(m);
+    let mut vertex_of = vec![u32::MAX; m.nodes.len()];
+    let mut vertices = Vec::new();
+    for (n, &c) in corner.iter().enumerate() {
+        if c {
+            vertex_of[n] = vertices.len() as u32;
+            vertices.push(n as u32);
+        }
+    }
     writeln!(
         w,
         "FoamFile\n{{\n    version     2.0;\n    format      ascii;\n    class       dictionary;\n    object      blockMeshDict;\n}}"
     )?;
     writeln!(
         w,
-        "// blkmesh block {}: hex blocking ({})",
+        "// blkmesh block {}: hex blocking ({}), blocks meeting face to face",
         word(out.name),
         word(out.template)
     )?;
     writeln!(w, "scale 1;")?;
     writeln!(w, "vertices\n(")?;
-    for (i, p) in pos.iter().enumerate() {
-        writeln!(
-            w,
-            "    ({:?} {:?} {:?}) // {} {}",
-            p.x,
-            p.y,
-            p.z,
-            i,
-            bl.vertices.get(i).map(|v| v.name.as_str()).unwrap_or("")
-        )?;
+    for (i, &n) in vertices.iter().enumerate() {
+        let p = m.nodes[n as usize];
+        let label = if (n as usize) < m.block_vertex_count {
+            out.blocking
+                .vertices
+                .get(n as usize)
+                .map(|v| v.name.as_str())
+                .unwrap_or("")
+        } else {
+            ""
+        };
+        writeln!(w, "    ({:?} {:?} {:?}) // {} {}", p.x, p.y, p.z, i, label)?;
     }
     writeln!(w, ");")?;
     // blockMesh edge order: x (0-1 3-2 7-6 4-5), y (0-3 1-2 5-6 4-7), z (0-4 1-5 2-6 3-7)
@@ -315,21 +538,38 @@ pub fn write_block_mesh_dict_hex(w: &mut dyn Write, out: &super::HexOutput) -> i
         (2, 6, 2),
         (3, 7, 2),
     ];
-    let mut curved: BTreeMap<EdgeKey, Vec<glam::DVec3>> = BTreeMap::new();
+    let corner_idx = |p: &Piece3, c: usize| -> [u32; 3] {
+        let stu = crate::hex::CORNER_STU[c];
+        [0, 1, 2].map(|d| p.r[d][stu[d] as usize])
+    };
+    let mut curved: BTreeMap<(u32, u32), Vec<glam::DVec3>> = BTreeMap::new();
+    let mut piece_corners = Vec::with_capacity(pieces.len());
     writeln!(w, "blocks\n(")?;
-    for h in &bl.hexes {
-        let c = h.corners.map(|v| v.0);
+    for p in &pieces {
+        let g = &m.grids[p.grid];
+        let c: [u32; 8] = std::array::from_fn(|k| {
+            let idx = corner_idx(p, k);
+            vertex_of[g.node(idx[0], idx[1], idx[2]) as usize]
+        });
+        piece_corners.push(c);
         let mut gr = Vec::with_capacity(12);
         for &(a, b, axis) in &ORDER {
-            let p = edge_points(bl, pos, h.corners[a], h.corners[b], h.dims[axis]);
-            gr.push(grading3(&p));
-            if p.len() > 2 && !is_straight3(&p) {
-                let key = edge_key(h.corners[a], h.corners[b]);
-                curved.entry(key).or_insert_with(|| {
-                    if h.corners[a] <= h.corners[b] {
-                        p.clone()
+            let (ia, ib) = (corner_idx(p, a), corner_idx(p, b));
+            let pts: Vec<glam::DVec3> = (ia[axis]..=ib[axis])
+                .map(|x| {
+                    let mut idx = ia;
+                    idx[axis] = x;
+                    m.nodes[g.node(idx[0], idx[1], idx[2]) as usize]
+                })
+                .collect();
+            gr.push(grading3(&pts));
+            if pts.len() > 2 && !is_straight3(&pts) {
+                let (va, vb) = (c[a], c[b]);
+                curved.entry((va.min(vb), va.max(vb))).or_insert_with(|| {
+                    if va <= vb {
+                        pts.clone()
                     } else {
-                        p.iter().rev().copied().collect()
+                        pts.iter().rev().copied().collect()
                     }
                 });
             }
@@ -337,7 +577,7 @@ pub fn write_block_mesh_dict_hex(w: &mut dyn Write, out: &super::HexOutput) -> i
         writeln!(
             w,
             "    // {}\n    hex ({} {} {} {} {} {} {} {}) ({} {} {})\n        edgeGrading ({})",
-            word(&h.name),
+            word(&g.name),
             c[0],
             c[1],
             c[2],
@@ -346,16 +586,16 @@ pub fn write_block_mesh_dict_hex(w: &mut dyn Write, out: &super::HexOutput) -> i
             c[5],
             c[6],
             c[7],
-            h.dims[0],
-            h.dims[1],
-            h.dims[2],
+            p.r[0][1] - p.r[0][0],
+            p.r[1][1] - p.r[1][0],
+            p.r[2][1] - p.r[2][0],
             gr.join(" ")
         )?;
     }
     writeln!(w, ");")?;
     writeln!(w, "edges\n(")?;
-    for (key, p) in &curved {
-        write!(w, "    polyLine {} {} (", key.0 .0, key.1 .0)?;
+    for (&(a, b), p) in &curved {
+        write!(w, "    polyLine {a} {b} (")?;
         for (k, q) in p[1..p.len() - 1].iter().enumerate() {
             if k > 0 {
                 w.write_all(b" ")?;
@@ -365,8 +605,52 @@ pub fn write_block_mesh_dict_hex(w: &mut dyn Write, out: &super::HexOutput) -> i
         writeln!(w, ")")?;
     }
     writeln!(w, ");")?;
-    writeln!(w, "boundary\n(\n);")?;
-    writeln!(w, "defaultPatch\n{{\n    name walls;\n    type wall;\n}}")?;
+    // the patch of every boundary fine face, from the polyMesh's labelling
+    let pm = super::polymesh::from_hexes(out).map_err(io::Error::other)?;
+    let first = pm.neighbour.len();
+    let mut face_patch: std::collections::HashMap<(u32, u8), usize> =
+        std::collections::HashMap::with_capacity(pm.boundary_local.len());
+    for (k, &(start, n)) in pm.ranges.iter().enumerate() {
+        for f in start..start + n {
+            face_patch.insert((pm.owner[f], pm.boundary_local[f - first]), k);
+        }
+    }
+    let mut faces: Vec<Vec<[u32; 4]>> = vec![Vec::new(); pm.patches.len()];
+    // OUTWARD_FACES[f] lies on axis FACE_AXIS[f] at its low (0) or high (1) end
+    const FACE_SIDE: [(usize, usize); 6] = [(2, 0), (2, 1), (1, 0), (0, 1), (1, 1), (0, 0)];
+    for (p, c) in pieces.iter().zip(&piece_corners) {
+        let g = &m.grids[p.grid];
+        let [a, b, _] = g.dims;
+        for (f, &(axis, end)) in FACE_SIDE.iter().enumerate() {
+            // one fine cell on this piece face
+            let mut idx = [p.r[0][0], p.r[1][0], p.r[2][0]];
+            idx[axis] = if end == 1 {
+                p.r[axis][1] - 1
+            } else {
+                p.r[axis][0]
+            };
+            let cell = g.first_cell as u32 + (idx[2] * b + idx[1]) * a + idx[0];
+            if let Some(&k) = face_patch.get(&(cell, f as u8)) {
+                faces[k].push(OUTWARD_FACES[f].map(|j| c[j]));
+            }
+        }
+    }
+    writeln!(w, "boundary\n(")?;
+    for (patch, list) in pm.patches.iter().zip(&faces) {
+        let fs: Vec<String> = list
+            .iter()
+            .map(|f| format!("({} {} {} {})", f[0], f[1], f[2], f[3]))
+            .collect();
+        writeln!(
+            w,
+            "    {}\n    {{\n        type {};\n{}        faces ( {} );\n    }}",
+            word(&patch.name),
+            patch.kind.word(),
+            neighbour_line(&patch.kind),
+            fs.join(" ")
+        )?;
+    }
+    writeln!(w, ");")?;
     writeln!(w, "mergePatchPairs ();")?;
     Ok(())
 }

@@ -1,11 +1,14 @@
 //! Abaqus input (`.inp`, ASCII): `*NODE` (2D coordinates), `*ELEMENT,
 //! TYPE=CPS4` (counter-clockwise quads, one `*ELEMENT` block per sub-block
-//! with `ELSET=<sub-block>`), then for each block edge `*NSET` (its nodes in
-//! boundary order) and `*ELSET` (the elements with a side on it), and for
-//! each sub-block `*NSET` (its nodes, ascending). Ids are 1-based.
+//! with `ELSET=<sub-block>`), then for each boundary name (all block edges
+//! that carry it; unnamed boundary in the default patch) one `*NSET` (its
+//! nodes), one `*ELSET` (the elements with a side on it) and one element
+//! `*SURFACE` (element, side `S1`…`S4` = corner 1→2 … 4→1), and for each
+//! sub-block `*NSET` (its nodes, ascending). Ids are 1-based; sets list
+//! ascending ids.
 
 use super::Output;
-use std::collections::BTreeMap;
+use std::collections::HashMap;
 use std::io::{self, Write};
 
 /// Writes ids 16 per line, comma separated.
@@ -61,25 +64,34 @@ pub fn write_inp(w: &mut dyn Write, out: &Output) -> io::Result<()> {
             )?;
         }
     }
-    // directed cell sides -> cell, to find the elements along each edge
-    let mut side_cell: BTreeMap<(u32, u32), usize> = BTreeMap::new();
+    // cell sides -> (cell, side), to find the elements along each edge
+    let mut side_cell: HashMap<(u32, u32), (usize, usize)> = HashMap::new();
     for (c, q) in m.cells.iter().enumerate() {
         for k in 0..4 {
             let (a, b) = (q[k], q[(k + 1) % 4]);
-            side_cell.insert((a.min(b), a.max(b)), c);
+            side_cell.insert((a.min(b), a.max(b)), (c, k));
         }
     }
-    for e in &m.boundary {
-        let name = set_name(&e.name);
-        writeln!(w, "*NSET, NSET={name}")?;
-        id_lines(w, e.nodes.iter().map(|&n| n as u64 + 1))?;
-        writeln!(w, "*ELSET, ELSET={name}")?;
-        let cells = e.nodes.windows(2).filter_map(|s| {
-            side_cell
-                .get(&(s[0].min(s[1]), s[0].max(s[1])))
-                .map(|&c| c as u64 + 1)
-        });
-        id_lines(w, cells)?;
+    let patches = out.patches();
+    for (name, edges) in patches
+        .patches()
+        .iter()
+        .map(|p| set_name(&p.name))
+        .zip(patches.edges_of(m))
+    {
+        let sides: Vec<(usize, usize)> = edges
+            .iter()
+            .filter_map(|s| side_cell.get(&(s[0].min(s[1]), s[0].max(s[1]))).copied())
+            .collect();
+        let nodes: Vec<u32> = edges.iter().flatten().copied().collect();
+        let elements: Vec<usize> = sides.iter().map(|s| s.0).collect();
+        write_sets(
+            w,
+            &name,
+            &nodes,
+            &elements,
+            sides.iter().map(|&(c, k)| (c, k + 1)),
+        )?;
     }
     for grid in &m.grids {
         writeln!(w, "*NSET, NSET={}", set_name(&grid.name))?;
@@ -93,8 +105,8 @@ pub fn write_inp(w: &mut dyn Write, out: &Output) -> io::Result<()> {
 
 /// Abaqus input for hexes: `*NODE` (x, y, z), `*ELEMENT, TYPE=C3D8` per
 /// sub-block with `ELSET=<sub-block>` (node order as Abaqus wants: bottom
-/// face counter-clockwise seen from the top, then the top face), and an
-/// `*NSET` of the boundary nodes.
+/// face counter-clockwise seen from the top, then the top face), and per
+/// boundary name an `*NSET`, `*ELSET` and `*SURFACE` (faces S1…S6).
 pub fn write_inp_hex(w: &mut dyn Write, out: &super::HexOutput) -> io::Result<()> {
     let m = out.mesh;
     writeln!(w, "*HEADING")?;
@@ -115,12 +127,51 @@ pub fn write_inp_hex(w: &mut dyn Write, out: &super::HexOutput) -> io::Result<()
             writeln!(w)?;
         }
     }
-    writeln!(w, "*NSET, NSET=boundary")?;
-    id_lines(
-        w,
-        (0..m.nodes.len())
-            .filter(|&i| m.boundary[i])
-            .map(|i| i as u64 + 1),
-    )?;
+    let pm = super::polymesh::from_hexes(out).map_err(io::Error::other)?;
+    let first = pm.neighbour.len();
+    for (p, &(start, n)) in pm.patches.iter().zip(&pm.ranges) {
+        let faces = start..start + n;
+        let nodes: Vec<u32> = pm.faces[faces.clone()].iter().flatten().copied().collect();
+        let elements: Vec<usize> = pm.owner[faces.clone()]
+            .iter()
+            .map(|&c| c as usize)
+            .collect();
+        // C3D8 faces S1..S6 are OUTWARD_FACES 0..5 (bottom, top, then the
+        // sides over edges 1-2, 2-3, 3-4, 4-1)
+        let sides = faces.map(|f| {
+            (
+                pm.owner[f] as usize,
+                pm.boundary_local[f - first] as usize + 1,
+            )
+        });
+        write_sets(w, &set_name(&p.name), &nodes, &elements, sides)?;
+    }
+    Ok(())
+}
+
+/// One boundary name: `*NSET` (its nodes, ascending), `*ELSET` (elements
+/// with a face on it, ascending) and an element-based `*SURFACE` (element,
+/// face id `S1`…) on which loads and contact can be applied.
+fn write_sets(
+    w: &mut dyn Write,
+    name: &str,
+    nodes: &[u32],
+    elements: &[usize],
+    sides: impl Iterator<Item = (usize, usize)>,
+) -> io::Result<()> {
+    let mut nodes = nodes.to_vec();
+    nodes.sort_unstable();
+    nodes.dedup();
+    let mut elements = elements.to_vec();
+    elements.sort_unstable();
+    elements.dedup();
+    writeln!(w, "*NSET, NSET={name}")?;
+    id_lines(w, nodes.iter().map(|&n| n as u64 + 1))?;
+    writeln!(w, "*ELSET, ELSET={name}")?;
+    id_lines(w, elements.iter().map(|&c| c as u64 + 1))?;
+    writeln!(w, "*SURFACE, TYPE=ELEMENT, NAME={name}")?;
+    for (c, s) in sides {
+        writeln!(w, "{}, S{s}", c + 1)?;
+    }
     Ok(())
 }

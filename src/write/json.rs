@@ -60,8 +60,25 @@ pub fn summary(out: &Output) -> Value {
             "min_scaled_jacobian": q.map(|q| q.min_scaled_jacobian),
         },
         "edges": out.spec.edge_names,
+        "boundary": boundary_2d(out),
         "exact_deviation": b.exact.map(|e| e.0),
     })
+}
+
+/// Each boundary name once: its type and how many boundary edges and nodes
+/// carry it (the groups every mesh format writes).
+fn boundary_2d(out: &Output) -> Vec<Value> {
+    let p = out.patches();
+    p.patches()
+        .iter()
+        .zip(p.edges_of(out.mesh))
+        .map(|(patch, edges)| {
+            let mut nodes: Vec<u32> = edges.iter().flatten().copied().collect();
+            nodes.sort_unstable();
+            nodes.dedup();
+            json!({"name": patch.name, "type": patch.kind.word(), "edges": edges.len(), "nodes": nodes.len()})
+        })
+        .collect()
 }
 
 pub fn write_summary(w: &mut dyn Write, out: &Output) -> io::Result<()> {
@@ -72,7 +89,8 @@ pub fn write_summary(w: &mut dyn Write, out: &Output) -> io::Result<()> {
 
 /// Summary of a hex result: `{"name", "template", "external" (12),
 /// "internal", "elements", "nodes", "sub_blocks", "block_vertices":
-/// [{"name", "pos": [x, y, z]}], "quality": {"min_scaled_jacobian",
+/// [{"name", "pos": [x, y, z]}], "boundary": [{"name", "type", "faces"}],
+/// "quality": {"min_scaled_jacobian",
 /// "max_non_orthogonality_deg", "max_skewness", "inverted"}}`.
 pub fn summary_hex(out: &super::HexOutput) -> Value {
     let q = crate::hex::quality::quality(out.mesh);
@@ -92,6 +110,7 @@ pub fn summary_hex(out: &super::HexOutput) -> Value {
         "nodes": out.mesh.nodes.len(),
         "sub_blocks": out.mesh.grids.len(),
         "block_vertices": vertices,
+        "boundary": boundary_3d(out),
         "quality": {
             "min_scaled_jacobian": q.min_scaled_jacobian,
             "max_non_orthogonality_deg": q.max_non_orthogonality,
@@ -99,6 +118,18 @@ pub fn summary_hex(out: &super::HexOutput) -> Value {
             "inverted": q.inverted,
         }
     })
+}
+
+/// Each boundary name once with its type and face count.
+fn boundary_3d(out: &super::HexOutput) -> Vec<Value> {
+    let Ok(pm) = super::polymesh::from_hexes(out) else {
+        return Vec::new();
+    };
+    pm.patches
+        .iter()
+        .zip(&pm.ranges)
+        .map(|(p, r)| json!({"name": p.name, "type": p.kind.word(), "faces": r.1}))
+        .collect()
 }
 
 pub fn write_summary_hex(w: &mut dyn Write, out: &super::HexOutput) -> io::Result<()> {

@@ -11,10 +11,12 @@ pub mod inp;
 pub mod json;
 pub mod msh;
 pub mod plot3d;
+pub mod polymesh;
 pub mod svg;
 pub mod vtk;
 pub mod vtu;
 
+use crate::boundary::BoundaryNames;
 use crate::build::{BlockSpec, Built};
 use crate::mesh::Mesh;
 use std::fmt;
@@ -29,6 +31,7 @@ pub enum Format {
     Inp,
     Plot3d,
     Foam,
+    PolyMesh,
     Svg,
     Csv,
     Json,
@@ -68,6 +71,7 @@ impl Format {
         ".inp (Abaqus, ascii)",
         ".xyz (Plot3D multi-block 2D; ascii default, binary) + .xyz.json interfaces",
         "blockMeshDict (OpenFOAM, ascii)",
+        "…/polyMesh (OpenFOAM mesh directory; ascii default, binary)",
         ".svg (picture of blocking and mesh)",
         ".csv (node table id,x,y)",
         ".json (summary)",
@@ -77,6 +81,9 @@ impl Format {
         let p = Path::new(path);
         if p.file_name().and_then(|n| n.to_str()) == Some("blockMeshDict") {
             return Ok(Format::Foam);
+        }
+        if p.file_name().and_then(|n| n.to_str()) == Some("polyMesh") {
+            return Ok(Format::PolyMesh);
         }
         let ext = p
             .extension()
@@ -103,6 +110,7 @@ impl Format {
             Format::Inp => "Abaqus",
             Format::Plot3d => "Plot3D",
             Format::Foam => "OpenFOAM blockMeshDict",
+            Format::PolyMesh => "OpenFOAM polyMesh",
             Format::Svg => "SVG",
             Format::Csv => "CSV",
             Format::Json => "JSON",
@@ -112,7 +120,7 @@ impl Format {
     pub fn has_binary(self) -> bool {
         matches!(
             self,
-            Format::Vtk | Format::Vtu | Format::Msh | Format::Plot3d
+            Format::Vtk | Format::Vtu | Format::Msh | Format::Plot3d | Format::PolyMesh
         )
     }
 
@@ -258,6 +266,14 @@ pub struct Output<'a> {
     pub spec: &'a BlockSpec,
     pub built: &'a Built,
     pub mesh: &'a Mesh,
+    /// Patch types of names and the default patch.
+    pub names: &'a BoundaryNames,
+}
+
+impl Output<'_> {
+    pub fn patches(&self) -> crate::boundary::Patches2 {
+        crate::boundary::patches_2d(self.mesh, self.names)
+    }
 }
 
 /// Element count above which a progress bar is shown (when stderr is a terminal).
@@ -309,6 +325,7 @@ pub fn write_format(
         Format::Inp => inp::write_inp(w, out),
         Format::Plot3d => plot3d::write_xyz(w, out, binary),
         Format::Foam => foam::write_block_mesh_dict(w, out),
+        Format::PolyMesh => Err(io::Error::other("a polyMesh is a directory")),
         Format::Svg => svg::write_svg(w, out),
         Format::Csv => csv::write_nodes(w, out),
         Format::Json => json::write_summary(w, out),
@@ -334,12 +351,23 @@ pub fn write_block(
     encoding: Encoding,
     spec: &BlockSpec,
     built: &Built,
+    names: &BoundaryNames,
 ) -> io::Result<()> {
     let mesh = built
         .mesh
         .as_ref()
         .ok_or_else(|| io::Error::other("the block has no mesh"))?;
-    let out = Output { spec, built, mesh };
+    let out = Output {
+        spec,
+        built,
+        mesh,
+        names,
+    };
+    if format == Format::PolyMesh {
+        let pm = polymesh::from_quads(&out).map_err(io::Error::other)?;
+        let note = format!("blkmesh {}", spec.name);
+        return polymesh::write_dir(target, &pm, format.is_binary(encoding), &note);
+    }
     let bar = progress_bar(target, mesh.cells.len());
     atomic_write(target, |w| match &bar {
         Some(bar) => {
@@ -371,6 +399,8 @@ pub struct HexOutput<'a> {
     pub mesh: &'a crate::hex::HexMesh,
     pub blocking: &'a crate::hex::HexBlocking,
     pub positions: &'a [glam::DVec3],
+    /// Patch types of names and the default patch.
+    pub names: &'a BoundaryNames,
 }
 
 /// Writes one format's body for a hex mesh; SVG has no 3D form.
@@ -388,6 +418,7 @@ pub fn write_hex_format(
         Format::Inp => inp::write_inp_hex(w, out),
         Format::Plot3d => plot3d::write_xyz_hex(w, out, binary),
         Format::Foam => foam::write_block_mesh_dict_hex(w, out),
+        Format::PolyMesh => Err(io::Error::other("a polyMesh is a directory")),
         Format::Csv => csv::write_nodes_hex(w, out),
         Format::Json => json::write_summary_hex(w, out),
         Format::Svg => Err(io::Error::other("the SVG writer draws 2D blocks only")),
@@ -401,6 +432,11 @@ pub fn write_hex(
     encoding: Encoding,
     out: &HexOutput,
 ) -> io::Result<()> {
+    if format == Format::PolyMesh {
+        let pm = polymesh::from_hexes(out).map_err(io::Error::other)?;
+        let note = format!("blkmesh {}", out.name);
+        return polymesh::write_dir(target, &pm, format.is_binary(encoding), &note);
+    }
     atomic_write(target, |w| write_hex_format(w, format, encoding, out))
 }
 
@@ -427,6 +463,7 @@ mod tests {
             ],
             edges,
             edge_names: vec!["south".into(), "east".into(), "north".into(), "west".into()],
+            edge_named: vec![true; 4],
             divisions: Some(vec![6, 4, 6, 4]),
             refinement: None,
         }
@@ -448,10 +485,12 @@ mod tests {
         let spec = spec();
         let built = build(&spec, false).expect("builds");
         let mesh = built.mesh.as_ref().expect("mesh");
+        let names = BoundaryNames::default();
         let out = Output {
             spec: &spec,
             built: &built,
             mesh,
+            names: &names,
         };
         let mut buf = Vec::new();
         write_format(&mut buf, format, encoding, &out).expect("writes");

@@ -1,9 +1,11 @@
 //! Gmsh MSH 4.1 (`.msh`), ASCII (default) or binary (little-endian,
-//! `size_t` = 8 bytes). Physical groups: one 1D group per block edge (named
-//! by the edge name, line elements along the boundary run) and one 2D group
-//! per sub-block (named by the sub-block, its quads). Physical tags are
-//! unique over both dimensions: edges first (1..), then sub-blocks.
-//! Geometric entities mirror the groups (curve k+1, surface g+1); all nodes
+//! `size_t` = 8 bytes). Physical groups: one 1D group per boundary name
+//! (all its line elements, whatever block edge they come from; unnamed
+//! boundary in the default patch) and one 2D group per sub-block (named by
+//! the sub-block, its quads). Physical tags are unique over both
+//! dimensions: boundary names first (1..), then sub-blocks. Geometric
+//! entities: one curve per boundary run (k+1, tagged with its name's
+//! group) and one surface per sub-block (g+1); all nodes
 //! are listed in surface entity 1. Node tags are node id + 1, quad element
 //! tags cell index + 1, line elements follow.
 
@@ -103,6 +105,8 @@ pub fn write_msh(w: &mut dyn Write, out: &Output, binary: bool) -> io::Result<()
     let m = out.mesh;
     let nb = m.boundary.len();
     let ng = m.grids.len();
+    let patches = out.patches();
+    let npg = patches.patches().len();
     writeln!(w, "$MeshFormat")?;
     if binary {
         writeln!(w, "4.1 1 8")?;
@@ -113,12 +117,12 @@ pub fn write_msh(w: &mut dyn Write, out: &Output, binary: bool) -> io::Result<()
     }
     writeln!(w, "$EndMeshFormat")?;
     writeln!(w, "$PhysicalNames")?;
-    writeln!(w, "{}", nb + ng)?;
-    for (k, e) in m.boundary.iter().enumerate() {
-        writeln!(w, "1 {} \"{}\"", k + 1, quoted(&e.name))?;
+    writeln!(w, "{}", npg + ng)?;
+    for (k, p) in patches.patches().iter().enumerate() {
+        writeln!(w, "1 {} \"{}\"", k + 1, quoted(&p.name))?;
     }
     for (g, grid) in m.grids.iter().enumerate() {
-        writeln!(w, "2 {} \"{}\"", nb + g + 1, quoted(&grid.name))?;
+        writeln!(w, "2 {} \"{}\"", npg + g + 1, quoted(&grid.name))?;
     }
     writeln!(w, "$EndPhysicalNames")?;
 
@@ -133,7 +137,7 @@ pub fn write_msh(w: &mut dyn Write, out: &Output, binary: bool) -> io::Result<()
         x.sep()?;
         x.u64s(&[1])?;
         x.sep()?;
-        x.i32s(&[k as i32 + 1])?;
+        x.i32s(&[patches.run_patch[k] as i32 + 1])?;
         x.sep()?;
         x.u64s(&[0])?;
         x.eol()?;
@@ -145,7 +149,7 @@ pub fn write_msh(w: &mut dyn Write, out: &Output, binary: bool) -> io::Result<()
         x.sep()?;
         x.u64s(&[1])?;
         x.sep()?;
-        x.i32s(&[(nb + g) as i32 + 1])?;
+        x.i32s(&[(npg + g) as i32 + 1])?;
         x.sep()?;
         x.u64s(&[0])?;
         x.eol()?;
@@ -254,10 +258,15 @@ pub fn write_msh(w: &mut dyn Write, out: &Output, binary: bool) -> io::Result<()
 }
 
 /// Gmsh MSH 4.1 for hexes (element type 5): one volume entity and 3D
-/// physical group per sub-block (named by it), all nodes in volume 1.
+/// physical group per sub-block (named by it), all nodes in volume 1; one
+/// surface entity and 2D physical group per boundary name (its boundary
+/// quads, type 3, normals pointing out). Physical tags: boundary names
+/// 1.., then sub-blocks; element tags: hexes 1.., then boundary quads.
 pub fn write_msh_hex(w: &mut dyn Write, out: &super::HexOutput, binary: bool) -> io::Result<()> {
     let m = out.mesh;
     let ng = m.grids.len();
+    let pm = super::polymesh::from_hexes(out).map_err(io::Error::other)?;
+    let nb = pm.patches.len();
     writeln!(w, "$MeshFormat")?;
     if binary {
         writeln!(w, "4.1 1 8")?;
@@ -268,9 +277,12 @@ pub fn write_msh_hex(w: &mut dyn Write, out: &super::HexOutput, binary: bool) ->
     }
     writeln!(w, "$EndMeshFormat")?;
     writeln!(w, "$PhysicalNames")?;
-    writeln!(w, "{ng}")?;
+    writeln!(w, "{}", nb + ng)?;
+    for (k, p) in pm.patches.iter().enumerate() {
+        writeln!(w, "2 {} \"{}\"", k + 1, quoted(&p.name))?;
+    }
     for (g, grid) in m.grids.iter().enumerate() {
-        writeln!(w, "3 {} \"{}\"", g + 1, quoted(&grid.name))?;
+        writeln!(w, "3 {} \"{}\"", nb + g + 1, quoted(&grid.name))?;
     }
     writeln!(w, "$EndPhysicalNames")?;
     let bbox3 = |ids: &[u32]| -> [f64; 6] {
@@ -288,8 +300,25 @@ pub fn write_msh_hex(w: &mut dyn Write, out: &super::HexOutput, binary: bool) ->
     };
     let mut x = Writer { w, binary };
     writeln!(x.w, "$Entities")?;
-    x.u64s(&[0, 0, 0, ng as u64])?;
+    x.u64s(&[0, 0, nb as u64, ng as u64])?;
     x.eol()?;
+    for (k, &(start, n)) in pm.ranges.iter().enumerate() {
+        let ids: Vec<u32> = pm.faces[start..start + n]
+            .iter()
+            .flatten()
+            .copied()
+            .collect();
+        x.i32s(&[k as i32 + 1])?;
+        x.sep()?;
+        x.f64s(&bbox3(&ids))?;
+        x.sep()?;
+        x.u64s(&[1])?;
+        x.sep()?;
+        x.i32s(&[k as i32 + 1])?;
+        x.sep()?;
+        x.u64s(&[0])?;
+        x.eol()?;
+    }
     for (g, grid) in m.grids.iter().enumerate() {
         x.i32s(&[g as i32 + 1])?;
         x.sep()?;
@@ -297,7 +326,7 @@ pub fn write_msh_hex(w: &mut dyn Write, out: &super::HexOutput, binary: bool) ->
         x.sep()?;
         x.u64s(&[1])?;
         x.sep()?;
-        x.i32s(&[g as i32 + 1])?;
+        x.i32s(&[(nb + g) as i32 + 1])?;
         x.sep()?;
         x.u64s(&[0])?;
         x.eol()?;
@@ -330,9 +359,10 @@ pub fn write_msh_hex(w: &mut dyn Write, out: &super::HexOutput, binary: bool) ->
         }
     }
     x.section_end("Nodes")?;
-    let ne = m.cells.len() as u64;
+    let nq: usize = pm.ranges.iter().map(|r| r.1).sum();
+    let ne = (m.cells.len() + nq) as u64;
     writeln!(x.w, "$Elements")?;
-    x.u64s(&[ng as u64, ne, 1.min(ne), ne])?;
+    x.u64s(&[(ng + nb) as u64, ne, 1.min(ne), ne])?;
     x.eol()?;
     for (g, grid) in m.grids.iter().enumerate() {
         let n = grid.dims.iter().map(|&d| d as usize).product::<usize>();
@@ -348,6 +378,24 @@ pub fn write_msh_hex(w: &mut dyn Write, out: &super::HexOutput, binary: bool) ->
                 row[k + 1] = q[k] as u64 + 1;
             }
             x.u64s(&row)?;
+            x.eol()?;
+        }
+    }
+    let mut tag = m.cells.len() as u64;
+    for (k, &(start, n)) in pm.ranges.iter().enumerate() {
+        x.i32s(&[2, k as i32 + 1, 3])?;
+        x.sep()?;
+        x.u64s(&[n as u64])?;
+        x.eol()?;
+        for f in &pm.faces[start..start + n] {
+            tag += 1;
+            x.u64s(&[
+                tag,
+                f[0] as u64 + 1,
+                f[1] as u64 + 1,
+                f[2] as u64 + 1,
+                f[3] as u64 + 1,
+            ])?;
             x.eol()?;
         }
     }

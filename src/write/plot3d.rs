@@ -8,15 +8,16 @@
 //! binary", as read by e.g. Tecplot/Pointwise with that option).
 //!
 //! Beside it, `X.xyz.json` lists the zones and the 1-to-1 interfaces:
-//! for every blocking edge shared by two sub-blocks, the two zone sides with
-//! 0-based `[i, j]` index ranges `from`..`to`, aligned so that point `from`
-//! of one is point `from` of the other; and for every zone side on the
-//! outer boundary, the block edge it lies on.
+//! wherever two zones share mesh points along a side (the whole side, or
+//! part of it where a plain block meets a template's sub-blocks), the two
+//! zone sides with 0-based `[i, j]` index ranges `from`..`to`, aligned so
+//! that point `from` of one is point `from` of the other; and every run of
+//! a zone side on the outer boundary with its boundary name and type. No
+//! internal side is ever listed as boundary.
 
 use super::Output;
-use crate::blocking::edge_key;
 use serde_json::{json, Value};
-use std::collections::BTreeMap;
+use std::collections::HashMap;
 use std::io::{self, Write};
 
 pub fn write_xyz(w: &mut dyn Write, out: &Output, binary: bool) -> io::Result<()> {
@@ -54,9 +55,6 @@ pub fn write_xyz(w: &mut dyn Write, out: &Output, binary: bool) -> io::Result<()
     Ok(())
 }
 
-/// (zone, side, from index, to index), from/to in edge-key order.
-type ZoneSide = (usize, usize, [u32; 2], [u32; 2]);
-
 const SIDES: [&str; 4] = ["jmin", "imax", "jmax", "imin"];
 
 /// Index of corner `k` of a zone with `dims` divisions.
@@ -69,37 +67,105 @@ fn corner_index(dims: [u32; 2], k: usize) -> [u32; 2] {
     }
 }
 
+/// (zone, side, edge position along the side).
+type ZoneSideEdge = (usize, usize, usize);
+/// Node ids along a zone side with their `[i, j]` indices.
+type SideNodes = Vec<(u32, [u32; 2])>;
+
+/// Node ids along side `k` of a zone (corner k → corner k+1) with their
+/// `[i, j]` indices.
+fn side_nodes(g: &crate::mesh::SubBlockGrid, k: usize) -> SideNodes {
+    let (a, b) = (corner_index(g.dims, k), corner_index(g.dims, k + 1));
+    let n = a[0].abs_diff(b[0]).max(a[1].abs_diff(b[1]));
+    (0..=n)
+        .map(|t| {
+            let step = |x: u32, y: u32| if y >= x { x + t } else { x - t };
+            let idx = if a[0] == b[0] {
+                [a[0], step(a[1], b[1])]
+            } else {
+                [step(a[0], b[0]), a[1]]
+            };
+            (g.node(idx[0], idx[1]), idx)
+        })
+        .collect()
+}
+
+/// Interfaces and boundary of the zones, found on the fine mesh: two zone
+/// sides that share fine edges meet in a 1-to-1 interface over exactly the
+/// shared range (also where a plain block meets several sub-blocks of a
+/// template), and every run of unshared edges is boundary, with its name.
 pub fn interfaces(out: &Output) -> Value {
     let m = out.mesh;
-    // edge key -> [(zone, side, from corner, to corner)] with from/to in key order
-    let mut by_edge: BTreeMap<_, Vec<ZoneSide>> = BTreeMap::new();
-    for (z, g) in m.grids.iter().enumerate() {
-        for k in 0..4 {
-            let (u, v) = (g.corners[k], g.corners[(k + 1) % 4]);
-            let (a, b) = (corner_index(g.dims, k), corner_index(g.dims, k + 1));
-            let (from, to) = if u <= v { (a, b) } else { (b, a) };
-            by_edge
-                .entry(edge_key(u, v))
-                .or_default()
-                .push((z, k, from, to));
+    let patches = out.patches();
+    let sides = patches.side_map(m);
+    // fine edge -> the zone sides it lies on, with its position there
+    let mut by_edge: HashMap<(u32, u32), Vec<ZoneSideEdge>> = HashMap::new();
+    let all: Vec<Vec<SideNodes>> = m
+        .grids
+        .iter()
+        .map(|g| (0..4).map(|k| side_nodes(g, k)).collect())
+        .collect();
+    for (z, zs) in all.iter().enumerate() {
+        for (k, nodes) in zs.iter().enumerate() {
+            for (t, w) in nodes.windows(2).enumerate() {
+                let (a, b) = (w[0].0, w[1].0);
+                by_edge
+                    .entry((a.min(b), a.max(b)))
+                    .or_default()
+                    .push((z, k, t));
+            }
         }
     }
-    // boundary: which block edge a side's end vertices share
-    let side_json = |s: &ZoneSide| json!({"zone": s.0, "name": m.grids[s.0].name, "side": SIDES[s.1], "from": s.2, "to": s.3});
+    let side_json = |z: usize, k: usize, from: [u32; 2], to: [u32; 2]| json!({"zone": z, "name": m.grids[z].name, "side": SIDES[k], "from": from, "to": to});
     let mut ifaces = Vec::new();
     let mut boundary = Vec::new();
-    for (key, sides) in &by_edge {
-        if sides.len() == 2 {
-            ifaces.push(json!({"a": side_json(&sides[0]), "b": side_json(&sides[1])}));
-        } else {
-            let edge = out
-                .built
-                .blocking
-                .shared_curve(key.0, key.1)
-                .and_then(|(c, _, _)| out.built.blocking.curves.get(c.0 as usize))
-                .map(|c| c.name.clone());
-            for s in sides {
-                boundary.push(json!({"side": side_json(s), "edge": edge}));
+    for (z, zs) in all.iter().enumerate() {
+        for (k, nodes) in zs.iter().enumerate() {
+            // what each fine edge of this side meets: Ok(other side) or Err(patch)
+            let meets: Vec<Result<(usize, usize), Option<usize>>> = nodes
+                .windows(2)
+                .map(|w| {
+                    let key = (w[0].0.min(w[1].0), w[0].0.max(w[1].0));
+                    match by_edge[&key]
+                        .iter()
+                        .find(|&&(z2, k2, _)| (z2, k2) != (z, k))
+                    {
+                        Some(&(z2, k2, _)) => Ok((z2, k2)),
+                        None => Err(sides.get(&key).copied()),
+                    }
+                })
+                .collect();
+            let mut t0 = 0;
+            while t0 < meets.len() {
+                let mut t1 = t0 + 1;
+                while t1 < meets.len() && meets[t1] == meets[t0] {
+                    t1 += 1;
+                }
+                let (from, to) = (nodes[t0], nodes[t1]);
+                match meets[t0] {
+                    Ok((z2, k2)) => {
+                        // each interface once, from its smaller side
+                        if (z, k) < (z2, k2) {
+                            let other = &all[z2][k2];
+                            let at = |n: u32| other.iter().find(|x| x.0 == n).map(|x| x.1);
+                            if let (Some(bf), Some(bt)) = (at(from.0), at(to.0)) {
+                                ifaces.push(json!({
+                                    "a": side_json(z, k, from.1, to.1),
+                                    "b": side_json(z2, k2, bf, bt),
+                                }));
+                            }
+                        }
+                    }
+                    Err(p) => {
+                        let patch = p.map(|p| &patches.patches()[p]);
+                        boundary.push(json!({
+                            "side": side_json(z, k, from.1, to.1),
+                            "name": patch.map(|p| p.name.clone()),
+                            "type": patch.map(|p| p.kind.word()),
+                        }));
+                    }
+                }
+                t0 = t1;
             }
         }
     }

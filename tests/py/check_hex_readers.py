@@ -18,6 +18,79 @@ def fail(msg):
     sys.exit(1)
 
 
+# outward faces of a VTK hex: z-, z+, then the sides over edges 0-1 .. 3-0
+# (also Abaqus C3D8 faces S1..S6)
+FACES = [[0, 3, 2, 1], [4, 5, 6, 7], [0, 1, 5, 4], [1, 2, 6, 5], [2, 3, 7, 6], [3, 0, 4, 7]]
+
+
+def boundary_faces(cells):
+    """Sorted-node keys of faces used by one hex only."""
+    count = {}
+    for c in cells:
+        for f in FACES:
+            k = tuple(sorted(int(c[i]) for i in f))
+            count[k] = count.get(k, 0) + 1
+    return {k for k, n in count.items() if n == 1}
+
+
+def check_msh_names(path, m, cells):
+    """One 2D group per boundary name, holding exactly its faces; together
+    the groups cover every boundary face once."""
+    bnd = boundary_faces(cells)
+    tag_of = {int(v[0]): k for k, v in m.field_data.items() if int(v[1]) == 2}
+    seen = {}
+    for c, phys in zip(m.cells, m.cell_data["gmsh:physical"]):
+        if c.type != "quad":
+            continue
+        nm = tag_of.get(int(phys[0]))
+        if nm is None:
+            fail(f"{path}: boundary quads in an unnamed group")
+        for q in c.data:
+            k = tuple(sorted(int(x) for x in q))
+            if k not in bnd:
+                fail(f"{path}: quad {k} of {nm!r} is not a boundary face")
+            if k in seen:
+                fail(f"{path}: boundary face {k} in {seen[k]!r} and {nm!r}")
+            seen[k] = nm
+    if len(seen) != len(bnd):
+        fail(f"{path}: {len(bnd) - len(seen)} boundary faces in no group")
+    want = {b["name"]: b["faces"] for b in summary["boundary"]}
+    got = {}
+    for nm in seen.values():
+        got[nm] = got.get(nm, 0) + 1
+    if got != want:
+        fail(f"{path}: faces per name {got} != summary {want}")
+
+
+def check_inp_names(path, m, cells):
+    """Per boundary name an NSET, an ELSET and a *SURFACE whose (element,
+    Sk) faces are boundary faces with all nodes in the NSET."""
+    bnd = boundary_faces(cells)
+    surfaces, cur = {}, None
+    for line in open(path):
+        t = line.strip()
+        if t.upper().startswith("*SURFACE"):
+            cur = t.split("NAME=")[1].split(",")[0].strip()
+            surfaces[cur] = []
+        elif t.startswith("*"):
+            cur = None
+        elif cur is not None and t:
+            e, sk = [x.strip() for x in t.split(",")]
+            surfaces[cur].append((int(e) - 1, int(sk[1:]) - 1))
+    want = {b["name"]: b["faces"] for b in summary["boundary"]}
+    got = {k: len(v) for k, v in surfaces.items()}
+    if got != want:
+        fail(f"{path}: surfaces {got} != summary {want}")
+    for nm, faces in surfaces.items():
+        if nm not in m.point_sets or nm not in m.cell_sets:
+            fail(f"{path}: no NSET/ELSET {nm}")
+        nodes = set(np.asarray(m.point_sets[nm]).astype(int).tolist())
+        for e, f in faces:
+            k = tuple(sorted(int(cells[e][i]) for i in FACES[f]))
+            if k not in bnd or not set(k) <= nodes:
+                fail(f"{path}: SURFACE {nm} face S{f + 1} of element {e + 1} is not a boundary face of {nm}")
+
+
 d, name = sys.argv[1], sys.argv[2]
 ref = np.loadtxt(f"{d}/{name}.csv", delimiter=",", skiprows=1)
 xyz = ref[:, 1:4]
@@ -34,7 +107,9 @@ for suffix in ["vtk", "bin.vtk", "vtu", "ascii.vtu", "msh", "bin.msh", "inp"]:
     except Exception as e:  # noqa: BLE001
         fail(f"meshio could not read {path}: {type(e).__name__}: {e}")
     hexes = [c.data for c in m.cells if c.type == "hexahedron"]
-    others = [c.type for c in m.cells if c.type != "hexahedron"]
+    # .msh carries the boundary names as groups of quads
+    allowed = {"hexahedron", "quad"} if suffix.endswith("msh") else {"hexahedron"}
+    others = [c.type for c in m.cells if c.type not in allowed]
     if others:
         fail(f"{path}: unexpected cell types {others}")
     cells = np.concatenate(hexes) if hexes else np.zeros((0, 8), int)
@@ -54,6 +129,10 @@ for suffix in ["vtk", "bin.vtk", "vtu", "ascii.vtu", "msh", "bin.msh", "inp"]:
     if (det <= 0).any():
         fail(f"{path}: {(det <= 0).sum()} hexes with non-positive corner Jacobian")
     results[suffix] = {"hexes": int(len(cells)), "points": int(len(m.points)), "max_coord_err": err}
+    if suffix.endswith("msh"):
+        check_msh_names(path, m, cells)
+    if suffix == "inp":
+        check_inp_names(path, m, cells)
 
 
 def read_p3d(path, binary):

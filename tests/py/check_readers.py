@@ -65,7 +65,8 @@ def main():
     xy = ref[:, 1:3]
     n_nodes, n_cells = summary["nodes"], summary["elements"]
     check(len(xy) == n_nodes, f"csv has {len(xy)} nodes, summary says {n_nodes}")
-    edge_names = summary["edges"]
+    bnames = {b["name"]: b for b in summary["boundary"]}
+    check(len(bnames) == len(summary["boundary"]), "summary: a boundary name is listed twice")
     sub_names = [s["name"] for s in summary["sub_blocks"]]
     sub_dims = [s["dims"] for s in summary["sub_blocks"]]
     results["nodes"], results["cells"] = n_nodes, n_cells
@@ -113,13 +114,30 @@ def main():
         dev = coords(path, m.points)
         qs = [c.data for c in m.cells if c.type == "quad"]
         check(np.array_equal(np.concatenate(qs).astype(int), ref_cells), f"{path}: connectivity differs")
-        for k, nm in enumerate(edge_names):
-            check(nm in m.field_data and int(m.field_data[nm][1]) == 1, f"{path}: no 1D physical group {nm!r}")
         for nm in sub_names:
             check(nm in m.field_data and int(m.field_data[nm][1]) == 2, f"{path}: no 2D physical group {nm!r}")
-        for c in m.cells:
+        # one group per boundary name, holding every line element of it
+        tag_of = {}
+        for nm, b in bnames.items():
+            check(nm in m.field_data and int(m.field_data[nm][1]) == 1, f"{path}: no 1D physical group {nm!r}")
+            tag_of[int(m.field_data[nm][0])] = nm
+        lines_of = {nm: [] for nm in bnames}
+        for c, phys in zip(m.cells, m.cell_data["gmsh:physical"]):
             if c.type == "line":
+                check(len(set(phys.tolist())) == 1, f"{path}: one line entity in several groups")
+                nm = tag_of.get(int(phys[0]))
+                check(nm is not None, f"{path}: lines in an unnamed group {int(phys[0])}")
+                lines_of[nm].append(c.data)
                 boundary_nodes.update(c.data.reshape(-1).tolist())
+        for nm, b in bnames.items():
+            ls = np.concatenate(lines_of[nm]) if lines_of[nm] else np.zeros((0, 2), int)
+            check(len(ls) == b["edges"], f"{path}: group {nm!r} has {len(ls)} lines, summary says {b['edges']}")
+            check(len(set(ls.reshape(-1).tolist())) == b["nodes"], f"{path}: group {nm!r} nodes")
+            # meshio's cell_sets keep one tag per name: with one group per
+            # name they hold all of its lines
+            if nm in m.cell_sets:
+                n_set = sum(len(x) for x, c in zip(m.cell_sets[nm], m.cells) if c.type == "line")
+                check(n_set == b["edges"], f"{path}: meshio cell_set {nm!r} has {n_set} lines, expected {b['edges']}")
         results[suffix.lstrip(".")] = {"max_dev": dev}
     check(boundary_nodes, "msh: no boundary line elements")
     import gmsh
@@ -136,7 +154,7 @@ def main():
             groups = {}
             for dim, tag in gmsh.model.getPhysicalGroups():
                 groups[gmsh.model.getPhysicalName(dim, tag)] = dim
-            want = {nm: 1 for nm in edge_names} | {nm: 2 for nm in sub_names}
+            want = {nm: 1 for nm in bnames} | {nm: 2 for nm in sub_names}
             check(groups == want, f"gmsh {path}: physical groups {groups} != {want}")
             tags, xyz, _ = gmsh.model.mesh.getNodes()
             check(len(tags) == n_nodes, f"gmsh {path}: {len(tags)} nodes")
@@ -149,7 +167,15 @@ def main():
             check(nq == n_cells, f"gmsh {path}: {nq} quads, expected {n_cells}")
             for dim, tag in gmsh.model.getPhysicalGroups():
                 ents = gmsh.model.getEntitiesForPhysicalGroup(dim, tag)
-                check(len(ents) == 1, f"gmsh {path}: group {tag} has {len(ents)} entities")
+                nm = gmsh.model.getPhysicalName(dim, tag)
+                if dim == 2:
+                    check(len(ents) == 1, f"gmsh {path}: group {tag} has {len(ents)} entities")
+                else:
+                    nl = 0
+                    for e in ents:
+                        ty, tg, _ = gmsh.model.mesh.getElements(1, e)
+                        nl += sum(len(t) for t in tg)
+                    check(nl == bnames[nm]["edges"], f"gmsh {path}: group {nm!r} has {nl} lines")
             results["gmsh" + suffix] = {"groups": len(groups)}
         finally:
             gmsh.finalize()
@@ -165,13 +191,36 @@ def main():
         offs = np.cumsum([0] + [len(c.data) for c in m.cells])
         cells = np.concatenate([np.asarray(s, dtype=int) + offs[b] for b, s in enumerate(m.cell_sets[nm])])
         check(np.array_equal(np.sort(cells), np.flatnonzero(ref_sub == sub_names.index(nm))), f"{path}: ELSET {nm} wrong")
-    for nm in edge_names:
+    for nm, b in bnames.items():
         check(nm in m.point_sets, f"{path}: no NSET {nm}")
         check(nm in m.cell_sets, f"{path}: no ELSET {nm}")
+        check(len(m.point_sets[nm]) == b["nodes"], f"{path}: NSET {nm} has {len(m.point_sets[nm])} nodes")
     nset_edges = set()
-    for nm in edge_names:
+    for nm in bnames:
         nset_edges.update(np.asarray(m.point_sets[nm]).astype(int).tolist())
-    check(nset_edges == boundary_nodes, f"{path}: edge NSETs differ from msh boundary lines")
+    check(nset_edges == boundary_nodes, f"{path}: boundary NSETs differ from msh boundary lines")
+    # *SURFACE, TYPE=ELEMENT: each (element, Sk) side must be a boundary
+    # edge of that name: both nodes in its NSET, side k = corner k -> k+1
+    surfaces, cur = {}, None
+    for line in open(path):
+        t = line.strip()
+        if t.upper().startswith("*SURFACE"):
+            cur = re.search(r"NAME=([^,\s]+)", t, re.I).group(1)
+            surfaces[cur] = []
+        elif t.startswith("*"):
+            cur = None
+        elif cur is not None and t:
+            e, sk = [x.strip() for x in t.split(",")]
+            surfaces[cur].append((int(e) - 1, int(sk[1:]) - 1))
+    check(set(surfaces) == set(bnames), f"{path}: surfaces {sorted(surfaces)} != names {sorted(bnames)}")
+    for nm, sides in surfaces.items():
+        check(len(sides) == bnames[nm]["edges"], f"{path}: SURFACE {nm} has {len(sides)} faces")
+        nodes = set(np.asarray(m.point_sets[nm]).astype(int).tolist())
+        for e, k in sides:
+            q = ref_cells[e]
+            a, b = int(q[k]), int(q[(k + 1) % 4])
+            check(a in nodes and b in nodes, f"{path}: SURFACE {nm} side S{k + 1} of element {e + 1} is not on {nm}")
+    results["surfaces"] = {nm: len(v) for nm, v in surfaces.items()}
     results["inp"] = {"max_dev": dev}
 
     # Plot3D, own reader
@@ -225,8 +274,17 @@ def main():
         pa, pb = side_pts(itf["a"]), side_pts(itf["b"])
         check(pa.shape == pb.shape and np.max(np.abs(pa - pb)) <= TOL, f"xyz.json: interface {itf} does not match")
         nint += 1
+    # every zone side point is on an interface or on the named boundary,
+    # and the boundary runs add up to each name's edges
+    bd_edges = {}
     for bd in conn["boundary"]:
-        check(bd["edge"] in edge_names, f"xyz.json: boundary side on unknown edge {bd['edge']}")
+        check(bd["name"] in bnames, f"xyz.json: boundary side with unknown name {bd['name']}")
+        (i0, j0), (i1, j1) = bd["side"]["from"], bd["side"]["to"]
+        bd_edges[bd["name"]] = bd_edges.get(bd["name"], 0) + max(abs(i1 - i0), abs(j1 - j0))
+    check(bd_edges == {nm: b["edges"] for nm, b in bnames.items()}, f"xyz.json: boundary edges {bd_edges}")
+    side_edges = sum(2 * (d[0] + d[1]) for d in sub_dims)
+    if_edges = sum(max(abs(t["a"]["to"][0] - t["a"]["from"][0]), abs(t["a"]["to"][1] - t["a"]["from"][1])) for t in conn["interfaces"])
+    check(side_edges == 2 * if_edges + sum(bd_edges.values()), f"xyz.json: {side_edges} zone side edges, {if_edges} on interfaces, {sum(bd_edges.values())} on the boundary")
     results["xyz"] = {"max_dev": maxdev, "interfaces": nint}
 
     # SVG: well-formed, one outline per sub-block, one label per block vertex

@@ -1,0 +1,212 @@
+//! Boundary patches: the names and types that solvers see on the boundary.
+//!
+//! A name is one group in every format: all boundary edges (2D) or faces
+//! (3D) that carry it form one patch, whatever block they come from. The
+//! patch type belongs to the name (`edge B[k] named "wall" type wall`), so
+//! one name with two types is an error in the language, never a guess here.
+//! Boundary that nobody named goes to one default patch (`walls`, type
+//! `wall`, settable with `default boundary named "…" type …`). No patch
+//! without faces is ever listed.
+
+use crate::mesh::Mesh;
+use std::collections::{BTreeMap, HashMap};
+
+/// The type of a boundary patch, with OpenFOAM's names (also written to
+/// Gmsh and Abaqus as part of the group's description).
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+pub enum PatchKind {
+    Patch,
+    Wall,
+    Symmetry,
+    SymmetryPlane,
+    Empty,
+    Wedge,
+    /// Periodic with the patch of the given name (faces matched by a
+    /// translation).
+    Cyclic {
+        partner: String,
+    },
+}
+
+impl PatchKind {
+    /// The words of the language (`type WORD`), in OpenFOAM's spelling.
+    pub const WORDS: [&'static str; 7] = [
+        "patch",
+        "wall",
+        "symmetry",
+        "symmetryPlane",
+        "empty",
+        "wedge",
+        "cyclic",
+    ];
+
+    /// A kind from its word; `cyclic` needs its partner patch's name.
+    pub fn from_word(word: &str, partner: Option<&str>) -> Option<PatchKind> {
+        Some(match word {
+            "patch" => PatchKind::Patch,
+            "wall" => PatchKind::Wall,
+            "symmetry" => PatchKind::Symmetry,
+            "symmetryPlane" => PatchKind::SymmetryPlane,
+            "empty" => PatchKind::Empty,
+            "wedge" => PatchKind::Wedge,
+            "cyclic" => PatchKind::Cyclic {
+                partner: partner?.to_string(),
+            },
+            _ => return None,
+        })
+    }
+
+    /// OpenFOAM's `type` word.
+    pub fn word(&self) -> &'static str {
+        match self {
+            PatchKind::Patch => "patch",
+            PatchKind::Wall => "wall",
+            PatchKind::Symmetry => "symmetry",
+            PatchKind::SymmetryPlane => "symmetryPlane",
+            PatchKind::Empty => "empty",
+            PatchKind::Wedge => "wedge",
+            PatchKind::Cyclic { .. } => "cyclic",
+        }
+    }
+}
+
+/// One boundary patch: a name and its type.
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+pub struct Patch {
+    pub name: String,
+    pub kind: PatchKind,
+}
+
+/// The session's boundary naming: types given to names, and the patch that
+/// takes every unnamed boundary edge or face.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BoundaryNames {
+    pub default: Patch,
+    pub kinds: BTreeMap<String, PatchKind>,
+}
+
+impl Default for BoundaryNames {
+    fn default() -> Self {
+        BoundaryNames {
+            default: Patch {
+                name: "walls".to_string(),
+                kind: PatchKind::Wall,
+            },
+            kinds: BTreeMap::new(),
+        }
+    }
+}
+
+impl BoundaryNames {
+    /// The patch of a boundary run: its own name if it has one, else the
+    /// default patch.
+    pub fn patch(&self, name: Option<&str>) -> Patch {
+        match name {
+            Some(n) if n == self.default.name => self.default.clone(),
+            Some(n) => Patch {
+                name: n.to_string(),
+                kind: self.kinds.get(n).cloned().unwrap_or(PatchKind::Patch),
+            },
+            None => self.default.clone(),
+        }
+    }
+}
+
+/// Interns patches in order of first use.
+#[derive(Debug, Clone, Default)]
+pub struct PatchList {
+    pub patches: Vec<Patch>,
+    index: HashMap<String, usize>,
+}
+
+impl PatchList {
+    pub fn id(&mut self, p: Patch) -> usize {
+        if let Some(&i) = self.index.get(&p.name) {
+            return i;
+        }
+        let i = self.patches.len();
+        self.index.insert(p.name.clone(), i);
+        self.patches.push(p);
+        i
+    }
+    pub fn find(&self, name: &str) -> Option<usize> {
+        self.index.get(name).copied()
+    }
+}
+
+/// The patches of a 2D mesh and, for each of its boundary runs
+/// (`Mesh::boundary`), the patch it belongs to.
+#[derive(Debug, Clone)]
+pub struct Patches2 {
+    pub list: PatchList,
+    pub run_patch: Vec<usize>,
+}
+
+impl Patches2 {
+    pub fn patches(&self) -> &[Patch] {
+        &self.list.patches
+    }
+    /// Boundary node pairs (sorted) → patch id.
+    pub fn side_map(&self, mesh: &Mesh) -> HashMap<(u32, u32), usize> {
+        let mut map = HashMap::new();
+        for (run, &p) in mesh.boundary.iter().zip(&self.run_patch) {
+            for w in run.nodes.windows(2) {
+                map.insert((w[0].min(w[1]), w[0].max(w[1])), p);
+            }
+        }
+        map
+    }
+    /// Node ids of each patch's boundary edges, in run order.
+    pub fn edges_of(&self, mesh: &Mesh) -> Vec<Vec<[u32; 2]>> {
+        let mut out = vec![Vec::new(); self.list.patches.len()];
+        for (run, &p) in mesh.boundary.iter().zip(&self.run_patch) {
+            for w in run.nodes.windows(2) {
+                out[p].push([w[0], w[1]]);
+            }
+        }
+        out
+    }
+}
+
+pub fn patches_2d(mesh: &Mesh, names: &BoundaryNames) -> Patches2 {
+    let mut list = PatchList::default();
+    let run_patch = mesh
+        .boundary
+        .iter()
+        .map(|run| list.id(names.patch(run.named.then_some(run.name.as_str()))))
+        .collect();
+    Patches2 { list, run_patch }
+}
+
+/// A labelled boundary face of a hex mesh: cell, local face (index into
+/// `write::polymesh::OUTWARD_FACES`) and a tag (index into
+/// `HexMesh::face_tag_names`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct FaceTag {
+    pub cell: u32,
+    pub face: u8,
+    pub tag: u32,
+}
+
+/// The patches of a hex mesh and the patch of each labelled boundary face;
+/// boundary faces without a label belong to the default patch.
+pub fn patches_3d(
+    mesh: &crate::hex::HexMesh,
+    names: &BoundaryNames,
+) -> (PatchList, HashMap<(u32, u8), usize>) {
+    let mut list = PatchList::default();
+    let tag_patch: Vec<usize> = mesh
+        .face_tag_names
+        .iter()
+        .map(|n| list.id(names.patch(n.as_deref())))
+        .collect();
+    let mut map = HashMap::with_capacity(mesh.face_tags.len());
+    for t in &mesh.face_tags {
+        if let Some(&p) = tag_patch.get(t.tag as usize) {
+            map.insert((t.cell, t.face), p);
+        }
+    }
+    // the default patch last, for faces nobody labelled
+    list.id(names.default.clone());
+    (list, map)
+}

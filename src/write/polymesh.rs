@@ -1,0 +1,474 @@
+//! OpenFOAM `constant/polyMesh` written directly from blk's own fine mesh:
+//! `points`, `faces`, `owner`, `neighbour`, `boundary` (ASCII, or binary
+//! with `faceCompactList`). No blockMesh step: the points are exactly
+//! blk's nodes, any valence, and the mesh is one connected region because
+//! shared nodes are shared ids.
+//!
+//! OpenFOAM's ordering rules: internal faces first, in upper-triangular
+//! order (by owner, then by neighbour; owner < neighbour, normal pointing
+//! from owner to neighbour), then the boundary faces patch by patch, each
+//! pointing out of its cell. A 2D mesh goes out one cell thick with its
+//! two caps in `frontAndBack` (type `empty`).
+
+use crate::boundary::{Patch, PatchKind};
+use glam::DVec3;
+use std::io::{self, Write};
+
+/// Local faces of a VTK-ordered hex, each ordered so that its normal (right
+/// hand) points out of the cell: z−, z+, then the four sides over the
+/// bottom edges 0→1, 1→2, 2→3, 3→0 (a 2D quad's side k is face 2 + k).
+pub const OUTWARD_FACES: [[usize; 4]; 6] = [
+    [0, 3, 2, 1],
+    [4, 5, 6, 7],
+    [0, 1, 5, 4],
+    [1, 2, 6, 5],
+    [2, 3, 7, 6],
+    [3, 0, 4, 7],
+];
+
+const NONE: u32 = u32::MAX;
+
+/// A polyMesh in memory (faces of four points each).
+pub struct PolyMesh {
+    pub points: Vec<DVec3>,
+    pub faces: Vec<[u32; 4]>,
+    pub owner: Vec<u32>,
+    pub neighbour: Vec<u32>,
+    pub patches: Vec<Patch>,
+    /// (start face, face count) of each patch.
+    pub ranges: Vec<(usize, usize)>,
+    pub cells: usize,
+    /// Local face (index into [`OUTWARD_FACES`]) of each boundary face, in
+    /// face order from the first boundary face on; the cell is its owner.
+    pub boundary_local: Vec<u8>,
+}
+
+/// For every local face of every cell (index `6 c + f`), the cell on the
+/// other side, or `NONE` on the boundary. Faces are matched by their sorted
+/// node ids, bucketed by their smallest node (linear in the cell count).
+fn face_neighbours(cells: &[[u32; 8]], points: usize) -> Vec<u32> {
+    let nf = cells.len() * 6;
+    let key = |i: usize| -> [u32; 4] {
+        let c = &cells[i / 6];
+        let mut k = OUTWARD_FACES[i % 6].map(|j| c[j]);
+        k.sort_unstable();
+        k
+    };
+    let mut start = vec![0u32; points + 1];
+    for i in 0..nf {
+        start[key(i)[0] as usize + 1] += 1;
+    }
+    for p in 0..points {
+        start[p + 1] += start[p];
+    }
+    let mut fill = start.clone();
+    let mut bucket = vec![0u32; nf];
+    for i in 0..nf {
+        let b = key(i)[0] as usize;
+        bucket[fill[b] as usize] = i as u32;
+        fill[b] += 1;
+    }
+    let mut nbr = vec![NONE; nf];
+    for p in 0..points {
+        let list = &bucket[start[p] as usize..start[p + 1] as usize];
+        for (x, &a) in list.iter().enumerate() {
+            if nbr[a as usize] != NONE {
+                continue;
+            }
+            let ka = key(a as usize);
+            for &b in &list[x + 1..] {
+                if nbr[b as usize] == NONE && key(b as usize) == ka {
+                    nbr[a as usize] = b / 6;
+                    nbr[b as usize] = a / 6;
+                    break;
+                }
+            }
+        }
+    }
+    nbr
+}
+
+/// Errors that make a polyMesh impossible to write as asked.
+#[derive(Debug)]
+pub enum PolyMeshError {
+    /// A boundary face the labelling gives no patch.
+    Unlabelled { cell: usize, face: usize },
+    /// A cyclic patch whose partner has no faces, or faces that do not match.
+    Cyclic { patch: String, why: String },
+}
+
+impl std::fmt::Display for PolyMeshError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            PolyMeshError::Unlabelled { cell, face } => {
+                write!(f, "boundary face {face} of cell {cell} has no patch")
+            }
+            PolyMeshError::Cyclic { patch, why } => write!(f, "cyclic patch {patch}: {why}"),
+        }
+    }
+}
+
+impl std::error::Error for PolyMeshError {}
+
+/// Builds the polyMesh of hex `cells`. `patch_of(cell, local face)` names
+/// the patch (index into `patches`) of each boundary face. Patches without
+/// faces are dropped.
+pub fn build(
+    points: Vec<DVec3>,
+    cells: &[[u32; 8]],
+    patches: &[Patch],
+    patch_of: &dyn Fn(usize, usize) -> Option<usize>,
+) -> Result<PolyMesh, PolyMeshError> {
+    let nbr = face_neighbours(cells, points.len());
+    let mut faces = Vec::new();
+    let mut owner = Vec::new();
+    let mut neighbour = Vec::new();
+    let mut mine: Vec<(u32, usize)> = Vec::with_capacity(6);
+    for (c, cell) in cells.iter().enumerate() {
+        mine.clear();
+        for f in 0..6 {
+            let n = nbr[6 * c + f];
+            if n != NONE && n as usize > c {
+                mine.push((n, f));
+            }
+        }
+        mine.sort_unstable();
+        for &(n, f) in &mine {
+            faces.push(OUTWARD_FACES[f].map(|j| cell[j]));
+            owner.push(c as u32);
+            neighbour.push(n);
+        }
+    }
+    let mut boundary: Vec<Vec<(usize, usize)>> = vec![Vec::new(); patches.len()];
+    for c in 0..cells.len() {
+        for f in 0..6 {
+            if nbr[6 * c + f] == NONE {
+                let p = patch_of(c, f)
+                    .filter(|&p| p < patches.len())
+                    .ok_or(PolyMeshError::Unlabelled { cell: c, face: f })?;
+                boundary[p].push((c, f));
+            }
+        }
+    }
+    order_cyclics(&points, cells, patches, &mut boundary)?;
+    let mut kept = Vec::new();
+    let mut ranges = Vec::new();
+    let mut boundary_local = Vec::new();
+    for (p, list) in boundary.iter().enumerate() {
+        if list.is_empty() {
+            continue;
+        }
+        ranges.push((faces.len(), list.len()));
+        kept.push(patches[p].clone());
+        for &(c, f) in list {
+            faces.push(OUTWARD_FACES[f].map(|j| cells[c][j]));
+            owner.push(c as u32);
+            boundary_local.push(f as u8);
+        }
+    }
+    Ok(PolyMesh {
+        points,
+        faces,
+        owner,
+        neighbour,
+        patches: kept,
+        ranges,
+        cells: cells.len(),
+        boundary_local,
+    })
+}
+
+fn centre(points: &[DVec3], cell: &[u32; 8], f: usize) -> DVec3 {
+    OUTWARD_FACES[f]
+        .iter()
+        .map(|&j| points[cell[j] as usize])
+        .sum::<DVec3>()
+        / 4.0
+}
+
+/// Orders the faces of each cyclic pair so that face i of one patch is the
+/// translate of face i of its partner (OpenFOAM matches them by index).
+/// The translation is the difference of the two patches' face centroids.
+fn order_cyclics(
+    points: &[DVec3],
+    cells: &[[u32; 8]],
+    patches: &[Patch],
+    boundary: &mut [Vec<(usize, usize)>],
+) -> Result<(), PolyMeshError> {
+    for (p, patch) in patches.iter().enumerate() {
+        let PatchKind::Cyclic { partner } = &patch.kind else {
+            continue;
+        };
+        let bad = |why: String| PolyMeshError::Cyclic {
+            patch: patch.name.clone(),
+            why,
+        };
+        let q = patches
+            .iter()
+            .position(|x| &x.name == partner)
+            .ok_or_else(|| bad(format!("its partner {partner} has no faces")))?;
+        if q < p {
+            continue; // ordered with its partner
+        }
+        if boundary[p].len() != boundary[q].len() {
+            return Err(bad(format!(
+                "{} faces, but its partner {partner} has {}",
+                boundary[p].len(),
+                boundary[q].len()
+            )));
+        }
+        let mean = |list: &[(usize, usize)]| {
+            list.iter()
+                .map(|&(c, f)| centre(points, &cells[c], f))
+                .sum::<DVec3>()
+                / list.len().max(1) as f64
+        };
+        let shift = mean(&boundary[q]) - mean(&boundary[p]);
+        let scale = boundary[p]
+            .iter()
+            .map(|&(c, f)| {
+                let cell = &cells[c];
+                let a = points[cell[OUTWARD_FACES[f][0]] as usize];
+                let b = points[cell[OUTWARD_FACES[f][1]] as usize];
+                (a - b).length()
+            })
+            .fold(f64::INFINITY, f64::min);
+        let mut partner_faces = boundary[q].clone();
+        let mut ordered = Vec::with_capacity(partner_faces.len());
+        for &(c, f) in &boundary[p] {
+            let target = centre(points, &cells[c], f) + shift;
+            let (k, d) = partner_faces
+                .iter()
+                .enumerate()
+                .map(|(k, &(c2, f2))| (k, (centre(points, &cells[c2], f2) - target).length()))
+                .fold(
+                    (usize::MAX, f64::INFINITY),
+                    |a, b| if b.1 < a.1 { b } else { a },
+                );
+            if k == usize::MAX || d > 1e-6 * scale.max(f64::MIN_POSITIVE) {
+                return Err(bad(format!(
+                    "a face at {target:?} has no translated partner face in {partner}"
+                )));
+            }
+            ordered.push(partner_faces.swap_remove(k));
+        }
+        boundary[q] = ordered;
+    }
+    Ok(())
+}
+
+/// The five files, each as (file name, contents).
+pub fn files(mesh: &PolyMesh, binary: bool, note: &str) -> Vec<(&'static str, Vec<u8>)> {
+    let np = mesh.points.len();
+    let nf = mesh.faces.len();
+    let ni = mesh.neighbour.len();
+    let counts = format!(
+        "nPoints:{np}  nCells:{}  nFaces:{nf}  nInternalFaces:{ni}",
+        mesh.cells
+    );
+    let mut out = Vec::new();
+    let mut points = header("vectorField", "points", binary, note);
+    write_count(&mut points, np, binary);
+    if binary {
+        let mut raw = Vec::with_capacity(np * 24);
+        for p in &mesh.points {
+            for x in [p.x, p.y, p.z] {
+                raw.extend_from_slice(&x.to_le_bytes());
+            }
+        }
+        points.extend_from_slice(&raw);
+    } else {
+        for p in &mesh.points {
+            points.extend_from_slice(format!("({:?} {:?} {:?})\n", p.x, p.y, p.z).as_bytes());
+        }
+    }
+    points.extend_from_slice(b")\n");
+    out.push(("points", points));
+
+    let mut faces;
+    if binary {
+        faces = header("faceCompactList", "faces", binary, note);
+        write_count(&mut faces, nf + 1, binary);
+        let mut raw = Vec::with_capacity((nf + 1) * 4);
+        for i in 0..=nf {
+            raw.extend_from_slice(&((4 * i) as i32).to_le_bytes());
+        }
+        faces.extend_from_slice(&raw);
+        faces.extend_from_slice(b")\n\n");
+        write_count(&mut faces, 4 * nf, binary);
+        let mut raw = Vec::with_capacity(nf * 16);
+        for f in &mesh.faces {
+            for &v in f {
+                raw.extend_from_slice(&(v as i32).to_le_bytes());
+            }
+        }
+        faces.extend_from_slice(&raw);
+    } else {
+        faces = header("faceList", "faces", binary, note);
+        write_count(&mut faces, nf, binary);
+        for f in &mesh.faces {
+            faces.extend_from_slice(format!("4({} {} {} {})\n", f[0], f[1], f[2], f[3]).as_bytes());
+        }
+    }
+    faces.extend_from_slice(b")\n");
+    out.push(("faces", faces));
+
+    for (name, list) in [("owner", &mesh.owner), ("neighbour", &mesh.neighbour)] {
+        let mut b = header("labelList", name, binary, &counts);
+        write_count(&mut b, list.len(), binary);
+        if binary {
+            for &x in list.iter() {
+                b.extend_from_slice(&(x as i32).to_le_bytes());
+            }
+        } else {
+            for &x in list.iter() {
+                b.extend_from_slice(format!("{x}\n").as_bytes());
+            }
+        }
+        b.extend_from_slice(b")\n");
+        out.push((name, b));
+    }
+
+    let mut b = header("polyBoundaryMesh", "boundary", false, note);
+    b.extend_from_slice(format!("{}\n(\n", mesh.patches.len()).as_bytes());
+    for (patch, &(start, n)) in mesh.patches.iter().zip(&mesh.ranges) {
+        let mut extra = String::new();
+        if let PatchKind::Cyclic { partner } = &patch.kind {
+            extra = format!(
+                "        neighbourPatch  {};\n        transform       translational;\n        separationVector (0 0 0);\n",
+                super::foam::word(partner)
+            );
+        }
+        let group = match patch.kind {
+            PatchKind::Patch => String::new(),
+            _ => format!("        inGroups        1({});\n", patch.kind.word()),
+        };
+        b.extend_from_slice(
+            format!(
+                "    {}\n    {{\n        type            {};\n{group}{extra}        nFaces          {n};\n        startFace       {start};\n    }}\n",
+                super::foam::word(&patch.name),
+                patch.kind.word()
+            )
+            .as_bytes(),
+        );
+    }
+    b.extend_from_slice(b")\n");
+    out.push(("boundary", b));
+    out
+}
+
+fn header(class: &str, object: &str, binary: bool, note: &str) -> Vec<u8> {
+    format!(
+        "FoamFile\n{{\n    version     2.0;\n    format      {};\n    arch        \"LSB;label=32;scalar=64\";\n    class       {class};\n    note        \"{}\";\n    location    \"constant/polyMesh\";\n    object      {object};\n}}\n\n",
+        if binary { "binary" } else { "ascii" },
+        note.replace('"', "'")
+    )
+    .into_bytes()
+}
+
+fn write_count(b: &mut Vec<u8>, n: usize, binary: bool) {
+    // binary data follows "(" directly; ASCII items start on a new line
+    b.extend_from_slice(format!("{n}\n(").as_bytes());
+    if !binary {
+        b.push(b'\n');
+    }
+}
+
+/// Writes every file of `mesh` into the directory `dir`: all files go to
+/// fresh temporary names first (created exclusively, random names) and are
+/// renamed only when all of them are complete, so a failure leaves neither
+/// partial files nor a polyMesh mixed from two runs.
+pub fn write_dir(
+    dir: &std::path::Path,
+    mesh: &PolyMesh,
+    binary: bool,
+    note: &str,
+) -> io::Result<()> {
+    std::fs::create_dir_all(dir)?;
+    let mut temps = Vec::new();
+    for (name, body) in files(mesh, binary, note) {
+        let mut tmp = tempfile::Builder::new()
+            .prefix(&format!(".{name}."))
+            .suffix(".blk-tmp")
+            .tempfile_in(dir)?;
+        tmp.write_all(&body)?;
+        tmp.as_file().sync_all()?;
+        temps.push((tmp, dir.join(name)));
+    }
+    for (tmp, target) in temps {
+        tmp.persist(&target).map_err(|e| e.error)?;
+    }
+    Ok(())
+}
+
+/// Thickness of the one-cell extrusion of a 2D mesh: a tenth of its larger
+/// extent (the same as the blockMeshDict writer's).
+pub fn thickness_2d(nodes: &[glam::DVec2]) -> f64 {
+    let (lo, hi) = nodes.iter().fold(
+        (
+            glam::DVec2::splat(f64::INFINITY),
+            glam::DVec2::splat(f64::NEG_INFINITY),
+        ),
+        |(lo, hi), p| (lo.min(*p), hi.max(*p)),
+    );
+    let extent = (hi - lo).max_element();
+    if extent.is_finite() && extent > 0.0 {
+        0.1 * extent
+    } else {
+        1.0
+    }
+}
+
+/// A 2D mesh one cell thick: node n at z = 0 is point n, at z = thickness
+/// point n + nodes; the caps form `frontAndBack` (type `empty`).
+pub fn from_quads(out: &super::Output) -> Result<PolyMesh, PolyMeshError> {
+    let m = out.mesh;
+    let np = m.nodes.len() as u32;
+    let dz = thickness_2d(&m.nodes);
+    let mut points: Vec<DVec3> = m.nodes.iter().map(|p| DVec3::new(p.x, p.y, 0.0)).collect();
+    points.extend(m.nodes.iter().map(|p| DVec3::new(p.x, p.y, dz)));
+    let cells: Vec<[u32; 8]> = m
+        .cells
+        .iter()
+        .map(|q| {
+            [
+                q[0],
+                q[1],
+                q[2],
+                q[3],
+                q[0] + np,
+                q[1] + np,
+                q[2] + np,
+                q[3] + np,
+            ]
+        })
+        .collect();
+    let p2 = out.patches();
+    let sides = p2.side_map(m);
+    let mut list = p2.list.clone();
+    let caps = list.id(Patch {
+        name: "frontAndBack".to_string(),
+        kind: PatchKind::Empty,
+    });
+    let patch_of = |c: usize, f: usize| -> Option<usize> {
+        if f < 2 {
+            return Some(caps);
+        }
+        let q = &m.cells[c];
+        let (a, b) = (q[f - 2], q[(f - 1) % 4]);
+        sides.get(&(a.min(b), a.max(b))).copied()
+    };
+    build(points, &cells, &list.patches, &patch_of)
+}
+
+/// A hex mesh as it is; boundary faces by the mesh's face labels (the
+/// default patch where it has none).
+pub fn from_hexes(out: &super::HexOutput) -> Result<PolyMesh, PolyMeshError> {
+    let m = out.mesh;
+    let (list, labels) = crate::boundary::patches_3d(m, out.names);
+    let default = list.find(&out.names.default.name);
+    let patch_of = |c: usize, f: usize| -> Option<usize> {
+        labels.get(&(c as u32, f as u8)).copied().or(default)
+    };
+    build(m.nodes.clone(), &m.cells, &list.patches, &patch_of)
+}

@@ -1,0 +1,305 @@
+#!/usr/bin/env python3
+"""Run OpenFOAM (Debian's v1912) on a case blk wrote, and print one JSON line.
+
+Usage:
+  foam_case.py check CASE_DIR
+      checkMesh on CASE_DIR/constant/polyMesh. Prints
+      {"points","cells","faces","internal_faces","regions","mesh_ok",
+       "failed_checks","errors","patches":{name:{"type","faces"}}}
+      (patches from constant/polyMesh/boundary; errors = checkMesh's "***"
+      lines). Exit 0 even when the mesh is not OK: the caller asserts.
+      Note checkMesh says "Mesh OK." for a mesh of several regions too.
+  foam_case.py blockmesh CASE_DIR
+      blockMesh on CASE_DIR/system/blockMeshDict, then the same as `check`,
+      plus "points_file": the entry count of constant/polyMesh/points.
+  foam_case.py laplace CASE_DIR --hot PATCH --cold PATCH --axis x|y|z
+                       --lo LO --hi HI [--max-steps N]
+      Solves the steady Laplace equation with laplacianFoam: T = 1 on --hot,
+      T = 0 on --cold, zeroGradient elsewhere (constraint patches such as
+      empty/symmetryPlane/wedge/cyclic keep their own type, as OpenFOAM
+      requires). Compares the cell-centre values with the exact solution
+      T = (HI - c)/(HI - LO), c the --axis coordinate of the cell centre.
+      Prints {"max_error","l2_error","cells","residual","converged","steps"}.
+      l2_error is the RMS over cells (not volume-weighted); residual is the
+      initial residual of the last laplacianFoam step.
+      Overwrites 0/T, constant/transportProperties and system/{controlDict,
+      fvSchemes,fvSolution} in CASE_DIR.
+
+Every OpenFOAM call logs to CASE_DIR/log.<tool>. Exit 1 (message on stderr,
+no traceback) when a tool cannot run or its output cannot be read.
+If WM_PROJECT_DIR is not set, scripts/ci/openfoam-env.sh is sourced for it.
+"""
+import argparse
+import json
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+
+ENV_SCRIPT = Path(__file__).resolve().parents[2] / "scripts/ci/openfoam-env.sh"
+# Patch types whose field patch type must equal the mesh patch type.
+CONSTRAINT_TYPES = {"empty", "symmetryPlane", "symmetry", "wedge", "cyclic",
+                    "cyclicAMI", "cyclicSlip", "processor", "processorCyclic"}
+FLOAT = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?|[-+]?(?:nan|inf)"
+
+
+def fail(msg):
+    print(f"foam_case: FAIL: {msg}", file=sys.stderr)
+    sys.exit(1)
+
+
+def header(obj, cls="dictionary"):
+    return (f"FoamFile {{ version 2.0; format ascii; class {cls}; "
+            f"object {obj}; }}\n")
+
+
+def write(path, text, overwrite=True):
+    path.parent.mkdir(parents=True, exist_ok=True)
+    if overwrite or not path.exists():
+        path.write_text(text)
+
+
+# ---- running OpenFOAM ------------------------------------------------------
+
+def foam_env():
+    env = dict(os.environ)
+    wm = env.get("WM_PROJECT_DIR", "")
+    if wm and Path(wm, "etc/controlDict").is_file():
+        return env
+    # Without WM_PROJECT_DIR every OpenFOAM binary aborts; take it (and PATH)
+    # from the project's env script.
+    if not ENV_SCRIPT.is_file():
+        fail(f"WM_PROJECT_DIR not set and {ENV_SCRIPT} missing")
+    out = subprocess.run(["bash", "-c", f'. "{ENV_SCRIPT}" >/dev/null 2>&1; env -0'],
+                         capture_output=True, env=env).stdout.decode()
+    new = dict(kv.split("=", 1) for kv in out.split("\0") if "=" in kv)
+    if new.get("OPENFOAM_ENV_OK") != "1":
+        fail(f"OpenFOAM not found: sourcing {ENV_SCRIPT} did not set it up "
+             "(run scripts/ci/install-deps.sh)")
+    return new
+
+
+def run(tool, case, *args, env):
+    """Runs an OpenFOAM tool, logs to case/log.<tool>, returns the log text."""
+    log = case / f"log.{tool}"
+    try:
+        p = subprocess.run([tool, "-case", str(case), *args], env=env,
+                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    except FileNotFoundError:
+        fail(f"{tool} not on PATH (install OpenFOAM: scripts/ci/install-deps.sh)")
+    text = p.stdout.decode(errors="replace")
+    log.write_text(text)
+    if p.returncode != 0 or "FOAM FATAL" in text:
+        tail = "\n".join(text.rstrip().splitlines()[-25:])
+        fail(f"{tool} failed (exit {p.returncode}) in {case}, see {log}:\n{tail}")
+    return text
+
+
+def ensure_system(case):
+    """The minimal system/ files checkMesh and blockMesh need; kept if present."""
+    write(case / "system/controlDict", header("controlDict")
+          + "startTime 0;\nendTime 1;\ndeltaT 1;\nwriteInterval 1;\n", False)
+    write(case / "system/fvSchemes", header("fvSchemes")
+          + "divSchemes {}\ngradSchemes {}\nlaplacianSchemes {}\n", False)
+    write(case / "system/fvSolution", header("fvSolution"), False)
+
+
+# ---- reading OpenFOAM files ------------------------------------------------
+
+def strip_comments(text):
+    return re.sub(r"//[^\n]*|/\*.*?\*/", "", text, flags=re.S)
+
+
+def read_boundary(case):
+    path = case / "constant/polyMesh/boundary"
+    if not path.is_file():
+        fail(f"no {path}")
+    text = strip_comments(path.read_text(errors="replace"))
+    text = re.sub(r"FoamFile\s*\{[^}]*\}", "", text)
+    patches = {}
+    # Each patch is `name { key value; ... }`; inGroups N(a b) has no braces.
+    for name, body in re.findall(r'([^\s{}();"]+)\s*\{([^{}]*)\}', text):
+        typ = re.search(r"\btype\s+([^\s;]+)\s*;", body)
+        nf = re.search(r"\bnFaces\s+(\d+)\s*;", body)
+        if not (typ and nf):
+            fail(f"{path}: patch {name} has no type or nFaces")
+        patches[name] = {"type": typ.group(1), "faces": int(nf.group(1))}
+    if not patches:
+        fail(f"{path}: no patches found")
+    return patches
+
+
+def read_count(path):
+    """Entry count of a polyMesh list file (ascii or binary): the first
+    integer after the FoamFile header, followed by '('."""
+    if not path.is_file():
+        fail(f"no {path}")
+    head = path.read_bytes()[:4096].decode("latin-1")
+    head = re.sub(r"FoamFile\s*\{[^}]*\}", "", strip_comments(head))
+    m = re.search(r"(\d+)\s*\(", head)
+    if not m:
+        fail(f"{path}: no entry count")
+    return int(m.group(1))
+
+
+def read_internal_field(path, ncomp):
+    """internalField of an ascii vol field as an (n, ncomp) array; n == 1 for
+    `uniform`. Handles `N ( ... )` and the inline `N{value}` form."""
+    if not path.is_file():
+        fail(f"no {path}")
+    text = strip_comments(path.read_text(errors="replace"))
+    m = re.search(r"internalField\s+(uniform|nonuniform)\s*(.*?)\s*;\s*"
+                  r"(?:boundaryField|$)", text, re.S)
+    if not m:
+        fail(f"{path}: no internalField (is it ascii?)")
+    body = m.group(2)
+    if m.group(1) == "nonuniform":
+        lm = re.match(r"List<\w+>\s*(\d+)\s*([({])(.*)[)}]\s*$", body, re.S)
+        if not lm:
+            fail(f"{path}: cannot read the nonuniform list")
+        n, body = int(lm.group(1)), lm.group(3)
+    vals = np.array([float(v) for v in re.findall(FLOAT, body)])
+    if m.group(1) == "nonuniform" and lm.group(2) == "{":
+        vals = np.tile(vals, n)
+    if vals.size % ncomp or (m.group(1) == "nonuniform" and vals.size != n * ncomp):
+        fail(f"{path}: expected {ncomp} values per cell, got {vals.size} values")
+    return vals.reshape(-1, ncomp)
+
+
+# ---- commands --------------------------------------------------------------
+
+def check(case, env):
+    ensure_system(case)
+    log = run("checkMesh", case, "-constant", env=env)
+
+    def stat(key):
+        m = re.search(rf"^\s*{key}:\s+(\d+)\s*$", log, re.M)
+        if not m:
+            fail(f"checkMesh output has no '{key}:' line, see {case}/log.checkMesh")
+        return int(m.group(1))
+
+    # "Number of regions: 1 (OK)." or " *Number of regions: 2" (not connected).
+    reg = re.search(r"Number of regions:\s+(\d+)", log)
+    failed = re.search(r"Failed\s+(\d+)\s+mesh checks", log)
+    return {
+        "points": stat("points"), "cells": stat("cells"), "faces": stat("faces"),
+        "internal_faces": stat("internal faces"),
+        "regions": int(reg.group(1)) if reg else None,
+        "mesh_ok": re.search(r"^Mesh OK\.\s*$", log, re.M) is not None,
+        "failed_checks": int(failed.group(1)) if failed else 0,
+        # "***" lines are errors; some (empty patches of a 3D mesh) do not
+        # count as failed checks and still end in "Mesh OK.".
+        "errors": [l.strip(" *") for l in log.splitlines() if l.lstrip().startswith("***")],
+        "patches": read_boundary(case),
+    }
+
+
+def blockmesh(case, env):
+    if not (case / "system/blockMeshDict").is_file():
+        fail(f"no {case}/system/blockMeshDict")
+    ensure_system(case)
+    run("blockMesh", case, env=env)
+    out = check(case, env)
+    out["points_file"] = read_count(case / "constant/polyMesh/points")
+    return out
+
+
+def laplace(case, a, env):
+    patches = read_boundary(case)
+    for role, name in (("--hot", a.hot), ("--cold", a.cold)):
+        if name not in patches:
+            fail(f"{role} patch '{name}' not in {case}/constant/polyMesh/boundary "
+                 f"(patches: {', '.join(patches)})")
+        if patches[name]["type"] in CONSTRAINT_TYPES:
+            fail(f"{role} patch '{name}' has constraint type {patches[name]['type']}")
+    if a.hot == a.cold:
+        fail("--hot and --cold are the same patch")
+    if a.hi == a.lo:
+        fail("--hi equals --lo")
+
+    bc = []
+    for name, p in patches.items():
+        if name in (a.hot, a.cold):
+            t = f"type fixedValue; value uniform {1 if name == a.hot else 0};"
+        elif p["type"] in CONSTRAINT_TYPES:
+            t = f"type {p['type']};"
+        else:
+            t = "type zeroGradient;"
+        bc.append(f"    {name} {{ {t} }}")
+    write(case / "0/T", header("T", "volScalarField")
+          + "dimensions [0 0 0 1 0 0 0];\ninternalField uniform 0.5;\n"
+          + "boundaryField\n{\n" + "\n".join(bc) + "\n}\n")
+    write(case / "constant/transportProperties", header("transportProperties")
+          + "DT DT [0 2 -1 0 0 0 0] 1;\n")
+    # Steady state: ddt is steadyState, so each "time step" is one outer
+    # iteration; the explicit non-orthogonal correction converges over these
+    # steps and SIMPLE residualControl stops (and writes) once the initial
+    # residual is below 1e-10. endTime is only the cap.
+    write(case / "system/controlDict", header("controlDict")
+          + "application laplacianFoam;\nstartFrom startTime;\nstartTime 0;\n"
+          + f"stopAt endTime;\nendTime {a.max_steps};\ndeltaT 1;\n"
+          + f"writeControl timeStep;\nwriteInterval {a.max_steps};\n"
+          + "writeFormat ascii;\nwritePrecision 17;\nwriteCompression off;\n"
+          + "timeFormat general;\ntimePrecision 8;\nrunTimeModifiable false;\n")
+    write(case / "system/fvSchemes", header("fvSchemes")
+          + "ddtSchemes { default steadyState; }\n"
+          + "gradSchemes { default Gauss linear; }\n"
+          + "divSchemes { default none; }\n"
+          + "laplacianSchemes { default Gauss linear corrected; }\n"
+          + "interpolationSchemes { default linear; }\n"
+          + "snGradSchemes { default corrected; }\n")
+    write(case / "system/fvSolution", header("fvSolution")
+          + "solvers\n{\n    T { solver PCG; preconditioner DIC; tolerance 1e-12;"
+          + " relTol 0; maxIter 10000; }\n}\n"
+          + "SIMPLE { nNonOrthogonalCorrectors 0; residualControl { T 1e-10; } }\n")
+
+    log = run("laplacianFoam", case, env=env)
+    res = re.findall(rf"Solving for T, Initial residual = ({FLOAT}),", log)
+    times = re.findall(r"^Time = (\S+)\s*$", log, re.M)
+    if not res or not times:
+        fail(f"laplacianFoam solved nothing, see {case}/log.laplacianFoam")
+    t = times[-1]  # the last step is always written (converged or endTime)
+    # Explicit -time: stale later time directories must not be picked up.
+    run("postProcess", case, "-func", "writeCellCentres", "-time", t, env=env)
+    T = read_internal_field(case / t / "T", 1)[:, 0]
+    C = read_internal_field(case / t / "C", 3)
+    if len(T) != len(C):
+        fail(f"{case}/{t}: T has {len(T)} cells, C has {len(C)}")
+    coord = C[:, "xyz".index(a.axis)]
+    err = np.abs(T - (a.hi - coord) / (a.hi - a.lo))
+    return {"max_error": float(err.max()), "l2_error": float(np.sqrt(np.mean(err**2))),
+            "cells": int(len(T)), "residual": float(res[-1]),
+            "converged": "solution converged" in log, "steps": len(times)}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    for cmd in ("check", "blockmesh", "laplace"):
+        p = sub.add_parser(cmd)
+        p.add_argument("case")
+    lp = sub.choices["laplace"]
+    lp.add_argument("--hot", required=True)
+    lp.add_argument("--cold", required=True)
+    lp.add_argument("--axis", choices=("x", "y", "z"), required=True)
+    lp.add_argument("--lo", type=float, required=True)
+    lp.add_argument("--hi", type=float, required=True)
+    lp.add_argument("--max-steps", type=int, default=500)
+    a = ap.parse_args()
+
+    case = Path(a.case).resolve()
+    if not case.is_dir():
+        fail(f"case directory {a.case} does not exist")
+    if a.cmd != "blockmesh" and not (case / "constant/polyMesh").is_dir():
+        fail(f"no {case}/constant/polyMesh")
+    env = foam_env()
+    out = {"check": lambda: check(case, env), "blockmesh": lambda: blockmesh(case, env),
+           "laplace": lambda: laplace(case, a, env)}[a.cmd]()
+    print(json.dumps(out))
+
+
+if __name__ == "__main__":
+    main()
