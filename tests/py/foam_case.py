@@ -24,6 +24,10 @@ Usage:
       initial residual of the last laplacianFoam step.
       Overwrites 0/T, constant/transportProperties and system/{controlDict,
       fvSchemes,fvSolution} in CASE_DIR.
+  foam_case.py compare CASE_A CASE_B
+      Distance of every point of CASE_B's polyMesh to the nearest point of
+      CASE_A's (e.g. blk's own polyMesh against blockMesh's), relative to
+      CASE_A's extent: {"points_a","points_b","max_dev","matched_1e-9"}.
 
 Every OpenFOAM call logs to CASE_DIR/log.<tool>. Exit 1 (message on stderr,
 no traceback) when a tool cannot run or its output cannot be read.
@@ -275,6 +279,36 @@ def laplace(case, a, env):
             "converged": "solution converged" in log, "steps": len(times)}
 
 
+def read_points(case):
+    """constant/polyMesh/points (ascii or binary) as an (n, 3) array."""
+    path = case / "constant/polyMesh/points"
+    if not path.is_file():
+        fail(f"no {path}")
+    data = path.read_bytes()
+    hdr_end = data.index(b"}", data.index(b"FoamFile")) + 1
+    fmt = re.search(rb"format\s+(\w+);", data[:hdr_end]).group(1)
+    body = data[hdr_end:]
+    if fmt == b"ascii":
+        body = re.sub(rb"//[^\n]*|/\*.*?\*/", b"", body, flags=re.S)
+    m = re.search(rb"(\d+)\s*\(", body)
+    n = int(m.group(1))
+    if fmt == b"ascii":
+        inner = body[m.end(): body.rindex(b")")]
+        return np.array(re.findall(rb"[-+0-9.eE]+", inner), dtype=float).reshape(n, 3)
+    return np.frombuffer(body, dtype="<f8", count=3 * n, offset=m.end()).reshape(n, 3)
+
+
+def compare(a, b):
+    """How far each point of case b is from the nearest point of case a
+    (blk's own polyMesh against blockMesh's), relative to a's extent."""
+    from scipy.spatial import cKDTree
+    pa, pb = read_points(a), read_points(b)
+    dist, _ = cKDTree(pa).query(pb)
+    extent = float(np.ptp(pa, axis=0).max()) or 1.0
+    return {"points_a": len(pa), "points_b": len(pb), "max_dev": float(dist.max()) / extent,
+            "matched_1e-9": int((dist <= 1e-9 * extent).sum())}
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -288,6 +322,9 @@ def main():
     lp.add_argument("--lo", type=float, required=True)
     lp.add_argument("--hi", type=float, required=True)
     lp.add_argument("--max-steps", type=int, default=500)
+    cp = sub.add_parser("compare")
+    cp.add_argument("case")
+    cp.add_argument("other")
     a = ap.parse_args()
 
     case = Path(a.case).resolve()
@@ -295,6 +332,9 @@ def main():
         fail(f"case directory {a.case} does not exist")
     if a.cmd != "blockmesh" and not (case / "constant/polyMesh").is_dir():
         fail(f"no {case}/constant/polyMesh")
+    if a.cmd == "compare":
+        print(json.dumps(compare(case, Path(a.other).resolve())))
+        return
     env = foam_env()
     out = {"check": lambda: check(case, env), "blockmesh": lambda: blockmesh(case, env),
            "laplace": lambda: laplace(case, a, env)}[a.cmd]()

@@ -1,0 +1,386 @@
+//! Real solvers on what blk writes: every network, extruded and 3D result of
+//! the example scripts goes out as an OpenFOAM polyMesh (blk's own) and as a
+//! blockMeshDict (through blockMesh); checkMesh must see one region, blk's
+//! point and cell counts, the named patches with blk's face counts and no
+//! error. laplacianFoam solves a manufactured problem on the channel through
+//! both routes and through `.msh` → gmshToFoam, and scikit-fem converges at
+//! second order on a `.msh` pair-refinement family with Dirichlet conditions
+//! applied by name.
+//!
+//! Needs `scripts/ci/install-deps.sh` (OpenFOAM, meshio, gmsh, scikit-fem);
+//! `BLK_SKIP_READERS=1` skips loudly.
+
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const ROOT: &str = env!("CARGO_MANIFEST_DIR");
+
+fn python() -> String {
+    std::env::var("PYTHON").unwrap_or_else(|_| "python3".to_string())
+}
+
+fn skip() -> bool {
+    if std::env::var("BLK_SKIP_READERS").as_deref() == Ok("1") {
+        eprintln!("!!! BLK_SKIP_READERS=1: SKIPPING the OpenFOAM / scikit-fem solver tests !!!");
+        return true;
+    }
+    false
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("solvers-{name}"));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).expect("scratch dir");
+    d
+}
+
+/// Runs `source` with blk into `dir`.
+fn blk(dir: &Path, name: &str, source: &str) {
+    let script = dir.join(format!("{name}.blk"));
+    std::fs::write(&script, source).expect("script");
+    let out = Command::new(env!("CARGO_BIN_EXE_blk"))
+        .arg("run")
+        .arg(&script)
+        .arg("--out")
+        .arg(dir)
+        .output()
+        .expect("run blk");
+    assert!(
+        out.status.success(),
+        "blk failed on {name}:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+/// One JSON line from `tests/py/SCRIPT args…`.
+fn py(script: &str, args: &[&str]) -> Value {
+    let out = Command::new(python())
+        .arg(Path::new(ROOT).join("tests/py").join(script))
+        .args(args)
+        .current_dir(ROOT)
+        .output()
+        .expect("run python");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{script} {args:?} failed:\n{stdout}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let line = stdout.lines().last().unwrap_or_default();
+    serde_json::from_str(line).unwrap_or_else(|e| panic!("{script}: {e}: {stdout}"))
+}
+
+fn foam(cmd: &str, case: &Path) -> Value {
+    py("foam_case.py", &[cmd, case.to_str().expect("utf-8 path")])
+}
+
+/// The names a script gives networks and 3D blocks (`let X = network(…)`,
+/// `block H = box(…)`, `… = extrude(…)`), read off its lines.
+fn volume_values(source: &str) -> Vec<(String, bool)> {
+    let mut out = Vec::new();
+    for line in source.lines() {
+        let t = line.split('#').next().unwrap_or_default().trim();
+        let Some(rest) = t.strip_prefix("let ").or_else(|| t.strip_prefix("block ")) else {
+            continue;
+        };
+        let Some((name, value)) = rest.split_once('=') else {
+            continue;
+        };
+        let value = value.trim_start();
+        let three_d = ["box(", "hex(", "extrude("]
+            .iter()
+            .any(|f| value.starts_with(f));
+        if three_d || value.starts_with("network(") {
+            out.push((name.trim().to_string(), three_d));
+        }
+    }
+    out
+}
+
+/// Checks one written polyMesh against blk's summary.
+fn check_case(label: &str, report: &Value, summary: &Value, three_d: bool) {
+    assert_eq!(report["regions"], 1, "{label}: not one region: {report}");
+    assert_eq!(report["mesh_ok"], true, "{label}: checkMesh: {report}");
+    assert_eq!(report["failed_checks"], 0, "{label}: {report}");
+    assert_eq!(
+        report["errors"].as_array().map(Vec::len),
+        Some(0),
+        "{label}: {report}"
+    );
+    assert_eq!(report["cells"], summary["elements"], "{label}: cells");
+    let nodes = summary["nodes"].as_u64().expect("nodes");
+    let want_points = if three_d { nodes } else { 2 * nodes };
+    assert_eq!(
+        report["points"].as_u64(),
+        Some(want_points),
+        "{label}: points"
+    );
+    // the patches are exactly the boundary names, with blk's face counts
+    let patches = report["patches"].as_object().expect("patches");
+    let mut want: Vec<(String, u64)> = summary["boundary"]
+        .as_array()
+        .expect("boundary")
+        .iter()
+        .map(|b| {
+            let n = if three_d { &b["faces"] } else { &b["edges"] };
+            (
+                b["name"].as_str().expect("name").to_string(),
+                n.as_u64().expect("count"),
+            )
+        })
+        .collect();
+    if !three_d {
+        want.push((
+            "frontAndBack".into(),
+            2 * summary["elements"].as_u64().unwrap_or(0),
+        ));
+    }
+    let mut got: Vec<(String, u64)> = patches
+        .iter()
+        .map(|(k, v)| (k.clone(), v["faces"].as_u64().unwrap_or(0)))
+        .collect();
+    want.sort();
+    got.sort();
+    assert_eq!(got, want, "{label}: patches");
+}
+
+/// Every network, extruded and 3D value of the example scripts (and the
+/// issue's two-block T-junction) through polyMesh and blockMeshDict.
+#[test]
+fn every_volume_result_is_one_connected_labelled_mesh() {
+    if skip() {
+        return;
+    }
+    let dir = scratch("all");
+    let mut cases: Vec<(String, String)> = Vec::new();
+    let entries = std::fs::read_dir(Path::new(ROOT).join("scripts")).expect("scripts");
+    let mut paths: Vec<PathBuf> = entries
+        .map(|e| e.expect("entry").path())
+        .filter(|p| p.extension().is_some_and(|e| e == "blk"))
+        .collect();
+    paths.sort();
+    for p in paths {
+        let src = std::fs::read_to_string(&p).expect("read script");
+        if !volume_values(&src).is_empty() {
+            let stem = p.file_stem().expect("stem").to_string_lossy().into_owned();
+            cases.push((stem, src));
+        }
+    }
+    cases.push((
+        "tjunction".into(),
+        "block A = quad((0, 0), (1, 0), (1, 0.5), (0, 0.5)) divisions [8, 2, 8, 2]\n\
+         block B = quad((0, 0.5), (1, 0.5), (1, 1.5), (0, 1.5)) divisions [8, 4, 4, 4]\n\
+         refine B with pair_apart(n = [2, 2, 2, 2, 1, 1])\n\
+         edge A[0] named \"wall\" type wall\nedge B[2] named \"top\"\n\
+         let W = network(A, B)\n\
+         let E = extrude(network(A, B), layers = 3, height = 0.4, ratio = 1.5)\n\
+         block K = box((0, 0, 0), (2, 2, 2))\n\
+         refine K with pair3d(n = [3, 2, 2, 2, 3, 2, 3], pattern = 4)\n\
+         face K[5] named \"lid\" type wall\nface K[0] named \"side\" type symmetryPlane\n"
+            .into(),
+    ));
+    let mut checked = 0;
+    for (case, src) in &cases {
+        let values = volume_values(src);
+        let mut full = src.clone();
+        for (v, _) in &values {
+            full.push_str(&format!(
+                "\nwrite {v} \"{case}_{v}.json\"\nwrite {v} \"{case}_{v}_pm/constant/polyMesh\" binary\nwrite {v} \"{case}_{v}_bm/system/blockMeshDict\"\n"
+            ));
+        }
+        blk(&dir, case, &full);
+        for (v, three_d) in &values {
+            let summary: Value = serde_json::from_slice(
+                &std::fs::read(dir.join(format!("{case}_{v}.json"))).expect("summary"),
+            )
+            .expect("json");
+            let pm = dir.join(format!("{case}_{v}_pm"));
+            let bm = dir.join(format!("{case}_{v}_bm"));
+            check_case(
+                &format!("{case} {v} polyMesh"),
+                &foam("check", &pm),
+                &summary,
+                *three_d,
+            );
+            let r = foam("blockmesh", &bm);
+            check_case(&format!("{case} {v} blockMeshDict"), &r, &summary, *three_d);
+            let cmp = py(
+                "foam_case.py",
+                &[
+                    "compare",
+                    pm.to_str().unwrap_or(""),
+                    bm.to_str().unwrap_or(""),
+                ],
+            );
+            // blockMesh fills sub-block interiors itself: equal to blk's
+            // nodes where the sides are straight and uniform, close elsewhere
+            let dev = cmp["max_dev"].as_f64().unwrap_or(f64::INFINITY);
+            assert!(dev < 2e-2, "{case} {v}: blockMesh points off by {dev}");
+            eprintln!(
+                "{case} {v}: {} cells, one region; blockMesh vs blk points: max {dev:.1e} (relative), {} of {} within 1e-9",
+                summary["elements"], cmp["matched_1e-9"], cmp["points_b"]
+            );
+            checked += 1;
+        }
+    }
+    // channel, sized, counts, replica, fig15, fig16 and the three above
+    assert!(checked >= 9, "only {checked} volume results found");
+}
+
+/// Straight, uniform sub-blocks: blockMesh reproduces blk's nodes exactly.
+#[test]
+fn block_mesh_points_equal_blk_nodes_on_straight_uniform_networks() {
+    if skip() {
+        return;
+    }
+    let dir = scratch("exact");
+    blk(
+        &dir,
+        "tj",
+        "block A = quad((0, 0), (1, 0), (1, 0.5), (0, 0.5)) divisions [8, 2, 8, 2]\n\
+         block B = quad((0, 0.5), (1, 0.5), (1, 1.5), (0, 1.5)) divisions [8, 4, 4, 4]\n\
+         refine B with pair_apart(n = [2, 2, 2, 2, 1, 1])\n\
+         let W = network(A, B)\n\
+         write W \"pm/constant/polyMesh\"\nwrite W \"bm/system/blockMeshDict\"\n\
+         block H = box((0, 0, 0), (1, 1, 1))\nrefine H with pair3d(n = [4, 3, 3, 3, 4, 3, 4])\n\
+         write H \"hpm/constant/polyMesh\"\nwrite H \"hbm/system/blockMeshDict\"\n",
+    );
+    for (a, b, points) in [("pm", "bm", 106), ("hpm", "hbm", 0)] {
+        let r = foam("blockmesh", &dir.join(b));
+        assert_eq!(r["regions"], 1, "{b}: {r}");
+        let cmp = py(
+            "foam_case.py",
+            &[
+                "compare",
+                dir.join(a).to_str().unwrap_or(""),
+                dir.join(b).to_str().unwrap_or(""),
+            ],
+        );
+        assert_eq!(cmp["points_a"], cmp["points_b"], "{cmp}");
+        if points > 0 {
+            assert_eq!(
+                cmp["points_b"], points,
+                "the issue's T-junction: 53 × 2 nodes"
+            );
+        }
+        assert_eq!(cmp["matched_1e-9"], cmp["points_b"], "{b}: {cmp}");
+    }
+}
+
+/// T = 1 on the wall, 0 on the top: the exact solution is linear in y, so
+/// a connected mesh gets it to discretisation error (the disconnected
+/// blockMeshDict of old gave 0.48).
+#[test]
+fn laplacian_foam_on_the_channel_through_every_route() {
+    if skip() {
+        return;
+    }
+    let dir = scratch("laplace");
+    let src =
+        std::fs::read_to_string(Path::new(ROOT).join("scripts/channel.blk")).expect("channel");
+    let extra = "\nlet E = extrude(channel, layers = 1, height = 0.3, back = \"frontAndBack\", front = \"frontAndBack\")\n\
+                 write E \"channel3d.msh\"\n";
+    blk(&dir, "channel", &(src + extra));
+    let args = [
+        "--hot", "wall", "--cold", "top", "--axis", "y", "--lo", "0", "--hi", "3",
+    ];
+    let mut errors = Vec::new();
+    for case in ["case", "case_bm"] {
+        let c = dir.join(case);
+        if case == "case_bm" {
+            let r = foam("blockmesh", &c);
+            assert_eq!(r["regions"], 1, "{r}");
+        }
+        let mut a = vec!["laplace", c.to_str().unwrap_or("")];
+        a.extend_from_slice(&args);
+        let r = py("foam_case.py", &a);
+        assert_eq!(r["converged"], true, "{case}: {r}");
+        let e = r["max_error"].as_f64().unwrap_or(f64::INFINITY);
+        assert!(e < 5e-3, "{case}: max error {e} ({r})");
+        errors.push(e);
+    }
+    // .msh -> gmshToFoam: the named groups become the patches
+    let gm = dir.join("gmsh_case");
+    std::fs::create_dir_all(gm.join("system")).expect("case dir");
+    std::fs::write(
+        gm.join("system/controlDict"),
+        "FoamFile { version 2.0; format ascii; class dictionary; object controlDict; }\n\
+         application laplacianFoam;\nstartTime 0;\nendTime 1;\ndeltaT 1;\nwriteInterval 1;\n",
+    )
+    .expect("controlDict");
+    let out = Command::new("bash")
+        .arg("-c")
+        .arg(". scripts/ci/openfoam-env.sh; gmshToFoam -case \"$1\" \"$2\" > \"$1/log.gmshToFoam\" 2>&1 || { cat \"$1/log.gmshToFoam\"; exit 1; }")
+        .arg("bash")
+        .arg(&gm)
+        .arg(dir.join("channel3d.msh"))
+        .current_dir(ROOT)
+        .output()
+        .expect("gmshToFoam");
+    assert!(
+        out.status.success(),
+        "gmshToFoam failed:\n{}",
+        String::from_utf8_lossy(&out.stdout)
+    );
+    let r = foam("check", &gm);
+    assert_eq!(r["regions"], 1, "{r}");
+    let patches = r["patches"].as_object().expect("patches");
+    for name in ["wall", "top", "inlet", "outlet", "frontAndBack"] {
+        assert!(patches.contains_key(name), "gmshToFoam lost {name}: {r}");
+    }
+    let mut a = vec!["laplace", gm.to_str().unwrap_or("")];
+    a.extend_from_slice(&args);
+    let r = py("foam_case.py", &a);
+    let e = r["max_error"].as_f64().unwrap_or(f64::INFINITY);
+    assert!(e < 5e-3, "gmshToFoam: max error {e} ({r})");
+    errors.push(e);
+    eprintln!(
+        "channel laplacianFoam max error: polyMesh {:.2e}, blockMeshDict {:.2e}, gmshToFoam {:.2e}",
+        errors[0], errors[1], errors[2]
+    );
+}
+
+/// scikit-fem on k × [4, 3, 1, 4, 3, 3] (k = 1, 2, 4, 8) with u = exact on
+/// the boundary group "wall" (all four edges, applied by name): L2 error
+/// falls at second order.
+#[test]
+fn scikit_fem_converges_at_second_order_on_a_pair_family() {
+    if skip() {
+        return;
+    }
+    let dir = scratch("fem");
+    let mut files = Vec::new();
+    let mut src = String::new();
+    for k in [1, 2, 4, 8] {
+        let n: Vec<String> = [4, 3, 1, 4, 3, 3]
+            .iter()
+            .map(|x| (x * k).to_string())
+            .collect();
+        src.push_str(&format!(
+            "block B{k} = quad((0, 0), (1, 0), (1, 1), (0, 1))\nrefine B{k} with pair(n = [{}])\n",
+            n.join(", ")
+        ));
+        for e in 0..4 {
+            src.push_str(&format!("edge B{k}[{e}] named \"wall\"\n"));
+        }
+        src.push_str(&format!("write B{k} \"pair{k}.msh\"\n"));
+        files.push(dir.join(format!("pair{k}.msh")));
+    }
+    blk(&dir, "family", &src);
+    let mut args = vec!["--dirichlet", "wall"];
+    args.extend(files.iter().map(|f| f.to_str().unwrap_or("")));
+    let r = py("fem_convergence.py", &args);
+    let rates: Vec<f64> = r["rates"]
+        .as_array()
+        .expect("rates")
+        .iter()
+        .filter_map(Value::as_f64)
+        .collect();
+    assert_eq!(rates.len(), 3, "{r}");
+    assert!(
+        rates.iter().all(|&x| x > 1.8 && x < 2.3),
+        "L2 rates {rates:?}"
+    );
+    eprintln!("scikit-fem L2 rates on the pair family: {rates:?}");
+}
