@@ -110,6 +110,8 @@ pub struct BlockState {
     pub variants: Option<Rc<Family>>,
     /// `edge B[k] count n / >= n / <= n`, with their spans.
     pub edge_limits: Vec<EdgeLimits>,
+    /// Where each edge was named (`edge B[k] named "…"`).
+    pub name_spans: Vec<Option<Span>>,
 }
 
 /// What an edge statement asked of one edge's division number.
@@ -502,6 +504,9 @@ impl Session {
                     check_patch_name(&l.value, l.span)?;
                     st.spec.edge_names[k] = l.value.clone();
                     st.spec.edge_named[k] = true;
+                    if let Some(s) = st.name_spans.get_mut(k) {
+                        *s = Some(l.span);
+                    }
                 }
                 st.built = None;
                 Ok(())
@@ -1489,6 +1494,7 @@ impl Session {
                 built: None,
                 variants: None,
                 edge_limits: vec![EdgeLimits::default(); sides_of_block],
+                name_spans: vec![None; sides_of_block],
             },
         );
         self.bindings.insert(
@@ -2651,14 +2657,8 @@ impl Session {
         }
         let b = self.ensure_built(name, false)?;
         let st = &self.blocks[name];
-        write::write_block(&target, format, encoding, &st.spec, &b, &self.boundary).map_err(|e| {
-            Fail::from(
-                Diagnostic::error("blk::write", format!("could not write {}: {e}", path.value))
-                    .label(path.span, "write failed")
-                    .label(value_span, "")
-                    .help("check that the output directory exists and is writable; nothing was left half-written"),
-            )
-        })?;
+        write::write_block(&target, format, encoding, &st.spec, &b, &self.boundary)
+            .map_err(|e| write_failure(e, path, Some(value_span)))?;
         self.written.push(PathBuf::from(&path.value));
         Ok(())
     }
@@ -2919,6 +2919,28 @@ impl Session {
                     "give both the same number (e.g. {}), or refine a block on the chord with a transition template",
                     first.1.min(second.1)
                 ))
+            }
+            E::NamedInterior { named, other } => {
+                let s = st(named.block);
+                let span = s
+                    .name_spans
+                    .get(named.edge)
+                    .copied()
+                    .flatten()
+                    .unwrap_or(s.def_span);
+                Diagnostic::error(
+                    "blk::interior-name",
+                    format!(
+                        "edge {} is named {:?} but lies inside the network: it is shared with {}",
+                        edge(named),
+                        s.spec.edge_names[named.edge],
+                        edge(other)
+                    ),
+                )
+                .label(span, "boundary name on an interior edge")
+                .label(st(other.block).def_span, format!("block {} on the other side", names[other.block]))
+                .label(use_span, "network used here")
+                .help("names mark boundary patches; remove this one, or name an edge on the outer boundary")
             }
             E::EdgeMeshConflict { a, b } => Diagnostic::error(
                 "blk::network-edge-mesh",
@@ -3224,13 +3246,8 @@ impl Session {
             variants_considered: None,
             exact: None,
         };
-        write::write_block(&target, format, encoding, &spec, &built, &self.boundary).map_err(|e| {
-            Fail::from(
-                Diagnostic::error("blk::write", format!("could not write {}: {e}", path.value))
-                    .label(path.span, "write failed")
-                    .help("check that the output directory exists and is writable; nothing was left half-written"),
-            )
-        })?;
+        write::write_block(&target, format, encoding, &spec, &built, &self.boundary)
+            .map_err(|e| write_failure(e, path, None))?;
         self.written.push(PathBuf::from(&path.value));
         Ok(())
     }
@@ -3893,4 +3910,37 @@ fn check_patch_name(name: &str, span: Span) -> R<()> {
     .label(span, "invalid boundary name")
     .help("use a name like \"inlet\" or \"wall_top\"; every format writes it unchanged")
     .into())
+}
+
+/// A failed write as a diagnostic: boundary types the mesh or the format
+/// cannot carry get their own code; anything else is an I/O failure.
+fn write_failure(e: std::io::Error, path: &syntax::StrLit, value: Option<Span>) -> Fail {
+    use write::polymesh::PolyMeshError;
+    let inner = e.get_ref();
+    let help = if inner.is_some_and(|r| r.is::<write::Unsupported>()) {
+        Some("write the periodic pair to …/constant/polyMesh or system/blockMeshDict, or give the names another type; nothing was written")
+    } else {
+        match inner.and_then(|r| r.downcast_ref::<PolyMeshError>()) {
+            Some(PolyMeshError::Cyclic { .. }) => Some("a cyclic pair needs as many faces on both sides, each the translate of its partner: give both edges the same divisions and edge mesh; nothing was written"),
+            Some(PolyMeshError::Empty { .. }) => Some("`empty` is for the front and back caps of a one-layer extrusion (e.g. extrude(…, layers = 1, back = \"frontAndBack\", front = \"frontAndBack\")); use symmetryPlane or patch elsewhere; nothing was written"),
+            Some(PolyMeshError::Unlabelled { .. }) => Some("this is a bug: every boundary face should have a patch; nothing was written"),
+            None => None,
+        }
+    };
+    let mut d = if let Some(help) = help {
+        Diagnostic::error(
+            "blk::patch-type",
+            format!("cannot write {}: {e}", path.value),
+        )
+        .label(path.span, "not written")
+        .help(help)
+    } else {
+        Diagnostic::error("blk::write", format!("could not write {}: {e}", path.value))
+            .label(path.span, "write failed")
+            .help("check that the output directory exists and is writable; nothing was left half-written")
+    };
+    if let Some(v) = value {
+        d = d.label(v, "");
+    }
+    Fail::from(d)
 }

@@ -60,6 +60,8 @@ pub enum NetworkError {
     },
     /// Both blocks give a shared edge different edge meshes.
     EdgeMeshConflict { a: EdgeRef, b: EdgeRef },
+    /// A boundary name on an edge that the network makes interior.
+    NamedInterior { named: EdgeRef, other: EdgeRef },
     /// A corner of `block` lies inside `edge` of another block: the edges
     /// do not match (T-junction).
     TJunction {
@@ -736,6 +738,14 @@ pub fn build_network_limited(
                     a: custom[0],
                     b: custom[1],
                 });
+            }
+            // a shared edge is inside the mesh: no boundary name can sit there
+            if let [(r0, _), (r1, _)] = list[..] {
+                for (named, other) in [(r0, r1), (r1, r0)] {
+                    if specs[named.block].edge_named.get(named.edge) == Some(&true) {
+                        return Err(NetworkError::NamedInterior { named, other });
+                    }
+                }
             }
             let definer = custom
                 .first()

@@ -384,3 +384,53 @@ fn scikit_fem_converges_at_second_order_on_a_pair_family() {
     );
     eprintln!("scikit-fem L2 rates on the pair family: {rates:?}");
 }
+
+/// A periodic channel: inlet and outlet as one cyclic pair (a template in
+/// between, so the faces are matched across different blocks), through
+/// both routes; laplacianFoam still finds the linear profile.
+#[test]
+fn cyclic_pair_through_polymesh_and_block_mesh_dict() {
+    if skip() {
+        return;
+    }
+    let dir = scratch("cyclic");
+    blk(
+        &dir,
+        "cyclic",
+        "block A = quad((0, 0), (2, 0), (2, 1), (0, 1)) divisions [8, 4, 8, 4]\n\
+         block B = quad((2, 0), (4, 0), (4, 1), (2, 1)) divisions [8, 4, 4, 4]\n\
+         refine B with pair_apart(n = [2, 2, 2, 2, 1, 1])\n\
+         edge A[3] named \"inlet\" type cyclic(\"outlet\")\nedge B[1] named \"outlet\"\n\
+         edge A[0] named \"wall\" type wall\nedge B[0] named \"wall\"\n\
+         edge A[2] named \"top\"\nedge B[2] named \"top\"\n\
+         let W = network(A, B)\n\
+         write W \"pm/constant/polyMesh\" binary\nwrite W \"bm/system/blockMeshDict\"\n",
+    );
+    for case in ["pm", "bm"] {
+        let c = dir.join(case);
+        let r = foam(if case == "bm" { "blockmesh" } else { "check" }, &c);
+        assert_eq!(r["regions"], 1, "{case}: {r}");
+        assert_eq!(r["mesh_ok"], true, "{case}: {r}");
+        assert_eq!(r["patches"]["inlet"]["type"], "cyclic", "{case}: {r}");
+        assert_eq!(r["patches"]["outlet"]["faces"], 4, "{case}: {r}");
+        let l = py(
+            "foam_case.py",
+            &[
+                "laplace",
+                c.to_str().unwrap_or(""),
+                "--hot",
+                "wall",
+                "--cold",
+                "top",
+                "--axis",
+                "y",
+                "--lo",
+                "0",
+                "--hi",
+                "1",
+            ],
+        );
+        let e = l["max_error"].as_f64().unwrap_or(f64::INFINITY);
+        assert!(e < 1e-2, "{case}: cyclic channel error {e}: {l}");
+    }
+}

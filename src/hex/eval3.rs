@@ -495,6 +495,9 @@ impl Session {
             names: &self.boundary,
         };
         write::write_hex(&target, format, encoding, &out).map_err(|e| {
+            if e.get_ref().is_some_and(|r| r.is::<write::Unsupported>() || r.is::<write::polymesh::PolyMeshError>()) {
+                return write_failure(e, path, Some(span));
+            }
             Fail::from(
                 Diagnostic::error("blk::write", format!("could not write {}: {e}", path.value))
                     .label(path.span, "write failed")

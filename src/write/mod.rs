@@ -261,6 +261,43 @@ impl<'w> Chunked<'w> {
     }
 }
 
+/// A boundary patch type the chosen format cannot carry (periodic pairs
+/// exist only in OpenFOAM's formats).
+#[derive(Debug)]
+pub struct Unsupported(pub String);
+
+impl fmt::Display for Unsupported {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for Unsupported {}
+
+/// Cyclic patches only go to polyMesh and blockMeshDict: any other format
+/// would silently drop the periodicity.
+fn check_kinds(
+    format: Format,
+    kinds: &mut dyn Iterator<Item = &crate::boundary::Patch>,
+) -> io::Result<()> {
+    if matches!(
+        format,
+        Format::PolyMesh | Format::Foam | Format::Json | Format::Svg | Format::Csv
+    ) {
+        return Ok(());
+    }
+    for p in kinds {
+        if let crate::boundary::PatchKind::Cyclic { partner } = &p.kind {
+            return Err(io::Error::other(Unsupported(format!(
+                "the {} format cannot express the cyclic pair {:?}–{partner:?}",
+                format.name(),
+                p.name
+            ))));
+        }
+    }
+    Ok(())
+}
+
 /// Everything a writer may use.
 pub struct Output<'a> {
     pub spec: &'a BlockSpec,
@@ -363,6 +400,11 @@ pub fn write_block(
         mesh,
         names,
     };
+    check_kinds(format, &mut out.patches().patches().iter())?;
+    if format == Format::Foam {
+        // blockMesh would fail on the same cyclic or empty patches
+        polymesh::from_quads(&out).map_err(io::Error::other)?;
+    }
     if format == Format::PolyMesh {
         let pm = polymesh::from_quads(&out).map_err(io::Error::other)?;
         let note = format!("blkmesh {}", spec.name);
@@ -432,6 +474,8 @@ pub fn write_hex(
     encoding: Encoding,
     out: &HexOutput,
 ) -> io::Result<()> {
+    let (list, _) = crate::boundary::patches_3d(out.mesh, out.names);
+    check_kinds(format, &mut list.patches.iter())?;
     if format == Format::PolyMesh {
         let pm = polymesh::from_hexes(out).map_err(io::Error::other)?;
         let note = format!("blkmesh {}", out.name);

@@ -95,6 +95,8 @@ pub enum PolyMeshError {
     Unlabelled { cell: usize, face: usize },
     /// A cyclic patch whose partner has no faces, or faces that do not match.
     Cyclic { patch: String, why: String },
+    /// `empty` patches that are not the two sides of a one-cell-thick mesh.
+    Empty { faces: usize, cells: usize },
 }
 
 impl std::fmt::Display for PolyMeshError {
@@ -104,6 +106,11 @@ impl std::fmt::Display for PolyMeshError {
                 write!(f, "boundary face {face} of cell {cell} has no patch")
             }
             PolyMeshError::Cyclic { patch, why } => write!(f, "cyclic patch {patch}: {why}"),
+            PolyMeshError::Empty { faces, cells } => write!(
+                f,
+                "`empty` patches hold {faces} faces, but OpenFOAM needs exactly two per cell ({}): only the front and back of a one-cell-thick mesh can be empty",
+                2 * cells
+            ),
         }
     }
 }
@@ -139,18 +146,31 @@ pub fn build(
             neighbour.push(n);
         }
     }
-    let mut boundary: Vec<Vec<(usize, usize)>> = vec![Vec::new(); patches.len()];
+    // (cell, local face, rotation of the face's points)
+    let mut boundary: Vec<Vec<(usize, usize, usize)>> = vec![Vec::new(); patches.len()];
     for c in 0..cells.len() {
         for f in 0..6 {
             if nbr[6 * c + f] == NONE {
                 let p = patch_of(c, f)
                     .filter(|&p| p < patches.len())
                     .ok_or(PolyMeshError::Unlabelled { cell: c, face: f })?;
-                boundary[p].push((c, f));
+                boundary[p].push((c, f, 0));
             }
         }
     }
     order_cyclics(&points, cells, patches, &mut boundary)?;
+    let empty: usize = patches
+        .iter()
+        .zip(&boundary)
+        .filter(|(p, _)| p.kind == PatchKind::Empty)
+        .map(|(_, l)| l.len())
+        .sum();
+    if empty > 0 && empty != 2 * cells.len() {
+        return Err(PolyMeshError::Empty {
+            faces: empty,
+            cells: cells.len(),
+        });
+    }
     let mut kept = Vec::new();
     let mut ranges = Vec::new();
     let mut boundary_local = Vec::new();
@@ -160,8 +180,10 @@ pub fn build(
         }
         ranges.push((faces.len(), list.len()));
         kept.push(patches[p].clone());
-        for &(c, f) in list {
-            faces.push(OUTWARD_FACES[f].map(|j| cells[c][j]));
+        for &(c, f, rot) in list {
+            let mut face = OUTWARD_FACES[f].map(|j| cells[c][j]);
+            face.rotate_left(rot);
+            faces.push(face);
             owner.push(c as u32);
             boundary_local.push(f as u8);
         }
@@ -193,7 +215,7 @@ fn order_cyclics(
     points: &[DVec3],
     cells: &[[u32; 8]],
     patches: &[Patch],
-    boundary: &mut [Vec<(usize, usize)>],
+    boundary: &mut [Vec<(usize, usize, usize)>],
 ) -> Result<(), PolyMeshError> {
     for (p, patch) in patches.iter().enumerate() {
         let PatchKind::Cyclic { partner } = &patch.kind else {
@@ -217,16 +239,16 @@ fn order_cyclics(
                 boundary[q].len()
             )));
         }
-        let mean = |list: &[(usize, usize)]| {
+        let mean = |list: &[(usize, usize, usize)]| {
             list.iter()
-                .map(|&(c, f)| centre(points, &cells[c], f))
+                .map(|&(c, f, _)| centre(points, &cells[c], f))
                 .sum::<DVec3>()
                 / list.len().max(1) as f64
         };
         let shift = mean(&boundary[q]) - mean(&boundary[p]);
         let scale = boundary[p]
             .iter()
-            .map(|&(c, f)| {
+            .map(|&(c, f, _)| {
                 let cell = &cells[c];
                 let a = points[cell[OUTWARD_FACES[f][0]] as usize];
                 let b = points[cell[OUTWARD_FACES[f][1]] as usize];
@@ -235,22 +257,36 @@ fn order_cyclics(
             .fold(f64::INFINITY, f64::min);
         let mut partner_faces = boundary[q].clone();
         let mut ordered = Vec::with_capacity(partner_faces.len());
-        for &(c, f) in &boundary[p] {
+        for &(c, f, _) in &boundary[p] {
             let target = centre(points, &cells[c], f) + shift;
             let (k, d) = partner_faces
                 .iter()
                 .enumerate()
-                .map(|(k, &(c2, f2))| (k, (centre(points, &cells[c2], f2) - target).length()))
+                .map(|(k, &(c2, f2, _))| (k, (centre(points, &cells[c2], f2) - target).length()))
                 .fold(
                     (usize::MAX, f64::INFINITY),
                     |a, b| if b.1 < a.1 { b } else { a },
                 );
             if k == usize::MAX || d > 1e-6 * scale.max(f64::MIN_POSITIVE) {
+                let c = centre(points, &cells[c], f);
                 return Err(bad(format!(
-                    "a face at {target:?} has no translated partner face in {partner}"
+                    "its face at ({}, {}, {}) has no translated partner face in {partner}",
+                    c.x, c.y, c.z
                 )));
             }
-            ordered.push(partner_faces.swap_remove(k));
+            // OpenFOAM pairs point 0 with point 0 (the rest run the other
+            // way): rotate the partner face so that its first point is the
+            // translate of this face's first point
+            let (c2, f2, _) = partner_faces.swap_remove(k);
+            let first = points[cells[c][OUTWARD_FACES[f][0]] as usize] + shift;
+            let rot = (0..4)
+                .min_by(|&a, &b| {
+                    let da = (points[cells[c2][OUTWARD_FACES[f2][a]] as usize] - first).length();
+                    let db = (points[cells[c2][OUTWARD_FACES[f2][b]] as usize] - first).length();
+                    da.total_cmp(&db)
+                })
+                .unwrap_or(0);
+            ordered.push((c2, f2, rot));
         }
         boundary[q] = ordered;
     }
@@ -334,10 +370,8 @@ pub fn files(mesh: &PolyMesh, binary: bool, note: &str) -> Vec<(&'static str, Ve
     for (patch, &(start, n)) in mesh.patches.iter().zip(&mesh.ranges) {
         let mut extra = String::new();
         if let PatchKind::Cyclic { partner } = &patch.kind {
-            extra = format!(
-                "        neighbourPatch  {};\n        transform       translational;\n        separationVector (0 0 0);\n",
-                super::foam::word(partner)
-            );
+            // OpenFOAM works out the translation from the matched faces
+            extra = format!("        neighbourPatch  {};\n", super::foam::word(partner));
         }
         let group = match patch.kind {
             PatchKind::Patch => String::new(),
