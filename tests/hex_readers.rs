@@ -197,6 +197,9 @@ fn script_cases_read_back_and_pass_check_mesh() {
         ("graded", "block H = box((0, 0, 0), (1, 1, 1))\nedge H[0] = graded(3)\nrefine H with pair3d(n = [4, 3, 3, 3, 4, 3, 4])\n"),
         ("arc", "block H = box((0, 0, 0), (1, 1, 1))\nedge H[0] = arc((0.5, -0.3, 0))\nrefine H with pair3d(n = [4, 3, 3, 3, 4, 3, 4])\n"),
         ("extruded", "block B = quad((0, 0), (1, 0), (1.1, 1), (0, 0.9))\nrefine B with pair(n = [4, 3, 1, 4, 3, 3])\nblock H = extrude(B, layers = 5, height = 0.5, ratio = 2)\n"),
+        // a plain block against a template's sub-blocks: partial interfaces
+        ("extruded_network", "block A = quad((0, 0), (1, 0), (1, 0.5), (0, 0.5)) divisions [8, 2, 8, 2]\nblock B = quad((0, 0.5), (1, 0.5), (1, 1.5), (0, 1.5)) divisions [8, 4, 4, 4]\nrefine B with pair_apart(n = [2, 2, 2, 2, 1, 1])\nedge A[0] named \"wall\" type wall\nedge B[2] named \"top\"\nblock H = extrude(network(A, B), layers = 3, height = 0.4, ratio = 1.5, back = \"bottom\")\n"),
+        ("named_faces", "block H = box((0, 0, 0), (1, 1, 1))\nrefine H with pair3d(n = [4, 3, 3, 3, 4, 3, 4])\nface H[0] named \"inlet\"\nface H[1] named \"outlet\"\nface H[4] named \"floor\" type wall\n"),
     ];
     for (name, src) in cases {
         let mut s = blkmesh::eval::Session::new(blkmesh::eval::Options {

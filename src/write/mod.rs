@@ -481,7 +481,11 @@ pub fn write_hex(
         let note = format!("blkmesh {}", out.name);
         return polymesh::write_dir(target, &pm, format.is_binary(encoding), &note);
     }
-    atomic_write(target, |w| write_hex_format(w, format, encoding, out))
+    atomic_write(target, |w| write_hex_format(w, format, encoding, out))?;
+    if let Some(c) = companion_path(target, format) {
+        atomic_write(&c, |w| plot3d::write_interfaces_hex(w, out))?;
+    }
+    Ok(())
 }
 
 #[cfg(test)]

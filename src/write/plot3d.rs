@@ -226,3 +226,179 @@ pub fn write_xyz_hex(w: &mut dyn Write, out: &super::HexOutput, binary: bool) ->
     }
     Ok(())
 }
+
+/// `[i, j, k]` of every node on the surface of every hex zone, by (zone,
+/// node id).
+fn surface_indices(m: &crate::hex::HexMesh) -> HashMap<(usize, u32), [u32; 3]> {
+    let mut out = HashMap::new();
+    for (z, g) in m.grids.iter().enumerate() {
+        let [a, b, c] = g.dims;
+        for k in 0..=c {
+            for j in 0..=b {
+                for i in 0..=a {
+                    if i == 0 || i == a || j == 0 || j == b || k == 0 || k == c {
+                        out.insert((z, g.node(i, j, k)), [i, j, k]);
+                    }
+                }
+            }
+        }
+    }
+    out
+}
+
+const SIDES3: [&str; 6] = ["kmin", "kmax", "jmin", "imax", "jmax", "imin"];
+
+/// The 3D interface file: for each zone face (named by its fixed index,
+/// e.g. `imin`), the parts that meet another zone — as two index ranges
+/// and, for the four corners of this zone's range, the matching node
+/// indices in the other zone — and the parts on the boundary with their
+/// names. Found on the fine mesh, so partial faces (an extruded plain
+/// block against a template) are exact.
+pub fn interfaces_hex(out: &super::HexOutput) -> io::Result<Value> {
+    use super::polymesh::{face_neighbours, NONE, OUTWARD_FACES};
+    let m = out.mesh;
+    let pm = super::polymesh::from_hexes(out).map_err(io::Error::other)?;
+    let first = pm.neighbour.len();
+    let mut patch_of: HashMap<(u32, u8), usize> = HashMap::new();
+    for (k, &(start, n)) in pm.ranges.iter().enumerate() {
+        for f in start..start + n {
+            patch_of.insert((pm.owner[f], pm.boundary_local[f - first]), k);
+        }
+    }
+    let nbr = face_neighbours(&m.cells, m.nodes.len());
+    let surface = surface_indices(m);
+    let zone_index = |z: usize, n: u32| surface.get(&(z, n)).copied();
+    let mut zone_of = vec![0usize; m.cells.len()];
+    for (z, g) in m.grids.iter().enumerate() {
+        let n: usize = g.dims.iter().map(|&d| d as usize).product();
+        zone_of[g.first_cell..g.first_cell + n].fill(z);
+    }
+    let key = |c: &[u32; 8], f: usize| {
+        let mut k = OUTWARD_FACES[f].map(|j| c[j]);
+        k.sort_unstable();
+        k
+    };
+    // (zone, local face) -> groups: Ok((zone', face')) or Err(patch) -> faces
+    type Groups =
+        std::collections::BTreeMap<(usize, usize, Result<(usize, usize), usize>), Vec<[u32; 4]>>;
+    let mut groups: Groups = Default::default();
+    for (z, g) in m.grids.iter().enumerate() {
+        let n: usize = g.dims.iter().map(|&d| d as usize).product();
+        for c in g.first_cell..g.first_cell + n {
+            let cell = &m.cells[c];
+            for f in 0..6 {
+                let other = nbr[6 * c + f];
+                let face = OUTWARD_FACES[f].map(|j| cell[j]);
+                let target = if other == NONE {
+                    match patch_of.get(&(c as u32, f as u8)) {
+                        Some(&p) => Err(p),
+                        None => continue,
+                    }
+                } else {
+                    let z2 = zone_of[other as usize];
+                    if z2 == z {
+                        continue;
+                    }
+                    let oc = &m.cells[other as usize];
+                    let k = key(cell, f);
+                    let f2 = (0..6).find(|&f2| key(oc, f2) == k).unwrap_or(0);
+                    Ok((z2, f2))
+                };
+                groups.entry((z, f, target)).or_default().push(face);
+            }
+        }
+    }
+    let range_of = |z: usize, faces: &[[u32; 4]]| -> Option<([u32; 3], [u32; 3])> {
+        let mut lo = [u32::MAX; 3];
+        let mut hi = [0u32; 3];
+        for f in faces {
+            for &n in f {
+                let idx = zone_index(z, n)?;
+                for d in 0..3 {
+                    lo[d] = lo[d].min(idx[d]);
+                    hi[d] = hi[d].max(idx[d]);
+                }
+            }
+        }
+        Some((lo, hi))
+    };
+    let mut ifaces = Vec::new();
+    let mut boundary = Vec::new();
+    for ((z, f, target), faces) in &groups {
+        let g = &m.grids[*z];
+        let Some((lo, hi)) = range_of(*z, faces) else {
+            continue;
+        };
+        let side = json!({"zone": z, "name": g.name, "face": SIDES3[*f], "from": lo, "to": hi});
+        match target {
+            Ok((z2, f2)) => {
+                if (z, f) > (z2, f2) {
+                    continue; // listed from the other side
+                }
+                let g2 = &m.grids[*z2];
+                // the four corners of this range, over its two free axes
+                let free: Vec<usize> = (0..3).filter(|&d| lo[d] != hi[d]).collect();
+                if free.len() != 2 {
+                    continue;
+                }
+                let (p, q) = (free[0], free[1]);
+                let mut points = Vec::new();
+                for (up, uq) in [(false, false), (true, false), (true, true), (false, true)] {
+                    let mut idx = lo;
+                    idx[p] = if up { hi[p] } else { lo[p] };
+                    idx[q] = if uq { hi[q] } else { lo[q] };
+                    let node = g.node(idx[0], idx[1], idx[2]);
+                    points.push(json!({"a": idx, "b": zone_index(*z2, node)}));
+                }
+                let other = faces_of_partner(&groups, *z2, *f2, *z, *f);
+                let Some((lo2, hi2)) = range_of(*z2, other) else {
+                    continue;
+                };
+                ifaces.push(json!({
+                    "a": side,
+                    "b": {"zone": z2, "name": g2.name, "face": SIDES3[*f2], "from": lo2, "to": hi2},
+                    "corners": points,
+                    "faces": faces.len(),
+                }));
+            }
+            Err(p) => {
+                let patch = &pm.patches[*p];
+                boundary.push(json!({"side": side, "name": patch.name, "type": patch.kind.word(), "faces": faces.len()}));
+            }
+        }
+    }
+    let zones: Vec<Value> = m
+        .grids
+        .iter()
+        .enumerate()
+        .map(|(z, g)| json!({"zone": z, "name": g.name, "idim": g.dims[0] + 1, "jdim": g.dims[1] + 1, "kdim": g.dims[2] + 1}))
+        .collect();
+    Ok(json!({
+        "format": "plot3d-3d-multiblock-whole",
+        "index_base": 0,
+        "zones": zones,
+        "interfaces": ifaces,
+        "boundary": boundary,
+    }))
+}
+
+fn faces_of_partner<'g>(
+    groups: &'g std::collections::BTreeMap<
+        (usize, usize, Result<(usize, usize), usize>),
+        Vec<[u32; 4]>,
+    >,
+    z2: usize,
+    f2: usize,
+    z: usize,
+    f: usize,
+) -> &'g [[u32; 4]] {
+    groups
+        .get(&(z2, f2, Ok((z, f))))
+        .map(Vec::as_slice)
+        .unwrap_or(&[])
+}
+
+pub fn write_interfaces_hex(w: &mut dyn Write, out: &super::HexOutput) -> io::Result<()> {
+    serde_json::to_writer_pretty(&mut *w, &interfaces_hex(out)?).map_err(io::Error::other)?;
+    writeln!(w)
+}

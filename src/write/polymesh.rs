@@ -26,7 +26,7 @@ pub const OUTWARD_FACES: [[usize; 4]; 6] = [
     [3, 0, 4, 7],
 ];
 
-const NONE: u32 = u32::MAX;
+pub(crate) const NONE: u32 = u32::MAX;
 
 /// A polyMesh in memory (faces of four points each).
 pub struct PolyMesh {
@@ -46,7 +46,7 @@ pub struct PolyMesh {
 /// For every local face of every cell (index `6 c + f`), the cell on the
 /// other side, or `NONE` on the boundary. Faces are matched by their sorted
 /// node ids, bucketed by their smallest node (linear in the cell count).
-fn face_neighbours(cells: &[[u32; 8]], points: usize) -> Vec<u32> {
+pub(crate) fn face_neighbours(cells: &[[u32; 8]], points: usize) -> Vec<u32> {
     let nf = cells.len() * 6;
     let key = |i: usize| -> [u32; 4] {
         let c = &cells[i / 6];
@@ -293,119 +293,144 @@ fn order_cyclics(
     Ok(())
 }
 
-/// The five files, each as (file name, contents).
-pub fn files(mesh: &PolyMesh, binary: bool, note: &str) -> Vec<(&'static str, Vec<u8>)> {
+/// The five files of a polyMesh, in the order they are written.
+pub const FILES: [&str; 5] = ["points", "faces", "owner", "neighbour", "boundary"];
+
+/// Writes polyMesh file `name` (one of [`FILES`]) of `mesh`.
+pub fn write_file(
+    w: &mut dyn Write,
+    mesh: &PolyMesh,
+    name: &str,
+    binary: bool,
+    note: &str,
+) -> io::Result<()> {
+    use super::Chunked;
     let np = mesh.points.len();
     let nf = mesh.faces.len();
     let ni = mesh.neighbour.len();
-    let counts = format!(
-        "nPoints:{np}  nCells:{}  nFaces:{nf}  nInternalFaces:{ni}",
-        mesh.cells
-    );
-    let mut out = Vec::new();
-    let mut points = header("vectorField", "points", binary, note);
-    write_count(&mut points, np, binary);
-    if binary {
-        let mut raw = Vec::with_capacity(np * 24);
-        for p in &mesh.points {
-            for x in [p.x, p.y, p.z] {
-                raw.extend_from_slice(&x.to_le_bytes());
+    match name {
+        "points" => {
+            header(w, "vectorField", "points", binary, note)?;
+            write_count(w, np, binary)?;
+            if binary {
+                let mut c = Chunked::new(w);
+                for p in &mesh.points {
+                    let mut rec = [0u8; 24];
+                    rec[..8].copy_from_slice(&p.x.to_le_bytes());
+                    rec[8..16].copy_from_slice(&p.y.to_le_bytes());
+                    rec[16..].copy_from_slice(&p.z.to_le_bytes());
+                    c.put(&rec)?;
+                }
+                c.finish()?;
+            } else {
+                for p in &mesh.points {
+                    writeln!(w, "({:?} {:?} {:?})", p.x, p.y, p.z)?;
+                }
             }
         }
-        points.extend_from_slice(&raw);
-    } else {
-        for p in &mesh.points {
-            points.extend_from_slice(format!("({:?} {:?} {:?})\n", p.x, p.y, p.z).as_bytes());
+        "faces" if binary => {
+            header(w, "faceCompactList", "faces", binary, note)?;
+            write_count(w, nf + 1, binary)?;
+            let mut c = Chunked::new(w);
+            for i in 0..=nf {
+                c.put(&((4 * i) as i32).to_le_bytes())?;
+            }
+            c.finish()?;
+            w.write_all(b")\n\n")?;
+            write_count(w, 4 * nf, binary)?;
+            let mut c = Chunked::new(w);
+            for f in &mesh.faces {
+                let mut rec = [0u8; 16];
+                for (k, &v) in f.iter().enumerate() {
+                    rec[4 * k..4 * k + 4].copy_from_slice(&(v as i32).to_le_bytes());
+                }
+                c.put(&rec)?;
+            }
+            c.finish()?;
         }
-    }
-    points.extend_from_slice(b")\n");
-    out.push(("points", points));
-
-    let mut faces;
-    if binary {
-        faces = header("faceCompactList", "faces", binary, note);
-        write_count(&mut faces, nf + 1, binary);
-        let mut raw = Vec::with_capacity((nf + 1) * 4);
-        for i in 0..=nf {
-            raw.extend_from_slice(&((4 * i) as i32).to_le_bytes());
-        }
-        faces.extend_from_slice(&raw);
-        faces.extend_from_slice(b")\n\n");
-        write_count(&mut faces, 4 * nf, binary);
-        let mut raw = Vec::with_capacity(nf * 16);
-        for f in &mesh.faces {
-            for &v in f {
-                raw.extend_from_slice(&(v as i32).to_le_bytes());
+        "faces" => {
+            header(w, "faceList", "faces", binary, note)?;
+            write_count(w, nf, binary)?;
+            for f in &mesh.faces {
+                writeln!(w, "4({} {} {} {})", f[0], f[1], f[2], f[3])?;
             }
         }
-        faces.extend_from_slice(&raw);
-    } else {
-        faces = header("faceList", "faces", binary, note);
-        write_count(&mut faces, nf, binary);
-        for f in &mesh.faces {
-            faces.extend_from_slice(format!("4({} {} {} {})\n", f[0], f[1], f[2], f[3]).as_bytes());
-        }
-    }
-    faces.extend_from_slice(b")\n");
-    out.push(("faces", faces));
-
-    for (name, list) in [("owner", &mesh.owner), ("neighbour", &mesh.neighbour)] {
-        let mut b = header("labelList", name, binary, &counts);
-        write_count(&mut b, list.len(), binary);
-        if binary {
-            for &x in list.iter() {
-                b.extend_from_slice(&(x as i32).to_le_bytes());
+        "owner" | "neighbour" => {
+            let list = if name == "owner" {
+                &mesh.owner
+            } else {
+                &mesh.neighbour
+            };
+            let counts = format!(
+                "nPoints:{np}  nCells:{}  nFaces:{nf}  nInternalFaces:{ni}",
+                mesh.cells
+            );
+            header(w, "labelList", name, binary, &counts)?;
+            write_count(w, list.len(), binary)?;
+            if binary {
+                let mut c = Chunked::new(w);
+                for &x in list.iter() {
+                    c.put(&(x as i32).to_le_bytes())?;
+                }
+                c.finish()?;
+            } else {
+                for &x in list.iter() {
+                    writeln!(w, "{x}")?;
+                }
             }
-        } else {
-            for &x in list.iter() {
-                b.extend_from_slice(format!("{x}\n").as_bytes());
-            }
         }
-        b.extend_from_slice(b")\n");
-        out.push((name, b));
+        _ => return write_boundary(w, mesh, note),
     }
-
-    let mut b = header("polyBoundaryMesh", "boundary", false, note);
-    b.extend_from_slice(format!("{}\n(\n", mesh.patches.len()).as_bytes());
-    for (patch, &(start, n)) in mesh.patches.iter().zip(&mesh.ranges) {
-        let mut extra = String::new();
-        if let PatchKind::Cyclic { partner } = &patch.kind {
-            // OpenFOAM works out the translation from the matched faces
-            extra = format!("        neighbourPatch  {};\n", super::foam::word(partner));
-        }
-        let group = match patch.kind {
-            PatchKind::Patch => String::new(),
-            _ => format!("        inGroups        1({});\n", patch.kind.word()),
-        };
-        b.extend_from_slice(
-            format!(
-                "    {}\n    {{\n        type            {};\n{group}{extra}        nFaces          {n};\n        startFace       {start};\n    }}\n",
-                super::foam::word(&patch.name),
-                patch.kind.word()
-            )
-            .as_bytes(),
-        );
-    }
-    b.extend_from_slice(b")\n");
-    out.push(("boundary", b));
-    out
+    w.write_all(b")\n")
 }
 
-fn header(class: &str, object: &str, binary: bool, note: &str) -> Vec<u8> {
-    format!(
+fn write_boundary(w: &mut dyn Write, mesh: &PolyMesh, note: &str) -> io::Result<()> {
+    header(w, "polyBoundaryMesh", "boundary", false, note)?;
+    writeln!(w, "{}\n(", mesh.patches.len())?;
+    for (patch, &(start, n)) in mesh.patches.iter().zip(&mesh.ranges) {
+        writeln!(
+            w,
+            "    {}\n    {{\n        type            {};",
+            super::foam::word(&patch.name),
+            patch.kind.word()
+        )?;
+        if patch.kind != PatchKind::Patch {
+            writeln!(w, "        inGroups        1({});", patch.kind.word())?;
+        }
+        if let PatchKind::Cyclic { partner } = &patch.kind {
+            // OpenFOAM works out the translation from the matched faces
+            writeln!(w, "        neighbourPatch  {};", super::foam::word(partner))?;
+        }
+        writeln!(
+            w,
+            "        nFaces          {n};\n        startFace       {start};\n    }}"
+        )?;
+    }
+    writeln!(w, ")")
+}
+
+fn header(
+    w: &mut dyn Write,
+    class: &str,
+    object: &str,
+    binary: bool,
+    note: &str,
+) -> io::Result<()> {
+    write!(
+        w,
         "FoamFile\n{{\n    version     2.0;\n    format      {};\n    arch        \"LSB;label=32;scalar=64\";\n    class       {class};\n    note        \"{}\";\n    location    \"constant/polyMesh\";\n    object      {object};\n}}\n\n",
         if binary { "binary" } else { "ascii" },
         note.replace('"', "'")
     )
-    .into_bytes()
 }
 
-fn write_count(b: &mut Vec<u8>, n: usize, binary: bool) {
+fn write_count(w: &mut dyn Write, n: usize, binary: bool) -> io::Result<()> {
     // binary data follows "(" directly; ASCII items start on a new line
-    b.extend_from_slice(format!("{n}\n(").as_bytes());
+    write!(w, "{n}\n(")?;
     if !binary {
-        b.push(b'\n');
+        writeln!(w)?;
     }
+    Ok(())
 }
 
 /// Writes every file of `mesh` into the directory `dir`: all files go to
@@ -420,12 +445,14 @@ pub fn write_dir(
 ) -> io::Result<()> {
     std::fs::create_dir_all(dir)?;
     let mut temps = Vec::new();
-    for (name, body) in files(mesh, binary, note) {
-        let mut tmp = tempfile::Builder::new()
+    for name in FILES {
+        let tmp = tempfile::Builder::new()
             .prefix(&format!(".{name}."))
             .suffix(".blk-tmp")
             .tempfile_in(dir)?;
-        tmp.write_all(&body)?;
+        let mut out = io::BufWriter::with_capacity(1 << 20, tmp);
+        write_file(&mut out, mesh, name, binary, note)?;
+        let tmp = out.into_inner().map_err(|e| e.into_error())?;
         tmp.as_file().sync_all()?;
         temps.push((tmp, dir.join(name)));
     }

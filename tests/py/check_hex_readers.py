@@ -169,4 +169,44 @@ for suffix, binary in [("xyz", False), ("bin.xyz", True)]:
     if miss:
         fail(f"{path}: {miss} zone points are not mesh nodes")
     results[suffix] = {"zones": int(len(dims)), "cells": cells}
+
+# the interface file: matched corners coincide, face counts add up to the
+# zone surfaces, boundary faces per name match the summary
+conn = json.load(open(f"{d}/{name}.xyz.json"))
+dims, pts = read_p3d(f"{d}/{name}.xyz", False)
+
+
+def at(z, idx):
+    i, j, k = idx
+    di, dj, _ = dims[z]
+    return pts[z][(k * dj + j) * di + i]
+
+
+def area(s):
+    lo, hi = np.array(s["from"]), np.array(s["to"])
+    ext = [e for e in (hi - lo) if e != 0]
+    return int(np.prod(ext)) if len(ext) == 2 else -1
+
+
+nif = 0
+for itf in conn["interfaces"]:
+    a, b = itf["a"], itf["b"]
+    if not (area(a) == area(b) == itf["faces"]):
+        fail(f"xyz.json: interface {a['zone']}/{a['face']} - {b['zone']}/{b['face']} is not a whole rectangle")
+    for c in itf["corners"]:
+        if c["b"] is None or np.abs(at(a["zone"], c["a"]) - at(b["zone"], c["b"])).max() > TOL * scale:
+            fail(f"xyz.json: interface corner {c} does not match")
+    nif += itf["faces"]
+per_name = {}
+for bd in conn["boundary"]:
+    if area(bd["side"]) != bd["faces"]:
+        fail(f"xyz.json: boundary part {bd['side']} is not a whole rectangle")
+    per_name[bd["name"]] = per_name.get(bd["name"], 0) + bd["faces"]
+want = {b["name"]: b["faces"] for b in summary["boundary"]}
+if per_name != want:
+    fail(f"xyz.json: boundary faces {per_name} != summary {want}")
+surface = int(sum(2 * ((dd[0] - 1) * (dd[1] - 1) + (dd[1] - 1) * (dd[2] - 1) + (dd[0] - 1) * (dd[2] - 1)) for dd in dims))
+if surface != 2 * nif + sum(per_name.values()):
+    fail(f"xyz.json: {surface} zone faces, {nif} on interfaces, {sum(per_name.values())} on the boundary")
+results["xyz.json"] = {"interfaces": len(conn["interfaces"]), "boundary_parts": len(conn["boundary"])}
 print(json.dumps(results))
