@@ -246,6 +246,11 @@ fn surface_indices(m: &crate::hex::HexMesh) -> HashMap<(usize, u32), [u32; 3]> {
     out
 }
 
+/// Fine faces of each (zone, local face) by what they meet: another zone's
+/// face, or a boundary patch.
+type FaceGroups =
+    std::collections::BTreeMap<(usize, usize, Result<(usize, usize), usize>), Vec<[u32; 4]>>;
+
 const SIDES3: [&str; 6] = ["kmin", "kmax", "jmin", "imax", "jmax", "imin"];
 
 /// The 3D interface file: for each zone face (named by its fixed index,
@@ -278,10 +283,7 @@ pub fn interfaces_hex(out: &super::HexOutput) -> io::Result<Value> {
         k.sort_unstable();
         k
     };
-    // (zone, local face) -> groups: Ok((zone', face')) or Err(patch) -> faces
-    type Groups =
-        std::collections::BTreeMap<(usize, usize, Result<(usize, usize), usize>), Vec<[u32; 4]>>;
-    let mut groups: Groups = Default::default();
+    let mut groups: FaceGroups = Default::default();
     for (z, g) in m.grids.iter().enumerate() {
         let n: usize = g.dims.iter().map(|&d| d as usize).product();
         for c in g.first_cell..g.first_cell + n {
@@ -382,16 +384,7 @@ pub fn interfaces_hex(out: &super::HexOutput) -> io::Result<Value> {
     }))
 }
 
-fn faces_of_partner<'g>(
-    groups: &'g std::collections::BTreeMap<
-        (usize, usize, Result<(usize, usize), usize>),
-        Vec<[u32; 4]>,
-    >,
-    z2: usize,
-    f2: usize,
-    z: usize,
-    f: usize,
-) -> &'g [[u32; 4]] {
+fn faces_of_partner(groups: &FaceGroups, z2: usize, f2: usize, z: usize, f: usize) -> &[[u32; 4]] {
     groups
         .get(&(z2, f2, Ok((z, f))))
         .map(Vec::as_slice)
