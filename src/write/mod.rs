@@ -369,14 +369,19 @@ pub fn write_format(
     }
 }
 
-/// The file written beside `target` for formats that have one (Plot3D's
-/// interface connectivity `X.xyz.json`).
+/// The file written beside `target` for formats that have one: Plot3D's
+/// interface connectivity `X.xyz.json`, and the boundary names of VTK
+/// files as `X.boundary.vtk` / `X.boundary.vtu`.
 pub fn companion_path(target: &Path, format: Format) -> Option<PathBuf> {
     match format {
         Format::Plot3d => {
             let mut s = target.as_os_str().to_os_string();
             s.push(".json");
             Some(PathBuf::from(s))
+        }
+        Format::Vtk | Format::Vtu => {
+            let ext = if format == Format::Vtk { "vtk" } else { "vtu" };
+            Some(target.with_extension(format!("boundary.{ext}")))
         }
         _ => None,
     }
@@ -425,7 +430,11 @@ pub fn write_block(
         bar.finish_and_clear();
     }
     if let Some(c) = companion_path(target, format) {
-        atomic_write(&c, |w| plot3d::write_interfaces(w, &out))?;
+        atomic_write(&c, |w| match format {
+            Format::Vtk => vtk::write_boundary_legacy(w, &vtu::BoundaryCells::of_quads(&out)),
+            Format::Vtu => vtu::write_boundary_vtu(w, &vtu::BoundaryCells::of_quads(&out)),
+            _ => plot3d::write_interfaces(w, &out),
+        })?;
     }
     Ok(())
 }
@@ -483,7 +492,11 @@ pub fn write_hex(
     }
     atomic_write(target, |w| write_hex_format(w, format, encoding, out))?;
     if let Some(c) = companion_path(target, format) {
-        atomic_write(&c, |w| plot3d::write_interfaces_hex(w, out))?;
+        atomic_write(&c, |w| match format {
+            Format::Vtk => vtk::write_boundary_legacy(w, &vtu::BoundaryCells::of_hexes(out)?),
+            Format::Vtu => vtu::write_boundary_vtu(w, &vtu::BoundaryCells::of_hexes(out)?),
+            _ => plot3d::write_interfaces_hex(w, out),
+        })?;
     }
     Ok(())
 }

@@ -133,3 +133,47 @@ pub fn write_legacy_hex(w: &mut dyn Write, out: &super::HexOutput, binary: bool)
     write_ints(w, (0..m.nodes.len()).map(|i| (i < nv) as i32), binary)?;
     Ok(())
 }
+
+/// The boundary side file `X.boundary.vtk` (legacy, ASCII): the same
+/// content as `X.boundary.vtu` — cell data `boundary` (patch index), point
+/// data `node_id`, and a FIELD with one array per boundary name.
+pub fn write_boundary_legacy(w: &mut dyn Write, b: &super::vtu::BoundaryCells) -> io::Result<()> {
+    writeln!(w, "# vtk DataFile Version 3.0")?;
+    writeln!(w, "blkmesh boundary: {}", b.names.join(" "))?;
+    writeln!(w, "ASCII\nDATASET UNSTRUCTURED_GRID")?;
+    writeln!(w, "FIELD FieldData {}", b.names.len())?;
+    for (k, name) in b.names.iter().enumerate() {
+        writeln!(w, "{} 1 1 int\n{k}", super::foam::word(name))?;
+    }
+    writeln!(w, "POINTS {} double", b.points.len())?;
+    for p in &b.points {
+        writeln!(w, "{:?} {:?} {:?}", p.x, p.y, p.z)?;
+    }
+    let size: usize = b.cells.iter().map(|c| c.len() + 1).sum();
+    writeln!(w, "CELLS {} {size}", b.cells.len())?;
+    for c in &b.cells {
+        let s: Vec<String> = c.iter().map(u32::to_string).collect();
+        writeln!(w, "{} {}", c.len(), s.join(" "))?;
+    }
+    writeln!(w, "CELL_TYPES {}", b.cells.len())?;
+    for _ in &b.cells {
+        writeln!(w, "{}", b.cell_type)?;
+    }
+    writeln!(
+        w,
+        "CELL_DATA {}\nSCALARS boundary int 1\nLOOKUP_TABLE default",
+        b.cells.len()
+    )?;
+    for p in &b.patch {
+        writeln!(w, "{p}")?;
+    }
+    writeln!(
+        w,
+        "POINT_DATA {}\nSCALARS node_id int 1\nLOOKUP_TABLE default",
+        b.points.len()
+    )?;
+    for n in &b.node_ids {
+        writeln!(w, "{n}")?;
+    }
+    Ok(())
+}

@@ -381,3 +381,164 @@ pub fn write_vtu_hex(w: &mut dyn Write, out: &super::HexOutput, binary: bool) ->
     writeln!(w, "</VTKFile>")?;
     Ok(())
 }
+
+/// The boundary of a mesh as VTK sees it: boundary nodes (renumbered),
+/// boundary cells (lines in 2D, quads in 3D), each with its patch.
+pub struct BoundaryCells {
+    pub points: Vec<glam::DVec3>,
+    /// Node id of each point in the main mesh file.
+    pub node_ids: Vec<u32>,
+    pub cells: Vec<Vec<u32>>,
+    pub patch: Vec<u32>,
+    pub names: Vec<String>,
+    /// VTK cell type of every cell (3 = line, 9 = quad).
+    pub cell_type: u8,
+}
+
+impl BoundaryCells {
+    fn from_lists(
+        lists: Vec<Vec<Vec<u32>>>,
+        names: Vec<String>,
+        cell_type: u8,
+        pos: &dyn Fn(u32) -> glam::DVec3,
+    ) -> Self {
+        let mut index = std::collections::HashMap::new();
+        let mut points = Vec::new();
+        let mut node_ids = Vec::new();
+        let mut cells = Vec::new();
+        let mut patch = Vec::new();
+        for (p, list) in lists.into_iter().enumerate() {
+            for cell in list {
+                let local = cell
+                    .iter()
+                    .map(|&n| {
+                        *index.entry(n).or_insert_with(|| {
+                            points.push(pos(n));
+                            node_ids.push(n);
+                            (points.len() - 1) as u32
+                        })
+                    })
+                    .collect();
+                cells.push(local);
+                patch.push(p as u32);
+            }
+        }
+        BoundaryCells {
+            points,
+            node_ids,
+            cells,
+            patch,
+            names,
+            cell_type,
+        }
+    }
+
+    /// The boundary edges of a 2D mesh, patch by patch.
+    pub fn of_quads(out: &Output) -> Self {
+        let p = out.patches();
+        let lists = p
+            .edges_of(out.mesh)
+            .into_iter()
+            .map(|l| l.into_iter().map(|e| e.to_vec()).collect())
+            .collect();
+        let names = p.patches().iter().map(|x| x.name.clone()).collect();
+        let nodes = &out.mesh.nodes;
+        Self::from_lists(lists, names, 3, &|n| {
+            let q = nodes[n as usize];
+            glam::DVec3::new(q.x, q.y, 0.0)
+        })
+    }
+
+    /// The boundary faces of a hex mesh (outward), patch by patch.
+    pub fn of_hexes(out: &super::HexOutput) -> io::Result<Self> {
+        let pm = super::polymesh::from_hexes(out).map_err(io::Error::other)?;
+        let lists = pm
+            .ranges
+            .iter()
+            .map(|&(s, n)| pm.faces[s..s + n].iter().map(|f| f.to_vec()).collect())
+            .collect();
+        let names = pm.patches.iter().map(|x| x.name.clone()).collect();
+        let nodes = &out.mesh.nodes;
+        Ok(Self::from_lists(lists, names, 9, &|n| nodes[n as usize]))
+    }
+}
+
+/// The boundary side file `X.boundary.vtu` (ASCII): cell data `boundary`
+/// (patch index), point data `node_id` (the node in `X.vtu`), and one
+/// FieldData array per name holding its index (as Gmsh's physical names in
+/// meshio), so ParaView can colour or threshold by boundary name.
+pub fn write_boundary_vtu(w: &mut dyn Write, b: &BoundaryCells) -> io::Result<()> {
+    writeln!(w, "<?xml version=\"1.0\"?>")?;
+    writeln!(
+        w,
+        "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">"
+    )?;
+    writeln!(w, "<UnstructuredGrid>")?;
+    writeln!(w, "<FieldData>")?;
+    for (k, name) in b.names.iter().enumerate() {
+        writeln!(
+            w,
+            "<DataArray type=\"Int32\" Name=\"{}\" NumberOfTuples=\"1\" format=\"ascii\">{k}</DataArray>",
+            super::foam::word(name)
+        )?;
+    }
+    writeln!(w, "</FieldData>")?;
+    writeln!(
+        w,
+        "<Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">",
+        b.points.len(),
+        b.cells.len()
+    )?;
+    writeln!(
+        w,
+        "<PointData>\n<DataArray type=\"Int64\" Name=\"node_id\" format=\"ascii\">"
+    )?;
+    for n in &b.node_ids {
+        writeln!(w, "{n}")?;
+    }
+    writeln!(w, "</DataArray>\n</PointData>")?;
+    writeln!(
+        w,
+        "<CellData>\n<DataArray type=\"Int32\" Name=\"boundary\" format=\"ascii\">"
+    )?;
+    for p in &b.patch {
+        writeln!(w, "{p}")?;
+    }
+    writeln!(w, "</DataArray>\n</CellData>")?;
+    writeln!(
+        w,
+        "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">"
+    )?;
+    for p in &b.points {
+        writeln!(w, "{:?} {:?} {:?}", p.x, p.y, p.z)?;
+    }
+    writeln!(w, "</DataArray>\n</Points>")?;
+    writeln!(
+        w,
+        "<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">"
+    )?;
+    for c in &b.cells {
+        let s: Vec<String> = c.iter().map(u32::to_string).collect();
+        writeln!(w, "{}", s.join(" "))?;
+    }
+    writeln!(
+        w,
+        "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">"
+    )?;
+    let mut off = 0;
+    for c in &b.cells {
+        off += c.len();
+        writeln!(w, "{off}")?;
+    }
+    writeln!(
+        w,
+        "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">"
+    )?;
+    for _ in &b.cells {
+        writeln!(w, "{}", b.cell_type)?;
+    }
+    writeln!(
+        w,
+        "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>"
+    )
+}

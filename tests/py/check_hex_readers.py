@@ -170,6 +170,23 @@ for suffix, binary in [("xyz", False), ("bin.xyz", True)]:
         fail(f"{path}: {miss} zone points are not mesh nodes")
     results[suffix] = {"zones": int(len(dims)), "cells": cells}
 
+# VTK boundary side files: one quad per boundary face, named
+for suffix in ["boundary.vtk", "bin.boundary.vtk", "boundary.vtu", "ascii.boundary.vtu"]:
+    path = f"{d}/{name}.{suffix}"
+    m = meshio.read(path)
+    if suffix.endswith(".vtk"):
+        names = {nm: k for k, nm in enumerate(open(path).readlines()[1].split(":", 1)[1].split())}
+    else:
+        names = {nm: int(v[0]) for nm, v in m.field_data.items()}
+    ids = np.asarray(m.cell_data["boundary"][0]).reshape(-1).astype(int)
+    got = {nm: int((ids == k).sum()) for nm, k in names.items()}
+    want = {b["name"]: b["faces"] for b in summary["boundary"]}
+    if got != want:
+        fail(f"{path}: faces per name {got} != summary {want}")
+    nid = np.asarray(m.point_data["node_id"]).reshape(-1).astype(int)
+    if float(np.abs(m.points - xyz[nid]).max()) > TOL * scale:
+        fail(f"{path}: node_id points differ")
+
 # the interface file: matched corners coincide, face counts add up to the
 # zone surfaces, boundary faces per name match the summary
 conn = json.load(open(f"{d}/{name}.xyz.json"))

@@ -106,6 +106,26 @@ def main():
             check(np.array_equal(sub, ref_sub), f"{path}: sub_block differs from .vtk")
         results[suffix.lstrip(".")] = {"max_dev": dev}
 
+    # VTK boundary side files: names (FieldData, or the legacy title line),
+    # one cell per boundary edge, node_id pointing at the same coordinates
+    for suffix in [".boundary.vtk", ".bin.boundary.vtk", ".boundary.vtu", ".ascii.boundary.vtu"]:
+        path = base + suffix
+        m = read_with(meshio, path)
+        if suffix.endswith(".vtk"):
+            title = open(path).readlines()[1].split(":", 1)[1].split()
+            names = {nm: k for k, nm in enumerate(title)}
+        else:
+            names = {nm: int(v[0]) for nm, v in m.field_data.items()}
+        check(set(names) == set(bnames), f"{path}: names {sorted(names)} != {sorted(bnames)}")
+        lines = np.concatenate([c.data for c in m.cells if c.type == "line"])
+        ids = np.asarray(m.cell_data["boundary"][0]).reshape(-1).astype(int)
+        for nm, k in names.items():
+            check(int((ids == k).sum()) == bnames[nm]["edges"], f"{path}: {nm} has {(ids == k).sum()} lines")
+        nid = np.asarray(m.point_data["node_id"]).reshape(-1).astype(int)
+        dev = float(np.abs(m.points[:, :2] - xy[nid]).max())
+        check(dev <= TOL, f"{path}: node_id points off by {dev:g}")
+        check(len(lines) == sum(b["edges"] for b in bnames.values()), f"{path}: line count")
+
     # Gmsh, with meshio and with the gmsh API
     boundary_nodes = set()
     for suffix in [".msh", ".bin.msh"]:
