@@ -3923,6 +3923,7 @@ fn write_failure(e: std::io::Error, path: &syntax::StrLit, value: Option<Span>) 
         match inner.and_then(|r| r.downcast_ref::<PolyMeshError>()) {
             Some(PolyMeshError::Cyclic { .. }) => Some("a cyclic pair needs as many faces on both sides, each the translate of its partner: give both edges the same divisions and edge mesh; nothing was written"),
             Some(PolyMeshError::Empty { .. }) => Some("`empty` is for the front and back caps of a one-layer extrusion (e.g. extrude(…, layers = 1, back = \"frontAndBack\", front = \"frontAndBack\")); use symmetryPlane or patch elsewhere; nothing was written"),
+            Some(PolyMeshError::NotPlanar { .. }) => Some("OpenFOAM needs a symmetryPlane to be flat: split it into planar names, or use type symmetry; nothing was written"),
             Some(PolyMeshError::Unlabelled { .. }) => Some("this is a bug: every boundary face should have a patch; nothing was written"),
             None => None,
         }

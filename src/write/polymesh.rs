@@ -97,6 +97,8 @@ pub enum PolyMeshError {
     Cyclic { patch: String, why: String },
     /// `empty` patches that are not the two sides of a one-cell-thick mesh.
     Empty { faces: usize, cells: usize },
+    /// A `symmetryPlane` patch whose faces do not lie in one plane.
+    NotPlanar { patch: String, deviation: f64 },
 }
 
 impl std::fmt::Display for PolyMeshError {
@@ -106,6 +108,10 @@ impl std::fmt::Display for PolyMeshError {
                 write!(f, "boundary face {face} of cell {cell} has no patch")
             }
             PolyMeshError::Cyclic { patch, why } => write!(f, "cyclic patch {patch}: {why}"),
+            PolyMeshError::NotPlanar { patch, deviation } => write!(
+                f,
+                "symmetryPlane patch {patch} is not planar (a face normal differs from the patch's mean normal by {deviation:.3})"
+            ),
             PolyMeshError::Empty { faces, cells } => write!(
                 f,
                 "`empty` patches hold {faces} faces, but OpenFOAM needs exactly two per cell ({}): only the front and back of a one-cell-thick mesh can be empty",
@@ -165,6 +171,11 @@ pub fn build(
         .filter(|(p, _)| p.kind == PatchKind::Empty)
         .map(|(_, l)| l.len())
         .sum();
+    for (p, list) in patches.iter().zip(&boundary) {
+        if p.kind == PatchKind::SymmetryPlane {
+            check_planar(&points, cells, &p.name, list)?;
+        }
+    }
     if empty > 0 && empty != 2 * cells.len() {
         return Err(PolyMeshError::Empty {
             faces: empty,
@@ -198,6 +209,32 @@ pub fn build(
         cells: cells.len(),
         boundary_local,
     })
+}
+
+/// OpenFOAM refuses a `symmetryPlane` whose face normals differ from their
+/// mean (it suggests `symmetry`); so do we, before anything is written.
+fn check_planar(
+    points: &[DVec3],
+    cells: &[[u32; 8]],
+    name: &str,
+    list: &[(usize, usize, usize)],
+) -> Result<(), PolyMeshError> {
+    let normal = |&(c, f, _): &(usize, usize, usize)| {
+        let p = OUTWARD_FACES[f].map(|j| points[cells[c][j] as usize]);
+        (p[2] - p[0]).cross(p[3] - p[1])
+    };
+    let mean = list.iter().map(normal).sum::<DVec3>().normalize_or_zero();
+    let worst = list
+        .iter()
+        .map(|x| (normal(x).normalize_or_zero() - mean).length())
+        .fold(0.0, f64::max);
+    if worst > 1e-6 {
+        return Err(PolyMeshError::NotPlanar {
+            patch: name.to_string(),
+            deviation: worst,
+        });
+    }
+    Ok(())
 }
 
 fn centre(points: &[DVec3], cell: &[u32; 8], f: usize) -> DVec3 {
