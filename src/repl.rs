@@ -100,6 +100,7 @@ pub fn completions(word: &str, names: &[String]) -> Vec<String> {
         .iter()
         .chain(BUILTINS.iter())
         .chain(commands.iter())
+        .chain(crate::boundary::PatchKind::WORDS.iter())
         .map(|s| s.to_string())
         .chain(template::TEMPLATES.iter().map(|t| t.name.to_string()))
         .chain(names.iter().cloned())
