@@ -5,7 +5,7 @@
 //! patch type belongs to the name (`edge B[k] named "wall" type wall`), so
 //! one name with two types is an error in the language, never a guess here.
 //! Boundary that nobody named goes to one default patch (`walls`, type
-//! `wall`, settable with `default boundary named "…" type …`). No patch
+//! `wall`, settable with `boundary default "…" type …`). No patch
 //! without faces is ever listed.
 
 use crate::mesh::Mesh;
@@ -102,10 +102,13 @@ impl BoundaryNames {
     /// default patch.
     pub fn patch(&self, name: Option<&str>) -> Patch {
         match name {
-            Some(n) if n == self.default.name => self.default.clone(),
             Some(n) => Patch {
                 name: n.to_string(),
-                kind: self.kinds.get(n).cloned().unwrap_or(PatchKind::Patch),
+                kind: match self.kinds.get(n) {
+                    Some(k) => k.clone(),
+                    None if n == self.default.name => self.default.kind.clone(),
+                    None => PatchKind::Patch,
+                },
             },
             None => self.default.clone(),
         }

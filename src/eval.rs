@@ -389,10 +389,16 @@ impl Session {
                         .into())
                     }
                 };
-                if let Some(t) = patch_type {
-                    self.set_patch_type(&label.value, t)?;
+                // everything is checked before anything changes
+                let kind = match patch_type {
+                    Some(t) => Some(self.checked_patch_type(&label.value, t)?),
+                    None => None,
+                };
+                self.face3(&block, k, target.span, label)?;
+                if let (Some(t), Some(kind)) = (patch_type, kind) {
+                    self.record_patch_type(&label.value, kind, t.span);
                 }
-                self.face3(&block, k, target.span, label)
+                Ok(())
             }
             StmtKind::Boundary {
                 default,
@@ -401,9 +407,38 @@ impl Session {
             } => {
                 check_patch_name(&name.value, name.span)?;
                 if *default {
+                    // the default is a name like any other: one type, no cyclic
                     let kind = match patch_type {
-                        Some(t) => self.patch_kind(t)?,
-                        None => self.boundary.default.kind.clone(),
+                        Some(t) => {
+                            let kind = self.checked_patch_type_as(&name.value, t, true)?;
+                            if matches!(kind, crate::boundary::PatchKind::Cyclic { .. }) {
+                                return Err(Diagnostic::error(
+                                    "blk::patch-type",
+                                    "the default patch cannot be cyclic",
+                                )
+                                .label(t.span, "cyclic default")
+                                .help("the default patch takes every unnamed face; name the periodic edges or faces and give them type cyclic(\"partner\")")
+                                .into());
+                            }
+                            self.record_patch_type(&name.value, kind.clone(), t.span);
+                            kind
+                        }
+                        None => match self.boundary.kinds.get(&name.value) {
+                            Some(crate::boundary::PatchKind::Cyclic { .. }) => {
+                                return Err(Diagnostic::error(
+                                    "blk::patch-type",
+                                    format!(
+                                        "{:?} is cyclic and cannot be the default patch",
+                                        name.value
+                                    ),
+                                )
+                                .label(name.span, "a cyclic name")
+                                .help("choose another name for the unnamed boundary")
+                                .into())
+                            }
+                            Some(k) => k.clone(),
+                            None => self.boundary.default.kind.clone(),
+                        },
                     };
                     self.boundary.default = crate::boundary::Patch {
                         name: name.value.clone(),
@@ -2542,7 +2577,63 @@ impl Session {
 
     /// Gives boundary name `name` a type; one name has one type.
     fn set_patch_type(&mut self, name: &str, t: &syntax::PatchTypeExpr) -> R<()> {
+        let kind = self.checked_patch_type(name, t)?;
+        self.record_patch_type(name, kind, t.span);
+        Ok(())
+    }
+
+    /// Records a type checked by [`Self::checked_patch_type`] (and the
+    /// cyclic partner's type back).
+    fn record_patch_type(&mut self, name: &str, kind: crate::boundary::PatchKind, span: Span) {
+        if let crate::boundary::PatchKind::Cyclic { partner } = &kind {
+            if !self.boundary.kinds.contains_key(partner) {
+                let back = crate::boundary::PatchKind::Cyclic {
+                    partner: name.to_string(),
+                };
+                self.boundary.kinds.insert(partner.clone(), back);
+                self.patch_type_spans.insert(partner.clone(), span);
+            }
+        }
+        if !self.boundary.kinds.contains_key(name) {
+            self.boundary.kinds.insert(name.to_string(), kind);
+            self.patch_type_spans.insert(name.to_string(), span);
+        }
+    }
+
+    /// The type `t` for `name`, checked against every type given so far
+    /// (and the default patch's); nothing is recorded.
+    fn checked_patch_type(
+        &self,
+        name: &str,
+        t: &syntax::PatchTypeExpr,
+    ) -> R<crate::boundary::PatchKind> {
+        self.checked_patch_type_as(name, t, false)
+    }
+
+    /// As [`Self::checked_patch_type`]; `as_default`: for `boundary default`,
+    /// which may change the type the default patch has so far.
+    fn checked_patch_type_as(
+        &self,
+        name: &str,
+        t: &syntax::PatchTypeExpr,
+        as_default: bool,
+    ) -> R<crate::boundary::PatchKind> {
         let kind = self.patch_kind(t)?;
+        if kind == crate::boundary::PatchKind::Wedge {
+            return Err(Diagnostic::error(
+                "blk::patch-type",
+                "`wedge` patches need an axisymmetric mesh (a few degrees of rotation), which blk does not make",
+            )
+            .label(t.span, "no wedge geometry")
+            .help("for a 2D case use one layer with `empty` caps; for symmetry use symmetryPlane")
+            .into());
+        }
+        let current = |n: &str| -> Option<crate::boundary::PatchKind> {
+            self.boundary.kinds.get(n).cloned().or_else(|| {
+                (!as_default && n == self.boundary.default.name)
+                    .then(|| self.boundary.default.kind.clone())
+            })
+        };
         if let crate::boundary::PatchKind::Cyclic { partner } = &kind {
             if partner == name {
                 return Err(Diagnostic::error(
@@ -2553,15 +2644,24 @@ impl Session {
                 .help("name the opposite patch, e.g. type cyclic(\"outlet\") on \"inlet\"")
                 .into());
             }
+            if *partner == self.boundary.default.name {
+                return Err(Diagnostic::error(
+                    "blk::patch-type",
+                    format!("{partner:?} is the default patch and cannot be the cyclic partner of {name:?}"),
+                )
+                .label(t.span, "partner is the default patch")
+                .help("name the opposite edges or faces and give that name as the partner")
+                .into());
+            }
             // a cyclic pair: the partner must not pair with a third patch
             let back = crate::boundary::PatchKind::Cyclic {
                 partner: name.to_string(),
             };
-            match self.boundary.kinds.get(partner) {
-                Some(k) if *k != back => {
+            match current(partner) {
+                Some(k) if k != back => {
                     let mut d = Diagnostic::error(
                         "blk::patch-type",
-                        format!("{partner:?} is already of type {} and cannot be the cyclic partner of {name:?}", describe_kind(k)),
+                        format!("{partner:?} is already of type {} and cannot be the cyclic partner of {name:?}", describe_kind(&k)),
                     )
                     .label(t.span, "second partner");
                     if let Some(sp) = self.patch_type_spans.get(partner) {
@@ -2569,20 +2669,16 @@ impl Session {
                     }
                     return Err(d.help("a cyclic patch has exactly one partner, and the partner is cyclic back").into());
                 }
-                Some(_) => {}
-                None => {
-                    self.boundary.kinds.insert(partner.clone(), back);
-                    self.patch_type_spans.insert(partner.clone(), t.span);
-                }
+                _ => {}
             }
         }
-        match self.boundary.kinds.get(name) {
-            Some(k) if *k != kind => {
+        match current(name) {
+            Some(k) if k != kind => {
                 let mut d = Diagnostic::error(
                     "blk::patch-type",
                     format!(
                         "boundary name {name:?} has type {} and cannot also be {}",
-                        describe_kind(k),
+                        describe_kind(&k),
                         describe_kind(&kind)
                     ),
                 )
@@ -2596,12 +2692,7 @@ impl Session {
                     )
                     .into())
             }
-            Some(_) => Ok(()),
-            None => {
-                self.boundary.kinds.insert(name.to_string(), kind);
-                self.patch_type_spans.insert(name.to_string(), t.span);
-                Ok(())
-            }
+            _ => Ok(kind),
         }
     }
 
@@ -3890,22 +3981,22 @@ fn describe_kind(k: &crate::boundary::PatchKind) -> String {
     }
 }
 
-/// A boundary name: a word that every format can carry unchanged (Gmsh,
-/// Abaqus and OpenFOAM all accept letters, digits, `_`, `-` and `.`).
+/// A boundary name: a word that every format carries unchanged (Gmsh,
+/// Abaqus and OpenFOAM all accept letters, digits and `_`).
 fn check_patch_name(name: &str, span: Span) -> R<()> {
     let ok = name
         .chars()
         .next()
         .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
-        && name
-            .chars()
-            .all(|c| c.is_ascii_alphanumeric() || matches!(c, '_' | '-' | '.'));
+        && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
     if ok {
         return Ok(());
     }
     Err(Diagnostic::error(
         "blk::edge-name",
-        format!("boundary name {name:?} must start with a letter and use only letters, digits, `_`, `-` and `.`"),
+        format!(
+            "boundary name {name:?} must start with a letter and use only letters, digits and `_`"
+        ),
     )
     .label(span, "invalid boundary name")
     .help("use a name like \"inlet\" or \"wall_top\"; every format writes it unchanged")
@@ -3923,6 +4014,7 @@ fn write_failure(e: std::io::Error, path: &syntax::StrLit, value: Option<Span>) 
         match inner.and_then(|r| r.downcast_ref::<PolyMeshError>()) {
             Some(PolyMeshError::Cyclic { .. }) => Some("a cyclic pair needs as many faces on both sides, each the translate of its partner: give both edges the same divisions and edge mesh; nothing was written"),
             Some(PolyMeshError::Empty { .. }) => Some("`empty` is for the front and back caps of a one-layer extrusion (e.g. extrude(…, layers = 1, back = \"frontAndBack\", front = \"frontAndBack\")); use symmetryPlane or patch elsewhere; nothing was written"),
+            Some(PolyMeshError::Reserved { .. }) => Some("`frontAndBack` holds the two caps of a one-cell-thick 2D mesh; give the edge another name; nothing was written"),
             Some(PolyMeshError::NotPlanar { .. }) => Some("OpenFOAM needs a symmetryPlane to be flat: split it into planar names, or use type symmetry; nothing was written"),
             Some(PolyMeshError::Unlabelled { .. }) => Some("this is a bug: every boundary face should have a patch; nothing was written"),
             None => None,

@@ -921,12 +921,14 @@ pub fn build_network_limited(
 }
 
 /// Name of an outer edge: the user's name, or `block.edgeK`.
+/// The name of a boundary curve: the user's name, or `B.edgeK` for an
+/// unnamed edge (such curves go to the default patch).
 fn outer_name(spec: &BlockSpec, e: usize) -> String {
     let n = &spec.edge_names[e];
-    if *n == format!("edge{e}") {
-        format!("{}.{n}", spec.name)
-    } else {
+    if spec.edge_named.get(e) == Some(&true) {
         n.clone()
+    } else {
+        format!("{}.{n}", spec.name)
     }
 }
 

@@ -14,12 +14,13 @@
 //!      0 ─────── 1            face 5: z-max (u = 1)  corners 4 5 6 7
 //! ```
 //!
-//! A sub-block face on the boundary is given a host face in two steps: the
-//! host edges its corners are pinned to leave only the faces that contain
-//! all of them (a corner on a host edge lies on that edge's two faces), and
-//! among those the one whose outward normal is closest to the sub-block
-//! face's wins. Arcs bend faces, but never past the neighbouring face's
-//! normal, so the choice is exact for the blocks the language makes.
+//! A sub-block face on the boundary is given a host face topologically:
+//! boundary faces that meet across a blocking edge which is not on a host
+//! edge lie on the same host face, so they form one group, and the host
+//! edges that the group's corners are pinned to leave exactly one face that
+//! contains them all (a corner on a host edge lies on that edge's two
+//! faces). Only where that leaves a choice (mirrored patterns, whose curves
+//! are per part, on axis-aligned boxes) does the outward normal decide.
 
 use super::blocking::HexBlocking;
 use super::mesh::HexMesh;
@@ -70,62 +71,120 @@ pub fn host_face_tags(
         .map(|f| normal(f.map(|i| host[i])).normalize_or_zero())
         .collect();
     let faces = blocking.faces();
-    let mut tags = Vec::new();
+    // the boundary sub-block faces: (hex, side, corners)
+    let mut bfaces = Vec::new();
     for (h, hex) in blocking.hexes.iter().enumerate() {
-        let grid = &mesh.grids[h];
         for side in 0..6 {
             let local = OUTWARD_FACES[HOST_TO_OUTWARD[side]];
             let corners = local.map(|i| hex.corners[i]);
-            let key = super::blocking::face_key(corners);
-            if faces.get(&key).map(Vec::len) != Some(1) {
-                continue;
+            if faces.get(&super::blocking::face_key(corners)).map(Vec::len) == Some(1) {
+                bfaces.push((h, side, corners));
             }
-            let mut candidates: Vec<usize> = (0..6).collect();
-            if host_edges {
-                // a vertex lies on every face of every host edge it is on
-                for v in corners {
-                    let on: Vec<usize> = blocking.vertices[v.0 as usize]
-                        .on_curves
-                        .iter()
-                        .filter(|&&(c, _)| (c as usize) < 12)
-                        .flat_map(|&(c, _)| faces_of_edge(c as usize))
-                        .collect();
-                    if on.is_empty() {
-                        continue;
-                    }
-                    let narrowed: Vec<usize> = candidates
-                        .iter()
-                        .copied()
-                        .filter(|f| on.contains(f))
-                        .collect();
-                    if !narrowed.is_empty() {
-                        candidates = narrowed;
+        }
+    }
+    // host faces each vertex lies on (every face of every host edge it is on)
+    let on_faces = |v: crate::blocking::VertexId| -> Vec<usize> {
+        blocking.vertices[v.0 as usize]
+            .on_curves
+            .iter()
+            .filter(|&&(c, _)| (c as usize) < 12)
+            .flat_map(|&(c, _)| faces_of_edge(c as usize))
+            .collect()
+    };
+    let narrow = |candidates: &mut Vec<usize>, on: &[usize]| {
+        if on.is_empty() {
+            return;
+        }
+        let narrowed: Vec<usize> = candidates
+            .iter()
+            .copied()
+            .filter(|f| on.contains(f))
+            .collect();
+        if !narrowed.is_empty() {
+            *candidates = narrowed;
+        }
+    };
+    // Boundary faces that meet across a blocking edge off the host edges lie
+    // on one host face: join them, and narrow each group by all the corners
+    // of all its faces (a group touches the host edges around its face).
+    let mut group: Vec<usize> = (0..bfaces.len()).collect();
+    fn root(g: &mut [usize], mut x: usize) -> usize {
+        while g[x] != x {
+            g[x] = g[g[x]];
+            x = g[x];
+        }
+        x
+    }
+    if host_edges {
+        let mut by_edge: std::collections::BTreeMap<(u32, u32), usize> = Default::default();
+        for (i, (_, _, c)) in bfaces.iter().enumerate() {
+            for k in 0..4 {
+                let (a, b) = (c[k], c[(k + 1) % 4]);
+                let on_host = blocking
+                    .shared_curve(a, b)
+                    .is_some_and(|(curve, _, _)| curve < 12);
+                if on_host {
+                    continue;
+                }
+                let key = (a.0.min(b.0), a.0.max(b.0));
+                if let Some(&j) = by_edge.get(&key) {
+                    let (ri, rj) = (root(&mut group, i), root(&mut group, j));
+                    group[ri.max(rj)] = ri.min(rj);
+                } else {
+                    by_edge.insert(key, i);
+                }
+            }
+        }
+    }
+    let mut group_candidates: std::collections::BTreeMap<usize, Vec<usize>> = Default::default();
+    if host_edges {
+        for (i, (_, _, c)) in bfaces.iter().enumerate() {
+            let r = root(&mut group, i);
+            let cand = group_candidates
+                .entry(r)
+                .or_insert_with(|| (0..6).collect());
+            for &v in c {
+                narrow(cand, &on_faces(v));
+            }
+        }
+    }
+    let mut tags = Vec::new();
+    for (i, &(h, side, corners)) in bfaces.iter().enumerate() {
+        let hex = &blocking.hexes[h];
+        let mut candidates: Vec<usize> = (0..6).collect();
+        if host_edges {
+            let r = root(&mut group, i);
+            match group_candidates.get(&r) {
+                Some(g) if g.len() == 1 => candidates = g.clone(),
+                _ => {
+                    for &v in &corners {
+                        narrow(&mut candidates, &on_faces(v));
                     }
                 }
             }
-            // oriented away from the sub-block's centre, whatever its handedness
-            let fp = corners.map(|v| positions[v.0 as usize]);
-            let mut n = normal(fp).normalize_or_zero();
-            let centre = hex
-                .corners
-                .iter()
-                .map(|v| positions[v.0 as usize])
-                .sum::<DVec3>()
-                / 8.0;
-            if n.dot(fp.iter().sum::<DVec3>() / 4.0 - centre) < 0.0 {
-                n = -n;
-            }
-            let best = candidates
-                .iter()
-                .copied()
-                .max_by(|&a, &b| {
-                    n.dot(host_normals[a])
-                        .total_cmp(&n.dot(host_normals[b]))
-                        .then(b.cmp(&a))
-                })
-                .unwrap_or(0);
-            tag_side(grid, side, best as u32, &mut tags);
         }
+        // oriented away from the sub-block's centre, whatever its handedness
+        let fp = corners.map(|v| positions[v.0 as usize]);
+        let mut n = normal(fp).normalize_or_zero();
+        let centre = hex
+            .corners
+            .iter()
+            .map(|v| positions[v.0 as usize])
+            .sum::<DVec3>()
+            / 8.0;
+        if n.dot(fp.iter().sum::<DVec3>() / 4.0 - centre) < 0.0 {
+            n = -n;
+        }
+        let best = candidates
+            .iter()
+            .copied()
+            .max_by(|&a, &b| {
+                n.dot(host_normals[a])
+                    .total_cmp(&n.dot(host_normals[b]))
+                    .then(b.cmp(&a))
+            })
+            .unwrap_or(0);
+        tag_side(&mesh.grids[h], side, best as u32, &mut tags);
     }
     tags
 }
@@ -206,5 +265,35 @@ mod tests {
             }
             assert!(count.iter().all(|&c| c > 0), "{count:?}");
         }
+    }
+
+    /// Arcs bend faces but do not change which face a sub-block lies on:
+    /// two strongly bulging arcs (a near half circle on the y-min face)
+    /// leave every host face with the same number of faces as the straight
+    /// box.
+    #[test]
+    fn arcs_keep_the_face_counts() {
+        let n = [4, 3, 3, 3, 4, 3, 4];
+        let count = |b: &Block3| {
+            let s = build_block3("K", b).expect("builds");
+            let mut c = [0usize; 6];
+            for t in &s.mesh.face_tags {
+                c[t.tag as usize] += 1;
+            }
+            c
+        };
+        let mut b = block(1, &n);
+        b.corners = box_corners(DVec3::ZERO, DVec3::splat(2.0)).expect("box");
+        let straight = count(&b);
+        for (e, through) in [
+            (0, DVec3::new(1.0, -0.9, 0.0)),
+            (4, DVec3::new(1.0, -0.9, 2.0)),
+        ] {
+            b.edges[e] = Some(crate::edge_mesh::EdgeMesh {
+                shape: crate::edge_mesh::Shape::Arc3 { through },
+                ..Default::default()
+            });
+        }
+        assert_eq!(count(&b), straight);
     }
 }

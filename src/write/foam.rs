@@ -606,7 +606,7 @@ pub fn write_block_mesh_dict_hex(w: &mut dyn Write, out: &super::HexOutput) -> i
     }
     writeln!(w, ");")?;
     // the patch of every boundary fine face, from the polyMesh's labelling
-    let pm = super::polymesh::from_hexes(out).map_err(io::Error::other)?;
+    let pm = super::polymesh::from_hexes(out, true).map_err(io::Error::other)?;
     let first = pm.neighbour.len();
     let mut face_patch: std::collections::HashMap<(u32, u8), usize> =
         std::collections::HashMap::with_capacity(pm.boundary_local.len());

@@ -40,8 +40,36 @@ fn set_name(name: &str) -> String {
         .collect()
 }
 
+/// Abaqus set names are case-insensitive and share one namespace with the
+/// sub-block sets: a boundary name must differ from all of them in more
+/// than case.
+fn check_set_names<'a>(
+    boundary: impl Iterator<Item = &'a str>,
+    sub_blocks: impl Iterator<Item = &'a str>,
+) -> io::Result<()> {
+    let mut seen: std::collections::HashMap<String, String> = sub_blocks
+        .map(|s| (set_name(s).to_ascii_uppercase(), format!("sub-block {s}")))
+        .collect();
+    for b in boundary {
+        if let Some(other) = seen.insert(
+            set_name(b).to_ascii_uppercase(),
+            format!("boundary name {b}"),
+        ) {
+            return Err(io::Error::other(super::Unsupported(format!(
+                "Abaqus set names ignore case: boundary name {b:?} clashes with {other}"
+            ))));
+        }
+    }
+    Ok(())
+}
+
 pub fn write_inp(w: &mut dyn Write, out: &Output) -> io::Result<()> {
     let m = out.mesh;
+    let patches = out.patches();
+    check_set_names(
+        patches.patches().iter().map(|p| p.name.as_str()),
+        m.grids.iter().map(|g| g.name.as_str()),
+    )?;
     writeln!(w, "*HEADING")?;
     writeln!(w, "blkmesh block {}", set_name(&out.spec.name))?;
     writeln!(w, "*NODE")?;
@@ -72,7 +100,6 @@ pub fn write_inp(w: &mut dyn Write, out: &Output) -> io::Result<()> {
             side_cell.insert((a.min(b), a.max(b)), (c, k));
         }
     }
-    let patches = out.patches();
     for (name, edges) in patches
         .patches()
         .iter()
@@ -109,6 +136,11 @@ pub fn write_inp(w: &mut dyn Write, out: &Output) -> io::Result<()> {
 /// boundary name an `*NSET`, `*ELSET` and `*SURFACE` (faces S1…S6).
 pub fn write_inp_hex(w: &mut dyn Write, out: &super::HexOutput) -> io::Result<()> {
     let m = out.mesh;
+    let pm = super::polymesh::from_hexes(out, false).map_err(io::Error::other)?;
+    check_set_names(
+        pm.patches.iter().map(|p| p.name.as_str()),
+        m.grids.iter().map(|g| g.name.as_str()),
+    )?;
     writeln!(w, "*HEADING")?;
     writeln!(w, "blkmesh block {}", set_name(out.name))?;
     writeln!(w, "*NODE")?;
@@ -127,7 +159,6 @@ pub fn write_inp_hex(w: &mut dyn Write, out: &super::HexOutput) -> io::Result<()
             writeln!(w)?;
         }
     }
-    let pm = super::polymesh::from_hexes(out).map_err(io::Error::other)?;
     let first = pm.neighbour.len();
     for (p, &(start, n)) in pm.patches.iter().zip(&pm.ranges) {
         let faces = start..start + n;

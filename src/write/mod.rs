@@ -486,7 +486,7 @@ pub fn write_hex(
     let (list, _) = crate::boundary::patches_3d(out.mesh, out.names);
     check_kinds(format, &mut list.patches.iter())?;
     if format == Format::PolyMesh {
-        let pm = polymesh::from_hexes(out).map_err(io::Error::other)?;
+        let pm = polymesh::from_hexes(out, true).map_err(io::Error::other)?;
         let note = format!("blkmesh {}", out.name);
         return polymesh::write_dir(target, &pm, format.is_binary(encoding), &note);
     }

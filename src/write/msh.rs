@@ -265,7 +265,7 @@ pub fn write_msh(w: &mut dyn Write, out: &Output, binary: bool) -> io::Result<()
 pub fn write_msh_hex(w: &mut dyn Write, out: &super::HexOutput, binary: bool) -> io::Result<()> {
     let m = out.mesh;
     let ng = m.grids.len();
-    let pm = super::polymesh::from_hexes(out).map_err(io::Error::other)?;
+    let pm = super::polymesh::from_hexes(out, false).map_err(io::Error::other)?;
     let nb = pm.patches.len();
     writeln!(w, "$MeshFormat")?;
     if binary {

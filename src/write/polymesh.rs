@@ -12,6 +12,7 @@
 
 use crate::boundary::{Patch, PatchKind};
 use glam::DVec3;
+use std::collections::HashMap;
 use std::io::{self, Write};
 
 /// Local faces of a VTK-ordered hex, each ordered so that its normal (right
@@ -97,6 +98,8 @@ pub enum PolyMeshError {
     Cyclic { patch: String, why: String },
     /// `empty` patches that are not the two sides of a one-cell-thick mesh.
     Empty { faces: usize, cells: usize },
+    /// A 2D boundary name that is the name of the caps.
+    Reserved { name: String },
     /// A `symmetryPlane` patch whose faces do not lie in one plane.
     NotPlanar { patch: String, deviation: f64 },
 }
@@ -108,6 +111,10 @@ impl std::fmt::Display for PolyMeshError {
                 write!(f, "boundary face {face} of cell {cell} has no patch")
             }
             PolyMeshError::Cyclic { patch, why } => write!(f, "cyclic patch {patch}: {why}"),
+            PolyMeshError::Reserved { name } => write!(
+                f,
+                "the boundary name {name} is taken by the front and back caps of the 2D mesh"
+            ),
             PolyMeshError::NotPlanar { patch, deviation } => write!(
                 f,
                 "symmetryPlane patch {patch} is not planar (a face normal differs from the patch's mean normal by {deviation:.3})"
@@ -131,6 +138,7 @@ pub fn build(
     cells: &[[u32; 8]],
     patches: &[Patch],
     patch_of: &dyn Fn(usize, usize) -> Option<usize>,
+    openfoam: bool,
 ) -> Result<PolyMesh, PolyMeshError> {
     let nbr = face_neighbours(cells, points.len());
     let mut faces = Vec::new();
@@ -164,23 +172,8 @@ pub fn build(
             }
         }
     }
-    order_cyclics(&points, cells, patches, &mut boundary)?;
-    let empty: usize = patches
-        .iter()
-        .zip(&boundary)
-        .filter(|(p, _)| p.kind == PatchKind::Empty)
-        .map(|(_, l)| l.len())
-        .sum();
-    for (p, list) in patches.iter().zip(&boundary) {
-        if p.kind == PatchKind::SymmetryPlane {
-            check_planar(&points, cells, &p.name, list)?;
-        }
-    }
-    if empty > 0 && empty != 2 * cells.len() {
-        return Err(PolyMeshError::Empty {
-            faces: empty,
-            cells: cells.len(),
-        });
+    if openfoam {
+        check_openfoam(&points, cells, patches, &mut boundary)?;
     }
     let mut kept = Vec::new();
     let mut ranges = Vec::new();
@@ -228,10 +221,42 @@ fn check_planar(
         .iter()
         .map(|x| (normal(x).normalize_or_zero() - mean).length())
         .fold(0.0, f64::max);
-    if worst > 1e-6 {
+    if worst * worst > 1e-15 {
         return Err(PolyMeshError::NotPlanar {
             patch: name.to_string(),
             deviation: worst,
+        });
+    }
+    Ok(())
+}
+
+/// What OpenFOAM demands of the patches beyond topology: cyclic pairs
+/// matched face by face (and ordered so), `empty` faces two per cell,
+/// `symmetryPlane`s flat.
+fn check_openfoam(
+    points: &[DVec3],
+    cells: &[[u32; 8]],
+    patches: &[Patch],
+    boundary: &mut [Vec<(usize, usize, usize)>],
+) -> Result<(), PolyMeshError> {
+    order_cyclics(points, cells, patches, boundary)?;
+    let mut per_cell = vec![0u8; cells.len()];
+    let mut empty = 0;
+    for (p, list) in patches.iter().zip(boundary.iter()) {
+        if p.kind == PatchKind::Empty {
+            for &(c, _, _) in list {
+                per_cell[c] = per_cell[c].saturating_add(1);
+                empty += 1;
+            }
+        }
+        if p.kind == PatchKind::SymmetryPlane {
+            check_planar(points, cells, &p.name, list)?;
+        }
+    }
+    if empty > 0 && per_cell.iter().any(|&n| n != 2) {
+        return Err(PolyMeshError::Empty {
+            faces: empty,
+            cells: cells.len(),
         });
     }
     Ok(())
@@ -266,6 +291,15 @@ fn order_cyclics(
             .iter()
             .position(|x| &x.name == partner)
             .ok_or_else(|| bad(format!("its partner {partner} has no faces")))?;
+        let back = PatchKind::Cyclic {
+            partner: patch.name.clone(),
+        };
+        if patches[q].kind != back {
+            return Err(bad(format!(
+                "its partner {partner} is of type {}, not cyclic back",
+                patches[q].kind.word()
+            )));
+        }
         if q < p {
             continue; // ordered with its partner
         }
@@ -292,19 +326,42 @@ fn order_cyclics(
                 (a - b).length()
             })
             .fold(f64::INFINITY, f64::min);
-        let mut partner_faces = boundary[q].clone();
-        let mut ordered = Vec::with_capacity(partner_faces.len());
+        let extent = points
+            .iter()
+            .fold(0.0f64, |a, p| a.max(p.abs().max_element()));
+        let tol = 1e-6 * scale.max(f64::MIN_POSITIVE) + 1e-12 * extent;
+        // partner face centres in a grid of cells one smallest edge wide:
+        // each face looks in the 27 cells around its translate (linear time)
+        let h = scale.max(f64::MIN_POSITIVE);
+        let cell_of = |x: DVec3| (x / h).floor().as_i64vec3().to_array();
+        let mut grid: HashMap<[i64; 3], Vec<usize>> = HashMap::new();
+        for (k, &(c2, f2, _)) in boundary[q].iter().enumerate() {
+            grid.entry(cell_of(centre(points, &cells[c2], f2)))
+                .or_default()
+                .push(k);
+        }
+        let mut taken = vec![false; boundary[q].len()];
+        let mut ordered = Vec::with_capacity(boundary[q].len());
         for &(c, f, _) in &boundary[p] {
             let target = centre(points, &cells[c], f) + shift;
-            let (k, d) = partner_faces
-                .iter()
-                .enumerate()
-                .map(|(k, &(c2, f2, _))| (k, (centre(points, &cells[c2], f2) - target).length()))
-                .fold(
-                    (usize::MAX, f64::INFINITY),
-                    |a, b| if b.1 < a.1 { b } else { a },
-                );
-            if k == usize::MAX || d > 1e-6 * scale.max(f64::MIN_POSITIVE) {
+            let at = cell_of(target);
+            let mut best = (usize::MAX, f64::INFINITY);
+            for dx in -1..=1 {
+                for dy in -1..=1 {
+                    for dz in -1..=1 {
+                        let key = [at[0] + dx, at[1] + dy, at[2] + dz];
+                        for &k in grid.get(&key).map(Vec::as_slice).unwrap_or(&[]) {
+                            let (c2, f2, _) = boundary[q][k];
+                            let d = (centre(points, &cells[c2], f2) - target).length();
+                            if !taken[k] && d < best.1 {
+                                best = (k, d);
+                            }
+                        }
+                    }
+                }
+            }
+            let (k, d) = best;
+            if k == usize::MAX || d > tol {
                 let c = centre(points, &cells[c], f);
                 return Err(bad(format!(
                     "its face at ({}, {}, {}) has no translated partner face in {partner}",
@@ -314,7 +371,8 @@ fn order_cyclics(
             // OpenFOAM pairs point 0 with point 0 (the rest run the other
             // way): rotate the partner face so that its first point is the
             // translate of this face's first point
-            let (c2, f2, _) = partner_faces.swap_remove(k);
+            taken[k] = true;
+            let (c2, f2, _) = boundary[q][k];
             let first = points[cells[c][OUTWARD_FACES[f][0]] as usize] + shift;
             let rot = (0..4)
                 .min_by(|&a, &b| {
@@ -496,6 +554,13 @@ pub fn write_dir(
     for (tmp, target) in temps {
         tmp.persist(&target).map_err(|e| e.error)?;
     }
+    // zones of an earlier mesh in this directory would index the wrong cells
+    for stale in ["cellZones", "faceZones", "pointZones"] {
+        let p = dir.join(stale);
+        if p.is_file() {
+            std::fs::remove_file(p)?;
+        }
+    }
     Ok(())
 }
 
@@ -516,6 +581,9 @@ pub fn thickness_2d(nodes: &[glam::DVec2]) -> f64 {
         1.0
     }
 }
+
+/// The patch of the caps of a 2D mesh written one cell thick.
+pub const CAPS: &str = "frontAndBack";
 
 /// A 2D mesh one cell thick: node n at z = 0 is point n, at z = thickness
 /// point n + nodes; the caps form `frontAndBack` (type `empty`).
@@ -544,8 +612,13 @@ pub fn from_quads(out: &super::Output) -> Result<PolyMesh, PolyMeshError> {
     let p2 = out.patches();
     let sides = p2.side_map(m);
     let mut list = p2.list.clone();
+    if list.find(CAPS).is_some() {
+        return Err(PolyMeshError::Reserved {
+            name: CAPS.to_string(),
+        });
+    }
     let caps = list.id(Patch {
-        name: "frontAndBack".to_string(),
+        name: CAPS.to_string(),
         kind: PatchKind::Empty,
     });
     let patch_of = |c: usize, f: usize| -> Option<usize> {
@@ -556,17 +629,25 @@ pub fn from_quads(out: &super::Output) -> Result<PolyMesh, PolyMeshError> {
         let (a, b) = (q[f - 2], q[(f - 1) % 4]);
         sides.get(&(a.min(b), a.max(b))).copied()
     };
-    build(points, &cells, &list.patches, &patch_of)
+    build(points, &cells, &list.patches, &patch_of, true)
 }
 
 /// A hex mesh as it is; boundary faces by the mesh's face labels (the
-/// default patch where it has none).
-pub fn from_hexes(out: &super::HexOutput) -> Result<PolyMesh, PolyMeshError> {
+/// default patch where it has none). `openfoam`: also check what OpenFOAM
+/// demands of the patches (cyclic, empty, symmetryPlane); the other formats
+/// only need the faces.
+pub fn from_hexes(out: &super::HexOutput, openfoam: bool) -> Result<PolyMesh, PolyMeshError> {
     let m = out.mesh;
     let (list, labels) = crate::boundary::patches_3d(m, out.names);
     let default = list.find(&out.names.default.name);
     let patch_of = |c: usize, f: usize| -> Option<usize> {
         labels.get(&(c as u32, f as u8)).copied().or(default)
     };
-    build(m.nodes.clone(), &m.cells, &list.patches, &patch_of)
+    build(
+        m.nodes.clone(),
+        &m.cells,
+        &list.patches,
+        &patch_of,
+        openfoam,
+    )
 }
