@@ -30,3 +30,27 @@ pub fn write_nodes_hex(w: &mut dyn Write, out: &super::HexOutput) -> io::Result<
     }
     Ok(())
 }
+
+/// The boundary table `X.boundary.csv` beside `X.csv`: one row per boundary
+/// edge (2D: `name,type,node0,node1`) or face (3D: `name,type,node0..node3`,
+/// counter-clockwise seen from outside), node ids as in `X.csv`, names in
+/// patch order.
+pub fn write_boundary(w: &mut dyn Write, b: &super::vtu::BoundaryCells) -> io::Result<()> {
+    let n = if b.cell_type == 3 { 2 } else { 4 };
+    let cols: Vec<String> = (0..n).map(|k| format!("node{k}")).collect();
+    writeln!(w, "name,type,{}", cols.join(","))?;
+    for (cell, &p) in b.cells.iter().zip(&b.patch) {
+        let ids: Vec<String> = cell
+            .iter()
+            .map(|&k| b.node_ids[k as usize].to_string())
+            .collect();
+        writeln!(
+            w,
+            "{},{},{}",
+            b.names[p as usize],
+            b.types[p as usize],
+            ids.join(",")
+        )?;
+    }
+    Ok(())
+}

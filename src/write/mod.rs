@@ -370,8 +370,8 @@ pub fn write_format(
 }
 
 /// The file written beside `target` for formats that have one: Plot3D's
-/// interface connectivity `X.xyz.json`, and the boundary names of VTK
-/// files as `X.boundary.vtk` / `X.boundary.vtu`.
+/// interface connectivity `X.xyz.json`, and the boundary names of VTK and
+/// CSV files as `X.boundary.vtk` / `.vtu` / `.csv`.
 pub fn companion_path(target: &Path, format: Format) -> Option<PathBuf> {
     match format {
         Format::Plot3d => {
@@ -379,8 +379,12 @@ pub fn companion_path(target: &Path, format: Format) -> Option<PathBuf> {
             s.push(".json");
             Some(PathBuf::from(s))
         }
-        Format::Vtk | Format::Vtu => {
-            let ext = if format == Format::Vtk { "vtk" } else { "vtu" };
+        Format::Vtk | Format::Vtu | Format::Csv => {
+            let ext = match format {
+                Format::Vtk => "vtk",
+                Format::Vtu => "vtu",
+                _ => "csv",
+            };
             Some(target.with_extension(format!("boundary.{ext}")))
         }
         _ => None,
@@ -433,6 +437,7 @@ pub fn write_block(
         atomic_write(&c, |w| match format {
             Format::Vtk => vtk::write_boundary_legacy(w, &vtu::BoundaryCells::of_quads(&out)),
             Format::Vtu => vtu::write_boundary_vtu(w, &vtu::BoundaryCells::of_quads(&out)),
+            Format::Csv => csv::write_boundary(w, &vtu::BoundaryCells::of_quads(&out)),
             _ => plot3d::write_interfaces(w, &out),
         })?;
     }
@@ -495,6 +500,7 @@ pub fn write_hex(
         atomic_write(&c, |w| match format {
             Format::Vtk => vtk::write_boundary_legacy(w, &vtu::BoundaryCells::of_hexes(out)?),
             Format::Vtu => vtu::write_boundary_vtu(w, &vtu::BoundaryCells::of_hexes(out)?),
+            Format::Csv => csv::write_boundary(w, &vtu::BoundaryCells::of_hexes(out)?),
             _ => plot3d::write_interfaces_hex(w, out),
         })?;
     }

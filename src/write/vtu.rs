@@ -391,6 +391,8 @@ pub struct BoundaryCells {
     pub cells: Vec<Vec<u32>>,
     pub patch: Vec<u32>,
     pub names: Vec<String>,
+    /// OpenFOAM type word of each name.
+    pub types: Vec<&'static str>,
     /// VTK cell type of every cell (3 = line, 9 = quad).
     pub cell_type: u8,
 }
@@ -399,6 +401,7 @@ impl BoundaryCells {
     fn from_lists(
         lists: Vec<Vec<Vec<u32>>>,
         names: Vec<String>,
+        types: Vec<&'static str>,
         cell_type: u8,
         pos: &dyn Fn(u32) -> glam::DVec3,
     ) -> Self {
@@ -429,6 +432,7 @@ impl BoundaryCells {
             cells,
             patch,
             names,
+            types,
             cell_type,
         }
     }
@@ -442,8 +446,9 @@ impl BoundaryCells {
             .map(|l| l.into_iter().map(|e| e.to_vec()).collect())
             .collect();
         let names = p.patches().iter().map(|x| x.name.clone()).collect();
+        let types = p.patches().iter().map(|x| x.kind.word()).collect();
         let nodes = &out.mesh.nodes;
-        Self::from_lists(lists, names, 3, &|n| {
+        Self::from_lists(lists, names, types, 3, &|n| {
             let q = nodes[n as usize];
             glam::DVec3::new(q.x, q.y, 0.0)
         })
@@ -458,8 +463,11 @@ impl BoundaryCells {
             .map(|&(s, n)| pm.faces[s..s + n].iter().map(|f| f.to_vec()).collect())
             .collect();
         let names = pm.patches.iter().map(|x| x.name.clone()).collect();
+        let types = pm.patches.iter().map(|x| x.kind.word()).collect();
         let nodes = &out.mesh.nodes;
-        Ok(Self::from_lists(lists, names, 9, &|n| nodes[n as usize]))
+        Ok(Self::from_lists(lists, names, types, 9, &|n| {
+            nodes[n as usize]
+        }))
     }
 }
 

@@ -170,6 +170,18 @@ for suffix, binary in [("xyz", False), ("bin.xyz", True)]:
         fail(f"{path}: {miss} zone points are not mesh nodes")
     results[suffix] = {"zones": int(len(dims)), "cells": cells}
 
+# the boundary table: one row per boundary face, a face of exactly one hex
+rows = [l.strip().split(",") for l in open(f"{d}/{name}.boundary.csv")][1:]
+hex_cells = np.concatenate([c.data for c in meshio.read(f"{d}/{name}.vtu").cells if c.type == "hexahedron"])
+bset = boundary_faces(hex_cells)
+got = {}
+for r in rows:
+    if tuple(sorted(int(x) for x in r[2:6])) not in bset:
+        fail(f"boundary.csv: row {r} is not a boundary face")
+    got[r[0]] = got.get(r[0], 0) + 1
+if got != {b["name"]: b["faces"] for b in summary["boundary"]}:
+    fail(f"boundary.csv: faces per name {got}")
+
 # VTK boundary side files: one quad per boundary face, named
 for suffix in ["boundary.vtk", "bin.boundary.vtk", "boundary.vtu", "ascii.boundary.vtu"]:
     path = f"{d}/{name}.{suffix}"

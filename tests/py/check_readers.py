@@ -106,6 +106,14 @@ def main():
             check(np.array_equal(sub, ref_sub), f"{path}: sub_block differs from .vtk")
         results[suffix.lstrip(".")] = {"max_dev": dev}
 
+    # the boundary table: one row per boundary edge, each a boundary line of
+    # its name in every other format (checked against the .msh groups below)
+    brows = [l.strip().split(",") for l in open(base + ".boundary.csv")][1:]
+    for nm, b in bnames.items():
+        rows = [r for r in brows if r[0] == nm]
+        check(len(rows) == b["edges"], f"boundary.csv: {nm} has {len(rows)} rows")
+        check(all(r[1] == b["type"] for r in rows), f"boundary.csv: {nm} type")
+
     # VTK boundary side files: names (FieldData, or the legacy title line),
     # one cell per boundary edge, node_id pointing at the same coordinates
     for suffix in [".boundary.vtk", ".bin.boundary.vtk", ".boundary.vtu", ".ascii.boundary.vtu"]:
