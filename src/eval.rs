@@ -2513,13 +2513,12 @@ impl Session {
                     .help("write B.variants \"family.csv\" (table), \".json\" (all figures) or \".svg\" (chart like the paper's Fig. 13)"),
             )
         })?;
-        let target = write::resolve_path(&self.options.out_dir, &path.value, self.options.allow_outside_out).map_err(|e| {
-            Fail::from(
-                Diagnostic::error("blk::path", e.to_string())
-                    .label(path.span, "outside the output directory")
-                    .help("give a path relative to the output directory, or run with --allow-outside-out"),
-            )
-        })?;
+        let target = write::resolve_path(
+            &self.options.out_dir,
+            &path.value,
+            self.options.allow_outside_out,
+        )
+        .map_err(|e| path_failure(e, path))?;
         if self.options.check_only {
             return Ok(());
         }
@@ -2722,14 +2721,12 @@ impl Session {
                 )
             })?,
         };
-        let target = write::resolve_path(&self.options.out_dir, &path.value, self.options.allow_outside_out)
-            .map_err(|e| {
-                Fail::from(
-                    Diagnostic::error("blk::path", e.to_string())
-                        .label(path.span, "outside the output directory")
-                        .help("give a path relative to the output directory, or run with --allow-outside-out"),
-                )
-            })?;
+        let target = write::resolve_path(
+            &self.options.out_dir,
+            &path.value,
+            self.options.allow_outside_out,
+        )
+        .map_err(|e| path_failure(e, path))?;
         Ok((format, encoding, target))
     }
 
@@ -4036,4 +4033,22 @@ fn write_failure(e: std::io::Error, path: &syntax::StrLit, value: Option<Span>) 
         d = d.label(v, "");
     }
     Fail::from(d)
+}
+
+fn path_failure(e: write::PathError, path: &syntax::StrLit) -> Fail {
+    let (label, help) = match e {
+        write::PathError::Symlink(_) => (
+            "through a symbolic link",
+            "write to a real directory inside the output directory (remove the link), or run with --allow-outside-out",
+        ),
+        _ => (
+            "outside the output directory",
+            "give a path relative to the output directory, or run with --allow-outside-out",
+        ),
+    };
+    Fail::from(
+        Diagnostic::error("blk::path", e.to_string())
+            .label(path.span, label)
+            .help(help),
+    )
 }

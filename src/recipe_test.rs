@@ -676,7 +676,10 @@ pub fn test_recipe(recipe: &Path, update: bool) -> RecipeResult {
     result.differences = differences;
     result.note = note;
     if update && status != Status::Passed {
-        match std::fs::write(&snap_path, produced.snapshot.render()) {
+        // atomic, with a fresh exclusive temporary name: a planted link at
+        // the temporary name or at the snapshot is replaced, not followed
+        let text = produced.snapshot.render();
+        match crate::write::atomic_write(&snap_path, |w| w.write_all(text.as_bytes())) {
             Ok(()) => {
                 result.status = Status::Updated;
                 result.note = Some(format!("wrote {}", snap_path.display()));

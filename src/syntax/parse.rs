@@ -535,9 +535,19 @@ fn lower_primary(p: Pair<Rule>, off: usize) -> Expr {
         Rule::string => ExprKind::Str(lower_str(p, off).value),
         Rule::ident => ExprKind::Name(p.as_str().to_string()),
         Rule::call => ExprKind::Call(lower_call(p, off)),
-        Rule::tuple => ExprKind::Tuple(exprs(p, off)),
+        Rule::tuple => {
+            let commas = p
+                .clone()
+                .into_inner()
+                .filter(|q| q.as_rule() == Rule::comma)
+                .count();
+            let mut items = exprs(p, off);
+            if items.len() == 1 && commas == 0 {
+                return items.remove(0);
+            }
+            ExprKind::Tuple(items)
+        }
         Rule::list => ExprKind::List(exprs(p, off)),
-        Rule::paren => return lower_expr(p.into_inner().next().expect("paren"), off),
         _ => ExprKind::Name(p.as_str().to_string()),
     };
     Expr { kind, span: sp }
@@ -548,4 +558,51 @@ fn exprs(p: Pair<Rule>, off: usize) -> Vec<Expr> {
         .filter(|q| q.as_rule() == Rule::expr)
         .map(|q| lower_expr(q, off))
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Parentheses nest in linear time: 500 levels used to take 2^500
+    /// steps. A thread with a generous deadline turns a regression into a
+    /// failure instead of a hang.
+    #[test]
+    fn deep_parentheses_parse() {
+        let depth = 500;
+        let src = format!(
+            "let a = {}1{}\nlet p = ({}1, 2{})\n",
+            "(".repeat(depth),
+            ")".repeat(depth),
+            "(".repeat(depth),
+            ")".repeat(depth)
+        );
+        let (tx, rx) = std::sync::mpsc::channel();
+        std::thread::Builder::new()
+            .stack_size(64 << 20)
+            .spawn(move || {
+                let (prog, diags) = parse_program(&src);
+                let _ = tx.send((prog.stmts.len(), diags.len()));
+            })
+            .expect("thread");
+        let (stmts, diags) = rx
+            .recv_timeout(std::time::Duration::from_secs(30))
+            .expect("parsing 500 nested parentheses did not finish in 30 s");
+        assert_eq!((stmts, diags), (2, 0));
+    }
+
+    #[test]
+    fn a_single_parenthesised_expression_is_not_a_tuple() {
+        let (prog, diags) = parse_program("let a = (1)\nlet b = (1, 2)\nlet c = (1,)\n");
+        assert!(diags.is_empty());
+        let kinds: Vec<bool> = prog
+            .stmts
+            .iter()
+            .map(|s| match &s.kind {
+                StmtKind::Let { value, .. } => matches!(value.kind, ExprKind::Tuple(_)),
+                _ => false,
+            })
+            .collect();
+        assert_eq!(kinds, [false, true, true]);
+    }
 }

@@ -139,6 +139,8 @@ pub enum PathError {
     Absolute,
     Escapes,
     Empty,
+    /// A symbolic link inside the output directory (it could lead outside).
+    Symlink(PathBuf),
 }
 
 impl fmt::Display for PathError {
@@ -150,6 +152,11 @@ impl fmt::Display for PathError {
                 "output paths may not leave the output directory with `..`"
             ),
             PathError::Empty => write!(f, "empty output path"),
+            PathError::Symlink(p) => write!(
+                f,
+                "{} is a symbolic link; writes do not follow links inside the output directory",
+                p.display()
+            ),
         }
     }
 }
@@ -177,14 +184,35 @@ pub fn resolve_path(out_dir: &Path, path: &str, allow_outside: bool) -> Result<P
             _ => {}
         }
     }
+    // the text stays inside; so must the directories it names: no existing
+    // component below the output directory may be a link (a missing one is
+    // created as a plain directory)
+    let mut at = out_dir.to_path_buf();
+    for c in p.components() {
+        at.push(c);
+        match std::fs::symlink_metadata(&at) {
+            Ok(m) if m.file_type().is_symlink() => return Err(PathError::Symlink(at)),
+            Ok(_) => {}
+            Err(_) => break,
+        }
+    }
     Ok(out_dir.join(p))
 }
 
-/// Writes a file atomically: temp file in the same directory, then rename.
-pub fn atomic_write(
+/// A file written completely under a fresh temporary name beside its
+/// target, waiting to be renamed into place by [`commit`].
+pub struct Staged {
+    tmp: tempfile::NamedTempFile,
+    target: PathBuf,
+}
+
+/// Writes `body` to a temporary file in the target's directory: a random
+/// name, created exclusively (never through a planted symlink), flushed and
+/// synced. Dropping the result removes the temporary file.
+pub fn stage(
     target: &Path,
     body: impl FnOnce(&mut dyn Write) -> io::Result<()>,
-) -> io::Result<()> {
+) -> io::Result<Staged> {
     let dir = target
         .parent()
         .filter(|d| !d.as_os_str().is_empty())
@@ -193,25 +221,64 @@ pub fn atomic_write(
     let name = target
         .file_name()
         .ok_or_else(|| io::Error::new(io::ErrorKind::InvalidInput, "no file name"))?;
-    let tmp = dir.join(format!(
-        ".{}.blk-tmp-{}",
-        name.to_string_lossy(),
-        std::process::id()
-    ));
-    let result = (|| {
-        let file = std::fs::File::create(&tmp)?;
-        let mut w = BufWriter::with_capacity(1 << 20, file);
-        body(&mut w)?;
-        w.flush()?;
-        let file = w.into_inner().map_err(|e| e.into_error())?;
-        file.sync_all()?;
-        drop(file);
-        std::fs::rename(&tmp, target)
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
+    // a short prefix keeps the temporary name within NAME_MAX for any
+    // target name the file system accepts
+    let short: String = name.to_string_lossy().chars().take(16).collect();
+    let prefix = format!(".{short}.");
+    let mut builder = tempfile::Builder::new();
+    builder.prefix(&prefix).suffix(".blk-tmp");
+    // a new file gets the usual 0666 & !umask (the kernel applies the umask
+    // to the mode of an exclusive create), not the temporary file's 0600
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        builder.permissions(std::fs::Permissions::from_mode(0o666));
     }
-    result
+    let tmp = builder.tempfile_in(dir)?;
+    let mut w = BufWriter::with_capacity(1 << 20, tmp);
+    body(&mut w)?;
+    w.flush()?;
+    let tmp = w.into_inner().map_err(|e| e.into_error())?;
+    // an overwritten file keeps its permissions
+    if let Ok(meta) = std::fs::symlink_metadata(target) {
+        if meta.is_file() {
+            std::fs::set_permissions(tmp.path(), meta.permissions())?;
+        }
+    }
+    tmp.as_file().sync_all()?;
+    Ok(Staged {
+        tmp,
+        target: target.to_path_buf(),
+    })
+}
+
+/// Renames staged files into place, in order. A target that is a symlink
+/// is replaced, never followed.
+pub fn commit(staged: Vec<Staged>) -> io::Result<()> {
+    // what would make a rename fail is checked for all files first, so a
+    // set of files (a mesh and its companion, a polyMesh) is replaced
+    // together or not at all
+    for s in &staged {
+        if std::fs::symlink_metadata(&s.target).is_ok_and(|m| m.is_dir()) {
+            return Err(io::Error::new(
+                io::ErrorKind::AlreadyExists,
+                format!("{} is a directory", s.target.display()),
+            ));
+        }
+    }
+    for s in staged {
+        s.tmp.persist(&s.target).map_err(|e| e.error)?;
+    }
+    Ok(())
+}
+
+/// Writes a file atomically: a temporary file in the same directory, then
+/// a rename.
+pub fn atomic_write(
+    target: &Path,
+    body: impl FnOnce(&mut dyn Write) -> io::Result<()>,
+) -> io::Result<()> {
+    commit(vec![stage(target, body)?])
 }
 
 /// Size of the chunks binary writers assemble before one `write_all`: at
@@ -420,7 +487,7 @@ pub fn write_block(
         return polymesh::write_dir(target, &pm, format.is_binary(encoding), &note);
     }
     let bar = progress_bar(target, mesh.cells.len());
-    atomic_write(target, |w| match &bar {
+    let mut staged = vec![stage(target, |w| match &bar {
         Some(bar) => {
             let mut p = Progress {
                 inner: w,
@@ -429,19 +496,20 @@ pub fn write_block(
             write_format(&mut p, format, encoding, &out)
         }
         None => write_format(w, format, encoding, &out),
-    })?;
+    })?];
     if let Some(bar) = bar {
         bar.finish_and_clear();
     }
+    // the companion is renamed together with the main file, or neither is
     if let Some(c) = companion_path(target, format) {
-        atomic_write(&c, |w| match format {
+        staged.push(stage(&c, |w| match format {
             Format::Vtk => vtk::write_boundary_legacy(w, &vtu::BoundaryCells::of_quads(&out)),
             Format::Vtu => vtu::write_boundary_vtu(w, &vtu::BoundaryCells::of_quads(&out)),
             Format::Csv => csv::write_boundary(w, &vtu::BoundaryCells::of_quads(&out)),
             _ => plot3d::write_interfaces(w, &out),
-        })?;
+        })?);
     }
-    Ok(())
+    commit(staged)
 }
 
 /// Everything a hex writer may use (3D results: `box`/`hex` blocks,
@@ -495,16 +563,18 @@ pub fn write_hex(
         let note = format!("blkmesh {}", out.name);
         return polymesh::write_dir(target, &pm, format.is_binary(encoding), &note);
     }
-    atomic_write(target, |w| write_hex_format(w, format, encoding, out))?;
+    let mut staged = vec![stage(target, |w| {
+        write_hex_format(w, format, encoding, out)
+    })?];
     if let Some(c) = companion_path(target, format) {
-        atomic_write(&c, |w| match format {
+        staged.push(stage(&c, |w| match format {
             Format::Vtk => vtk::write_boundary_legacy(w, &vtu::BoundaryCells::of_hexes(out)?),
             Format::Vtu => vtu::write_boundary_vtu(w, &vtu::BoundaryCells::of_hexes(out)?),
             Format::Csv => csv::write_boundary(w, &vtu::BoundaryCells::of_hexes(out)?),
             _ => plot3d::write_interfaces_hex(w, out),
-        })?;
+        })?);
     }
-    Ok(())
+    commit(staged)
 }
 
 #[cfg(test)]

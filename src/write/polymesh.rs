@@ -538,22 +538,13 @@ pub fn write_dir(
     binary: bool,
     note: &str,
 ) -> io::Result<()> {
-    std::fs::create_dir_all(dir)?;
-    let mut temps = Vec::new();
+    let mut staged = Vec::with_capacity(FILES.len());
     for name in FILES {
-        let tmp = tempfile::Builder::new()
-            .prefix(&format!(".{name}."))
-            .suffix(".blk-tmp")
-            .tempfile_in(dir)?;
-        let mut out = io::BufWriter::with_capacity(1 << 20, tmp);
-        write_file(&mut out, mesh, name, binary, note)?;
-        let tmp = out.into_inner().map_err(|e| e.into_error())?;
-        tmp.as_file().sync_all()?;
-        temps.push((tmp, dir.join(name)));
+        staged.push(super::stage(&dir.join(name), |w| {
+            write_file(w, mesh, name, binary, note)
+        })?);
     }
-    for (tmp, target) in temps {
-        tmp.persist(&target).map_err(|e| e.error)?;
-    }
+    super::commit(staged)?;
     // zones of an earlier mesh in this directory would index the wrong cells
     for stale in ["cellZones", "faceZones", "pointZones"] {
         let p = dir.join(stale);
