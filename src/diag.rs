@@ -128,7 +128,8 @@ impl miette::Diagnostic for Diagnostic {
 /// A diagnostic bound to its source, renderable by miette.
 struct WithSource<'a> {
     diag: &'a Diagnostic,
-    source: NamedSource<String>,
+    /// Shared by every diagnostic of one render (no copy per diagnostic).
+    source: NamedSource<std::sync::Arc<str>>,
 }
 
 impl fmt::Debug for WithSource<'_> {
@@ -172,16 +173,46 @@ pub fn render(diags: &[Diagnostic], file_name: &str, source: &str, color: bool) 
         .with_width(100)
         .with_links(false);
     let mut out = String::new();
-    for d in diags {
+    let shared: std::sync::Arc<str> = std::sync::Arc::from(source);
+    for d in diags.iter().take(MAX_SHOWN) {
+        // miette cannot draw a label past column 65,535: such diagnostics
+        // are written without the source snippet
+        let far = d.labels.iter().any(|l| {
+            let (_, col) = line_col(source, l.span.start);
+            col > 60_000
+        });
         let ws = WithSource {
             diag: d,
-            source: NamedSource::new(file_name, source.to_string()),
+            source: NamedSource::new(file_name, shared.clone()),
         };
-        if handler.render_report(&mut out, &ws).is_err() {
-            out.push_str(&format!("error[{}]: {}\n", d.code, d.message));
+        if far || handler.render_report(&mut out, &ws).is_err() {
+            out.push_str(&plain(d, file_name, source));
         }
     }
+    if diags.len() > MAX_SHOWN {
+        out.push_str(&format!(
+            "… and {} more diagnostics (the first {MAX_SHOWN} are shown)\n",
+            diags.len() - MAX_SHOWN
+        ));
+    }
     out
+}
+
+/// At most this many diagnostics are rendered; the rest are counted.
+pub const MAX_SHOWN: usize = 100;
+
+/// A diagnostic as plain lines: code, message, each label with its line
+/// and column, the help.
+fn plain(d: &Diagnostic, file_name: &str, source: &str) -> String {
+    let mut s = format!("{}\n  × {}\n", d.code, d.message);
+    for l in &d.labels {
+        let (line, col) = line_col(source, l.span.start);
+        s.push_str(&format!("  at {file_name}:{line}:{col}: {}\n", l.text));
+    }
+    if let Some(h) = &d.help {
+        s.push_str(&format!("  help: {h}\n"));
+    }
+    s
 }
 
 /// 1-based line and column of a byte offset: the line is the number of

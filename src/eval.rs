@@ -2294,11 +2294,30 @@ impl Session {
                 xs.iter().map(|&x| Value::Number(x as f64)).collect(),
             ))
         };
+        // a polygon has fewer corners and edges than the names offer
+        let sides = st.spec.corners.len();
+        let out_of_range = |what: &str| -> Fail {
+            Diagnostic::error(
+                "blk::member",
+                format!(
+                    "block {name} has {sides} {what}s, numbered 0..{}",
+                    sides.saturating_sub(1)
+                ),
+            )
+            .label(field_span, format!("no such {what}"))
+            .help(format!("use {what} numbers below {sides}"))
+            .into()
+        };
         // corners and given divisions need no build
         match field {
             "C0" | "C1" | "C2" | "C3" => {
                 let k = (field.as_bytes()[1] - b'0') as usize;
-                return Ok(Value::Point(st.spec.corners[k]));
+                return st
+                    .spec
+                    .corners
+                    .get(k)
+                    .map(|&p| Value::Point(p))
+                    .ok_or_else(|| out_of_range("corner"));
             }
             "corners" => {
                 return Ok(Value::List(
@@ -2327,7 +2346,11 @@ impl Session {
         match field {
             "N" => list(&b.external),
             "N0" | "N1" | "N2" | "N3" => {
-                num(b.external[(field.as_bytes()[1] - b'0') as usize] as f64)
+                let k = (field.as_bytes()[1] - b'0') as usize;
+                match b.external.get(k) {
+                    Some(&n) => num(n as f64),
+                    None => Err(out_of_range("edge")),
+                }
             }
             "n" => list(&b.internal),
             "elements" => num(b.elements() as f64),

@@ -134,10 +134,14 @@ fn run_source(name: &str, source: &str, out: PathBuf, allow: bool, check: bool) 
         check_only: check,
     });
     let diags = session.run_source(source);
-    print!("{}", session.take_output());
+    if let Err(code) = stdout(&session.take_output()) {
+        return code;
+    }
     if diags.is_empty() {
         if check {
-            println!("{name}: ok");
+            if let Err(code) = stdout(&format!("{name}: ok\n")) {
+                return code;
+            }
         }
         return ExitCode::SUCCESS;
     }
@@ -174,7 +178,9 @@ fn check_json(file: &PathBuf) -> ExitCode {
     });
     let diags = session.run_source(&source);
     let report = recipe_test::check_json(&name, &source, &diags);
-    println!("{report:#}");
+    if let Err(code) = stdout(&format!("{report:#}\n")) {
+        return code;
+    }
     if report["ok"] == serde_json::Value::Bool(true) {
         ExitCode::SUCCESS
     } else {
@@ -199,16 +205,35 @@ fn test(paths: Vec<PathBuf>, update: bool, format: OutputFormat) -> ExitCode {
         .iter()
         .map(|r| recipe_test::test_recipe(r, update))
         .collect();
-    match format {
-        OutputFormat::Json => println!("{:#}", recipe_test::results_json(&results)),
+    let text = match format {
+        OutputFormat::Json => format!("{:#}\n", recipe_test::results_json(&results)),
         OutputFormat::Text => {
             let color = std::io::stdout().is_terminal() && std::env::var_os("NO_COLOR").is_none();
-            print!("{}", recipe_test::results_text(&results, color));
+            recipe_test::results_text(&results, color)
         }
+    };
+    if let Err(code) = stdout(&text) {
+        return code;
     }
     if recipe_test::Counts::of(&results).ok() {
         ExitCode::SUCCESS
     } else {
         ExitCode::from(1)
+    }
+}
+
+/// Writes to standard output. A closed pipe (`blk check f | head -c1`)
+/// ends the run quietly; any other failure (a full disk behind `>`) is
+/// reported. Both exit 2, the code of I/O failures.
+fn stdout(text: &str) -> Result<(), ExitCode> {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Err(ExitCode::from(2)),
+        Err(e) => {
+            eprintln!("blk: cannot write to standard output: {e}");
+            Err(ExitCode::from(2))
+        }
     }
 }

@@ -223,8 +223,8 @@ pub fn run(options: Options) -> Result<(), Box<dyn std::error::Error>> {
                     }
                 } else {
                     let (out, err) = eval_input(&mut session, &line, color);
-                    print!("{out}");
-                    eprint!("{err}");
+                    std::io::stdout().write_all(out.as_bytes())?;
+                    std::io::stderr().write_all(err.as_bytes())?;
                 }
                 *names.borrow_mut() = session.names();
             }
@@ -262,16 +262,19 @@ fn run_piped(session: &mut Session) -> Result<(), Box<dyn std::error::Error>> {
             continue;
         }
         let (out, err) = eval_input(session, &pending, false);
-        print!("{out}");
         // diagnostics go to stdout too in piped mode, so a transcript
-        // keeps errors next to the input that caused them
-        print!("{err}");
+        // keeps errors next to the input that caused them (a closed
+        // stdout ends the session with an error instead of a panic)
+        so.write_all(out.as_bytes())?;
+        so.write_all(err.as_bytes())?;
         so.flush()?;
         pending.clear();
     }
     if !pending.trim().is_empty() {
         let (out, err) = eval_input(session, &pending, false);
-        print!("{out}{err}");
+        so.write_all(out.as_bytes())?;
+        so.write_all(err.as_bytes())?;
+        so.flush()?;
     }
     Ok(())
 }

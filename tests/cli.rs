@@ -161,3 +161,45 @@ fn repl_load_and_completion() {
     assert!(blkmesh::repl::needs_more("block B = quad((0,0),"));
     assert!(!blkmesh::repl::needs_more("print \"(\" # ("));
 }
+
+/// A full disk behind `>` is an I/O failure (exit 2, a message), never a
+/// panic (exit 101).
+#[test]
+fn stdout_failures_exit_2() {
+    if !std::path::Path::new("/dev/full").exists() {
+        return;
+    }
+    let script = concat!(env!("CARGO_MANIFEST_DIR"), "/scripts/fig08.blk");
+    let d = tmp("full");
+    let full = std::fs::OpenOptions::new()
+        .write(true)
+        .open("/dev/full")
+        .unwrap();
+    let o = blk()
+        .args(["run", script, "--out", d.to_str().unwrap()])
+        .stdout(full)
+        .output()
+        .unwrap();
+    assert_eq!(
+        o.status.code(),
+        Some(2),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert!(String::from_utf8_lossy(&o.stderr).contains("cannot write to standard output"));
+    // a closed pipe: quiet, exit 2
+    let mut child = blk()
+        .args(["check", script, "--format", "json"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let o = child.wait_with_output().unwrap();
+    assert!(
+        matches!(o.status.code(), Some(0) | Some(2)),
+        "{:?}",
+        o.status
+    );
+    assert!(!String::from_utf8_lossy(&o.stderr).contains("panicked"));
+}
