@@ -108,6 +108,36 @@ pub enum TopologyError {
     },
     /// A sub-block uses the same vertex twice.
     RepeatedCorner { sub_block: SubBlockId },
+    /// More elements than the element cap allows (checked before any
+    /// allocation).
+    TooLarge { elements: u64, cap: u64 },
+}
+
+/// The largest mesh blk makes unless told otherwise (`--max-elements N`):
+/// 200 million elements, about 10 GB of nodes and cells in 2D.
+pub const DEFAULT_MAX_ELEMENTS: u64 = 200_000_000;
+
+static MAX_ELEMENTS: std::sync::atomic::AtomicU64 =
+    std::sync::atomic::AtomicU64::new(DEFAULT_MAX_ELEMENTS);
+
+/// The element cap of this process.
+pub fn max_elements() -> u64 {
+    MAX_ELEMENTS.load(std::sync::atomic::Ordering::Relaxed)
+}
+
+/// Sets the element cap (the CLI's `--max-elements`).
+pub fn set_max_elements(n: u64) {
+    MAX_ELEMENTS.store(n, std::sync::atomic::Ordering::Relaxed);
+}
+
+/// `Err(TooLarge)` when `elements` exceeds the cap.
+pub fn check_size(elements: u64) -> Result<(), TopologyError> {
+    let cap = max_elements();
+    if elements > cap {
+        Err(TopologyError::TooLarge { elements, cap })
+    } else {
+        Ok(())
+    }
 }
 
 impl Blocking {
@@ -116,7 +146,10 @@ impl Blocking {
     }
 
     pub fn elements(&self) -> u64 {
-        self.sub_blocks.iter().map(SubBlock::elements).sum()
+        self.sub_blocks
+            .iter()
+            .map(SubBlock::elements)
+            .fold(0u64, u64::saturating_add)
     }
 
     /// Every edge with its division number, in deterministic order.

@@ -732,7 +732,26 @@ impl Session {
         }
     }
 
+    /// Evaluates `e`; a number that is not finite (1e309, 0 * 1e309, 1 / 0,
+    /// sqrt(-1)) is a diagnostic at the expression that made it, so none
+    /// reaches geometry or a file.
     fn expr(&mut self, e: &Expr) -> R<Value> {
+        let v = self.expr_value(e)?;
+        if let Value::Number(x) = v {
+            if !x.is_finite() {
+                return Err(Diagnostic::error(
+                    "blk::number",
+                    format!("this expression is {}, not a finite number", fmt_non_finite(x)),
+                )
+                .label(e.span, "not finite")
+                .help("numbers must stay within ±1.8e308; check for a division by zero, an overflow or the root or log of a negative number")
+                .into());
+            }
+        }
+        Ok(v)
+    }
+
+    fn expr_value(&mut self, e: &Expr) -> R<Value> {
         match &e.kind {
             ExprKind::Number(x) => Ok(Value::Number(*x)),
             ExprKind::Str(s) => Ok(Value::Str(s.clone())),
@@ -3757,6 +3776,12 @@ fn build_diag(st: &BlockState, e: BuildError) -> Diagnostic {
         BuildError::Instantiate(e) => Diagnostic::error("blk::template", format!("template could not be laid out: {e:?}"))
             .label(at, "")
             .help("check the internal numbers"),
+        BuildError::Topology(crate::blocking::TopologyError::TooLarge { elements, cap }) => Diagnostic::error(
+            "blk::too-large",
+            format!("the mesh would have {elements} elements, more than the limit of {cap}"),
+        )
+        .label(at, "too many elements")
+        .help(format!("use smaller division numbers, or run with --max-elements {elements} if the machine has the memory (about 50 bytes per element)")),
         BuildError::Topology(e) => Diagnostic::error("blk::topology", format!("inconsistent blocking: {e:?}"))
             .label(at, "")
             .help("this is a bug in the template data; please report it"),
@@ -3938,6 +3963,11 @@ fn user_build(u: &UserBlocking, span: Span, check_only: bool) -> R<user_blocking
                 format!("sub-blocks {quads:?} come out inverted or non-convex after the solve"),
                 "change division numbers or fix more vertices".into(),
             ),
+            E::Topology(crate::blocking::TopologyError::TooLarge { elements, cap }) => (
+                "blk::too-large",
+                format!("the mesh would have {elements} elements, more than the limit of {cap}"),
+                format!("use smaller dims, or run with --max-elements {elements} if the machine has the memory"),
+            ),
             E::Topology(t) => ("blk::topology", format!("inconsistent blocking: {t:?}"), "check the quads".into()),
         };
         Fail::from(Diagnostic::error(code, msg).label(span, "in this blocking").help(help))
@@ -4074,4 +4104,14 @@ fn path_failure(e: write::PathError, path: &syntax::StrLit) -> Fail {
             .label(path.span, label)
             .help(help),
     )
+}
+
+fn fmt_non_finite(x: f64) -> &'static str {
+    if x.is_nan() {
+        "not a number (NaN)"
+    } else if x > 0.0 {
+        "infinite"
+    } else {
+        "−infinite"
+    }
 }

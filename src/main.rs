@@ -14,6 +14,10 @@ use std::process::ExitCode;
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// The largest mesh to make, in elements (default 200000000); a bigger
+    /// one is a diagnostic before any memory is taken.
+    #[arg(long, global = true, value_name = "N")]
+    max_elements: Option<u64>,
 }
 
 #[derive(Subcommand)]
@@ -77,6 +81,9 @@ fn main() -> ExitCode {
             return ExitCode::from(code);
         }
     };
+    if let Some(n) = cli.max_elements {
+        blkmesh::blocking::set_max_elements(n);
+    }
     match cli.command {
         Command::Run {
             file,

@@ -92,6 +92,7 @@ struct EdgeNodes {
 
 /// Fills every sub-block of `blocking` placed at `positions`.
 pub fn fill(blocking: &Blocking, positions: &[DVec2]) -> Result<Mesh, TopologyError> {
+    crate::blocking::check_size(blocking.elements())?;
     let edges = blocking.edges()?;
     blocking.check_curve_spans()?;
     let nv = blocking.vertices.len();

@@ -78,6 +78,14 @@ type EdgeUse = (usize, usize, u32, bool);
 
 pub fn build_user(u: &UserBlocking, check_only: bool) -> Result<PlacedBlocking, UserBlockingError> {
     let nv = u.vertices.len();
+    // the element cap before any curve or node is made
+    let elements = u
+        .dims
+        .iter()
+        .take(u.quads.len())
+        .map(|d| u64::from(d[0]) * u64::from(d[1]))
+        .fold(0u64, u64::saturating_add);
+    crate::blocking::check_size(elements).map_err(UserBlockingError::Topology)?;
     // edges: key → (quad, side, divisions, forward?)
     let mut edges: BTreeMap<(usize, usize), Vec<EdgeUse>> = BTreeMap::new();
     let mut used = vec![false; nv];

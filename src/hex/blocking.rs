@@ -88,6 +88,11 @@ pub enum HexTopologyError {
     ZeroDivision {
         hex: usize,
     },
+    /// More hexes than the element cap allows.
+    TooLarge {
+        elements: u64,
+        cap: u64,
+    },
 }
 
 impl std::fmt::Display for HexTopologyError {
@@ -113,13 +118,20 @@ impl std::fmt::Display for HexTopologyError {
             HexTopologyError::ZeroDivision { hex } => {
                 write!(f, "hex {hex} has a zero division number")
             }
+            HexTopologyError::TooLarge { elements, cap } => write!(
+                f,
+                "the mesh would have {elements} hexes, more than the limit of {cap}"
+            ),
         }
     }
 }
 
 impl HexBlocking {
     pub fn elements(&self) -> u64 {
-        self.hexes.iter().map(Hex::elements).sum()
+        self.hexes
+            .iter()
+            .map(Hex::elements)
+            .fold(0u64, u64::saturating_add)
     }
 
     /// Every edge with its division number, in key order.

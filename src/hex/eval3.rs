@@ -122,12 +122,12 @@ impl Session {
                 };
                 let caps = [cap("back", "back")?, cap("front", "front")?];
                 let caps = [caps[0].as_str(), caps[1].as_str()];
-                if layers < 1.0 || layers.fract() != 0.0 {
+                if !(1.0..=1e7).contains(&layers) || layers.fract() != 0.0 {
                     let sp = named.get("layers").map(|x| x.1).unwrap_or(span);
                     return Err(Diagnostic::error(
                         "blk::argument",
                         format!(
-                            "layers must be a whole number ≥ 1, found {}",
+                            "layers must be a whole number from 1 to 10^7, found {}",
                             fmt_num(layers)
                         ),
                     )

@@ -252,11 +252,15 @@ fn finish_near(
             "check the block's divisions",
         )
     })?;
-    let mesh = fill(&blocking, &positions).map_err(|e| {
-        err(
+    let mesh = fill(&blocking, &positions).map_err(|e| match e {
+        super::blocking::HexTopologyError::TooLarge { elements, .. } => err(
+            e.to_string(),
+            format!("use smaller division numbers, or run with --max-elements {elements} if the machine has the memory (about 100 bytes per hex)"),
+        ),
+        e => err(
             format!("the blocking is inconsistent: {e}"),
             "this is a bug in the template data",
-        )
+        ),
     })?;
     let quality = quality(&mesh);
     if quality.inverted > 0 {
@@ -551,6 +555,17 @@ fn extrude_2d(
         return Err(err(
             format!("extrude needs layers ≥ 1, height > 0 and ratio > 0 (got {layers}, {height}, {ratio})"),
             "e.g. extrude(B, layers = 4, height = 1.0, ratio = 1.0)",
+        ));
+    }
+    // the element cap, before the layers are allocated
+    let hexes = (m2.cells.len() as u64).saturating_mul(u64::from(layers));
+    if crate::blocking::check_size(hexes).is_err() {
+        return Err(err(
+            format!(
+                "the extrusion would have {hexes} hexes, more than the limit of {}",
+                crate::blocking::max_elements()
+            ),
+            format!("use fewer layers, or run with --max-elements {hexes} if the machine has the memory"),
         ));
     }
     let z = super::extrude::layer_levels(0.0, height, layers, ratio);

@@ -156,6 +156,13 @@ pub fn coons(
 
 /// Fills every hex of `blocking` placed at `positions`.
 pub fn fill(blocking: &HexBlocking, positions: &[DVec3]) -> Result<HexMesh, HexTopologyError> {
+    let elements = blocking.elements();
+    if crate::blocking::check_size(elements).is_err() {
+        return Err(HexTopologyError::TooLarge {
+            elements,
+            cap: crate::blocking::max_elements(),
+        });
+    }
     let edges = blocking.edges()?;
     blocking.check_curve_spans()?;
     blocking.check_faces()?;
