@@ -72,7 +72,29 @@ enum OutputFormat {
 
 pub const DEMO: &str = include_str!("../scripts/demo.blk");
 
+/// Stack of the thread that parses and evaluates: deep but finite inputs
+/// (20,000 `+` terms, 100,000-long `.x` chains) recurse that far; the pages
+/// are only taken when used. Nesting deeper than `syntax::MAX_DEPTH` is a
+/// diagnostic before parsing.
+const STACK: usize = 1 << 30;
+
 fn main() -> ExitCode {
+    match std::thread::Builder::new()
+        .name("blk".into())
+        .stack_size(STACK)
+        .spawn(real_main)
+        .map(|t| t.join())
+    {
+        Ok(Ok(code)) => code,
+        Ok(Err(_)) => ExitCode::from(101),
+        Err(e) => {
+            eprintln!("blk: cannot start: {e}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn real_main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(c) => c,
         Err(e) => {
@@ -123,8 +145,8 @@ fn main() -> ExitCode {
     }
 }
 
-fn run_file(file: &PathBuf, out: PathBuf, allow: bool, check: bool) -> ExitCode {
-    let source = match std::fs::read_to_string(file) {
+fn run_file(file: &std::path::Path, out: PathBuf, allow: bool, check: bool) -> ExitCode {
+    let source = match blkmesh::syntax::read_source(file) {
         Ok(s) => s,
         Err(e) => {
             eprintln!("blk: cannot read {}: {e}", file.display());
@@ -169,9 +191,9 @@ fn run_source(name: &str, source: &str, out: PathBuf, allow: bool, check: bool) 
     }
 }
 
-fn check_json(file: &PathBuf) -> ExitCode {
+fn check_json(file: &std::path::Path) -> ExitCode {
     let name = file.display().to_string();
-    let source = match std::fs::read_to_string(file) {
+    let source = match blkmesh::syntax::read_source(file) {
         Ok(s) => s,
         Err(e) => {
             eprintln!("blk: cannot read {name}: {e}");

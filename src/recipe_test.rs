@@ -623,7 +623,7 @@ pub fn test_recipe(recipe: &Path, update: bool) -> RecipeResult {
         source: String::new(),
         note: None,
     };
-    let source = match std::fs::read_to_string(recipe) {
+    let source = match crate::syntax::read_source(recipe) {
         Ok(s) => s,
         Err(e) => {
             result.note = Some(format!("cannot read {name}: {e}"));

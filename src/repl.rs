@@ -169,7 +169,7 @@ fn command(
             *session = Session::new(session.options.clone());
             writeln!(out, "session reset")?;
         }
-        ":load" => match std::fs::read_to_string(arg) {
+        ":load" => match crate::syntax::read_source(std::path::Path::new(arg)) {
             Ok(src) => {
                 let saved = session.clone();
                 let diags = session.run_source(&src);

@@ -203,3 +203,14 @@ fn stdout_failures_exit_2() {
     );
     assert!(!String::from_utf8_lossy(&o.stderr).contains("panicked"));
 }
+
+/// Sources are read up to 16 MiB: `/dev/zero` is refused at once.
+#[test]
+fn endless_sources_are_refused() {
+    if !std::path::Path::new("/dev/zero").exists() {
+        return;
+    }
+    let o = blk().args(["check", "/dev/zero"]).output().unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("16 MiB"));
+}

@@ -117,11 +117,20 @@ fn error_scripts() {
             path.file_name().and_then(|s| s.to_str()).unwrap_or("")
         );
         let out = scratch(&name.replace('/', "-"));
-        let mut session = Session::new(Options {
-            out_dir: out.clone(),
-            ..Options::default()
-        });
-        let diags = session.run_source(&source);
+        // on a stack as deep as the CLI's (the hostile fixtures recurse)
+        let (src, dir) = (source.clone(), out.clone());
+        let diags = std::thread::Builder::new()
+            .stack_size(1 << 30)
+            .spawn(move || {
+                let mut session = Session::new(Options {
+                    out_dir: dir,
+                    ..Options::default()
+                });
+                session.run_source(&src)
+            })
+            .expect("thread")
+            .join()
+            .expect("no panic");
         assert!(!diags.is_empty(), "{name} should fail");
         for d in &diags {
             assert!(

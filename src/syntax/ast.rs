@@ -8,7 +8,7 @@ pub struct Ident {
     pub span: Span,
 }
 
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct Program {
     pub stmts: Vec<Stmt>,
     /// Statements that failed to parse: (byte offset, the name they would

@@ -6,4 +6,4 @@ pub mod ast;
 mod parse;
 
 pub use ast::*;
-pub use parse::parse_program;
+pub use parse::{parse_program, read_source, MAX_DEPTH, MAX_SOURCE_BYTES};

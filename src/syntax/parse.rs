@@ -22,9 +22,70 @@ const STMT_KEYWORDS: &[&str] = &[
     "write",
 ];
 
+/// The deepest nesting of `(` and `[` a program may have: deeper input is
+/// one `blk::too-deep` diagnostic before parsing (parsing and evaluation
+/// recurse once per level).
+pub const MAX_DEPTH: usize = 10_000;
+
+/// The largest source blk reads (scripts, `:load`): 16 MiB.
+pub const MAX_SOURCE_BYTES: u64 = 16 << 20;
+
+/// Reads a source file of at most [`MAX_SOURCE_BYTES`] (so `/dev/zero` is
+/// refused instead of read until memory runs out).
+pub fn read_source(path: &std::path::Path) -> std::io::Result<String> {
+    use std::io::Read;
+    let mut text = String::new();
+    std::fs::File::open(path)?
+        .take(MAX_SOURCE_BYTES + 1)
+        .read_to_string(&mut text)?;
+    if text.len() as u64 > MAX_SOURCE_BYTES {
+        return Err(std::io::Error::other(format!(
+            "larger than the {} MiB a script may have",
+            MAX_SOURCE_BYTES >> 20
+        )));
+    }
+    Ok(text)
+}
+
+/// The first place where brackets nest deeper than [`MAX_DEPTH`]
+/// (strings and comments skipped).
+fn too_deep(source: &str) -> Option<usize> {
+    let (mut depth, mut in_str, mut in_comment) = (0usize, false, false);
+    for (i, c) in source.char_indices() {
+        match c {
+            '\n' => {
+                in_comment = false;
+                in_str = false;
+            }
+            _ if in_comment => {}
+            '"' => in_str = !in_str,
+            _ if in_str => {}
+            '#' => in_comment = true,
+            '(' | '[' => {
+                depth += 1;
+                if depth > MAX_DEPTH {
+                    return Some(i);
+                }
+            }
+            ')' | ']' => depth = depth.saturating_sub(1),
+            _ => {}
+        }
+    }
+    None
+}
+
 /// Parses a whole program; returns the statements that parsed and a
 /// diagnostic for each statement that did not.
 pub fn parse_program(source: &str) -> (Program, Vec<Diagnostic>) {
+    if let Some(at) = too_deep(source) {
+        let d = Diagnostic::error(
+            "blk::too-deep",
+            format!("brackets nest more than {MAX_DEPTH} levels deep"),
+        )
+        .label(Span::new(at, at + 1), "too deep")
+        .help("split the expression with `let` bindings");
+        return (Program::default(), vec![d]);
+    }
     let mut stmts = Vec::new();
     let mut diags = Vec::new();
     let mut failed = Vec::new();
