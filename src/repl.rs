@@ -244,8 +244,27 @@ fn run_piped(session: &mut Session) -> Result<(), Box<dyn std::error::Error>> {
     let stdin = std::io::stdin();
     let mut so = std::io::stdout();
     let mut pending = String::new();
-    for line in stdin.lock().lines() {
-        let line = line?;
+    let mut input = stdin.lock();
+    let mut raw = Vec::new();
+    let mut number = 0usize;
+    loop {
+        raw.clear();
+        if input.read_until(b'\n', &mut raw)? == 0 {
+            break;
+        }
+        number += 1;
+        // a line that is not UTF-8 is reported and skipped; the session goes on
+        let line = match std::str::from_utf8(&raw) {
+            Ok(l) => l.trim_end_matches(['\n', '\r']).to_string(),
+            Err(e) => {
+                writeln!(
+                    so,
+                    "blk: input line {number} is not valid UTF-8 (byte {}); skipped",
+                    e.valid_up_to() + 1
+                )?;
+                continue;
+            }
+        };
         if pending.is_empty() && line.trim_start().starts_with(':') {
             if let Action::Quit = command(session, &line, false, &mut so)? {
                 return Ok(());

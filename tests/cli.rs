@@ -214,3 +214,27 @@ fn endless_sources_are_refused() {
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("16 MiB"));
 }
+
+/// Invalid UTF-8 on the REPL's stdin is reported with its line number and
+/// the session goes on.
+#[test]
+fn repl_skips_lines_that_are_not_utf8() {
+    let mut child = blk()
+        .args(["repl"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(b"let a = 1\nlet b = \xff\xfe\na + 1\n")
+        .unwrap();
+    let o = child.wait_with_output().unwrap();
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert_eq!(o.status.code(), Some(0), "{out}");
+    assert!(out.contains("input line 2 is not valid UTF-8"), "{out}");
+    assert!(out.trim_end().ends_with('2'), "{out}");
+}
