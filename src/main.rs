@@ -146,6 +146,12 @@ fn real_main() -> ExitCode {
 }
 
 fn run_file(file: &std::path::Path, out: PathBuf, allow: bool, check: bool) -> ExitCode {
+    // an output "directory" that is a file is an I/O failure of the run
+    // itself, not an error of the script
+    if !check && out.exists() && !out.is_dir() {
+        eprintln!("blk: --out {} is not a directory", out.display());
+        return ExitCode::from(2);
+    }
     let source = match blkmesh::syntax::read_source(file) {
         Ok(s) => s,
         Err(e) => {

@@ -238,3 +238,19 @@ fn repl_skips_lines_that_are_not_utf8() {
     assert!(out.contains("input line 2 is not valid UTF-8"), "{out}");
     assert!(out.trim_end().ends_with('2'), "{out}");
 }
+
+/// `--out` naming a file is an I/O failure: exit 2 before the script runs.
+#[test]
+fn out_that_is_a_file_exits_2() {
+    let d = tmp("outfile");
+    let f = d.join("plain");
+    std::fs::write(&f, "x").unwrap();
+    let script = concat!(env!("CARGO_MANIFEST_DIR"), "/scripts/fig08.blk");
+    let o = blk()
+        .args(["run", script, "--out", f.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("is not a directory"));
+    assert_eq!(std::fs::read_to_string(&f).unwrap(), "x");
+}
