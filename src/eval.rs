@@ -2808,7 +2808,7 @@ impl Session {
             specs.push(self.blocks.get(n).ok_or(Fail::Poisoned)?.spec.clone());
         }
         let targets = match self.network_sizes.get(&names.join(",")).cloned() {
-            Some((size, _)) => Some(self.edge_targets(&specs, &size)?),
+            Some((size, span)) => Some(self.edge_targets(&specs, &size, span)?),
             None => None,
         };
         if let (Some(t), Some(ratio)) = (
@@ -2856,7 +2856,7 @@ impl Session {
 
     /// Wanted element counts on every block edge: its length over the
     /// element size at its midpoint (a number or a field of x, y).
-    fn edge_targets(&mut self, specs: &[BlockSpec], size: &Value) -> R<Vec<Vec<f64>>> {
+    fn edge_targets(&mut self, specs: &[BlockSpec], size: &Value, span: Span) -> R<Vec<Vec<f64>>> {
         let mut out = Vec::with_capacity(specs.len());
         for s in specs {
             let k = s.corners.len();
@@ -2876,7 +2876,23 @@ impl Session {
                         _ => 1.0,
                     } / 5.0;
                 }
-                t.push((b - a).length() / h);
+                // a size so small that the count leaves the representable
+                // division numbers would otherwise become N = 1 silently
+                let want = (b - a).length() / h;
+                if !(want.is_finite() && want <= 1e7) {
+                    return Err(Diagnostic::error(
+                        "blk::size-field",
+                        format!(
+                            "the element size asks for {} divisions on edge {}[{e}], more than the 10^7 an edge may have",
+                            if want.is_finite() { fmt_num(want.round()) } else { "infinitely many".to_string() },
+                            s.name
+                        ),
+                    )
+                    .label(span, "element size too small for this edge")
+                    .help("give a size of at least the edge length / 10^7")
+                    .into());
+                }
+                t.push(want);
             }
             out.push(t);
         }
@@ -3268,10 +3284,10 @@ impl Session {
                 built.elements()
             ));
         }
-        if let Some((size, _)) = self.network_sizes.get(&names.join(",")).cloned() {
+        if let Some((size, span)) = self.network_sizes.get(&names.join(",")).cloned() {
             // target versus achieved element counts, edge by edge
             let specs: Vec<BlockSpec> = names.iter().map(|n| self.blocks[n].spec.clone()).collect();
-            let targets = self.edge_targets(&specs, &size)?;
+            let targets = self.edge_targets(&specs, &size, span)?;
             let mut worst = (0.0f64, String::new(), 0.0, 0);
             let mut sum = 0.0;
             let mut count = 0;
