@@ -28,19 +28,15 @@ use crate::boundary::FaceTag;
 use crate::write::polymesh::OUTWARD_FACES;
 use glam::DVec3;
 
-/// Corners of host face k (VTK order), cyclic with an outward normal.
-pub const HOST_FACES: [[usize; 4]; 6] = [
-    [0, 4, 7, 3],
-    [1, 2, 6, 5],
-    [0, 1, 5, 4],
-    [3, 7, 6, 2],
-    [0, 3, 2, 1],
-    [4, 5, 6, 7],
-];
-
 /// The index into [`OUTWARD_FACES`] of the same side of a cell as host face
 /// k: a cell's x-min side is `OUTWARD_FACES[5]`, and so on.
 pub const HOST_TO_OUTWARD: [usize; 6] = [5, 3, 2, 4, 0, 1];
+
+/// Corners of host face k (VTK face order), cyclic with an outward normal:
+/// the cell face of [`OUTWARD_FACES`] on the same side.
+pub fn host_face(k: usize) -> [usize; 4] {
+    OUTWARD_FACES[HOST_TO_OUTWARD[k]]
+}
 
 fn normal(p: [DVec3; 4]) -> DVec3 {
     (p[2] - p[0]).cross(p[3] - p[1])
@@ -50,7 +46,7 @@ fn normal(p: [DVec3; 4]) -> DVec3 {
 fn faces_of_edge(e: usize) -> Vec<usize> {
     let (a, b) = super::HEX_EDGES[e];
     (0..6)
-        .filter(|&f| HOST_FACES[f].contains(&a) && HOST_FACES[f].contains(&b))
+        .filter(|&f| host_face(f).contains(&a) && host_face(f).contains(&b))
         .collect()
 }
 
@@ -66,9 +62,8 @@ pub fn host_face_tags(
     host: &[DVec3; 8],
     host_edges: bool,
 ) -> Vec<FaceTag> {
-    let host_normals: Vec<DVec3> = HOST_FACES
-        .iter()
-        .map(|f| normal(f.map(|i| host[i])).normalize_or_zero())
+    let host_normals: Vec<DVec3> = (0..6)
+        .map(|f| normal(host_face(f).map(|i| host[i])).normalize_or_zero())
         .collect();
     let faces = blocking.faces();
     // the boundary sub-block faces: (hex, side, corners)
