@@ -113,38 +113,32 @@ fn conforming_pieces(m: &crate::mesh::Mesh) -> (Vec<Piece>, Vec<bool>) {
         let mut changed = false;
         for p in pieces {
             let g = &m.grids[p.grid];
-            let cut_i = (p.i[0] + 1..p.i[1]).find(|&i| {
-                corner[g.node(i, p.j[0]) as usize] || corner[g.node(i, p.j[1]) as usize]
+            let r = [p.i, p.j];
+            // node at index x of axis d, at end `end` of the other axis
+            let at = |d: usize, x: u32, end: usize| {
+                let y = r[1 - d][end];
+                (if d == 0 { g.node(x, y) } else { g.node(y, x) }) as usize
+            };
+            let cut = (0..2).find_map(|d| {
+                (r[d][0] + 1..r[d][1])
+                    .find(|&x| corner[at(d, x, 0)] || corner[at(d, x, 1)])
+                    .map(|x| (d, x))
             });
-            let cut_j = (p.j[0] + 1..p.j[1]).find(|&j| {
-                corner[g.node(p.i[0], j) as usize] || corner[g.node(p.i[1], j) as usize]
-            });
-            if let Some(i) = cut_i {
-                corner[g.node(i, p.j[0]) as usize] = true;
-                corner[g.node(i, p.j[1]) as usize] = true;
-                next.push(Piece {
-                    i: [p.i[0], i],
-                    ..p
-                });
-                next.push(Piece {
-                    i: [i, p.i[1]],
-                    ..p
-                });
-                changed = true;
-            } else if let Some(j) = cut_j {
-                corner[g.node(p.i[0], j) as usize] = true;
-                corner[g.node(p.i[1], j) as usize] = true;
-                next.push(Piece {
-                    j: [p.j[0], j],
-                    ..p
-                });
-                next.push(Piece {
-                    j: [j, p.j[1]],
-                    ..p
-                });
-                changed = true;
-            } else {
-                next.push(p);
+            match cut {
+                Some((d, x)) => {
+                    corner[at(d, x, 0)] = true;
+                    corner[at(d, x, 1)] = true;
+                    let (mut lo, mut hi) = (p, p);
+                    if d == 0 {
+                        (lo.i[1], hi.i[0]) = (x, x);
+                    } else {
+                        (lo.j[1], hi.j[0]) = (x, x);
+                    }
+                    next.push(lo);
+                    next.push(hi);
+                    changed = true;
+                }
+                None => next.push(p),
             }
         }
         pieces = next;
