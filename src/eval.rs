@@ -4072,6 +4072,21 @@ fn check_patch_name(name: &str, span: Span) -> R<()> {
 /// A failed write as a diagnostic: boundary types the mesh or the format
 /// cannot carry get their own code; anything else is an I/O failure.
 fn write_failure(e: std::io::Error, path: &syntax::StrLit, value: Option<Span>) -> Fail {
+    write_failure_with(
+        e,
+        path,
+        value,
+        "check that the output directory exists and is writable; nothing was left half-written",
+    )
+}
+
+/// As [`write_failure`], with the help line for plain I/O failures.
+fn write_failure_with(
+    e: std::io::Error,
+    path: &syntax::StrLit,
+    value: Option<Span>,
+    io_help: &str,
+) -> Fail {
     use write::polymesh::PolyMeshError;
     let inner = e.get_ref();
     let help = if inner.is_some_and(|r| r.is::<write::Unsupported>()) {
@@ -4096,7 +4111,7 @@ fn write_failure(e: std::io::Error, path: &syntax::StrLit, value: Option<Span>) 
     } else {
         Diagnostic::error("blk::write", format!("could not write {}: {e}", path.value))
             .label(path.span, "write failed")
-            .help("check that the output directory exists and is writable; nothing was left half-written")
+            .help(io_help)
     };
     if let Some(v) = value {
         d = d.label(v, "");

@@ -495,15 +495,7 @@ impl Session {
             names: &self.boundary,
         };
         write::write_hex(&target, format, encoding, &out).map_err(|e| {
-            if e.get_ref().is_some_and(|r| r.is::<write::Unsupported>() || r.is::<write::polymesh::PolyMeshError>()) {
-                return write_failure(e, path, Some(span));
-            }
-            Fail::from(
-                Diagnostic::error("blk::write", format!("could not write {}: {e}", path.value))
-                    .label(path.span, "write failed")
-                    .label(span, "")
-                    .help("3D blocks write .vtk, .vtu, .msh, .inp, .xyz, blockMeshDict, .csv and .json; nothing was left half-written"),
-            )
+            write_failure_with(e, path, Some(span), "3D blocks write …/polyMesh, .vtk, .vtu, .msh, .inp, .xyz, blockMeshDict, .csv and .json; nothing was left half-written")
         })?;
         self.written.push(PathBuf::from(&path.value));
         Ok(())
