@@ -291,6 +291,8 @@ pub fn build_on(
                     });
                 }
             }
+            // the element cap, before the edge meshes are allocated
+            crate::blocking::check_size(def.elements(&n)).map_err(BuildError::Topology)?;
             let curves = make_curves(&ext)?;
             let placed = place(def, &n, orient, &curves)?;
             (n, ext, placed)
@@ -302,6 +304,7 @@ pub fn build_on(
             let (best, count) =
                 crate::variant_eval::choose(def, orient, &ext, &curves, objective, min)?;
             considered = Some(count);
+            crate::blocking::check_size(def.elements(&best)).map_err(BuildError::Topology)?;
             let placed = place(def, &best, orient, &curves)?;
             (best, ext, placed)
         }

@@ -278,6 +278,14 @@ impl Session {
             .collect()
     }
 
+    /// The number bound to `name`, if it is one (for tests and embedders).
+    pub fn bound_number(&self, name: &str) -> Option<f64> {
+        match self.bindings.get(name) {
+            Some(Binding::Value(Value::Number(x))) => Some(*x),
+            _ => None,
+        }
+    }
+
     /// Names bound in the session (for completion).
     pub fn names(&self) -> Vec<String> {
         self.bindings.keys().cloned().collect()
@@ -2192,6 +2200,15 @@ impl Session {
         d.help(help.join("\n")).into()
     }
 
+    /// Runs `f` with the mesh built also under `blk check`: for a member
+    /// only the mesh can answer (node count, element quality).
+    fn with_mesh<T>(&mut self, f: impl FnOnce(&mut Self) -> R<T>) -> R<T> {
+        let check = std::mem::replace(&mut self.options.check_only, false);
+        let r = f(self);
+        self.options.check_only = check;
+        r
+    }
+
     /// Builds (or reuses) a block; maps build errors to diagnostics.
     fn ensure_built(&mut self, name: &str, check_only: bool) -> R<Rc<Built>> {
         let st = self.blocks.get(name).ok_or(Fail::Poisoned)?;
@@ -2361,7 +2378,11 @@ impl Session {
             field,
             "nodes" | "min_element_angle" | "max_element_angle" | "min_scaled_jacobian"
         );
-        let b = self.ensure_built(name, !needs_mesh)?;
+        let b = if needs_mesh {
+            self.with_mesh(|s| s.ensure_built(name, false))?
+        } else {
+            self.ensure_built(name, true)?
+        };
         match field {
             "N" => list(&b.external),
             "N0" | "N1" | "N2" | "N3" => {
@@ -2461,7 +2482,7 @@ impl Session {
                     .join(", ")
             ),
             Value::Block3(name) => format!("3D block {name}"),
-            Value::Solid(s) => format!("3D mesh {} ({} hexes)", s.name, s.mesh.cells.len()),
+            Value::Solid(s) => format!("3D mesh {} ({} hexes)", s.name, s.elements()),
         })
     }
 
@@ -2945,7 +2966,11 @@ impl Session {
             field,
             "nodes" | "min_element_angle" | "max_element_angle" | "min_scaled_jacobian"
         );
-        let net = self.network(names, span, !needs_mesh)?;
+        let net = if needs_mesh {
+            self.with_mesh(|s| s.network(names, span, false))?
+        } else {
+            self.network(names, span, true)?
+        };
         let num = |x: f64| Ok(Value::Number(x));
         let q = net.quality;
         match field {

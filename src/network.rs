@@ -895,6 +895,11 @@ pub fn build_network_limited(
         block: 0,
         error: BuildError::Topology(e),
     })?;
+    // the element cap, under `blk check` too
+    crate::blocking::check_size(blocking.elements()).map_err(|e| NetworkError::Block {
+        block: 0,
+        error: BuildError::Topology(e),
+    })?;
     let min_block_angle = quality::min_block_angle(&blocking, &positions);
     let (mesh, quality) = if check_only {
         (None, None)

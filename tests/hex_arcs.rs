@@ -52,16 +52,16 @@ fn structured_block_with_an_arc_edge() {
     );
     assert!(d.is_empty(), "{d:?}");
     let h = solid(&s, "H");
-    assert_eq!(h.quality.inverted, 0);
-    assert!(h.quality.min_scaled_jacobian > 0.0);
-    let g = &h.mesh.grids[0];
+    assert_eq!(h.quality.as_ref().expect("quality").inverted, 0);
+    assert!(h.quality.as_ref().expect("quality").min_scaled_jacobian > 0.0);
+    let g = &h.mesh.as_ref().expect("mesh").grids[0];
     let edge: Vec<DVec3> = (0..=6)
-        .map(|i| h.mesh.nodes[g.node(i, 0, 0) as usize])
+        .map(|i| h.mesh.as_ref().expect("mesh").nodes[g.node(i, 0, 0) as usize])
         .collect();
     let dev = max_radial_deviation(&edge);
     println!(
         "structured: max radial deviation {dev:e}, min SJ {}",
-        h.quality.min_scaled_jacobian
+        h.quality.as_ref().expect("quality").min_scaled_jacobian
     );
     assert!(dev < 1e-12, "{dev}");
     // 6 divisions: node 3 is the through-point (symmetric arc)
@@ -85,18 +85,21 @@ fn pair3d_block_with_a_graded_arc_edge() {
     );
     assert!(d.is_empty(), "{d:?}");
     let h = solid(&s, "H");
-    assert_eq!(h.quality.inverted, 0);
+    assert_eq!(h.quality.as_ref().expect("quality").inverted, 0);
     let curve = &h.blocking.curves[0].nodes;
     assert_eq!(curve.len() as u32, h.external[0] + 1);
     // every node of host edge 0 is a mesh node and on the circle
     for p in curve {
-        assert!(h.mesh.nodes.iter().any(|q| q == p), "{p} not a mesh node");
+        assert!(
+            h.mesh.as_ref().expect("mesh").nodes.iter().any(|q| q == p),
+            "{p} not a mesh node"
+        );
     }
     let dev = max_radial_deviation(curve);
     println!(
         "pair3d: {} hexes, max radial deviation {dev:e}, min SJ {}",
-        h.mesh.cells.len(),
-        h.quality.min_scaled_jacobian
+        h.mesh.as_ref().expect("mesh").cells.len(),
+        h.quality.as_ref().expect("quality").min_scaled_jacobian
     );
     assert!(dev < 1e-12, "{dev}");
     // block vertices on edge 0 sit at the arc node with their index
@@ -144,11 +147,11 @@ fn bad_arcs_are_diagnostics() {
 /// tests/hex_lang.rs, on the in-memory mesh).
 fn smoothing_move(h: &Solid) -> f64 {
     const S: [f64; 8] = [1.0, -1.0, 1.0, -1.0, -1.0, 1.0, -1.0, 1.0];
-    let pts = &h.mesh.nodes;
+    let pts = &h.mesh.as_ref().expect("mesh").nodes;
     let mut sum = vec![DVec3::ZERO; pts.len()];
     let mut cnt = vec![0.0; pts.len()];
     let mut edge = 0.0;
-    for c in &h.mesh.cells {
+    for c in &h.mesh.as_ref().expect("mesh").cells {
         let c = c.map(|i| i as usize);
         let d: DVec3 = (0..8).map(|j| S[j] * pts[c[j]]).sum();
         for i in 0..8 {
@@ -159,9 +162,9 @@ fn smoothing_move(h: &Solid) -> f64 {
             + (pts[c[3]] - pts[c[0]]).length()
             + (pts[c[4]] - pts[c[0]]).length();
     }
-    let hh = edge / (3 * h.mesh.cells.len()) as f64;
+    let hh = edge / (3 * h.mesh.as_ref().expect("mesh").cells.len()) as f64;
     (0..pts.len())
-        .filter(|&i| !h.mesh.boundary[i] && cnt[i] > 0.0)
+        .filter(|&i| !h.mesh.as_ref().expect("mesh").boundary[i] && cnt[i] > 0.0)
         .map(|i| (sum[i] / cnt[i] - pts[i]).length())
         .fold(0.0, f64::max)
         / hh

@@ -135,33 +135,68 @@ impl Session {
                     .help("e.g. layers = 4")
                     .into());
                 }
-                // the sweep needs the 2D mesh, also under `blk check`
-                let check = std::mem::replace(&mut self.options.check_only, false);
-                let r = match &pos[0].0 {
-                    Value::Block(b) => self.ensure_built(b, false).map(|built| {
-                        lang::extrude_built(
-                            &format!("{b}_extruded"),
-                            &built,
-                            layers as u32,
-                            height,
-                            ratio,
-                            caps,
-                        )
-                    }),
-                    Value::Network(names) => self.network(names, pos[0].1, false).map(|net| {
-                        lang::extrude_network(
-                            "network_extruded",
-                            &net,
-                            layers as u32,
-                            height,
-                            ratio,
-                            caps,
-                        )
-                    }),
-                    _ => Err(Fail::Poisoned),
+                // the 2D blocking alone first: the cap before any mesh
+                let (of, cells) = match &pos[0].0 {
+                    Value::Block(b) => {
+                        let cells = self.ensure_built(b, true)?.elements();
+                        let spec = self.blocks.get(b).ok_or(Fail::Poisoned)?.spec.clone();
+                        (lang::Extruded::Block(Box::new(spec)), cells)
+                    }
+                    Value::Network(names) => {
+                        // the network's numbers as assigned now
+                        let net = self.network(names, pos[0].1, true)?;
+                        let mut specs = Vec::with_capacity(names.len());
+                        for (n, e) in names.iter().zip(&net.external) {
+                            let mut spec = self.blocks.get(n).ok_or(Fail::Poisoned)?.spec.clone();
+                            spec.divisions = Some(e.clone());
+                            specs.push(spec);
+                        }
+                        (lang::Extruded::Network(specs), net.blocking.elements())
+                    }
+                    _ => return Err(Fail::Poisoned),
                 };
-                self.options.check_only = check;
-                let s = r?.map_err(|e| lang_diag(e, span, "cannot extrude"))?;
+                lang::extrusion_cap(cells, layers as u32)
+                    .map_err(|e| lang_diag(e, span, "cannot extrude"))?;
+                let extrusion = lang::Extrusion {
+                    of,
+                    layers: layers as u32,
+                    height,
+                    ratio,
+                    caps: caps.map(str::to_string),
+                };
+                // `blk check` sweeps the blocking only
+                let want_mesh = !self.options.check_only;
+                let s = match &pos[0].0 {
+                    Value::Block(b) => {
+                        let built = self.ensure_built(b, !want_mesh)?;
+                        lang::extrude(
+                            &format!("{b}_extruded"),
+                            lang::Sweep::block(&built),
+                            layers as u32,
+                            height,
+                            ratio,
+                            caps,
+                            want_mesh,
+                        )
+                    }
+                    Value::Network(names) => {
+                        let net = self.network(names, pos[0].1, !want_mesh)?;
+                        lang::extrude(
+                            "network_extruded",
+                            lang::Sweep::network(&net),
+                            layers as u32,
+                            height,
+                            ratio,
+                            caps,
+                            want_mesh,
+                        )
+                    }
+                    _ => return Err(Fail::Poisoned),
+                };
+                let mut s = s.map_err(|e| lang_diag(e, span, "cannot extrude"))?;
+                if !want_mesh {
+                    s.extrusion = Some(Rc::new(extrusion));
+                }
                 Ok(Value::Solid(Rc::new(s)))
             }
         }
@@ -329,8 +364,8 @@ impl Session {
         block.pattern = pattern;
         block.built = None;
         let b = block.clone();
-        let s =
-            lang::build_block3(name, &b).map_err(|e| lang_diag(e, stmt_span, "cannot refine"))?;
+        let s = lang::build_block3(name, &b, !self.options.check_only)
+            .map_err(|e| lang_diag(e, stmt_span, "cannot refine"))?;
         if let Some(block) = self.blocks3.get_mut(name) {
             block.built = Some(Rc::new(s));
         }
@@ -435,16 +470,40 @@ impl Session {
     }
 
     /// The built 3D result of a `Block3` or `Solid` value.
+    /// The solid of a 3D value: with its mesh, or under `blk check` without.
     pub(super) fn solid(&mut self, v: &Value, span: Span) -> R<Rc<Solid>> {
+        self.solid_with(v, span, !self.options.check_only)
+    }
+
+    /// The solid of a 3D value, built with its mesh if `want_mesh` (a member
+    /// only the mesh can answer asks for it under `blk check` too).
+    fn solid_with(&mut self, v: &Value, span: Span, want_mesh: bool) -> R<Rc<Solid>> {
+        let have = match v {
+            Value::Solid(s) => Some(s.clone()),
+            Value::Block3(name) => self.blocks3.get(name).ok_or(Fail::Poisoned)?.built.clone(),
+            other => return Err(type_error("a 3D block", other, span, "")),
+        };
+        if let Some(s) = have {
+            if s.mesh.is_some() || !want_mesh {
+                return Ok(s);
+            }
+            if let Some(x) = s.extrusion.clone() {
+                let mut meshed = self.extrude_again(&x, span)?;
+                meshed.name = s.name.clone();
+                let meshed = Rc::new(meshed);
+                if let Value::Block3(name) = v {
+                    if let Some(block) = self.blocks3.get_mut(name) {
+                        block.built = Some(meshed.clone());
+                    }
+                }
+                return Ok(meshed);
+            }
+        }
         match v {
-            Value::Solid(s) => Ok(s.clone()),
             Value::Block3(name) => {
                 let block = self.blocks3.get(name).ok_or(Fail::Poisoned)?;
-                if let Some(s) = &block.built {
-                    return Ok(s.clone());
-                }
                 let s = Rc::new(
-                    lang::build_block3(name, block)
+                    lang::build_block3(name, block, want_mesh)
                         .map_err(|e| lang_diag(e, span, "cannot be built"))?,
                 );
                 if let Some(block) = self.blocks3.get_mut(name) {
@@ -456,6 +515,46 @@ impl Session {
         }
     }
 
+    /// An extrusion recorded under `blk check`, rebuilt with its mesh.
+    fn extrude_again(&mut self, x: &lang::Extrusion, span: Span) -> R<Solid> {
+        let caps = [x.caps[0].as_str(), x.caps[1].as_str()];
+        let fail = |message: String| -> Fail {
+            Diagnostic::error("blk::hex", message)
+                .label(span, "its mesh is needed here")
+                .help("check the 2D block with `blk run`")
+                .into()
+        };
+        let s = match &x.of {
+            lang::Extruded::Block(spec) => {
+                let built = crate::build::build(spec, false)
+                    .map_err(|e| fail(format!("the extruded block cannot be built: {e:?}")))?;
+                lang::extrude(
+                    "",
+                    lang::Sweep::block(&built),
+                    x.layers,
+                    x.height,
+                    x.ratio,
+                    caps,
+                    true,
+                )
+            }
+            lang::Extruded::Network(specs) => {
+                let net = network::build_network(specs, false)
+                    .map_err(|e| fail(format!("the extruded network cannot be built: {e:?}")))?;
+                lang::extrude(
+                    "",
+                    lang::Sweep::network(&net),
+                    x.layers,
+                    x.height,
+                    x.ratio,
+                    caps,
+                    true,
+                )
+            }
+        };
+        s.map_err(|e| lang_diag(e, span, "cannot extrude"))
+    }
+
     pub(super) fn member3(
         &mut self,
         v: &Value,
@@ -463,7 +562,7 @@ impl Session {
         field: &str,
         field_span: Span,
     ) -> R<Value> {
-        let s = self.solid(v, span)?;
+        let s = self.solid_with(v, span, !self.options.check_only || lang::needs_mesh(field))?;
         match lang::member(&s, field) {
             Some(Member::Num(x)) => Ok(Value::Number(x)),
             Some(Member::List(xs)) => Ok(Value::List(xs.into_iter().map(Value::Number).collect())),
@@ -484,12 +583,15 @@ impl Session {
         if self.options.check_only {
             return Ok(());
         }
+        let Some(mesh) = s.mesh.as_ref() else {
+            return Err(Fail::Poisoned);
+        };
         let out = write::HexOutput {
             name: &s.name,
             template: &s.template,
             external: &s.external,
             internal: &s.internal,
-            mesh: &s.mesh,
+            mesh,
             blocking: &s.blocking,
             positions: &s.positions,
             names: &self.boundary,

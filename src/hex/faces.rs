@@ -230,8 +230,8 @@ mod tests {
     #[test]
     fn faces_land_on_their_host_face() {
         for (pattern, n) in [(1, [4, 3, 3, 3, 4, 3, 4]), (8, [3, 2, 2, 2, 3, 2, 3])] {
-            let s = build_block3("H", &block(pattern, &n)).expect("builds");
-            let m = &s.mesh;
+            let s = build_block3("H", &block(pattern, &n), true).expect("builds");
+            let m = s.mesh.as_ref().expect("a mesh");
             let mut count = [0usize; 6];
             for t in &m.face_tags {
                 let c = &m.cells[t.cell as usize];
@@ -270,9 +270,9 @@ mod tests {
     fn arcs_keep_the_face_counts() {
         let n = [4, 3, 3, 3, 4, 3, 4];
         let count = |b: &Block3| {
-            let s = build_block3("K", b).expect("builds");
+            let s = build_block3("K", b, true).expect("builds");
             let mut c = [0usize; 6];
-            for t in &s.mesh.face_tags {
+            for t in &s.mesh.as_ref().expect("a mesh").face_tags {
                 c[t.tag as usize] += 1;
             }
             c

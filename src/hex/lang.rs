@@ -136,10 +136,45 @@ pub struct Solid {
     pub internal: Vec<u32>,
     pub blocking: HexBlocking,
     pub positions: Vec<DVec3>,
-    pub mesh: HexMesh,
-    pub quality: HexQuality,
+    /// The fine mesh and its quality; `None` under `blk check`, which never
+    /// builds a mesh (counts come from the blocking).
+    pub mesh: Option<HexMesh>,
+    pub quality: Option<HexQuality>,
     /// Feasible variants considered by `choose`.
     pub variants: Option<usize>,
+    /// What an extrusion built without its mesh sweeps, so that a member
+    /// only the mesh can answer rebuilds exactly this solid.
+    pub extrusion: Option<Rc<Extrusion>>,
+}
+
+/// The 2D source of an extrusion, as it was when `extrude` was called.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Extruded {
+    Block(Box<crate::build::BlockSpec>),
+    /// The network's blocks with their assigned division numbers.
+    Network(Vec<crate::build::BlockSpec>),
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Extrusion {
+    pub of: Extruded,
+    pub layers: u32,
+    pub height: f64,
+    pub ratio: f64,
+    pub caps: [String; 2],
+}
+
+impl Solid {
+    /// Hexes, from the blocking (equal to the mesh's cell count).
+    pub fn elements(&self) -> u64 {
+        self.blocking.elements()
+    }
+
+    /// Nodes of the mesh (a blocking with hanging block vertices, as an
+    /// extruded network has, cannot count them alone).
+    pub fn nodes(&self) -> Option<u64> {
+        self.mesh.as_ref().map(|m| m.nodes.len() as u64)
+    }
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -225,6 +260,7 @@ fn block_level_min_jacobian(b: &HexBlocking, pos: &[DVec3]) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
+#[allow(clippy::too_many_arguments)]
 fn finish(
     name: &str,
     template: &str,
@@ -232,8 +268,21 @@ fn finish(
     internal: Vec<u32>,
     blocking: HexBlocking,
     variants: Option<usize>,
+    want_mesh: bool,
 ) -> Result<Solid, LangError> {
-    finish_near(name, template, external, internal, blocking, variants, None)
+    finish_near(
+        name, template, external, internal, blocking, variants, None, want_mesh,
+    )
+}
+
+fn too_large(elements: u64) -> LangError {
+    err(
+        format!(
+            "the mesh would have {elements} hexes, more than the limit of {}",
+            crate::blocking::max_elements()
+        ),
+        format!("use smaller division numbers, or run with --max-elements {elements} if the machine has the memory (about 100 bytes per hex)"),
+    )
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -245,30 +294,41 @@ fn finish_near(
     blocking: HexBlocking,
     variants: Option<usize>,
     reference: Option<&[DVec3]>,
+    want_mesh: bool,
 ) -> Result<Solid, LangError> {
+    let elements = blocking.elements();
+    if crate::blocking::check_size(elements).is_err() {
+        return Err(too_large(elements));
+    }
     let positions = super::solve::solve_positions_near(&blocking, reference).map_err(|e| {
         err(
             format!("the block-vertex solve failed: {e:?}"),
             "check the block's divisions",
         )
     })?;
-    let mesh = fill(&blocking, &positions).map_err(|e| match e {
-        super::blocking::HexTopologyError::TooLarge { elements, .. } => err(
-            e.to_string(),
-            format!("use smaller division numbers, or run with --max-elements {elements} if the machine has the memory (about 100 bytes per hex)"),
-        ),
+    let inconsistent = |e: super::blocking::HexTopologyError| match e {
+        super::blocking::HexTopologyError::TooLarge { elements, .. } => too_large(elements),
         e => err(
             format!("the blocking is inconsistent: {e}"),
             "this is a bug in the template data",
         ),
-    })?;
-    let quality = quality(&mesh);
-    if quality.inverted > 0 {
-        return Err(err(
-            format!("{} of {} hexes are inverted (minimum scaled Jacobian {:.3}); nothing is written", quality.inverted, mesh.cells.len(), quality.min_scaled_jacobian),
-            "move the block corners apart or choose other internal numbers (choose = max_min_jacobian)",
-        ));
-    }
+    };
+    let (mesh, quality) = if want_mesh {
+        let mesh = fill(&blocking, &positions).map_err(inconsistent)?;
+        let quality = quality(&mesh);
+        if quality.inverted > 0 {
+            return Err(err(
+                format!("{} of {} hexes are inverted (minimum scaled Jacobian {:.3}); nothing is written", quality.inverted, mesh.cells.len(), quality.min_scaled_jacobian),
+                "move the block corners apart or choose other internal numbers (choose = max_min_jacobian)",
+            ));
+        }
+        (Some(mesh), Some(quality))
+    } else {
+        // the checks `fill` makes, without the mesh
+        blocking.edges().map_err(inconsistent)?;
+        blocking.check_faces().map_err(inconsistent)?;
+        (None, None)
+    };
     Ok(Solid {
         name: name.to_string(),
         template: template.to_string(),
@@ -279,25 +339,29 @@ fn finish_near(
         mesh,
         quality,
         variants,
+        extrusion: None,
     })
 }
 
 /// Builds a 3D block and labels its boundary faces by host face (the names
 /// given with `face H[k] named …`; unnamed faces go to the default patch).
-pub fn build_block3(name: &str, b: &Block3) -> Result<Solid, LangError> {
-    let mut s = build_block3_mesh(name, b)?;
-    s.mesh.face_tags = super::faces::host_face_tags(
-        &s.blocking,
-        &s.positions,
-        &s.mesh,
-        &b.corners,
-        b.pattern == 1,
-    );
-    s.mesh.face_tag_names = b.face_names.to_vec();
+/// Without `want_mesh` (`blk check`) only the blocking and its vertices.
+pub fn build_block3(name: &str, b: &Block3, want_mesh: bool) -> Result<Solid, LangError> {
+    let mut s = build_block3_mesh(name, b, want_mesh)?;
+    if let Some(mesh) = s.mesh.as_mut() {
+        mesh.face_tags = super::faces::host_face_tags(
+            &s.blocking,
+            &s.positions,
+            mesh,
+            &b.corners,
+            b.pattern == 1,
+        );
+        mesh.face_tag_names = b.face_names.to_vec();
+    }
     Ok(s)
 }
 
-fn build_block3_mesh(name: &str, b: &Block3) -> Result<Solid, LangError> {
+fn build_block3_mesh(name: &str, b: &Block3, want_mesh: bool) -> Result<Solid, LangError> {
     match &b.refinement {
         None => {
             let Some(n) = b.divisions else {
@@ -335,6 +399,7 @@ fn build_block3_mesh(name: &str, b: &Block3) -> Result<Solid, LangError> {
                 vec![n[0], n[1], n[8]],
                 bl,
                 None,
+                want_mesh,
             )
         }
         Some(Refine3::Given(p)) => {
@@ -348,7 +413,7 @@ fn build_block3_mesh(name: &str, b: &Block3) -> Result<Solid, LangError> {
             }
             let mut internal = p.radial();
             internal.extend_from_slice(&p.cut);
-            place(name, b, p, internal, None)
+            place(name, b, p, internal, None, want_mesh)
         }
         Some(Refine3::Choose(obj)) => {
             let Some(n) = b.divisions else {
@@ -385,7 +450,7 @@ fn build_block3_mesh(name: &str, b: &Block3) -> Result<Solid, LangError> {
             };
             let mut internal = p.radial();
             internal.extend_from_slice(&p.cut);
-            place(name, b, &p, internal, Some(fam.len()))
+            place(name, b, &p, internal, Some(fam.len()), want_mesh)
         }
     }
 }
@@ -430,7 +495,13 @@ fn place(
     p: &Pair3d,
     internal: Vec<u32>,
     variants: Option<usize>,
+    want_mesh: bool,
 ) -> Result<Solid, LangError> {
+    // the element cap, before the edge meshes (all parts of a pattern)
+    let elements = p.elements().saturating_mul(u64::from(b.pattern.max(1)));
+    if crate::blocking::check_size(elements).is_err() {
+        return Err(too_large(elements));
+    }
     let host = part_corners(b)?;
     let params = edge_params(b, &p.external())?;
     let mut bl = p.blocking(host, Some(&params));
@@ -443,6 +514,7 @@ fn place(
             internal,
             bl,
             variants,
+            want_mesh,
         );
     }
     let mut pos = solve_positions(&bl).map_err(|e| {
@@ -476,89 +548,50 @@ fn place(
         union,
         variants,
         Some(&pos),
+        want_mesh,
     )
 }
 
-/// `extrude(B, layers, height, ratio)`: a 2D block's mesh and blocking swept
-/// along z from z = 0.
-pub fn extrude_built(
-    name: &str,
-    built: &Built,
-    layers: u32,
-    height: f64,
-    ratio: f64,
-    caps: [&str; 2],
-) -> Result<Solid, LangError> {
-    let Some(m2) = built.mesh.as_ref() else {
-        return Err(err("the 2D block has no mesh", "build the block first"));
-    };
-    let mut external = built.external.clone();
-    external.push(layers);
-    let template = format!("extrude({})", built.template.name);
-    extrude_2d(
-        name,
-        &template,
-        &built.blocking,
-        &built.positions,
-        m2,
-        external,
-        built.internal.clone(),
-        layers,
-        height,
-        ratio,
-        caps,
-    )
+/// What an extrusion sweeps: a 2D block's or network's blocking, vertex
+/// positions and (unless under `blk check`) its mesh.
+pub struct Sweep<'a> {
+    pub template: String,
+    pub blocking: &'a crate::blocking::Blocking,
+    pub positions: &'a [glam::DVec2],
+    pub mesh: Option<&'a crate::mesh::Mesh>,
+    pub external: Vec<u32>,
+    pub internal: Vec<u32>,
 }
 
-/// The same for a network of 2D blocks (`extrude(network(A, B), …)`).
-pub fn extrude_network(
-    name: &str,
-    net: &crate::network::Network,
-    layers: u32,
-    height: f64,
-    ratio: f64,
-    caps: [&str; 2],
-) -> Result<Solid, LangError> {
-    let Some(m2) = net.mesh.as_ref() else {
-        return Err(err("the network has no mesh", "build the network first"));
-    };
-    extrude_2d(
-        name,
-        "extrude(network)",
-        &net.blocking,
-        &net.positions,
-        m2,
-        vec![layers],
-        vec![],
-        layers,
-        height,
-        ratio,
-        caps,
-    )
-}
-
-#[allow(clippy::too_many_arguments)]
-fn extrude_2d(
-    name: &str,
-    template: &str,
-    blocking: &crate::blocking::Blocking,
-    pos2: &[glam::DVec2],
-    m2: &crate::mesh::Mesh,
-    external: Vec<u32>,
-    internal: Vec<u32>,
-    layers: u32,
-    height: f64,
-    ratio: f64,
-    caps: [&str; 2],
-) -> Result<Solid, LangError> {
-    if layers == 0 || !height.is_finite() || height <= 0.0 || !ratio.is_finite() || ratio <= 0.0 {
-        return Err(err(
-            format!("extrude needs layers ≥ 1, height > 0 and ratio > 0 (got {layers}, {height}, {ratio})"),
-            "e.g. extrude(B, layers = 4, height = 1.0, ratio = 1.0)",
-        ));
+impl<'a> Sweep<'a> {
+    /// `extrude(B, …)` of a built 2D block.
+    pub fn block(built: &'a Built) -> Sweep<'a> {
+        Sweep {
+            template: format!("extrude({})", built.template.name),
+            blocking: &built.blocking,
+            positions: &built.positions,
+            mesh: built.mesh.as_ref(),
+            external: built.external.clone(),
+            internal: built.internal.clone(),
+        }
     }
-    // the element cap, before the layers are allocated
-    let hexes = (m2.cells.len() as u64).saturating_mul(u64::from(layers));
+
+    /// `extrude(network(A, B), …)`.
+    pub fn network(net: &'a crate::network::Network) -> Sweep<'a> {
+        Sweep {
+            template: "extrude(network)".into(),
+            blocking: &net.blocking,
+            positions: &net.positions,
+            mesh: net.mesh.as_ref(),
+            external: vec![],
+            internal: vec![],
+        }
+    }
+}
+
+/// The element cap for `layers` layers of `cells` quads.
+pub fn extrusion_cap(cells: u64, layers: u32) -> Result<(), LangError> {
+    let hexes = cells.saturating_mul(u64::from(layers));
     if crate::blocking::check_size(hexes).is_err() {
         return Err(err(
             format!(
@@ -568,31 +601,68 @@ fn extrude_2d(
             format!("use fewer layers, or run with --max-elements {hexes} if the machine has the memory"),
         ));
     }
+    Ok(())
+}
+
+/// `extrude(…, layers, height, ratio)`: the 2D blocking (and mesh) swept
+/// along z from z = 0. Without `want_mesh` only the blocking is swept.
+pub fn extrude(
+    name: &str,
+    sweep: Sweep,
+    layers: u32,
+    height: f64,
+    ratio: f64,
+    caps: [&str; 2],
+    want_mesh: bool,
+) -> Result<Solid, LangError> {
+    if layers == 0 || !height.is_finite() || height <= 0.0 || !ratio.is_finite() || ratio <= 0.0 {
+        return Err(err(
+            format!("extrude needs layers ≥ 1, height > 0 and ratio > 0 (got {layers}, {height}, {ratio})"),
+            "e.g. extrude(B, layers = 4, height = 1.0, ratio = 1.0)",
+        ));
+    }
+    // the element cap, before the layers are allocated
+    extrusion_cap(sweep.blocking.elements(), layers)?;
     let z = super::extrude::layer_levels(0.0, height, layers, ratio);
-    let mesh = super::extrude::extrude_mesh(m2, &z, caps.map(Some));
-    let hb = super::extrude::extrude_blocking(blocking, pos2, &z);
+    let hb = super::extrude::extrude_blocking(sweep.blocking, sweep.positions, &z);
     let (z0, z1) = (z[0], z[z.len() - 1]);
     let positions: Vec<DVec3> = [z0, z1]
         .iter()
-        .flat_map(|&zk| pos2.iter().map(move |p| DVec3::new(p.x, p.y, zk)))
+        .flat_map(|&zk| {
+            sweep
+                .positions
+                .iter()
+                .map(move |p| DVec3::new(p.x, p.y, zk))
+        })
         .collect();
-    let quality = quality(&mesh);
-    if quality.inverted > 0 {
-        return Err(err(
-            format!("{} extruded hexes are inverted", quality.inverted),
-            "check the 2D block",
-        ));
-    }
+    let (mesh, quality) = match sweep.mesh {
+        Some(m2) if want_mesh => {
+            let mesh = super::extrude::extrude_mesh(m2, &z, caps.map(Some));
+            let quality = quality(&mesh);
+            if quality.inverted > 0 {
+                return Err(err(
+                    format!("{} extruded hexes are inverted", quality.inverted),
+                    "check the 2D block",
+                ));
+            }
+            (Some(mesh), Some(quality))
+        }
+        None if want_mesh => return Err(err("the 2D mesh is missing", "build the 2D block first")),
+        _ => (None, None),
+    };
+    let mut external = sweep.external;
+    external.push(layers);
     Ok(Solid {
         name: name.to_string(),
-        template: template.to_string(),
+        template: sweep.template,
         external,
-        internal,
+        internal: sweep.internal,
         blocking: hb,
         positions,
         mesh,
         quality,
         variants: None,
+        extrusion: None,
     })
 }
 
@@ -611,8 +681,8 @@ pub fn describe(s: &Solid) -> String {
         s.name,
         s.template,
         s.blocking.hexes.len(),
-        s.mesh.cells.len(),
-        s.mesh.nodes.len()
+        s.elements(),
+        s.nodes().map_or("?".to_string(), |n| n.to_string())
     );
     out += &format!("  external N = {:?}\n", s.external);
     if s.template.starts_with("pair3d") && s.internal.len() == 9 {
@@ -649,11 +719,13 @@ pub fn describe(s: &Solid) -> String {
     } else if !interior.is_empty() {
         out += &format!("  interior block vertices: {}\n", interior.join(", "));
     }
-    out += &format!(
-        "  quality: min scaled Jacobian {:.4}, max non-orthogonality {:.2}°, max skewness {:.3}",
-        s.quality.min_scaled_jacobian, s.quality.max_non_orthogonality, s.quality.max_skewness
-    );
-    out
+    if let Some(q) = &s.quality {
+        out += &format!(
+            "  quality: min scaled Jacobian {:.4}, max non-orthogonality {:.2}°, max skewness {:.3}",
+            q.min_scaled_jacobian, q.max_non_orthogonality, q.max_skewness
+        );
+    }
+    out.trim_end().to_string()
 }
 
 /// A member value: a number, a list of numbers, or a 3D point.
@@ -674,17 +746,27 @@ pub const MEMBERS: &[&str] = &[
     "max_skewness",
 ];
 
+/// Members only the fine mesh can answer.
+pub fn needs_mesh(field: &str) -> bool {
+    matches!(
+        field,
+        "nodes" | "min_scaled_jacobian" | "max_non_orthogonality" | "max_skewness"
+    )
+}
+
+/// A member of `s`; `None` for an unknown name, or for a quality member of a
+/// solid built without its mesh (see [`needs_mesh`]).
 pub fn member(s: &Solid, field: &str) -> Option<Member> {
-    let q = &s.quality;
+    let q = s.quality.as_ref();
     Some(match field {
-        "elements" => Member::Num(s.mesh.cells.len() as f64),
-        "nodes" => Member::Num(s.mesh.nodes.len() as f64),
+        "elements" => Member::Num(s.elements() as f64),
+        "nodes" => Member::Num(s.nodes()? as f64),
         "sub_blocks" => Member::Num(s.blocking.hexes.len() as f64),
         "N" => Member::List(s.external.iter().map(|&x| x as f64).collect()),
         "n" => Member::List(s.internal.iter().map(|&x| x as f64).collect()),
-        "min_scaled_jacobian" => Member::Num(q.min_scaled_jacobian),
-        "max_non_orthogonality" => Member::Num(q.max_non_orthogonality),
-        "max_skewness" => Member::Num(q.max_skewness),
+        "min_scaled_jacobian" => Member::Num(q?.min_scaled_jacobian),
+        "max_non_orthogonality" => Member::Num(q?.max_non_orthogonality),
+        "max_skewness" => Member::Num(q?.max_skewness),
         f if f.starts_with('N') && f[1..].parse::<usize>().is_ok() => {
             let k: usize = f[1..].parse().ok()?;
             Member::Num(*s.external.get(k)? as f64)

@@ -202,6 +202,16 @@ impl Pair3d {
         Ok(out)
     }
 
+    /// Hexes of the fine mesh, without the edge meshes (the element cap is
+    /// checked before up to 12 × 10^7 edge nodes are allocated): the
+    /// blocking on a unit cube with two-node edges, whose sub-block
+    /// dimensions are those of the real one.
+    pub fn elements(&self) -> u64 {
+        let skeleton: [Vec<f64>; 12] = std::array::from_fn(|_| vec![0.0, 1.0]);
+        let unit = CORNER_STU.map(|c| DVec3::new(c[0] as f64, c[1] as f64, c[2] as f64));
+        self.blocking(unit, Some(&skeleton)).elements()
+    }
+
     /// The 14-hex blocking on the host hex `corners` (VTK order, straight
     /// edges) with node parameters per host edge (uniform if None).
     pub fn blocking(&self, corners: [DVec3; 8], params: Option<&[Vec<f64>; 12]>) -> HexBlocking {
@@ -410,4 +420,22 @@ pub fn nearest(ext: &[u32; 12]) -> [u32; 12] {
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn elements_without_edge_meshes_match_the_blocking() {
+        for n in [
+            [4, 3, 3, 3, 4, 3, 4],
+            [1, 1, 1, 1, 1, 1, 2],
+            [2, 5, 1, 3, 2, 7, 5],
+        ] {
+            let p = Pair3d::from_numbers(&n).expect("valid numbers");
+            let unit = CORNER_STU.map(|c| DVec3::new(c[0] as f64, c[1] as f64, c[2] as f64));
+            assert_eq!(p.elements(), p.blocking(unit, None).elements(), "{n:?}");
+        }
+    }
 }
