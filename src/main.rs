@@ -191,7 +191,10 @@ fn run_source(name: &str, source: &str, out: PathBuf, allow: bool, check: bool) 
             "{name}: {errors} error{}",
             if errors == 1 { "" } else { "s" }
         );
-        ExitCode::from(1)
+        // a file that could not be written (full disk, no permission) is an
+        // I/O failure of the run, whatever else the script got wrong
+        let io_failed = diags.iter().any(|d| d.code == "blk::write");
+        ExitCode::from(if io_failed { 2 } else { 1 })
     } else {
         ExitCode::SUCCESS
     }
