@@ -3,7 +3,10 @@
 //! renders through miette. Solver code never sees spans; the evaluator
 //! attaches them at the call site.
 
-use miette::{GraphicalReportHandler, GraphicalTheme, LabeledSpan, NamedSource, SourceSpan};
+use miette::{
+    GraphicalReportHandler, GraphicalTheme, LabeledSpan, MietteError, MietteSpanContents,
+    SourceCode, SourceSpan, SpanContents,
+};
 use serde::Serialize;
 use std::fmt;
 
@@ -125,11 +128,96 @@ impl miette::Diagnostic for Diagnostic {
     }
 }
 
-/// A diagnostic bound to its source, renderable by miette.
+/// The text spans point into: one file, or the pieces of a REPL session
+/// (every input and every `:load`ed file, one after another in one offset
+/// space, so that a label into an earlier input still finds its text). Each
+/// piece is shown under its own name with its own line numbers.
+#[derive(Debug, Clone, Default)]
+pub struct Sources {
+    text: String,
+    /// (name, first byte) of each piece, in order.
+    pieces: Vec<(String, usize)>,
+}
+
+impl Sources {
+    /// One file.
+    pub fn single(name: &str, text: &str) -> Sources {
+        let mut s = Sources::default();
+        s.push(name, text);
+        s
+    }
+
+    /// Appends a piece; returns the offset its spans start at. A piece
+    /// ends with a newline, so the next one starts on a line of its own.
+    pub fn push(&mut self, name: &str, text: &str) -> usize {
+        let base = self.text.len();
+        self.pieces.push((name.to_string(), base));
+        self.text.push_str(text);
+        if !text.ends_with('\n') {
+            self.text.push('\n');
+        }
+        base
+    }
+
+    /// How many pieces there are.
+    pub fn pieces(&self) -> usize {
+        self.pieces.len()
+    }
+
+    /// Name, text and first byte of the piece holding `offset` (a span at
+    /// the very end belongs to the last piece).
+    fn piece(&self, offset: usize) -> Option<(&str, &str, usize)> {
+        let i = self
+            .pieces
+            .partition_point(|(_, start)| *start <= offset)
+            .checked_sub(1)?;
+        let start = self.pieces[i].1;
+        let end = self.pieces.get(i + 1).map_or(self.text.len(), |p| p.1);
+        Some((&self.pieces[i].0, &self.text[start..end], start))
+    }
+
+    /// Name, line and column of a byte offset, within its piece.
+    fn locate(&self, offset: usize) -> (&str, usize, usize) {
+        match self.piece(offset) {
+            Some((name, text, start)) => {
+                let (line, col) = line_col(text, offset - start);
+                (name, line, col)
+            }
+            None => ("<unknown>", 1, 1),
+        }
+    }
+}
+
+impl SourceCode for Sources {
+    fn read_span<'a>(
+        &'a self,
+        span: &SourceSpan,
+        context_lines_before: usize,
+        context_lines_after: usize,
+    ) -> Result<Box<dyn SpanContents<'a> + 'a>, MietteError> {
+        let (name, text, start) = self.piece(span.offset()).ok_or(MietteError::OutOfBounds)?;
+        // a span that runs into the next piece cannot be shown as one
+        if span.offset() + span.len() > start + text.len() {
+            return Err(MietteError::OutOfBounds);
+        }
+        let local = SourceSpan::new((span.offset() - start).into(), span.len());
+        let c = text.read_span(&local, context_lines_before, context_lines_after)?;
+        Ok(Box::new(MietteSpanContents::new_named(
+            name.to_string(),
+            c.data(),
+            SourceSpan::new((c.span().offset() + start).into(), c.span().len()),
+            c.line(),
+            c.column(),
+            c.line_count(),
+        )))
+    }
+}
+
+/// A diagnostic bound to its sources, renderable by miette.
 struct WithSource<'a> {
     diag: &'a Diagnostic,
     /// Shared by every diagnostic of one render (no copy per diagnostic).
-    source: NamedSource<std::sync::Arc<str>>,
+    sources: &'a Sources,
 }
 
 impl fmt::Debug for WithSource<'_> {
@@ -157,13 +245,18 @@ impl miette::Diagnostic for WithSource<'_> {
         miette::Diagnostic::labels(self.diag)
     }
     fn source_code(&self) -> Option<&dyn miette::SourceCode> {
-        Some(&self.source)
+        Some(self.sources)
     }
 }
 
 /// Renders diagnostics against their source. `color` for terminals;
 /// without it the output is plain and fixed-width (used by snapshots).
 pub fn render(diags: &[Diagnostic], file_name: &str, source: &str, color: bool) -> String {
+    render_sources(diags, &Sources::single(file_name, source), color)
+}
+
+/// As [`render`], against the pieces of a session.
+pub fn render_sources(diags: &[Diagnostic], sources: &Sources, color: bool) -> String {
     let theme = if color {
         GraphicalTheme::unicode()
     } else {
@@ -173,20 +266,16 @@ pub fn render(diags: &[Diagnostic], file_name: &str, source: &str, color: bool) 
         .with_width(100)
         .with_links(false);
     let mut out = String::new();
-    let shared: std::sync::Arc<str> = std::sync::Arc::from(source);
     for d in diags.iter().take(MAX_SHOWN) {
         // miette cannot draw a label past column 65,535: such diagnostics
         // are written without the source snippet
-        let far = d.labels.iter().any(|l| {
-            let (_, col) = line_col(source, l.span.start);
-            col > 60_000
-        });
-        let ws = WithSource {
-            diag: d,
-            source: NamedSource::new(file_name, shared.clone()),
-        };
+        let far = d
+            .labels
+            .iter()
+            .any(|l| sources.locate(l.span.start).2 > 60_000);
+        let ws = WithSource { diag: d, sources };
         if far || handler.render_report(&mut out, &ws).is_err() {
-            out.push_str(&plain(d, file_name, source));
+            out.push_str(&plain(d, sources));
         }
     }
     if diags.len() > MAX_SHOWN {
@@ -203,11 +292,11 @@ pub const MAX_SHOWN: usize = 100;
 
 /// A diagnostic as plain lines: code, message, each label with its line
 /// and column, the help.
-fn plain(d: &Diagnostic, file_name: &str, source: &str) -> String {
+fn plain(d: &Diagnostic, sources: &Sources) -> String {
     let mut s = format!("{}\n  × {}\n", d.code, d.message);
     for l in &d.labels {
-        let (line, col) = line_col(source, l.span.start);
-        s.push_str(&format!("  at {file_name}:{line}:{col}: {}\n", l.text));
+        let (name, line, col) = sources.locate(l.span.start);
+        s.push_str(&format!("  at {name}:{line}:{col}: {}\n", l.text));
     }
     if let Some(h) = &d.help {
         s.push_str(&format!("  help: {h}\n"));

@@ -306,7 +306,13 @@ impl Session {
 
     /// Parses and runs a whole source; returns all diagnostics.
     pub fn run_source(&mut self, source: &str) -> Vec<Diagnostic> {
-        let (program, mut diags) = syntax::parse_program(source);
+        self.run_source_at(source, 0)
+    }
+
+    /// As [`Session::run_source`] for a source at byte `base` of the
+    /// session's text (see [`syntax::parse_program_at`]).
+    pub fn run_source_at(&mut self, source: &str, base: usize) -> Vec<Diagnostic> {
+        let (program, mut diags) = syntax::parse_program_at(source, base);
         let mut failed = program.failed.iter().peekable();
         for stmt in &program.stmts {
             // a statement that failed to parse poisons the name it targets

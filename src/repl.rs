@@ -3,7 +3,7 @@
 //! keywords and bound names; history in ~/.blk_history. With piped stdin
 //! it reads lines plainly (no prompt editing) so it can be scripted.
 
-use crate::diag;
+use crate::diag::{self, Sources};
 use crate::eval::{Options, Session, BUILTINS, KEYWORDS};
 use crate::syntax;
 use crate::template;
@@ -127,10 +127,18 @@ impl Validator for BlkHelper {
 impl Helper for BlkHelper {}
 
 /// Evaluates one REPL input against the session; on failure the session
-/// is restored. Returns (output, rendered diagnostics).
-pub fn eval_input(session: &mut Session, input: &str, color: bool) -> (String, String) {
+/// is restored. The input joins `sources`, so later diagnostics can point
+/// back into it. Returns (output, rendered diagnostics).
+pub fn eval_input(
+    session: &mut Session,
+    sources: &mut Sources,
+    input: &str,
+    color: bool,
+) -> (String, String) {
     let saved = session.clone();
-    let (program, mut diags) = syntax::parse_program(input);
+    let name = format!("<input {}>", sources.pieces() + 1);
+    let base = sources.push(&name, input);
+    let (program, mut diags) = syntax::parse_program_at(input, base);
     if diags.is_empty() {
         for stmt in &program.stmts {
             let d = session.run_stmt(stmt, true);
@@ -143,9 +151,11 @@ pub fn eval_input(session: &mut Session, input: &str, color: bool) -> (String, S
     let out = session.take_output();
     if diags.iter().any(|d| d.severity == diag::Severity::Error) {
         *session = saved;
-        return (out, diag::render(&diags, "<repl>", input, color));
     }
-    (out, diag::render(&diags, "<repl>", input, color))
+    if diags.is_empty() {
+        return (out, String::new());
+    }
+    (out, diag::render_sources(&diags, sources, color))
 }
 
 enum Action {
@@ -155,6 +165,7 @@ enum Action {
 
 fn command(
     session: &mut Session,
+    sources: &mut Sources,
     line: &str,
     color: bool,
     out: &mut dyn Write,
@@ -167,16 +178,18 @@ fn command(
         ":help" | ":h" => writeln!(out, "{HELP}")?,
         ":reset" => {
             *session = Session::new(session.options.clone());
+            *sources = Sources::default();
             writeln!(out, "session reset")?;
         }
         ":load" => match crate::syntax::read_source(std::path::Path::new(arg)) {
             Ok(src) => {
                 let saved = session.clone();
-                let diags = session.run_source(&src);
+                let base = sources.push(arg, &src);
+                let diags = session.run_source_at(&src, base);
                 write!(out, "{}", session.take_output())?;
                 if diags.iter().any(|d| d.severity == diag::Severity::Error) {
                     *session = saved;
-                    write!(out, "{}", diag::render(&diags, arg, &src, color))?;
+                    write!(out, "{}", diag::render_sources(&diags, sources, color))?;
                     writeln!(out, "{arg}: not loaded (the session is unchanged)")?;
                 } else {
                     writeln!(out, "loaded {arg}")?;
@@ -191,8 +204,9 @@ fn command(
 
 pub fn run(options: Options) -> Result<(), Box<dyn std::error::Error>> {
     let mut session = Session::new(options);
+    let mut sources = Sources::default();
     if !std::io::stdin().is_terminal() {
-        return run_piped(&mut session);
+        return run_piped(&mut session, &mut sources);
     }
     let names = Rc::new(RefCell::new(Vec::new()));
     let mut ed: Editor<BlkHelper, rustyline::history::DefaultHistory> = Editor::new()?;
@@ -218,11 +232,13 @@ pub fn run(options: Options) -> Result<(), Box<dyn std::error::Error>> {
                 let _ = ed.add_history_entry(line.as_str());
                 if line.trim_start().starts_with(':') {
                     let mut so = std::io::stdout();
-                    if let Action::Quit = command(&mut session, &line, color, &mut so)? {
+                    if let Action::Quit =
+                        command(&mut session, &mut sources, &line, color, &mut so)?
+                    {
                         break;
                     }
                 } else {
-                    let (out, err) = eval_input(&mut session, &line, color);
+                    let (out, err) = eval_input(&mut session, &mut sources, &line, color);
                     std::io::stdout().write_all(out.as_bytes())?;
                     std::io::stderr().write_all(err.as_bytes())?;
                 }
@@ -240,7 +256,10 @@ pub fn run(options: Options) -> Result<(), Box<dyn std::error::Error>> {
 }
 
 /// Piped stdin: accumulate lines until brackets close, evaluate, print.
-fn run_piped(session: &mut Session) -> Result<(), Box<dyn std::error::Error>> {
+fn run_piped(
+    session: &mut Session,
+    sources: &mut Sources,
+) -> Result<(), Box<dyn std::error::Error>> {
     let stdin = std::io::stdin();
     let mut so = std::io::stdout();
     let mut pending = String::new();
@@ -266,7 +285,7 @@ fn run_piped(session: &mut Session) -> Result<(), Box<dyn std::error::Error>> {
             }
         };
         if pending.is_empty() && line.trim_start().starts_with(':') {
-            if let Action::Quit = command(session, &line, false, &mut so)? {
+            if let Action::Quit = command(session, sources, &line, false, &mut so)? {
                 return Ok(());
             }
             continue;
@@ -280,7 +299,7 @@ fn run_piped(session: &mut Session) -> Result<(), Box<dyn std::error::Error>> {
             pending.clear();
             continue;
         }
-        let (out, err) = eval_input(session, &pending, false);
+        let (out, err) = eval_input(session, sources, &pending, false);
         // diagnostics go to stdout too in piped mode, so a transcript
         // keeps errors next to the input that caused them (a closed
         // stdout ends the session with an error instead of a panic)
@@ -290,7 +309,7 @@ fn run_piped(session: &mut Session) -> Result<(), Box<dyn std::error::Error>> {
         pending.clear();
     }
     if !pending.trim().is_empty() {
-        let (out, err) = eval_input(session, &pending, false);
+        let (out, err) = eval_input(session, sources, &pending, false);
         so.write_all(out.as_bytes())?;
         so.write_all(err.as_bytes())?;
         so.flush()?;

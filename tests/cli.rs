@@ -254,3 +254,27 @@ fn out_that_is_a_file_exits_2() {
     assert!(String::from_utf8_lossy(&o.stderr).contains("is not a directory"));
     assert_eq!(std::fs::read_to_string(&f).unwrap(), "x");
 }
+
+#[test]
+fn repl_labels_point_into_earlier_inputs_and_loaded_files() {
+    let dir = tmp("repl-labels");
+    std::fs::create_dir_all(&dir).unwrap();
+    let f = dir.join("lib.blk");
+    std::fs::write(
+        &f,
+        "# a block from a file\nblock L = quad((0, 0), (1, 0), (1, 1), (0, 1)) divisions [4, 4, 4, 4]\n",
+    )
+    .unwrap();
+    let out = repl(&format!(
+        "block B = quad((0,0),(1,0),(1,1),(0,1)) divisions [4,4,4,4]\nlet x = 1\nrefine B with pair(n = [4, 3, 1, 4, 3, 3])\n:load {}\nrefine L with pair(n = [4, 3, 1, 4, 3, 3])\n",
+        f.display()
+    ));
+    assert!(!out.contains("Failed to read"), "{out}");
+    // the divisions of B are in the first input, the refinement in the third
+    assert!(out.contains("[<input 1>:1:51]"), "{out}");
+    assert!(out.contains("[<input 3>:1:15]"), "{out}");
+    assert!(out.contains("block divisions given here"), "{out}");
+    // L's divisions are on line 2 of the loaded file, shown with its name
+    assert!(out.contains(&format!("[{}:2:", f.display())), "{out}");
+    assert!(out.contains("[<input 5>:1:15]"), "{out}");
+}

@@ -6,4 +6,4 @@ pub mod ast;
 mod parse;
 
 pub use ast::*;
-pub use parse::{parse_program, read_source, MAX_DEPTH, MAX_SOURCE_BYTES};
+pub use parse::{parse_program, parse_program_at, read_source, MAX_DEPTH, MAX_SOURCE_BYTES};

@@ -77,7 +77,14 @@ fn too_deep(source: &str) -> Option<usize> {
 /// Parses a whole program; returns the statements that parsed and a
 /// diagnostic for each statement that did not.
 pub fn parse_program(source: &str) -> (Program, Vec<Diagnostic>) {
+    parse_program_at(source, 0)
+}
+
+/// As [`parse_program`] for a source that starts at byte `base` of a
+/// longer text (a REPL session): every span is an offset into that text.
+pub fn parse_program_at(source: &str, base: usize) -> (Program, Vec<Diagnostic>) {
     if let Some(at) = too_deep(source) {
+        let at = base + at;
         let d = Diagnostic::error(
             "blk::too-deep",
             format!("brackets nest more than {MAX_DEPTH} levels deep"),
@@ -99,7 +106,7 @@ pub fn parse_program(source: &str) -> (Program, Vec<Diagnostic>) {
                     break;
                 }
                 let end = pair.as_span().end();
-                stmts.push(lower_stmt(pair, pos));
+                stmts.push(lower_stmt(pair, base + pos));
                 pos += end;
             }
             Err(e) => {
@@ -107,9 +114,9 @@ pub fn parse_program(source: &str) -> (Program, Vec<Diagnostic>) {
                     pest::error::InputLocation::Pos(p) => p,
                     pest::error::InputLocation::Span((s, _)) => s,
                 };
-                diags.push(parse_error(&e, rest, at, pos));
+                diags.push(parse_error(&e, rest, at, base + pos));
                 if let Some(name) = target_name(rest) {
-                    failed.push((pos, name));
+                    failed.push((base + pos, name));
                 }
                 let err_at = pos + at;
                 if at > 0 && starts_statement_line(source, err_at) {
