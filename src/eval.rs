@@ -1504,11 +1504,14 @@ impl Session {
             let v = shape?;
             return self.define_block3(name, v, divisions, stmt_span);
         }
+        // a shape that failed has no known number of sides: its divisions
+        // are checked as numbers only (no arity error caused by the shape)
         let sides = match &shape {
-            Ok(Value::Shape(c)) => c.len(),
-            _ => 4,
+            Ok(Value::Shape(c)) => Some(c.len()),
+            Ok(_) => Some(4),
+            Err(_) => None,
         };
-        let div = divisions.map(|d| self.division_list(d, "external division number", Some(sides)));
+        let div = divisions.map(|d| self.division_list(d, "external division number", sides));
         let corners = match shape {
             Ok(Value::Shape(c)) => c,
             Ok(other) => {
@@ -1994,13 +1997,23 @@ impl Session {
             .into());
         };
         let (ka, kb) = (a.spec.corners.len(), st.spec.corners.len());
-        let tol = 1e-9
-            * a.spec
-                .corners
-                .iter()
-                .chain(&st.spec.corners)
-                .map(|p| p.length())
-                .fold(1.0, f64::max);
+        // relative to the two blocks' extent (and the coordinates' precision)
+        let corners: Vec<DVec2> = a
+            .spec
+            .corners
+            .iter()
+            .chain(&st.spec.corners)
+            .copied()
+            .collect();
+        let (lo, hi) = corners.iter().fold(
+            (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
+            |(lo, hi), p| (lo.min(*p), hi.max(*p)),
+        );
+        let far = corners
+            .iter()
+            .map(|p| p.abs().max_element())
+            .fold(0.0, f64::max);
+        let tol = 1e-9 * (hi - lo).max_element() + 64.0 * f64::EPSILON * far;
         let same = |p: DVec2, q: DVec2| (p - q).length() <= tol;
         let mut shared = None;
         for k in 0..ka {
@@ -3613,6 +3626,12 @@ fn binary(op: BinOp, l: Value, r: Value, ls: Span, rs: Span, whole: Span) -> R<V
     Ok(res)
 }
 
+/// Largest coordinate magnitude blk accepts for a block corner: squares of
+/// lengths (areas, Jacobians, the solve's energy) stay far from overflow.
+pub const MAX_COORDINATE: f64 = 1e100;
+/// Smallest block size accepted, for the same reason at the other end.
+pub const MIN_BLOCK_SIZE: f64 = 1e-100;
+
 /// Corners must be distinct, counter-clockwise and form a convex quad.
 fn check_corners(c: &[DVec2], value: &Expr) -> R<()> {
     let k = c.len();
@@ -3622,10 +3641,38 @@ fn check_corners(c: &[DVec2], value: &Expr) -> R<()> {
         }
         _ => vec![value.span; k],
     };
-    let scale = c.iter().map(|p| p.length()).fold(1.0, f64::max);
+    // tolerances relative to the block's own size, on corners moved to the
+    // origin and scaled to unit size (a 1e-12 or a 1e160 square is a square;
+    // d² of the latter would overflow); what lies within a few ulps of the
+    // coordinates' magnitude cannot be told apart either
+    let dist = |a: DVec2, b: DVec2| (a.x - b.x).hypot(a.y - b.y);
+    let size = (0..k)
+        .flat_map(|i| (0..k).map(move |j| (i, j)))
+        .map(|(i, j)| dist(c[i], c[j]))
+        .fold(0.0, f64::max);
+    let far = c.iter().map(|p| p.abs().max_element()).fold(0.0, f64::max);
+    // squared lengths and areas must stay finite in the solve and the
+    // quality measures
+    if far > MAX_COORDINATE || (size > 0.0 && size < MIN_BLOCK_SIZE) {
+        return Err(Diagnostic::error(
+            "blk::range",
+            format!(
+                "the block's corners are outside the range blk computes in (coordinates up to {}, blocks at least {} across; this one is {} across, {} from the origin)",
+                fmt_num(MAX_COORDINATE),
+                fmt_num(MIN_BLOCK_SIZE),
+                fmt_num(size),
+                fmt_num(far)
+            ),
+        )
+        .label(value.span, "out of range")
+        .help("scale the geometry into the range (e.g. another length unit)")
+        .into());
+    }
+    let tol = 1e-12_f64.max(64.0 * f64::EPSILON * far / size);
+    let u: Vec<DVec2> = c.iter().map(|p| (*p - c[0]) / size).collect();
     for i in 0..k {
         for j in i + 1..k {
-            if (c[i] - c[j]).length() <= 1e-12 * scale {
+            if size == 0.0 || dist(u[i], u[j]) <= tol {
                 return Err(Diagnostic::error(
                     "blk::degenerate-block",
                     format!("corners {i} and {j} coincide"),
@@ -3637,12 +3684,11 @@ fn check_corners(c: &[DVec2], value: &Expr) -> R<()> {
             }
         }
     }
-    let area = 0.5 * (0..k).map(|i| c[i].perp_dot(c[(i + 1) % k])).sum::<f64>();
+    let area = 0.5 * (0..k).map(|i| u[i].perp_dot(u[(i + 1) % k])).sum::<f64>();
     let turns: Vec<f64> = (0..k)
-        .map(|i| (c[(i + 1) % k] - c[i]).perp_dot(c[(i + 2) % k] - c[(i + 1) % k]))
+        .map(|i| (u[(i + 1) % k] - u[i]).perp_dot(u[(i + 2) % k] - u[(i + 1) % k]))
         .collect();
-    if area.abs() <= 1e-12 * scale * scale || turns.iter().all(|t| t.abs() <= 1e-12 * scale * scale)
-    {
+    if area.abs() <= tol || turns.iter().all(|t| t.abs() <= tol) {
         return Err(Diagnostic::error(
             "blk::degenerate-block",
             "the block's corners are collinear (zero area)",

@@ -489,6 +489,16 @@ pub fn instantiate(
             Place::Interior => vec![],
         }
     };
+    // the host block's size, for tolerances relative to it
+    let host_size = {
+        let ends: Vec<glam::DVec2> = curves[..sides]
+            .iter()
+            .filter_map(|c| c.nodes.first().copied())
+            .collect();
+        ends.iter()
+            .flat_map(|a| ends.iter().map(move |b| (a.x - b.x).hypot(a.y - b.y)))
+            .fold(0.0, f64::max)
+    };
     // Merged classes become one vertex, numbered in template order.
     let mut class_of = vec![usize::MAX; nv];
     let mut vertices: Vec<BlockVertex> = Vec::new();
@@ -516,7 +526,7 @@ pub fn instantiate(
                 match first_pin {
                     None => first_pin = Some((i, p)),
                     Some((j, q)) => {
-                        let scale = 1e-9 * (1.0 + q.length());
+                        let scale = 1e-9 * host_size + 64.0 * f64::EPSILON * q.abs().max_element();
                         if (p - q).length() > scale {
                             return Err(InstantiateError::MergeConflict {
                                 a: def.vertices[j].0.to_string(),

@@ -14,6 +14,31 @@ fn lang_diag(e: LangError, span: Span, label: &str) -> Fail {
         .into()
 }
 
+/// The range of [`MAX_COORDINATE`] and [`MIN_BLOCK_SIZE`], for 3D corners.
+fn check_range3(c: &[DVec3; 8], span: Span) -> R<()> {
+    let far = c.iter().map(|p| p.abs().max_element()).fold(0.0, f64::max);
+    let size = c
+        .iter()
+        .flat_map(|a| c.iter().map(move |b| (*a - *b).abs().max_element()))
+        .fold(0.0, f64::max);
+    if far > MAX_COORDINATE || size < MIN_BLOCK_SIZE {
+        return Err(Diagnostic::error(
+            "blk::range",
+            format!(
+                "the block's corners are outside the range blk computes in (coordinates up to {}, blocks at least {} across; this one is {} across, {} from the origin)",
+                fmt_num(MAX_COORDINATE),
+                fmt_num(MIN_BLOCK_SIZE),
+                fmt_num(size),
+                fmt_num(far)
+            ),
+        )
+        .label(span, "out of range")
+        .help("scale the geometry into the range (e.g. another length unit)")
+        .into());
+    }
+    Ok(())
+}
+
 impl Session {
     fn point3(&self, v: &Value, span: Span) -> R<DVec3> {
         match v {
@@ -85,6 +110,7 @@ impl Session {
                 let p0 = self.point3(&pos[0].0, pos[0].1)?;
                 let p1 = self.point3(&pos[1].0, pos[1].1)?;
                 let c = lang::box_corners(p0, p1).map_err(|e| lang_diag(e, span, "not a box"))?;
+                check_range3(&c, span)?;
                 Ok(Value::Shape3(Rc::new(c)))
             }
             "hex" => {
@@ -92,6 +118,7 @@ impl Session {
                 for (k, (v, sp)) in pos.iter().enumerate() {
                     c[k] = self.point3(v, *sp)?;
                 }
+                check_range3(&c, span)?;
                 lang::check_hex_corners(&c).map_err(|e| lang_diag(e, span, "inverted hex"))?;
                 Ok(Value::Shape3(Rc::new(c)))
             }
