@@ -227,7 +227,9 @@ pub fn check_valid(blocking: &Blocking, positions: &[DVec2]) -> Result<(), Build
         let angles = corner_angles(q);
         let area = 0.5 * (0..4).map(|k| q[k].perp_dot(q[(k + 1) % 4])).sum::<f64>();
         let worst = angles.iter().cloned().fold(0.0, f64::max);
-        if area <= 0.0 || worst >= 180.0 {
+        let straight = (0..4)
+            .any(|k| quality::straight_or_reflex(q[(k + 1) % 4] - q[k], q[(k + 3) % 4] - q[k]));
+        if area <= 0.0 || straight {
             bad.push((sb.name.clone(), worst));
         }
     }

@@ -326,6 +326,18 @@ impl Session {
             diags.extend(self.run_stmt(stmt, false));
         }
         diags.sort_by_key(|d| d.primary_span().map(|s| s.start).unwrap_or(0));
+        // one cause, one diagnostic: a failure met again by a later use (a
+        // refinement that cannot be placed, read by `print` and `write`) is
+        // the same diagnostic, shown once
+        let mut seen = std::collections::HashSet::new();
+        diags.retain(|d| {
+            let spans: Vec<(usize, usize)> = d
+                .labels
+                .iter()
+                .map(|l| (l.span.start, l.span.end))
+                .collect();
+            seen.insert((d.code, d.message.clone(), spans))
+        });
         diags
     }
 

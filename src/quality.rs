@@ -18,6 +18,26 @@ pub fn corner_angles(q: [DVec2; 4]) -> [f64; 4] {
     out
 }
 
+/// sin of the smallest turn a corner may make from straight (about
+/// 6e-8°): a corner closer to 180° than this, on either side, is straight,
+/// whatever the round-off of the solve made of it — so a template whose zero
+/// divisions leave a sub-block corner at exactly 180° is refused in every
+/// orientation, not only in those where rounding tips it past 180°.
+pub const STRAIGHT_SIN: f64 = 1e-9;
+
+/// Whether the corner between the edge vectors `next` and `prev` is
+/// reflex, or straight within [`STRAIGHT_SIN`].
+#[inline]
+pub fn straight_or_reflex(next: DVec2, prev: DVec2) -> bool {
+    let cross = next.perp_dot(prev);
+    if cross <= 0.0 {
+        return cross < 0.0 || next.dot(prev) < 0.0 || next == DVec2::ZERO || prev == DVec2::ZERO;
+    }
+    // cross > 0: nearly straight only if the sides point opposite ways
+    // (lengths, not their squares: a 1e-90 block's squared products underflow)
+    next.dot(prev) < 0.0 && cross <= STRAIGHT_SIN * next.length() * prev.length()
+}
+
 /// The interior angle (degrees) between the edge vectors `next` and `prev`
 /// leaving one corner.
 #[inline]
@@ -224,7 +244,7 @@ pub fn inverted_cells(mesh: &Mesh) -> (usize, Vec<u32>) {
         let bad = (0..4).any(|k| {
             let next = q[(k + 1) % 4] - q[k];
             let prev = q[(k + 3) % 4] - q[k];
-            next.perp_dot(prev) <= 0.0
+            next.perp_dot(prev) <= 0.0 || straight_or_reflex(next, prev)
         });
         if bad {
             count += 1;

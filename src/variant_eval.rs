@@ -319,16 +319,16 @@ impl<'a> VariantEvaluator<'a> {
             if area.is_nan() || area <= 0.0 {
                 return Outcome::Invalid;
             }
-            // an angle ≥ 180° (what check_valid rejects) iff cross < 0, or
-            // cross = 0 with the sides pointing opposite ways; otherwise the
-            // smallest angle has the largest cot = dot / cross
+            // a reflex or straight corner (what check_valid rejects, the
+            // same predicate); otherwise the smallest angle has the largest
+            // cot = dot / cross
             let mut best_cot = f64::NEG_INFINITY;
             let mut best = (0.0, 0.0);
             for k in 0..4 {
                 let next = q[(k + 1) % 4] - q[k];
                 let prev = q[(k + 3) % 4] - q[k];
                 let (cross, dot) = (next.perp_dot(prev), next.dot(prev));
-                if cross < 0.0 || (cross == 0.0 && dot < 0.0) {
+                if crate::quality::straight_or_reflex(next, prev) {
                     return Outcome::Invalid;
                 }
                 if sb.touches_singular {

@@ -285,3 +285,27 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 40, .. ProptestConfig::default() })]
+    /// Zero divisions that leave a sub-block corner at exactly 180° (here
+    /// pair n = [0, 1, 0, 1, 2, 3]) are refused in all eight orientations
+    /// of any quad: one rule with a tolerance, not the sign of round-off.
+    #[test]
+    fn a_straight_sub_block_corner_is_refused_in_every_orientation(
+        dx in proptest::collection::vec(-0.2f64..0.2, 8),
+    ) {
+        let c = [(0.0 + dx[0], 0.0 + dx[1]), (2.0 + dx[2], 0.0 + dx[3]), (2.0 + dx[4], 1.5 + dx[5]), (0.0 + dx[6], 1.7 + dx[7])];
+        for corner in 0..4 {
+            for mirror in [false, true] {
+                let script = format!(
+                    "block B = quad(({}, {}), ({}, {}), ({}, {}), ({}, {}))\nrefine B with pair(n = [0, 1, 0, 1, 2, 3], corner = {corner}, mirror = {mirror})\nlet q = B.min_scaled_jacobian\n",
+                    c[0].0, c[0].1, c[1].0, c[1].1, c[2].0, c[2].1, c[3].0, c[3].1
+                );
+                let d = session().run_source(&script);
+                let codes: Vec<&str> = d.iter().map(|d| d.code).collect();
+                prop_assert_eq!(codes, vec!["blk::inverted"], "corner {} mirror {}", corner, mirror);
+            }
+        }
+    }
+}
