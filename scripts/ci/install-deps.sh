@@ -6,6 +6,7 @@
 # Idempotent: every step is skipped when its result is already there.
 # Usage: bash scripts/ci/install-deps.sh        (as root, or with sudo available)
 # Env:   BLK_SKIP_OPENFOAM=1  skip the Debian openfoam package
+#        BLK_SKIP_FUZZ=1      skip g++ and cargo-fuzz (fuzz/run.sh)
 #        BLK_SKIP_PY=1        skip the Python packages
 set -euo pipefail
 
@@ -97,6 +98,15 @@ if [ "${BLK_SKIP_OPENFOAM:-0}" != 1 ]; then
     || { log "blockMesh/checkMesh not found after install"; exit 1; }
   [ -f "${WM_PROJECT_DIR:-/nonexistent}/etc/controlDict" ] \
     || { log "WM_PROJECT_DIR=${WM_PROJECT_DIR:-<unset>} has no etc/controlDict"; exit 1; }
+fi
+
+# ---- fuzzing (fuzz/run.sh): a C++ compiler builds libFuzzer; cargo-fuzz ---
+if [ "${BLK_SKIP_FUZZ:-0}" != 1 ]; then
+  command -v c++ >/dev/null 2>&1 || apt_install_missing g++
+  if ! command -v cargo-fuzz >/dev/null 2>&1; then
+    log "cargo install cargo-fuzz"
+    cargo install --quiet cargo-fuzz --locked --version 0.13.2
+  fi
 fi
 
 log "done"

@@ -1,0 +1,10 @@
+//! Parse and evaluate as `blk check` does (no mesh is built).
+#![no_main]
+
+use libfuzzer_sys::fuzz_target;
+
+fuzz_target!(|data: &[u8]| {
+    if let Ok(source) = std::str::from_utf8(data) {
+        blkmesh_fuzz_support::evaluate(source, true);
+    }
+});
