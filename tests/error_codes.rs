@@ -1,0 +1,156 @@
+//! Every diagnostic code the program can emit has a bad-input fixture:
+//! each `"blk::…"` string literal in `src/` must appear in a snapshot under
+//! `scripts/errors/` (`*.blk.snap`), unless it is listed in `UNREACHABLE`
+//! with the reason no script can produce it.
+
+use std::collections::BTreeSet;
+use std::path::{Path, PathBuf};
+
+/// Codes that no script can trigger, with the reason (and the test under
+/// `tests/` that exercises the underlying error, where there is one).
+const UNREACHABLE: &[(&str, &str)] = &[
+    (
+        "blk::exact",
+        "the exact fine-level solve (SSOR-PCG on the topological smoothing matrix, SPD with \
+         diagonal >= 1) converges far within its 100,000 iterations for any mesh under the \
+         element cap, coordinates are finite and every node lies in a cell; the underlying \
+         ExactError (UnusedNode) is exercised on a hand-made mesh in tests/exact_mode.rs",
+    ),
+    (
+        "blk::interval-too-large",
+        "reached only when the interval assignment's branch and bound runs out of nodes: a \
+         size-driven 8 x 3 network with transitions = 1.6 gets there, but after 10-27 s on a \
+         2-core machine, too slow for a fixture (the interval assignment's speed is the scale \
+         issue's first item; bench: benches/network.rs)",
+    ),
+    (
+        "blk::template",
+        "template::instantiate's CurveDivisions cannot happen (the curves are made from the \
+         same external numbers) and Empty (every sub-block vanished) is preceded by \
+         blk::zero-divisions; not reached by a sweep of every template with n in 0..3; \
+         no test exercises it",
+    ),
+    (
+        "blk::topology",
+        "internal consistency of template data and of user blockings (repeated corners, an \
+         edge with two division numbers and curve spans are refused earlier with their own \
+         codes); not reached by a sweep of every template with n in 0..3; no test exercises it",
+    ),
+];
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Every file below `dir`, recursively, in sorted order.
+fn files(dir: &Path, out: &mut Vec<PathBuf>) {
+    let mut entries: Vec<PathBuf> = std::fs::read_dir(dir)
+        .unwrap_or_else(|e| panic!("cannot read {}: {e}", dir.display()))
+        .map(|e| e.expect("directory entry").path())
+        .collect();
+    entries.sort();
+    for p in entries {
+        if p.is_dir() {
+            files(&p, out);
+        } else {
+            out.push(p);
+        }
+    }
+}
+
+fn is_code_char(c: char) -> bool {
+    c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-'
+}
+
+/// The codes `blk::NAME` in `text`; with `quoted`, only those written as a
+/// whole string literal `"blk::NAME"`.
+fn codes_in(text: &str, quoted: bool, out: &mut BTreeSet<String>) {
+    let pat = if quoted { "\"blk::" } else { "blk::" };
+    let mut rest = text;
+    while let Some(i) = rest.find(pat) {
+        let after = &rest[i + pat.len()..];
+        let len = after
+            .find(|c: char| !is_code_char(c))
+            .unwrap_or(after.len());
+        let name = &after[..len];
+        let closed = !quoted || after[len..].starts_with('"');
+        if !name.is_empty() && closed {
+            out.insert(format!("blk::{name}"));
+        }
+        rest = &after[len..];
+    }
+}
+
+fn source_codes() -> BTreeSet<String> {
+    let mut paths = vec![];
+    files(&root().join("src"), &mut paths);
+    let mut codes = BTreeSet::new();
+    for p in paths
+        .iter()
+        .filter(|p| p.extension().is_some_and(|e| e == "rs"))
+    {
+        let text = std::fs::read_to_string(p)
+            .unwrap_or_else(|e| panic!("cannot read {}: {e}", p.display()));
+        codes_in(&text, true, &mut codes);
+    }
+    codes
+}
+
+fn fixture_codes() -> BTreeSet<String> {
+    let mut paths = vec![];
+    files(&root().join("scripts/errors"), &mut paths);
+    let mut codes = BTreeSet::new();
+    for p in paths
+        .iter()
+        .filter(|p| p.extension().is_some_and(|e| e == "snap"))
+    {
+        let text = std::fs::read_to_string(p)
+            .unwrap_or_else(|e| panic!("cannot read {}: {e}", p.display()));
+        codes_in(&text, false, &mut codes);
+    }
+    codes
+}
+
+#[test]
+fn every_diagnostic_code_has_an_error_fixture() {
+    let source = source_codes();
+    let covered = fixture_codes();
+    assert!(
+        source.len() > 50,
+        "found only {} codes in src/: is the scan broken?",
+        source.len()
+    );
+    let unreachable: BTreeSet<&str> = UNREACHABLE.iter().map(|(c, _)| *c).collect();
+    assert_eq!(
+        unreachable.len(),
+        UNREACHABLE.len(),
+        "a code is listed twice in UNREACHABLE"
+    );
+
+    let missing: Vec<&String> = source
+        .iter()
+        .filter(|c| !covered.contains(*c) && !unreachable.contains(c.as_str()))
+        .collect();
+    assert!(
+        missing.is_empty(),
+        "diagnostic codes in src/ without a fixture under scripts/errors/ \
+         (add a failing .blk there and run `blk test scripts/errors/ --update` and \
+         `INSTA_UPDATE=always cargo test --test scripts`, or list the code in UNREACHABLE \
+         with the reason): {missing:?}"
+    );
+
+    // the exceptions stay honest: each is a code of the program that no
+    // fixture reaches
+    for (code, reason) in UNREACHABLE {
+        assert!(!reason.trim().is_empty(), "{code}: give a reason");
+        assert!(
+            source.contains(*code),
+            "{code} is listed in UNREACHABLE but no longer appears in src/: remove it"
+        );
+        assert!(
+            !covered.contains(*code),
+            "{code} is listed in UNREACHABLE but a fixture under scripts/errors/ produces it: \
+             remove it from the list"
+        );
+    }
+}
