@@ -16,6 +16,7 @@ use crate::template::{self, Orientation, TemplateDef};
 use crate::user_blocking::{self, UserBlocking, UserBlockingError};
 use crate::write;
 use glam::DVec2;
+use imbl::OrdMap;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 use std::rc::Rc;
@@ -189,28 +190,32 @@ impl Default for Options {
     }
 }
 
+/// The session's state lives in persistent maps (`imbl`): cloning a session
+/// — the REPL does before every input, to restore it on error — shares
+/// the unchanged entries instead of copying them, so a long session stays
+/// linear.
 #[derive(Debug, Clone)]
 pub struct Session {
-    bindings: BTreeMap<String, Binding>,
-    pub blocks: BTreeMap<String, BlockState>,
+    bindings: OrdMap<String, Binding>,
+    pub blocks: OrdMap<String, BlockState>,
     /// 3D blocks (`box`, `hex`, `extrude`), see src/hex/lang.rs.
-    pub blocks3: BTreeMap<String, crate::hex::lang::Block3>,
+    pub blocks3: OrdMap<String, crate::hex::lang::Block3>,
     /// Block names in definition order.
-    pub block_order: Vec<String>,
+    pub block_order: imbl::Vector<String>,
     pub options: Options,
     output: String,
     /// Files written so far (relative to the output directory).
-    pub written: Vec<PathBuf>,
+    pub written: imbl::Vector<PathBuf>,
     /// Element size of a network (by its block list): a number or a field.
-    network_sizes: BTreeMap<String, (Value, Span)>,
+    network_sizes: OrdMap<String, (Value, Span)>,
     /// Automatic transitions of a network: the size ratio that triggers one.
-    network_transitions: BTreeMap<String, f64>,
+    network_transitions: OrdMap<String, f64>,
     /// Last build of each network, with the block descriptions it came from.
-    network_cache: BTreeMap<String, (Vec<BlockSpec>, Rc<network::Network>)>,
+    network_cache: OrdMap<String, (Vec<BlockSpec>, Rc<network::Network>)>,
     /// Patch types given to boundary names, and the default patch.
     pub boundary: crate::boundary::BoundaryNames,
     /// Where each name's type was given (for conflicts).
-    patch_type_spans: BTreeMap<String, Span>,
+    patch_type_spans: OrdMap<String, Span>,
 }
 
 pub const KEYWORDS: &[&str] = &[
@@ -244,18 +249,18 @@ pub const BUILTINS: &[&str] = &[
 impl Session {
     pub fn new(options: Options) -> Session {
         let mut s = Session {
-            bindings: BTreeMap::new(),
-            blocks: BTreeMap::new(),
-            blocks3: BTreeMap::new(),
-            block_order: vec![],
+            bindings: OrdMap::new(),
+            blocks: OrdMap::new(),
+            blocks3: OrdMap::new(),
+            block_order: imbl::Vector::new(),
             options,
             output: String::new(),
-            written: vec![],
-            network_sizes: BTreeMap::new(),
-            network_transitions: BTreeMap::new(),
-            network_cache: BTreeMap::new(),
+            written: imbl::Vector::new(),
+            network_sizes: OrdMap::new(),
+            network_transitions: OrdMap::new(),
+            network_cache: OrdMap::new(),
             boundary: Default::default(),
-            patch_type_spans: BTreeMap::new(),
+            patch_type_spans: OrdMap::new(),
         };
         s.bindings.insert(
             "pi".into(),
@@ -590,7 +595,16 @@ impl Session {
                 template,
                 exact,
             } => {
-                self.refine(block, template, stmt.span, *exact)?;
+                // a block whose refinement failed is silenced afterwards:
+                // its later uses would only repeat the cause (or report a
+                // consequence, like the divisions the template was to give)
+                if let Err(e) = self.refine(block, template, stmt.span, *exact) {
+                    if !matches!(e, Fail::Poisoned) {
+                        self.poison(&block.name);
+                        self.blocks3.remove(&block.name);
+                    }
+                    return Err(e);
+                }
                 if echo {
                     let text = if self.blocks3.contains_key(&block.name) {
                         self.echo3(&block.name)
@@ -1578,7 +1592,7 @@ impl Session {
         };
         let _ = name_span;
         if !self.blocks.contains_key(name) {
-            self.block_order.push(name.to_string());
+            self.block_order.push_back(name.to_string());
         }
         self.blocks.insert(
             name.to_string(),
@@ -2636,7 +2650,7 @@ impl Session {
                     .help("check that the output directory is writable; nothing was left half-written"),
             )
         })?;
-        self.written.push(PathBuf::from(&path.value));
+        self.written.push_back(PathBuf::from(&path.value));
         Ok(())
     }
 
@@ -2854,7 +2868,7 @@ impl Session {
         let st = &self.blocks[name];
         write::write_block(&target, format, encoding, &st.spec, &b, &self.boundary)
             .map_err(|e| write_failure(e, path, Some(value_span)))?;
-        self.written.push(PathBuf::from(&path.value));
+        self.written.push_back(PathBuf::from(&path.value));
         Ok(())
     }
 }
@@ -3463,7 +3477,7 @@ impl Session {
         };
         write::write_block(&target, format, encoding, &spec, &built, &self.boundary)
             .map_err(|e| write_failure(e, path, None))?;
-        self.written.push(PathBuf::from(&path.value));
+        self.written.push_back(PathBuf::from(&path.value));
         Ok(())
     }
 }

@@ -626,7 +626,7 @@ impl Session {
         write::write_hex(&target, format, encoding, &out).map_err(|e| {
             write_failure_with(e, path, Some(span), "3D blocks write …/polyMesh, .vtk, .vtu, .msh, .inp, .xyz, blockMeshDict, .csv and .json; nothing was left half-written")
         })?;
-        self.written.push(PathBuf::from(&path.value));
+        self.written.push_back(PathBuf::from(&path.value));
         Ok(())
     }
 }
