@@ -33,6 +33,23 @@ fn quoted(name: &str) -> String {
 struct Writer<'w> {
     w: &'w mut dyn Write,
     binary: bool,
+    /// Reused ASCII line buffer.
+    line: Vec<u8>,
+}
+
+/// Decimal digits of `x`, appended.
+fn push_u64(out: &mut Vec<u8>, mut x: u64) {
+    let mut digits = [0u8; 20];
+    let mut i = digits.len();
+    loop {
+        i -= 1;
+        digits[i] = b'0' + (x % 10) as u8;
+        x /= 10;
+        if x == 0 {
+            break;
+        }
+    }
+    out.extend_from_slice(&digits[i..]);
 }
 
 impl Writer<'_> {
@@ -43,7 +60,12 @@ impl Writer<'_> {
             }
             Ok(())
         } else {
-            self.ascii_list(xs.iter().map(|x| x.to_string()))
+            self.ascii_list(xs, |line, &x| {
+                if x < 0 {
+                    line.push(b'-');
+                }
+                push_u64(line, u64::from(x.unsigned_abs()));
+            })
         }
     }
     fn u64s(&mut self, xs: &[u64]) -> io::Result<()> {
@@ -53,19 +75,27 @@ impl Writer<'_> {
             }
             Ok(())
         } else {
-            self.ascii_list(xs.iter().map(|x| x.to_string()))
+            self.ascii_list(xs, |line, &x| push_u64(line, x))
         }
     }
-    fn ascii_list(&mut self, items: impl Iterator<Item = String>) -> io::Result<()> {
-        let mut first = true;
-        for s in items {
-            if !first {
-                self.w.write_all(b" ")?;
+    /// Space-separated items formatted into one reused buffer (no string
+    /// per number: the ASCII writer's cost was the allocations).
+    fn ascii_list<T>(
+        &mut self,
+        xs: &[T],
+        mut item: impl FnMut(&mut Vec<u8>, &T),
+    ) -> io::Result<()> {
+        let mut line = std::mem::take(&mut self.line);
+        line.clear();
+        for (i, x) in xs.iter().enumerate() {
+            if i > 0 {
+                line.push(b' ');
             }
-            first = false;
-            self.w.write_all(s.as_bytes())?;
+            item(&mut line, x);
         }
-        Ok(())
+        let r = self.w.write_all(&line);
+        self.line = line;
+        r
     }
     /// Ends an ASCII line (no-op in binary).
     fn eol(&mut self) -> io::Result<()> {
@@ -90,7 +120,11 @@ impl Writer<'_> {
             }
             Ok(())
         } else {
-            self.ascii_list(xs.iter().map(|x| format!("{x:?}")))
+            // the shortest text that reads back as the same f64 (ryu)
+            let mut buf = ryu::Buffer::new();
+            self.ascii_list(xs, |line, &x| {
+                line.extend_from_slice(buf.format(x).as_bytes());
+            })
         }
     }
     fn section_end(&mut self, name: &str) -> io::Result<()> {
@@ -126,7 +160,11 @@ pub fn write_msh(w: &mut dyn Write, out: &Output, binary: bool) -> io::Result<()
     }
     writeln!(w, "$EndPhysicalNames")?;
 
-    let mut x = Writer { w, binary };
+    let mut x = Writer {
+        w,
+        binary,
+        line: Vec::new(),
+    };
     writeln!(x.w, "$Entities")?;
     x.u64s(&[0, nb as u64, ng as u64, 0])?;
     x.eol()?;
@@ -298,7 +336,11 @@ pub fn write_msh_hex(w: &mut dyn Write, out: &super::HexOutput, binary: bool) ->
         }
         [lo.x, lo.y, lo.z, hi.x, hi.y, hi.z]
     };
-    let mut x = Writer { w, binary };
+    let mut x = Writer {
+        w,
+        binary,
+        line: Vec::new(),
+    };
     writeln!(x.w, "$Entities")?;
     x.u64s(&[0, 0, nb as u64, ng as u64])?;
     x.eol()?;
