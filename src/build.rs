@@ -13,7 +13,7 @@ use crate::template::{self, InstantiateError, Orientation, TemplateDef};
 use glam::DVec2;
 
 /// What to optimise when internal numbers are chosen.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Objective {
     /// The paper's measure: largest minimum sub-block corner angle at the
     /// singular vertices.

@@ -357,10 +357,87 @@ pub fn evaluate_variant(ev: &mut VariantEvaluator<'_>, n: &[u32]) -> Outcome {
     ev.evaluate(n)
 }
 
+/// What a choice depends on: the template, its placement, the block's
+/// divisions, the objective and bound, and the boundary nodes (by a 128-bit
+/// hash of their coordinates' bits).
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+struct ChoiceKey {
+    template: &'static str,
+    sides: usize,
+    orient: Orientation,
+    ext: Vec<u32>,
+    objective: Objective,
+    min: u32,
+    curves: (u64, u64),
+}
+
+fn curves_hash(curves: &[Curve]) -> (u64, u64) {
+    use std::hash::{Hash, Hasher};
+    // two independent SipHash streams (different leading keys)
+    let mut a = std::collections::hash_map::DefaultHasher::new();
+    let mut b = std::collections::hash_map::DefaultHasher::new();
+    0x9e37_79b9_7f4a_7c15u64.hash(&mut b);
+    for c in curves {
+        c.nodes.len().hash(&mut a);
+        c.nodes.len().hash(&mut b);
+        for p in &c.nodes {
+            let bits = [p.x.to_bits(), p.y.to_bits()];
+            bits.hash(&mut a);
+            bits.hash(&mut b);
+        }
+    }
+    (a.finish(), b.finish())
+}
+
+thread_local! {
+    /// Choices made in this thread: a block is built when it is refined,
+    /// again inside every network it joins and again when it is written,
+    /// and the choice is the costly part; it is the same every time.
+    static CHOICES: std::cell::RefCell<std::collections::HashMap<ChoiceKey, (Vec<u32>, usize)>> =
+        std::cell::RefCell::new(std::collections::HashMap::new());
+}
+
+/// Bound on remembered choices (the memo is cleared when it is reached).
+const MAX_CHOICES: usize = 4096;
+
+/// The internal numbers `objective` picks (see [`choose_uncached`]),
+/// computed once per template, placement, divisions, objective and
+/// boundary nodes, and remembered for the next build of the same block.
+pub fn choose(
+    def: &TemplateDef,
+    orient: Orientation,
+    ext: &[u32],
+    curves: &[Curve],
+    objective: Objective,
+    min: u32,
+) -> Result<(Vec<u32>, usize), BuildError> {
+    let key = ChoiceKey {
+        template: def.name,
+        sides: def.sides,
+        orient,
+        ext: ext.to_vec(),
+        objective,
+        min,
+        curves: curves_hash(curves),
+    };
+    if let Some(hit) = CHOICES.with(|m| m.borrow().get(&key).cloned()) {
+        return Ok(hit);
+    }
+    let result = choose_uncached(def, orient, ext, curves, objective, min)?;
+    CHOICES.with(|m| {
+        let mut m = m.borrow_mut();
+        if m.len() >= MAX_CHOICES {
+            m.clear();
+        }
+        m.insert(key, result.clone());
+    });
+    Ok(result)
+}
+
 /// `build::choose` for `Objective::MaxMinAngle` with the fast path: the
 /// same best variant (ties within 1e-9 to the first in enumeration order),
 /// count and errors. Other objectives go to `build::choose`.
-pub fn choose(
+pub fn choose_uncached(
     def: &TemplateDef,
     orient: Orientation,
     ext: &[u32],

@@ -76,7 +76,7 @@ fn compare_spec(
         "{} {ext_block:?} {orient:?} curved={curved}: {scored} scored, {invalid} invalid, {generic} generic",
         def.name
     );
-    let fast = variant_eval::choose(
+    let fast = variant_eval::choose_uncached(
         def,
         orient,
         &ext_block,
@@ -141,4 +141,37 @@ fn invalid_variants_are_classified_like_generic() {
     }
     println!("distorted: {scored} scored, {invalid} invalid");
     assert!(invalid > 0 && scored > 0);
+}
+
+/// `choose` remembers a choice by its template, placement, divisions,
+/// objective and boundary nodes: asked again it answers the same; other
+/// boundary nodes (a curved edge) are a choice of their own.
+#[test]
+fn remembered_choices_equal_fresh_ones() {
+    let orient = Orientation::default();
+    let ext = vec![14, 6, 7, 13];
+    for objective in [
+        Objective::MaxMinAngle,
+        Objective::MinElements,
+        Objective::MaxMinElementAngle,
+    ] {
+        for curved in [false, true] {
+            let curves = build::curves(&spec(curved), &ext).expect("curves");
+            let fresh = variant_eval::choose_uncached(&PAIR, orient, &ext, &curves, objective, 1);
+            let first = variant_eval::choose(&PAIR, orient, &ext, &curves, objective, 1);
+            let again = variant_eval::choose(&PAIR, orient, &ext, &curves, objective, 1);
+            assert_eq!(fresh, first, "{objective:?} curved={curved}");
+            assert_eq!(first, again, "{objective:?} curved={curved}");
+        }
+        let straight = build::curves(&spec(false), &ext).expect("curves");
+        let curved = build::curves(&spec(true), &ext).expect("curves");
+        assert_eq!(
+            variant_eval::choose(&PAIR, orient, &ext, &curved, objective, 1),
+            variant_eval::choose_uncached(&PAIR, orient, &ext, &curved, objective, 1),
+        );
+        assert_eq!(
+            variant_eval::choose(&PAIR, orient, &ext, &straight, objective, 1),
+            variant_eval::choose_uncached(&PAIR, orient, &ext, &straight, objective, 1),
+        );
+    }
 }
