@@ -328,8 +328,11 @@ pub fn build_on(
             let nv = placed.positions.len();
             placed.positions.copy_from_slice(&mesh.nodes[..nv]);
         }
-        check_elements(&placed.blocking, &mesh)?;
-        let q = quality::quality(&placed.blocking, &placed.positions, &mesh);
+        let (q, inverted) =
+            quality::quality_and_inverted(&placed.blocking, &placed.positions, &mesh);
+        if inverted > 0 {
+            check_elements(&placed.blocking, &mesh)?;
+        }
         (Some(mesh), Some(q))
     };
     let min_block_angle = quality::min_block_angle(&placed.blocking, &placed.positions);

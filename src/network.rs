@@ -908,9 +908,11 @@ pub fn build_network_limited(
             block: 0,
             error: BuildError::Topology(e),
         })?;
-        build::check_elements(&blocking, &m)
-            .map_err(|error| NetworkError::Block { block: 0, error })?;
-        let q = quality::quality(&blocking, &positions, &m);
+        let (q, inverted) = quality::quality_and_inverted(&blocking, &positions, &m);
+        if inverted > 0 {
+            build::check_elements(&blocking, &m)
+                .map_err(|error| NetworkError::Block { block: 0, error })?;
+        }
         (Some(m), Some(q))
     };
     Ok(Network {

@@ -50,37 +50,6 @@ fn corner_angle(next: DVec2, prev: DVec2) -> f64 {
     }
 }
 
-/// Margin (degrees) by which a corner's angle must clear the running
-/// extremes before `element_quality` skips its exact `atan2`.
-const ANGLE_MARGIN: f64 = 1e-3;
-
-/// cot of an angle in degrees.
-fn cot_deg(d: f64) -> f64 {
-    let r = d.to_radians();
-    r.cos() / r.sin()
-}
-
-/// Thresholds for convex corners (cross > 0), where the angle decreases
-/// with dot/cross: a corner with `dot < lo_cot * cross` has an angle above
-/// lo + margin, one with `dot > hi_cot * cross` an angle below hi − margin.
-fn angle_cots(lo: f64, hi: f64) -> (f64, f64) {
-    let l = lo + ANGLE_MARGIN;
-    let lo_cot = if l < 180.0 {
-        cot_deg(l)
-    } else {
-        f64::NEG_INFINITY
-    };
-    let h = hi - ANGLE_MARGIN;
-    let hi_cot = if h <= 0.0 {
-        f64::INFINITY
-    } else if h >= 180.0 {
-        f64::NEG_INFINITY
-    } else {
-        cot_deg(h)
-    };
-    (lo_cot, hi_cot)
-}
-
 /// Minimum over corners of sin(angle) — the scaled Jacobian of a quad.
 pub fn scaled_jacobian(q: [DVec2; 4]) -> f64 {
     let mut m = f64::INFINITY;
@@ -126,52 +95,92 @@ pub fn min_block_angle(blocking: &Blocking, positions: &[DVec2]) -> f64 {
     min
 }
 
-/// Element angle range and min scaled Jacobian over a mesh.
-pub fn element_quality(mesh: &Mesh) -> (f64, f64, f64) {
-    // Same values as `corner_angles` + `scaled_jacobian` per cell, but the
-    // exact atan2, sqrt and division are only evaluated for corners that
-    // can change a running extreme: convex corners are tested against
-    // thresholds (see `angle_cots`) with multiplications only, and the
-    // scaled Jacobian cross/(|next||prev|) against the running minimum in
-    // squares, with a relative margin far above rounding.
-    let mut lo = f64::INFINITY;
-    let mut hi = f64::NEG_INFINITY;
-    let mut sj = f64::INFINITY;
-    let (mut lo_cot, mut hi_cot) = angle_cots(lo, hi);
+/// What one pass over the elements measures.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ElementQuality {
+    pub min_angle_deg: f64,
+    pub max_angle_deg: f64,
+    pub min_scaled_jacobian: f64,
+    /// Cells with a corner that is not strictly convex (see
+    /// [`inverted_cells`], which also names their sub-blocks).
+    pub inverted: usize,
+}
+
+/// Element angle range, min scaled Jacobian and the inversion count, in one
+/// pass. Per cell: four edge vectors and their lengths (four square roots);
+/// per corner: cross and dot products. The angle extremes are found by
+/// comparing cosines (`dot / (|next| |prev|)`, monotonic in the angle on
+/// convex corners) and converted with `atan2` only at the end, for the two
+/// winning corners; a corner that is not convex gets its exact angle at
+/// once (only an inverted mesh has any).
+pub fn element_quality(mesh: &Mesh) -> ElementQuality {
     let nodes = &mesh.nodes;
+    // cos extremes over convex corners, with the (cross, dot) of each
+    let (mut max_cos, mut max_cos_at) = (f64::NEG_INFINITY, (0.0, 0.0));
+    let (mut min_cos, mut min_cos_at) = (f64::INFINITY, (0.0, 0.0));
+    // exact angles of corners that are not convex
+    let (mut lo_bad, mut hi_bad) = (f64::INFINITY, f64::NEG_INFINITY);
+    let mut sj = f64::INFINITY;
+    let mut inverted = 0usize;
     for c in &mesh.cells {
         let q = c.map(|i| nodes[i as usize]);
-        // this cell's scaled Jacobian, over the corners not skipped
-        let mut m = f64::INFINITY;
+        let e = [q[1] - q[0], q[2] - q[1], q[3] - q[2], q[0] - q[3]];
+        let len = e.map(DVec2::length);
+        let mut bad = false;
         for k in 0..4 {
-            let p = q[k];
-            let next = q[(k + 1) % 4] - p;
-            let prev = q[(k + 3) % 4] - p;
-            let cross = next.perp_dot(prev);
-            let dot = next.dot(prev);
-            // (far from underflow, so the products below are accurate)
-            let convex = cross > 1e-280;
-            if !(convex && dot < lo_cot * cross && dot > hi_cot * cross) {
-                let a = corner_angle(next, prev);
-                let (l, h) = (lo.min(a), hi.max(a));
-                if l.to_bits() != lo.to_bits() || h.to_bits() != hi.to_bits() {
-                    (lo_cot, hi_cot) = angle_cots(l, h);
+            // corner k: next = e[k], prev = -e[k - 1]
+            let (a, b) = (e[(k + 3) % 4], e[k]);
+            let cross = a.perp_dot(b);
+            let dot = -a.dot(b);
+            let l = len[k] * len[(k + 3) % 4];
+            let j = if l > 0.0 { cross / l } else { 0.0 };
+            sj = sj.min(j);
+            // (far from underflow: the cosine and the straightness test are exact enough)
+            if cross > 1e-280 && l > 0.0 {
+                let cos = dot / l;
+                if cos > max_cos {
+                    (max_cos, max_cos_at) = (cos, (cross, dot));
                 }
-                (lo, hi) = (l, h);
-            }
-            // skipped only if cross/(|next||prev|) > sj for sure
-            let (ln2, lp2) = (next.dot(next), prev.dot(prev));
-            let bound = sj * sj * (ln2 * lp2) * (1.0 + 1e-9);
-            let skip = convex && sj > 1e-100 && bound >= f64::MIN_POSITIVE && cross * cross > bound;
-            if !skip {
-                let l = next.length() * prev.length();
-                let j = if l > 0.0 { cross / l } else { 0.0 };
-                m = m.min(j);
+                if cos < min_cos {
+                    (min_cos, min_cos_at) = (cos, (cross, dot));
+                }
+                bad |= dot < 0.0 && cross <= STRAIGHT_SIN * l;
+            } else {
+                let ang = corner_angle(b, -a);
+                lo_bad = lo_bad.min(ang);
+                hi_bad = hi_bad.max(ang);
+                bad |= cross <= 0.0 || straight_or_reflex(b, -a);
             }
         }
-        sj = sj.min(m);
+        inverted += usize::from(bad);
     }
-    (lo, hi, sj)
+    let deg = |(cross, dot): (f64, f64)| {
+        let a = f64::atan2(cross, dot).to_degrees();
+        if a < 0.0 {
+            a + 360.0
+        } else {
+            a
+        }
+    };
+    let mut lo = lo_bad;
+    let mut hi = hi_bad;
+    if max_cos > f64::NEG_INFINITY {
+        lo = lo.min(deg(max_cos_at));
+        hi = hi.max(deg(min_cos_at));
+    }
+    ElementQuality {
+        min_angle_deg: lo,
+        max_angle_deg: hi,
+        min_scaled_jacobian: sj,
+        inverted,
+    }
+}
+
+/// `element_quality` as (min angle, max angle, min scaled Jacobian).
+#[cfg(test)]
+fn triple(mesh: &Mesh) -> (f64, f64, f64) {
+    let e = element_quality(mesh);
+    (e.min_angle_deg, e.max_angle_deg, e.min_scaled_jacobian)
 }
 
 /// The straightforward `element_quality` (reference for tests).
@@ -192,13 +201,25 @@ fn element_quality_naive(mesh: &Mesh) -> (f64, f64, f64) {
 }
 
 pub fn quality(blocking: &Blocking, positions: &[DVec2], mesh: &Mesh) -> Quality {
-    let (lo, hi, sj) = element_quality(mesh);
-    Quality {
-        min_block_angle_deg: min_block_angle(blocking, positions),
-        min_element_angle_deg: lo,
-        max_element_angle_deg: hi,
-        min_scaled_jacobian: sj,
-    }
+    quality_and_inverted(blocking, positions, mesh).0
+}
+
+/// [`quality`] and the number of inverted cells, from the same pass.
+pub fn quality_and_inverted(
+    blocking: &Blocking,
+    positions: &[DVec2],
+    mesh: &Mesh,
+) -> (Quality, usize) {
+    let e = element_quality(mesh);
+    (
+        Quality {
+            min_block_angle_deg: min_block_angle(blocking, positions),
+            min_element_angle_deg: e.min_angle_deg,
+            max_element_angle_deg: e.max_angle_deg,
+            min_scaled_jacobian: e.min_scaled_jacobian,
+        },
+        e.inverted,
+    )
 }
 
 /// Minimum element corner angle of the bilinear fill of every sub-block,
@@ -298,13 +319,14 @@ mod tests {
             }
         }
         let m = mesh_of(nodes.clone(), cells.clone());
-        assert_eq!(element_quality(&m), element_quality_naive(&m));
+        assert_eq!(triple(&m), element_quality_naive(&m));
+        assert_eq!(element_quality(&m).inverted, inverted_cells(&m).0);
         // a regular grid: every corner exactly 90 degrees
         let reg: Vec<DVec2> = (0..=h)
             .flat_map(|j| (0..=w).map(move |i| DVec2::new(i as f64, j as f64)))
             .collect();
         let m = mesh_of(reg, cells.clone());
-        assert_eq!(element_quality(&m), element_quality_naive(&m));
+        assert_eq!(triple(&m), element_quality_naive(&m));
         // degenerate: repeated node, inverted and bow-tie cells
         nodes[5] = nodes[6];
         nodes.swap(100, 101);
@@ -312,7 +334,12 @@ mod tests {
         for scale in [1.0, 1e-150, 1e-300, 1e150] {
             let scaled: Vec<DVec2> = nodes.iter().map(|p| *p * scale).collect();
             let m = mesh_of(scaled, cells.clone());
-            let (a, b) = (element_quality(&m), element_quality_naive(&m));
+            let (a, b) = (triple(&m), element_quality_naive(&m));
+            assert_eq!(
+                element_quality(&m).inverted,
+                inverted_cells(&m).0,
+                "{scale}"
+            );
             assert_eq!(a.0.to_bits(), b.0.to_bits(), "{scale}");
             assert_eq!(a.1.to_bits(), b.1.to_bits(), "{scale}");
             assert_eq!(a.2.to_bits(), b.2.to_bits(), "{scale}");

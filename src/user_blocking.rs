@@ -239,13 +239,13 @@ pub fn build_user(u: &UserBlocking, check_only: bool) -> Result<PlacedBlocking, 
         (None, None)
     } else {
         let m = mesh::fill(&blocking, &positions).map_err(UserBlockingError::Topology)?;
-        if quality::inverted_cells(&m).0 > 0 {
+        let (q, inverted) = quality::quality_and_inverted(&blocking, &positions, &m);
+        if inverted > 0 {
             let (_, blocks) = quality::inverted_cells(&m);
             return Err(UserBlockingError::Inverted {
                 quads: blocks.iter().map(|&b| b as usize).collect(),
             });
         }
-        let q = quality::quality(&blocking, &positions, &m);
         (Some(m), Some(q))
     };
     Ok(PlacedBlocking {
