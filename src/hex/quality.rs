@@ -22,15 +22,45 @@ const CORNER_NEIGHBOURS: [[usize; 3]; 8] = [
     [6, 4, 3],
 ];
 
+/// For each corner and each of its `CORNER_NEIGHBOURS`: the hex edge
+/// (index into `HEX_EDGES`) and whether it leaves the corner (+) or
+/// arrives at it (−), so the twelve edge vectors and lengths are computed
+/// once per hex instead of twice.
+const CORNER_EDGES: [[(usize, bool); 3]; 8] = {
+    let mut out = [[(0, true); 3]; 8];
+    let mut i = 0;
+    while i < 8 {
+        let mut k = 0;
+        while k < 3 {
+            let nb = CORNER_NEIGHBOURS[i][k];
+            let mut e = 0;
+            while e < 12 {
+                let (a, b) = super::HEX_EDGES[e];
+                if a == i && b == nb {
+                    out[i][k] = (e, true);
+                } else if b == i && a == nb {
+                    out[i][k] = (e, false);
+                }
+                e += 1;
+            }
+            k += 1;
+        }
+        i += 1;
+    }
+    out
+};
+
 /// Minimum over the 8 corners of the normalised corner Jacobian
 /// det[e1 e2 e3] / (|e1||e2||e3|); 1 for a box, ≤ 0 for an inverted corner.
 pub fn scaled_jacobian(x: &[DVec3; 8]) -> f64 {
+    let edge = super::HEX_EDGES.map(|(a, b)| x[b] - x[a]);
+    let len = edge.map(DVec3::length);
+    // (negating an edge is exact: the same bits as x[nb] - x[i])
+    let along = |(e, out): (usize, bool)| if out { edge[e] } else { -edge[e] };
     let mut min = f64::INFINITY;
-    for (i, nb) in CORNER_NEIGHBOURS.iter().enumerate() {
-        let e1 = x[nb[0]] - x[i];
-        let e2 = x[nb[1]] - x[i];
-        let e3 = x[nb[2]] - x[i];
-        let l = e1.length() * e2.length() * e3.length();
+    for ce in &CORNER_EDGES {
+        let (e1, e2, e3) = (along(ce[0]), along(ce[1]), along(ce[2]));
+        let l = len[ce[0].0] * len[ce[1].0] * len[ce[2].0];
         let j = if l > 0.0 {
             e1.cross(e2).dot(e3) / l
         } else {
@@ -85,18 +115,22 @@ pub fn quality(mesh: &HexMesh) -> HexQuality {
     let (min_sj, inverted) = min_scaled_jacobian(mesh);
     let centre =
         |c: &[u32; 8]| -> DVec3 { c.iter().map(|&i| mesh.nodes[i as usize]).sum::<DVec3>() / 8.0 };
-    let mut max_no: f64 = 0.0;
+    // the largest non-orthogonality is the acos of the smallest cosine:
+    // one acos at the end instead of one per face
+    let mut min_cos: f64 = 1.0;
     let mut max_sk: f64 = 0.0;
     // face f of cell `own` (outward) shared with cell `other`
-    let mut face = |own: usize, f: usize, other: usize| {
+    // `oc`: the centre of cell `own` (a cell's three forward faces share it)
+    let mut face = |own: usize, oc: DVec3, f: usize, other: usize| {
         let c = &mesh.cells[own];
         let q = OUTWARD_FACES[f].map(|k| mesh.nodes[c[k] as usize]);
         let fc = (q[0] + q[1] + q[2] + q[3]) / 4.0;
         let s = 0.5 * (q[2] - q[0]).cross(q[3] - q[1]);
-        let (oc, nc) = (centre(c), centre(&mesh.cells[other]));
+        let nc = centre(&mesh.cells[other]);
         let d = nc - oc;
         let cos = (d.dot(s) / (d.length() * s.length())).clamp(-1.0, 1.0);
-        max_no = max_no.max(cos.acos().to_degrees());
+        // (a NaN cosine, from a degenerate face, counts as the worst)
+        min_cos = if cos.is_nan() { -1.0 } else { min_cos.min(cos) };
         let denom = d.dot(s);
         if denom.abs() > 0.0 {
             let t = (fc - oc).dot(s) / denom;
@@ -119,7 +153,7 @@ pub fn quality(mesh: &HexMesh) -> HexQuality {
                 let mut key = of.map(|k| c[k]);
                 key.sort_unstable();
                 if let Some(other) = seen.remove(&key) {
-                    face(ci, f, other);
+                    face(ci, centre(c), f, other);
                 } else {
                     seen.insert(key, ci);
                 }
@@ -133,6 +167,7 @@ pub fn quality(mesh: &HexMesh) -> HexQuality {
                 for j in 0..b {
                     for i in 0..a {
                         let ci = at(i, j, k);
+                        let oc = centre(&mesh.cells[ci]);
                         // +s face (5), +t face (3), +u face (1); −s (4), −t (2), −u (0)
                         let nb = [
                             (5, i + 1 < a, 0),
@@ -150,7 +185,7 @@ pub fn quality(mesh: &HexMesh) -> HexQuality {
                                         1 => at(i, j + 1, k),
                                         _ => at(i, j, k + 1),
                                     };
-                                    face(ci, f, other);
+                                    face(ci, oc, f, other);
                                 }
                                 continue;
                             }
@@ -158,7 +193,7 @@ pub fn quality(mesh: &HexMesh) -> HexQuality {
                             let mut key = OUTWARD_FACES[f].map(|q| cell[q]);
                             key.sort_unstable();
                             if let Some(other) = seen.remove(&key) {
-                                face(ci, f, other);
+                                face(ci, oc, f, other);
                             } else {
                                 seen.insert(key, ci);
                             }
@@ -170,7 +205,7 @@ pub fn quality(mesh: &HexMesh) -> HexQuality {
     }
     HexQuality {
         min_scaled_jacobian: min_sj,
-        max_non_orthogonality: max_no,
+        max_non_orthogonality: min_cos.acos().to_degrees(),
         max_skewness: max_sk,
         inverted,
     }
@@ -205,4 +240,46 @@ pub fn max_smoothing_move(mesh: &HexMesh) -> f64 {
         .enumerate()
         .filter_map(|(i, t)| t.map(|t| (t - mesh.nodes[i]).length()))
         .fold(0.0, f64::max)
+}
+
+#[cfg(test)]
+mod jacobian_tests {
+    use super::*;
+
+    /// The corner Jacobians from the three neighbour differences directly.
+    fn scaled_jacobian_naive(x: &[DVec3; 8]) -> f64 {
+        let mut min = f64::INFINITY;
+        for (i, nb) in CORNER_NEIGHBOURS.iter().enumerate() {
+            let (e1, e2, e3) = (x[nb[0]] - x[i], x[nb[1]] - x[i], x[nb[2]] - x[i]);
+            let l = e1.length() * e2.length() * e3.length();
+            let j = if l > 0.0 {
+                e1.cross(e2).dot(e3) / l
+            } else {
+                0.0
+            };
+            min = min.min(j);
+        }
+        min
+    }
+
+    #[test]
+    fn shared_edges_give_the_same_bits() {
+        let mut seed = 99u64;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for _ in 0..2000 {
+            let x = super::super::CORNER_STU.map(|c| {
+                DVec3::new(c[0] as f64, c[1] as f64, c[2] as f64)
+                    + 0.6 * DVec3::new(rnd(), rnd(), rnd())
+            });
+            assert_eq!(
+                scaled_jacobian(&x).to_bits(),
+                scaled_jacobian_naive(&x).to_bits()
+            );
+        }
+    }
 }
