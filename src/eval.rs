@@ -2834,7 +2834,12 @@ impl Session {
         let encoding = match mode {
             None => write::Encoding::Default,
             Some(m) if m.name == "ascii" => write::Encoding::Ascii,
-            Some(m) => write::Encoding::Binary.checked(format).map_err(|e| {
+            Some(m) => match m.name.as_str() {
+                "full" => write::Encoding::Full,
+                _ => write::Encoding::Binary,
+            }
+            .checked(format)
+            .map_err(|e| {
                 Fail::from(
                     Diagnostic::error("blk::format", e)
                         .label(m.span, "not available for this format")

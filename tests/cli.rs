@@ -278,3 +278,32 @@ fn repl_labels_point_into_earlier_inputs_and_loaded_files() {
     assert!(out.contains(&format!("[{}:2:", f.display())), "{out}");
     assert!(out.contains("[<input 5>:1:15]"), "{out}");
 }
+
+#[test]
+fn large_svg_pictures_draw_the_blocking_unless_full() {
+    let dir = tmp("svg-large");
+    std::fs::create_dir_all(&dir).unwrap();
+    let src = "block B = quad((0, 0), (1, 0), (1, 1), (0, 1)) divisions [150, 150, 150, 150]\nwrite B \"big.svg\"\nwrite B \"all.svg\" full\nblock S = quad((0, 0), (1, 0), (1, 1), (0, 1)) divisions [100, 100, 100, 100]\nwrite S \"small.svg\"\n";
+    let mut s = blkmesh::eval::Session::new(blkmesh::eval::Options {
+        out_dir: dir.clone(),
+        ..Default::default()
+    });
+    let d = s.run_source(src);
+    assert!(d.is_empty(), "{d:?}");
+    let lines = |f: &str| {
+        let t = std::fs::read_to_string(dir.join(f)).unwrap();
+        (
+            t.matches("<line ").count(),
+            t.contains("element lines not drawn"),
+        )
+    };
+    // 22,500 elements: over the limit of 20,000
+    assert_eq!(lines("big.svg"), (0, true));
+    // every cell side once: 2 · 150 · 151
+    assert_eq!(lines("all.svg"), (2 * 150 * 151, false));
+    assert_eq!(lines("small.svg"), (2 * 100 * 101, false));
+    // `full` is for pictures only
+    let d = s.run_source("write B \"b.vtk\" full\n");
+    assert_eq!(d.len(), 1);
+    assert_eq!(d[0].code, "blk::format");
+}

@@ -43,12 +43,21 @@ pub enum Encoding {
     Default,
     Ascii,
     Binary,
+    /// SVG only: every element drawn, however many (by default a picture
+    /// of more than [`svg::MAX_DRAWN_ELEMENTS`] elements draws the blocking
+    /// and says that the element lines are left out).
+    Full,
 }
 
 impl Encoding {
     pub fn checked(self, format: Format) -> Result<Encoding, String> {
         if self == Encoding::Binary && !format.has_binary() {
             Err(format!("the {} format has no binary form", format.name()))
+        } else if self == Encoding::Full && format != Format::Svg {
+            Err(format!(
+                "`full` is for SVG pictures (every element drawn), not for {}",
+                format.name()
+            ))
         } else {
             Ok(self)
         }
@@ -129,7 +138,7 @@ impl Format {
     pub fn is_binary(self, encoding: Encoding) -> bool {
         match encoding {
             Encoding::Binary => true,
-            Encoding::Ascii => false,
+            Encoding::Ascii | Encoding::Full => false,
             Encoding::Default => self == Format::Vtu,
         }
     }
@@ -483,7 +492,7 @@ pub fn write_format(
         Format::Plot3d => plot3d::write_xyz(w, out, binary),
         Format::Foam => foam::write_block_mesh_dict(w, out),
         Format::PolyMesh => Err(io::Error::other("a polyMesh is a directory")),
-        Format::Svg => svg::write_svg(w, out),
+        Format::Svg => svg::write_svg(w, out, encoding == Encoding::Full),
         Format::Csv => csv::write_nodes(w, out),
         Format::Json => json::write_summary(w, out),
     }

@@ -32,8 +32,14 @@ const WIDTH: f64 = 800.0;
 const MARGIN: f64 = 50.0;
 const LEGEND: f64 = 40.0;
 
-pub fn write_svg(w: &mut dyn Write, out: &Output) -> io::Result<()> {
+/// Past this many elements the picture draws the blocking (outlines along
+/// the fine nodes, labels) without the element lines, and says so: a
+/// million lines make a file no viewer shows usefully. `full` draws all.
+pub const MAX_DRAWN_ELEMENTS: usize = 20_000;
+
+pub fn write_svg(w: &mut dyn Write, out: &Output, full: bool) -> io::Result<()> {
     let m = out.mesh;
+    let draw_elements = full || m.cells.len() <= MAX_DRAWN_ELEMENTS;
     let (lo, hi) = m.nodes.iter().fold(
         (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
         |(lo, hi), p| (lo.min(*p), hi.max(*p)),
@@ -63,7 +69,7 @@ pub fn write_svg(w: &mut dyn Write, out: &Output) -> io::Result<()> {
 
     // fine mesh: every cell side once
     let mut sides = BTreeSet::new();
-    for c in &m.cells {
+    for c in m.cells.iter().filter(|_| draw_elements) {
         for k in 0..4 {
             let (a, b) = (c[k], c[(k + 1) % 4]);
             sides.insert((a.min(b), a.max(b)));
@@ -215,6 +221,16 @@ pub fn write_svg(w: &mut dyn Write, out: &Output) -> io::Result<()> {
         f(x),
         f(ly)
     )?;
+    if !draw_elements {
+        writeln!(
+            w,
+            "<text x=\"{}\" y=\"{}\" fill=\"#8c1c1c\">{} elements: element lines not drawn (more than {}; write … \"x.svg\" full draws them)</text>",
+            f(MARGIN),
+            f(MARGIN * 0.5),
+            m.cells.len(),
+            MAX_DRAWN_ELEMENTS
+        )?;
+    }
     writeln!(w, "</g>")?;
     writeln!(w, "</svg>")?;
     Ok(())
