@@ -136,7 +136,7 @@ pub fn write_inp(w: &mut dyn Write, out: &Output) -> io::Result<()> {
 /// boundary name an `*NSET`, `*ELSET` and `*SURFACE` (faces S1…S6).
 pub fn write_inp_hex(w: &mut dyn Write, out: &super::HexOutput) -> io::Result<()> {
     let m = out.mesh;
-    let pm = super::polymesh::from_hexes(out, false).map_err(io::Error::other)?;
+    let pm = super::polymesh::boundary_of_hexes(out).map_err(io::Error::other)?;
     check_set_names(
         pm.patches.iter().map(|p| p.name.as_str()),
         m.grids.iter().map(|g| g.name.as_str()),

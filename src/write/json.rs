@@ -122,7 +122,7 @@ pub fn summary_hex(out: &super::HexOutput) -> Value {
 
 /// Each boundary name once with its type and face count.
 fn boundary_3d(out: &super::HexOutput) -> Vec<Value> {
-    let Ok(pm) = super::polymesh::from_hexes(out, false) else {
+    let Ok(pm) = super::polymesh::boundary_of_hexes(out) else {
         return Vec::new();
     };
     pm.patches

@@ -303,7 +303,7 @@ pub fn write_msh(w: &mut dyn Write, out: &Output, binary: bool) -> io::Result<()
 pub fn write_msh_hex(w: &mut dyn Write, out: &super::HexOutput, binary: bool) -> io::Result<()> {
     let m = out.mesh;
     let ng = m.grids.len();
-    let pm = super::polymesh::from_hexes(out, false).map_err(io::Error::other)?;
+    let pm = super::polymesh::boundary_of_hexes(out).map_err(io::Error::other)?;
     let nb = pm.patches.len();
     writeln!(w, "$MeshFormat")?;
     if binary {
@@ -383,13 +383,19 @@ pub fn write_msh_hex(w: &mut dyn Write, out: &super::HexOutput, binary: bool) ->
     x.u64s(&[np])?;
     x.eol()?;
     if binary {
-        let tags: Vec<u64> = (1..=np).collect();
-        x.u64s(&tags)?;
-        let mut xs = Vec::with_capacity(m.nodes.len() * 3);
-        for p in &m.nodes {
-            xs.extend_from_slice(&[p.x, p.y, p.z]);
+        // streamed in chunks: no tag or coordinate array beside the mesh
+        let mut c = Chunked::new(x.w);
+        for t in 1..=np {
+            c.put(&t.to_le_bytes())?;
         }
-        x.f64s(&xs)?;
+        for p in &m.nodes {
+            let mut rec = [0u8; 24];
+            rec[..8].copy_from_slice(&p.x.to_le_bytes());
+            rec[8..16].copy_from_slice(&p.y.to_le_bytes());
+            rec[16..].copy_from_slice(&p.z.to_le_bytes());
+            c.put(&rec)?;
+        }
+        c.finish()?;
     } else {
         for t in 1..=np {
             x.u64s(&[t])?;
@@ -412,6 +418,20 @@ pub fn write_msh_hex(w: &mut dyn Write, out: &super::HexOutput, binary: bool) ->
         x.sep()?;
         x.u64s(&[n as u64])?;
         x.eol()?;
+        if binary {
+            let mut ch = Chunked::new(x.w);
+            for c in grid.first_cell..grid.first_cell + n {
+                let q = m.cells[c];
+                let mut rec = [0u8; 72];
+                rec[..8].copy_from_slice(&(c as u64 + 1).to_le_bytes());
+                for k in 0..8 {
+                    rec[8 + 8 * k..16 + 8 * k].copy_from_slice(&(q[k] as u64 + 1).to_le_bytes());
+                }
+                ch.put(&rec)?;
+            }
+            ch.finish()?;
+            continue;
+        }
         for c in grid.first_cell..grid.first_cell + n {
             let q = m.cells[c];
             let mut row = [0u64; 9];

@@ -262,7 +262,7 @@ const SIDES3: [&str; 6] = ["kmin", "kmax", "jmin", "imax", "jmax", "imin"];
 pub fn interfaces_hex(out: &super::HexOutput) -> io::Result<Value> {
     use super::polymesh::{face_neighbours, NONE, OUTWARD_FACES};
     let m = out.mesh;
-    let pm = super::polymesh::from_hexes(out, false).map_err(io::Error::other)?;
+    let pm = super::polymesh::boundary_of_hexes(out).map_err(io::Error::other)?;
     let first = pm.neighbour.len();
     let mut patch_of: HashMap<(u32, u8), usize> = HashMap::new();
     for (k, &(start, n)) in pm.ranges.iter().enumerate() {

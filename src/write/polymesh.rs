@@ -627,6 +627,113 @@ pub fn from_quads(out: &super::Output) -> Result<PolyMesh, PolyMeshError> {
 /// default patch where it has none). `openfoam`: also check what OpenFOAM
 /// demands of the patches (cyclic, empty, symmetryPlane); the other formats
 /// only need the faces.
+/// Only the boundary faces of a hex mesh, patch by patch, in the order
+/// [`from_hexes`] lists them (owner cell, then local face): what the
+/// writers of other formats need, without the internal faces or a copy of
+/// the points. Faces inside a sub-block grid are never on the boundary, so
+/// only the faces on the sides of the grids are matched.
+pub fn boundary_of_hexes(out: &super::HexOutput) -> Result<PolyMesh, PolyMeshError> {
+    let m = out.mesh;
+    let (list, labels) = crate::boundary::patches_3d(m, out.names);
+    let default = list.find(&out.names.default.name);
+    let key = |c: usize, f: usize| -> [u32; 4] {
+        let mut k = OUTWARD_FACES[f].map(|j| m.cells[c][j]);
+        k.sort_unstable();
+        k
+    };
+    let covered: usize = m
+        .grids
+        .iter()
+        .map(|g| g.dims.iter().map(|&d| d as usize).product::<usize>())
+        .sum();
+    // faces that may lie on the boundary
+    let mut candidates: Vec<(usize, usize)> = Vec::new();
+    if covered == m.cells.len() {
+        for g in &m.grids {
+            let [a, b, c] = g.dims.map(|d| d as usize);
+            let at = |i: usize, j: usize, k: usize| g.first_cell + (k * b + j) * a + i;
+            for k in 0..c {
+                for j in 0..b {
+                    for i in 0..a {
+                        // OUTWARD_FACES: z−, z+, then the sides over
+                        // edges 0-1 (j = 0), 1-2 (i = a), 2-3 (j = b), 3-0 (i = 0)
+                        let on = [
+                            (k == 0, 0),
+                            (k + 1 == c, 1),
+                            (j == 0, 2),
+                            (i + 1 == a, 3),
+                            (j + 1 == b, 4),
+                            (i == 0, 5),
+                        ];
+                        for (side, f) in on {
+                            if side {
+                                candidates.push((at(i, j, k), f));
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    } else {
+        candidates.extend((0..m.cells.len()).flat_map(|c| (0..6).map(move |f| (c, f))));
+    }
+    // a candidate met twice is a face between two grids
+    let mut open: std::collections::HashMap<[u32; 4], usize> =
+        std::collections::HashMap::with_capacity(candidates.len());
+    let mut paired = vec![false; candidates.len()];
+    for (x, &(c, f)) in candidates.iter().enumerate() {
+        match open.remove(&key(c, f)) {
+            Some(y) => {
+                paired[x] = true;
+                paired[y] = true;
+            }
+            None => {
+                open.insert(key(c, f), x);
+            }
+        }
+    }
+    let mut faces_on: Vec<(usize, usize)> = candidates
+        .iter()
+        .zip(&paired)
+        .filter(|(_, &p)| !p)
+        .map(|(&cf, _)| cf)
+        .collect();
+    faces_on.sort_unstable();
+    let mut boundary: Vec<Vec<(usize, usize)>> = vec![Vec::new(); list.patches.len()];
+    for (c, f) in faces_on {
+        let p = labels
+            .get(&(c as u32, f as u8))
+            .copied()
+            .or(default)
+            .filter(|&p| p < list.patches.len())
+            .ok_or(PolyMeshError::Unlabelled { cell: c, face: f })?;
+        boundary[p].push((c, f));
+    }
+    let mut pm = PolyMesh {
+        points: Vec::new(),
+        faces: Vec::new(),
+        owner: Vec::new(),
+        neighbour: Vec::new(),
+        patches: Vec::new(),
+        ranges: Vec::new(),
+        cells: m.cells.len(),
+        boundary_local: Vec::new(),
+    };
+    for (p, faces) in boundary.iter().enumerate() {
+        if faces.is_empty() {
+            continue;
+        }
+        pm.ranges.push((pm.faces.len(), faces.len()));
+        pm.patches.push(list.patches[p].clone());
+        for &(c, f) in faces {
+            pm.faces.push(OUTWARD_FACES[f].map(|j| m.cells[c][j]));
+            pm.owner.push(c as u32);
+            pm.boundary_local.push(f as u8);
+        }
+    }
+    Ok(pm)
+}
+
 pub fn from_hexes(out: &super::HexOutput, openfoam: bool) -> Result<PolyMesh, PolyMeshError> {
     let m = out.mesh;
     let (list, labels) = crate::boundary::patches_3d(m, out.names);

@@ -456,7 +456,7 @@ impl BoundaryCells {
 
     /// The boundary faces of a hex mesh (outward), patch by patch.
     pub fn of_hexes(out: &super::HexOutput) -> io::Result<Self> {
-        let pm = super::polymesh::from_hexes(out, false).map_err(io::Error::other)?;
+        let pm = super::polymesh::boundary_of_hexes(out).map_err(io::Error::other)?;
         let lists = pm
             .ranges
             .iter()
