@@ -17,16 +17,24 @@ if ! command -v cargo-fuzz >/dev/null 2>&1; then
 fi
 export RUSTC_BOOTSTRAP=1
 cargo fuzz build -s none
+# the binaries built now are the ones run (`cargo fuzz run` would rebuild
+# from whatever the sources are by then)
+bin="target/$(rustc -vV | sed -n 's/^host: //p')/release"
 
 for t in "${targets[@]}"; do
-  mkdir -p "corpus/$t"
+  mkdir -p "corpus/$t" "artifacts/$t"
   log="$(mktemp)"
   echo "== fuzz $t: $secs s"
-  if ! cargo fuzz run "$t" -s none "corpus/$t" ../scripts -- \
-      -dict=blk.dict -max_total_time="$secs" -timeout=20 -rss_limit_mb=2048 \
-      -print_final_stats=1 >"$log" 2>&1; then
+  before=$(find "artifacts/$t" -type f | wc -l)
+  if ! "$bin/$t" -artifact_prefix="artifacts/$t/" -dict=blk.dict -max_total_time="$secs" \
+      -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 "corpus/$t" ../scripts >"$log" 2>&1; then
     tail -n 60 "$log"
-    echo "fuzz $t: FINDING (input saved under fuzz/artifacts/$t/)" >&2
+    after=$(find "artifacts/$t" -type f | wc -l)
+    if [ "$after" -gt "$before" ]; then
+      echo "fuzz $t: FINDING (input saved under fuzz/artifacts/$t/)" >&2
+    else
+      echo "fuzz $t: the fuzzer failed without a finding (see the log above)" >&2
+    fi
     rm -f "$log"
     exit 1
   fi
