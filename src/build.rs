@@ -439,18 +439,27 @@ pub fn family(
     let curves = curves(spec, &ext)?;
     let n_regular = n_regular(&ext);
     let mut variants = Vec::new();
+    // the allocation-free evaluator; the generic placement where it declines
+    let mut ev = crate::variant_eval::VariantEvaluator::new(def, orient, &curves);
     divisions::enumerate(def, &orient.from_block(&ext), Bounds { min }, &mut |n| {
         let elements = def.elements(n);
-        let (a, lo, hi) = match place(def, n, orient, &curves) {
-            Ok(p) => {
-                let (lo, hi) = quality::element_angle_range_bilinear(&p.blocking, &p.positions);
-                (
-                    Some(quality::min_block_angle(&p.blocking, &p.positions)),
-                    Some(lo),
-                    Some(hi),
-                )
+        let (a, lo, hi) = match ev.evaluate(n) {
+            crate::variant_eval::Outcome::Scored(a) => {
+                let (lo, hi) = ev.element_angle_range(n);
+                (Some(a), Some(lo), Some(hi))
             }
-            Err(_) => (None, None, None),
+            crate::variant_eval::Outcome::Invalid => (None, None, None),
+            crate::variant_eval::Outcome::Generic => match place(def, n, orient, &curves) {
+                Ok(p) => {
+                    let (lo, hi) = quality::element_angle_range_bilinear(&p.blocking, &p.positions);
+                    (
+                        Some(quality::min_block_angle(&p.blocking, &p.positions)),
+                        Some(lo),
+                        Some(hi),
+                    )
+                }
+                Err(_) => (None, None, None),
+            },
         };
         variants.push(Variant {
             internal: n.to_vec(),

@@ -234,20 +234,83 @@ pub fn element_angle_range_bilinear(blocking: &Blocking, positions: &[DVec2]) ->
     let mut min = f64::INFINITY;
     let mut max = f64::NEG_INFINITY;
     for sb in &blocking.sub_blocks {
-        let [p00, p10, p11, p01] = sb.corners.map(|c| positions[c.0 as usize]);
-        let (a, b) = (sb.dims[0], sb.dims[1]);
-        let at = |i: u32, j: u32| {
-            let s = i as f64 / a as f64;
-            let t = j as f64 / b as f64;
-            (1.0 - s) * (1.0 - t) * p00 + s * (1.0 - t) * p10 + s * t * p11 + (1.0 - s) * t * p01
-        };
-        for j in 0..b {
-            for i in 0..a {
-                let q = [at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)];
-                for ang in corner_angles(q) {
-                    min = min.min(ang);
-                    max = max.max(ang);
-                }
+        let q = sb.corners.map(|c| positions[c.0 as usize]);
+        let (lo, hi) = bilinear_angle_range(q, sb.dims[0], sb.dims[1]);
+        min = min.min(lo);
+        max = max.max(hi);
+    }
+    (min, max)
+}
+
+/// (min, max) element corner angle of the uniform a × b bilinear grid on the
+/// straight-sided quad `q`, in O(1): the element edges along grid line
+/// t = t_j are exactly Δs · x_s(t_j) and those along s = s_i exactly
+/// Δt · x_t(s_i), where x_s(t) = (1 − t)(q1 − q0) + t(q2 − q3) and
+/// x_t(s) = (1 − s)(q3 − q0) + s(q2 − q1) each move along a straight
+/// segment. So every element corner angle is θ(i, j) = angle(x_s(t_j),
+/// x_t(s_i)) (lower-left and upper-right corners) or 180° − θ(i, j) (the
+/// other two), and θ is the difference of two directions, each monotonic in
+/// one index: its extremes over a range of (i, j) lie at the ends of both
+/// ranges. Sixteen angles per sub-block instead of four per element.
+pub fn bilinear_angle_range(q: [DVec2; 4], a: u32, b: u32) -> (f64, f64) {
+    let (fa, fb) = (f64::from(a.max(1)), f64::from(b.max(1)));
+    let xs = |j: u32| {
+        let t = f64::from(j) / fb;
+        (1.0 - t) * (q[1] - q[0]) + t * (q[2] - q[3])
+    };
+    let xt = |i: u32| {
+        let s = f64::from(i) / fa;
+        (1.0 - s) * (q[3] - q[0]) + s * (q[2] - q[1])
+    };
+    let theta = |i: u32, j: u32| corner_angle(xs(j), xt(i));
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    let mut take = |x: f64| {
+        lo = lo.min(x);
+        hi = hi.max(x);
+    };
+    let (a, b) = (a.max(1), b.max(1));
+    // lower-left corners: i in 0..a, j in 0..b; upper-right: i in 1..=a,
+    // j in 1..=b; lower-right (180 − θ): i in 1..=a, j in 0..b; upper-left
+    // (180 − θ): i in 0..a, j in 1..=b — each range by its two ends
+    for i in [0, a - 1] {
+        for j in [0, b - 1] {
+            take(theta(i, j));
+        }
+    }
+    for i in [1, a] {
+        for j in [1, b] {
+            take(theta(i, j));
+        }
+    }
+    for i in [1, a] {
+        for j in [0, b - 1] {
+            take(180.0 - theta(i, j));
+        }
+    }
+    for i in [0, a - 1] {
+        for j in [1, b] {
+            take(180.0 - theta(i, j));
+        }
+    }
+    (lo, hi)
+}
+
+/// The straightforward element-by-element range (reference for tests).
+#[cfg(test)]
+fn bilinear_angle_range_naive(q: [DVec2; 4], a: u32, b: u32) -> (f64, f64) {
+    let [p00, p10, p11, p01] = q;
+    let at = |i: u32, j: u32| {
+        let s = i as f64 / a as f64;
+        let t = j as f64 / b as f64;
+        (1.0 - s) * (1.0 - t) * p00 + s * (1.0 - t) * p10 + s * t * p11 + (1.0 - s) * t * p01
+    };
+    let (mut min, mut max) = (f64::INFINITY, f64::NEG_INFINITY);
+    for j in 0..b {
+        for i in 0..a {
+            let e = [at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)];
+            for ang in corner_angles(e) {
+                min = min.min(ang);
+                max = max.max(ang);
             }
         }
     }
@@ -291,6 +354,37 @@ mod tests {
             block_vertex_count: 0,
             valence: Vec::new(),
             boundary: Vec::new(),
+        }
+    }
+
+    #[test]
+    fn bilinear_angle_extremes_lie_at_the_ends_of_the_grid_lines() {
+        let mut seed = 7u64;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        let mut tested = 0;
+        while tested < 400 {
+            let q = [
+                DVec2::new(0.0, 0.0) + 0.6 * DVec2::new(rnd(), rnd()),
+                DVec2::new(2.0, 0.0) + 0.6 * DVec2::new(rnd(), rnd()),
+                DVec2::new(2.0, 1.5) + 0.6 * DVec2::new(rnd(), rnd()),
+                DVec2::new(0.0, 1.5) + 0.6 * DVec2::new(rnd(), rnd()),
+            ];
+            if corner_angles(q).iter().any(|&x| x >= 180.0) {
+                continue;
+            }
+            let (a, b) = (1 + (tested % 9) * 2, 1 + (tested % 5) * 3);
+            let (lo, hi) = bilinear_angle_range(q, a, b);
+            let (lo0, hi0) = bilinear_angle_range_naive(q, a, b);
+            assert!(
+                (lo - lo0).abs() < 1e-9 && (hi - hi0).abs() < 1e-9,
+                "{q:?} {a}x{b}: {lo} {hi} vs {lo0} {hi0}"
+            );
+            tested += 1;
         }
     }
 

@@ -151,6 +151,35 @@ impl<'a> VariantEvaluator<'a> {
         ev
     }
 
+    /// Whether some sub-block corner at the last evaluated positions has a
+    /// cosine above `cos_max` (an angle below its acos). The corner element
+    /// of a bilinear fill has the sub-block's corner angle, so such a
+    /// variant's smallest element angle is below that angle too.
+    pub fn some_corner_sharper(&self, cos_max: f64) -> bool {
+        self.sbs[..self.nsb].iter().any(|sb| {
+            let q = sb.corners.map(|c| self.positions[c as usize]);
+            (0..4).any(|k| {
+                let (next, prev) = (q[(k + 1) % 4] - q[k], q[(k + 3) % 4] - q[k]);
+                next.dot(prev) > cos_max * next.length() * prev.length()
+            })
+        })
+    }
+
+    /// (min, max) element corner angle of the bilinear fill of every
+    /// sub-block at the positions of the last `Scored` evaluation of `n`.
+    pub fn element_angle_range(&self, n: &[u32]) -> (f64, f64) {
+        let mut min = f64::INFINITY;
+        let mut max = f64::NEG_INFINITY;
+        for sb in &self.sbs[..self.nsb] {
+            let q = sb.corners.map(|c| self.positions[c as usize]);
+            let (lo, hi) =
+                quality::bilinear_angle_range(q, n[sb.dims[0] as usize], n[sb.dims[1] as usize]);
+            min = min.min(lo);
+            max = max.max(hi);
+        }
+        (min, max)
+    }
+
     /// Block-vertex positions of the last `Scored`/`Invalid` evaluation, in
     /// template vertex order (the generic path's order when no vertices
     /// merge).
@@ -434,9 +463,11 @@ pub fn choose(
     Ok(result)
 }
 
-/// `build::choose` for `Objective::MaxMinAngle` with the fast path: the
+/// `build::choose` on the allocation-free path, for every objective: the
 /// same best variant (ties within 1e-9 to the first in enumeration order),
-/// count and errors. Other objectives go to `build::choose`.
+/// count and errors. `max_min_element_angle` takes the bilinear element
+/// angles in O(1) per sub-block (`quality::bilinear_angle_range`);
+/// `min_elements` places only the variants whose element count can win.
 pub fn choose_uncached(
     def: &TemplateDef,
     orient: Orientation,
@@ -445,9 +476,6 @@ pub fn choose_uncached(
     objective: Objective,
     min: u32,
 ) -> Result<(Vec<u32>, usize), BuildError> {
-    if objective != Objective::MaxMinAngle {
-        return build::choose(def, orient, ext, curves, objective, min);
-    }
     let mut ev = VariantEvaluator::new(def, orient, curves);
     let np = def.params.len();
     let mut best_n = vec![0u32; np];
@@ -457,8 +485,28 @@ pub fn choose_uncached(
     let mut last_invalid: Option<Vec<u32>> = None;
     divisions::enumerate(def, &orient.from_block(ext), Bounds { min }, &mut |n| {
         count += 1;
+        // the element count is known without placing: a variant that
+        // cannot beat the best is not placed at all
+        if objective == Objective::MinElements {
+            let s = -(def.elements(n) as f64);
+            if best.is_some_and(|b| s <= b + 1e-9) {
+                return true;
+            }
+        }
         let s = match ev.evaluate(n) {
-            Outcome::Scored(s) => Some(s),
+            Outcome::Scored(angle) => match objective {
+                Objective::MaxMinAngle => Some(angle),
+                // a sub-block corner sharper than the best so far (by a
+                // margin far above rounding) bounds this variant below it
+                Objective::MaxMinElementAngle
+                    if best
+                        .is_some_and(|b| ev.some_corner_sharper((b - 1e-6).to_radians().cos())) =>
+                {
+                    None
+                }
+                Objective::MaxMinElementAngle => Some(ev.element_angle_range(n).0),
+                Objective::MinElements => Some(-(def.elements(n) as f64)),
+            },
             Outcome::Invalid => {
                 // the precise error is only needed if nothing is valid
                 match &mut last_invalid {
@@ -469,10 +517,7 @@ pub fn choose_uncached(
                 None
             }
             Outcome::Generic => match build::place(def, n, orient, curves) {
-                Ok(placed) => Some(quality::min_block_angle(
-                    &placed.blocking,
-                    &placed.positions,
-                )),
+                Ok(placed) => Some(build::score(def, n, &placed, objective)),
                 Err(e) => {
                     last_err = Some(e);
                     last_invalid = None;

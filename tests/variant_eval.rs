@@ -76,23 +76,15 @@ fn compare_spec(
         "{} {ext_block:?} {orient:?} curved={curved}: {scored} scored, {invalid} invalid, {generic} generic",
         def.name
     );
-    let fast = variant_eval::choose_uncached(
-        def,
-        orient,
-        &ext_block,
-        &curves,
+    for objective in [
         Objective::MaxMinAngle,
-        min,
-    );
-    let slow = build::choose(
-        def,
-        orient,
-        &ext_block,
-        &curves,
-        Objective::MaxMinAngle,
-        min,
-    );
-    assert_eq!(fast, slow);
+        Objective::MinElements,
+        Objective::MaxMinElementAngle,
+    ] {
+        let fast = variant_eval::choose_uncached(def, orient, &ext_block, &curves, objective, min);
+        let slow = build::choose(def, orient, &ext_block, &curves, objective, min);
+        assert_eq!(fast, slow, "{objective:?}");
+    }
     (scored, invalid)
 }
 
