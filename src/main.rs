@@ -18,6 +18,10 @@ struct Cli {
     /// one is a diagnostic before any memory is taken.
     #[arg(long, global = true, value_name = "N")]
     max_elements: Option<u64>,
+    /// The largest script to read, in MiB (default 16); `:load` in the REPL
+    /// too.
+    #[arg(long, global = true, value_name = "N")]
+    max_source_mib: Option<u64>,
 }
 
 #[derive(Subcommand)]
@@ -105,6 +109,9 @@ fn real_main() -> ExitCode {
     };
     if let Some(n) = cli.max_elements {
         blkmesh::blocking::set_max_elements(n);
+    }
+    if let Some(n) = cli.max_source_mib {
+        blkmesh::syntax::set_max_source_bytes(n.saturating_mul(1 << 20));
     }
     match cli.command {
         Command::Run {

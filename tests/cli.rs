@@ -213,6 +213,32 @@ fn endless_sources_are_refused() {
     let o = blk().args(["check", "/dev/zero"]).output().unwrap();
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("16 MiB"));
+    // the option moves the limit: a 2 MiB script is refused under 1 MiB
+    // and read under 3
+    let dir = tmp("source-limit");
+    std::fs::create_dir_all(&dir).unwrap();
+    let f = dir.join("big.blk");
+    let mut text = "# padding\n".repeat(200_000);
+    text.push_str("let a = 1\n");
+    std::fs::write(&f, &text).unwrap();
+    let o = blk()
+        .args(["check", "--max-source-mib", "1"])
+        .arg(&f)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("1 MiB"));
+    let o = blk()
+        .args(["check", "--max-source-mib", "3"])
+        .arg(&f)
+        .output()
+        .unwrap();
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
 }
 
 /// Invalid UTF-8 on the REPL's stdin is reported with its line number and

@@ -6,4 +6,7 @@ pub mod ast;
 mod parse;
 
 pub use ast::*;
-pub use parse::{parse_program, parse_program_at, read_source, MAX_DEPTH, MAX_SOURCE_BYTES};
+pub use parse::{
+    max_source_bytes, parse_program, parse_program_at, read_source, set_max_source_bytes,
+    MAX_DEPTH, MAX_SOURCE_BYTES,
+};

@@ -30,18 +30,32 @@ pub const MAX_DEPTH: usize = 10_000;
 /// The largest source blk reads (scripts, `:load`): 16 MiB.
 pub const MAX_SOURCE_BYTES: u64 = 16 << 20;
 
-/// Reads a source file of at most [`MAX_SOURCE_BYTES`] (so `/dev/zero` is
+static SOURCE_LIMIT: std::sync::atomic::AtomicU64 =
+    std::sync::atomic::AtomicU64::new(MAX_SOURCE_BYTES);
+
+/// The largest source [`read_source`] reads (default [`MAX_SOURCE_BYTES`];
+/// the CLI's `--max-source-mib N` changes it).
+pub fn max_source_bytes() -> u64 {
+    SOURCE_LIMIT.load(std::sync::atomic::Ordering::Relaxed)
+}
+
+pub fn set_max_source_bytes(n: u64) {
+    SOURCE_LIMIT.store(n, std::sync::atomic::Ordering::Relaxed);
+}
+
+/// Reads a source file of at most [`max_source_bytes`] (so `/dev/zero` is
 /// refused instead of read until memory runs out).
 pub fn read_source(path: &std::path::Path) -> std::io::Result<String> {
     use std::io::Read;
+    let limit = max_source_bytes();
     let mut text = String::new();
     std::fs::File::open(path)?
-        .take(MAX_SOURCE_BYTES + 1)
+        .take(limit.saturating_add(1))
         .read_to_string(&mut text)?;
-    if text.len() as u64 > MAX_SOURCE_BYTES {
+    if text.len() as u64 > limit {
         return Err(std::io::Error::other(format!(
-            "larger than the {} MiB a script may have",
-            MAX_SOURCE_BYTES >> 20
+            "larger than the {} MiB a script may have (--max-source-mib N lifts it)",
+            limit >> 20
         )));
     }
     Ok(text)
