@@ -1,4 +1,4 @@
-//! Exact fine-level solution (DESIGN.md §2.2, §2.6).
+//! Exact fine-level solution (docs/design.md §4.4, §4.6).
 //!
 //! Iso-parametric smoothing of a fine all-quad mesh has as fixed point the
 //! minimiser of E_fine = Σ_cells |D_c|², D_c = x0 − x1 + x2 − x3, with the

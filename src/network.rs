@@ -547,8 +547,8 @@ fn resolve_on(
             var_of[&root(parent, offset[b] + k as usize)]
         };
         // the paper's templates with all numbers >= 1 have exact closed-form
-        // feasibility conditions on their external numbers (DESIGN.md §2.3,
-        // §2.4); they make a much tighter problem than the internal numbers
+        // feasibility conditions on their external numbers (docs/design.md
+        // §3.3, §3.4); they make a much tighter problem than the internal numbers
         if min == 1 && (def.name == "pair" || def.name == "pair_apart") {
             let n: Vec<usize> = (0..4).map(|e| chord_of(e, &mut parent)).collect();
             let rows: Vec<Row> = if def.name == "pair" {

@@ -1,7 +1,7 @@
 //! Fine-level iso-parametric smoothing: each interior node moves to the
 //! mean over its incident cells of the parallelogram completion
 //! m1 + m2 − c from the cell's other three corners. Used to check the
-//! exactness property of DESIGN.md §2.2 on written meshes.
+//! exactness property of docs/design.md §4.5 on written meshes.
 
 use crate::mesh::Mesh;
 use glam::DVec2;

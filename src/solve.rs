@@ -1,4 +1,4 @@
-//! The block-vertex solve (DESIGN.md §2.2).
+//! The block-vertex solve (docs/design.md §4.2).
 //!
 //! Block-vertex positions minimise E = Σ_q w_q |D_q|², D_q = x0 − x1 + x2 − x3,
 //! w_q = 1/(a_q b_q), with boundary vertices pinned to their edge-mesh nodes.

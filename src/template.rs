@@ -3,7 +3,7 @@
 //! interior) and quad sub-blocks whose dims are internal numbers. One
 //! instantiation routine turns any template, orientation and internal
 //! vector into a `Blocking` for the general solver; zero division numbers
-//! merge vertices and drop sub-blocks there (DESIGN.md §2.1).
+//! merge vertices and drop sub-blocks there (docs/design.md §2.6).
 
 use crate::blocking::{BlockVertex, Blocking, Curve, CurveId, SubBlock, VertexId};
 use std::collections::BTreeMap;
@@ -100,7 +100,7 @@ const PAIR_SUB_BLOCKS: &[SubBlockDef] = &[
 const PAIR_EXTERNAL: &[&[usize]] = &[&[0, 2, 3, 4], &[1, 5], &[0, 4], &[1, 2, 3, 5]];
 const SIX: &[&str] = &["n0", "n1", "n2", "n3", "n4", "n5"];
 
-/// Paper Fig. 2: a 3-valent/5-valent pair, directly connected (DESIGN.md §2.3).
+/// Paper Fig. 2: a 3-valent/5-valent pair, directly connected (docs/design.md §3.3).
 pub static PAIR: TemplateDef = TemplateDef {
     name: "pair",
     summary: "singularity pair, directly connected (paper Fig. 2)",
@@ -112,7 +112,7 @@ pub static PAIR: TemplateDef = TemplateDef {
     sub_blocks: PAIR_SUB_BLOCKS,
 };
 
-/// Paper Fig. 14: a pair that is not directly connected (DESIGN.md §2.4).
+/// Paper Fig. 14: a pair that is not directly connected (docs/design.md §3.4).
 pub static PAIR_APART: TemplateDef = TemplateDef {
     name: "pair_apart",
     summary: "singularity pair, not directly connected (paper Fig. 14)",

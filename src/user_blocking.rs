@@ -1,7 +1,7 @@
 //! Arbitrary 2D blockings given directly: block vertices and quad
 //! sub-blocks of any valence. Vertices on the blocking's boundary stay
 //! where they are given (or the ones the user lists as fixed); every other
-//! vertex is placed by the one global symmetric solve of DESIGN.md §2.2 —
+//! vertex is placed by the one global symmetric solve of docs/design.md §4.2 —
 //! the paper's "arbitrary block networks: all that is required is the
 //! number of block vertices connected to a given vertex".
 

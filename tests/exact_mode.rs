@@ -1,4 +1,4 @@
-//! Exact fine-level mode (DESIGN.md §2.2, §2.6): for straight uniform
+//! Exact fine-level mode (docs/design.md §4.5, §4.6): for straight uniform
 //! blocks the explicit mesh already is the fine fixed point; for graded or
 //! curved blocks it is not, and the exact solution is.
 

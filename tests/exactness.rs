@@ -1,4 +1,4 @@
-//! The exactness property (DESIGN.md §2.2): for straight-sided blocks with
+//! The exactness property (docs/design.md §4.5): for straight-sided blocks with
 //! uniform edges, every interior node of the mesh is a fixed point of
 //! iso-parametric smoothing — checked on the mesh as written (VTK read back),
 //! and shown to fail on a graded block (so the check can fail).

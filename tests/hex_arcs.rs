@@ -172,7 +172,7 @@ fn smoothing_move(h: &Solid) -> f64 {
 
 #[test]
 fn arc_meshes_are_not_smoothing_fixed_points() {
-    // exactness (DESIGN.md) needs straight, uniform host edges: the same
+    // exactness (docs/design.md §8.7) needs straight, uniform host edges: the same
     // pair3d block is a fixed point when straight and is not with an arc
     let (mut s, _) = session("fixed");
     let d = s.run_source(

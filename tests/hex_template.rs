@@ -1,4 +1,4 @@
-//! The paper's 3D template (Fig. 16, DESIGN.md §2.5): edge divisions,
+//! The paper's 3D template (Fig. 16, docs/design.md §8.2–§8.3): edge divisions,
 //! 14 hexes, exactness in 3D, conformity, validity, and the three pair
 //! faces equal to the 2D `pair` meshes.
 
@@ -33,7 +33,7 @@ fn edge_divisions_follow_design_2_5() {
     // x: edges 0 (through O), 2, 4, 6; y: 3, 1, 5, 7; z: 8, 9, 10, 11
     assert_eq!(n, [10, 9, 7, 12, 7, 9, 7, 9, 14, 11, 11, 11]);
     // the hex dims (from midpoint subdivision) span exactly the curve
-    // indices of §2.5 (fill checks every edge along every host edge)
+    // indices of docs/design.md §8.3 (fill checks every edge along every host edge)
     let b = p.blocking(unit(), None);
     assert_eq!(b.hexes.len(), 14);
     assert_eq!(b.vertices.len(), 41);

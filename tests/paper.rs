@@ -1,4 +1,4 @@
-//! The paper's facts (DESIGN.md §2.3).
+//! The paper's facts (docs/design.md §3.3).
 
 use blkmesh::eval::{Options, Session};
 

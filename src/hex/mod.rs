@@ -1,4 +1,4 @@
-//! Hex blockings (DESIGN.md §2.2, 3D paragraph, and §2.5): topology, the
+//! Hex blockings (docs/design.md §8.1 and §8.2–§8.3): topology, the
 //! 3D block-vertex energy, the fine fill by trilinearly blended transfinite
 //! interpolation, hex quality, extrusion of 2D results and the paper's
 //! genuine 3D template (Fig. 16).

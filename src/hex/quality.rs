@@ -1,6 +1,6 @@
 //! Hex quality (minimum scaled Jacobian, OpenFOAM-style non-orthogonality
 //! and skewness) and fine-level 3D iso-parametric smoothing, the exactness
-//! check of DESIGN.md §2.2: each interior node moves to the mean over its
+//! check of docs/design.md §8.7: each interior node moves to the mean over its
 //! incident hexes of the trilinear prediction from the other seven corners
 //! (the position that makes the hex's stu coefficient vanish).
 

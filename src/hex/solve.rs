@@ -1,4 +1,4 @@
-//! The 3D block-vertex solve (DESIGN.md §2.2, 3D paragraph).
+//! The 3D block-vertex solve (docs/design.md §8.1).
 //!
 //! Stage 1, boundary faces: every boundary face of the hex blocking is a
 //! quad of the 2D energy Σ w_q |D_q|², D_q = x0 − x1 + x2 − x3,

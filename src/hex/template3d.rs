@@ -1,4 +1,4 @@
-//! The paper's genuine 3D template (Fig. 16), DESIGN.md §2.5: `pair3d`.
+//! The paper's genuine 3D template (Fig. 16), docs/design.md §8.2–§8.3: `pair3d`.
 //!
 //! Host block corners C0..C7 in VTK order; O = C0. A plane through
 //! X ∈ C0C1, Y ∈ C0C3, Z ∈ C0C4 cuts the block into the tetrahedron
@@ -31,7 +31,7 @@
 //! x_d = 0 the 2D pair vertices xt_d (triangle centre), xp_d (pentagon
 //! centre), m_d (cut-edge midpoint); on each x_d = 1 the centre s_d.
 //! Interior: bt, bc (body centres), fc (cut-face centre). The face x_d = 0
-//! is the 2D `pair` (DESIGN §2.3) with n = [t_a, t_b, c_t, c_c, s_a, s_b]
+//! is the 2D `pair` (docs/design.md §3.3) with n = [t_a, t_b, c_t, c_c, s_a, s_b]
 //! in its axes (a, b) = (x, y), (x, z), (y, z) for d = z, y, x.
 
 use super::blocking::{straight_curve, uniform_params, Hex, HexBlocking, HexVertex};
