@@ -3775,6 +3775,41 @@ pub fn relation_failures(def: &TemplateDef, t: &[i64]) -> Vec<String> {
                     "N1 + N3 + … (every other edge) must be even, but it is {odd}"
                 ));
             }
+            // k = 4m: the alternating sums telescope to zero
+            // (N0 − N2 + N4 − … = (n_(k−1) + n1) − (n1 + n3) + … = 0)
+            if k.is_multiple_of(4) {
+                for start in [0, 1] {
+                    let alt: i64 = t
+                        .iter()
+                        .skip(start)
+                        .step_by(2)
+                        .enumerate()
+                        .map(|(i, &x)| if i % 2 == 0 { x } else { -x })
+                        .sum();
+                    if alt != 0 {
+                        let names: Vec<String> = (start..k)
+                            .step_by(2)
+                            .enumerate()
+                            .map(|(i, r)| {
+                                format!(
+                                    "{}N{r}",
+                                    if i == 0 {
+                                        ""
+                                    } else if i % 2 == 0 {
+                                        " + "
+                                    } else {
+                                        " − "
+                                    }
+                                )
+                            })
+                            .collect();
+                        out.push(format!(
+                            "{} must be 0 for a {k}-sided block, but it is {alt}",
+                            names.concat()
+                        ));
+                    }
+                }
+            }
         }
         return out;
     }
@@ -3792,6 +3827,28 @@ pub fn relation_failures(def: &TemplateDef, t: &[i64]) -> Vec<String> {
                 ));
             }
             let fixed = |i: usize| def.fixed.iter().any(|(j, _)| *j == i);
+            let fixed_value = |i: usize| {
+                def.fixed
+                    .iter()
+                    .find(|(j, _)| *j == i)
+                    .map_or(0, |(_, v)| i64::from(*v))
+            };
+            // a sum of two fixed numbers is a value, not a bound
+            for (what, value, terms) in [
+                ("N0 − N2 = n2 + n3", a - c, [2, 3]),
+                ("N1 = n1 + n5", b, [1, 5]),
+                ("N2 = n0 + n4", c, [0, 4]),
+            ] {
+                if terms.iter().all(|&i| fixed(i)) {
+                    let want = fixed_value(terms[0]) + fixed_value(terms[1]);
+                    if value != want {
+                        out.push(format!(
+                            "{what} is {want} in {}, but it is {value}",
+                            def.name
+                        ));
+                    }
+                }
+            }
             let need_gap = (!fixed(2) as i64) + (!fixed(3) as i64);
             if a - c < need_gap {
                 out.push(format!(

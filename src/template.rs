@@ -394,7 +394,7 @@ impl std::fmt::Display for Orientation {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(f, "corner = {}", self.corner)?;
         if self.mirror {
-            write!(f, ", mirror")?;
+            write!(f, ", mirror = true")?;
         }
         Ok(())
     }

@@ -309,3 +309,34 @@ proptest! {
         }
     }
 }
+
+/// A help line that proposes a statement proposes one that parses (it once
+/// said `…, mirror)`, which the grammar does not accept).
+#[test]
+fn proposed_refinements_parse() {
+    let sources = [
+        "block B = quad((0, 0), (1, 0), (1, 1), (0, 1)) divisions [12, 6, 7, 11]\nprint B\n",
+        "block P = quad((0, 0), (1, 0), (1, 1), (0, 1)) divisions [4, 4, 6, 4]\nprint P\n",
+        "block Q = quad((0, 0), (1, 0), (1, 1), (0, 1)) divisions [6, 4, 4, 6]\nrefine Q with pair(choose = max_min_angle)\n",
+    ];
+    let (mut proposals, mut mirrored) = (0, 0);
+    for src in sources {
+        for d in session().run_source(src) {
+            let help = d.help.unwrap_or_default();
+            for (i, piece) in help.split('`').enumerate() {
+                if i % 2 == 1 && piece.starts_with("refine ") {
+                    let first = src.lines().next().unwrap_or("");
+                    let full = format!("{first}\n{piece}\n");
+                    let (_, errors) = blkmesh::syntax::parse_program(&full);
+                    assert!(errors.is_empty(), "`{piece}` does not parse: {errors:?}");
+                    proposals += 1;
+                    mirrored += usize::from(piece.contains("mirror"));
+                }
+            }
+        }
+    }
+    assert!(
+        proposals >= 3 && mirrored >= 1,
+        "{proposals} proposals, {mirrored} mirrored"
+    );
+}
