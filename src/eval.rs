@@ -190,16 +190,25 @@ impl Default for Options {
     }
 }
 
+/// A bound name: shared text, so that copying a map node (a persistent
+/// map copies the nodes on the path of an insert) copies no strings.
+pub type Name = Rc<str>;
+
+/// A map key from any string (`&String` coerces).
+fn name_key(s: &str) -> &str {
+    s
+}
+
 /// The session's state lives in persistent maps (`imbl`): cloning a session
 /// — the REPL does before every input, to restore it on error — shares
 /// the unchanged entries instead of copying them, so a long session stays
 /// linear.
 #[derive(Debug, Clone)]
 pub struct Session {
-    bindings: OrdMap<String, Binding>,
-    pub blocks: OrdMap<String, BlockState>,
+    bindings: OrdMap<Name, Binding>,
+    pub blocks: OrdMap<Name, BlockState>,
     /// 3D blocks (`box`, `hex`, `extrude`), see src/hex/lang.rs.
-    pub blocks3: OrdMap<String, crate::hex::lang::Block3>,
+    pub blocks3: OrdMap<Name, crate::hex::lang::Block3>,
     /// Block names in definition order.
     pub block_order: imbl::Vector<String>,
     pub options: Options,
@@ -298,7 +307,7 @@ impl Session {
 
     /// The number bound to `name`, if it is one (for tests and embedders).
     pub fn bound_number(&self, name: &str) -> Option<f64> {
-        match self.bindings.get(name) {
+        match self.bindings.get(name_key(name)) {
             Some(Binding::Value(Value::Number(x))) => Some(*x),
             _ => None,
         }
@@ -306,7 +315,7 @@ impl Session {
 
     /// Names bound in the session (for completion).
     pub fn names(&self) -> Vec<String> {
-        self.bindings.keys().cloned().collect()
+        self.bindings.keys().map(|k| k.to_string()).collect()
     }
 
     /// Parses and runs a whole source; returns all diagnostics.
@@ -357,8 +366,9 @@ impl Session {
     }
 
     fn poison(&mut self, name: &str) {
-        self.bindings.insert(name.to_string(), Binding::Poisoned);
-        self.blocks.remove(name);
+        self.bindings
+            .insert(name.to_string().into(), Binding::Poisoned);
+        self.blocks.remove(name_key(name));
         self.block_order.retain(|b| b != name);
     }
 
@@ -381,11 +391,13 @@ impl Session {
                             let shown = self.show(&v)?;
                             self.emit(&format!("{} = {}", name.name, shown));
                         }
-                        self.bindings.insert(name.name.clone(), Binding::Value(v));
+                        self.bindings
+                            .insert(name.name.clone().into(), Binding::Value(v));
                         Ok(())
                     }
                     Err(e) => {
-                        self.bindings.insert(name.name.clone(), Binding::Poisoned);
+                        self.bindings
+                            .insert(name.name.clone().into(), Binding::Poisoned);
                         Err(e)
                     }
                 }
@@ -406,8 +418,9 @@ impl Session {
                         Ok(())
                     }
                     Err(e) => {
-                        self.bindings.insert(name.name.clone(), Binding::Poisoned);
-                        self.blocks.remove(&name.name);
+                        self.bindings
+                            .insert(name.name.clone().into(), Binding::Poisoned);
+                        self.blocks.remove(name_key(&name.name));
                         self.block_order.retain(|b| b != &name.name);
                         Err(e)
                     }
@@ -419,7 +432,7 @@ impl Session {
                 patch_type,
             } => {
                 let (block, k) = match self.expr(target)? {
-                    Value::Edge(b, k) if self.blocks3.contains_key(&b) => (b, k),
+                    Value::Edge(b, k) if self.blocks3.contains_key(name_key(&b)) => (b, k),
                     other => {
                         return Err(Diagnostic::error(
                             "blk::type",
@@ -525,7 +538,7 @@ impl Session {
                     Some(v) => Some(self.edge_mesh_value(v)?),
                     None => None,
                 };
-                if self.blocks3.contains_key(&block) {
+                if self.blocks3.contains_key(name_key(&block)) {
                     return self.edge3(
                         &block,
                         k,
@@ -567,7 +580,10 @@ impl Session {
                         self.set_patch_type(&l.value, t)?;
                     }
                 }
-                let st = self.blocks.get_mut(&block).ok_or(Fail::Poisoned)?;
+                let st = self
+                    .blocks
+                    .get_mut(name_key(&block))
+                    .ok_or(Fail::Poisoned)?;
                 for (kind, n, sp) in parsed {
                     let lim = &mut st.edge_limits[k];
                     match kind {
@@ -601,12 +617,12 @@ impl Session {
                 if let Err(e) = self.refine(block, template, stmt.span, *exact) {
                     if !matches!(e, Fail::Poisoned) {
                         self.poison(&block.name);
-                        self.blocks3.remove(&block.name);
+                        self.blocks3.remove(name_key(&block.name));
                     }
                     return Err(e);
                 }
                 if echo {
-                    let text = if self.blocks3.contains_key(&block.name) {
+                    let text = if self.blocks3.contains_key(name_key(&block.name)) {
                         self.echo3(&block.name)
                     } else {
                         self.describe_block(&block.name)?
@@ -767,11 +783,11 @@ impl Session {
     }
 
     fn lookup(&self, name: &str, span: Span) -> R<Value> {
-        match self.bindings.get(name) {
+        match self.bindings.get(name_key(name)) {
             Some(Binding::Value(v)) => Ok(v.clone()),
             Some(Binding::Poisoned) => Err(Fail::Poisoned),
             None => {
-                let cands: Vec<&str> = self.bindings.keys().map(|s| s.as_str()).collect();
+                let cands: Vec<&str> = self.bindings.keys().map(|s| &**s).collect();
                 let mut d =
                     Diagnostic::error("blk::unknown-name", format!("unknown name `{name}`"))
                         .label(span, "not defined");
@@ -893,7 +909,7 @@ impl Session {
                     Value::Block(name) => {
                         let sides = self
                             .blocks
-                            .get(&name)
+                            .get(name.as_str())
                             .map(|b| b.spec.corners.len())
                             .unwrap_or(4);
                         if i < sides {
@@ -1591,11 +1607,11 @@ impl Session {
             refinement: None,
         };
         let _ = name_span;
-        if !self.blocks.contains_key(name) {
+        if !self.blocks.contains_key(name_key(name)) {
             self.block_order.push_back(name.to_string());
         }
         self.blocks.insert(
-            name.to_string(),
+            name.to_string().into(),
             BlockState {
                 spec,
                 def_span: stmt_span,
@@ -1608,7 +1624,7 @@ impl Session {
             },
         );
         self.bindings.insert(
-            name.to_string(),
+            name.to_string().into(),
             Binding::Value(Value::Block(name.to_string())),
         );
         Ok(())
@@ -1616,7 +1632,7 @@ impl Session {
 
     fn block_state(&self, ident: &syntax::Ident) -> R<&BlockState> {
         match self.lookup(&ident.name, ident.span)? {
-            Value::Block(b) => self.blocks.get(&b).ok_or(Fail::Poisoned),
+            Value::Block(b) => self.blocks.get(name_key(&b)).ok_or(Fail::Poisoned),
             other => Err(type_error("a block", &other, ident.span, "")),
         }
     }
@@ -1964,7 +1980,10 @@ impl Session {
                 }
             }
         }
-        let state = self.blocks.get_mut(&block.name).ok_or(Fail::Poisoned)?;
+        let state = self
+            .blocks
+            .get_mut(name_key(&block.name))
+            .ok_or(Fail::Poisoned)?;
         state.spec.refinement = Some(refinement);
         state.refine_span = Some(stmt_span);
         state.built = None;
@@ -1973,7 +1992,7 @@ impl Session {
         let deferred = st.spec.divisions.is_none()
             && matches!(
                 self.blocks
-                    .get(&block.name)
+                    .get(block.name.as_str())
                     .and_then(|b| b.spec.refinement.as_ref())
                     .map(|r| &r.internal),
                 Some(Internal::Choose { .. })
@@ -2008,7 +2027,11 @@ impl Session {
                 "",
             ));
         };
-        let a = self.blocks.get(&other).ok_or(Fail::Poisoned)?.clone();
+        let a = self
+            .blocks
+            .get(name_key(&other))
+            .ok_or(Fail::Poisoned)?
+            .clone();
         // A's resolved refinement (with chosen internal numbers)
         let built = self.ensure_built(&other, true)?;
         let Some(ar) = a.spec.refinement.clone() else {
@@ -2133,7 +2156,7 @@ impl Session {
         };
         let table = family_table(&fam, 200);
         self.emit(&table);
-        if let Some(s) = self.blocks.get_mut(&block.name) {
+        if let Some(s) = self.blocks.get_mut(name_key(&block.name)) {
             s.variants = Some(fam);
         }
         Ok(())
@@ -2269,7 +2292,7 @@ impl Session {
 
     /// Builds (or reuses) a block; maps build errors to diagnostics.
     fn ensure_built(&mut self, name: &str, check_only: bool) -> R<Rc<Built>> {
-        let st = self.blocks.get(name).ok_or(Fail::Poisoned)?;
+        let st = self.blocks.get(name_key(name)).ok_or(Fail::Poisoned)?;
         let check_only = check_only || self.options.check_only;
         if let Some(b) = &st.built {
             if b.mesh.is_some() || check_only {
@@ -2298,7 +2321,7 @@ impl Session {
                     }
                 }
                 let b = Rc::new(b);
-                if let Some(st) = self.blocks.get_mut(name) {
+                if let Some(st) = self.blocks.get_mut(name_key(name)) {
                     st.built = Some(b.clone());
                 }
                 Ok(b)
@@ -2381,7 +2404,11 @@ impl Session {
         field_span: Span,
     ) -> R<Value> {
         let _ = obj_span;
-        let st = self.blocks.get(name).ok_or(Fail::Poisoned)?.clone();
+        let st = self
+            .blocks
+            .get(name_key(name))
+            .ok_or(Fail::Poisoned)?
+            .clone();
         let num = |x: f64| Ok(Value::Number(x));
         let list = |xs: &[u32]| {
             Ok(Value::List(
@@ -2547,13 +2574,13 @@ impl Session {
     /// What the REPL shows after `block B = ...`: the full description when
     /// the block can be built as it is, else its shape (a template may follow).
     fn echo_block(&mut self, name: &str) -> String {
-        if self.blocks3.contains_key(name) {
+        if self.blocks3.contains_key(name_key(name)) {
             return self.echo3(name);
         }
         if let Ok(text) = self.describe_block(name) {
             return text;
         }
-        let st = &self.blocks[name];
+        let st = &self.blocks[name_key(name)];
         let div = st
             .spec
             .divisions
@@ -2569,7 +2596,7 @@ impl Session {
     /// The `print B` text.
     fn describe_block(&mut self, name: &str) -> R<String> {
         let b = self.ensure_built(name, false)?;
-        let st = &self.blocks[name];
+        let st = &self.blocks[name_key(name)];
         let mut s = String::new();
         let orient = if b.template.name == "regular" {
             String::new()
@@ -2870,7 +2897,7 @@ impl Session {
             return Ok(());
         }
         let b = self.ensure_built(name, false)?;
-        let st = &self.blocks[name];
+        let st = &self.blocks[name_key(name)];
         write::write_block(&target, format, encoding, &st.spec, &b, &self.boundary)
             .map_err(|e| write_failure(e, path, Some(value_span)))?;
         self.written.push_back(PathBuf::from(&path.value));
@@ -2889,7 +2916,13 @@ impl Session {
     ) -> R<network::Network> {
         let mut specs = Vec::with_capacity(names.len());
         for n in names {
-            specs.push(self.blocks.get(n).ok_or(Fail::Poisoned)?.spec.clone());
+            specs.push(
+                self.blocks
+                    .get(name_key(n))
+                    .ok_or(Fail::Poisoned)?
+                    .spec
+                    .clone(),
+            );
         }
         let targets = match self.network_sizes.get(&names.join(",")).cloned() {
             Some((size, span)) => Some(self.edge_targets(&specs, &size, span)?),
@@ -2919,7 +2952,7 @@ impl Session {
         let limits: Vec<Vec<network::EdgeLimit>> = names
             .iter()
             .map(|n| {
-                self.blocks[n]
+                self.blocks[name_key(n)]
                     .edge_limits
                     .iter()
                     .map(EdgeLimits::plain)
@@ -2997,10 +3030,10 @@ impl Session {
         for (k, v) in [("x", saved.0), ("y", saved.1)] {
             match v {
                 Some(v) => {
-                    self.bindings.insert(k.into(), v);
+                    self.bindings.insert(Name::from(k), v);
                 }
                 None => {
-                    self.bindings.remove(k);
+                    self.bindings.remove(name_key(k));
                 }
             }
         }
@@ -3085,7 +3118,7 @@ impl Session {
         use_span: Span,
     ) -> Diagnostic {
         use network::{Link, NetworkError as E};
-        let st = |b: usize| &self.blocks[&names[b]];
+        let st = |b: usize| &self.blocks[name_key(&names[b])];
         let edge = |r: network::EdgeRef| format!("{}[{}]", names[r.block], r.edge);
         match e {
             E::Block { block, error } => {
@@ -3230,7 +3263,7 @@ impl Session {
                 let mut parts: Vec<String> = templates
                     .iter()
                     .map(|&b| {
-                        let t = self.blocks[&names[b]].spec.refinement.as_ref().map(|r| r.template.name).unwrap_or("template");
+                        let t = self.blocks[name_key(&names[b])].spec.refinement.as_ref().map(|r| r.template.name).unwrap_or("template");
                         format!("the {t} template of {}", names[b])
                     })
                     .collect();
@@ -3257,7 +3290,7 @@ impl Session {
                     }
                 }
                 for (e, lower, v) in &bounds {
-                    let lim = &self.blocks[&names[e.block]].edge_limits[e.edge];
+                    let lim = &self.blocks[name_key(&names[e.block])].edge_limits[e.edge];
                     let sp = if *lower { lim.min } else { lim.max }.map(|x| x.1).unwrap_or(use_span);
                     d = d.label(sp, format!("{} {} {v}", edge(*e), if *lower { ">=" } else { "<=" }));
                 }
@@ -3374,7 +3407,10 @@ impl Session {
         }
         if let Some((size, span)) = self.network_sizes.get(&names.join(",")).cloned() {
             // target versus achieved element counts, edge by edge
-            let specs: Vec<BlockSpec> = names.iter().map(|n| self.blocks[n].spec.clone()).collect();
+            let specs: Vec<BlockSpec> = names
+                .iter()
+                .map(|n| self.blocks[name_key(n)].spec.clone())
+                .collect();
             let targets = self.edge_targets(&specs, &size, span)?;
             let mut worst = (0.0f64, String::new(), 0.0, 0);
             let mut sum = 0.0;

@@ -166,7 +166,12 @@ impl Session {
                 let (of, cells) = match &pos[0].0 {
                     Value::Block(b) => {
                         let cells = self.ensure_built(b, true)?.elements();
-                        let spec = self.blocks.get(b).ok_or(Fail::Poisoned)?.spec.clone();
+                        let spec = self
+                            .blocks
+                            .get(name_key(b))
+                            .ok_or(Fail::Poisoned)?
+                            .spec
+                            .clone();
                         (lang::Extruded::Block(Box::new(spec)), cells)
                     }
                     Value::Network(names) => {
@@ -174,7 +179,12 @@ impl Session {
                         let net = self.network(names, pos[0].1, true)?;
                         let mut specs = Vec::with_capacity(names.len());
                         for (n, e) in names.iter().zip(&net.external) {
-                            let mut spec = self.blocks.get(n).ok_or(Fail::Poisoned)?.spec.clone();
+                            let mut spec = self
+                                .blocks
+                                .get(name_key(n))
+                                .ok_or(Fail::Poisoned)?
+                                .spec
+                                .clone();
                             spec.divisions = Some(e.clone());
                             specs.push(spec);
                         }
@@ -284,11 +294,11 @@ impl Session {
             _ => return Err(Fail::Poisoned),
         };
         let _ = stmt_span;
-        self.blocks.remove(name);
+        self.blocks.remove(name_key(name));
         self.block_order.retain(|b| b != name);
-        self.blocks3.insert(name.to_string(), block);
+        self.blocks3.insert(name.to_string().into(), block);
         self.bindings.insert(
-            name.to_string(),
+            name.to_string().into(),
             Binding::Value(Value::Block3(name.to_string())),
         );
         Ok(())
@@ -376,7 +386,7 @@ impl Session {
             .help("e.g. pair3d(n = [4, 3, 3, 3, 4, 3, 4])")
             .into());
         };
-        let block = self.blocks3.get_mut(name).ok_or(Fail::Poisoned)?;
+        let block = self.blocks3.get_mut(name_key(name)).ok_or(Fail::Poisoned)?;
         if block.built.is_some() && block.refinement.is_none() && block.corners == [DVec3::ZERO; 8]
         {
             return Err(Diagnostic::error(
@@ -393,7 +403,7 @@ impl Session {
         let b = block.clone();
         let s = lang::build_block3(name, &b, !self.options.check_only)
             .map_err(|e| lang_diag(e, stmt_span, "cannot refine"))?;
-        if let Some(block) = self.blocks3.get_mut(name) {
+        if let Some(block) = self.blocks3.get_mut(name_key(name)) {
             block.built = Some(Rc::new(s));
         }
         Ok(())
@@ -408,7 +418,10 @@ impl Session {
         label: &syntax::StrLit,
     ) -> R<()> {
         check_patch_name(&label.value, label.span)?;
-        let b = self.blocks3.get_mut(block).ok_or(Fail::Poisoned)?;
+        let b = self
+            .blocks3
+            .get_mut(name_key(block))
+            .ok_or(Fail::Poisoned)?;
         if b.built.is_some() && b.refinement.is_none() && b.corners == [DVec3::ZERO; 8] {
             return Err(Diagnostic::error(
                 "blk::face-name",
@@ -458,7 +471,10 @@ impl Session {
             .help("write arc((x, y, z)) (optionally with ratio = r) on 3D blocks")
             .into());
         }
-        let b = self.blocks3.get_mut(block).ok_or(Fail::Poisoned)?;
+        let b = self
+            .blocks3
+            .get_mut(name_key(block))
+            .ok_or(Fail::Poisoned)?;
         if let crate::edge_mesh::Shape::Arc3 { through } = m.shape {
             lang::edge_arc(&b.corners, k, through)
                 .map_err(|e| lang_diag(e, span.unwrap_or_default(), "not an arc"))?;
@@ -480,7 +496,7 @@ impl Session {
     /// What the REPL shows for a 3D block: its summary when it can be
     /// built as it is, else its shape.
     pub(super) fn echo3(&mut self, name: &str) -> String {
-        let Some(b) = self.blocks3.get(name).cloned() else {
+        let Some(b) = self.blocks3.get(name_key(name)).cloned() else {
             return format!("3D block {name}");
         };
         if b.built.is_some() || b.divisions.is_some() || b.refinement.is_some() {
@@ -507,7 +523,12 @@ impl Session {
     fn solid_with(&mut self, v: &Value, span: Span, want_mesh: bool) -> R<Rc<Solid>> {
         let have = match v {
             Value::Solid(s) => Some(s.clone()),
-            Value::Block3(name) => self.blocks3.get(name).ok_or(Fail::Poisoned)?.built.clone(),
+            Value::Block3(name) => self
+                .blocks3
+                .get(name_key(name))
+                .ok_or(Fail::Poisoned)?
+                .built
+                .clone(),
             other => return Err(type_error("a 3D block", other, span, "")),
         };
         if let Some(s) = have {
@@ -519,7 +540,7 @@ impl Session {
                 meshed.name = s.name.clone();
                 let meshed = Rc::new(meshed);
                 if let Value::Block3(name) = v {
-                    if let Some(block) = self.blocks3.get_mut(name) {
+                    if let Some(block) = self.blocks3.get_mut(name_key(name)) {
                         block.built = Some(meshed.clone());
                     }
                 }
@@ -528,12 +549,12 @@ impl Session {
         }
         match v {
             Value::Block3(name) => {
-                let block = self.blocks3.get(name).ok_or(Fail::Poisoned)?;
+                let block = self.blocks3.get(name_key(name)).ok_or(Fail::Poisoned)?;
                 let s = Rc::new(
                     lang::build_block3(name, block, want_mesh)
                         .map_err(|e| lang_diag(e, span, "cannot be built"))?,
                 );
-                if let Some(block) = self.blocks3.get_mut(name) {
+                if let Some(block) = self.blocks3.get_mut(name_key(name)) {
                     block.built = Some(s.clone());
                 }
                 Ok(s)
