@@ -97,6 +97,25 @@ impl Writer<'_> {
         self.line = line;
         r
     }
+    /// ASCII rows, one per item, collected into chunks of
+    /// [`super::CHUNK`] bytes before each write (the bulk sections: node
+    /// tags, coordinates, elements).
+    fn ascii_rows<T>(
+        &mut self,
+        items: impl Iterator<Item = T>,
+        mut row: impl FnMut(&mut Vec<u8>, T),
+    ) -> io::Result<()> {
+        let mut buf: Vec<u8> = Vec::with_capacity(super::CHUNK + 256);
+        for item in items {
+            row(&mut buf, item);
+            buf.push(b'\n');
+            if buf.len() >= super::CHUNK {
+                self.w.write_all(&buf)?;
+                buf.clear();
+            }
+        }
+        self.w.write_all(&buf)
+    }
     /// Ends an ASCII line (no-op in binary).
     fn eol(&mut self) -> io::Result<()> {
         if self.binary {
@@ -215,14 +234,14 @@ pub fn write_msh(w: &mut dyn Write, out: &Output, binary: bool) -> io::Result<()
         }
         c.finish()?;
     } else {
-        for t in 1..=np {
-            x.u64s(&[t])?;
-            x.eol()?;
-        }
-        for p in &m.nodes {
-            x.f64s(&[p.x, p.y, 0.0])?;
-            x.eol()?;
-        }
+        x.ascii_rows(1..=np, |b, t| push_u64(b, t))?;
+        let mut f = ryu::Buffer::new();
+        x.ascii_rows(m.nodes.iter(), |b, p| {
+            b.extend_from_slice(f.format(p.x).as_bytes());
+            b.push(b' ');
+            b.extend_from_slice(f.format(p.y).as_bytes());
+            b.extend_from_slice(b" 0.0");
+        })?;
     }
     x.section_end("Nodes")?;
 
@@ -254,16 +273,13 @@ pub fn write_msh(w: &mut dyn Write, out: &Output, binary: bool) -> io::Result<()
             }
             ch.finish()?;
         } else {
-            for (c, q) in (grid.first_cell as u64 + 1..).zip(cells) {
-                x.u64s(&[
-                    c,
-                    q[0] as u64 + 1,
-                    q[1] as u64 + 1,
-                    q[2] as u64 + 1,
-                    q[3] as u64 + 1,
-                ])?;
-                x.eol()?;
-            }
+            x.ascii_rows((grid.first_cell as u64 + 1..).zip(cells), |b, (c, q)| {
+                push_u64(b, c);
+                for &v in q {
+                    b.push(b' ');
+                    push_u64(b, u64::from(v) + 1);
+                }
+            })?;
         }
     }
     let mut tag = m.cells.len() as u64;
@@ -397,14 +413,15 @@ pub fn write_msh_hex(w: &mut dyn Write, out: &super::HexOutput, binary: bool) ->
         }
         c.finish()?;
     } else {
-        for t in 1..=np {
-            x.u64s(&[t])?;
-            x.eol()?;
-        }
-        for p in &m.nodes {
-            x.f64s(&[p.x, p.y, p.z])?;
-            x.eol()?;
-        }
+        x.ascii_rows(1..=np, |b, t| push_u64(b, t))?;
+        let mut f = ryu::Buffer::new();
+        x.ascii_rows(m.nodes.iter(), |b, p| {
+            b.extend_from_slice(f.format(p.x).as_bytes());
+            b.push(b' ');
+            b.extend_from_slice(f.format(p.y).as_bytes());
+            b.push(b' ');
+            b.extend_from_slice(f.format(p.z).as_bytes());
+        })?;
     }
     x.section_end("Nodes")?;
     let nq: usize = pm.ranges.iter().map(|r| r.1).sum();
@@ -432,16 +449,13 @@ pub fn write_msh_hex(w: &mut dyn Write, out: &super::HexOutput, binary: bool) ->
             ch.finish()?;
             continue;
         }
-        for c in grid.first_cell..grid.first_cell + n {
-            let q = m.cells[c];
-            let mut row = [0u64; 9];
-            row[0] = c as u64 + 1;
-            for k in 0..8 {
-                row[k + 1] = q[k] as u64 + 1;
+        x.ascii_rows(grid.first_cell..grid.first_cell + n, |b, c| {
+            push_u64(b, c as u64 + 1);
+            for &v in &m.cells[c] {
+                b.push(b' ');
+                push_u64(b, u64::from(v) + 1);
             }
-            x.u64s(&row)?;
-            x.eol()?;
-        }
+        })?;
     }
     let mut tag = m.cells.len() as u64;
     for (k, &(start, n)) in pm.ranges.iter().enumerate() {
