@@ -234,7 +234,7 @@ pub fn write_msh(w: &mut dyn Write, out: &Output, binary: bool) -> io::Result<()
         }
         c.finish()?;
     } else {
-        x.ascii_rows(1..=np, |b, t| push_u64(b, t))?;
+        x.ascii_rows(1..=np, push_u64)?;
         let mut f = ryu::Buffer::new();
         x.ascii_rows(m.nodes.iter(), |b, p| {
             b.extend_from_slice(f.format(p.x).as_bytes());
@@ -413,7 +413,7 @@ pub fn write_msh_hex(w: &mut dyn Write, out: &super::HexOutput, binary: bool) ->
         }
         c.finish()?;
     } else {
-        x.ascii_rows(1..=np, |b, t| push_u64(b, t))?;
+        x.ascii_rows(1..=np, push_u64)?;
         let mut f = ryu::Buffer::new();
         x.ascii_rows(m.nodes.iter(), |b, p| {
             b.extend_from_slice(f.format(p.x).as_bytes());
