@@ -3699,6 +3699,24 @@ pub const MAX_COORDINATE: f64 = 1e100;
 /// Smallest block size accepted, for the same reason at the other end.
 pub const MIN_BLOCK_SIZE: f64 = 1e-100;
 
+/// `blk::range` for a block `size` across at distance `far` from the origin
+/// (2D and 3D corners).
+fn out_of_range(size: f64, far: f64, span: Span) -> Fail {
+    Diagnostic::error(
+        "blk::range",
+        format!(
+            "the block's corners are outside the range blk computes in (coordinates up to {}, blocks at least {} across; this one is {} across, {} from the origin)",
+            fmt_num(MAX_COORDINATE),
+            fmt_num(MIN_BLOCK_SIZE),
+            fmt_num(size),
+            fmt_num(far)
+        ),
+    )
+    .label(span, "out of range")
+    .help("scale the geometry into the range (e.g. another length unit)")
+    .into()
+}
+
 /// Corners must be distinct, counter-clockwise and form a convex quad.
 fn check_corners(c: &[DVec2], value: &Expr) -> R<()> {
     let k = c.len();
@@ -3721,19 +3739,7 @@ fn check_corners(c: &[DVec2], value: &Expr) -> R<()> {
     // squared lengths and areas must stay finite in the solve and the
     // quality measures
     if far > MAX_COORDINATE || (size > 0.0 && size < MIN_BLOCK_SIZE) {
-        return Err(Diagnostic::error(
-            "blk::range",
-            format!(
-                "the block's corners are outside the range blk computes in (coordinates up to {}, blocks at least {} across; this one is {} across, {} from the origin)",
-                fmt_num(MAX_COORDINATE),
-                fmt_num(MIN_BLOCK_SIZE),
-                fmt_num(size),
-                fmt_num(far)
-            ),
-        )
-        .label(value.span, "out of range")
-        .help("scale the geometry into the range (e.g. another length unit)")
-        .into());
+        return Err(out_of_range(size, far, value.span));
     }
     let tol = 1e-12_f64.max(64.0 * f64::EPSILON * far / size);
     let u: Vec<DVec2> = c.iter().map(|p| (*p - c[0]) / size).collect();

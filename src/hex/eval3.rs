@@ -22,19 +22,7 @@ fn check_range3(c: &[DVec3; 8], span: Span) -> R<()> {
         .flat_map(|a| c.iter().map(move |b| (*a - *b).abs().max_element()))
         .fold(0.0, f64::max);
     if far > MAX_COORDINATE || size < MIN_BLOCK_SIZE {
-        return Err(Diagnostic::error(
-            "blk::range",
-            format!(
-                "the block's corners are outside the range blk computes in (coordinates up to {}, blocks at least {} across; this one is {} across, {} from the origin)",
-                fmt_num(MAX_COORDINATE),
-                fmt_num(MIN_BLOCK_SIZE),
-                fmt_num(size),
-                fmt_num(far)
-            ),
-        )
-        .label(span, "out of range")
-        .help("scale the geometry into the range (e.g. another length unit)")
-        .into());
+        return Err(out_of_range(size, far, span));
     }
     Ok(())
 }
