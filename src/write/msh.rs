@@ -97,6 +97,34 @@ impl Writer<'_> {
         self.line = line;
         r
     }
+    /// The tags 1..=np and the coordinates of a `$Nodes` entity block,
+    /// streamed in chunks: no tag or coordinate array beside the mesh.
+    fn node_block(&mut self, np: u64, points: impl Iterator<Item = [f64; 3]>) -> io::Result<()> {
+        if self.binary {
+            let mut c = Chunked::new(self.w);
+            for t in 1..=np {
+                c.put(&t.to_le_bytes())?;
+            }
+            for p in points {
+                let mut rec = [0u8; 24];
+                for (k, v) in p.iter().enumerate() {
+                    rec[8 * k..8 * k + 8].copy_from_slice(&v.to_le_bytes());
+                }
+                c.put(&rec)?;
+            }
+            return c.finish();
+        }
+        self.ascii_rows(1..=np, push_u64)?;
+        let mut f = ryu::Buffer::new();
+        self.ascii_rows(points, |b, p| {
+            for (k, v) in p.iter().enumerate() {
+                if k > 0 {
+                    b.push(b' ');
+                }
+                b.extend_from_slice(f.format(*v).as_bytes());
+            }
+        })
+    }
     /// ASCII rows, one per item, collected into chunks of
     /// [`super::CHUNK`] bytes before each write (the bulk sections: node
     /// tags, coordinates, elements).
@@ -221,28 +249,7 @@ pub fn write_msh(w: &mut dyn Write, out: &Output, binary: bool) -> io::Result<()
     x.sep()?;
     x.u64s(&[np])?;
     x.eol()?;
-    if binary {
-        let mut c = Chunked::new(x.w);
-        for t in 1..=np {
-            c.put(&t.to_le_bytes())?;
-        }
-        for p in &m.nodes {
-            let mut rec = [0u8; 24];
-            rec[..8].copy_from_slice(&p.x.to_le_bytes());
-            rec[8..16].copy_from_slice(&p.y.to_le_bytes());
-            c.put(&rec)?;
-        }
-        c.finish()?;
-    } else {
-        x.ascii_rows(1..=np, push_u64)?;
-        let mut f = ryu::Buffer::new();
-        x.ascii_rows(m.nodes.iter(), |b, p| {
-            b.extend_from_slice(f.format(p.x).as_bytes());
-            b.push(b' ');
-            b.extend_from_slice(f.format(p.y).as_bytes());
-            b.extend_from_slice(b" 0.0");
-        })?;
-    }
+    x.node_block(np, m.nodes.iter().map(|p| [p.x, p.y, 0.0]))?;
     x.section_end("Nodes")?;
 
     let nlines: usize = m
@@ -398,31 +405,7 @@ pub fn write_msh_hex(w: &mut dyn Write, out: &super::HexOutput, binary: bool) ->
     x.sep()?;
     x.u64s(&[np])?;
     x.eol()?;
-    if binary {
-        // streamed in chunks: no tag or coordinate array beside the mesh
-        let mut c = Chunked::new(x.w);
-        for t in 1..=np {
-            c.put(&t.to_le_bytes())?;
-        }
-        for p in &m.nodes {
-            let mut rec = [0u8; 24];
-            rec[..8].copy_from_slice(&p.x.to_le_bytes());
-            rec[8..16].copy_from_slice(&p.y.to_le_bytes());
-            rec[16..].copy_from_slice(&p.z.to_le_bytes());
-            c.put(&rec)?;
-        }
-        c.finish()?;
-    } else {
-        x.ascii_rows(1..=np, push_u64)?;
-        let mut f = ryu::Buffer::new();
-        x.ascii_rows(m.nodes.iter(), |b, p| {
-            b.extend_from_slice(f.format(p.x).as_bytes());
-            b.push(b' ');
-            b.extend_from_slice(f.format(p.y).as_bytes());
-            b.push(b' ');
-            b.extend_from_slice(f.format(p.z).as_bytes());
-        })?;
-    }
+    x.node_block(np, m.nodes.iter().map(|p| [p.x, p.y, p.z]))?;
     x.section_end("Nodes")?;
     let nq: usize = pm.ranges.iter().map(|r| r.1).sum();
     let ne = (m.cells.len() + nq) as u64;
