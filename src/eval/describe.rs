@@ -1,0 +1,354 @@
+//! What `print` and the REPL show: blocks, networks, blockings, variant tables.
+
+use super::*;
+
+/// The variant family as a text table (at most `max_rows` rows).
+pub fn family_table(f: &Family, max_rows: usize) -> String {
+    let mut s = format!(
+        "variants of {} with {} ({}), N = {}: {} variants, n_regular = {}\n",
+        f.block,
+        f.template,
+        f.orientation,
+        fmt_list(&f.external),
+        f.variants.len(),
+        f.n_regular
+    );
+    s.push_str("     #");
+    for p in &f.params {
+        s.push_str(&format!(" {p:>4}"));
+    }
+    s.push_str("  block angle  element angles      elements   size\n");
+    let opt = |x: Option<f64>| {
+        x.map(|v| format!("{v:.3}"))
+            .unwrap_or_else(|| "invalid".into())
+    };
+    for (i, v) in f.variants.iter().enumerate().take(max_rows) {
+        s.push_str(&format!("  {:>4}", i + 1));
+        for n in &v.internal {
+            s.push_str(&format!(" {n:>4}"));
+        }
+        let range = match (v.min_element_angle_deg, v.max_element_angle_deg) {
+            (Some(a), Some(b)) => format!("{a:.3}..{b:.3}"),
+            _ => "invalid".into(),
+        };
+        s.push_str(&format!(
+            "  {:>11}  {:<18} {:>8}  {:>5.3}\n",
+            opt(v.min_block_angle_deg),
+            range,
+            v.elements,
+            v.size_ratio
+        ));
+    }
+    if f.variants.len() > max_rows {
+        s.push_str(&format!(
+            "  … {} more (write {}.variants \"family.csv\" for all)\n",
+            f.variants.len() - max_rows,
+            f.block
+        ));
+    }
+    let show = |label: &str, i: Option<usize>| -> String {
+        match i {
+            Some(i) => format!(
+                "{label}: #{} n = {}, min block angle {}°\n",
+                i + 1,
+                fmt_list(&f.variants[i].internal),
+                opt(f.variants[i].min_block_angle_deg)
+            ),
+            None => format!("{label}: none valid\n"),
+        }
+    };
+    s.push_str(&show("best", f.best));
+    s.push_str(&show("worst", f.worst));
+    s.trim_end().to_string()
+}
+
+/// Counts, singular vertices and quality of a merged blocking.
+pub(super) fn merged_summary(
+    blocking: &crate::blocking::Blocking,
+    positions: &[DVec2],
+    mesh: Option<&crate::mesh::Mesh>,
+    quality: Option<crate::quality::Quality>,
+) -> String {
+    let mut s = format!(
+        "  elements {}, nodes {}\n",
+        blocking.elements(),
+        mesh.map(|m| m.nodes.len()).unwrap_or(0)
+    );
+    let val = blocking.valences();
+    let sing: Vec<String> = blocking
+        .singular_vertices()
+        .iter()
+        .map(|v| {
+            format!(
+                "{} ({}-valent) at {}",
+                blocking.vertex(*v).name,
+                val[v.0 as usize],
+                fmt_point(positions[v.0 as usize])
+            )
+        })
+        .collect();
+    s.push_str(&format!(
+        "  singular: {}\n",
+        if sing.is_empty() {
+            "none".to_string()
+        } else {
+            sing.join(", ")
+        }
+    ));
+    if let Some(q) = quality {
+        s.push_str(&quality_line(&q));
+    }
+    s
+}
+
+/// The quality line of `print`.
+pub(super) fn quality_line(q: &crate::quality::Quality) -> String {
+    format!(
+        "  quality: min block angle {}°, element angles {}°..{}°, min scaled Jacobian {}\n",
+        fmt_fixed(q.min_block_angle_deg, 3),
+        fmt_fixed(q.min_element_angle_deg, 3),
+        fmt_fixed(q.max_element_angle_deg, 3),
+        fmt_fixed(q.min_scaled_jacobian, 4)
+    )
+}
+
+pub(super) fn describe_kind(k: &crate::boundary::PatchKind) -> String {
+    match k {
+        crate::boundary::PatchKind::Cyclic { partner } => format!("cyclic({partner:?})"),
+        k => k.word().to_string(),
+    }
+}
+
+pub(super) fn describe_edge_mesh(m: &EdgeMesh) -> String {
+    let dist = match &m.distribution {
+        Distribution::Uniform => String::new(),
+        Distribution::Geometric { ratio } => format!("ratio = {}", fmt_num(*ratio)),
+        Distribution::Explicit(ts) => {
+            let parts: Vec<String> = ts.iter().map(|&t| fmt_num(t)).collect();
+            format!("nodes = [{}]", parts.join(", "))
+        }
+    };
+    match &m.shape {
+        Shape::Line if dist.is_empty() => "uniform()".into(),
+        Shape::Line => format!("line({dist})"),
+        Shape::Arc { through } if dist.is_empty() => format!("arc({})", fmt_point(*through)),
+        Shape::Arc { through } => format!("arc({}, {dist})", fmt_point(*through)),
+        Shape::Arc3 { through } => {
+            let p = format!(
+                "({}, {}, {})",
+                fmt_num(through.x),
+                fmt_num(through.y),
+                fmt_num(through.z)
+            );
+            if dist.is_empty() {
+                format!("arc({p})")
+            } else {
+                format!("arc({p}, {dist})")
+            }
+        }
+    }
+}
+
+impl Session {
+    /// Text form of a value.
+    pub(super) fn show(&mut self, v: &Value) -> R<String> {
+        Ok(match v {
+            Value::Number(x) => fmt_num(*x),
+            Value::Str(s) => format!("{s:?}"),
+            Value::Point(p) => fmt_point(*p),
+            Value::List(items) => {
+                let mut parts = vec![];
+                for it in items {
+                    parts.push(self.show(it)?);
+                }
+                format!("[{}]", parts.join(", "))
+            }
+            Value::EdgeMesh(m) => describe_edge_mesh(m),
+            Value::Shape(c) => shape_text(c),
+            Value::Block(name) => format!("block {name}"),
+            Value::Edge(b, k) => format!("edge {b}[{k}]"),
+            Value::Variants(f) => family_table(f, usize::MAX),
+            Value::Network(names) => format!("network({})", names.join(", ")),
+            Value::UserBlocking(u) => format!(
+                "blocking of {} vertices and {} sub-blocks",
+                u.vertices.len(),
+                u.quads.len()
+            ),
+            Value::Field(_) => "field(…)".to_string(),
+            Value::Point3(p) => format!("({}, {}, {})", fmt_num(p.x), fmt_num(p.y), fmt_num(p.z)),
+            Value::Shape3(c) => format!(
+                "hex({})",
+                c.iter()
+                    .map(|p| format!("({}, {}, {})", fmt_num(p.x), fmt_num(p.y), fmt_num(p.z)))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+            Value::Block3(name) => format!("3D block {name}"),
+            Value::Solid(s) => format!("3D mesh {} ({} hexes)", s.name, s.elements()),
+        })
+    }
+
+    /// What the REPL shows after `block B = ...`: the full description when
+    /// the block can be built as it is, else its shape (a template may follow).
+    pub(super) fn echo_block(&mut self, name: &str) -> String {
+        if self.blocks3.contains_key(name_key(name)) {
+            return self.echo3(name);
+        }
+        if let Ok(text) = self.describe_block(name) {
+            return text;
+        }
+        let st = &self.blocks[name_key(name)];
+        let div = st
+            .spec
+            .divisions
+            .as_ref()
+            .map(|d| format!(" divisions {}", fmt_list(d)))
+            .unwrap_or_default();
+        format!(
+            "block {name} = {}{div} (not meshed yet: refine it with a template)",
+            shape_text(&st.spec.corners)
+        )
+    }
+
+    /// The `print B` text.
+    pub(super) fn describe_block(&mut self, name: &str) -> R<String> {
+        let b = self.ensure_built(name, false)?;
+        let st = &self.blocks[name_key(name)];
+        let mut s = String::new();
+        let orient = if b.template.name == "regular" {
+            String::new()
+        } else {
+            format!(" ({})", b.orientation)
+        };
+        s.push_str(&format!("block {name}: {}{orient}\n", b.template.name));
+        s.push_str(&format!("  external N = {}\n", fmt_list(&b.external)));
+        s.push_str(&format!("  internal n = {}", fmt_list(&b.internal)));
+        if let Some(c) = b.variants_considered {
+            let obj = match &st.spec.refinement {
+                Some(Refinement {
+                    internal: Internal::Choose { objective, .. },
+                    ..
+                }) => objective.name(),
+                _ => Objective::MaxMinAngle.name(),
+            };
+            s.push_str(&format!("  (chosen by {obj} from {c} variants)"));
+        }
+        s.push('\n');
+        let nodes = b.mesh.as_ref().map(|m| m.nodes.len()).unwrap_or(0);
+        s.push_str(&format!(
+            "  elements {}, nodes {}, sub-blocks {}, block vertices {}\n",
+            b.elements(),
+            nodes,
+            b.blocking.sub_blocks.len(),
+            b.blocking.vertices.len()
+        ));
+        let sing = b.singular();
+        if sing.is_empty() {
+            s.push_str("  singular: none\n");
+        } else {
+            let parts: Vec<String> = sing
+                .iter()
+                .map(|(v, val, p)| {
+                    format!(
+                        "{} ({val}-valent) at {}",
+                        b.blocking.vertex(*v).name,
+                        fmt_point(*p)
+                    )
+                })
+                .collect();
+            s.push_str(&format!("  singular: {}\n", parts.join(", ")));
+        }
+        if let Some((dev, it)) = b.exact {
+            s.push_str(&format!(
+                "  exact: fine-level smoothing fixed point ({it} CG iterations), {} × mean edge length from the explicit mesh\n",
+                fmt_sig(dev)
+            ));
+        }
+        if let Some(q) = b.quality {
+            s.push_str(&quality_line(&q));
+        }
+        Ok(s.trim_end().to_string())
+    }
+
+    pub(super) fn describe_user_blocking(&mut self, u: &UserBlocking, span: Span) -> R<String> {
+        let p = user_build(u, span, self.options.check_only)?;
+        let mut s = format!(
+            "blocking: {} block vertices ({} solved), {} sub-blocks\n",
+            u.vertices.len(),
+            p.free,
+            u.quads.len()
+        );
+        s.push_str(&merged_summary(
+            &p.blocking,
+            &p.positions,
+            p.mesh.as_ref(),
+            p.quality,
+        ));
+        Ok(s.trim_end().to_string())
+    }
+
+    pub(super) fn describe_network(&mut self, names: &[String], span: Span) -> R<String> {
+        let net = self.network(names, span, false)?;
+        let mut s = format!("network of {} blocks: {}\n", names.len(), names.join(", "));
+        for (b, name) in names.iter().enumerate() {
+            let built = &net.blocks[b];
+            let tmpl = if built.template.name == "regular" {
+                "regular".to_string()
+            } else {
+                format!("{} ({})", built.template.name, built.orientation)
+            };
+            s.push_str(&format!(
+                "  {name}: {tmpl}, N = {}, n = {}, elements {}\n",
+                fmt_list(&net.external[b]),
+                fmt_list(&built.internal),
+                built.elements()
+            ));
+        }
+        if let Some((size, span)) = self.network_sizes.get(&names.join(",")).cloned() {
+            // target versus achieved element counts, edge by edge
+            let specs: Vec<BlockSpec> = names
+                .iter()
+                .map(|n| self.blocks[name_key(n)].spec.clone())
+                .collect();
+            let targets = self.edge_targets(&specs, &size, span)?;
+            let mut worst = (0.0f64, String::new(), 0.0, 0);
+            let mut sum = 0.0;
+            let mut count = 0;
+            for (b, t) in targets.iter().enumerate() {
+                for (k, &want) in t.iter().enumerate() {
+                    let got = net.external[b][k];
+                    let dev = (got as f64 - want).abs() / want.max(1e-300);
+                    sum += dev;
+                    count += 1;
+                    if dev > worst.0 + 1e-12 {
+                        worst = (dev, format!("{}[{k}]", names[b]), want, got);
+                    }
+                }
+            }
+            if worst.1.is_empty() {
+                s.push_str("  size: every edge has exactly the element count the size asks for\n");
+            } else {
+                s.push_str(&format!(
+                    "  size: element counts vs the size field: mean deviation {:.1}%, worst {} (wanted {}, has {})\n",
+                    100.0 * sum / count.max(1) as f64,
+                    worst.1,
+                    fmt_fixed(worst.2, 2),
+                    worst.3
+                ));
+            }
+        }
+        s.push_str(&format!(
+            "  shared edges {}, sub-blocks {}, block vertices {}\n",
+            net.shared.len(),
+            net.blocking.sub_blocks.len(),
+            net.blocking.vertices.len()
+        ));
+        s.push_str(&merged_summary(
+            &net.blocking,
+            &net.positions,
+            net.mesh.as_ref(),
+            net.quality,
+        ));
+        Ok(s.trim_end().to_string())
+    }
+}

@@ -1,0 +1,338 @@
+//! The evaluator: AST → values, blocks and effects (print, write). It
+//! collects every diagnostic it can: a failing statement poisons the names
+//! it binds, so later statements that use them stay quiet instead of
+//! cascading.
+
+mod builtins;
+mod describe;
+mod diagnose;
+mod expr;
+mod members;
+mod networks;
+mod output;
+mod patches;
+mod refine;
+mod relations;
+mod solid;
+mod stmt;
+mod template_args;
+mod value;
+
+pub use describe::family_table;
+pub use refine::{MAX_COORDINATE, MIN_BLOCK_SIZE};
+pub use relations::relation_failures;
+pub use value::{fmt_num, fmt_point, Value};
+
+#[allow(unused_imports)]
+use describe::*;
+use diagnose::*;
+use expr::*;
+use networks::*;
+use patches::*;
+use refine::*;
+use value::*;
+
+use crate::build::{self, BlockSpec, BuildError, Built, Family, Internal, Objective, Refinement};
+use crate::diag::{did_you_mean, Diagnostic, Span};
+use crate::divisions::{self, Bounds};
+use crate::edge_mesh::{Distribution, EdgeMesh, Shape};
+use crate::network;
+use crate::syntax::{self, BinOp, Call, CmpOp, Expr, ExprKind, Stmt, StmtKind};
+use crate::template::{self, Orientation, TemplateDef};
+use crate::user_blocking::{self, UserBlocking, UserBlockingError};
+use crate::write;
+use glam::DVec2;
+use imbl::OrdMap;
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+use std::rc::Rc;
+
+/// A block in the session: its description, where it was defined, and the
+/// last build (cleared whenever the description changes).
+#[derive(Debug, Clone)]
+pub struct BlockState {
+    pub spec: BlockSpec,
+    pub def_span: Span,
+    pub divisions_span: Option<Span>,
+    pub refine_span: Option<Span>,
+    pub built: Option<Rc<Built>>,
+    /// The last `variants` family of this block.
+    pub variants: Option<Rc<Family>>,
+    /// `edge B[k] count n / >= n / <= n`, with their spans.
+    pub edge_limits: Vec<EdgeLimits>,
+    /// Where each edge was named (`edge B[k] named "…"`).
+    pub name_spans: Vec<Option<Span>>,
+}
+
+/// What an edge statement asked of one edge's division number.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct EdgeLimits {
+    pub count: Option<(u32, Span)>,
+    pub min: Option<(u32, Span)>,
+    pub max: Option<(u32, Span)>,
+}
+
+impl EdgeLimits {
+    fn plain(&self) -> network::EdgeLimit {
+        network::EdgeLimit {
+            count: self.count.map(|c| c.0 as f64),
+            min: self.min.map(|c| c.0),
+            max: self.max.map(|c| c.0),
+        }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+enum Binding {
+    Value(Value),
+    /// The statement that bound it failed; uses stay silent.
+    Poisoned,
+}
+
+/// Error of an expression: diagnostics, or a use of a poisoned name
+/// (already reported).
+#[derive(Debug)]
+enum Fail {
+    Diags(Vec<Diagnostic>),
+    Poisoned,
+}
+
+impl From<Diagnostic> for Fail {
+    fn from(d: Diagnostic) -> Fail {
+        Fail::Diags(vec![d])
+    }
+}
+
+type R<T> = Result<T, Fail>;
+
+/// A block's build, or the diagnostics of why it cannot be built.
+pub type BlockBuild = Result<Rc<Built>, Vec<Diagnostic>>;
+
+#[derive(Debug, Clone)]
+pub struct Options {
+    pub out_dir: PathBuf,
+    pub allow_outside_out: bool,
+    /// `blk check`: no mesh, no files, no printing.
+    pub check_only: bool,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            out_dir: PathBuf::from("."),
+            allow_outside_out: false,
+            check_only: false,
+        }
+    }
+}
+
+/// A bound name: shared text, so that copying a map node (a persistent
+/// map copies the nodes on the path of an insert) copies no strings.
+pub type Name = Rc<str>;
+
+/// A map key from any string (`&String` coerces).
+fn name_key(s: &str) -> &str {
+    s
+}
+
+/// The session's state lives in persistent maps (`imbl`): cloning a session
+/// — the REPL does before every input, to restore it on error — shares
+/// the unchanged entries instead of copying them, so a long session stays
+/// linear.
+#[derive(Debug, Clone)]
+pub struct Session {
+    bindings: OrdMap<Name, Binding>,
+    pub blocks: OrdMap<Name, BlockState>,
+    /// 3D blocks (`box`, `hex`, `extrude`), see src/hex/lang.rs.
+    pub blocks3: OrdMap<Name, crate::hex::lang::Block3>,
+    /// Block names in definition order.
+    pub block_order: imbl::Vector<String>,
+    pub options: Options,
+    output: String,
+    /// Files written so far (relative to the output directory).
+    pub written: imbl::Vector<PathBuf>,
+    /// Element size of a network (by its block list): a number or a field.
+    network_sizes: OrdMap<String, (Value, Span)>,
+    /// Automatic transitions of a network: the size ratio that triggers one.
+    network_transitions: OrdMap<String, f64>,
+    /// Last build of each network, with the block descriptions it came from.
+    network_cache: OrdMap<String, (Vec<BlockSpec>, Rc<network::Network>)>,
+    /// Patch types given to boundary names, and the default patch.
+    pub boundary: crate::boundary::BoundaryNames,
+    /// Where each name's type was given (for conflicts).
+    patch_type_spans: OrdMap<String, Span>,
+}
+
+pub const KEYWORDS: &[&str] = &[
+    "let",
+    "block",
+    "edge",
+    "refine",
+    "with",
+    "constrain",
+    "print",
+    "write",
+    "divisions",
+    "exact",
+    "named",
+    "count",
+    "type",
+    "face",
+    "boundary",
+    "default",
+    "variants",
+    "ascii",
+    "binary",
+];
+
+pub const BUILTINS: &[&str] = &[
+    "quad", "polygon", "uniform", "graded", "nodes", "arc", "line", "sqrt", "sin", "cos", "tan",
+    "atan2", "abs", "min", "max", "round", "floor", "ceil", "len", "network", "blocking", "field",
+    "box", "hex", "extrude",
+];
+
+impl Session {
+    pub fn new(options: Options) -> Session {
+        let mut s = Session {
+            bindings: OrdMap::new(),
+            blocks: OrdMap::new(),
+            blocks3: OrdMap::new(),
+            block_order: imbl::Vector::new(),
+            options,
+            output: String::new(),
+            written: imbl::Vector::new(),
+            network_sizes: OrdMap::new(),
+            network_transitions: OrdMap::new(),
+            network_cache: OrdMap::new(),
+            boundary: Default::default(),
+            patch_type_spans: OrdMap::new(),
+        };
+        s.bindings.insert(
+            "pi".into(),
+            Binding::Value(Value::Number(std::f64::consts::PI)),
+        );
+        s
+    }
+
+    pub fn take_output(&mut self) -> String {
+        std::mem::take(&mut self.output)
+    }
+
+    /// The built block (with its mesh), building it if needed.
+    pub fn built(&mut self, name: &str) -> BlockBuild {
+        match self.ensure_built(name, false) {
+            Ok(b) => Ok(b),
+            Err(Fail::Diags(d)) => Err(d),
+            Err(Fail::Poisoned) => Err(vec![]),
+        }
+    }
+
+    /// Every defined block in definition order, built with its mesh (the
+    /// cached build is reused); a block that cannot be built gives its
+    /// diagnostics instead. Used by `blk test` snapshots.
+    pub fn built_blocks(&mut self) -> Vec<(String, BlockBuild)> {
+        let names = self.block_order.clone();
+        names
+            .into_iter()
+            .map(|n| {
+                let r = self.built(&n);
+                (n, r)
+            })
+            .collect()
+    }
+
+    /// The number bound to `name`, if it is one (for tests and embedders).
+    pub fn bound_number(&self, name: &str) -> Option<f64> {
+        match self.bindings.get(name_key(name)) {
+            Some(Binding::Value(Value::Number(x))) => Some(*x),
+            _ => None,
+        }
+    }
+
+    /// Names bound in the session (for completion).
+    pub fn names(&self) -> Vec<String> {
+        self.bindings.keys().map(|k| k.to_string()).collect()
+    }
+
+    /// Parses and runs a whole source; returns all diagnostics.
+    pub fn run_source(&mut self, source: &str) -> Vec<Diagnostic> {
+        self.run_source_at(source, 0)
+    }
+
+    /// As [`Session::run_source`] for a source at byte `base` of the
+    /// session's text (see [`syntax::parse_program_at`]).
+    pub fn run_source_at(&mut self, source: &str, base: usize) -> Vec<Diagnostic> {
+        let (program, mut diags) = syntax::parse_program_at(source, base);
+        let mut failed = program.failed.iter().peekable();
+        for stmt in &program.stmts {
+            // a statement that failed to parse poisons the name it targets
+            while let Some((pos, name)) = failed.peek() {
+                if *pos > stmt.span.start {
+                    break;
+                }
+                self.poison(name);
+                failed.next();
+            }
+            diags.extend(self.run_stmt(stmt, false));
+        }
+        diags.sort_by_key(|d| d.primary_span().map(|s| s.start).unwrap_or(0));
+        // one cause, one diagnostic: a failure met again by a later use (a
+        // refinement that cannot be placed, read by `print` and `write`) is
+        // the same diagnostic, shown once
+        let mut seen = std::collections::HashSet::new();
+        diags.retain(|d| {
+            let spans: Vec<(usize, usize)> = d
+                .labels
+                .iter()
+                .map(|l| (l.span.start, l.span.end))
+                .collect();
+            seen.insert((d.code, d.message.clone(), spans))
+        });
+        diags
+    }
+
+    /// Runs one statement. `echo`: print the value of bindings and bare
+    /// expressions (the REPL).
+    pub fn run_stmt(&mut self, stmt: &Stmt, echo: bool) -> Vec<Diagnostic> {
+        match self.stmt(stmt, echo) {
+            Ok(()) => vec![],
+            Err(Fail::Poisoned) => vec![],
+            Err(Fail::Diags(d)) => d,
+        }
+    }
+
+    fn poison(&mut self, name: &str) {
+        self.bindings
+            .insert(name.to_string().into(), Binding::Poisoned);
+        self.blocks.remove(name_key(name));
+        self.block_order.retain(|b| b != name);
+    }
+
+    fn emit(&mut self, text: &str) {
+        if !self.options.check_only {
+            self.output.push_str(text);
+            if !text.ends_with('\n') {
+                self.output.push('\n');
+            }
+        }
+    }
+
+    fn lookup(&self, name: &str, span: Span) -> R<Value> {
+        match self.bindings.get(name_key(name)) {
+            Some(Binding::Value(v)) => Ok(v.clone()),
+            Some(Binding::Poisoned) => Err(Fail::Poisoned),
+            None => {
+                let cands: Vec<&str> = self.bindings.keys().map(|s| &**s).collect();
+                let mut d =
+                    Diagnostic::error("blk::unknown-name", format!("unknown name `{name}`"))
+                        .label(span, "not defined");
+                d = match did_you_mean(name, cands.iter().copied().chain(BUILTINS.iter().copied()))
+                {
+                    Some(s) => d.help(format!("did you mean `{s}`?")),
+                    None => d.help("define it first, e.g. `let x = 1` or `block B = quad(...)`"),
+                };
+                Err(d.into())
+            }
+        }
+    }
+}

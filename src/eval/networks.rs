@@ -1,0 +1,210 @@
+//! Networks and user blockings: building them from the session's blocks, size fields.
+
+use super::*;
+
+/// Builds a user blocking, mapping its errors to diagnostics at `span`.
+pub(super) fn user_build(
+    u: &UserBlocking,
+    span: Span,
+    check_only: bool,
+) -> R<user_blocking::PlacedBlocking> {
+    use UserBlockingError as E;
+    user_blocking::build_user(u, check_only).map_err(|e| {
+        let (code, msg, help) = match e {
+            E::BadIndex { quad, index } => (
+                "blk::index",
+                format!("sub-block {quad} uses vertex {index}, but there are only {} vertices", u.vertices.len()),
+                "vertex indices count from 0".to_string(),
+            ),
+            E::RepeatedCorner { quad } => ("blk::degenerate-block", format!("sub-block {quad} uses a vertex twice"), "give four distinct vertices".into()),
+            E::ZeroDims { quad } => ("blk::division", format!("sub-block {quad} has a zero division number"), "every sub-block needs at least 1 × 1 elements".into()),
+            E::Clockwise { quad } => (
+                "blk::clockwise-block",
+                format!("sub-block {quad} is clockwise at the given vertex positions"),
+                "list its vertices counter-clockwise".into(),
+            ),
+            E::EdgeDivisions { a, b } => (
+                "blk::divisions-mismatch",
+                format!(
+                    "the edge shared by sub-block {} (side {}) and sub-block {} (side {}) has {} and {} divisions",
+                    a.0, a.1, b.0, b.1, a.2, b.2
+                ),
+                "opposite sides of a sub-block share a division number; make the chord's numbers equal".into(),
+            ),
+            E::NonManifold { quads } => (
+                "blk::overlap",
+                format!("sub-blocks {quads:?} meet at one edge from the same side or more than two at once"),
+                "every interior edge joins exactly two sub-blocks from opposite sides".into(),
+            ),
+            E::Unused { vertex } => ("blk::unused-vertex", format!("vertex {vertex} is in no sub-block"), "remove it or use it".into()),
+            E::Singular => (
+                "blk::singular-system",
+                "the block-vertex equations are singular".to_string(),
+                "fix at least the boundary vertices".into(),
+            ),
+            E::Inverted { quads } => (
+                "blk::inverted",
+                format!("sub-blocks {quads:?} come out inverted or non-convex after the solve"),
+                "change division numbers or fix more vertices".into(),
+            ),
+            E::Topology(crate::blocking::TopologyError::TooLarge { elements, cap }) => (
+                "blk::too-large",
+                format!("the mesh would have {elements} elements, more than the limit of {cap}"),
+                format!("use smaller dims, or run with --max-elements {elements} if the machine has the memory"),
+            ),
+            E::Topology(t) => ("blk::topology", format!("inconsistent blocking: {t:?}"), "check the quads".into()),
+        };
+        Fail::from(Diagnostic::error(code, msg).label(span, "in this blocking").help(help))
+    })
+}
+
+impl Session {
+    /// Builds a network of the named blocks; errors get the blocks' spans.
+    pub(super) fn network(
+        &mut self,
+        names: &[String],
+        use_span: Span,
+        check_only: bool,
+    ) -> R<network::Network> {
+        let mut specs = Vec::with_capacity(names.len());
+        for n in names {
+            specs.push(
+                self.blocks
+                    .get(name_key(n))
+                    .ok_or(Fail::Poisoned)?
+                    .spec
+                    .clone(),
+            );
+        }
+        let targets = match self.network_sizes.get(&names.join(",")).cloned() {
+            Some((size, span)) => Some(self.edge_targets(&specs, &size, span)?),
+            None => None,
+        };
+        if let (Some(t), Some(ratio)) = (
+            &targets,
+            self.network_transitions.get(&names.join(",")).copied(),
+        ) {
+            network::auto_transitions(&mut specs, t, ratio);
+        }
+        // a network is rebuilt only when one of its blocks changed
+        let key = names.join(",");
+        let want_mesh = !(check_only || self.options.check_only);
+        let mut resolved_specs = specs.clone();
+        if let Some((cached_specs, net)) = self.network_cache.get(&key) {
+            if *cached_specs == specs {
+                if net.mesh.is_some() || !want_mesh {
+                    return Ok((**net).clone());
+                }
+                // same blocks: keep the division numbers already assigned
+                for (s, e) in resolved_specs.iter_mut().zip(&net.external) {
+                    s.divisions = Some(e.clone());
+                }
+            }
+        }
+        let limits: Vec<Vec<network::EdgeLimit>> = names
+            .iter()
+            .map(|n| {
+                self.blocks[name_key(n)]
+                    .edge_limits
+                    .iter()
+                    .map(EdgeLimits::plain)
+                    .collect()
+            })
+            .collect();
+        let net = network::build_network_limited(
+            &resolved_specs,
+            targets.as_deref(),
+            Some(&limits),
+            !want_mesh,
+        )
+        .map_err(|e| Fail::from(self.network_diag(names, e, use_span)))?;
+        self.network_cache
+            .insert(key, (specs, Rc::new(net.clone())));
+        Ok(net)
+    }
+
+    /// Wanted element counts on every block edge: its length over the
+    /// element size at its midpoint (a number or a field of x, y).
+    pub(super) fn edge_targets(
+        &mut self,
+        specs: &[BlockSpec],
+        size: &Value,
+        span: Span,
+    ) -> R<Vec<Vec<f64>>> {
+        let mut out = Vec::with_capacity(specs.len());
+        for s in specs {
+            let k = s.corners.len();
+            let mut t = Vec::with_capacity(k);
+            for e in 0..k {
+                let (a, b) = (s.corners[e], s.corners[(e + 1) % k]);
+                // mean of the size at five points along the edge
+                let mut h = 0.0;
+                for i in 0..5 {
+                    let p = a.lerp(b, (i as f64 + 0.5) / 5.0);
+                    h += match size {
+                        Value::Field(expr) => {
+                            let expr = expr.clone();
+                            self.eval_field(&expr, p)?
+                        }
+                        Value::Number(x) => *x,
+                        _ => 1.0,
+                    } / 5.0;
+                }
+                // a size so small that the count leaves the representable
+                // division numbers would otherwise become N = 1 silently
+                let want = (b - a).length() / h;
+                if !(want.is_finite() && want <= 1e7) {
+                    return Err(Diagnostic::error(
+                        "blk::size-field",
+                        format!(
+                            "the element size asks for {} divisions on edge {}[{e}], more than the 10^7 an edge may have",
+                            if want.is_finite() { fmt_num(want.round()) } else { "infinitely many".to_string() },
+                            s.name
+                        ),
+                    )
+                    .label(span, "element size too small for this edge")
+                    .help("give a size of at least the edge length / 10^7")
+                    .into());
+                }
+                t.push(want);
+            }
+            out.push(t);
+        }
+        Ok(out)
+    }
+
+    /// Evaluates a field expression at a point: a positive number.
+    pub(super) fn eval_field(&mut self, expr: &Expr, p: DVec2) -> R<f64> {
+        let saved = (
+            self.bindings.get("x").cloned(),
+            self.bindings.get("y").cloned(),
+        );
+        self.bindings
+            .insert("x".into(), Binding::Value(Value::Number(p.x)));
+        self.bindings
+            .insert("y".into(), Binding::Value(Value::Number(p.y)));
+        let r = self.expr(expr);
+        for (k, v) in [("x", saved.0), ("y", saved.1)] {
+            match v {
+                Some(v) => {
+                    self.bindings.insert(Name::from(k), v);
+                }
+                None => {
+                    self.bindings.remove(name_key(k));
+                }
+            }
+        }
+        let v = r?;
+        let h = self.number(&v, expr.span)?;
+        if !(h.is_finite() && h > 0.0) {
+            return Err(Diagnostic::error(
+                "blk::size-field",
+                format!("the element size is {} at {}; it must be positive", fmt_num(h), fmt_point(p)),
+            )
+            .label(expr.span, "not a positive size here")
+            .help("a size field gives the wanted element length at (x, y), e.g. field(0.02 + 0.1 * y)")
+            .into());
+        }
+        Ok(h)
+    }
+}

@@ -1,0 +1,164 @@
+//! `write`: the file's format and encoding, and writing blocks, networks, blockings and variant families.
+
+use super::*;
+
+impl Session {
+    pub(super) fn write_family(&mut self, fam: &Family, path: &syntax::StrLit) -> R<()> {
+        let kind = write::family::FamilyFormat::from_path(&path.value).ok_or_else(|| {
+            Fail::from(
+                Diagnostic::error("blk::format", format!("a variant family is written as .csv, .json or .svg, not {:?}", path.value))
+                    .label(path.span, "unknown family format")
+                    .help("write B.variants \"family.csv\" (table), \".json\" (all figures) or \".svg\" (chart like the paper's Fig. 13)"),
+            )
+        })?;
+        let target = write::resolve_path(
+            &self.options.out_dir,
+            &path.value,
+            self.options.allow_outside_out,
+        )
+        .map_err(|e| path_failure(e, path))?;
+        if self.options.check_only {
+            return Ok(());
+        }
+        write::atomic_write(&target, |w| write::family::write(w, kind, fam)).map_err(|e| {
+            Fail::from(
+                Diagnostic::error("blk::write", format!("could not write {}: {e}", path.value))
+                    .label(path.span, "write failed")
+                    .help("check that the output directory is writable; nothing was left half-written"),
+            )
+        })?;
+        self.written.push_back(PathBuf::from(&path.value));
+        Ok(())
+    }
+
+    /// Format, encoding and file of a `write` statement.
+    pub(super) fn write_target(
+        &self,
+        path: &syntax::StrLit,
+        mode: Option<&syntax::Ident>,
+    ) -> R<(write::Format, write::Encoding, PathBuf)> {
+        let format = write::Format::from_path(&path.value).map_err(|e| {
+            Fail::from(
+                Diagnostic::error("blk::format", e.to_string())
+                    .label(path.span, "unknown format")
+                    .help(format!(
+                        "supported: {}",
+                        write::Format::SUPPORTED.join(", ")
+                    )),
+            )
+        })?;
+        let encoding = match mode {
+            None => write::Encoding::Default,
+            Some(m) if m.name == "ascii" => write::Encoding::Ascii,
+            Some(m) => match m.name.as_str() {
+                "full" => write::Encoding::Full,
+                _ => write::Encoding::Binary,
+            }
+            .checked(format)
+            .map_err(|e| {
+                Fail::from(
+                    Diagnostic::error("blk::format", e)
+                        .label(m.span, "not available for this format")
+                        .help("leave the mode out for the format's default"),
+                )
+            })?,
+        };
+        let target = write::resolve_path(
+            &self.options.out_dir,
+            &path.value,
+            self.options.allow_outside_out,
+        )
+        .map_err(|e| path_failure(e, path))?;
+        Ok((format, encoding, target))
+    }
+
+    pub(super) fn write_block(
+        &mut self,
+        name: &str,
+        value_span: Span,
+        path: &syntax::StrLit,
+        mode: Option<&syntax::Ident>,
+    ) -> R<()> {
+        let (format, encoding, target) = self.write_target(path, mode)?;
+        if self.options.check_only {
+            // still validate the block
+            self.ensure_built(name, true)?;
+            return Ok(());
+        }
+        let b = self.ensure_built(name, false)?;
+        let st = &self.blocks[name_key(name)];
+        write::write_block(&target, format, encoding, &st.spec, &b, &self.boundary)
+            .map_err(|e| write_failure(e, path, Some(value_span)))?;
+        self.written.push_back(PathBuf::from(&path.value));
+        Ok(())
+    }
+
+    pub(super) fn write_network(
+        &mut self,
+        names: &[String],
+        span: Span,
+        path: &syntax::StrLit,
+        mode: Option<&syntax::Ident>,
+    ) -> R<()> {
+        let (format, encoding, target) = self.write_target(path, mode)?;
+        let net = self.network(names, span, false)?;
+        if self.options.check_only {
+            return Ok(());
+        }
+        self.write_merged(
+            &names.join("+"),
+            &net.blocking,
+            &net.positions,
+            net.mesh,
+            net.quality,
+            net.min_block_angle,
+            (format, encoding, target),
+            path,
+        )
+    }
+
+    /// Writes a merged blocking (network or user blocking) through the
+    /// block writers.
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn write_merged(
+        &mut self,
+        name: &str,
+        blocking: &crate::blocking::Blocking,
+        positions: &[DVec2],
+        mesh: Option<crate::mesh::Mesh>,
+        quality: Option<crate::quality::Quality>,
+        min_block_angle: f64,
+        (format, encoding, target): (write::Format, write::Encoding, PathBuf),
+        path: &syntax::StrLit,
+    ) -> R<()> {
+        let Some(mesh) = mesh else {
+            return Err(Fail::Poisoned);
+        };
+        let spec = BlockSpec {
+            name: name.to_string(),
+            corners: vec![],
+            edges: vec![],
+            edge_names: mesh.boundary.iter().map(|b| b.name.clone()).collect(),
+            edge_named: mesh.boundary.iter().map(|b| b.named).collect(),
+            divisions: None,
+            refinement: None,
+        };
+        let built = Built {
+            template: &template::NETWORK,
+            orientation: Orientation::default(),
+            internal: vec![],
+            external: vec![],
+            blocking: blocking.clone(),
+            positions: positions.to_vec(),
+            min_block_angle,
+            mesh: Some(mesh),
+            quality,
+            variants_considered: None,
+            exact: None,
+        };
+        write::write_block(&target, format, encoding, &spec, &built, &self.boundary)
+            .map_err(|e| write_failure(e, path, None))?;
+        self.written.push_back(PathBuf::from(&path.value));
+        Ok(())
+    }
+}
