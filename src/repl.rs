@@ -98,10 +98,10 @@ pub fn completions(word: &str, names: &[String]) -> Vec<String> {
     let commands = [":help", ":load", ":reset", ":quit"];
     let mut out: Vec<String> = KEYWORDS
         .iter()
-        .chain(BUILTINS.iter())
         .chain(commands.iter())
         .chain(crate::boundary::PatchKind::WORDS.iter())
         .map(|s| s.to_string())
+        .chain(BUILTINS.iter().map(|b| b.name.to_string()))
         .chain(template::TEMPLATES.iter().map(|t| t.name.to_string()))
         .chain(names.iter().cloned())
         .filter(|c| c.starts_with(word))

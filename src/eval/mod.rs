@@ -3,6 +3,7 @@
 //! it binds, so later statements that use them stay quiet instead of
 //! cascading.
 
+mod args;
 mod builtins;
 mod describe;
 mod diagnose;
@@ -18,11 +19,13 @@ mod stmt;
 mod template_args;
 mod value;
 
+pub use builtins::{Builtin, Family as BuiltinFamily, BUILTINS};
 pub use describe::family_table;
 pub use refine::{MAX_COORDINATE, MIN_BLOCK_SIZE};
 pub use relations::relation_failures;
 pub use value::{fmt_num, fmt_point, Value};
 
+use args::Args;
 #[allow(unused_imports)]
 use describe::*;
 use diagnose::*;
@@ -30,6 +33,7 @@ use expr::*;
 use networks::*;
 use patches::*;
 use refine::*;
+use solid::{check_range3, lang_diag};
 use value::*;
 
 use crate::build::{self, BlockSpec, BuildError, Built, Family, Internal, Objective, Refinement};
@@ -185,12 +189,6 @@ pub const KEYWORDS: &[&str] = &[
     "binary",
 ];
 
-pub const BUILTINS: &[&str] = &[
-    "quad", "polygon", "uniform", "graded", "nodes", "arc", "line", "sqrt", "sin", "cos", "tan",
-    "atan2", "abs", "min", "max", "round", "floor", "ceil", "len", "network", "blocking", "field",
-    "box", "hex", "extrude",
-];
-
 impl Session {
     pub fn new(options: Options) -> Session {
         let mut s = Session {
@@ -326,8 +324,13 @@ impl Session {
                 let mut d =
                     Diagnostic::error("blk::unknown-name", format!("unknown name `{name}`"))
                         .label(span, "not defined");
-                d = match did_you_mean(name, cands.iter().copied().chain(BUILTINS.iter().copied()))
-                {
+                d = match did_you_mean(
+                    name,
+                    cands
+                        .iter()
+                        .copied()
+                        .chain(builtins::names().map(|n| n as &str)),
+                ) {
                     Some(s) => d.help(format!("did you mean `{s}`?")),
                     None => d.help("define it first, e.g. `let x = 1` or `block B = quad(...)`"),
                 };

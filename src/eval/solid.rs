@@ -7,7 +7,7 @@ use crate::hex::lang::{self, Block3, LangError, Member, Objective3, Refine3, Sol
 use crate::hex::template3d::Pair3d;
 use glam::DVec3;
 
-fn lang_diag(e: LangError, span: Span, label: &str) -> Fail {
+pub(super) fn lang_diag(e: LangError, span: Span, label: &str) -> Fail {
     Diagnostic::error("blk::hex", e.message)
         .label(span, label)
         .help(e.help)
@@ -15,7 +15,7 @@ fn lang_diag(e: LangError, span: Span, label: &str) -> Fail {
 }
 
 /// The range of [`MAX_COORDINATE`] and [`MIN_BLOCK_SIZE`], for 3D corners.
-fn check_range3(c: &[DVec3; 8], span: Span) -> R<()> {
+pub(super) fn check_range3(c: &[DVec3; 8], span: Span) -> R<()> {
     let far = c.iter().map(|p| p.abs().max_element()).fold(0.0, f64::max);
     let size = c
         .iter()
@@ -28,7 +28,7 @@ fn check_range3(c: &[DVec3; 8], span: Span) -> R<()> {
 }
 
 impl Session {
-    fn point3(&self, v: &Value, span: Span) -> R<DVec3> {
+    pub(super) fn point3(&self, v: &Value, span: Span) -> R<DVec3> {
         match v {
             Value::Point3(p) => Ok(*p),
             other => Err(Diagnostic::error(
@@ -44,187 +44,83 @@ impl Session {
         }
     }
 
-    /// `box(p0, p1)`, `hex(p0, …, p7)`, `extrude(B, layers, height, ratio)`.
-    pub(super) fn call3(
+    /// The 2D source of an extrusion as it is now (a network with the
+    /// numbers assigned so far), and its element count.
+    pub(super) fn extruded_source(&mut self, v: &Value, span: Span) -> R<(lang::Extruded, u64)> {
+        match v {
+            Value::Block(b) => {
+                let cells = self.ensure_built(b, true)?.elements();
+                let spec = self
+                    .blocks
+                    .get(name_key(b))
+                    .ok_or(Fail::Poisoned)?
+                    .spec
+                    .clone();
+                Ok((lang::Extruded::Block(Box::new(spec)), cells))
+            }
+            Value::Network(names) => {
+                let net = self.network(names, span, true)?;
+                let mut specs = Vec::with_capacity(names.len());
+                for (n, e) in names.iter().zip(&net.external) {
+                    let mut spec = self
+                        .blocks
+                        .get(name_key(n))
+                        .ok_or(Fail::Poisoned)?
+                        .spec
+                        .clone();
+                    spec.divisions = Some(e.clone());
+                    specs.push(spec);
+                }
+                Ok((lang::Extruded::Network(specs), net.blocking.elements()))
+            }
+            _ => Err(Fail::Poisoned),
+        }
+    }
+
+    /// Sweeps a 2D block or network into hexes (`blk check`: the blocking
+    /// only, with the extrusion kept to rebuild it with a mesh on demand).
+    pub(super) fn sweep(
         &mut self,
-        name: &str,
-        pos: &[(Value, Span)],
-        named: &BTreeMap<String, (Value, Span, Span)>,
+        source: &Value,
+        source_span: Span,
+        extrusion: lang::Extrusion,
         span: Span,
     ) -> R<Value> {
-        let allowed: &[&str] = if name == "extrude" {
-            &["layers", "height", "ratio", "back", "front"]
-        } else {
-            &[]
-        };
-        if let Some((k, (_, _, ns))) = named.iter().find(|(k, _)| !allowed.contains(&k.as_str())) {
-            return Err(Diagnostic::error(
-                "blk::argument",
-                format!("`{name}` has no argument `{k}`"),
-            )
-            .label(*ns, "unknown argument")
-            .help(if allowed.is_empty() {
-                format!("`{name}` takes no named arguments")
-            } else {
-                format!("`{name}` takes {}", allowed.join(", "))
-            })
-            .into());
-        }
-        let want = match name {
-            "box" => 2,
-            "hex" => 8,
-            _ => 1,
-        };
-        if pos.len() != want {
-            let form = match name {
-                "box" => "box((x0, y0, z0), (x1, y1, z1))",
-                "hex" => "hex(p0, …, p7): bottom face counter-clockwise, then the top face",
-                _ => "extrude(B, layers = 4, height = 1.0, ratio = 1.0)",
-            };
-            return Err(Diagnostic::error(
-                "blk::arity",
-                format!(
-                    "`{name}` takes {want} positional argument{}, found {}",
-                    if want == 1 { "" } else { "s" },
-                    pos.len()
-                ),
-            )
-            .label(span, format!("expected {form}"))
-            .help(format!("write {form}"))
-            .into());
-        }
-        match name {
-            "box" => {
-                let p0 = self.point3(&pos[0].0, pos[0].1)?;
-                let p1 = self.point3(&pos[1].0, pos[1].1)?;
-                let c = lang::box_corners(p0, p1).map_err(|e| lang_diag(e, span, "not a box"))?;
-                check_range3(&c, span)?;
-                Ok(Value::Shape3(Rc::new(c)))
-            }
-            "hex" => {
-                let mut c = [DVec3::ZERO; 8];
-                for (k, (v, sp)) in pos.iter().enumerate() {
-                    c[k] = self.point3(v, *sp)?;
-                }
-                check_range3(&c, span)?;
-                lang::check_hex_corners(&c).map_err(|e| lang_diag(e, span, "inverted hex"))?;
-                Ok(Value::Shape3(Rc::new(c)))
-            }
-            _ => {
-                if !matches!(&pos[0].0, Value::Block(_) | Value::Network(_)) {
-                    return Err(type_error("a 2D block or network", &pos[0].0, pos[0].1, ""));
-                }
-                let get = |k: &str, default: f64| -> R<f64> {
-                    match named.get(k) {
-                        Some((Value::Number(x), _, _)) => Ok(*x),
-                        Some((v, sp, _)) => Err(type_error("a number", v, *sp, "")),
-                        None => Ok(default),
-                    }
-                };
-                let layers = get("layers", 1.0)?;
-                let height = get("height", 1.0)?;
-                let ratio = get("ratio", 1.0)?;
-                // cap names: `back` at z = 0, `front` at the top
-                let cap = |k: &str, default: &str| -> R<String> {
-                    match named.get(k) {
-                        Some((Value::Str(x), sp, _)) => {
-                            check_patch_name(x, *sp)?;
-                            Ok(x.clone())
-                        }
-                        Some((v, sp, _)) => Err(type_error("a name in quotes", v, *sp, "")),
-                        None => Ok(default.to_string()),
-                    }
-                };
-                let caps = [cap("back", "back")?, cap("front", "front")?];
-                let caps = [caps[0].as_str(), caps[1].as_str()];
-                if !(1.0..=1e7).contains(&layers) || layers.fract() != 0.0 {
-                    let sp = named.get("layers").map(|x| x.1).unwrap_or(span);
-                    return Err(Diagnostic::error(
-                        "blk::argument",
-                        format!(
-                            "layers must be a whole number from 1 to 10^7, found {}",
-                            fmt_num(layers)
-                        ),
-                    )
-                    .label(sp, "not a layer count")
-                    .help("e.g. layers = 4")
-                    .into());
-                }
-                // the 2D blocking alone first: the cap before any mesh
-                let (of, cells) = match &pos[0].0 {
-                    Value::Block(b) => {
-                        let cells = self.ensure_built(b, true)?.elements();
-                        let spec = self
-                            .blocks
-                            .get(name_key(b))
-                            .ok_or(Fail::Poisoned)?
-                            .spec
-                            .clone();
-                        (lang::Extruded::Block(Box::new(spec)), cells)
-                    }
-                    Value::Network(names) => {
-                        // the network's numbers as assigned now
-                        let net = self.network(names, pos[0].1, true)?;
-                        let mut specs = Vec::with_capacity(names.len());
-                        for (n, e) in names.iter().zip(&net.external) {
-                            let mut spec = self
-                                .blocks
-                                .get(name_key(n))
-                                .ok_or(Fail::Poisoned)?
-                                .spec
-                                .clone();
-                            spec.divisions = Some(e.clone());
-                            specs.push(spec);
-                        }
-                        (lang::Extruded::Network(specs), net.blocking.elements())
-                    }
-                    _ => return Err(Fail::Poisoned),
-                };
-                lang::extrusion_cap(cells, layers as u32)
-                    .map_err(|e| lang_diag(e, span, "cannot extrude"))?;
-                let extrusion = lang::Extrusion {
-                    of,
-                    layers: layers as u32,
+        let want_mesh = !self.options.check_only;
+        let caps = [extrusion.caps[0].as_str(), extrusion.caps[1].as_str()];
+        let (layers, height, ratio) = (extrusion.layers, extrusion.height, extrusion.ratio);
+        let s = match source {
+            Value::Block(b) => {
+                let built = self.ensure_built(b, !want_mesh)?;
+                lang::extrude(
+                    &format!("{b}_extruded"),
+                    lang::Sweep::block(&built),
+                    layers,
                     height,
                     ratio,
-                    caps: caps.map(str::to_string),
-                };
-                // `blk check` sweeps the blocking only
-                let want_mesh = !self.options.check_only;
-                let s = match &pos[0].0 {
-                    Value::Block(b) => {
-                        let built = self.ensure_built(b, !want_mesh)?;
-                        lang::extrude(
-                            &format!("{b}_extruded"),
-                            lang::Sweep::block(&built),
-                            layers as u32,
-                            height,
-                            ratio,
-                            caps,
-                            want_mesh,
-                        )
-                    }
-                    Value::Network(names) => {
-                        let net = self.network(names, pos[0].1, !want_mesh)?;
-                        lang::extrude(
-                            "network_extruded",
-                            lang::Sweep::network(&net),
-                            layers as u32,
-                            height,
-                            ratio,
-                            caps,
-                            want_mesh,
-                        )
-                    }
-                    _ => return Err(Fail::Poisoned),
-                };
-                let mut s = s.map_err(|e| lang_diag(e, span, "cannot extrude"))?;
-                if !want_mesh {
-                    s.extrusion = Some(Rc::new(extrusion));
-                }
-                Ok(Value::Solid(Rc::new(s)))
+                    caps,
+                    want_mesh,
+                )
             }
+            Value::Network(names) => {
+                let net = self.network(names, source_span, !want_mesh)?;
+                lang::extrude(
+                    "network_extruded",
+                    lang::Sweep::network(&net),
+                    layers,
+                    height,
+                    ratio,
+                    caps,
+                    want_mesh,
+                )
+            }
+            _ => return Err(Fail::Poisoned),
+        };
+        let mut s = s.map_err(|e| lang_diag(e, span, "cannot extrude"))?;
+        if !want_mesh {
+            s.extrusion = Some(Rc::new(extrusion));
         }
+        Ok(Value::Solid(Rc::new(s)))
     }
 
     /// `block H = box(...) [divisions [...]]` or `block E = extrude(...)`.

@@ -1,0 +1,275 @@
+//! The builtin functions: one table (name, family, how it is written,
+//! what it does, the function that runs it), used by the evaluator, the
+//! did-you-mean of unknown names, REPL completion and the README's table
+//! (tests/names.rs checks that the README lists each one).
+
+use super::*;
+
+mod blockings;
+mod edges;
+mod math;
+mod shapes;
+
+/// What a builtin is for (the README groups them so).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Family {
+    /// Block shapes: 2D corners and 3D hexes.
+    Shape,
+    /// Edge meshes: shape and node distribution of one block edge.
+    Edge,
+    /// Numbers.
+    Math,
+    /// Several blocks as one mesh, size fields, extrusion.
+    Blocking,
+}
+
+/// How a builtin runs: on evaluated arguments, or on the call itself
+/// (`field` keeps its expression unevaluated).
+#[derive(Clone, Copy)]
+pub(in crate::eval) enum Run {
+    Values(fn(&mut Session, &Args) -> R<Value>),
+    Unevaluated(fn(&mut Session, &Call) -> R<Value>),
+}
+
+/// One builtin function.
+#[derive(Clone, Copy)]
+pub struct Builtin {
+    pub name: &'static str,
+    pub family: Family,
+    /// How it is written, e.g. `graded(ratio)`.
+    pub form: &'static str,
+    /// What it gives, in a few words.
+    pub summary: &'static str,
+    pub(in crate::eval) run: Run,
+}
+
+macro_rules! builtin {
+    ($name:literal, $family:ident, $form:literal, $summary:literal, $run:expr) => {
+        Builtin {
+            name: $name,
+            family: Family::$family,
+            form: $form,
+            summary: $summary,
+            run: Run::Values($run),
+        }
+    };
+}
+
+/// Every builtin function, in the order the README lists them.
+pub static BUILTINS: &[Builtin] = &[
+    builtin!(
+        "quad",
+        Shape,
+        "quad(c0, c1, c2, c3)",
+        "a 4-sided block shape, corners counter-clockwise",
+        shapes::quad
+    ),
+    builtin!(
+        "polygon",
+        Shape,
+        "polygon(c0, c1, …)",
+        "a 3- to 32-sided block shape (for `midpoint`)",
+        shapes::polygon
+    ),
+    builtin!(
+        "uniform",
+        Edge,
+        "uniform()",
+        "a straight edge with equal divisions",
+        edges::edge_mesh
+    ),
+    builtin!(
+        "graded",
+        Edge,
+        "graded(ratio)",
+        "a straight edge graded geometrically (last / first cell length)",
+        edges::edge_mesh
+    ),
+    builtin!(
+        "nodes",
+        Edge,
+        "nodes([0, …, 1])",
+        "a straight edge with explicit node parameters",
+        edges::edge_mesh
+    ),
+    builtin!(
+        "arc",
+        Edge,
+        "arc(through, ratio = r, nodes = […])",
+        "a circular arc through a point (2D or 3D)",
+        edges::edge_mesh
+    ),
+    builtin!(
+        "line",
+        Edge,
+        "line(ratio = r, nodes = […])",
+        "a straight edge with a distribution",
+        edges::edge_mesh
+    ),
+    builtin!("sqrt", Math, "sqrt(x)", "square root", math::unary),
+    builtin!(
+        "sin",
+        Math,
+        "sin(degrees)",
+        "sine of an angle in degrees",
+        math::unary
+    ),
+    builtin!(
+        "cos",
+        Math,
+        "cos(degrees)",
+        "cosine of an angle in degrees",
+        math::unary
+    ),
+    builtin!(
+        "tan",
+        Math,
+        "tan(degrees)",
+        "tangent of an angle in degrees",
+        math::unary
+    ),
+    builtin!(
+        "atan2",
+        Math,
+        "atan2(y, x)",
+        "the angle of (x, y) in degrees",
+        math::atan2
+    ),
+    builtin!("abs", Math, "abs(x)", "absolute value", math::unary),
+    builtin!(
+        "min",
+        Math,
+        "min(a, b, …)",
+        "the smallest of numbers or lists",
+        math::extreme
+    ),
+    builtin!(
+        "max",
+        Math,
+        "max(a, b, …)",
+        "the largest of numbers or lists",
+        math::extreme
+    ),
+    builtin!(
+        "round",
+        Math,
+        "round(x)",
+        "the nearest whole number",
+        math::unary
+    ),
+    builtin!(
+        "floor",
+        Math,
+        "floor(x)",
+        "the whole number below",
+        math::unary
+    ),
+    builtin!(
+        "ceil",
+        Math,
+        "ceil(x)",
+        "the whole number above",
+        math::unary
+    ),
+    builtin!("len", Math, "len(list)", "the length of a list", math::len),
+    builtin!(
+        "network",
+        Blocking,
+        "network(A, B, …, size = h, transitions = r)",
+        "blocks joined into one conformal mesh",
+        blockings::network
+    ),
+    builtin!(
+        "blocking",
+        Blocking,
+        "blocking(vertices = […], quads = […], dims = […])",
+        "a blocking given vertex by vertex",
+        blockings::blocking
+    ),
+    Builtin {
+        name: "field",
+        family: Family::Blocking,
+        form: "field(expression in x, y)",
+        summary: "an element size that varies in space",
+        run: Run::Unevaluated(blockings::field),
+    },
+    builtin!(
+        "box",
+        Shape,
+        "box(p0, p1)",
+        "an axis-aligned hex block from two opposite corners",
+        shapes::box_shape
+    ),
+    builtin!(
+        "hex",
+        Shape,
+        "hex(p0, …, p7)",
+        "a hex block: bottom face counter-clockwise, then the top",
+        shapes::hex_shape
+    ),
+    builtin!(
+        "extrude",
+        Blocking,
+        "extrude(B, layers = n, height = h, ratio = r, back = \"…\", front = \"…\")",
+        "a 2D block or network swept along z into hexes",
+        blockings::extrude
+    ),
+];
+
+/// The builtin called `name`.
+pub fn find(name: &str) -> Option<&'static Builtin> {
+    BUILTINS.iter().find(|b| b.name == name)
+}
+
+/// Every builtin's name, in table order.
+pub fn names() -> impl Iterator<Item = &'static str> {
+    BUILTINS.iter().map(|b| b.name)
+}
+
+impl Session {
+    /// A call of a builtin function.
+    pub(in crate::eval) fn call(&mut self, call: &Call) -> R<Value> {
+        let name = call.func.name.as_str();
+        match find(name).map(|b| b.run) {
+            Some(Run::Unevaluated(f)) => f(self, call),
+            Some(Run::Values(f)) => {
+                let args = self.call_args(call)?;
+                f(self, &args)
+            }
+            None => {
+                // the arguments' own errors first, as for a known function
+                self.call_args(call)?;
+                Err(unknown_function(call))
+            }
+        }
+    }
+}
+
+fn unknown_function(call: &Call) -> Fail {
+    let name = call.func.name.as_str();
+    if let Some(t) = template::find(name) {
+        return Diagnostic::error(
+            "blk::template-use",
+            format!("`{}` is a refinement template, not a value", t.name),
+        )
+        .label(call.span, "template used as a value")
+        .help(format!(
+            "use it in a refine statement: `refine B with {}(...)`",
+            t.name
+        ))
+        .into();
+    }
+    let mut d = Diagnostic::error(
+        "blk::unknown-function",
+        format!("unknown function `{name}`"),
+    )
+    .label(call.func.span, "no such function");
+    d = match did_you_mean(name, names()) {
+        Some(s) => d.help(format!("did you mean `{s}`?")),
+        None => d.help(format!(
+            "functions: {}",
+            names().collect::<Vec<_>>().join(", ")
+        )),
+    };
+    d.into()
+}
