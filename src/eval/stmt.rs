@@ -5,402 +5,469 @@ use super::*;
 impl Session {
     pub(super) fn stmt(&mut self, stmt: &Stmt, echo: bool) -> R<()> {
         match &stmt.kind {
-            StmtKind::Let { name, value } => {
-                let v = self.expr(value);
-                match v {
-                    Ok(v) => {
-                        if echo {
-                            let shown = self.show(&v)?;
-                            self.emit(&format!("{} = {}", name.name, shown));
-                        }
-                        self.bindings
-                            .insert(name.name.clone().into(), Binding::Value(v));
-                        Ok(())
-                    }
-                    Err(e) => {
-                        self.bindings
-                            .insert(name.name.clone().into(), Binding::Poisoned);
-                        Err(e)
-                    }
-                }
-            }
+            StmtKind::Let { name, value } => self.let_stmt(name, value, echo),
             StmtKind::Block {
                 name,
                 value,
                 divisions,
-            } => {
-                let r =
-                    self.define_block(&name.name, name.span, value, divisions.as_ref(), stmt.span);
-                match r {
-                    Ok(()) => {
-                        if echo {
-                            let text = self.echo_block(&name.name);
-                            self.emit(&text);
-                        }
-                        Ok(())
-                    }
-                    Err(e) => {
-                        self.bindings
-                            .insert(name.name.clone().into(), Binding::Poisoned);
-                        self.blocks.remove(name_key(&name.name));
-                        self.block_order.retain(|b| b != &name.name);
-                        Err(e)
-                    }
-                }
-            }
+            } => self.block_stmt(name, value, divisions, stmt.span, echo),
             StmtKind::Face {
                 target,
                 label,
                 patch_type,
-            } => {
-                let (block, k) = match self.expr(target)? {
-                    Value::Edge(b, k) if self.blocks3.contains_key(name_key(&b)) => (b, k),
-                    other => {
-                        return Err(Diagnostic::error(
-                            "blk::type",
-                            format!(
-                                "`face` needs a face of a 3D block like H[0], found {}",
-                                other.type_name()
-                            ),
-                        )
-                        .label(target.span, "not a 3D block face")
-                        .help("2D blocks name their edges: edge B[k] named \"wall\"; box/hex blocks their faces 0..5")
-                        .into())
-                    }
-                };
-                // everything is checked before anything changes
-                let kind = match patch_type {
-                    Some(t) => Some(self.checked_patch_type(&label.value, t)?),
-                    None => None,
-                };
-                self.face3(&block, k, target.span, label)?;
-                if let (Some(t), Some(kind)) = (patch_type, kind) {
-                    self.record_patch_type(&label.value, kind, t.span);
-                }
-                Ok(())
-            }
+            } => self.face_stmt(target, label, patch_type),
             StmtKind::Boundary {
                 default,
                 name,
                 patch_type,
-            } => {
-                check_patch_name(&name.value, name.span)?;
-                if *default {
-                    // the default is a name like any other: one type, no cyclic
-                    let kind = match patch_type {
-                        Some(t) => {
-                            let kind = self.checked_patch_type_as(&name.value, t, true)?;
-                            if matches!(kind, crate::boundary::PatchKind::Cyclic { .. }) {
-                                return Err(Diagnostic::error(
-                                    "blk::patch-type",
-                                    "the default patch cannot be cyclic",
-                                )
-                                .label(t.span, "cyclic default")
-                                .help("the default patch takes every unnamed face; name the periodic edges or faces and give them type cyclic(\"partner\")")
-                                .into());
-                            }
-                            self.record_patch_type(&name.value, kind.clone(), t.span);
-                            kind
-                        }
-                        None => match self.boundary.kinds.get(&name.value) {
-                            Some(crate::boundary::PatchKind::Cyclic { .. }) => {
-                                return Err(Diagnostic::error(
-                                    "blk::patch-type",
-                                    format!(
-                                        "{:?} is cyclic and cannot be the default patch",
-                                        name.value
-                                    ),
-                                )
-                                .label(name.span, "a cyclic name")
-                                .help("choose another name for the unnamed boundary")
-                                .into())
-                            }
-                            Some(k) => k.clone(),
-                            None => self.boundary.default.kind.clone(),
-                        },
-                    };
-                    self.boundary.default = crate::boundary::Patch {
-                        name: name.value.clone(),
-                        kind,
-                    };
-                    return Ok(());
-                }
-                match patch_type {
-                    Some(t) => self.set_patch_type(&name.value, t),
-                    None => Err(Diagnostic::error(
-                        "blk::patch-type",
-                        format!("`boundary \"{}\"` needs a type", name.value),
-                    )
-                    .label(name.span, "no type given")
-                    .help(format!("e.g. boundary \"{}\" type empty", name.value))
-                    .into()),
-                }
-            }
+            } => self.boundary_stmt(*default, name, patch_type),
             StmtKind::Edge {
                 target,
                 value,
                 label,
                 patch_type,
                 limits,
-            } => {
-                let (block, k) = match self.expr(target)? {
-                    Value::Edge(b, k) => (b, k),
-                    other => return Err(Diagnostic::error(
-                        "blk::type",
-                        format!(
-                            "`edge` needs a block edge like B[0], found {}",
-                            other.type_name()
-                        ),
-                    )
-                    .label(target.span, "not a block edge")
-                    .help("block edges are numbered 0..3: edge k runs from corner k to corner k+1")
-                    .into()),
-                };
-                let mesh = match value {
-                    Some(v) => Some(self.edge_mesh_value(v)?),
-                    None => None,
-                };
-                if self.blocks3.contains_key(name_key(&block)) {
-                    return self.edge3(
-                        &block,
-                        k,
-                        mesh,
-                        value.as_ref().map(|v| v.span),
-                        label.as_ref(),
-                    );
-                }
-                if let Some(m) = &mesh {
-                    if matches!(m.shape, Shape::Arc3 { .. }) {
-                        return Err(Diagnostic::error(
-                            "blk::edge",
-                            "a 2D block edge needs a 2D arc through-point",
-                        )
-                        .label(value.as_ref().map(|v| v.span).unwrap_or_default(), "3D point on a 2D block")
-                        .help("write arc((x, y)) on 2D blocks; arc((x, y, z)) is for box(...)/hex(...) blocks")
-                        .into());
-                    }
-                }
-                // `count n`, `>= n`, `<= n`: whole numbers >= 1
-                let mut parsed = Vec::with_capacity(limits.len());
-                for l in limits {
-                    let v = self.expr(&l.value)?;
-                    let n = division_number(&v, l.value.span, "edge division number")?;
-                    if n == 0 {
-                        return Err(Diagnostic::error(
-                            "blk::division",
-                            "an edge needs at least one division",
-                        )
-                        .label(l.value.span, "0 here")
-                        .help("give a count or bound of at least 1")
-                        .into());
-                    }
-                    parsed.push((l.kind, n, l.span));
-                }
-                if let Some(l) = label {
-                    check_patch_name(&l.value, l.span)?;
-                    if let Some(t) = patch_type {
-                        self.set_patch_type(&l.value, t)?;
-                    }
-                }
-                let st = self
-                    .blocks
-                    .get_mut(name_key(&block))
-                    .ok_or(Fail::Poisoned)?;
-                for (kind, n, sp) in parsed {
-                    let lim = &mut st.edge_limits[k];
-                    match kind {
-                        syntax::LimitKind::Count => lim.count = Some((n, sp)),
-                        syntax::LimitKind::AtLeast => lim.min = Some((n, sp)),
-                        syntax::LimitKind::AtMost => lim.max = Some((n, sp)),
-                    }
-                }
-                if let Some(m) = mesh {
-                    st.spec.edges[k] = m;
-                }
-                if let Some(l) = label {
-                    check_patch_name(&l.value, l.span)?;
-                    st.spec.edge_names[k] = l.value.clone();
-                    st.spec.edge_named[k] = true;
-                    if let Some(s) = st.name_spans.get_mut(k) {
-                        *s = Some(l.span);
-                    }
-                }
-                st.built = None;
-                Ok(())
-            }
+            } => self.edge_stmt(target, value, label, patch_type, limits),
             StmtKind::Refine {
                 block,
                 template,
                 exact,
-            } => {
-                // a block whose refinement failed is silenced afterwards:
-                // its later uses would only repeat the cause (or report a
-                // consequence, like the divisions the template was to give)
-                if let Err(e) = self.refine(block, template, stmt.span, *exact) {
-                    if !matches!(e, Fail::Poisoned) {
-                        self.poison(&block.name);
-                        self.blocks3.remove(name_key(&block.name));
-                    }
-                    return Err(e);
-                }
-                if echo {
-                    let text = if self.blocks3.contains_key(name_key(&block.name)) {
-                        self.echo3(&block.name)
-                    } else {
-                        self.describe_block(&block.name)?
-                    };
-                    self.emit(&text);
-                }
-                Ok(())
-            }
+            } => self.refine_stmt(block, template, *exact, stmt.span, echo),
             StmtKind::Variants { block, template } => self.variants(block, template),
             StmtKind::Constrain {
                 lhs,
                 op,
                 op_span,
                 rhs,
-            } => {
-                let l = self.expr(lhs);
-                let r = self.expr(rhs);
-                let (l, r) = match (l, r) {
-                    (Ok(l), Ok(r)) => (l, r),
-                    (Err(Fail::Diags(mut a)), Err(Fail::Diags(b))) => {
-                        a.extend(b);
-                        return Err(Fail::Diags(a));
-                    }
-                    (Err(e), _) | (_, Err(e)) => return Err(e),
-                };
-                // lists and points compare element-wise with == and !=
-                if !matches!(l, Value::Number(_)) && matches!(op, CmpOp::Eq | CmpOp::Ne) {
-                    let (a, b) = (flatten_numbers(&l), flatten_numbers(&r));
-                    if let (Some(a), Some(b)) = (a, b) {
-                        let equal = a.len() == b.len()
-                            && a.iter()
-                                .zip(&b)
-                                .all(|(x, y)| (x - y).abs() <= 1e-9 * (1.0 + x.abs().max(y.abs())));
-                        if equal == (*op == CmpOp::Eq) {
-                            return Ok(());
-                        }
-                        let ls = self.show(&l)?;
-                        let rs = self.show(&r)?;
-                        return Err(Diagnostic::error(
-                            "blk::constraint",
-                            format!("constraint violated: {ls} {} {rs} is false", op.symbol()),
-                        )
-                        .label(lhs.span, format!("this is {ls}"))
-                        .label(rhs.span, format!("this is {rs}"))
-                        .help(if equal {
-                            "both sides are equal".to_string()
-                        } else {
-                            "the two sides differ".to_string()
-                        })
-                        .into());
-                    }
+            } => self.constrain_stmt(lhs, *op, *op_span, rhs),
+            StmtKind::Print { value } => self.print_stmt(value),
+            StmtKind::Write { value, path, mode } => self.write_stmt(value, path, mode),
+            StmtKind::Expr(e) => self.expr_stmt(e, echo),
+        }
+    }
+
+    /// `let x = …`: a failed value poisons the name.
+    fn let_stmt(&mut self, name: &syntax::Ident, value: &Expr, echo: bool) -> R<()> {
+        let v = self.expr(value);
+        match v {
+            Ok(v) => {
+                if echo {
+                    let shown = self.show(&v)?;
+                    self.emit(&format!("{} = {}", name.name, shown));
                 }
-                let lv = self.number(&l, lhs.span)?;
-                let rv = self.number(&r, rhs.span)?;
-                let eps = 1e-9 * (1.0 + lv.abs().max(rv.abs()));
-                let holds = match op {
-                    CmpOp::Eq => (lv - rv).abs() <= eps,
-                    CmpOp::Ne => (lv - rv).abs() > eps,
-                    CmpOp::Le => lv <= rv + eps,
-                    CmpOp::Ge => lv + eps >= rv,
-                    CmpOp::Lt => lv < rv - eps,
-                    CmpOp::Gt => lv > rv + eps,
-                };
-                if holds {
-                    return Ok(());
-                }
-                Err(Diagnostic::error(
-                    "blk::constraint",
-                    format!(
-                        "constraint violated: {} {} {} is false",
-                        fmt_num(lv),
-                        op.symbol(),
-                        fmt_num(rv)
-                    ),
-                )
-                .label(lhs.span, format!("this is {}", fmt_num(lv)))
-                .label(rhs.span, format!("this is {}", fmt_num(rv)))
-                .label(*op_span, "")
-                .help(constraint_help(*op, lv, rv))
-                .into())
-            }
-            StmtKind::Print { value } => {
-                let v = self.expr(value)?;
-                let text = match &v {
-                    Value::Block(name) => self.describe_block(name)?,
-                    Value::Network(names) => self.describe_network(names, value.span)?,
-                    Value::UserBlocking(u) => self.describe_user_blocking(u, value.span)?,
-                    Value::Block3(_) | Value::Solid(_) => {
-                        let s = self.solid(&v, value.span)?;
-                        crate::hex::lang::describe(&s)
-                    }
-                    _ => self.show(&v)?,
-                };
-                self.emit(&text);
+                self.bindings
+                    .insert(name.name.clone().into(), Binding::Value(v));
                 Ok(())
             }
-            StmtKind::Write { value, path, mode } => {
-                let v = self.expr(value)?;
-                if let Value::Variants(f) = &v {
-                    return self.write_family(f, path);
-                }
-                if let Value::Network(names) = &v {
-                    return self.write_network(names, value.span, path, mode.as_ref());
-                }
-                if let Value::UserBlocking(u) = &v {
-                    let u = u.clone();
-                    let (format, encoding, target) = self.write_target(path, mode.as_ref())?;
-                    let placed = user_build(&u, value.span, self.options.check_only)?;
-                    if self.options.check_only {
-                        return Ok(());
-                    }
-                    return self.write_merged(
-                        "blocking",
-                        &placed.blocking,
-                        &placed.positions,
-                        placed.mesh,
-                        placed.quality,
-                        placed.min_block_angle,
-                        (format, encoding, target),
-                        path,
-                    );
-                }
-                if let Value::Block3(_) | Value::Solid(_) = &v {
-                    return self.write3(&v, value.span, path, mode.as_ref());
-                }
-                let Value::Block(name) = v else {
-                    return Err(Diagnostic::error(
-                        "blk::type",
-                        format!("`write` needs a block, found {}", v.type_name()),
-                    )
-                    .label(value.span, "not a block")
-                    .help("write a block defined with `block B = quad(...)`")
-                    .into());
-                };
-                self.write_block(&name, value.span, path, mode.as_ref())
+            Err(e) => {
+                self.bindings
+                    .insert(name.name.clone().into(), Binding::Poisoned);
+                Err(e)
             }
-            StmtKind::Expr(e) => {
-                if !echo {
-                    // in a script a value on its own does nothing: most likely
-                    // a typo such as `let x = 3 3`
-                    return Err(Diagnostic::error("blk::bare-expression", "a value on its own does nothing in a script")
-                        .label(e.span, "this value is not used")
-                        .help("write `print …` to show it, or join it to the previous line with an operator")
-                        .into());
-                }
-                let v = self.expr(e)?;
+        }
+    }
+
+    /// `block B = quad(…) [divisions […]]` (or a 3D shape).
+    fn block_stmt(
+        &mut self,
+        name: &syntax::Ident,
+        value: &Expr,
+        divisions: &Option<Expr>,
+        stmt_span: Span,
+        echo: bool,
+    ) -> R<()> {
+        let r = self.define_block(&name.name, name.span, value, divisions.as_ref(), stmt_span);
+        match r {
+            Ok(()) => {
                 if echo {
-                    let text = match &v {
-                        Value::Block(name) => self.describe_block(name)?,
-                        Value::Block3(name) => self.echo3(name),
-                        _ => self.show(&v)?,
-                    };
+                    let text = self.echo_block(&name.name);
                     self.emit(&text);
                 }
                 Ok(())
             }
+            Err(e) => {
+                self.bindings
+                    .insert(name.name.clone().into(), Binding::Poisoned);
+                self.blocks.remove(name_key(&name.name));
+                self.block_order.retain(|b| b != &name.name);
+                Err(e)
+            }
         }
+    }
+
+    /// `face H[k] named "…" [type …]` on a 3D block.
+    fn face_stmt(
+        &mut self,
+        target: &Expr,
+        label: &syntax::StrLit,
+        patch_type: &Option<syntax::PatchTypeExpr>,
+    ) -> R<()> {
+        let (block, k) = match self.expr(target)? {
+            Value::Edge(b, k) if self.blocks3.contains_key(name_key(&b)) => (b, k),
+            other => {
+                return Err(Diagnostic::error(
+                    "blk::type",
+                    format!(
+                        "`face` needs a face of a 3D block like H[0], found {}",
+                        other.type_name()
+                    ),
+                )
+                .label(target.span, "not a 3D block face")
+                .help("2D blocks name their edges: edge B[k] named \"wall\"; box/hex blocks their faces 0..5")
+                .into())
+            }
+        };
+        // everything is checked before anything changes
+        let kind = match patch_type {
+            Some(t) => Some(self.checked_patch_type(&label.value, t)?),
+            None => None,
+        };
+        self.face3(&block, k, target.span, label)?;
+        if let (Some(t), Some(kind)) = (patch_type, kind) {
+            self.record_patch_type(&label.value, kind, t.span);
+        }
+        Ok(())
+    }
+
+    /// `boundary [default] "name" [type …]`.
+    fn boundary_stmt(
+        &mut self,
+        default: bool,
+        name: &syntax::StrLit,
+        patch_type: &Option<syntax::PatchTypeExpr>,
+    ) -> R<()> {
+        check_patch_name(&name.value, name.span)?;
+        if default {
+            // the default is a name like any other: one type, no cyclic
+            let kind = match patch_type {
+                Some(t) => {
+                    let kind = self.checked_patch_type_as(&name.value, t, true)?;
+                    if matches!(kind, crate::boundary::PatchKind::Cyclic { .. }) {
+                        return Err(Diagnostic::error(
+                            "blk::patch-type",
+                            "the default patch cannot be cyclic",
+                        )
+                        .label(t.span, "cyclic default")
+                        .help("the default patch takes every unnamed face; name the periodic edges or faces and give them type cyclic(\"partner\")")
+                        .into());
+                    }
+                    self.record_patch_type(&name.value, kind.clone(), t.span);
+                    kind
+                }
+                None => match self.boundary.kinds.get(&name.value) {
+                    Some(crate::boundary::PatchKind::Cyclic { .. }) => {
+                        return Err(Diagnostic::error(
+                            "blk::patch-type",
+                            format!("{:?} is cyclic and cannot be the default patch", name.value),
+                        )
+                        .label(name.span, "a cyclic name")
+                        .help("choose another name for the unnamed boundary")
+                        .into())
+                    }
+                    Some(k) => k.clone(),
+                    None => self.boundary.default.kind.clone(),
+                },
+            };
+            self.boundary.default = crate::boundary::Patch {
+                name: name.value.clone(),
+                kind,
+            };
+            return Ok(());
+        }
+        match patch_type {
+            Some(t) => self.set_patch_type(&name.value, t),
+            None => Err(Diagnostic::error(
+                "blk::patch-type",
+                format!("`boundary \"{}\"` needs a type", name.value),
+            )
+            .label(name.span, "no type given")
+            .help(format!("e.g. boundary \"{}\" type empty", name.value))
+            .into()),
+        }
+    }
+
+    /// `edge B[k] [= edge mesh] [named "…" [type …]] [count n] [>= n] [<= n]`.
+    fn edge_stmt(
+        &mut self,
+        target: &Expr,
+        value: &Option<Expr>,
+        label: &Option<syntax::StrLit>,
+        patch_type: &Option<syntax::PatchTypeExpr>,
+        limits: &[syntax::EdgeLimitExpr],
+    ) -> R<()> {
+        let (block, k) = match self.expr(target)? {
+            Value::Edge(b, k) => (b, k),
+            other => {
+                return Err(Diagnostic::error(
+                    "blk::type",
+                    format!(
+                        "`edge` needs a block edge like B[0], found {}",
+                        other.type_name()
+                    ),
+                )
+                .label(target.span, "not a block edge")
+                .help("block edges are numbered 0..3: edge k runs from corner k to corner k+1")
+                .into())
+            }
+        };
+        let mesh = match value {
+            Some(v) => Some(self.edge_mesh_value(v)?),
+            None => None,
+        };
+        if self.blocks3.contains_key(name_key(&block)) {
+            return self.edge3(
+                &block,
+                k,
+                mesh,
+                value.as_ref().map(|v| v.span),
+                label.as_ref(),
+            );
+        }
+        if let Some(m) = &mesh {
+            if matches!(m.shape, Shape::Arc3 { .. }) {
+                return Err(Diagnostic::error(
+                    "blk::edge",
+                    "a 2D block edge needs a 2D arc through-point",
+                )
+                .label(value.as_ref().map(|v| v.span).unwrap_or_default(), "3D point on a 2D block")
+                .help("write arc((x, y)) on 2D blocks; arc((x, y, z)) is for box(...)/hex(...) blocks")
+                .into());
+            }
+        }
+        // `count n`, `>= n`, `<= n`: whole numbers >= 1
+        let mut parsed = Vec::with_capacity(limits.len());
+        for l in limits {
+            let v = self.expr(&l.value)?;
+            let n = division_number(&v, l.value.span, "edge division number")?;
+            if n == 0 {
+                return Err(Diagnostic::error(
+                    "blk::division",
+                    "an edge needs at least one division",
+                )
+                .label(l.value.span, "0 here")
+                .help("give a count or bound of at least 1")
+                .into());
+            }
+            parsed.push((l.kind, n, l.span));
+        }
+        if let Some(l) = label {
+            check_patch_name(&l.value, l.span)?;
+            if let Some(t) = patch_type {
+                self.set_patch_type(&l.value, t)?;
+            }
+        }
+        let st = self
+            .blocks
+            .get_mut(name_key(&block))
+            .ok_or(Fail::Poisoned)?;
+        for (kind, n, sp) in parsed {
+            let lim = &mut st.edge_limits[k];
+            match kind {
+                syntax::LimitKind::Count => lim.count = Some((n, sp)),
+                syntax::LimitKind::AtLeast => lim.min = Some((n, sp)),
+                syntax::LimitKind::AtMost => lim.max = Some((n, sp)),
+            }
+        }
+        if let Some(m) = mesh {
+            st.spec.edges[k] = m;
+        }
+        if let Some(l) = label {
+            check_patch_name(&l.value, l.span)?;
+            st.spec.edge_names[k] = l.value.clone();
+            st.spec.edge_named[k] = true;
+            if let Some(s) = st.name_spans.get_mut(k) {
+                *s = Some(l.span);
+            }
+        }
+        st.built = None;
+        Ok(())
+    }
+
+    /// `refine B with template(…) [exact]`; a failed refinement silences the block.
+    fn refine_stmt(
+        &mut self,
+        block: &syntax::Ident,
+        template: &Call,
+        exact: bool,
+        stmt_span: Span,
+        echo: bool,
+    ) -> R<()> {
+        // a block whose refinement failed is silenced afterwards:
+        // its later uses would only repeat the cause (or report a
+        // consequence, like the divisions the template was to give)
+        if let Err(e) = self.refine(block, template, stmt_span, exact) {
+            if !matches!(e, Fail::Poisoned) {
+                self.poison(&block.name);
+                self.blocks3.remove(name_key(&block.name));
+            }
+            return Err(e);
+        }
+        if echo {
+            let text = if self.blocks3.contains_key(name_key(&block.name)) {
+                self.echo3(&block.name)
+            } else {
+                self.describe_block(&block.name)?
+            };
+            self.emit(&text);
+        }
+        Ok(())
+    }
+
+    /// `constrain a op b`: numbers with a relative tolerance, lists and points element-wise.
+    fn constrain_stmt(&mut self, lhs: &Expr, op: CmpOp, op_span: Span, rhs: &Expr) -> R<()> {
+        let l = self.expr(lhs);
+        let r = self.expr(rhs);
+        let (l, r) = match (l, r) {
+            (Ok(l), Ok(r)) => (l, r),
+            (Err(Fail::Diags(mut a)), Err(Fail::Diags(b))) => {
+                a.extend(b);
+                return Err(Fail::Diags(a));
+            }
+            (Err(e), _) | (_, Err(e)) => return Err(e),
+        };
+        // lists and points compare element-wise with == and !=
+        if !matches!(l, Value::Number(_)) && matches!(op, CmpOp::Eq | CmpOp::Ne) {
+            let (a, b) = (flatten_numbers(&l), flatten_numbers(&r));
+            if let (Some(a), Some(b)) = (a, b) {
+                let equal = a.len() == b.len()
+                    && a.iter()
+                        .zip(&b)
+                        .all(|(x, y)| (x - y).abs() <= 1e-9 * (1.0 + x.abs().max(y.abs())));
+                if equal == (op == CmpOp::Eq) {
+                    return Ok(());
+                }
+                let ls = self.show(&l)?;
+                let rs = self.show(&r)?;
+                return Err(Diagnostic::error(
+                    "blk::constraint",
+                    format!("constraint violated: {ls} {} {rs} is false", op.symbol()),
+                )
+                .label(lhs.span, format!("this is {ls}"))
+                .label(rhs.span, format!("this is {rs}"))
+                .help(if equal {
+                    "both sides are equal".to_string()
+                } else {
+                    "the two sides differ".to_string()
+                })
+                .into());
+            }
+        }
+        let lv = self.number(&l, lhs.span)?;
+        let rv = self.number(&r, rhs.span)?;
+        let eps = 1e-9 * (1.0 + lv.abs().max(rv.abs()));
+        let holds = match op {
+            CmpOp::Eq => (lv - rv).abs() <= eps,
+            CmpOp::Ne => (lv - rv).abs() > eps,
+            CmpOp::Le => lv <= rv + eps,
+            CmpOp::Ge => lv + eps >= rv,
+            CmpOp::Lt => lv < rv - eps,
+            CmpOp::Gt => lv > rv + eps,
+        };
+        if holds {
+            return Ok(());
+        }
+        Err(Diagnostic::error(
+            "blk::constraint",
+            format!(
+                "constraint violated: {} {} {} is false",
+                fmt_num(lv),
+                op.symbol(),
+                fmt_num(rv)
+            ),
+        )
+        .label(lhs.span, format!("this is {}", fmt_num(lv)))
+        .label(rhs.span, format!("this is {}", fmt_num(rv)))
+        .label(op_span, "")
+        .help(constraint_help(op, lv, rv))
+        .into())
+    }
+
+    /// `print v`: blocks, networks and blockings described, other values shown.
+    fn print_stmt(&mut self, value: &Expr) -> R<()> {
+        let v = self.expr(value)?;
+        let text = match &v {
+            Value::Block(name) => self.describe_block(name)?,
+            Value::Network(names) => self.describe_network(names, value.span)?,
+            Value::UserBlocking(u) => self.describe_user_blocking(u, value.span)?,
+            Value::Block3(_) | Value::Solid(_) => {
+                let s = self.solid(&v, value.span)?;
+                crate::hex::lang::describe(&s)
+            }
+            _ => self.show(&v)?,
+        };
+        self.emit(&text);
+        Ok(())
+    }
+
+    /// `write v "file" [mode]`: the format from the file name.
+    fn write_stmt(
+        &mut self,
+        value: &Expr,
+        path: &syntax::StrLit,
+        mode: &Option<syntax::Ident>,
+    ) -> R<()> {
+        let v = self.expr(value)?;
+        if let Value::Variants(f) = &v {
+            return self.write_family(f, path);
+        }
+        if let Value::Network(names) = &v {
+            return self.write_network(names, value.span, path, mode.as_ref());
+        }
+        if let Value::UserBlocking(u) = &v {
+            let u = u.clone();
+            let (format, encoding, target) = self.write_target(path, mode.as_ref())?;
+            let placed = user_build(&u, value.span, self.options.check_only)?;
+            if self.options.check_only {
+                return Ok(());
+            }
+            return self.write_merged(
+                "blocking",
+                &placed.blocking,
+                &placed.positions,
+                placed.mesh,
+                placed.quality,
+                placed.min_block_angle,
+                (format, encoding, target),
+                path,
+            );
+        }
+        if let Value::Block3(_) | Value::Solid(_) = &v {
+            return self.write3(&v, value.span, path, mode.as_ref());
+        }
+        let Value::Block(name) = v else {
+            return Err(Diagnostic::error(
+                "blk::type",
+                format!("`write` needs a block, found {}", v.type_name()),
+            )
+            .label(value.span, "not a block")
+            .help("write a block defined with `block B = quad(...)`")
+            .into());
+        };
+        self.write_block(&name, value.span, path, mode.as_ref())
+    }
+
+    /// A bare expression: shown in the REPL, an error in a script.
+    fn expr_stmt(&mut self, e: &Expr, echo: bool) -> R<()> {
+        if !echo {
+            // in a script a value on its own does nothing: most likely
+            // a typo such as `let x = 3 3`
+            return Err(Diagnostic::error(
+                "blk::bare-expression",
+                "a value on its own does nothing in a script",
+            )
+            .label(e.span, "this value is not used")
+            .help("write `print …` to show it, or join it to the previous line with an operator")
+            .into());
+        }
+        let v = self.expr(e)?;
+        if echo {
+            let text = match &v {
+                Value::Block(name) => self.describe_block(name)?,
+                Value::Block3(name) => self.echo3(name),
+                _ => self.show(&v)?,
+            };
+            self.emit(&text);
+        }
+        Ok(())
     }
 }
