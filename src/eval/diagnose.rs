@@ -233,7 +233,7 @@ impl Session {
         e: network::NetworkError,
         use_span: Span,
     ) -> Diagnostic {
-        use network::{Link, NetworkError as E};
+        use network::NetworkError as E;
         let st = |b: usize| &self.blocks[name_key(&names[b])];
         let edge = |r: network::EdgeRef| format!("{}[{}]", names[r.block], r.edge);
         match e {
@@ -242,66 +242,9 @@ impl Session {
                 d.message = format!("in the network, {}", d.message);
                 d.label(use_span, "network used here")
             }
-            E::Unresolved { edges } => {
-                let list: Vec<String> = edges.iter().map(|r| edge(*r)).collect();
-                let mut d = Diagnostic::error(
-                    "blk::unresolved-divisions",
-                    format!("no division number reaches edges {} (one chord)", list.join(", ")),
-                );
-                let mut seen = vec![];
-                for r in &edges {
-                    if !seen.contains(&r.block) {
-                        seen.push(r.block);
-                        d = d.label(
-                            st(r.block).def_span,
-                            format!("block {} has no number on this chord", names[r.block]),
-                        );
-                    }
-                }
-                d.label(use_span, "network used here").help(
-                    "give `divisions [...]` to one block on the chord, or `n = [...]` to a template block",
-                )
-            }
+            E::Unresolved { edges } => self.unresolved_diag(names, edges, use_span),
             E::ChordConflict { chain, first, second } => {
-                let steps: Vec<String> = chain
-                    .iter()
-                    .map(|(r, l)| match l {
-                        Some(Link::Shared) => format!("{} =shared=", edge(*r)),
-                        Some(Link::Opposite) => format!("{} =opposite=", edge(*r)),
-                        None => edge(*r),
-                    })
-                    .collect();
-                let mut d = Diagnostic::error(
-                    "blk::chord-conflict",
-                    format!(
-                        "two division numbers on one chord: {} has {} but {} has {}; the chord: {}",
-                        edge(first.0),
-                        first.1,
-                        edge(second.0),
-                        second.1,
-                        steps.join(" ")
-                    ),
-                );
-                let mut seen = vec![];
-                for (r, _) in &chain {
-                    if seen.contains(&r.block) {
-                        continue;
-                    }
-                    seen.push(r.block);
-                    let s = st(r.block);
-                    let text = if r.block == first.0.block {
-                        format!("{} = {} here", edge(first.0), first.1)
-                    } else if r.block == second.0.block {
-                        format!("{} = {} here", edge(second.0), second.1)
-                    } else {
-                        format!("block {} carries the chord", names[r.block])
-                    };
-                    d = d.label(s.divisions_span.or(s.refine_span).unwrap_or(s.def_span), text);
-                }
-                d.label(use_span, "network used here").help(format!(
-                    "give both the same number (e.g. {}), or refine a block on the chord with a transition template",
-                    first.1.min(second.1)
-                ))
+                self.chord_conflict_diag(names, chain, first, second, use_span)
             }
             E::NamedInterior { named, other } => {
                 let s = st(named.block);
@@ -375,51 +318,7 @@ impl Session {
                 fixed,
                 bounds,
                 minimal,
-            } => {
-                let mut parts: Vec<String> = templates
-                    .iter()
-                    .map(|&b| {
-                        let t = self.blocks[name_key(&names[b])].spec.refinement.as_ref().map(|r| r.template.name).unwrap_or("template");
-                        format!("the {t} template of {}", names[b])
-                    })
-                    .collect();
-                parts.extend(fixed.iter().map(|(e, v)| format!("{} = {v}", edge(*e))));
-                parts.extend(
-                    bounds
-                        .iter()
-                        .map(|(e, lower, v)| format!("{} {} {v}", edge(*e), if *lower { ">=" } else { "<=" })),
-                );
-                let mut d = Diagnostic::error(
-                    "blk::interval-infeasible",
-                    format!(
-                        "no division numbers satisfy {}: {}",
-                        if minimal { "this smallest set of conflicting constraints" } else { "these conflicting constraints" },
-                        parts.join(", ")
-                    ),
-                );
-                let mut seen = vec![];
-                for &b in &templates {
-                    if !seen.contains(&b) {
-                        seen.push(b);
-                        let st = st(b);
-                        d = d.label(st.refine_span.unwrap_or(st.def_span), format!("template of {}", names[b]));
-                    }
-                }
-                for (e, lower, v) in &bounds {
-                    let lim = &self.blocks[name_key(&names[e.block])].edge_limits[e.edge];
-                    let sp = if *lower { lim.min } else { lim.max }.map(|x| x.1).unwrap_or(use_span);
-                    d = d.label(sp, format!("{} {} {v}", edge(*e), if *lower { ">=" } else { "<=" }));
-                }
-                for (e, v) in &fixed {
-                    if !seen.contains(&e.block) {
-                        seen.push(e.block);
-                        let st = st(e.block);
-                        d = d.label(st.divisions_span.unwrap_or(st.def_span), format!("{} = {v}", edge(*e)));
-                    }
-                }
-                d.label(use_span, "network used here")
-                    .help("change one of these numbers, or give a transition template another orientation")
-            }
+            } => self.interval_infeasible_diag(names, templates, fixed, bounds, minimal, use_span),
             E::TooLarge => Diagnostic::error("blk::interval-too-large", "the interval assignment is too large to solve")
                 .label(use_span, "network used here")
                 .help("give more division numbers explicitly"),
@@ -440,6 +339,171 @@ impl Session {
                 )
             }
         }
+    }
+
+    /// No division number reaches a chord.
+    fn unresolved_diag(
+        &self,
+        names: &[String],
+        edges: Vec<network::EdgeRef>,
+        use_span: Span,
+    ) -> Diagnostic {
+        let st = |b: usize| &self.blocks[name_key(&names[b])];
+        let edge = |r: network::EdgeRef| format!("{}[{}]", names[r.block], r.edge);
+        let list: Vec<String> = edges.iter().map(|r| edge(*r)).collect();
+        let mut d = Diagnostic::error(
+            "blk::unresolved-divisions",
+            format!(
+                "no division number reaches edges {} (one chord)",
+                list.join(", ")
+            ),
+        );
+        let mut seen = vec![];
+        for r in &edges {
+            if !seen.contains(&r.block) {
+                seen.push(r.block);
+                d = d.label(
+                    st(r.block).def_span,
+                    format!("block {} has no number on this chord", names[r.block]),
+                );
+            }
+        }
+        d.label(use_span, "network used here").help(
+            "give `divisions [...]` to one block on the chord, or `n = [...]` to a template block",
+        )
+    }
+
+    /// Two numbers on one chord, with the chain of links between them.
+    fn chord_conflict_diag(
+        &self,
+        names: &[String],
+        chain: Vec<(network::EdgeRef, Option<network::Link>)>,
+        first: (network::EdgeRef, u32),
+        second: (network::EdgeRef, u32),
+        use_span: Span,
+    ) -> Diagnostic {
+        let st = |b: usize| &self.blocks[name_key(&names[b])];
+        let edge = |r: network::EdgeRef| format!("{}[{}]", names[r.block], r.edge);
+        let steps: Vec<String> = chain
+            .iter()
+            .map(|(r, l)| match l {
+                Some(network::Link::Shared) => format!("{} =shared=", edge(*r)),
+                Some(network::Link::Opposite) => format!("{} =opposite=", edge(*r)),
+                None => edge(*r),
+            })
+            .collect();
+        let mut d = Diagnostic::error(
+            "blk::chord-conflict",
+            format!(
+                "two division numbers on one chord: {} has {} but {} has {}; the chord: {}",
+                edge(first.0),
+                first.1,
+                edge(second.0),
+                second.1,
+                steps.join(" ")
+            ),
+        );
+        let mut seen = vec![];
+        for (r, _) in &chain {
+            if seen.contains(&r.block) {
+                continue;
+            }
+            seen.push(r.block);
+            let s = st(r.block);
+            let text = if r.block == first.0.block {
+                format!("{} = {} here", edge(first.0), first.1)
+            } else if r.block == second.0.block {
+                format!("{} = {} here", edge(second.0), second.1)
+            } else {
+                format!("block {} carries the chord", names[r.block])
+            };
+            d = d.label(
+                s.divisions_span.or(s.refine_span).unwrap_or(s.def_span),
+                text,
+            );
+        }
+        d.label(use_span, "network used here").help(format!(
+            "give both the same number (e.g. {}), or refine a block on the chord with a transition template",
+            first.1.min(second.1)
+        ))
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    /// The interval assignment has no solution: the (smallest) conflicting set.
+    fn interval_infeasible_diag(
+        &self,
+        names: &[String],
+        templates: Vec<usize>,
+        fixed: Vec<(network::EdgeRef, u32)>,
+        bounds: Vec<(network::EdgeRef, bool, u32)>,
+        minimal: bool,
+        use_span: Span,
+    ) -> Diagnostic {
+        let st = |b: usize| &self.blocks[name_key(&names[b])];
+        let edge = |r: network::EdgeRef| format!("{}[{}]", names[r.block], r.edge);
+        let mut parts: Vec<String> = templates
+            .iter()
+            .map(|&b| {
+                let t = self.blocks[name_key(&names[b])]
+                    .spec
+                    .refinement
+                    .as_ref()
+                    .map(|r| r.template.name)
+                    .unwrap_or("template");
+                format!("the {t} template of {}", names[b])
+            })
+            .collect();
+        parts.extend(fixed.iter().map(|(e, v)| format!("{} = {v}", edge(*e))));
+        parts.extend(
+            bounds.iter().map(|(e, lower, v)| {
+                format!("{} {} {v}", edge(*e), if *lower { ">=" } else { "<=" })
+            }),
+        );
+        let mut d = Diagnostic::error(
+            "blk::interval-infeasible",
+            format!(
+                "no division numbers satisfy {}: {}",
+                if minimal {
+                    "this smallest set of conflicting constraints"
+                } else {
+                    "these conflicting constraints"
+                },
+                parts.join(", ")
+            ),
+        );
+        let mut seen = vec![];
+        for &b in &templates {
+            if !seen.contains(&b) {
+                seen.push(b);
+                let st = st(b);
+                d = d.label(
+                    st.refine_span.unwrap_or(st.def_span),
+                    format!("template of {}", names[b]),
+                );
+            }
+        }
+        for (e, lower, v) in &bounds {
+            let lim = &self.blocks[name_key(&names[e.block])].edge_limits[e.edge];
+            let sp = if *lower { lim.min } else { lim.max }
+                .map(|x| x.1)
+                .unwrap_or(use_span);
+            d = d.label(
+                sp,
+                format!("{} {} {v}", edge(*e), if *lower { ">=" } else { "<=" }),
+            );
+        }
+        for (e, v) in &fixed {
+            if !seen.contains(&e.block) {
+                seen.push(e.block);
+                let st = st(e.block);
+                d = d.label(
+                    st.divisions_span.unwrap_or(st.def_span),
+                    format!("{} = {v}", edge(*e)),
+                );
+            }
+        }
+        d.label(use_span, "network used here")
+            .help("change one of these numbers, or give a transition template another orientation")
     }
 
     #[allow(clippy::too_many_arguments)]

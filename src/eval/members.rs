@@ -2,6 +2,25 @@
 
 use super::*;
 
+/// The members of every 2D block (its vertices' names come on top).
+const BLOCK_MEMBERS: &[&str] = &[
+    "N",
+    "N0",
+    "N1",
+    "N2",
+    "N3",
+    "n",
+    "elements",
+    "nodes",
+    "singular",
+    "min_block_angle",
+    "min_element_angle",
+    "max_element_angle",
+    "min_scaled_jacobian",
+    "n_regular",
+    "corners",
+];
+
 impl Session {
     /// Runs `f` with the mesh built also under `blk check`: for a member
     /// only the mesh can answer (node count, element quality).
@@ -236,23 +255,7 @@ impl Session {
                 {
                     return Ok(Value::Point(b.positions[v]));
                 }
-                let mut fields: Vec<&str> = vec![
-                    "N",
-                    "N0",
-                    "N1",
-                    "N2",
-                    "N3",
-                    "n",
-                    "elements",
-                    "nodes",
-                    "singular",
-                    "min_block_angle",
-                    "min_element_angle",
-                    "max_element_angle",
-                    "min_scaled_jacobian",
-                    "n_regular",
-                    "corners",
-                ];
+                let mut fields: Vec<&str> = BLOCK_MEMBERS.to_vec();
                 let names: Vec<String> =
                     b.blocking.vertices.iter().map(|v| v.name.clone()).collect();
                 fields.extend(names.iter().map(|s| s.as_str()));
