@@ -40,7 +40,6 @@ impl Objective {
             Objective::MinElements => "min_elements",
         }
     }
-    pub const ALL: [&'static str; 3] = ["max_min_angle", "max_min_element_angle", "min_elements"];
 }
 
 #[derive(Debug, Clone, PartialEq)]

@@ -16,6 +16,7 @@ pub mod exact;
 pub mod hex;
 pub mod intervals;
 pub mod mesh;
+pub mod names;
 pub mod network;
 pub mod quality;
 pub mod recipe_test;

@@ -4,9 +4,9 @@
 //! it reads lines plainly (no prompt editing) so it can be scripted.
 
 use crate::diag::{self, Sources};
-use crate::eval::{Options, Session, BUILTINS, KEYWORDS};
+use crate::eval::{Options, Session, BUILTINS};
+use crate::names;
 use crate::syntax;
-use crate::template;
 use rustyline::completion::{Completer, Pair};
 use rustyline::error::ReadlineError;
 use rustyline::highlight::Highlighter;
@@ -96,13 +96,15 @@ impl Completer for BlkHelper {
 /// Completion candidates for a word prefix.
 pub fn completions(word: &str, names: &[String]) -> Vec<String> {
     let commands = [":help", ":load", ":reset", ":quit"];
-    let mut out: Vec<String> = KEYWORDS
+    let mut out: Vec<String> = names::KEYWORDS
         .iter()
-        .chain(commands.iter())
-        .chain(crate::boundary::PatchKind::WORDS.iter())
-        .map(|s| s.to_string())
-        .chain(BUILTINS.iter().map(|b| b.name.to_string()))
-        .chain(template::TEMPLATES.iter().map(|t| t.name.to_string()))
+        .map(|k| k.word)
+        .chain(commands)
+        .chain(crate::boundary::PatchKind::WORDS.iter().copied())
+        .chain(BUILTINS.iter().map(|b| b.name))
+        .chain(names::TEMPLATES.iter().map(|t| t.name))
+        .chain(names::OBJECTIVES.iter().map(|o| o.name))
+        .map(str::to_string)
         .chain(names.iter().cloned())
         .filter(|c| c.starts_with(word))
         .collect();

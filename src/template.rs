@@ -201,13 +201,6 @@ pub static NETWORK: TemplateDef = TemplateDef {
 
 pub static TEMPLATES: &[&TemplateDef] = &[&PAIR, &PAIR_APART, &REFINE3, &REFINE2, &QUADTREE];
 
-/// Names of all templates, including the generated `midpoint`.
-pub fn template_names() -> Vec<&'static str> {
-    let mut v: Vec<&str> = TEMPLATES.iter().map(|t| t.name).collect();
-    v.push("midpoint");
-    v
-}
-
 fn leak<T>(v: Vec<T>) -> &'static [T] {
     Box::leak(v.into_boxed_slice())
 }

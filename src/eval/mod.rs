@@ -167,28 +167,6 @@ pub struct Session {
     patch_type_spans: OrdMap<String, Span>,
 }
 
-pub const KEYWORDS: &[&str] = &[
-    "let",
-    "block",
-    "edge",
-    "refine",
-    "with",
-    "constrain",
-    "print",
-    "write",
-    "divisions",
-    "exact",
-    "named",
-    "count",
-    "type",
-    "face",
-    "boundary",
-    "default",
-    "variants",
-    "ascii",
-    "binary",
-];
-
 impl Session {
     pub fn new(options: Options) -> Session {
         let mut s = Session {

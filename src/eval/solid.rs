@@ -231,7 +231,10 @@ impl Session {
                         Fail::from(
                             Diagnostic::error("blk::argument", "unknown objective for `choose`")
                                 .label(a.value.span, "not an objective")
-                                .help(format!("objectives: {}", Objective3::ALL.join(", "))),
+                                .help(format!(
+                                    "objectives: {}",
+                                    crate::names::objectives_3d().collect::<Vec<_>>().join(", ")
+                                )),
                         )
                     })?;
                     refinement = Some(Refine3::Choose(o));

@@ -138,7 +138,7 @@ fn find_template(call: &Call, sides: usize) -> R<&'static TemplateDef> {
         template::find(name)
     };
     let Some(def) = found else {
-        let names: Vec<&str> = template::template_names();
+        let names: Vec<&str> = crate::names::templates_2d().collect();
         let mut d = Diagnostic::error(
             "blk::unknown-template",
             format!("unknown template `{name}`"),
@@ -160,7 +160,12 @@ fn find_template(call: &Call, sides: usize) -> R<&'static TemplateDef> {
         )
         .label(call.func.span, "wrong template for this block")
         .help(if sides == 4 {
-            "quad blocks take pair, pair_apart, refine3, refine2, quadtree or midpoint".to_string()
+            let names: Vec<&str> = crate::names::quad_templates().collect();
+            format!(
+                "quad blocks take {} or {}",
+                names[..names.len() - 1].join(", "),
+                names[names.len() - 1]
+            )
         } else {
             format!("a {sides}-sided polygon block takes `midpoint(n = [...])` ({sides} radial numbers)")
         })
@@ -177,7 +182,10 @@ fn objective_arg(e: &Expr) -> R<Objective> {
     Objective::parse(word).ok_or_else(|| {
         Diagnostic::error("blk::argument", "unknown objective for `choose`")
             .label(e.span, "not an objective")
-            .help(format!("objectives: {}", Objective::ALL.join(", ")))
+            .help(format!(
+                "objectives: {}",
+                crate::names::objectives_2d().collect::<Vec<_>>().join(", ")
+            ))
             .into()
     })
 }

@@ -19,7 +19,6 @@ pub enum Objective3 {
 }
 
 impl Objective3 {
-    pub const ALL: [&'static str; 2] = ["max_min_jacobian", "min_elements"];
     pub fn parse(s: &str) -> Option<Objective3> {
         match s {
             "max_min_jacobian" => Some(Objective3::MaxMinJacobian),

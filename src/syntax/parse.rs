@@ -9,19 +9,6 @@ use pest::Parser;
 #[grammar = "../grammar/blk.pest"]
 struct BlkParser;
 
-const STMT_KEYWORDS: &[&str] = &[
-    "let",
-    "block",
-    "edge",
-    "face",
-    "boundary",
-    "refine",
-    "variants",
-    "constrain",
-    "print",
-    "write",
-];
-
 /// The deepest nesting of `(` and `[` a program may have: deeper input is
 /// one `blk::too-deep` diagnostic before parsing (parsing and evaluation
 /// recurse once per level).
@@ -155,7 +142,10 @@ fn target_name(stmt: &str) -> Option<String> {
         .split(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
         .filter(|w| !w.is_empty());
     let kw = words.next()?;
-    if !["let", "block", "refine", "edge", "variants"].contains(&kw) {
+    if !crate::names::KEYWORDS
+        .iter()
+        .any(|k| k.binds_name && k.word == kw)
+    {
         return None;
     }
     words.next().map(|w| w.to_string())
@@ -174,7 +164,7 @@ fn starts_statement_line(source: &str, at: usize) -> bool {
         .chars()
         .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
         .collect();
-    STMT_KEYWORDS.contains(&word.as_str())
+    crate::names::statement_keywords().any(|k| k == word)
 }
 
 /// The start of the first line after `from` that begins with a statement
@@ -189,7 +179,7 @@ fn next_statement_start(source: &str, from: usize) -> Option<usize> {
             .chars()
             .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
             .collect();
-        if STMT_KEYWORDS.contains(&word.as_str()) {
+        if crate::names::statement_keywords().any(|k| k == word) {
             return Some(line_start + indent);
         }
         line_start += line.find('\n')? + 1;
