@@ -4,7 +4,7 @@
 //! lists; `BLK_UPDATE_README=1 cargo test --test names` rewrites them.
 
 use blkmesh::eval::{BuiltinFamily, BUILTINS};
-use blkmesh::names::{self, TemplateKind, KEYWORDS, OBJECTIVES, TEMPLATES};
+use blkmesh::names::{TemplateKind, KEYWORDS, OBJECTIVES, TEMPLATES};
 use std::collections::BTreeSet;
 
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
