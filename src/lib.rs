@@ -8,6 +8,7 @@
 pub mod blocking;
 pub mod boundary;
 pub mod build;
+pub mod codes;
 pub mod diag;
 pub mod divisions;
 pub mod edge_mesh;

@@ -1,5 +1,6 @@
 //! `blk`: the command-line interface.
 
+use blkmesh::codes;
 use blkmesh::diag;
 use blkmesh::eval::{Options, Session};
 use blkmesh::recipe_test;
@@ -200,7 +201,7 @@ fn run_source(name: &str, source: &str, out: PathBuf, allow: bool, check: bool) 
         );
         // a file that could not be written (full disk, no permission) is an
         // I/O failure of the run, whatever else the script got wrong
-        let io_failed = diags.iter().any(|d| d.code == "blk::write");
+        let io_failed = diags.iter().any(|d| d.code == codes::WRITE);
         ExitCode::from(if io_failed { 2 } else { 1 })
     } else {
         ExitCode::SUCCESS

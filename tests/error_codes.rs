@@ -17,6 +17,12 @@ const UNREACHABLE: &[(&str, &str)] = &[
          ExactError (UnusedNode) is exercised on a hand-made mesh in tests/exact_mode.rs",
     ),
     (
+        "blk::extrusion",
+        "an extrusion whose 2D source built under `blk check` (blocking only) but fails when \
+         its mesh is needed (a member like `E.nodes`); fixtures run with `blk run`, which \
+         builds the mesh at once and reports the 2D block's own code",
+    ),
+    (
         "blk::interval-too-large",
         "reached only when the interval assignment's branch and bound runs out of nodes: a \
          size-driven 8 x 3 network with transitions = 1.6 gets there, but after 10-27 s on a \

@@ -33,7 +33,7 @@ impl Args<'_> {
             return Ok(());
         }
         Err(Diagnostic::error(
-            "blk::arity",
+            codes::ARITY,
             format!(
                 "`{}` takes {n} {what}{}, found {}",
                 self.name,
@@ -54,7 +54,7 @@ impl Args<'_> {
                 continue;
             }
             let mut d =
-                Diagnostic::error("blk::argument", format!("`{name}` has no argument `{k}`"))
+                Diagnostic::error(codes::ARGUMENT, format!("`{name}` has no argument `{k}`"))
                     .label(*ns, "unknown argument");
             d = match did_you_mean(k, allowed.iter().copied()) {
                 Some(s) => d.help(format!("did you mean `{s}`?")),

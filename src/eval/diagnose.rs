@@ -6,12 +6,12 @@ pub(super) fn build_diag(st: &BlockState, e: BuildError) -> Diagnostic {
     let at = st.refine_span.unwrap_or(st.def_span);
     let name = &st.spec.name;
     match e {
-        BuildError::NoDivisions => Diagnostic::error("blk::no-divisions", format!("block {name} has no division numbers"))
+        BuildError::NoDivisions => Diagnostic::error(codes::NO_DIVISIONS, format!("block {name} has no division numbers"))
             .label(st.def_span, "no divisions given")
             .help("add `divisions [N0, N1, N2, N3]` or refine it with a template and `n = [...]`"),
         BuildError::PlainMismatch { external } => {
             let mut d = Diagnostic::error(
-                "blk::divisions-mismatch",
+                codes::DIVISIONS_MISMATCH,
                 format!(
                     "block {name} has divisions {} but without a template opposite edges must match (N0 = N2, N1 = N3)",
                     fmt_list(&external)
@@ -33,7 +33,7 @@ pub(super) fn build_diag(st: &BlockState, e: BuildError) -> Diagnostic {
             d
         }
         BuildError::Mismatch { given, from_internal } => Diagnostic::error(
-            "blk::divisions-mismatch",
+            codes::DIVISIONS_MISMATCH,
             format!(
                 "internal numbers give divisions {} but block {name} has {}",
                 fmt_list(&from_internal),
@@ -55,33 +55,33 @@ pub(super) fn build_diag(st: &BlockState, e: BuildError) -> Diagnostic {
             if !why.is_empty() {
                 msg.push_str(&format!(": {}", why.join("; ")));
             }
-            Diagnostic::error("blk::infeasible", msg)
+            Diagnostic::error(codes::INFEASIBLE, msg)
                 .label(st.divisions_span.unwrap_or(at), "infeasible divisions")
                 .help("change the block's divisions so that the relation holds (e.g. add 1 to one edge)")
         }
-        BuildError::EdgeMesh { edge, error } => Diagnostic::error("blk::edge-mesh", format!("edge {edge} of block {name}: {error}"))
+        BuildError::EdgeMesh { edge, error } => Diagnostic::error(codes::EDGE_MESH, format!("edge {edge} of block {name}: {error}"))
             .label(at, "while meshing this block")
             .help("fix the edge mesh given with `edge B[k] = ...`"),
         BuildError::Instantiate(template::InstantiateError::MergeConflict { a, b }) => Diagnostic::error(
-            "blk::zero-divisions",
+            codes::ZERO_DIVISIONS,
             format!("zero division numbers would merge vertices {a} and {b}, which sit at different places"),
         )
         .label(at, "this template layout collapses badly")
         .help("use other zero entries, or only positive internal numbers"),
-        BuildError::Instantiate(e) => Diagnostic::error("blk::template", format!("template could not be laid out: {e:?}"))
+        BuildError::Instantiate(e) => Diagnostic::error(codes::TEMPLATE, format!("template could not be laid out: {e:?}"))
             .label(at, "")
             .help("check the internal numbers"),
         BuildError::Topology(crate::blocking::TopologyError::TooLarge { elements, cap }) => Diagnostic::error(
-            "blk::too-large",
+            codes::TOO_LARGE,
             format!("the mesh would have {elements} elements, more than the limit of {cap}"),
         )
         .label(at, "too many elements")
         .help(format!("use smaller division numbers, or run with --max-elements {elements} if the machine has the memory (about 50 bytes per element)")),
-        BuildError::Topology(e) => Diagnostic::error("blk::topology", format!("inconsistent blocking: {e:?}"))
+        BuildError::Topology(e) => Diagnostic::error(codes::TOPOLOGY, format!("inconsistent blocking: {e:?}"))
             .label(at, "")
             .help("this is a bug in the template data; please report it"),
         BuildError::Solve(_) => Diagnostic::error(
-            "blk::singular-system",
+            codes::SINGULAR_SYSTEM,
             "the block-vertex equations are singular: some interior vertices are not tied to the boundary",
         )
         .label(at, "")
@@ -92,7 +92,7 @@ pub(super) fn build_diag(st: &BlockState, e: BuildError) -> Diagnostic {
                 .map(|(n, a)| format!("{n} (corner angle {}°)", fmt_fixed(*a, 1)))
                 .collect();
             Diagnostic::error(
-                "blk::inverted",
+                codes::INVERTED,
                 format!("block {name}: sub-blocks {} are inverted or not convex", parts.join(", ")),
             )
             .label(at, "these internal numbers place block vertices badly")
@@ -101,14 +101,14 @@ pub(super) fn build_diag(st: &BlockState, e: BuildError) -> Diagnostic {
         BuildError::ZeroLength { edges } => {
             let parts: Vec<String> = edges.iter().map(|(a, b)| format!("{a}–{b}")).collect();
             Diagnostic::error(
-                "blk::zero-length",
+                codes::ZERO_LENGTH,
                 format!("block {name}: blocking edges of zero length between distinct vertices: {}", parts.join(", ")),
             )
             .label(at, "degenerate layout")
             .help("a zero-length edge needs a zero division number so that its vertices merge")
         }
         BuildError::InvertedElements { count, sub_blocks } => Diagnostic::error(
-            "blk::inverted-elements",
+            codes::INVERTED_ELEMENTS,
             format!(
                 "block {name}: {count} element{} would be inverted or degenerate, in sub-block{} {}",
                 if count == 1 { "" } else { "s" },
@@ -118,7 +118,7 @@ pub(super) fn build_diag(st: &BlockState, e: BuildError) -> Diagnostic {
         )
         .label(at, "this layout folds the mesh over")
         .help("a strongly curved or graded edge pulls elements across each other: use more divisions, milder grading or a flatter arc, or other internal numbers"),
-        BuildError::Exact(msg) => Diagnostic::error("blk::exact", format!("block {name}: the exact fine-level solve failed: {msg}"))
+        BuildError::Exact(msg) => Diagnostic::error(codes::EXACT, format!("block {name}: the exact fine-level solve failed: {msg}"))
             .label(at, "refined with `exact`")
             .help("drop `exact` to keep the explicit mesh, or use fewer divisions"),
     }
@@ -131,7 +131,7 @@ pub(super) fn type_error(expected: &str, found: &Value, span: Span, extra: &str)
         format!("{} {extra}", found.type_name())
     };
     Diagnostic::error(
-        "blk::type",
+        codes::TYPE,
         format!("expected {expected}, found {}", found.type_name()),
     )
     .label(span, label)
@@ -140,7 +140,7 @@ pub(super) fn type_error(expected: &str, found: &Value, span: Span, extra: &str)
 }
 
 pub(super) fn no_member(what: &str, field: &str, span: Span, fields: &[&str]) -> Fail {
-    let mut d = Diagnostic::error("blk::member", format!("{what} has no member `{field}`"))
+    let mut d = Diagnostic::error(codes::MEMBER, format!("{what} has no member `{field}`"))
         .label(span, "unknown member");
     d = match did_you_mean(field, fields.iter().copied()) {
         Some(s) => d.help(format!("did you mean `{s}`?")),
@@ -192,13 +192,13 @@ pub(super) fn write_failure_with(
     };
     let mut d = if let Some(help) = help {
         Diagnostic::error(
-            "blk::patch-type",
+            codes::PATCH_TYPE,
             format!("cannot write {}: {e}", path.value),
         )
         .label(path.span, "not written")
         .help(help)
     } else {
-        Diagnostic::error("blk::write", format!("could not write {}: {e}", path.value))
+        Diagnostic::error(codes::WRITE, format!("could not write {}: {e}", path.value))
             .label(path.span, "write failed")
             .help(io_help)
     };
@@ -220,7 +220,7 @@ pub(super) fn path_failure(e: write::PathError, path: &syntax::StrLit) -> Fail {
         ),
     };
     Fail::from(
-        Diagnostic::error("blk::path", e.to_string())
+        Diagnostic::error(codes::PATH, e.to_string())
             .label(path.span, label)
             .help(help),
     )
@@ -255,7 +255,7 @@ impl Session {
                     .flatten()
                     .unwrap_or(s.def_span);
                 Diagnostic::error(
-                    "blk::interior-name",
+                    codes::INTERIOR_NAME,
                     format!(
                         "edge {} is named {:?} but lies inside the network: it is shared with {}",
                         edge(named),
@@ -269,7 +269,7 @@ impl Session {
                 .help("names mark boundary patches; remove this one, or name an edge on the outer boundary")
             }
             E::EdgeMeshConflict { a, b } => Diagnostic::error(
-                "blk::network-edge-mesh",
+                codes::NETWORK_EDGE_MESH,
                 format!("shared edge {} = {} has an edge mesh on both sides", edge(a), edge(b)),
             )
             .label(st(a.block).def_span, format!("block {}", names[a.block]))
@@ -281,7 +281,7 @@ impl Session {
                 block,
                 corner,
             } => Diagnostic::error(
-                "blk::non-matching-edge",
+                codes::NON_MATCHING_EDGE,
                 format!(
                     "corner {corner} of block {} lies inside edge {} of block {}: the edges do not match",
                     names[block], er.edge, names[er.block]
@@ -292,14 +292,14 @@ impl Session {
             .label(use_span, "network used here")
             .help("split the longer edge's block so that blocks meet corner to corner"),
             E::Overlap { a, b } => {
-                Diagnostic::error("blk::overlap", format!("blocks {} and {} overlap", names[a], names[b]))
+                Diagnostic::error(codes::OVERLAP, format!("blocks {} and {} overlap", names[a], names[b]))
                     .label(st(a).def_span, format!("block {}", names[a]))
                     .label(st(b).def_span, format!("block {}", names[b]))
                     .label(use_span, "network used here")
                     .help("blocks of a network may touch along edges but not overlap")
             }
             E::Gap { a, b, distance } => Diagnostic::error(
-                "blk::gap",
+                codes::GAP,
                 format!(
                     "corner {} of {} and corner {} of {} are {} apart: a gap between the blocks",
                     a.1,
@@ -319,13 +319,13 @@ impl Session {
                 bounds,
                 minimal,
             } => self.interval_infeasible_diag(names, templates, fixed, bounds, minimal, use_span),
-            E::TooLarge => Diagnostic::error("blk::interval-too-large", "the interval assignment is too large to solve")
+            E::TooLarge => Diagnostic::error(codes::INTERVAL_TOO_LARGE, "the interval assignment is too large to solve")
                 .label(use_span, "network used here")
                 .help("give more division numbers explicitly"),
             E::BadSharing { edges } => {
                 let list: Vec<String> = edges.iter().map(|r| edge(*r)).collect();
                 let mut d = Diagnostic::error(
-                    "blk::overlap",
+                    codes::OVERLAP,
                     format!(
                         "edges {} coincide but the blocks do not lie on opposite sides",
                         list.join(", ")
@@ -352,7 +352,7 @@ impl Session {
         let edge = |r: network::EdgeRef| format!("{}[{}]", names[r.block], r.edge);
         let list: Vec<String> = edges.iter().map(|r| edge(*r)).collect();
         let mut d = Diagnostic::error(
-            "blk::unresolved-divisions",
+            codes::UNRESOLVED_DIVISIONS,
             format!(
                 "no division number reaches edges {} (one chord)",
                 list.join(", ")
@@ -393,7 +393,7 @@ impl Session {
             })
             .collect();
         let mut d = Diagnostic::error(
-            "blk::chord-conflict",
+            codes::CHORD_CONFLICT,
             format!(
                 "two division numbers on one chord: {} has {} but {} has {}; the chord: {}",
                 edge(first.0),
@@ -460,7 +460,7 @@ impl Session {
             }),
         );
         let mut d = Diagnostic::error(
-            "blk::interval-infeasible",
+            codes::INTERVAL_INFEASIBLE,
             format!(
                 "no division numbers satisfy {}: {}",
                 if minimal {
@@ -537,7 +537,7 @@ impl Session {
             })
             .collect();
         let mut d = Diagnostic::error(
-            "blk::divisions-mismatch",
+            codes::DIVISIONS_MISMATCH,
             format!(
                 "{}(n = {}) gives external divisions {} but block {} has divisions {}",
                 def.name,
@@ -585,7 +585,7 @@ impl Session {
         if !relations.is_empty() {
             msg.push_str(&format!(": {}", relations.join("; ")));
         }
-        let mut d = Diagnostic::error("blk::infeasible", msg)
+        let mut d = Diagnostic::error(codes::INFEASIBLE, msg)
             .label(call.span, "infeasible for these divisions");
         if let Some(s) = st.divisions_span {
             d = d.label(s, "external divisions");

@@ -6,7 +6,7 @@ pub(super) fn check_len(v: &[u32], len: Option<usize>, span: Span, what: &str) -
     if let Some(n) = len {
         if v.len() != n {
             return Err(Diagnostic::error(
-                "blk::arity",
+                codes::ARITY,
                 format!("expected {n} {what}s, found {}", v.len()),
             )
             .label(span, format!("expected {n} numbers"))
@@ -22,7 +22,7 @@ pub(super) fn division_number(v: &Value, span: Span, what: &str) -> R<u32> {
         Value::Number(x) => {
             if x.fract() != 0.0 || !x.is_finite() {
                 Err(Diagnostic::error(
-                    "blk::division",
+                    codes::DIVISION,
                     format!("{what} must be a whole number, found {}", fmt_num(*x)),
                 )
                 .label(span, "not a whole number")
@@ -30,7 +30,7 @@ pub(super) fn division_number(v: &Value, span: Span, what: &str) -> R<u32> {
                 .into())
             } else if *x < 0.0 {
                 Err(Diagnostic::error(
-                    "blk::division",
+                    codes::DIVISION,
                     format!("{what} must not be negative, found {}", fmt_num(*x)),
                 )
                 .label(span, "negative")
@@ -38,7 +38,7 @@ pub(super) fn division_number(v: &Value, span: Span, what: &str) -> R<u32> {
                 .into())
             } else if *x > 1e7 {
                 Err(Diagnostic::error(
-                    "blk::division",
+                    codes::DIVISION,
                     format!("{what} {} is too large", fmt_num(*x)),
                 )
                 .label(span, "too large")
@@ -61,7 +61,7 @@ impl Session {
         if let Value::Number(x) = v {
             if !x.is_finite() {
                 return Err(Diagnostic::error(
-                    "blk::number",
+                    codes::NUMBER,
                     format!("this expression is {}, not a finite number", fmt_non_finite(x)),
                 )
                 .label(e.span, "not finite")
@@ -88,7 +88,7 @@ impl Session {
             ExprKind::Tuple(items) => {
                 if items.len() != 2 {
                     return Err(Diagnostic::error(
-                        "blk::arity",
+                        codes::ARITY,
                         format!("a point has 2 or 3 coordinates, found {}", items.len()),
                     )
                     .label(e.span, "expected a point like (0, 1)")
@@ -147,7 +147,7 @@ impl Session {
                 match v {
                     Value::List(items) => items.get(i).cloned().ok_or_else(|| {
                         Diagnostic::error(
-                            "blk::index",
+                            codes::INDEX,
                             format!("index {i} is out of range for a list of {}", items.len()),
                         )
                         .label(idx.span, "out of range")
@@ -168,7 +168,7 @@ impl Session {
                             Ok(Value::Edge(name, i))
                         } else {
                             Err(Diagnostic::error(
-                                "blk::index",
+                                codes::INDEX,
                                 format!("block {name} has edges 0..{}, not {i}", sides - 1),
                             )
                             .label(idx.span, "no such edge")
@@ -198,7 +198,7 @@ impl Session {
         let x = self.number(v, span)?;
         if x < 0.0 || x.fract() != 0.0 {
             return Err(Diagnostic::error(
-                "blk::index",
+                codes::INDEX,
                 format!("index must be a whole number ≥ 0, found {}", fmt_num(x)),
             )
             .label(span, "not a valid index")
@@ -212,7 +212,7 @@ impl Session {
         match v {
             Value::Point(p) => Ok(*p),
             other => Err(Diagnostic::error(
-                "blk::type",
+                codes::TYPE,
                 format!("expected a point like (0, 1), found {}", other.type_name()),
             )
             .label(span, "expected a point like (0, 1)")

@@ -52,7 +52,7 @@ impl Session {
                     };
                     if let Some((sp, rel)) = bad {
                         return Err(Diagnostic::error(
-                            "blk::edge-bound",
+                            codes::EDGE_BOUND,
                             format!("edge {name}[{k}] has {n} divisions, but it must be {rel}"),
                         )
                         .label(sp, format!("{name}[{k}] {rel}"))
@@ -89,7 +89,7 @@ impl Session {
                 let pick = |i: Option<usize>| -> R<Value> {
                     let i = i.ok_or_else(|| {
                         Fail::from(
-                            Diagnostic::error("blk::member", "no variant of this family can be placed")
+                            Diagnostic::error(codes::MEMBER, "no variant of this family can be placed")
                                 .label(field_span, "no valid variant")
                                 .help("every variant has an inverted sub-block; change the block's divisions"),
                         )
@@ -166,7 +166,7 @@ impl Session {
         let sides = st.spec.corners.len();
         let out_of_range = |what: &str| -> Fail {
             Diagnostic::error(
-                "blk::member",
+                codes::MEMBER,
                 format!(
                     "block {name} has {sides} {what}s, numbered 0..{}",
                     sides.saturating_sub(1)
@@ -196,7 +196,7 @@ impl Session {
                 return match &st.variants {
                     Some(f) => Ok(Value::Variants(f.clone())),
                     None => Err(Diagnostic::error(
-                        "blk::member",
+                        codes::MEMBER,
                         format!("block {name} has no variant family yet"),
                     )
                     .label(field_span, "no family")

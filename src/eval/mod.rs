@@ -3,6 +3,7 @@
 //! it binds, so later statements that use them stay quiet instead of
 //! cascading.
 
+use crate::codes;
 mod args;
 mod builtins;
 mod describe;
@@ -300,7 +301,7 @@ impl Session {
             None => {
                 let cands: Vec<&str> = self.bindings.keys().map(|s| &**s).collect();
                 let mut d =
-                    Diagnostic::error("blk::unknown-name", format!("unknown name `{name}`"))
+                    Diagnostic::error(codes::UNKNOWN_NAME, format!("unknown name `{name}`"))
                         .label(span, "not defined");
                 d = match did_you_mean(
                     name,

@@ -12,19 +12,19 @@ pub(super) fn user_build(
     user_blocking::build_user(u, check_only).map_err(|e| {
         let (code, msg, help) = match e {
             E::BadIndex { quad, index } => (
-                "blk::index",
+                codes::INDEX,
                 format!("sub-block {quad} uses vertex {index}, but there are only {} vertices", u.vertices.len()),
                 "vertex indices count from 0".to_string(),
             ),
-            E::RepeatedCorner { quad } => ("blk::degenerate-block", format!("sub-block {quad} uses a vertex twice"), "give four distinct vertices".into()),
-            E::ZeroDims { quad } => ("blk::division", format!("sub-block {quad} has a zero division number"), "every sub-block needs at least 1 × 1 elements".into()),
+            E::RepeatedCorner { quad } => (codes::DEGENERATE_BLOCK, format!("sub-block {quad} uses a vertex twice"), "give four distinct vertices".into()),
+            E::ZeroDims { quad } => (codes::DIVISION, format!("sub-block {quad} has a zero division number"), "every sub-block needs at least 1 × 1 elements".into()),
             E::Clockwise { quad } => (
-                "blk::clockwise-block",
+                codes::CLOCKWISE_BLOCK,
                 format!("sub-block {quad} is clockwise at the given vertex positions"),
                 "list its vertices counter-clockwise".into(),
             ),
             E::EdgeDivisions { a, b } => (
-                "blk::divisions-mismatch",
+                codes::DIVISIONS_MISMATCH,
                 format!(
                     "the edge shared by sub-block {} (side {}) and sub-block {} (side {}) has {} and {} divisions",
                     a.0, a.1, b.0, b.1, a.2, b.2
@@ -32,27 +32,27 @@ pub(super) fn user_build(
                 "opposite sides of a sub-block share a division number; make the chord's numbers equal".into(),
             ),
             E::NonManifold { quads } => (
-                "blk::overlap",
+                codes::OVERLAP,
                 format!("sub-blocks {quads:?} meet at one edge from the same side or more than two at once"),
                 "every interior edge joins exactly two sub-blocks from opposite sides".into(),
             ),
-            E::Unused { vertex } => ("blk::unused-vertex", format!("vertex {vertex} is in no sub-block"), "remove it or use it".into()),
+            E::Unused { vertex } => (codes::UNUSED_VERTEX, format!("vertex {vertex} is in no sub-block"), "remove it or use it".into()),
             E::Singular => (
-                "blk::singular-system",
+                codes::SINGULAR_SYSTEM,
                 "the block-vertex equations are singular".to_string(),
                 "fix at least the boundary vertices".into(),
             ),
             E::Inverted { quads } => (
-                "blk::inverted",
+                codes::INVERTED,
                 format!("sub-blocks {quads:?} come out inverted or non-convex after the solve"),
                 "change division numbers or fix more vertices".into(),
             ),
             E::Topology(crate::blocking::TopologyError::TooLarge { elements, cap }) => (
-                "blk::too-large",
+                codes::TOO_LARGE,
                 format!("the mesh would have {elements} elements, more than the limit of {cap}"),
                 format!("use smaller dims, or run with --max-elements {elements} if the machine has the memory"),
             ),
-            E::Topology(t) => ("blk::topology", format!("inconsistent blocking: {t:?}"), "check the quads".into()),
+            E::Topology(t) => (codes::TOPOLOGY, format!("inconsistent blocking: {t:?}"), "check the quads".into()),
         };
         Fail::from(Diagnostic::error(code, msg).label(span, "in this blocking").help(help))
     })
@@ -155,7 +155,7 @@ impl Session {
                 let want = (b - a).length() / h;
                 if !(want.is_finite() && want <= 1e7) {
                     return Err(Diagnostic::error(
-                        "blk::size-field",
+                        codes::SIZE_FIELD,
                         format!(
                             "the element size asks for {} divisions on edge {}[{e}], more than the 10^7 an edge may have",
                             if want.is_finite() { fmt_num(want.round()) } else { "infinitely many".to_string() },
@@ -198,7 +198,7 @@ impl Session {
         let h = self.number(&v, expr.span)?;
         if !(h.is_finite() && h > 0.0) {
             return Err(Diagnostic::error(
-                "blk::size-field",
+                codes::SIZE_FIELD,
                 format!("the element size is {} at {}; it must be positive", fmt_num(h), fmt_point(p)),
             )
             .label(expr.span, "not a positive size here")

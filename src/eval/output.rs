@@ -6,7 +6,7 @@ impl Session {
     pub(super) fn write_family(&mut self, fam: &Family, path: &syntax::StrLit) -> R<()> {
         let kind = write::family::FamilyFormat::from_path(&path.value).ok_or_else(|| {
             Fail::from(
-                Diagnostic::error("blk::format", format!("a variant family is written as .csv, .json or .svg, not {:?}", path.value))
+                Diagnostic::error(codes::FORMAT, format!("a variant family is written as .csv, .json or .svg, not {:?}", path.value))
                     .label(path.span, "unknown family format")
                     .help("write B.variants \"family.csv\" (table), \".json\" (all figures) or \".svg\" (chart like the paper's Fig. 13)"),
             )
@@ -22,7 +22,7 @@ impl Session {
         }
         write::atomic_write(&target, |w| write::family::write(w, kind, fam)).map_err(|e| {
             Fail::from(
-                Diagnostic::error("blk::write", format!("could not write {}: {e}", path.value))
+                Diagnostic::error(codes::WRITE, format!("could not write {}: {e}", path.value))
                     .label(path.span, "write failed")
                     .help("check that the output directory is writable; nothing was left half-written"),
             )
@@ -39,7 +39,7 @@ impl Session {
     ) -> R<(write::Format, write::Encoding, PathBuf)> {
         let format = write::Format::from_path(&path.value).map_err(|e| {
             Fail::from(
-                Diagnostic::error("blk::format", e.to_string())
+                Diagnostic::error(codes::FORMAT, e.to_string())
                     .label(path.span, "unknown format")
                     .help(format!(
                         "supported: {}",
@@ -57,7 +57,7 @@ impl Session {
             .checked(format)
             .map_err(|e| {
                 Fail::from(
-                    Diagnostic::error("blk::format", e)
+                    Diagnostic::error(codes::FORMAT, e)
                         .label(m.span, "not available for this format")
                         .help("leave the mode out for the format's default"),
                 )

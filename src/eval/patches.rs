@@ -14,7 +14,7 @@ pub(super) fn check_patch_name(name: &str, span: Span) -> R<()> {
         return Ok(());
     }
     Err(Diagnostic::error(
-        "blk::edge-name",
+        codes::EDGE_NAME,
         format!(
             "boundary name {name:?} must start with a letter and use only letters, digits and `_`"
         ),
@@ -33,7 +33,7 @@ impl Session {
             check_patch_name(&p.value, p.span)?;
             if t.word.name != "cyclic" {
                 return Err(Diagnostic::error(
-                    "blk::patch-type",
+                    codes::PATCH_TYPE,
                     format!("only `cyclic` names a partner, not `{}`", t.word.name),
                 )
                 .label(p.span, "partner given here")
@@ -43,12 +43,12 @@ impl Session {
         }
         PatchKind::from_word(&t.word.name, partner).ok_or_else(|| {
             let d = if t.word.name == "cyclic" {
-                Diagnostic::error("blk::patch-type", "a cyclic patch needs its partner")
+                Diagnostic::error(codes::PATCH_TYPE, "a cyclic patch needs its partner")
                     .label(t.word.span, "no partner")
                     .help("write type cyclic(\"outlet\") on the inlet, naming the patch it repeats")
             } else {
                 let mut d = Diagnostic::error(
-                    "blk::patch-type",
+                    codes::PATCH_TYPE,
                     format!("unknown patch type `{}`", t.word.name),
                 )
                 .label(t.word.span, "not a patch type");
@@ -116,7 +116,7 @@ impl Session {
         let kind = self.patch_kind(t)?;
         if kind == crate::boundary::PatchKind::Wedge {
             return Err(Diagnostic::error(
-                "blk::patch-type",
+                codes::PATCH_TYPE,
                 "`wedge` patches need an axisymmetric mesh (a few degrees of rotation), which blk does not make",
             )
             .label(t.span, "no wedge geometry")
@@ -132,7 +132,7 @@ impl Session {
         if let crate::boundary::PatchKind::Cyclic { partner } = &kind {
             if partner == name {
                 return Err(Diagnostic::error(
-                    "blk::patch-type",
+                    codes::PATCH_TYPE,
                     format!("cyclic patch {name:?} cannot be its own partner"),
                 )
                 .label(t.span, "partner is itself")
@@ -141,7 +141,7 @@ impl Session {
             }
             if *partner == self.boundary.default.name {
                 return Err(Diagnostic::error(
-                    "blk::patch-type",
+                    codes::PATCH_TYPE,
                     format!("{partner:?} is the default patch and cannot be the cyclic partner of {name:?}"),
                 )
                 .label(t.span, "partner is the default patch")
@@ -155,7 +155,7 @@ impl Session {
             match current(partner) {
                 Some(k) if k != back => {
                     let mut d = Diagnostic::error(
-                        "blk::patch-type",
+                        codes::PATCH_TYPE,
                         format!("{partner:?} is already of type {} and cannot be the cyclic partner of {name:?}", describe_kind(&k)),
                     )
                     .label(t.span, "second partner");
@@ -170,7 +170,7 @@ impl Session {
         match current(name) {
             Some(k) if k != kind => {
                 let mut d = Diagnostic::error(
-                    "blk::patch-type",
+                    codes::PATCH_TYPE,
                     format!(
                         "boundary name {name:?} has type {} and cannot also be {}",
                         describe_kind(&k),

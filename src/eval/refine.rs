@@ -13,7 +13,7 @@ pub const MIN_BLOCK_SIZE: f64 = 1e-100;
 /// (2D and 3D corners).
 pub(super) fn out_of_range(size: f64, far: f64, span: Span) -> Fail {
     Diagnostic::error(
-        "blk::range",
+        codes::RANGE,
         format!(
             "the block's corners are outside the range blk computes in (coordinates up to {}, blocks at least {} across; this one is {} across, {} from the origin)",
             fmt_num(MAX_COORDINATE),
@@ -57,7 +57,7 @@ pub(super) fn check_corners(c: &[DVec2], value: &Expr) -> R<()> {
         for j in i + 1..k {
             if size == 0.0 || dist(u[i], u[j]) <= tol {
                 return Err(Diagnostic::error(
-                    "blk::degenerate-block",
+                    codes::DEGENERATE_BLOCK,
                     format!("corners {i} and {j} coincide"),
                 )
                 .label(arg_spans[i], format!("corner {i}"))
@@ -73,7 +73,7 @@ pub(super) fn check_corners(c: &[DVec2], value: &Expr) -> R<()> {
         .collect();
     if area.abs() <= tol || turns.iter().all(|t| t.abs() <= tol) {
         return Err(Diagnostic::error(
-            "blk::degenerate-block",
+            codes::DEGENERATE_BLOCK,
             "the block's corners are collinear (zero area)",
         )
         .label(value.span, "zero area")
@@ -82,7 +82,7 @@ pub(super) fn check_corners(c: &[DVec2], value: &Expr) -> R<()> {
     }
     if area < 0.0 {
         return Err(
-            Diagnostic::error("blk::clockwise-block", "the block's corners are clockwise")
+            Diagnostic::error(codes::CLOCKWISE_BLOCK, "the block's corners are clockwise")
                 .label(value.span, "corners run clockwise")
                 .help("list the corners counter-clockwise, e.g. reverse them: quad(c0, c3, c2, c1)")
                 .into(),
@@ -91,7 +91,7 @@ pub(super) fn check_corners(c: &[DVec2], value: &Expr) -> R<()> {
     if let Some(i) = turns.iter().position(|&t| t <= 0.0) {
         let corner = (i + 1) % k;
         return Err(Diagnostic::error(
-            "blk::degenerate-block",
+            codes::DEGENERATE_BLOCK,
             format!("the block is not convex at corner {corner}"),
         )
         .label(arg_spans[corner], "re-entrant or straight corner")
@@ -127,7 +127,7 @@ impl Session {
             Ok(Value::Shape(c)) => c,
             Ok(other) => {
                 return Err(Diagnostic::error(
-                    "blk::type",
+                    codes::TYPE,
                     format!(
                         "a block is defined by quad(...), found {}",
                         other.type_name()
@@ -153,7 +153,7 @@ impl Session {
                 if let Some(k) = n.iter().position(|&x| x == 0) {
                     let d = divisions.map(|d| d.span).unwrap_or(stmt_span);
                     return Err(Diagnostic::error(
-                        "blk::division",
+                        codes::DIVISION,
                         format!("external division number N{k} is 0; a block edge needs at least one division"),
                     )
                     .label(d, "N contains 0")
@@ -320,7 +320,7 @@ impl Session {
             [a] if a.name.is_none() => a,
             _ => {
                 return Err(Diagnostic::error(
-                    "blk::arity",
+                    codes::ARITY,
                     "`replica` takes one block: replica(A)",
                 )
                 .label(call.span, "expected replica(A)")
@@ -345,7 +345,7 @@ impl Session {
         let built = self.ensure_built(&other, true)?;
         let Some(ar) = a.spec.refinement.clone() else {
             return Err(Diagnostic::error(
-                "blk::replica",
+                codes::REPLICA,
                 format!("block {other} has no template to mirror"),
             )
             .label(arg.value.span, "not refined")
@@ -385,7 +385,7 @@ impl Session {
         }
         let Some((k, j)) = shared else {
             return Err(Diagnostic::error(
-                "blk::replica",
+                codes::REPLICA,
                 format!("blocks {other} and {} share no edge", st.spec.name),
             )
             .label(arg.value.span, "not a neighbour")
@@ -395,7 +395,7 @@ impl Session {
         };
         if ka != kb {
             return Err(Diagnostic::error(
-                "blk::replica",
+                codes::REPLICA,
                 "a replica needs a block with as many sides",
             )
             .label(arg.value.span, "different number of sides")
@@ -418,7 +418,7 @@ impl Session {
         let st = self.block_state(block)?.clone();
         if st.spec.divisions.is_none() {
             return Err(Diagnostic::error(
-                "blk::no-divisions",
+                codes::NO_DIVISIONS,
                 format!(
                     "`variants` needs block {}'s external divisions",
                     st.spec.name
@@ -432,7 +432,7 @@ impl Session {
             self.template_args(call, st.spec.divisions.clone(), st.spec.corners.len())?;
         if auto.is_some() {
             return Err(Diagnostic::error(
-                "blk::argument",
+                codes::ARGUMENT,
                 "`variants` takes one orientation, not `auto`",
             )
             .label(call.span, "automatic orientation")
@@ -443,7 +443,7 @@ impl Session {
             Internal::Choose { min, .. } => min,
             Internal::Given(_) => {
                 return Err(Diagnostic::error(
-                    "blk::argument",
+                    codes::ARGUMENT,
                     "`variants` enumerates internal numbers; do not give `n`",
                 )
                 .label(call.span, "n given")

@@ -8,7 +8,7 @@ use crate::hex::template3d::Pair3d;
 use glam::DVec3;
 
 pub(super) fn lang_diag(e: LangError, span: Span, label: &str) -> Fail {
-    Diagnostic::error("blk::hex", e.message)
+    Diagnostic::error(e.code, e.message)
         .label(span, label)
         .help(e.help)
         .into()
@@ -32,7 +32,7 @@ impl Session {
         match v {
             Value::Point3(p) => Ok(*p),
             other => Err(Diagnostic::error(
-                "blk::type",
+                codes::TYPE,
                 format!(
                     "expected a 3D point like (0, 1, 2), found {}",
                     other.type_name()
@@ -156,7 +156,7 @@ impl Session {
             Value::Solid(s) => {
                 if let Some(d) = divisions {
                     return Err(Diagnostic::error(
-                        "blk::division",
+                        codes::DIVISION,
                         "an extruded block takes its divisions from the 2D block and `layers`",
                     )
                     .label(d.span, "not allowed here")
@@ -191,7 +191,7 @@ impl Session {
     /// `refine H with pair3d(n = [7 numbers] | choose = objective)`.
     pub(super) fn refine3(&mut self, name: &str, call: &Call, stmt_span: Span) -> R<()> {
         if call.func.name != "pair3d" {
-            return Err(Diagnostic::error("blk::unknown-template", format!("`{}` is not a 3D template", call.func.name))
+            return Err(Diagnostic::error(codes::UNKNOWN_TEMPLATE, format!("`{}` is not a 3D template", call.func.name))
                 .label(call.func.span, "not a 3D template")
                 .help("3D blocks are refined with pair3d(n = [t_x, t_y, t_z, s_x, s_y, s_z, c]) or pair3d(choose = max_min_jacobian)")
                 .into());
@@ -201,7 +201,7 @@ impl Session {
         for a in &call.args {
             let Some(an) = &a.name else {
                 return Err(
-                    Diagnostic::error("blk::argument", "pair3d takes named arguments")
+                    Diagnostic::error(codes::ARGUMENT, "pair3d takes named arguments")
                         .label(a.value.span, "unnamed")
                         .help("write pair3d(n = [...]) or pair3d(choose = max_min_jacobian)")
                         .into(),
@@ -213,6 +213,7 @@ impl Session {
                     let p = Pair3d::from_numbers(&n).map_err(|e| {
                         lang_diag(
                             LangError {
+                                code: codes::DIVISION,
                                 message: e.to_string(),
                                 help: "n = [t_x, t_y, t_z, s_x, s_y, s_z, c]: t, s ≥ 1, c ≥ 2 (optionally [.., c_t, c_c])".into(),
                             },
@@ -229,7 +230,7 @@ impl Session {
                     };
                     let o = Objective3::parse(&word).ok_or_else(|| {
                         Fail::from(
-                            Diagnostic::error("blk::argument", "unknown objective for `choose`")
+                            Diagnostic::error(codes::ARGUMENT, "unknown objective for `choose`")
                                 .label(a.value.span, "not an objective")
                                 .help(format!(
                                     "objectives: {}",
@@ -244,7 +245,7 @@ impl Session {
                     let x = self.number(&v, a.value.span)?;
                     if ![1.0, 2.0, 4.0, 8.0].contains(&x) {
                         return Err(Diagnostic::error(
-                            "blk::argument",
+                            codes::ARGUMENT,
                             format!("pattern must be 1, 2, 4 or 8, found {}", fmt_num(x)),
                         )
                         .label(a.value.span, "not a pattern")
@@ -255,7 +256,7 @@ impl Session {
                 }
                 other => {
                     return Err(Diagnostic::error(
-                        "blk::argument",
+                        codes::ARGUMENT,
                         format!("template `pair3d` has no argument `{other}`"),
                     )
                     .label(an.span, "unknown argument")
@@ -266,7 +267,7 @@ impl Session {
         }
         let Some(r) = refinement else {
             return Err(Diagnostic::error(
-                "blk::argument",
+                codes::ARGUMENT,
                 "pair3d needs `n = [...]` or `choose = …`",
             )
             .label(call.span, "no internal numbers")
@@ -277,7 +278,7 @@ impl Session {
         if block.built.is_some() && block.refinement.is_none() && block.corners == [DVec3::ZERO; 8]
         {
             return Err(Diagnostic::error(
-                "blk::hex",
+                codes::EXTRUDED_REFINE,
                 "an extruded block cannot be refined with pair3d",
             )
             .label(call.span, "not a hex block")
@@ -311,7 +312,7 @@ impl Session {
             .ok_or(Fail::Poisoned)?;
         if b.built.is_some() && b.refinement.is_none() && b.corners == [DVec3::ZERO; 8] {
             return Err(Diagnostic::error(
-                "blk::face-name",
+                codes::FACE_NAME,
                 "an extruded block takes its face names from the 2D block",
             )
             .label(target, "faces of an extruded block")
@@ -320,7 +321,7 @@ impl Session {
         }
         if k >= 6 {
             return Err(Diagnostic::error(
-                "blk::face-name",
+                codes::FACE_NAME,
                 format!("a hex block has faces 0..5, not {k}"),
             )
             .label(target, "no such face")
@@ -343,7 +344,7 @@ impl Session {
         label: Option<&syntax::StrLit>,
     ) -> R<()> {
         if let Some(l) = label {
-            return Err(Diagnostic::error("blk::edge-name", "an edge of a 3D block is not a boundary patch")
+            return Err(Diagnostic::error(codes::EDGE_NAME, "an edge of a 3D block is not a boundary patch")
                 .label(l.span, "edges of 3D blocks cannot be named")
                 .help("name its faces instead: face H[k] named \"inlet\" (faces 0..5 = x-min, x-max, y-min, y-max, z-min, z-max)")
                 .into());
@@ -351,7 +352,7 @@ impl Session {
         let Some(m) = mesh else { return Ok(()) };
         if matches!(m.shape, crate::edge_mesh::Shape::Arc { .. }) {
             return Err(Diagnostic::error(
-                "blk::edge",
+                codes::EDGE,
                 "a 3D block edge needs a 3D arc through-point",
             )
             .label(span.unwrap_or_default(), "2D through-point on a 3D block")
@@ -368,7 +369,7 @@ impl Session {
         }
         if b.built.is_some() && b.refinement.is_none() && b.corners == [DVec3::ZERO; 8] {
             return Err(Diagnostic::error(
-                "blk::edge",
+                codes::EDGE,
                 "an extruded block takes its edges from the 2D block",
             )
             .label(span.unwrap_or_default(), "not allowed here")
@@ -454,7 +455,7 @@ impl Session {
     fn extrude_again(&mut self, x: &lang::Extrusion, span: Span) -> R<Solid> {
         let caps = [x.caps[0].as_str(), x.caps[1].as_str()];
         let fail = |message: String| -> Fail {
-            Diagnostic::error("blk::hex", message)
+            Diagnostic::error(codes::EXTRUSION, message)
                 .label(span, "its mesh is needed here")
                 .help("check the 2D block with `blk run`")
                 .into()

@@ -106,7 +106,7 @@ impl Session {
             Value::Edge(b, k) if self.blocks3.contains_key(name_key(&b)) => (b, k),
             other => {
                 return Err(Diagnostic::error(
-                    "blk::type",
+                    codes::TYPE,
                     format!(
                         "`face` needs a face of a 3D block like H[0], found {}",
                         other.type_name()
@@ -144,7 +144,7 @@ impl Session {
                     let kind = self.checked_patch_type_as(&name.value, t, true)?;
                     if matches!(kind, crate::boundary::PatchKind::Cyclic { .. }) {
                         return Err(Diagnostic::error(
-                            "blk::patch-type",
+                            codes::PATCH_TYPE,
                             "the default patch cannot be cyclic",
                         )
                         .label(t.span, "cyclic default")
@@ -157,7 +157,7 @@ impl Session {
                 None => match self.boundary.kinds.get(&name.value) {
                     Some(crate::boundary::PatchKind::Cyclic { .. }) => {
                         return Err(Diagnostic::error(
-                            "blk::patch-type",
+                            codes::PATCH_TYPE,
                             format!("{:?} is cyclic and cannot be the default patch", name.value),
                         )
                         .label(name.span, "a cyclic name")
@@ -177,7 +177,7 @@ impl Session {
         match patch_type {
             Some(t) => self.set_patch_type(&name.value, t),
             None => Err(Diagnostic::error(
-                "blk::patch-type",
+                codes::PATCH_TYPE,
                 format!("`boundary \"{}\"` needs a type", name.value),
             )
             .label(name.span, "no type given")
@@ -199,7 +199,7 @@ impl Session {
             Value::Edge(b, k) => (b, k),
             other => {
                 return Err(Diagnostic::error(
-                    "blk::type",
+                    codes::TYPE,
                     format!(
                         "`edge` needs a block edge like B[0], found {}",
                         other.type_name()
@@ -226,7 +226,7 @@ impl Session {
         if let Some(m) = &mesh {
             if matches!(m.shape, Shape::Arc3 { .. }) {
                 return Err(Diagnostic::error(
-                    "blk::edge",
+                    codes::EDGE,
                     "a 2D block edge needs a 2D arc through-point",
                 )
                 .label(value.as_ref().map(|v| v.span).unwrap_or_default(), "3D point on a 2D block")
@@ -241,7 +241,7 @@ impl Session {
             let n = division_number(&v, l.value.span, "edge division number")?;
             if n == 0 {
                 return Err(Diagnostic::error(
-                    "blk::division",
+                    codes::DIVISION,
                     "an edge needs at least one division",
                 )
                 .label(l.value.span, "0 here")
@@ -339,7 +339,7 @@ impl Session {
                 let ls = self.show(&l)?;
                 let rs = self.show(&r)?;
                 return Err(Diagnostic::error(
-                    "blk::constraint",
+                    codes::CONSTRAINT,
                     format!("constraint violated: {ls} {} {rs} is false", op.symbol()),
                 )
                 .label(lhs.span, format!("this is {ls}"))
@@ -367,7 +367,7 @@ impl Session {
             return Ok(());
         }
         Err(Diagnostic::error(
-            "blk::constraint",
+            codes::CONSTRAINT,
             format!(
                 "constraint violated: {} {} {} is false",
                 fmt_num(lv),
@@ -436,7 +436,7 @@ impl Session {
         }
         let Value::Block(name) = v else {
             return Err(Diagnostic::error(
-                "blk::type",
+                codes::TYPE,
                 format!("`write` needs a block, found {}", v.type_name()),
             )
             .label(value.span, "not a block")
@@ -452,7 +452,7 @@ impl Session {
             // in a script a value on its own does nothing: most likely
             // a typo such as `let x = 3 3`
             return Err(Diagnostic::error(
-                "blk::bare-expression",
+                codes::BARE_EXPRESSION,
                 "a value on its own does nothing in a script",
             )
             .label(e.span, "this value is not used")

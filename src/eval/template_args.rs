@@ -58,7 +58,7 @@ impl Session {
             let Some(an) = &a.name else {
                 diags.push(
                     Diagnostic::error(
-                        "blk::argument",
+                        codes::ARGUMENT,
                         format!("`{name}` takes named arguments only"),
                     )
                     .label(a.value.span, "unnamed argument")
@@ -101,7 +101,7 @@ impl Session {
             return Ok(Some(x as u8));
         }
         Err(Diagnostic::error(
-            "blk::argument",
+            codes::ARGUMENT,
             format!("corner must be 0, 1, 2, 3 or auto, found {}", fmt_num(x)),
         )
         .label(e.span, "not a corner")
@@ -120,7 +120,7 @@ impl Session {
         match self.expr(e).and_then(|v| self.number(&v, e.span)) {
             Ok(x) if x == 0.0 || x == 1.0 => Ok(Some(x == 1.0)),
             _ => Err(
-                Diagnostic::error("blk::argument", "mirror must be true, false or auto")
+                Diagnostic::error(codes::ARGUMENT, "mirror must be true, false or auto")
                     .label(e.span, "not a mirror flag")
                     .help("mirror = true reverses the template's winding")
                     .into(),
@@ -140,7 +140,7 @@ fn find_template(call: &Call, sides: usize) -> R<&'static TemplateDef> {
     let Some(def) = found else {
         let names: Vec<&str> = crate::names::templates_2d().collect();
         let mut d = Diagnostic::error(
-            "blk::unknown-template",
+            codes::UNKNOWN_TEMPLATE,
             format!("unknown template `{name}`"),
         )
         .label(call.func.span, "no such template");
@@ -155,7 +155,7 @@ fn find_template(call: &Call, sides: usize) -> R<&'static TemplateDef> {
     };
     if def.sides != sides {
         return Err(Diagnostic::error(
-            "blk::template-sides",
+            codes::TEMPLATE_SIDES,
             format!("template `{}` needs a {}-sided block, but this block has {sides} sides", def.name, def.sides),
         )
         .label(call.func.span, "wrong template for this block")
@@ -180,7 +180,7 @@ fn objective_arg(e: &Expr) -> R<Objective> {
         _ => "",
     };
     Objective::parse(word).ok_or_else(|| {
-        Diagnostic::error("blk::argument", "unknown objective for `choose`")
+        Diagnostic::error(codes::ARGUMENT, "unknown objective for `choose`")
             .label(e.span, "not an objective")
             .help(format!(
                 "objectives: {}",
@@ -195,7 +195,7 @@ fn zeros_arg(e: &Expr) -> R<u32> {
         ExprKind::Name(w) if w == "true" => Ok(0),
         ExprKind::Name(w) if w == "false" => Ok(1),
         _ => Err(
-            Diagnostic::error("blk::argument", "zeros must be true or false")
+            Diagnostic::error(codes::ARGUMENT, "zeros must be true or false")
                 .label(e.span, "not a flag")
                 .help("zeros = true also considers internal numbers equal to 0")
                 .into(),
@@ -205,7 +205,7 @@ fn zeros_arg(e: &Expr) -> R<u32> {
 
 fn unknown_template_arg(name: &str, arg: &str, span: Span) -> Fail {
     let mut d = Diagnostic::error(
-        "blk::argument",
+        codes::ARGUMENT,
         format!("template `{name}` has no argument `{arg}`"),
     )
     .label(span, "unknown argument");
@@ -228,7 +228,7 @@ fn internal_numbers(
     let min = given.min;
     match (&given.n, given.choose) {
         (Some(_), Some((_, sp))) => Err(Diagnostic::error(
-            "blk::argument",
+            codes::ARGUMENT,
             "give either `n` or `choose`, not both",
         )
         .label(sp, "remove this or `n`")
@@ -239,7 +239,7 @@ fn internal_numbers(
         (None, None) => {
             if !has_divisions {
                 return Err(Diagnostic::error(
-                    "blk::argument",
+                    codes::ARGUMENT,
                     format!("`{name}` needs internal numbers `n = [...]`, or block divisions to choose them from"),
                 )
                 .label(call.span, "no internal numbers")
@@ -266,7 +266,7 @@ fn given_numbers(def: &TemplateDef, name: &str, v: &[u32], sp: Span) -> R<Vec<u3
         for &(i, fv) in def.fixed {
             if v[i] != fv {
                 return Err(Diagnostic::error(
-                    "blk::template-fixed",
+                    codes::TEMPLATE_FIXED,
                     format!(
                         "`{name}` fixes {} = {fv}, but n gives {}",
                         def.params[i], v[i]
@@ -285,7 +285,7 @@ fn given_numbers(def: &TemplateDef, name: &str, v: &[u32], sp: Span) -> R<Vec<u3
     }
     let names = free_names();
     Err(Diagnostic::error(
-        "blk::arity",
+        codes::ARITY,
         format!(
             "`{name}` has {} internal numbers, found {}",
             free.len(),

@@ -158,7 +158,7 @@ pub(super) fn binary(op: BinOp, l: Value, r: Value, ls: Span, rs: Span, whole: S
         (BinOp::Mul, Number(a), Number(b)) => Number(a * b),
         (BinOp::Div, Number(a), Number(b)) => {
             if *b == 0.0 {
-                return Err(Diagnostic::error("blk::domain", "division by zero")
+                return Err(Diagnostic::error(codes::DOMAIN, "division by zero")
                     .label(rs, "this is 0")
                     .help("the divisor must not be zero")
                     .into());
@@ -172,7 +172,7 @@ pub(super) fn binary(op: BinOp, l: Value, r: Value, ls: Span, rs: Span, whole: S
         (BinOp::Div, Point(a), Number(b)) if *b != 0.0 => Point(*a / *b),
         _ => {
             return Err(Diagnostic::error(
-                "blk::type",
+                codes::TYPE,
                 format!("cannot compute {} {sym} {}", l.type_name(), r.type_name()),
             )
             .label(ls, l.type_name())

@@ -8,6 +8,7 @@ use super::quality::{quality, scaled_jacobian, HexQuality};
 use super::template3d::{Pair3d, Pair3dError};
 use super::{fill, solve_positions, HexBlocking, HexMesh};
 use crate::build::Built;
+use crate::codes;
 use glam::DVec3;
 use std::rc::Rc;
 
@@ -61,6 +62,7 @@ fn edge_params(b: &Block3, n: &[u32; 12]) -> Result<[Vec<f64>; 12], LangError> {
         *p = match &b.edges[k] {
             Some(m) => m.parameters(n[k]).map_err(|e| {
                 err(
+                    codes::EDGE_MESH,
                     format!("edge {k}: {e}"),
                     "give the edge mesh as many nodes as the edge has divisions + 1",
                 )
@@ -79,7 +81,7 @@ pub fn edge_arc(
 ) -> Result<super::arc3::Arc3, LangError> {
     let (a, b) = super::HEX_EDGES[k];
     super::arc3::Arc3::through(corners[a], through, corners[b]).ok_or_else(|| {
-        err(
+        err(codes::EDGE_MESH,
             format!(
                 "edge {k}: the arc's through-point {} is on the straight line from corner {a} to corner {b}",
                 fmt3(through)
@@ -108,6 +110,7 @@ fn apply_arcs(b: &Block3, host: &[DVec3; 8], bl: &mut HexBlocking) -> Result<(),
     }
     if b.pattern != 1 {
         return Err(err(
+            codes::ARGUMENT,
             format!("pattern = {} cannot be combined with arc edges", b.pattern),
             "use pattern = 1 (the default) on a block with arc edges",
         ));
@@ -178,12 +181,15 @@ impl Solid {
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct LangError {
+    /// The diagnostic code (`crate::codes`), as for the same error in 2D.
+    pub code: &'static str,
     pub message: String,
     pub help: String,
 }
 
-fn err(message: impl Into<String>, help: impl Into<String>) -> LangError {
+fn err(code: &'static str, message: impl Into<String>, help: impl Into<String>) -> LangError {
     LangError {
+        code,
         message: message.into(),
         help: help.into(),
     }
@@ -195,6 +201,7 @@ pub fn box_corners(p0: DVec3, p1: DVec3) -> Result<[DVec3; 8], LangError> {
     let hi = p0.max(p1);
     if (hi - lo).min_element() <= 0.0 {
         return Err(err(
+            codes::DEGENERATE_BLOCK,
             format!(
                 "box corners ({}, {}, {}) and ({}, {}, {}) do not span a volume",
                 p0.x, p0.y, p0.z, p1.x, p1.y, p1.z
@@ -215,7 +222,7 @@ pub fn box_corners(p0: DVec3, p1: DVec3) -> Result<[DVec3; 8], LangError> {
 pub fn check_hex_corners(c: &[DVec3; 8]) -> Result<(), LangError> {
     let j = scaled_jacobian(c);
     if j <= 0.0 {
-        return Err(err(
+        return Err(err(codes::DEGENERATE_BLOCK,
             format!("the hex corners give an inverted or degenerate hex (minimum corner scaled Jacobian {j:.3})"),
             "list the bottom face counter-clockwise seen from above (from the top face's side), then the top face in the same order",
         ));
@@ -236,6 +243,7 @@ pub fn expand_divisions(n: &[u32]) -> Result<[u32; 12], LangError> {
             Ok(out)
         }
         k => Err(err(
+            codes::ARITY,
             format!("a 3D block takes 3 divisions [nx, ny, nz] or 12 (one per edge), found {k}"),
             "edges in VTK order: 0-1, 1-2, 2-3, 3-0, 4-5, 5-6, 6-7, 7-4, 0-4, 1-5, 2-6, 3-7",
         )),
@@ -244,11 +252,11 @@ pub fn expand_divisions(n: &[u32]) -> Result<[u32; 12], LangError> {
 
 fn pair3d_error(e: Pair3dError) -> LangError {
     match e {
-        Pair3dError::Infeasible { reason, nearest } => err(
+        Pair3dError::Infeasible { reason, nearest } => err(codes::INFEASIBLE,
             format!("pair3d cannot meet these divisions: {reason}"),
             format!("the nearest feasible divisions are {nearest:?} (three parallel edges t + s, the edge through corner 0 one more by the cut sum c ≥ 2)"),
         ),
-        other => err(other.to_string(), "n = [t_x, t_y, t_z, s_x, s_y, s_z, c]: all ≥ 1, c ≥ 2"),
+        other => err(codes::DIVISION, other.to_string(), "n = [t_x, t_y, t_z, s_x, s_y, s_z, c]: all ≥ 1, c ≥ 2"),
     }
 }
 
@@ -275,7 +283,7 @@ fn finish(
 }
 
 fn too_large(elements: u64) -> LangError {
-    err(
+    err(codes::TOO_LARGE,
         format!(
             "the mesh would have {elements} hexes, more than the limit of {}",
             crate::blocking::max_elements()
@@ -301,6 +309,7 @@ fn finish_near(
     }
     let positions = super::solve::solve_positions_near(&blocking, reference).map_err(|e| {
         err(
+            codes::SINGULAR_SYSTEM,
             format!("the block-vertex solve failed: {e:?}"),
             "check the block's divisions",
         )
@@ -308,6 +317,7 @@ fn finish_near(
     let inconsistent = |e: super::blocking::HexTopologyError| match e {
         super::blocking::HexTopologyError::TooLarge { elements, .. } => too_large(elements),
         e => err(
+            codes::TOPOLOGY,
             format!("the blocking is inconsistent: {e}"),
             "this is a bug in the template data",
         ),
@@ -316,7 +326,7 @@ fn finish_near(
         let mesh = fill(&blocking, &positions).map_err(inconsistent)?;
         let quality = quality(&mesh);
         if quality.inverted > 0 {
-            return Err(err(
+            return Err(err(codes::INVERTED_ELEMENTS,
                 format!("{} of {} hexes are inverted (minimum scaled Jacobian {:.3}); nothing is written", quality.inverted, mesh.cells.len(), quality.min_scaled_jacobian),
                 "move the block corners apart or choose other internal numbers (choose = max_min_jacobian)",
             ));
@@ -365,6 +375,7 @@ fn build_block3_mesh(name: &str, b: &Block3, want_mesh: bool) -> Result<Solid, L
         None => {
             let Some(n) = b.divisions else {
                 return Err(err(
+                    codes::NO_DIVISIONS,
                     format!("block {name} has no divisions"),
                     "add `divisions [nx, ny, nz]` or refine it with pair3d(n = [...])",
                 ));
@@ -376,7 +387,7 @@ fn build_block3_mesh(name: &str, b: &Block3, want_mesh: bool) -> Result<Solid, L
             ] {
                 let v = edges.map(|e| n[e]);
                 if v.iter().any(|&x| x != v[0]) {
-                    return Err(err(
+                    return Err(err(codes::DIVISIONS_MISMATCH,
                         format!("a structured block needs equal divisions on its four {axis} edges {edges:?}, found {v:?}"),
                         "refine it with pair3d(choose = max_min_jacobian) to meet different divisions",
                     ));
@@ -384,6 +395,7 @@ fn build_block3_mesh(name: &str, b: &Block3, want_mesh: bool) -> Result<Solid, L
             }
             if n.contains(&0) {
                 return Err(err(
+                    codes::DIVISION,
                     "a block edge has 0 divisions",
                     "give every edge at least 1 division",
                 ));
@@ -404,7 +416,7 @@ fn build_block3_mesh(name: &str, b: &Block3, want_mesh: bool) -> Result<Solid, L
         Some(Refine3::Given(p)) => {
             if let Some(n) = b.divisions {
                 if n != p.external() {
-                    return Err(err(
+                    return Err(err(codes::DIVISIONS_MISMATCH,
                         format!("pair3d n = {:?} gives divisions {:?}, but the block has {:?}", p.radial(), p.external(), n),
                         "leave out `divisions`, or use pair3d(choose = …) to pick the internal numbers",
                     ));
@@ -417,6 +429,7 @@ fn build_block3_mesh(name: &str, b: &Block3, want_mesh: bool) -> Result<Solid, L
         Some(Refine3::Choose(obj)) => {
             let Some(n) = b.divisions else {
                 return Err(err(
+                    codes::NO_DIVISIONS,
                     format!("pair3d(choose = …) needs the divisions of block {name}"),
                     "add `divisions [N0, …, N11]` to the block",
                 ));
@@ -443,6 +456,7 @@ fn build_block3_mesh(name: &str, b: &Block3, want_mesh: bool) -> Result<Solid, L
             }
             let Some((_, p)) = best else {
                 return Err(err(
+                    codes::INFEASIBLE,
                     "pair3d has no feasible internal numbers for these divisions",
                     "change the divisions",
                 ));
@@ -463,6 +477,7 @@ fn part_corners(b: &Block3) -> Result<[DVec3; 8], LangError> {
     let is_box = box_corners(lo, hi).map(|c| c == b.corners).unwrap_or(false);
     if !is_box {
         return Err(err(
+            codes::ARGUMENT,
             format!(
                 "pattern = {} needs an axis-aligned block from box(...)",
                 b.pattern
@@ -518,6 +533,7 @@ fn place(
     }
     let mut pos = solve_positions(&bl).map_err(|e| {
         err(
+            codes::SINGULAR_SYSTEM,
             format!("the block-vertex solve failed: {e:?}"),
             "check the block's divisions",
         )
@@ -533,6 +549,7 @@ fn place(
         let (u, r) = super::mirror::mirror_union(&union, &pos, d, plane, tol);
         pos = super::solve::solve_positions_near(&u, Some(&r)).map_err(|e| {
             err(
+                codes::SINGULAR_SYSTEM,
                 format!("the block-vertex solve failed: {e:?}"),
                 "check the block's divisions",
             )
@@ -592,7 +609,7 @@ impl<'a> Sweep<'a> {
 pub fn extrusion_cap(cells: u64, layers: u32) -> Result<(), LangError> {
     let hexes = cells.saturating_mul(u64::from(layers));
     if crate::blocking::check_size(hexes).is_err() {
-        return Err(err(
+        return Err(err(codes::TOO_LARGE,
             format!(
                 "the extrusion would have {hexes} hexes, more than the limit of {}",
                 crate::blocking::max_elements()
@@ -615,7 +632,7 @@ pub fn extrude(
     want_mesh: bool,
 ) -> Result<Solid, LangError> {
     if layers == 0 || !height.is_finite() || height <= 0.0 || !ratio.is_finite() || ratio <= 0.0 {
-        return Err(err(
+        return Err(err(codes::ARGUMENT,
             format!("extrude needs layers ≥ 1, height > 0 and ratio > 0 (got {layers}, {height}, {ratio})"),
             "e.g. extrude(B, layers = 4, height = 1.0, ratio = 1.0)",
         ));
@@ -640,13 +657,20 @@ pub fn extrude(
             let quality = quality(&mesh);
             if quality.inverted > 0 {
                 return Err(err(
+                    codes::INVERTED_ELEMENTS,
                     format!("{} extruded hexes are inverted", quality.inverted),
                     "check the 2D block",
                 ));
             }
             (Some(mesh), Some(quality))
         }
-        None if want_mesh => return Err(err("the 2D mesh is missing", "build the 2D block first")),
+        None if want_mesh => {
+            return Err(err(
+                codes::TOPOLOGY,
+                "the 2D mesh is missing",
+                "build the 2D block first",
+            ))
+        }
         _ => (None, None),
     };
     let mut external = sweep.external;

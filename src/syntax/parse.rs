@@ -1,6 +1,7 @@
 //! Lowering of pest pairs to the AST, and parse errors in words.
 
 use super::ast::*;
+use crate::codes;
 use crate::diag::{Diagnostic, Span};
 use pest::iterators::Pair;
 use pest::Parser;
@@ -87,7 +88,7 @@ pub fn parse_program_at(source: &str, base: usize) -> (Program, Vec<Diagnostic>)
     if let Some(at) = too_deep(source) {
         let at = base + at;
         let d = Diagnostic::error(
-            "blk::too-deep",
+            codes::TOO_DEEP,
             format!("brackets nest more than {MAX_DEPTH} levels deep"),
         )
         .label(Span::new(at, at + 1), "too deep")
@@ -261,7 +262,7 @@ fn parse_error(e: &pest::error::Error<Rule>, rest: &str, at: usize, offset: usiz
         offset + at,
         offset + at + len.min(rest.len().saturating_sub(at)),
     );
-    let mut d = Diagnostic::error("blk::parse", format!("expected {want}, found {}", found.0))
+    let mut d = Diagnostic::error(codes::PARSE, format!("expected {want}, found {}", found.0))
         .label(span, format!("expected {want} here"));
     d = d.help(match expected.first().copied() {
         Some("a point like (0, 1)") => "points are written (x, y)".to_string(),

@@ -11,7 +11,7 @@ pub(super) fn blocking(s: &mut Session, a: &Args) -> R<Value> {
     let need = |k: &str| -> R<(Value, Span)> {
         a.get(k).ok_or_else(|| {
             Fail::from(
-                Diagnostic::error("blk::argument", format!("`blocking` needs `{k} = [...]`"))
+                Diagnostic::error(codes::ARGUMENT, format!("`blocking` needs `{k} = [...]`"))
                     .label(a.span, format!("no {k}"))
                     .help("write blocking(vertices = [(0, 0), …], quads = [[0, 1, 4, 3], …], dims = [4, 4])"),
             )
@@ -39,7 +39,7 @@ pub(super) fn blocking(s: &mut Session, a: &Args) -> R<Value> {
         let c = vertex_indices(s, q, qspan)?;
         if c.len() != 4 {
             return Err(Diagnostic::error(
-                "blk::arity",
+                codes::ARITY,
                 format!("a sub-block has 4 corners, found {}", c.len()),
             )
             .label(qspan, "expected [v0, v1, v2, v3]")
@@ -100,7 +100,7 @@ fn sub_block_dims(dims: Option<(Value, Span)>, quads: usize) -> R<Vec<[u32; 2]>>
                 out
             } else {
                 return Err(Diagnostic::error(
-                    "blk::arity",
+                    codes::ARITY,
                     format!(
                         "dims has {} entries but there are {quads} sub-blocks",
                         items.len(),
@@ -132,7 +132,7 @@ pub(super) fn network(s: &mut Session, a: &Args) -> R<Value> {
     }
     if names.is_empty() {
         return Err(
-            Diagnostic::error("blk::arity", "a network needs at least one block")
+            Diagnostic::error(codes::ARITY, "a network needs at least one block")
                 .label(a.span, "no blocks")
                 .help("write network(A, B, C)")
                 .into(),
@@ -159,14 +159,14 @@ pub(super) fn network(s: &mut Session, a: &Args) -> R<Value> {
     match a.named.get("transitions") {
         Some((Value::Number(r), sp, _)) => {
             if r.is_nan() || *r <= 1.0 {
-                return Err(Diagnostic::error("blk::argument", "transitions must be a size ratio above 1")
+                return Err(Diagnostic::error(codes::ARGUMENT, "transitions must be a size ratio above 1")
                     .label(*sp, "not a ratio above 1")
                     .help("transitions = 1.5 inserts a transition where opposite edges want counts differing by more than 1.5×")
                     .into());
             }
             if !a.named.contains_key("size") {
                 return Err(Diagnostic::error(
-                    "blk::argument",
+                    codes::ARGUMENT,
                     "automatic transitions need a size",
                 )
                 .label(*sp, "no size field")
@@ -190,7 +190,7 @@ fn add_block(v: &Value, sp: Span, names: &mut Vec<String>) -> R<()> {
         Value::Block(b) => {
             if names.contains(b) {
                 return Err(Diagnostic::error(
-                    "blk::network",
+                    codes::NETWORK,
                     format!("block {b} is listed twice"),
                 )
                 .label(sp, "again")
@@ -213,7 +213,7 @@ pub(super) fn field(s: &mut Session, call: &Call) -> R<Value> {
             Ok(Value::Field(Rc::new(a.value.clone())))
         }
         _ => Err(
-            Diagnostic::error("blk::arity", "`field` takes one expression in x and y")
+            Diagnostic::error(codes::ARITY, "`field` takes one expression in x and y")
                 .label(call.span, "expected field(expression)")
                 .help("write e.g. field(0.02 + 0.1 * y)")
                 .into(),
@@ -255,7 +255,7 @@ pub(super) fn extrude(s: &mut Session, a: &Args) -> R<Value> {
     if !(1.0..=1e7).contains(&layers) || layers.fract() != 0.0 {
         let sp = a.named.get("layers").map(|x| x.1).unwrap_or(a.span);
         return Err(Diagnostic::error(
-            "blk::argument",
+            codes::ARGUMENT,
             format!(
                 "layers must be a whole number from 1 to 10^7, found {}",
                 fmt_num(layers)

@@ -68,7 +68,7 @@ fn geometric(s: &mut Session, v: &Value, sp: Span) -> R<Distribution> {
     let r = s.number(v, sp)?;
     if !(r.is_finite() && r > 0.0) {
         return Err(Diagnostic::error(
-            "blk::edge-mesh",
+            codes::EDGE_MESH,
             format!("grading ratio must be positive, found {}", fmt_num(r)),
         )
         .label(sp, "not a positive ratio")
@@ -95,7 +95,7 @@ fn explicit(s: &mut Session, v: &Value, sp: Span) -> R<Distribution> {
         ts.first() == Some(&0.0) && ts.last() == Some(&1.0) && ts.windows(2).all(|w| w[1] > w[0]);
     if !ok {
         return Err(Diagnostic::error(
-            "blk::edge-mesh",
+            codes::EDGE_MESH,
             "explicit node parameters must start at 0, end at 1 and increase strictly",
         )
         .label(sp, "not an increasing list from 0 to 1")

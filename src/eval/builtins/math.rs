@@ -12,7 +12,7 @@ pub(super) fn unary(s: &mut Session, a: &Args) -> R<Value> {
         "sqrt" => {
             if x < 0.0 {
                 return Err(Diagnostic::error(
-                    "blk::domain",
+                    codes::DOMAIN,
                     format!("sqrt of a negative number ({})", fmt_num(x)),
                 )
                 .label(a.pos[0].1, "negative")
@@ -58,7 +58,7 @@ pub(super) fn extreme(s: &mut Session, a: &Args) -> R<Value> {
     }
     if xs.is_empty() {
         return Err(
-            Diagnostic::error("blk::arity", format!("`{name}` needs at least one number"))
+            Diagnostic::error(codes::ARITY, format!("`{name}` needs at least one number"))
                 .label(a.span, "no numbers")
                 .help(format!("write {name}(a, b) or {name}([a, b, c])"))
                 .into(),

@@ -249,7 +249,7 @@ fn unknown_function(call: &Call) -> Fail {
     let name = call.func.name.as_str();
     if let Some(t) = template::find(name) {
         return Diagnostic::error(
-            "blk::template-use",
+            codes::TEMPLATE_USE,
             format!("`{}` is a refinement template, not a value", t.name),
         )
         .label(call.span, "template used as a value")
@@ -260,7 +260,7 @@ fn unknown_function(call: &Call) -> Fail {
         .into();
     }
     let mut d = Diagnostic::error(
-        "blk::unknown-function",
+        codes::UNKNOWN_FUNCTION,
         format!("unknown function `{name}`"),
     )
     .label(call.func.span, "no such function");

@@ -12,7 +12,7 @@ pub(super) fn quad(s: &mut Session, a: &Args) -> R<Value> {
 pub(super) fn polygon(s: &mut Session, a: &Args) -> R<Value> {
     if a.pos.len() < 3 {
         return Err(Diagnostic::error(
-            "blk::arity",
+            codes::ARITY,
             format!("a polygon needs at least 3 corners, found {}", a.pos.len()),
         )
         .label(a.span, "too few corners")
@@ -21,7 +21,7 @@ pub(super) fn polygon(s: &mut Session, a: &Args) -> R<Value> {
     }
     if a.pos.len() > 32 {
         return Err(Diagnostic::error(
-            "blk::arity",
+            codes::ARITY,
             format!("a polygon has at most 32 corners, found {}", a.pos.len()),
         )
         .label(a.span, "too many corners")
