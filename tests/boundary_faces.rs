@@ -42,8 +42,8 @@ fn boundary_faces_equal_the_polymesh_boundary() {
             positions: &solid.positions,
             names: &s.boundary,
         };
-        let full = polymesh::from_hexes(&out, false).expect("full");
-        let b = polymesh::boundary_of_hexes(&out).expect("boundary");
+        let full = polymesh::from_view(&out.view(), false).expect("full");
+        let b = polymesh::boundary_of_hexes(out.mesh, out.names).expect("boundary");
         let first = full.neighbour.len();
         assert_eq!(b.patches, full.patches, "{name}");
         assert_eq!(&b.faces[..], &full.faces[first..], "{name}");

@@ -18,7 +18,7 @@
 //! `conforming_pieces`). Patches: one per boundary name, with its type;
 //! unnamed boundary in the default patch; `frontAndBack` (`empty`).
 
-use super::Output;
+use super::view::{Cells, MeshView};
 use glam::DVec2;
 use std::collections::BTreeMap;
 use std::io::{self, Write};
@@ -41,17 +41,6 @@ pub(crate) fn word(name: &str) -> String {
     }
 }
 
-fn lengths(p: &[DVec2]) -> Vec<f64> {
-    p.windows(2).map(|w| (w[1] - w[0]).length()).collect()
-}
-
-fn is_uniform(p: &[DVec2]) -> bool {
-    let l = lengths(p);
-    let total: f64 = l.iter().sum();
-    let n = l.len().max(1) as f64;
-    l.iter().all(|&x| (x - total / n).abs() <= 1e-12 * total)
-}
-
 fn is_straight(p: &[DVec2]) -> bool {
     let (Some(&a), Some(&b)) = (p.first(), p.last()) else {
         return true;
@@ -62,12 +51,21 @@ fn is_straight(p: &[DVec2]) -> bool {
         .all(|&q| (q - a).perp_dot(d).abs() <= 1e-12 * len * len.max(f64::MIN_POSITIVE))
 }
 
-fn grading(p: &[DVec2]) -> String {
-    if is_uniform(p) {
+/// blockMesh's grading of an edge through points with these distances:
+/// `1` where they are uniform, else one section per cell, `(length 1 1)`.
+fn grading(l: &[f64]) -> String {
+    let total: f64 = l.iter().sum();
+    let n = l.len().max(1) as f64;
+    if l.iter().all(|&x| (x - total / n).abs() <= 1e-12 * total) {
         return "1".to_string();
     }
-    let secs: Vec<String> = lengths(p).iter().map(|l| format!("({l:?} 1 1)")).collect();
+    let secs: Vec<String> = l.iter().map(|l| format!("({l:?} 1 1)")).collect();
     format!("({})", secs.join(" "))
+}
+
+/// The distances between consecutive points (2D or 3D).
+fn lengths<P: Copy + std::ops::Sub<Output = P>>(p: &[P], len: fn(P) -> f64) -> Vec<f64> {
+    p.windows(2).map(|w| len(w[1] - w[0])).collect()
 }
 
 /// A blockMesh block: the index range `[i0, i1] × [j0, j1]` of one
@@ -148,13 +146,21 @@ fn conforming_pieces(m: &crate::mesh::Mesh) -> (Vec<Piece>, Vec<bool>) {
     }
 }
 
+/// OpenFOAM `blockMeshDict` of a mesh: 2D one cell thick (see
+/// [`write_2d`]), 3D as it is (see [`write_3d`]).
+pub fn write_block_mesh_dict(w: &mut dyn Write, v: &MeshView) -> io::Result<()> {
+    match &v.cells {
+        Cells::Quads(q) => write_2d(w, v, q.mesh),
+        Cells::Hexes(h) => write_3d(w, v, h.mesh),
+    }
+}
+
 /// OpenFOAM `blockMeshDict` of a 2D mesh, one cell thick: one `hex` per
 /// piece of a sub-block (see [`conforming_pieces`]), so blockMesh makes
 /// exactly blk's points and one connected region; patches by boundary
 /// name with their types, unnamed boundary in the default patch, the caps
 /// in `frontAndBack` (`empty`).
-pub fn write_block_mesh_dict(w: &mut dyn Write, out: &Output) -> io::Result<()> {
-    let m = out.mesh;
+fn write_2d(w: &mut dyn Write, v: &MeshView, m: &crate::mesh::Mesh) -> io::Result<()> {
     let (pieces, corner) = conforming_pieces(m);
     // block vertices: the corner nodes, in node order
     let mut vertex_of = vec![u32::MAX; m.nodes.len()];
@@ -189,23 +195,13 @@ pub fn write_block_mesh_dict(w: &mut dyn Write, out: &Output) -> io::Result<()> 
     writeln!(
         w,
         "// blkmesh {}: the 2D mesh extruded one cell thick, blocks meeting face to face",
-        word(&out.spec.name)
+        word(v.name)
     )?;
     writeln!(w, "scale 1;")?;
     writeln!(w, "vertices\n(")?;
     for (z, zv) in [(0, 0.0), (1, dz)] {
         for (i, &n) in vertices.iter().enumerate() {
             let p = m.nodes[n as usize];
-            let label = if (n as usize) < m.block_vertex_count {
-                out.built
-                    .blocking
-                    .vertices
-                    .get(n as usize)
-                    .map(|v| v.name.as_str())
-                    .unwrap_or("")
-            } else {
-                ""
-            };
             writeln!(
                 w,
                 "    ({:?} {:?} {:?}) // {} {}",
@@ -213,7 +209,7 @@ pub fn write_block_mesh_dict(w: &mut dyn Write, out: &Output) -> io::Result<()> 
                 p.y,
                 zv,
                 i + z * nv,
-                label
+                v.vertex_name(n as usize)
             )?;
         }
     }
@@ -246,12 +242,8 @@ pub fn write_block_mesh_dict(w: &mut dyn Write, out: &Output) -> io::Result<()> 
                 });
             }
         }
-        let (bottom, top, left, right) = (
-            grading(&bottom_p),
-            grading(&top_p),
-            grading(&left_p),
-            grading(&right_p),
-        );
+        let g2 = |p: &[DVec2]| grading(&lengths(p, DVec2::length));
+        let (bottom, top, left, right) = (g2(&bottom_p), g2(&top_p), g2(&left_p), g2(&right_p));
         writeln!(
             w,
             "    // {}\n    hex ({} {} {} {} {} {} {} {}) ({} {} 1)\n        edgeGrading ({bottom} {top} {top} {bottom}  {left} {right} {right} {left}  1 1 1 1)",
@@ -290,7 +282,7 @@ pub fn write_block_mesh_dict(w: &mut dyn Write, out: &Output) -> io::Result<()> 
     }
     writeln!(w, ");")?;
     // boundary faces: piece sides whose fine edges are on the boundary
-    let p2 = out.patches();
+    let p2 = crate::boundary::patches_2d(m, v.names);
     let sides = p2.side_map(m);
     let mut faces: Vec<Vec<[usize; 4]>> = vec![Vec::new(); p2.patches().len()];
     for p in &pieces {
@@ -354,21 +346,6 @@ fn neighbour_line(kind: &crate::boundary::PatchKind) -> String {
         }
         _ => String::new(),
     }
-}
-
-fn lengths3(p: &[glam::DVec3]) -> Vec<f64> {
-    p.windows(2).map(|w| (w[1] - w[0]).length()).collect()
-}
-
-fn grading3(p: &[glam::DVec3]) -> String {
-    let l = lengths3(p);
-    let total: f64 = l.iter().sum();
-    let n = l.len().max(1) as f64;
-    if l.iter().all(|&x| (x - total / n).abs() <= 1e-12 * total) {
-        return "1".to_string();
-    }
-    let secs: Vec<String> = l.iter().map(|l| format!("({l:?} 1 1)")).collect();
-    format!("({})", secs.join(" "))
 }
 
 fn is_straight3(p: &[glam::DVec3]) -> bool {
@@ -479,9 +456,8 @@ fn conforming_pieces3(m: &crate::hex::HexMesh) -> (Vec<Piece3>, Vec<bool>) {
 /// `edgeGrading` per edge that reproduces blk's nodes (multi-section where
 /// they are not uniform), `polyLine`s for curved edges, and one patch per
 /// boundary name with its type (unnamed faces in the default patch).
-pub fn write_block_mesh_dict_hex(w: &mut dyn Write, out: &super::HexOutput) -> io::Result<()> {
+fn write_3d(w: &mut dyn Write, v: &MeshView, m: &crate::hex::HexMesh) -> io::Result<()> {
     use super::polymesh::OUTWARD_FACES;
-    let m = out.mesh;
     let (pieces, corner) = conforming_pieces3(m);
     let mut vertex_of = vec![u32::MAX; m.nodes.len()];
     let mut vertices = Vec::new();
@@ -498,22 +474,14 @@ pub fn write_block_mesh_dict_hex(w: &mut dyn Write, out: &super::HexOutput) -> i
     writeln!(
         w,
         "// blkmesh block {}: hex blocking ({}), blocks meeting face to face",
-        word(out.name),
-        word(out.template)
+        word(v.name),
+        word(v.template)
     )?;
     writeln!(w, "scale 1;")?;
     writeln!(w, "vertices\n(")?;
     for (i, &n) in vertices.iter().enumerate() {
         let p = m.nodes[n as usize];
-        let label = if (n as usize) < m.block_vertex_count {
-            out.blocking
-                .vertices
-                .get(n as usize)
-                .map(|v| v.name.as_str())
-                .unwrap_or("")
-        } else {
-            ""
-        };
+        let label = v.vertex_name(n as usize);
         writeln!(w, "    ({:?} {:?} {:?}) // {} {}", p.x, p.y, p.z, i, label)?;
     }
     writeln!(w, ");")?;
@@ -556,7 +524,7 @@ pub fn write_block_mesh_dict_hex(w: &mut dyn Write, out: &super::HexOutput) -> i
                     m.nodes[g.node(idx[0], idx[1], idx[2]) as usize]
                 })
                 .collect();
-            gr.push(grading3(&pts));
+            gr.push(grading(&lengths(&pts, glam::DVec3::length)));
             if pts.len() > 2 && !is_straight3(&pts) {
                 let (va, vb) = (c[a], c[b]);
                 curved.entry((va.min(vb), va.max(vb))).or_insert_with(|| {
@@ -600,7 +568,7 @@ pub fn write_block_mesh_dict_hex(w: &mut dyn Write, out: &super::HexOutput) -> i
     }
     writeln!(w, ");")?;
     // the patch of every boundary fine face, from the polyMesh's labelling
-    let pm = super::polymesh::from_hexes(out, true).map_err(io::Error::other)?;
+    let pm = super::polymesh::from_view(v, true).map_err(io::Error::other)?;
     let first = pm.neighbour.len();
     let mut face_patch: std::collections::HashMap<(u32, u8), usize> =
         std::collections::HashMap::with_capacity(pm.boundary_local.len());

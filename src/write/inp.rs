@@ -1,14 +1,15 @@
-//! Abaqus input (`.inp`, ASCII): `*NODE` (2D coordinates), `*ELEMENT,
-//! TYPE=CPS4` (counter-clockwise quads, one `*ELEMENT` block per sub-block
-//! with `ELSET=<sub-block>`), then for each boundary name (all block edges
-//! that carry it; unnamed boundary in the default patch) one `*NSET` (its
-//! nodes), one `*ELSET` (the elements with a side on it) and one element
-//! `*SURFACE` (element, side `S1`…`S4` = corner 1→2 … 4→1), and for each
-//! sub-block `*NSET` (its nodes, ascending). Ids are 1-based; sets list
-//! ascending ids.
+//! Abaqus input (`.inp`, ASCII): `*NODE` (2D or 3D coordinates),
+//! `*ELEMENT, TYPE=CPS4` (counter-clockwise quads) or `TYPE=C3D8` (hexes,
+//! node order as Abaqus wants: bottom face counter-clockwise seen from the
+//! top, then the top face), one `*ELEMENT` block per sub-block with
+//! `ELSET=<sub-block>`, then for each boundary name (all block edges or
+//! faces that carry it; unnamed boundary in the default patch) one `*NSET`
+//! (its nodes), one `*ELSET` (the elements with a side on it) and one
+//! element `*SURFACE` (element, side `S1`…`S4` = corner 1→2 … 4→1 of a
+//! quad, faces `S1`…`S6` of a hex), and in 2D for each sub-block `*NSET`
+//! (its nodes, ascending). Ids are 1-based; sets list ascending ids.
 
-use super::Output;
-use std::collections::HashMap;
+use super::view::{CellKind, MeshView, NO_OWNER};
 use std::io::{self, Write};
 
 /// Writes ids 16 per line, comma separated.
@@ -63,119 +64,64 @@ fn check_set_names<'a>(
     Ok(())
 }
 
-pub fn write_inp(w: &mut dyn Write, out: &Output) -> io::Result<()> {
-    let m = out.mesh;
-    let patches = out.patches();
+pub fn write_inp(w: &mut dyn Write, v: &MeshView) -> io::Result<()> {
+    let b = v.boundary()?;
     check_set_names(
-        patches.patches().iter().map(|p| p.name.as_str()),
-        m.grids.iter().map(|g| g.name.as_str()),
+        b.patches.iter().map(|p| p.name.as_str()),
+        v.zones().map(|z| z.name),
     )?;
     writeln!(w, "*HEADING")?;
-    writeln!(w, "blkmesh block {}", set_name(&out.spec.name))?;
+    writeln!(w, "blkmesh block {}", set_name(v.name))?;
     writeln!(w, "*NODE")?;
-    for (i, p) in m.nodes.iter().enumerate() {
-        writeln!(w, "{}, {:?}, {:?}", i + 1, p.x, p.y)?;
-    }
-    for grid in &m.grids {
-        writeln!(w, "*ELEMENT, TYPE=CPS4, ELSET={}", set_name(&grid.name))?;
-        let n = (grid.dims[0] * grid.dims[1]) as usize;
-        for c in grid.first_cell..grid.first_cell + n {
-            let q = m.cells[c];
-            writeln!(
-                w,
-                "{}, {}, {}, {}, {}",
-                c + 1,
-                q[0] + 1,
-                q[1] + 1,
-                q[2] + 1,
-                q[3] + 1
-            )?;
+    for i in 0..v.point_count() {
+        write!(w, "{}", i + 1)?;
+        for x in v.coords(i) {
+            write!(w, ", {x:?}")?;
         }
+        writeln!(w)?;
     }
-    // cell sides -> (cell, side), to find the elements along each edge
-    let mut side_cell: HashMap<(u32, u32), (usize, usize)> = HashMap::new();
-    for (c, q) in m.cells.iter().enumerate() {
-        for k in 0..4 {
-            let (a, b) = (q[k], q[(k + 1) % 4]);
-            side_cell.insert((a.min(b), a.max(b)), (c, k));
-        }
-    }
-    for (name, edges) in patches
-        .patches()
-        .iter()
-        .map(|p| set_name(&p.name))
-        .zip(patches.edges_of(m))
-    {
-        let sides: Vec<(usize, usize)> = edges
-            .iter()
-            .filter_map(|s| side_cell.get(&(s[0].min(s[1]), s[0].max(s[1]))).copied())
-            .collect();
-        let nodes: Vec<u32> = edges.iter().flatten().copied().collect();
-        let elements: Vec<usize> = sides.iter().map(|s| s.0).collect();
-        write_sets(
-            w,
-            &name,
-            &nodes,
-            &elements,
-            sides.iter().map(|&(c, k)| (c, k + 1)),
-        )?;
-    }
-    for grid in &m.grids {
-        writeln!(w, "*NSET, NSET={}", set_name(&grid.name))?;
-        let mut ids: Vec<u32> = grid.nodes.clone();
-        ids.sort_unstable();
-        ids.dedup();
-        id_lines(w, ids.iter().map(|&n| n as u64 + 1))?;
-    }
-    Ok(())
-}
-
-/// Abaqus input for hexes: `*NODE` (x, y, z), `*ELEMENT, TYPE=C3D8` per
-/// sub-block with `ELSET=<sub-block>` (node order as Abaqus wants: bottom
-/// face counter-clockwise seen from the top, then the top face), and per
-/// boundary name an `*NSET`, `*ELSET` and `*SURFACE` (faces S1…S6).
-pub fn write_inp_hex(w: &mut dyn Write, out: &super::HexOutput) -> io::Result<()> {
-    let m = out.mesh;
-    let pm = super::polymesh::boundary_of_hexes(out).map_err(io::Error::other)?;
-    check_set_names(
-        pm.patches.iter().map(|p| p.name.as_str()),
-        m.grids.iter().map(|g| g.name.as_str()),
-    )?;
-    writeln!(w, "*HEADING")?;
-    writeln!(w, "blkmesh block {}", set_name(out.name))?;
-    writeln!(w, "*NODE")?;
-    for (i, p) in m.nodes.iter().enumerate() {
-        writeln!(w, "{}, {:?}, {:?}, {:?}", i + 1, p.x, p.y, p.z)?;
-    }
-    for grid in &m.grids {
-        writeln!(w, "*ELEMENT, TYPE=C3D8, ELSET={}", set_name(&grid.name))?;
-        let n = grid.dims.iter().map(|&d| d as usize).product::<usize>();
-        for c in grid.first_cell..grid.first_cell + n {
-            let q = m.cells[c];
+    let ty = match v.kind() {
+        CellKind::Quad => "CPS4",
+        CellKind::Hex => "C3D8",
+    };
+    for zone in v.zones() {
+        writeln!(w, "*ELEMENT, TYPE={ty}, ELSET={}", set_name(zone.name))?;
+        for c in zone.cells() {
             write!(w, "{}", c + 1)?;
-            for &i in &q {
+            for &i in v.cell(c) {
                 write!(w, ", {}", i + 1)?;
             }
             writeln!(w)?;
         }
     }
-    let first = pm.neighbour.len();
-    for (p, &(start, n)) in pm.patches.iter().zip(&pm.ranges) {
-        let faces = start..start + n;
-        let nodes: Vec<u32> = pm.faces[faces.clone()].iter().flatten().copied().collect();
-        let elements: Vec<usize> = pm.owner[faces.clone()]
+    for (p, patch) in b.patches.iter().enumerate() {
+        let facets: Vec<usize> = b.of_patch(p).collect();
+        let nodes: Vec<u32> = facets.iter().flat_map(|&f| b.facet(f)).copied().collect();
+        // a quad's sides and C3D8's faces S1.. are the facets' local
+        // sides 0.. (for hexes: OUTWARD_FACES, bottom, top, then the sides
+        // over edges 1-2, 2-3, 3-4, 4-1)
+        let sides: Vec<(usize, usize)> = facets
             .iter()
-            .map(|&c| c as usize)
+            .filter(|&&f| b.owner[f] != NO_OWNER)
+            .map(|&f| (b.owner[f] as usize, b.local[f] as usize + 1))
             .collect();
-        // C3D8 faces S1..S6 are OUTWARD_FACES 0..5 (bottom, top, then the
-        // sides over edges 1-2, 2-3, 3-4, 4-1)
-        let sides = faces.map(|f| {
-            (
-                pm.owner[f] as usize,
-                pm.boundary_local[f - first] as usize + 1,
-            )
-        });
-        write_sets(w, &set_name(&p.name), &nodes, &elements, sides)?;
+        let elements: Vec<usize> = sides.iter().map(|s| s.0).collect();
+        write_sets(
+            w,
+            &set_name(&patch.name),
+            &nodes,
+            &elements,
+            sides.into_iter(),
+        )?;
+    }
+    if v.kind() == CellKind::Quad {
+        for zone in v.zones() {
+            writeln!(w, "*NSET, NSET={}", set_name(zone.name))?;
+            let mut ids: Vec<u32> = zone.nodes.to_vec();
+            ids.sort_unstable();
+            ids.dedup();
+            id_lines(w, ids.iter().map(|&n| n as u64 + 1))?;
+        }
     }
     Ok(())
 }

@@ -1,138 +1,135 @@
-//! The JSON summary (pinned form, see README): divisions, counts, block
-//! vertices, singular vertices, quality.
+//! The JSON summary (pinned form, see README). 2D: divisions, counts,
+//! block vertices, singular vertices, sub-blocks, quality, boundary names
+//! with their edge and node counts. 3D: `{"name", "template", "external"
+//! (12), "internal", "elements", "nodes", "sub_blocks", "block_vertices":
+//! [{"name", "pos": [x, y, z]}], "boundary": [{"name", "type", "faces"}],
+//! "quality": {"min_scaled_jacobian", "max_non_orthogonality_deg",
+//! "max_skewness", "inverted"}}`.
 
-use super::Output;
+use super::view::{Cells, Facets, Hexes, MeshView, Quads};
 use serde_json::{json, Value};
 use std::io::{self, Write};
 
-pub fn summary(out: &Output) -> Value {
-    let b = out.built;
-    let val = b.blocking.valences();
+pub fn summary(v: &MeshView) -> Value {
+    match &v.cells {
+        Cells::Quads(q) => summary_2d(v, q),
+        Cells::Hexes(h) => summary_3d(v, h),
+    }
+}
+
+fn summary_2d(v: &MeshView, q: &Quads) -> Value {
+    let b = q.blocking;
+    let val = b.valences();
     let vertices: Vec<Value> = b
-        .blocking
         .vertices
         .iter()
         .enumerate()
-        .map(|(i, v)| {
+        .map(|(i, x)| {
             json!({
-                "name": v.name,
-                "pos": [b.positions[i].x, b.positions[i].y],
+                "name": x.name,
+                "pos": [q.positions[i].x, q.positions[i].y],
                 "valence": val[i],
-                "boundary": v.is_boundary(),
+                "boundary": x.is_boundary(),
             })
         })
         .collect();
     let singular: Vec<Value> = b
-        .singular()
-        .iter()
-        .map(|(v, valence, p)| json!({"name": b.blocking.vertex(*v).name, "valence": valence, "pos": [p.x, p.y]}))
+        .singular_vertices()
+        .into_iter()
+        .map(|s| {
+            let p = q.positions[s.0 as usize];
+            json!({"name": b.vertex(s).name, "valence": val[s.0 as usize], "pos": [p.x, p.y]})
+        })
         .collect();
     let sub_blocks: Vec<Value> = b
-        .blocking
         .sub_blocks
         .iter()
         .map(|s| {
             json!({
                 "name": s.name,
-                "corners": s.corners.iter().map(|c| b.blocking.vertex(*c).name.clone()).collect::<Vec<_>>(),
+                "corners": s.corners.iter().map(|c| b.vertex(*c).name.clone()).collect::<Vec<_>>(),
                 "dims": s.dims,
             })
         })
         .collect();
-    let q = b.quality;
-    let e = &b.external;
+    let quality = q.quality;
+    let e = v.external;
     json!({
-        "name": out.spec.name,
-        "template": b.template.name,
-        "orientation": {"corner": b.orientation.corner, "mirror": b.orientation.mirror},
+        "name": v.name,
+        "template": v.template,
+        "orientation": {"corner": q.orientation.corner, "mirror": q.orientation.mirror},
         "external": e,
-        "internal": b.internal,
+        "internal": v.internal,
         "elements": b.elements(),
-        "nodes": out.mesh.nodes.len(),
+        "nodes": q.mesh.nodes.len(),
         "n_regular": crate::build::n_regular(e),
         "block_vertices": vertices,
         "singular": singular,
         "sub_blocks": sub_blocks,
         "quality": {
-            "min_block_angle_deg": q.map(|q| q.min_block_angle_deg),
-            "min_element_angle_deg": q.map(|q| q.min_element_angle_deg),
-            "max_element_angle_deg": q.map(|q| q.max_element_angle_deg),
-            "min_scaled_jacobian": q.map(|q| q.min_scaled_jacobian),
+            "min_block_angle_deg": quality.map(|q| q.min_block_angle_deg),
+            "min_element_angle_deg": quality.map(|q| q.min_element_angle_deg),
+            "max_element_angle_deg": quality.map(|q| q.max_element_angle_deg),
+            "min_scaled_jacobian": quality.map(|q| q.min_scaled_jacobian),
         },
-        "edges": out.spec.edge_names,
-        "boundary": boundary_2d(out),
-        "exact_deviation": b.exact.map(|e| e.0),
+        "edges": q.edges,
+        "boundary": boundary(v.boundary().ok().as_ref(), true),
+        "exact_deviation": q.exact,
     })
 }
 
-/// Each boundary name once: its type and how many boundary edges and nodes
-/// carry it (the groups every mesh format writes).
-fn boundary_2d(out: &Output) -> Vec<Value> {
-    let p = out.patches();
-    p.patches()
-        .iter()
-        .zip(p.edges_of(out.mesh))
-        .map(|(patch, edges)| {
-            let mut nodes: Vec<u32> = edges.iter().flatten().copied().collect();
-            nodes.sort_unstable();
-            nodes.dedup();
-            json!({"name": patch.name, "type": patch.kind.word(), "edges": edges.len(), "nodes": nodes.len()})
-        })
-        .collect()
-}
-
-pub fn write_summary(w: &mut dyn Write, out: &Output) -> io::Result<()> {
-    let v = summary(out);
-    serde_json::to_writer_pretty(&mut *w, &v).map_err(io::Error::other)?;
-    writeln!(w)
-}
-
-/// Summary of a hex result: `{"name", "template", "external" (12),
-/// "internal", "elements", "nodes", "sub_blocks", "block_vertices":
-/// [{"name", "pos": [x, y, z]}], "boundary": [{"name", "type", "faces"}],
-/// "quality": {"min_scaled_jacobian",
-/// "max_non_orthogonality_deg", "max_skewness", "inverted"}}`.
-pub fn summary_hex(out: &super::HexOutput) -> Value {
-    let q = crate::hex::quality::quality(out.mesh);
-    let vertices: Vec<Value> = out
+fn summary_3d(v: &MeshView, h: &Hexes) -> Value {
+    let quality = crate::hex::quality::quality(h.mesh);
+    let vertices: Vec<Value> = h
         .blocking
         .vertices
         .iter()
-        .zip(out.positions)
-        .map(|(v, p)| json!({"name": v.name, "pos": [p.x, p.y, p.z]}))
+        .zip(h.positions)
+        .map(|(x, p)| json!({"name": x.name, "pos": [p.x, p.y, p.z]}))
         .collect();
     json!({
-        "name": out.name,
-        "template": out.template,
-        "external": out.external,
-        "internal": out.internal,
-        "elements": out.mesh.cells.len(),
-        "nodes": out.mesh.nodes.len(),
-        "sub_blocks": out.mesh.grids.len(),
+        "name": v.name,
+        "template": v.template,
+        "external": v.external,
+        "internal": v.internal,
+        "elements": h.mesh.cells.len(),
+        "nodes": h.mesh.nodes.len(),
+        "sub_blocks": h.mesh.grids.len(),
         "block_vertices": vertices,
-        "boundary": boundary_3d(out),
+        "boundary": boundary(v.boundary().ok().as_ref(), false),
         "quality": {
-            "min_scaled_jacobian": q.min_scaled_jacobian,
-            "max_non_orthogonality_deg": q.max_non_orthogonality,
-            "max_skewness": q.max_skewness,
-            "inverted": q.inverted,
+            "min_scaled_jacobian": quality.min_scaled_jacobian,
+            "max_non_orthogonality_deg": quality.max_non_orthogonality,
+            "max_skewness": quality.max_skewness,
+            "inverted": quality.inverted,
         }
     })
 }
 
-/// Each boundary name once with its type and face count.
-fn boundary_3d(out: &super::HexOutput) -> Vec<Value> {
-    let Ok(pm) = super::polymesh::boundary_of_hexes(out) else {
+/// Each boundary name once: its type and how many boundary facets carry
+/// it (2D: `edges`, and the number of its `nodes`; 3D: `faces`), the
+/// groups every mesh format writes.
+fn boundary(b: Option<&Facets>, two_d: bool) -> Vec<Value> {
+    let Some(b) = b else {
         return Vec::new();
     };
-    pm.patches
+    b.patches
         .iter()
-        .zip(&pm.ranges)
-        .map(|(p, r)| json!({"name": p.name, "type": p.kind.word(), "faces": r.1}))
+        .enumerate()
+        .map(|(p, patch)| {
+            let facets: Vec<usize> = b.of_patch(p).collect();
+            if !two_d {
+                return json!({"name": patch.name, "type": patch.kind.word(), "faces": facets.len()});
+            }
+            let mut nodes: Vec<u32> = facets.iter().flat_map(|&f| b.facet(f)).copied().collect();
+            nodes.sort_unstable();
+            nodes.dedup();
+            json!({"name": patch.name, "type": patch.kind.word(), "edges": facets.len(), "nodes": nodes.len()})
+        })
         .collect()
 }
 
-pub fn write_summary_hex(w: &mut dyn Write, out: &super::HexOutput) -> io::Result<()> {
-    let s = serde_json::to_string_pretty(&summary_hex(out)).map_err(io::Error::other)?;
-    writeln!(w, "{s}")
+pub fn write_summary(w: &mut dyn Write, v: &MeshView) -> io::Result<()> {
+    serde_json::to_writer_pretty(&mut *w, &summary(v)).map_err(io::Error::other)?;
+    writeln!(w)
 }

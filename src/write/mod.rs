@@ -1,5 +1,5 @@
-//! Writers: one file per format, each a function of the block's mesh (and
-//! summary) into `impl Write`. All writers are deterministic (no
+//! Writers: one file per format, each one function of a [`MeshView`] (the
+//! mesh, 2D or 3D, its sub-blocks, boundary and summary) into `impl Write`. All writers are deterministic (no
 //! timestamps, fixed number formatting). Files are written to a temporary
 //! name beside the target and renamed when complete, so a failed write
 //! leaves the previous file untouched and no partial file behind.
@@ -13,16 +13,17 @@ pub mod msh;
 pub mod plot3d;
 pub mod polymesh;
 pub mod svg;
+pub mod view;
 pub mod vtk;
 pub mod vtu;
 
 use crate::boundary::BoundaryNames;
 use crate::build::{BlockSpec, Built};
-use crate::mesh::Mesh;
 use std::collections::BTreeSet;
 use std::fmt;
 use std::io::{self, BufWriter, Write};
 use std::path::{Component, Path, PathBuf};
+pub use view::MeshView;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Format {
@@ -375,6 +376,15 @@ impl<'w> Chunked<'w> {
         }
         Ok(())
     }
+    /// Appends a record of any length (a cell of 4 or 8 ids).
+    #[inline]
+    pub(crate) fn put_slice(&mut self, bytes: &[u8]) -> io::Result<()> {
+        self.buf.extend_from_slice(bytes);
+        if self.buf.len() >= CHUNK {
+            self.flush_chunk()?;
+        }
+        Ok(())
+    }
     #[cold]
     #[inline(never)]
     fn flush_chunk(&mut self) -> io::Result<()> {
@@ -427,21 +437,6 @@ fn check_kinds(
     Ok(())
 }
 
-/// Everything a writer may use.
-pub struct Output<'a> {
-    pub spec: &'a BlockSpec,
-    pub built: &'a Built,
-    pub mesh: &'a Mesh,
-    /// Patch types of names and the default patch.
-    pub names: &'a BoundaryNames,
-}
-
-impl Output<'_> {
-    pub fn patches(&self) -> crate::boundary::Patches2 {
-        crate::boundary::patches_2d(self.mesh, self.names)
-    }
-}
-
 /// Element count above which a progress bar is shown (when stderr is a terminal).
 pub const PROGRESS_ELEMENTS: usize = 1_000_000;
 
@@ -476,25 +471,36 @@ fn progress_bar(target: &Path, elements: usize) -> Option<indicatif::ProgressBar
     Some(bar)
 }
 
-/// Writes one format's body.
+/// Writes one format's body (a polyMesh is a directory: see
+/// [`write_view`]; SVG draws 2D meshes only).
 pub fn write_format(
     w: &mut dyn Write,
     format: Format,
     encoding: Encoding,
-    out: &Output,
+    v: &MeshView,
 ) -> io::Result<()> {
     let binary = format.is_binary(encoding);
     match format {
-        Format::Vtk => vtk::write_legacy(w, out, binary),
-        Format::Vtu => vtu::write_vtu(w, out, binary),
-        Format::Msh => msh::write_msh(w, out, binary),
-        Format::Inp => inp::write_inp(w, out),
-        Format::Plot3d => plot3d::write_xyz(w, out, binary),
-        Format::Foam => foam::write_block_mesh_dict(w, out),
+        Format::Vtk => vtk::write_legacy(w, v, binary),
+        Format::Vtu => vtu::write_vtu(w, v, binary),
+        Format::Msh => msh::write_msh(w, v, binary),
+        Format::Inp => inp::write_inp(w, v),
+        Format::Plot3d => plot3d::write_xyz(w, v, binary),
+        Format::Foam => foam::write_block_mesh_dict(w, v),
         Format::PolyMesh => Err(io::Error::other("a polyMesh is a directory")),
-        Format::Svg => svg::write_svg(w, out, encoding == Encoding::Full),
-        Format::Csv => csv::write_nodes(w, out),
-        Format::Json => json::write_summary(w, out),
+        Format::Svg => svg::write_svg(w, v, encoding == Encoding::Full),
+        Format::Csv => csv::write_nodes(w, v),
+        Format::Json => json::write_summary(w, v),
+    }
+}
+
+/// Writes the companion file of `format` (see [`companion_path`]).
+fn write_companion(w: &mut dyn Write, format: Format, v: &MeshView) -> io::Result<()> {
+    match format {
+        Format::Vtk => vtk::write_boundary_legacy(w, &vtu::BoundaryCells::of(v)?),
+        Format::Vtu => vtu::write_boundary_vtu(w, &vtu::BoundaryCells::of(v)?),
+        Format::Csv => csv::write_boundary(w, &vtu::BoundaryCells::of(v)?),
+        _ => plot3d::write_interfaces(w, v),
     }
 }
 
@@ -520,6 +526,7 @@ pub fn companion_path(target: &Path, format: Format) -> Option<PathBuf> {
     }
 }
 
+/// Writes a 2D block's mesh (see [`write_view`]).
 pub fn write_block(
     target: &Path,
     format: Format,
@@ -532,50 +539,16 @@ pub fn write_block(
         .mesh
         .as_ref()
         .ok_or_else(|| io::Error::other("the block has no mesh"))?;
-    let out = Output {
-        spec,
-        built,
-        mesh,
-        names,
-    };
-    check_kinds(format, &mut out.patches().patches().iter())?;
-    if format == Format::Foam {
-        // blockMesh would fail on the same cyclic or empty patches
-        polymesh::from_quads(&out).map_err(io::Error::other)?;
-    }
-    if format == Format::PolyMesh {
-        let pm = polymesh::from_quads(&out).map_err(io::Error::other)?;
-        let note = format!("blkmesh {}", spec.name);
-        return polymesh::write_dir(target, &pm, format.is_binary(encoding), &note);
-    }
-    let bar = progress_bar(target, mesh.cells.len());
-    let mut staged = vec![stage(target, |w| match &bar {
-        Some(bar) => {
-            let mut p = Progress {
-                inner: w,
-                bar: bar.clone(),
-            };
-            write_format(&mut p, format, encoding, &out)
-        }
-        None => write_format(w, format, encoding, &out),
-    })?];
-    if let Some(bar) = bar {
-        bar.finish_and_clear();
-    }
-    // the companion is renamed together with the main file, or neither is
-    if let Some(c) = companion_path(target, format) {
-        staged.push(stage(&c, |w| match format {
-            Format::Vtk => vtk::write_boundary_legacy(w, &vtu::BoundaryCells::of_quads(&out)),
-            Format::Vtu => vtu::write_boundary_vtu(w, &vtu::BoundaryCells::of_quads(&out)),
-            Format::Csv => csv::write_boundary(w, &vtu::BoundaryCells::of_quads(&out)),
-            _ => plot3d::write_interfaces(w, &out),
-        })?);
-    }
-    commit(staged)
+    write_view(
+        target,
+        format,
+        encoding,
+        &MeshView::block(spec, built, mesh, names),
+    )
 }
 
 /// Everything a hex writer may use (3D results: `box`/`hex` blocks,
-/// `pair3d`, extrusions).
+/// `pair3d`, extrusions); the evaluator's side of [`MeshView::hexes`].
 pub struct HexOutput<'a> {
     pub name: &'a str,
     pub template: &'a str,
@@ -589,52 +562,71 @@ pub struct HexOutput<'a> {
     pub names: &'a BoundaryNames,
 }
 
-/// Writes one format's body for a hex mesh; SVG has no 3D form.
-pub fn write_hex_format(
-    w: &mut dyn Write,
-    format: Format,
-    encoding: Encoding,
-    out: &HexOutput,
-) -> io::Result<()> {
-    let binary = format.is_binary(encoding);
-    match format {
-        Format::Vtk => vtk::write_legacy_hex(w, out, binary),
-        Format::Vtu => vtu::write_vtu_hex(w, out, binary),
-        Format::Msh => msh::write_msh_hex(w, out, binary),
-        Format::Inp => inp::write_inp_hex(w, out),
-        Format::Plot3d => plot3d::write_xyz_hex(w, out, binary),
-        Format::Foam => foam::write_block_mesh_dict_hex(w, out),
-        Format::PolyMesh => Err(io::Error::other("a polyMesh is a directory")),
-        Format::Csv => csv::write_nodes_hex(w, out),
-        Format::Json => json::write_summary_hex(w, out),
-        Format::Svg => Err(io::Error::other("the SVG writer draws 2D blocks only")),
+impl<'a> HexOutput<'a> {
+    pub fn view(&self) -> MeshView<'a> {
+        MeshView {
+            template: self.template,
+            external: self.external,
+            internal: self.internal,
+            ..MeshView::hexes(
+                self.name,
+                self.mesh,
+                self.blocking,
+                self.positions,
+                self.names,
+            )
+        }
     }
 }
 
-/// Writes a hex mesh file atomically.
+/// Writes a hex mesh (see [`write_view`]).
 pub fn write_hex(
     target: &Path,
     format: Format,
     encoding: Encoding,
     out: &HexOutput,
 ) -> io::Result<()> {
-    let (list, _) = crate::boundary::patches_3d(out.mesh, out.names);
-    check_kinds(format, &mut list.patches.iter())?;
+    write_view(target, format, encoding, &out.view())
+}
+
+/// Writes a mesh file atomically, with its companion file if the format
+/// has one (renamed together), or a polyMesh directory. A patch type the
+/// format cannot carry is refused before anything is written, and so is a
+/// 2D mesh blockMesh would refuse (a hex mesh's blockMeshDict builds the
+/// polyMesh it takes its patches from, and fails the same way).
+pub fn write_view(
+    target: &Path,
+    format: Format,
+    encoding: Encoding,
+    v: &MeshView,
+) -> io::Result<()> {
+    check_kinds(format, &mut v.patch_list().iter())?;
+    if format == Format::Foam && v.kind() == view::CellKind::Quad {
+        // blockMesh would fail on the same cyclic or empty patches
+        polymesh::from_view(v, true).map_err(io::Error::other)?;
+    }
     if format == Format::PolyMesh {
-        let pm = polymesh::from_hexes(out, true).map_err(io::Error::other)?;
-        let note = format!("blkmesh {}", out.name);
+        let pm = polymesh::from_view(v, true).map_err(io::Error::other)?;
+        let note = format!("blkmesh {}", v.name);
         return polymesh::write_dir(target, &pm, format.is_binary(encoding), &note);
     }
-    let mut staged = vec![stage(target, |w| {
-        write_hex_format(w, format, encoding, out)
+    let bar = progress_bar(target, v.cell_count());
+    let mut staged = vec![stage(target, |w| match &bar {
+        Some(bar) => {
+            let mut p = Progress {
+                inner: w,
+                bar: bar.clone(),
+            };
+            write_format(&mut p, format, encoding, v)
+        }
+        None => write_format(w, format, encoding, v),
     })?];
+    if let Some(bar) = bar {
+        bar.finish_and_clear();
+    }
+    // the companion is renamed together with the main file, or neither is
     if let Some(c) = companion_path(target, format) {
-        staged.push(stage(&c, |w| match format {
-            Format::Vtk => vtk::write_boundary_legacy(w, &vtu::BoundaryCells::of_hexes(out)?),
-            Format::Vtu => vtu::write_boundary_vtu(w, &vtu::BoundaryCells::of_hexes(out)?),
-            Format::Csv => csv::write_boundary(w, &vtu::BoundaryCells::of_hexes(out)?),
-            _ => plot3d::write_interfaces_hex(w, out),
-        })?);
+        staged.push(stage(&c, |w| write_companion(w, format, v))?);
     }
     commit(staged)
 }
@@ -685,14 +677,9 @@ mod tests {
         let built = build(&spec, false).expect("builds");
         let mesh = built.mesh.as_ref().expect("mesh");
         let names = BoundaryNames::default();
-        let out = Output {
-            spec: &spec,
-            built: &built,
-            mesh,
-            names: &names,
-        };
+        let v = MeshView::block(&spec, &built, mesh, &names);
         let mut buf = Vec::new();
-        write_format(&mut buf, format, encoding, &out).expect("writes");
+        write_format(&mut buf, format, encoding, &v).expect("writes");
         buf
     }
 

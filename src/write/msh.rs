@@ -1,21 +1,26 @@
 //! Gmsh MSH 4.1 (`.msh`), ASCII (default) or binary (little-endian,
-//! `size_t` = 8 bytes). Physical groups: one 1D group per boundary name
-//! (all its line elements, whatever block edge they come from; unnamed
-//! boundary in the default patch) and one 2D group per sub-block (named by
-//! the sub-block, its quads). Physical tags are unique over both
-//! dimensions: boundary names first (1..), then sub-blocks. Geometric
-//! entities: one curve per boundary run (k+1, tagged with its name's
-//! group) and one surface per sub-block (g+1); all nodes
-//! are listed in surface entity 1. Node tags are node id + 1, quad element
-//! tags cell index + 1, line elements follow.
+//! `size_t` = 8 bytes). Physical groups: one boundary group per boundary
+//! name (2D: dimension 1, its line elements; 3D: dimension 2, its boundary
+//! quads, normals pointing out; whatever block they come from, unnamed
+//! boundary in the default patch) and one group per sub-block (dimension
+//! 2 or 3, named by the sub-block, its quads or hexes). Physical tags are
+//! unique over both dimensions: boundary names first (1..), then
+//! sub-blocks. Geometric entities: one boundary entity per boundary group
+//! of [`super::view::Facets`] (2D: a curve per boundary run, 3D: a surface
+//! per boundary name), tagged with its name's group, and one surface or
+//! volume per sub-block (g+1); all nodes are listed in entity 1 of the
+//! mesh's dimension. Node tags are node id + 1, cell element tags cell
+//! index + 1 (element type 3 = quad, 5 = hex), boundary elements follow
+//! (type 1 = line, 3 = quad).
 
-use super::{Chunked, Output};
-use glam::DVec2;
+use super::view::{CellKind, MeshView};
+use super::Chunked;
+use glam::DVec3;
 use std::io::{self, Write};
 
-fn bbox(pts: impl Iterator<Item = DVec2>) -> [f64; 6] {
-    let mut lo = DVec2::splat(f64::INFINITY);
-    let mut hi = DVec2::splat(f64::NEG_INFINITY);
+fn bbox(pts: impl Iterator<Item = DVec3>) -> [f64; 6] {
+    let mut lo = DVec3::splat(f64::INFINITY);
+    let mut hi = DVec3::splat(f64::NEG_INFINITY);
     for p in pts {
         lo = lo.min(p);
         hi = hi.max(p);
@@ -23,7 +28,7 @@ fn bbox(pts: impl Iterator<Item = DVec2>) -> [f64; 6] {
     if lo.x > hi.x {
         return [0.0; 6];
     }
-    [lo.x, lo.y, 0.0, hi.x, hi.y, 0.0]
+    [lo.x, lo.y, lo.z, hi.x, hi.y, hi.z]
 }
 
 fn quoted(name: &str) -> String {
@@ -182,12 +187,57 @@ impl Writer<'_> {
     }
 }
 
-pub fn write_msh(w: &mut dyn Write, out: &Output, binary: bool) -> io::Result<()> {
-    let m = out.mesh;
-    let nb = m.boundary.len();
-    let ng = m.grids.len();
-    let patches = out.patches();
-    let npg = patches.patches().len();
+/// Elements of one entity block: tags from `first_tag`, node ids + 1.
+fn elements<'c>(
+    x: &mut Writer,
+    first_tag: u64,
+    cells: impl Iterator<Item = &'c [u32]>,
+) -> io::Result<()> {
+    if x.binary {
+        let mut ch = Chunked::new(x.w);
+        let mut rec = [0u8; 72];
+        for (tag, q) in (first_tag..).zip(cells) {
+            rec[..8].copy_from_slice(&tag.to_le_bytes());
+            for (k, &v) in q.iter().enumerate() {
+                rec[8 + 8 * k..16 + 8 * k].copy_from_slice(&(u64::from(v) + 1).to_le_bytes());
+            }
+            ch.put_slice(&rec[..8 + 8 * q.len()])?;
+        }
+        return ch.finish();
+    }
+    x.ascii_rows((first_tag..).zip(cells), |b, (tag, q)| {
+        push_u64(b, tag);
+        for &v in q {
+            b.push(b' ');
+            push_u64(b, u64::from(v) + 1);
+        }
+    })
+}
+
+/// One line of `$Entities`: tag, bounding box, its physical group.
+fn entity(x: &mut Writer, tag: usize, bounds: [f64; 6], group: usize) -> io::Result<()> {
+    x.i32s(&[tag as i32 + 1])?;
+    x.sep()?;
+    x.f64s(&bounds)?;
+    x.sep()?;
+    x.u64s(&[1])?;
+    x.sep()?;
+    x.i32s(&[group as i32 + 1])?;
+    x.sep()?;
+    x.u64s(&[0])?;
+    x.eol()
+}
+
+pub fn write_msh(w: &mut dyn Write, v: &MeshView, binary: bool) -> io::Result<()> {
+    let b = v.boundary()?;
+    let dim = v.dim() as i32;
+    let (cell_type, facet_type) = match v.kind() {
+        CellKind::Quad => (3, 1),
+        CellKind::Hex => (5, 3),
+    };
+    let nb = b.groups.len();
+    let ng = v.zone_count();
+    let npg = b.patches.len();
     writeln!(w, "$MeshFormat")?;
     if binary {
         writeln!(w, "4.1 1 8")?;
@@ -199,11 +249,11 @@ pub fn write_msh(w: &mut dyn Write, out: &Output, binary: bool) -> io::Result<()
     writeln!(w, "$EndMeshFormat")?;
     writeln!(w, "$PhysicalNames")?;
     writeln!(w, "{}", npg + ng)?;
-    for (k, p) in patches.patches().iter().enumerate() {
-        writeln!(w, "1 {} \"{}\"", k + 1, quoted(&p.name))?;
+    for (k, p) in b.patches.iter().enumerate() {
+        writeln!(w, "{} {} \"{}\"", dim - 1, k + 1, quoted(&p.name))?;
     }
-    for (g, grid) in m.grids.iter().enumerate() {
-        writeln!(w, "2 {} \"{}\"", npg + g + 1, quoted(&grid.name))?;
+    for (g, zone) in v.zones().enumerate() {
+        writeln!(w, "{dim} {} \"{}\"", npg + g + 1, quoted(zone.name))?;
     }
     writeln!(w, "$EndPhysicalNames")?;
 
@@ -213,250 +263,56 @@ pub fn write_msh(w: &mut dyn Write, out: &Output, binary: bool) -> io::Result<()
         line: Vec::new(),
     };
     writeln!(x.w, "$Entities")?;
-    x.u64s(&[0, nb as u64, ng as u64, 0])?;
+    let mut counts = [0u64; 4];
+    counts[dim as usize - 1] = nb as u64;
+    counts[dim as usize] = ng as u64;
+    x.u64s(&counts)?;
     x.eol()?;
-    for (k, e) in m.boundary.iter().enumerate() {
-        x.i32s(&[k as i32 + 1])?;
-        x.sep()?;
-        x.f64s(&bbox(e.nodes.iter().map(|&n| m.nodes[n as usize])))?;
-        x.sep()?;
-        x.u64s(&[1])?;
-        x.sep()?;
-        x.i32s(&[patches.run_patch[k] as i32 + 1])?;
-        x.sep()?;
-        x.u64s(&[0])?;
-        x.eol()?;
+    for (k, &(patch, start, n)) in b.groups.iter().enumerate() {
+        let nodes = &b.nodes[b.arity * start..b.arity * (start + n)];
+        let bounds = bbox(nodes.iter().map(|&n| v.point(n as usize)));
+        entity(&mut x, k, bounds, patch)?;
     }
-    for (g, grid) in m.grids.iter().enumerate() {
-        x.i32s(&[g as i32 + 1])?;
-        x.sep()?;
-        x.f64s(&bbox(grid.nodes.iter().map(|&n| m.nodes[n as usize])))?;
-        x.sep()?;
-        x.u64s(&[1])?;
-        x.sep()?;
-        x.i32s(&[(npg + g) as i32 + 1])?;
-        x.sep()?;
-        x.u64s(&[0])?;
-        x.eol()?;
+    for (g, zone) in v.zones().enumerate() {
+        let bounds = bbox(zone.nodes.iter().map(|&n| v.point(n as usize)));
+        entity(&mut x, g, bounds, npg + g)?;
     }
     x.section_end("Entities")?;
 
-    let np = m.nodes.len() as u64;
+    let np = v.point_count() as u64;
     writeln!(x.w, "$Nodes")?;
     x.u64s(&[1, np, 1.min(np), np])?;
     x.eol()?;
-    x.i32s(&[2, 1, 0])?;
+    x.i32s(&[dim, 1, 0])?;
     x.sep()?;
     x.u64s(&[np])?;
     x.eol()?;
-    x.node_block(np, m.nodes.iter().map(|p| [p.x, p.y, 0.0]))?;
+    x.node_block(np, v.points().map(|p| [p.x, p.y, p.z]))?;
     x.section_end("Nodes")?;
 
-    let nlines: usize = m
-        .boundary
-        .iter()
-        .map(|e| e.nodes.len().saturating_sub(1))
-        .sum();
-    let ne = (m.cells.len() + nlines) as u64;
+    let ne = (v.cell_count() + b.len()) as u64;
     writeln!(x.w, "$Elements")?;
     x.u64s(&[(ng + nb) as u64, ne, 1.min(ne), ne])?;
     x.eol()?;
-    for (g, grid) in m.grids.iter().enumerate() {
-        let n = (grid.dims[0] * grid.dims[1]) as usize;
-        x.i32s(&[2, g as i32 + 1, 3])?;
+    for (g, zone) in v.zones().enumerate() {
+        x.i32s(&[dim, g as i32 + 1, cell_type])?;
+        x.sep()?;
+        x.u64s(&[zone.cell_count() as u64])?;
+        x.eol()?;
+        elements(
+            &mut x,
+            zone.first_cell as u64 + 1,
+            zone.cells().map(|c| v.cell(c)),
+        )?;
+    }
+    let mut tag = v.cell_count() as u64;
+    for (k, &(_, start, n)) in b.groups.iter().enumerate() {
+        x.i32s(&[dim - 1, k as i32 + 1, facet_type])?;
         x.sep()?;
         x.u64s(&[n as u64])?;
         x.eol()?;
-        let cells = &m.cells[grid.first_cell..grid.first_cell + n];
-        if binary {
-            let mut ch = Chunked::new(x.w);
-            for (c, q) in (grid.first_cell as u64 + 1..).zip(cells) {
-                let mut rec = [0u8; 40];
-                rec[..8].copy_from_slice(&c.to_le_bytes());
-                for k in 0..4 {
-                    rec[8 + 8 * k..16 + 8 * k].copy_from_slice(&(q[k] as u64 + 1).to_le_bytes());
-                }
-                ch.put(&rec)?;
-            }
-            ch.finish()?;
-        } else {
-            x.ascii_rows((grid.first_cell as u64 + 1..).zip(cells), |b, (c, q)| {
-                push_u64(b, c);
-                for &v in q {
-                    b.push(b' ');
-                    push_u64(b, u64::from(v) + 1);
-                }
-            })?;
-        }
-    }
-    let mut tag = m.cells.len() as u64;
-    for (k, e) in m.boundary.iter().enumerate() {
-        x.i32s(&[1, k as i32 + 1, 1])?;
-        x.sep()?;
-        x.u64s(&[e.nodes.len().saturating_sub(1) as u64])?;
-        x.eol()?;
-        if binary {
-            let mut ch = Chunked::new(x.w);
-            for s in e.nodes.windows(2) {
-                tag += 1;
-                let mut rec = [0u8; 24];
-                rec[..8].copy_from_slice(&tag.to_le_bytes());
-                rec[8..16].copy_from_slice(&(s[0] as u64 + 1).to_le_bytes());
-                rec[16..].copy_from_slice(&(s[1] as u64 + 1).to_le_bytes());
-                ch.put(&rec)?;
-            }
-            ch.finish()?;
-        } else {
-            for s in e.nodes.windows(2) {
-                tag += 1;
-                x.u64s(&[tag, s[0] as u64 + 1, s[1] as u64 + 1])?;
-                x.eol()?;
-            }
-        }
-    }
-    x.section_end("Elements")?;
-    Ok(())
-}
-
-/// Gmsh MSH 4.1 for hexes (element type 5): one volume entity and 3D
-/// physical group per sub-block (named by it), all nodes in volume 1; one
-/// surface entity and 2D physical group per boundary name (its boundary
-/// quads, type 3, normals pointing out). Physical tags: boundary names
-/// 1.., then sub-blocks; element tags: hexes 1.., then boundary quads.
-pub fn write_msh_hex(w: &mut dyn Write, out: &super::HexOutput, binary: bool) -> io::Result<()> {
-    let m = out.mesh;
-    let ng = m.grids.len();
-    let pm = super::polymesh::boundary_of_hexes(out).map_err(io::Error::other)?;
-    let nb = pm.patches.len();
-    writeln!(w, "$MeshFormat")?;
-    if binary {
-        writeln!(w, "4.1 1 8")?;
-        w.write_all(&1i32.to_le_bytes())?;
-        writeln!(w)?;
-    } else {
-        writeln!(w, "4.1 0 8")?;
-    }
-    writeln!(w, "$EndMeshFormat")?;
-    writeln!(w, "$PhysicalNames")?;
-    writeln!(w, "{}", nb + ng)?;
-    for (k, p) in pm.patches.iter().enumerate() {
-        writeln!(w, "2 {} \"{}\"", k + 1, quoted(&p.name))?;
-    }
-    for (g, grid) in m.grids.iter().enumerate() {
-        writeln!(w, "3 {} \"{}\"", nb + g + 1, quoted(&grid.name))?;
-    }
-    writeln!(w, "$EndPhysicalNames")?;
-    let bbox3 = |ids: &[u32]| -> [f64; 6] {
-        let mut lo = glam::DVec3::splat(f64::INFINITY);
-        let mut hi = glam::DVec3::splat(f64::NEG_INFINITY);
-        for &n in ids {
-            let p = m.nodes[n as usize];
-            lo = lo.min(p);
-            hi = hi.max(p);
-        }
-        if lo.x > hi.x {
-            return [0.0; 6];
-        }
-        [lo.x, lo.y, lo.z, hi.x, hi.y, hi.z]
-    };
-    let mut x = Writer {
-        w,
-        binary,
-        line: Vec::new(),
-    };
-    writeln!(x.w, "$Entities")?;
-    x.u64s(&[0, 0, nb as u64, ng as u64])?;
-    x.eol()?;
-    for (k, &(start, n)) in pm.ranges.iter().enumerate() {
-        let ids: Vec<u32> = pm.faces[start..start + n]
-            .iter()
-            .flatten()
-            .copied()
-            .collect();
-        x.i32s(&[k as i32 + 1])?;
-        x.sep()?;
-        x.f64s(&bbox3(&ids))?;
-        x.sep()?;
-        x.u64s(&[1])?;
-        x.sep()?;
-        x.i32s(&[k as i32 + 1])?;
-        x.sep()?;
-        x.u64s(&[0])?;
-        x.eol()?;
-    }
-    for (g, grid) in m.grids.iter().enumerate() {
-        x.i32s(&[g as i32 + 1])?;
-        x.sep()?;
-        x.f64s(&bbox3(&grid.nodes))?;
-        x.sep()?;
-        x.u64s(&[1])?;
-        x.sep()?;
-        x.i32s(&[(nb + g) as i32 + 1])?;
-        x.sep()?;
-        x.u64s(&[0])?;
-        x.eol()?;
-    }
-    x.section_end("Entities")?;
-    let np = m.nodes.len() as u64;
-    writeln!(x.w, "$Nodes")?;
-    x.u64s(&[1, np, 1.min(np), np])?;
-    x.eol()?;
-    x.i32s(&[3, 1, 0])?;
-    x.sep()?;
-    x.u64s(&[np])?;
-    x.eol()?;
-    x.node_block(np, m.nodes.iter().map(|p| [p.x, p.y, p.z]))?;
-    x.section_end("Nodes")?;
-    let nq: usize = pm.ranges.iter().map(|r| r.1).sum();
-    let ne = (m.cells.len() + nq) as u64;
-    writeln!(x.w, "$Elements")?;
-    x.u64s(&[(ng + nb) as u64, ne, 1.min(ne), ne])?;
-    x.eol()?;
-    for (g, grid) in m.grids.iter().enumerate() {
-        let n = grid.dims.iter().map(|&d| d as usize).product::<usize>();
-        x.i32s(&[3, g as i32 + 1, 5])?;
-        x.sep()?;
-        x.u64s(&[n as u64])?;
-        x.eol()?;
-        if binary {
-            let mut ch = Chunked::new(x.w);
-            for c in grid.first_cell..grid.first_cell + n {
-                let q = m.cells[c];
-                let mut rec = [0u8; 72];
-                rec[..8].copy_from_slice(&(c as u64 + 1).to_le_bytes());
-                for k in 0..8 {
-                    rec[8 + 8 * k..16 + 8 * k].copy_from_slice(&(q[k] as u64 + 1).to_le_bytes());
-                }
-                ch.put(&rec)?;
-            }
-            ch.finish()?;
-            continue;
-        }
-        x.ascii_rows(grid.first_cell..grid.first_cell + n, |b, c| {
-            push_u64(b, c as u64 + 1);
-            for &v in &m.cells[c] {
-                b.push(b' ');
-                push_u64(b, u64::from(v) + 1);
-            }
-        })?;
-    }
-    let mut tag = m.cells.len() as u64;
-    for (k, &(start, n)) in pm.ranges.iter().enumerate() {
-        x.i32s(&[2, k as i32 + 1, 3])?;
-        x.sep()?;
-        x.u64s(&[n as u64])?;
-        x.eol()?;
-        for f in &pm.faces[start..start + n] {
-            tag += 1;
-            x.u64s(&[
-                tag,
-                f[0] as u64 + 1,
-                f[1] as u64 + 1,
-                f[2] as u64 + 1,
-                f[3] as u64 + 1,
-            ])?;
-            x.eol()?;
-        }
+        elements(&mut x, tag + 1, (start..start + n).map(|f| b.facet(f)))?;
+        tag += n as u64;
     }
     x.section_end("Elements")?;
     Ok(())

@@ -1,8 +1,10 @@
-//! Plot3D multi-block structured grid, 2D whole format (`.xyz`): one zone
-//! per sub-block, `i` along corner 0→1, `j` along corner 0→3.
+//! Plot3D multi-block structured grid, 2D or 3D whole format (`.xyz`): one
+//! zone per sub-block, `i` along corner 0→1, `j` along corner 0→3 (and `k`
+//! along 0→4).
 //!
-//! ASCII (default): `nblocks`, then `idim jdim` per zone (one line each),
-//! then per zone all x (i fastest) followed by all y, one value per line.
+//! ASCII (default): `nblocks`, then `idim jdim [kdim]` per zone (one line
+//! each), then per zone all x (i fastest, then j, then k) followed by all
+//! y (and all z), one value per line.
 //! Binary: the same sequence as raw little-endian values, int32 for the
 //! counts and float64 for coordinates, no Fortran record markers ("C
 //! binary", as read by e.g. Tecplot/Pointwise with that option).
@@ -13,41 +15,38 @@
 //! zone sides with 0-based `[i, j]` index ranges `from`..`to`, aligned so
 //! that point `from` of one is point `from` of the other; and every run of
 //! a zone side on the outer boundary with its boundary name and type. No
-//! internal side is ever listed as boundary.
+//! internal side is ever listed as boundary. In 3D the same for zone
+//! faces (see [`interfaces_3d`]).
 
-use super::Output;
+use super::view::{Cells, MeshView};
 use serde_json::{json, Value};
 use std::collections::HashMap;
 use std::io::{self, Write};
 
-pub fn write_xyz(w: &mut dyn Write, out: &Output, binary: bool) -> io::Result<()> {
-    let m = out.mesh;
-    let dims: Vec<[i32; 2]> = m
-        .grids
-        .iter()
-        .map(|g| [g.dims[0] as i32 + 1, g.dims[1] as i32 + 1])
-        .collect();
+pub fn write_xyz(w: &mut dyn Write, v: &MeshView, binary: bool) -> io::Result<()> {
+    let nz = v.zone_count();
     if binary {
-        w.write_all(&(m.grids.len() as i32).to_le_bytes())?;
-        for d in &dims {
-            w.write_all(&d[0].to_le_bytes())?;
-            w.write_all(&d[1].to_le_bytes())?;
+        w.write_all(&(nz as i32).to_le_bytes())?;
+        for z in v.zones() {
+            for &d in z.dims {
+                w.write_all(&(d as i32 + 1).to_le_bytes())?;
+            }
         }
     } else {
-        writeln!(w, "{}", m.grids.len())?;
-        for d in &dims {
-            writeln!(w, "{} {}", d[0], d[1])?;
+        writeln!(w, "{nz}")?;
+        for z in v.zones() {
+            let d: Vec<String> = z.dims.iter().map(|&d| (d as i32 + 1).to_string()).collect();
+            writeln!(w, "{}", d.join(" "))?;
         }
     }
-    for g in &m.grids {
-        for comp in 0..2 {
-            for &n in &g.nodes {
-                let p = m.nodes[n as usize];
-                let v = if comp == 0 { p.x } else { p.y };
+    for z in v.zones() {
+        for comp in 0..v.dim() {
+            for &n in z.nodes {
+                let x = v.coords(n as usize)[comp];
                 if binary {
-                    w.write_all(&v.to_le_bytes())?;
+                    w.write_all(&x.to_le_bytes())?;
                 } else {
-                    writeln!(w, "{v:?}")?;
+                    writeln!(w, "{x:?}")?;
                 }
             }
         }
@@ -94,9 +93,8 @@ fn side_nodes(g: &crate::mesh::SubBlockGrid, k: usize) -> SideNodes {
 /// sides that share fine edges meet in a 1-to-1 interface over exactly the
 /// shared range (also where a plain block meets several sub-blocks of a
 /// template), and every run of unshared edges is boundary, with its name.
-pub fn interfaces(out: &Output) -> Value {
-    let m = out.mesh;
-    let patches = out.patches();
+fn interfaces_2d(m: &crate::mesh::Mesh, names: &crate::boundary::BoundaryNames) -> Value {
+    let patches = crate::boundary::patches_2d(m, names);
     let sides = patches.side_map(m);
     // fine edge -> the zone sides it lies on, with its position there
     let mut by_edge: HashMap<(u32, u32), Vec<ZoneSideEdge>> = HashMap::new();
@@ -184,47 +182,18 @@ pub fn interfaces(out: &Output) -> Value {
     })
 }
 
-pub fn write_interfaces(w: &mut dyn Write, out: &Output) -> io::Result<()> {
-    serde_json::to_writer_pretty(&mut *w, &interfaces(out)).map_err(io::Error::other)?;
-    writeln!(w)
+/// The interface file of a mesh: zones, interfaces and boundary, found on
+/// the fine mesh (2D: zone sides, 3D: zone faces).
+pub fn interfaces(v: &MeshView) -> io::Result<Value> {
+    match &v.cells {
+        Cells::Quads(q) => Ok(interfaces_2d(q.mesh, v.names)),
+        Cells::Hexes(h) => interfaces_3d(v, h.mesh),
+    }
 }
 
-/// Plot3D multi-block 3D whole format: `nblocks`, `idim jdim kdim` per zone,
-/// then per zone all x, all y, all z (i fastest, then j, then k); one zone
-/// per hex sub-block. ASCII or raw little-endian binary as in 2D.
-pub fn write_xyz_hex(w: &mut dyn Write, out: &super::HexOutput, binary: bool) -> io::Result<()> {
-    let m = out.mesh;
-    let dims: Vec<[i32; 3]> = m
-        .grids
-        .iter()
-        .map(|g| g.dims.map(|d| d as i32 + 1))
-        .collect();
-    if binary {
-        w.write_all(&(m.grids.len() as i32).to_le_bytes())?;
-        for d in &dims {
-            for v in d {
-                w.write_all(&v.to_le_bytes())?;
-            }
-        }
-    } else {
-        writeln!(w, "{}", m.grids.len())?;
-        for d in &dims {
-            writeln!(w, "{} {} {}", d[0], d[1], d[2])?;
-        }
-    }
-    for g in &m.grids {
-        for comp in 0..3 {
-            for &n in &g.nodes {
-                let v = m.nodes[n as usize][comp];
-                if binary {
-                    w.write_all(&v.to_le_bytes())?;
-                } else {
-                    writeln!(w, "{v:?}")?;
-                }
-            }
-        }
-    }
-    Ok(())
+pub fn write_interfaces(w: &mut dyn Write, v: &MeshView) -> io::Result<()> {
+    serde_json::to_writer_pretty(&mut *w, &interfaces(v)?).map_err(io::Error::other)?;
+    writeln!(w)
 }
 
 /// `[i, j, k]` of every node on the surface of every hex zone, by (zone,
@@ -259,15 +228,13 @@ const SIDES3: [&str; 6] = ["kmin", "kmax", "jmin", "imax", "jmax", "imin"];
 /// indices in the other zone — and the parts on the boundary with their
 /// names. Found on the fine mesh, so partial faces (an extruded plain
 /// block against a template) are exact.
-pub fn interfaces_hex(out: &super::HexOutput) -> io::Result<Value> {
+fn interfaces_3d(v: &MeshView, m: &crate::hex::HexMesh) -> io::Result<Value> {
     use super::polymesh::{face_neighbours, NONE, OUTWARD_FACES};
-    let m = out.mesh;
-    let pm = super::polymesh::boundary_of_hexes(out).map_err(io::Error::other)?;
-    let first = pm.neighbour.len();
+    let pm = v.boundary()?;
     let mut patch_of: HashMap<(u32, u8), usize> = HashMap::new();
-    for (k, &(start, n)) in pm.ranges.iter().enumerate() {
+    for &(k, start, n) in &pm.groups {
         for f in start..start + n {
-            patch_of.insert((pm.owner[f], pm.boundary_local[f - first]), k);
+            patch_of.insert((pm.owner[f], pm.local[f]), k);
         }
     }
     let nbr = face_neighbours(&m.cells, m.nodes.len());
@@ -389,9 +356,4 @@ fn faces_of_partner(groups: &FaceGroups, z2: usize, f2: usize, z: usize, f: usiz
         .get(&(z2, f2, Ok((z, f))))
         .map(Vec::as_slice)
         .unwrap_or(&[])
-}
-
-pub fn write_interfaces_hex(w: &mut dyn Write, out: &super::HexOutput) -> io::Result<()> {
-    serde_json::to_writer_pretty(&mut *w, &interfaces_hex(out)?).map_err(io::Error::other)?;
-    writeln!(w)
 }

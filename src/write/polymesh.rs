@@ -10,7 +10,8 @@
 //! pointing out of its cell. A 2D mesh goes out one cell thick with its
 //! two caps in `frontAndBack` (type `empty`).
 
-use crate::boundary::{Patch, PatchKind};
+use crate::boundary::{BoundaryNames, Patch, PatchKind};
+use crate::hex::HexMesh;
 use glam::DVec3;
 use std::collections::HashMap;
 use std::io::{self, Write};
@@ -576,10 +577,20 @@ pub fn thickness_2d(nodes: &[glam::DVec2]) -> f64 {
 /// The patch of the caps of a 2D mesh written one cell thick.
 pub const CAPS: &str = "frontAndBack";
 
-/// A 2D mesh one cell thick: node n at z = 0 is point n, at z = thickness
-/// point n + nodes; the caps form `frontAndBack` (type `empty`).
-pub fn from_quads(out: &super::Output) -> Result<PolyMesh, PolyMeshError> {
-    let m = out.mesh;
+/// The polyMesh of a mesh. A 2D mesh goes out one cell thick: node n at
+/// z = 0 is point n, at z = thickness point n + nodes; the caps form
+/// `frontAndBack` (type `empty`). A hex mesh goes out as it is, boundary
+/// faces by the mesh's face labels (the default patch where it has none).
+/// `openfoam`: also check what OpenFOAM demands of the patches (cyclic,
+/// empty, symmetryPlane); the other formats only need the faces.
+pub fn from_view(v: &super::view::MeshView, openfoam: bool) -> Result<PolyMesh, PolyMeshError> {
+    match &v.cells {
+        super::view::Cells::Quads(q) => from_quads(q.mesh, v.names),
+        super::view::Cells::Hexes(h) => from_hexes(h.mesh, v.names, openfoam),
+    }
+}
+
+fn from_quads(m: &crate::mesh::Mesh, names: &BoundaryNames) -> Result<PolyMesh, PolyMeshError> {
     let np = m.nodes.len() as u32;
     let dz = thickness_2d(&m.nodes);
     let mut points: Vec<DVec3> = m.nodes.iter().map(|p| DVec3::new(p.x, p.y, 0.0)).collect();
@@ -600,7 +611,7 @@ pub fn from_quads(out: &super::Output) -> Result<PolyMesh, PolyMeshError> {
             ]
         })
         .collect();
-    let p2 = out.patches();
+    let p2 = crate::boundary::patches_2d(m, names);
     let sides = p2.side_map(m);
     let mut list = p2.list.clone();
     if list.find(CAPS).is_some() {
@@ -623,19 +634,14 @@ pub fn from_quads(out: &super::Output) -> Result<PolyMesh, PolyMeshError> {
     build(points, &cells, &list.patches, &patch_of, true)
 }
 
-/// A hex mesh as it is; boundary faces by the mesh's face labels (the
-/// default patch where it has none). `openfoam`: also check what OpenFOAM
-/// demands of the patches (cyclic, empty, symmetryPlane); the other formats
-/// only need the faces.
 /// Only the boundary faces of a hex mesh, patch by patch, in the order
-/// [`from_hexes`] lists them (owner cell, then local face): what the
+/// [`from_view`] lists them (owner cell, then local face): what the
 /// writers of other formats need, without the internal faces or a copy of
 /// the points. Faces inside a sub-block grid are never on the boundary, so
 /// only the faces on the sides of the grids are matched.
-pub fn boundary_of_hexes(out: &super::HexOutput) -> Result<PolyMesh, PolyMeshError> {
-    let m = out.mesh;
-    let (list, labels) = crate::boundary::patches_3d(m, out.names);
-    let default = list.find(&out.names.default.name);
+pub fn boundary_of_hexes(m: &HexMesh, names: &BoundaryNames) -> Result<PolyMesh, PolyMeshError> {
+    let (list, labels) = crate::boundary::patches_3d(m, names);
+    let default = list.find(&names.default.name);
     let key = |c: usize, f: usize| -> [u32; 4] {
         let mut k = OUTWARD_FACES[f].map(|j| m.cells[c][j]);
         k.sort_unstable();
@@ -734,10 +740,13 @@ pub fn boundary_of_hexes(out: &super::HexOutput) -> Result<PolyMesh, PolyMeshErr
     Ok(pm)
 }
 
-pub fn from_hexes(out: &super::HexOutput, openfoam: bool) -> Result<PolyMesh, PolyMeshError> {
-    let m = out.mesh;
-    let (list, labels) = crate::boundary::patches_3d(m, out.names);
-    let default = list.find(&out.names.default.name);
+fn from_hexes(
+    m: &HexMesh,
+    names: &BoundaryNames,
+    openfoam: bool,
+) -> Result<PolyMesh, PolyMeshError> {
+    let (list, labels) = crate::boundary::patches_3d(m, names);
+    let default = list.find(&names.default.name);
     let patch_of = |c: usize, f: usize| -> Option<usize> {
         labels.get(&(c as u32, f as u8)).copied().or(default)
     };

@@ -6,7 +6,7 @@
 //! vertices as small open circles, and a legend. Scaled to fit 800 px wide,
 //! y up, coordinates with two decimals (deterministic).
 
-use super::Output;
+use super::view::{Cells, MeshView};
 use crate::blocking::edge_key;
 use glam::DVec2;
 use std::collections::{BTreeMap, BTreeSet};
@@ -37,8 +37,12 @@ const LEGEND: f64 = 40.0;
 /// million lines make a file no viewer shows usefully. `full` draws all.
 pub const MAX_DRAWN_ELEMENTS: usize = 20_000;
 
-pub fn write_svg(w: &mut dyn Write, out: &Output, full: bool) -> io::Result<()> {
-    let m = out.mesh;
+/// The picture of a 2D mesh; hex meshes have none.
+pub fn write_svg(w: &mut dyn Write, v: &MeshView, full: bool) -> io::Result<()> {
+    let Cells::Quads(q) = &v.cells else {
+        return Err(io::Error::other("the SVG writer draws 2D blocks only"));
+    };
+    let m = q.mesh;
     let draw_elements = full || m.cells.len() <= MAX_DRAWN_ELEMENTS;
     let (lo, hi) = m.nodes.iter().fold(
         (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
@@ -64,7 +68,7 @@ pub fn write_svg(w: &mut dyn Write, out: &Output, full: bool) -> io::Result<()> 
         f(width),
         f(height)
     )?;
-    writeln!(w, "<title>blkmesh block {}</title>", esc(&out.spec.name))?;
+    writeln!(w, "<title>blkmesh block {}</title>", esc(v.name))?;
     writeln!(w, "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>")?;
 
     // fine mesh: every cell side once
@@ -163,12 +167,11 @@ pub fn write_svg(w: &mut dyn Write, out: &Output, full: bool) -> io::Result<()> 
     writeln!(w, "</g>")?;
 
     // block vertices: markers and names
-    let b = out.built;
-    let val = b.blocking.valences();
-    let singular: BTreeSet<u32> = b.blocking.singular_vertices().iter().map(|v| v.0).collect();
+    let val = q.blocking.valences();
+    let singular: BTreeSet<u32> = q.blocking.singular_vertices().iter().map(|v| v.0).collect();
     writeln!(w, "<g id=\"vertices\">")?;
-    for (i, v) in b.blocking.vertices.iter().enumerate() {
-        let Some(&p) = b.positions.get(i) else {
+    for (i, v) in q.blocking.vertices.iter().enumerate() {
+        let Some(&p) = q.positions.get(i) else {
             continue;
         };
         let (x, y) = tx(p);

@@ -1,69 +1,83 @@
 //! Legacy VTK (`.vtk`), ASCII or binary (big-endian, as the format demands),
-//! unstructured grid of quads, with cell data `sub_block` and point data
-//! `block_vertex` (valence at block vertices, 0 elsewhere).
+//! unstructured grid of quads or hexes, with cell data `sub_block` and
+//! point data `block_vertex` (2D: the valence at block vertices, 3D: 1 at
+//! block vertices; 0 elsewhere).
 
-use super::Output;
+use super::view::{CellKind, MeshView};
 use std::io::{self, Write};
 
-pub fn write_legacy(w: &mut dyn Write, out: &Output, binary: bool) -> io::Result<()> {
-    let m = out.mesh;
+/// Legacy VTK of quads (cell type 9) or hexes (cell type 12), cell data
+/// `sub_block`, point data `block_vertex`.
+pub fn write_legacy(w: &mut dyn Write, v: &MeshView, binary: bool) -> io::Result<()> {
+    let np = v.point_count();
     writeln!(w, "# vtk DataFile Version 3.0")?;
-    writeln!(w, "blkmesh block {}", out.spec.name)?;
+    writeln!(w, "blkmesh block {}", v.name)?;
     writeln!(w, "{}", if binary { "BINARY" } else { "ASCII" })?;
     writeln!(w, "DATASET UNSTRUCTURED_GRID")?;
-    writeln!(w, "POINTS {} double", m.nodes.len())?;
+    writeln!(w, "POINTS {np} double")?;
     if binary {
-        for p in &m.nodes {
-            w.write_all(&p.x.to_be_bytes())?;
-            w.write_all(&p.y.to_be_bytes())?;
-            w.write_all(&0f64.to_be_bytes())?;
+        for p in v.points() {
+            for x in [p.x, p.y, p.z] {
+                w.write_all(&x.to_be_bytes())?;
+            }
         }
         writeln!(w)?;
     } else {
-        for p in &m.nodes {
-            writeln!(w, "{:?} {:?} 0", p.x, p.y)?;
-        }
+        write_points_ascii(w, v)?;
     }
-    let nc = m.cells.len();
-    writeln!(w, "CELLS {} {}", nc, nc * 5)?;
+    let nc = v.cell_count();
+    let k = v.nodes_per_cell();
+    writeln!(w, "CELLS {} {}", nc, nc * (k + 1))?;
     if binary {
-        for c in &m.cells {
-            w.write_all(&4i32.to_be_bytes())?;
-            for &i in c {
+        for c in 0..nc {
+            w.write_all(&(k as i32).to_be_bytes())?;
+            for &i in v.cell(c) {
                 w.write_all(&(i as i32).to_be_bytes())?;
             }
         }
         writeln!(w)?;
     } else {
-        for c in &m.cells {
-            writeln!(w, "4 {} {} {} {}", c[0], c[1], c[2], c[3])?;
+        for c in 0..nc {
+            write!(w, "{k}")?;
+            for &i in v.cell(c) {
+                write!(w, " {i}")?;
+            }
+            writeln!(w)?;
         }
     }
     writeln!(w, "CELL_TYPES {nc}")?;
-    write_ints(w, (0..nc).map(|_| 9), binary)?;
+    let ty = cell_type(v.kind());
+    write_ints(w, (0..nc).map(|_| i32::from(ty)), binary)?;
     writeln!(w, "CELL_DATA {nc}")?;
     writeln!(w, "SCALARS sub_block int 1")?;
     writeln!(w, "LOOKUP_TABLE default")?;
-    let sb = m.cell_sub_block();
-    write_ints(w, sb.iter().map(|&x| x as i32), binary)?;
-    writeln!(w, "POINT_DATA {}", m.nodes.len())?;
+    write_ints(w, v.cell_zones().map(|x| x as i32), binary)?;
+    writeln!(w, "POINT_DATA {np}")?;
     writeln!(w, "SCALARS block_vertex int 1")?;
     writeln!(w, "LOOKUP_TABLE default")?;
-    write_ints(w, block_vertex_valence(out), binary)?;
+    write_ints(w, v.block_vertex_values(), binary)?;
     Ok(())
 }
 
-/// Per node: the valence of a block vertex, 0 for every other node.
-pub fn block_vertex_valence<'a>(out: &'a Output) -> impl Iterator<Item = i32> + 'a {
-    let m = out.mesh;
-    let nv = m.block_vertex_count;
-    (0..m.nodes.len()).map(move |i| {
-        if i < nv {
-            m.valence.get(i).copied().unwrap_or(0) as i32
-        } else {
-            0
+/// VTK's cell type: 9 (quad) or 12 (hexahedron).
+pub(crate) fn cell_type(kind: CellKind) -> u8 {
+    match kind {
+        CellKind::Quad => 9,
+        CellKind::Hex => 12,
+    }
+}
+
+/// ASCII points, one a line: `x y z` in shortest round-trip form; a 2D
+/// mesh's z is written `0`.
+pub(crate) fn write_points_ascii(w: &mut dyn Write, v: &MeshView) -> io::Result<()> {
+    for n in 0..v.point_count() {
+        match *v.coords(n) {
+            [x, y] => writeln!(w, "{x:?} {y:?} 0")?,
+            [x, y, z] => writeln!(w, "{x:?} {y:?} {z:?}")?,
+            _ => {}
         }
-    })
+    }
+    Ok(())
 }
 
 fn write_ints(w: &mut dyn Write, xs: impl Iterator<Item = i32>, binary: bool) -> io::Result<()> {
@@ -78,60 +92,6 @@ fn write_ints(w: &mut dyn Write, xs: impl Iterator<Item = i32>, binary: bool) ->
         }
         Ok(())
     }
-}
-
-/// Legacy VTK for hexes (cell type 12), cell data `sub_block`, point data
-/// `block_vertex` (1 at block vertices).
-pub fn write_legacy_hex(w: &mut dyn Write, out: &super::HexOutput, binary: bool) -> io::Result<()> {
-    let m = out.mesh;
-    writeln!(w, "# vtk DataFile Version 3.0")?;
-    writeln!(w, "blkmesh block {}", out.name)?;
-    writeln!(w, "{}", if binary { "BINARY" } else { "ASCII" })?;
-    writeln!(w, "DATASET UNSTRUCTURED_GRID")?;
-    writeln!(w, "POINTS {} double", m.nodes.len())?;
-    if binary {
-        for p in &m.nodes {
-            for v in [p.x, p.y, p.z] {
-                w.write_all(&v.to_be_bytes())?;
-            }
-        }
-        writeln!(w)?;
-    } else {
-        for p in &m.nodes {
-            writeln!(w, "{:?} {:?} {:?}", p.x, p.y, p.z)?;
-        }
-    }
-    let nc = m.cells.len();
-    writeln!(w, "CELLS {} {}", nc, nc * 9)?;
-    if binary {
-        for c in &m.cells {
-            w.write_all(&8i32.to_be_bytes())?;
-            for &i in c {
-                w.write_all(&(i as i32).to_be_bytes())?;
-            }
-        }
-        writeln!(w)?;
-    } else {
-        for c in &m.cells {
-            writeln!(
-                w,
-                "8 {} {} {} {} {} {} {} {}",
-                c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]
-            )?;
-        }
-    }
-    writeln!(w, "CELL_TYPES {nc}")?;
-    write_ints(w, (0..nc).map(|_| 12), binary)?;
-    writeln!(w, "CELL_DATA {nc}")?;
-    writeln!(w, "SCALARS sub_block int 1")?;
-    writeln!(w, "LOOKUP_TABLE default")?;
-    write_ints(w, m.cell_block.iter().map(|&x| x as i32), binary)?;
-    writeln!(w, "POINT_DATA {}", m.nodes.len())?;
-    writeln!(w, "SCALARS block_vertex int 1")?;
-    writeln!(w, "LOOKUP_TABLE default")?;
-    let nv = m.block_vertex_count;
-    write_ints(w, (0..m.nodes.len()).map(|i| (i < nv) as i32), binary)?;
-    Ok(())
 }
 
 /// The boundary side file `X.boundary.vtk` (legacy, ASCII): the same
