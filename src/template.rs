@@ -187,18 +187,6 @@ pub static QUADTREE: TemplateDef = TemplateDef {
     sub_blocks: PAIR_SUB_BLOCKS,
 };
 
-/// Marker for a merged network of blocks (not a template one refines with).
-pub static NETWORK: TemplateDef = TemplateDef {
-    name: "network",
-    summary: "several blocks sharing edges",
-    params: &[],
-    fixed: &[],
-    sides: 0,
-    external: &[],
-    vertices: &[],
-    sub_blocks: &[],
-};
-
 pub static TEMPLATES: &[&TemplateDef] = &[&PAIR, &PAIR_APART, &REFINE3, &REFINE2, &QUADTREE];
 
 fn leak<T>(v: Vec<T>) -> &'static [T] {

@@ -65,7 +65,7 @@ impl Session {
         names: &[String],
         use_span: Span,
         check_only: bool,
-    ) -> R<network::Network> {
+    ) -> R<Rc<network::Network>> {
         let mut specs = Vec::with_capacity(names.len());
         for n in names {
             specs.push(
@@ -93,7 +93,7 @@ impl Session {
         if let Some((cached_specs, net)) = self.network_cache.get(&key) {
             if *cached_specs == specs {
                 if net.mesh.is_some() || !want_mesh {
-                    return Ok((**net).clone());
+                    return Ok(net.clone());
                 }
                 // same blocks: keep the division numbers already assigned
                 for (s, e) in resolved_specs.iter_mut().zip(&net.external) {
@@ -118,8 +118,8 @@ impl Session {
             !want_mesh,
         )
         .map_err(|e| Fail::from(self.network_diag(names, e, use_span)))?;
-        self.network_cache
-            .insert(key, (specs, Rc::new(net.clone())));
+        let net = Rc::new(net);
+        self.network_cache.insert(key, (specs, net.clone()));
         Ok(net)
     }
 

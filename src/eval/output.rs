@@ -109,54 +109,33 @@ impl Session {
             &names.join("+"),
             &net.blocking,
             &net.positions,
-            net.mesh,
+            net.mesh.as_ref(),
             net.quality,
-            net.min_block_angle,
             (format, encoding, target),
             path,
         )
     }
 
-    /// Writes a merged blocking (network or user blocking) through the
-    /// block writers.
-    #[allow(clippy::too_many_arguments)]
+    /// Writes a merged blocking (network or user blocking): a view of its
+    /// mesh, with its quality, for the one writer of each format.
     pub(super) fn write_merged(
         &mut self,
         name: &str,
         blocking: &crate::blocking::Blocking,
         positions: &[DVec2],
-        mesh: Option<crate::mesh::Mesh>,
+        mesh: Option<&crate::mesh::Mesh>,
         quality: Option<crate::quality::Quality>,
-        min_block_angle: f64,
         (format, encoding, target): (write::Format, write::Encoding, PathBuf),
         path: &syntax::StrLit,
     ) -> R<()> {
         let Some(mesh) = mesh else {
             return Err(Fail::Poisoned);
         };
-        let spec = BlockSpec {
-            name: name.to_string(),
-            corners: vec![],
-            edges: vec![],
-            edge_names: mesh.boundary.iter().map(|b| b.name.clone()).collect(),
-            edge_named: mesh.boundary.iter().map(|b| b.named).collect(),
-            divisions: None,
-            refinement: None,
-        };
-        let built = Built {
-            template: &template::NETWORK,
-            orientation: Orientation::default(),
-            internal: vec![],
-            external: vec![],
-            blocking: blocking.clone(),
-            positions: positions.to_vec(),
-            min_block_angle,
-            mesh: Some(mesh),
-            quality,
-            variants_considered: None,
-            exact: None,
-        };
-        write::write_block(&target, format, encoding, &spec, &built, &self.boundary)
+        let mut view = write::MeshView::quads(name, mesh, blocking, positions, &self.boundary);
+        if let write::view::Cells::Quads(q) = &mut view.cells {
+            q.quality = quality;
+        }
+        write::write_view(&target, format, encoding, &view)
             .map_err(|e| write_failure(e, path, None))?;
         self.written.push_back(PathBuf::from(&path.value));
         Ok(())

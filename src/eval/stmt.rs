@@ -424,9 +424,8 @@ impl Session {
                 "blocking",
                 &placed.blocking,
                 &placed.positions,
-                placed.mesh,
+                placed.mesh.as_ref(),
                 placed.quality,
-                placed.min_block_angle,
                 (format, encoding, target),
                 path,
             );
