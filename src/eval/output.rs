@@ -2,6 +2,16 @@
 
 use super::*;
 
+/// A blocking merged from several blocks (a network) or given vertex by
+/// vertex, with its fine mesh and quality.
+pub(super) struct Merged<'a> {
+    pub name: &'a str,
+    pub blocking: &'a crate::blocking::Blocking,
+    pub positions: &'a [DVec2],
+    pub mesh: Option<&'a crate::mesh::Mesh>,
+    pub quality: Option<crate::quality::Quality>,
+}
+
 impl Session {
     pub(super) fn write_family(&mut self, fam: &Family, path: &syntax::StrLit) -> R<()> {
         let kind = write::family::FamilyFormat::from_path(&path.value).ok_or_else(|| {
@@ -105,35 +115,37 @@ impl Session {
         if self.options.check_only {
             return Ok(());
         }
-        self.write_merged(
-            &names.join("+"),
-            &net.blocking,
-            &net.positions,
-            net.mesh.as_ref(),
-            net.quality,
-            (format, encoding, target),
-            path,
-        )
+        let name = names.join("+");
+        let merged = Merged {
+            name: &name,
+            blocking: &net.blocking,
+            positions: &net.positions,
+            mesh: net.mesh.as_ref(),
+            quality: net.quality,
+        };
+        self.write_merged(merged, (format, encoding, target), path)
     }
 
     /// Writes a merged blocking (network or user blocking): a view of its
     /// mesh, with its quality, for the one writer of each format.
     pub(super) fn write_merged(
         &mut self,
-        name: &str,
-        blocking: &crate::blocking::Blocking,
-        positions: &[DVec2],
-        mesh: Option<&crate::mesh::Mesh>,
-        quality: Option<crate::quality::Quality>,
+        merged: Merged,
         (format, encoding, target): (write::Format, write::Encoding, PathBuf),
         path: &syntax::StrLit,
     ) -> R<()> {
-        let Some(mesh) = mesh else {
+        let Some(mesh) = merged.mesh else {
             return Err(Fail::Poisoned);
         };
-        let mut view = write::MeshView::quads(name, mesh, blocking, positions, &self.boundary);
+        let mut view = write::MeshView::quads(
+            merged.name,
+            mesh,
+            merged.blocking,
+            merged.positions,
+            &self.boundary,
+        );
         if let write::view::Cells::Quads(q) = &mut view.cells {
-            q.quality = quality;
+            q.quality = merged.quality;
         }
         write::write_view(&target, format, encoding, &view)
             .map_err(|e| write_failure(e, path, None))?;

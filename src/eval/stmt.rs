@@ -420,15 +420,14 @@ impl Session {
             if self.options.check_only {
                 return Ok(());
             }
-            return self.write_merged(
-                "blocking",
-                &placed.blocking,
-                &placed.positions,
-                placed.mesh.as_ref(),
-                placed.quality,
-                (format, encoding, target),
-                path,
-            );
+            let merged = output::Merged {
+                name: "blocking",
+                blocking: &placed.blocking,
+                positions: &placed.positions,
+                mesh: placed.mesh.as_ref(),
+                quality: placed.quality,
+            };
+            return self.write_merged(merged, (format, encoding, target), path);
         }
         if let Value::Block3(_) | Value::Solid(_) = &v {
             return self.write3(&v, value.span, path, mode.as_ref());
