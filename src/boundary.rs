@@ -182,7 +182,7 @@ pub fn patches_2d(mesh: &Mesh, names: &BoundaryNames) -> Patches2 {
 }
 
 /// A labelled boundary face of a hex mesh: cell, local face (index into
-/// `write::polymesh::OUTWARD_FACES`) and a tag (index into
+/// `hex::mesh::OUTWARD_FACES`) and a tag (index into
 /// `HexMesh::face_tag_names`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct FaceTag {
@@ -191,20 +191,21 @@ pub struct FaceTag {
     pub tag: u32,
 }
 
-/// The patches of a hex mesh and the patch of each labelled boundary face;
-/// boundary faces without a label belong to the default patch.
+/// The patches of a hex mesh (its labelled faces `face_tags` with the
+/// names `tag_names` they index) and the patch of each labelled boundary
+/// face; boundary faces without a label belong to the default patch.
 pub fn patches_3d(
-    mesh: &crate::hex::HexMesh,
+    face_tags: &[FaceTag],
+    tag_names: &[Option<String>],
     names: &BoundaryNames,
 ) -> (PatchList, HashMap<(u32, u8), usize>) {
     let mut list = PatchList::default();
-    let tag_patch: Vec<usize> = mesh
-        .face_tag_names
+    let tag_patch: Vec<usize> = tag_names
         .iter()
         .map(|n| list.id(names.patch(n.as_deref())))
         .collect();
-    let mut map = HashMap::with_capacity(mesh.face_tags.len());
-    for t in &mesh.face_tags {
+    let mut map = HashMap::with_capacity(face_tags.len());
+    for t in face_tags {
         if let Some(&p) = tag_patch.get(t.tag as usize) {
             map.insert((t.cell, t.face), p);
         }

@@ -14,6 +14,7 @@ pub mod divisions;
 pub mod edge_mesh;
 pub mod eval;
 pub mod exact;
+pub mod fmt;
 pub mod hex;
 pub mod intervals;
 pub mod mesh;
@@ -27,7 +28,7 @@ pub mod solve;
 pub mod syntax;
 pub mod template;
 pub mod user_blocking;
-pub mod variant_eval;
+pub use build::variant_eval;
 pub mod write;
 
 pub use glam::DVec2;

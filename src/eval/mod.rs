@@ -20,11 +20,12 @@ mod stmt;
 mod template_args;
 mod value;
 
+pub use crate::fmt::{fmt_num, fmt_point};
 pub use builtins::{Builtin, Family as BuiltinFamily, BUILTINS};
 pub use describe::family_table;
 pub use refine::{MAX_COORDINATE, MIN_BLOCK_SIZE};
 pub use relations::relation_failures;
-pub use value::{fmt_num, fmt_point, Value};
+pub use value::Value;
 
 use args::Args;
 #[allow(unused_imports)]

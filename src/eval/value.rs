@@ -56,37 +56,6 @@ impl Value {
     }
 }
 
-/// Formats a number: integers without a fraction, others to 9 decimals.
-pub fn fmt_num(x: f64) -> String {
-    if x.is_finite() && x.fract() == 0.0 && x.abs() < 1e15 {
-        return format!("{}", x as i64);
-    }
-    // very small or very large: scientific, so that 1e-320 is not "0"
-    if x.is_finite() && x != 0.0 && (x.abs() < 1e-6 || x.abs() >= 1e15) {
-        // the shortest form that reads back as x (a subnormal 1e-320 is
-        // 9.99988867e-321 to nine digits)
-        let short = format!("{x:e}");
-        if short.len() <= 16 {
-            return short;
-        }
-        let s = format!("{x:.8e}");
-        let (mantissa, exponent) = s.split_once('e').unwrap_or((&s, "0"));
-        let mantissa = mantissa.trim_end_matches('0').trim_end_matches('.');
-        return format!("{mantissa}e{exponent}");
-    }
-    let s = format!("{x:.9}");
-    let s = s.trim_end_matches('0').trim_end_matches('.');
-    if s == "-0" {
-        "0".to_string()
-    } else {
-        s.to_string()
-    }
-}
-
-pub fn fmt_point(p: DVec2) -> String {
-    format!("({}, {})", fmt_num(p.x), fmt_num(p.y))
-}
-
 pub(super) fn fmt_list(xs: &[u32]) -> String {
     let parts: Vec<String> = xs.iter().map(|x| x.to_string()).collect();
     format!("[{}]", parts.join(", "))

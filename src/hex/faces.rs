@@ -24,8 +24,8 @@
 
 use super::blocking::HexBlocking;
 use super::mesh::HexMesh;
+use super::mesh::OUTWARD_FACES;
 use crate::boundary::FaceTag;
-use crate::write::polymesh::OUTWARD_FACES;
 use glam::DVec3;
 
 /// The index into [`OUTWARD_FACES`] of the same side of a cell as host face

@@ -692,9 +692,9 @@ pub fn extrude(
 fn fmt3(p: DVec3) -> String {
     format!(
         "({}, {}, {})",
-        crate::eval::fmt_num(p.x),
-        crate::eval::fmt_num(p.y),
-        crate::eval::fmt_num(p.z)
+        crate::fmt::fmt_num(p.x),
+        crate::fmt::fmt_num(p.y),
+        crate::fmt::fmt_num(p.z)
     )
 }
 

@@ -17,6 +17,18 @@ use crate::blocking::{edge_key, EdgeKey, VertexId};
 use glam::DVec3;
 use std::collections::BTreeMap;
 
+/// Local faces of a VTK-ordered hex, each ordered so that its normal (right
+/// hand) points out of the cell: z−, z+, then the four sides over the
+/// bottom edges 0→1, 1→2, 2→3, 3→0 (a 2D quad's side k is face 2 + k).
+pub const OUTWARD_FACES: [[usize; 4]; 6] = [
+    [0, 3, 2, 1],
+    [4, 5, 6, 7],
+    [0, 1, 5, 4],
+    [1, 2, 6, 5],
+    [2, 3, 7, 6],
+    [3, 0, 4, 7],
+];
+
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct HexMesh {
     pub nodes: Vec<DVec3>,

@@ -16,17 +16,7 @@ use glam::DVec3;
 use std::collections::HashMap;
 use std::io::{self, Write};
 
-/// Local faces of a VTK-ordered hex, each ordered so that its normal (right
-/// hand) points out of the cell: z−, z+, then the four sides over the
-/// bottom edges 0→1, 1→2, 2→3, 3→0 (a 2D quad's side k is face 2 + k).
-pub const OUTWARD_FACES: [[usize; 4]; 6] = [
-    [0, 3, 2, 1],
-    [4, 5, 6, 7],
-    [0, 1, 5, 4],
-    [1, 2, 6, 5],
-    [2, 3, 7, 6],
-    [3, 0, 4, 7],
-];
+pub use crate::hex::mesh::OUTWARD_FACES;
 
 pub(crate) const NONE: u32 = u32::MAX;
 
@@ -640,7 +630,7 @@ fn from_quads(m: &crate::mesh::Mesh, names: &BoundaryNames) -> Result<PolyMesh, 
 /// the points. Faces inside a sub-block grid are never on the boundary, so
 /// only the faces on the sides of the grids are matched.
 pub fn boundary_of_hexes(m: &HexMesh, names: &BoundaryNames) -> Result<PolyMesh, PolyMeshError> {
-    let (list, labels) = crate::boundary::patches_3d(m, names);
+    let (list, labels) = crate::boundary::patches_3d(&m.face_tags, &m.face_tag_names, names);
     let default = list.find(&names.default.name);
     let key = |c: usize, f: usize| -> [u32; 4] {
         let mut k = OUTWARD_FACES[f].map(|j| m.cells[c][j]);
@@ -745,7 +735,7 @@ fn from_hexes(
     names: &BoundaryNames,
     openfoam: bool,
 ) -> Result<PolyMesh, PolyMeshError> {
-    let (list, labels) = crate::boundary::patches_3d(m, names);
+    let (list, labels) = crate::boundary::patches_3d(&m.face_tags, &m.face_tag_names, names);
     let default = list.find(&names.default.name);
     let patch_of = |c: usize, f: usize| -> Option<usize> {
         labels.get(&(c as u32, f as u8)).copied().or(default)

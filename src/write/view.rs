@@ -394,7 +394,11 @@ impl<'a> MeshView<'a> {
     pub fn patch_list(&self) -> Vec<Patch> {
         match &self.cells {
             Cells::Quads(q) => crate::boundary::patches_2d(q.mesh, self.names).list.patches,
-            Cells::Hexes(h) => crate::boundary::patches_3d(h.mesh, self.names).0.patches,
+            Cells::Hexes(h) => {
+                crate::boundary::patches_3d(&h.mesh.face_tags, &h.mesh.face_tag_names, self.names)
+                    .0
+                    .patches
+            }
         }
     }
 

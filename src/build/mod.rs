@@ -3,122 +3,19 @@
 //! template, solve for the block vertices, check validity, fill. No spans
 //! here; the evaluator turns `BuildError` into diagnostics.
 
-use crate::blocking::{Blocking, Curve, TopologyError, VertexId};
+mod place;
+mod spec;
+pub mod variant_eval;
+
+pub use place::{check_valid, curves, place, score, Placed};
+pub use spec::{BlockSpec, BuildError, Internal, Objective, Refinement};
+
+use crate::blocking::{Blocking, Curve, VertexId};
 use crate::divisions::{self, Bounds};
-use crate::edge_mesh::{EdgeMesh, EdgeMeshError};
 use crate::mesh::{self, Mesh};
-use crate::quality::{self, corner_angles, Quality};
-use crate::solve::{self, SolveError};
-use crate::template::{self, InstantiateError, Orientation, TemplateDef};
+use crate::quality::{self, Quality};
+use crate::template::{self, Orientation, TemplateDef};
 use glam::DVec2;
-
-/// What to optimise when internal numbers are chosen.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Objective {
-    /// The paper's measure: largest minimum sub-block corner angle at the
-    /// singular vertices.
-    MaxMinAngle,
-    /// Largest minimum element corner angle.
-    MaxMinElementAngle,
-    /// Fewest elements.
-    MinElements,
-}
-
-impl Objective {
-    pub fn parse(s: &str) -> Option<Objective> {
-        Some(match s {
-            "max_min_angle" => Objective::MaxMinAngle,
-            "max_min_element_angle" => Objective::MaxMinElementAngle,
-            "min_elements" => Objective::MinElements,
-            _ => return None,
-        })
-    }
-    pub fn name(self) -> &'static str {
-        match self {
-            Objective::MaxMinAngle => "max_min_angle",
-            Objective::MaxMinElementAngle => "max_min_element_angle",
-            Objective::MinElements => "min_elements",
-        }
-    }
-}
-
-#[derive(Debug, Clone, PartialEq)]
-pub enum Internal {
-    /// The full internal vector, template labelling.
-    Given(Vec<u32>),
-    Choose {
-        objective: Objective,
-        min: u32,
-    },
-}
-
-#[derive(Debug, Clone, PartialEq)]
-pub struct Refinement {
-    pub template: &'static TemplateDef,
-    pub internal: Internal,
-    pub orientation: Orientation,
-    /// Replace the explicit mesh by the exact fine-level solution
-    /// (the fixed point of iso-parametric smoothing), `refine … exact`.
-    pub exact: bool,
-}
-
-#[derive(Debug, Clone, PartialEq)]
-pub struct BlockSpec {
-    pub name: String,
-    /// Corners counter-clockwise (4 for quads, k for polygons).
-    pub corners: Vec<DVec2>,
-    pub edges: Vec<EdgeMesh>,
-    pub edge_names: Vec<String>,
-    /// Which edges the user named (the others go to the default patch).
-    pub edge_named: Vec<bool>,
-    /// External division numbers, block edge order.
-    pub divisions: Option<Vec<u32>>,
-    pub refinement: Option<Refinement>,
-}
-
-#[derive(Debug, Clone, PartialEq)]
-pub enum BuildError {
-    /// Neither `divisions` nor a template with internal numbers.
-    NoDivisions,
-    /// A plain block needs N0 = N2 and N1 = N3.
-    PlainMismatch {
-        external: Vec<u32>,
-    },
-    /// The given internal numbers give other external numbers than the
-    /// block's divisions.
-    Mismatch {
-        given: Vec<u32>,
-        from_internal: Vec<u32>,
-    },
-    /// No internal vector fits the block's divisions.
-    Infeasible {
-        external: Vec<u32>,
-    },
-    EdgeMesh {
-        edge: usize,
-        error: EdgeMeshError,
-    },
-    Instantiate(InstantiateError),
-    Topology(TopologyError),
-    Solve(SolveError),
-    /// Sub-blocks that come out inverted or non-convex at the solved
-    /// positions (name, smallest/largest corner angle).
-    Inverted {
-        sub_blocks: Vec<(String, f64)>,
-    },
-    /// Blocking edges of (near) zero length between distinct vertices.
-    ZeroLength {
-        edges: Vec<(String, String)>,
-    },
-    /// The exact fine-level solve failed.
-    Exact(String),
-    /// The fine mesh has inverted (or degenerate) elements: how many, and
-    /// the sub-blocks they lie in.
-    InvertedElements {
-        count: usize,
-        sub_blocks: Vec<String>,
-    },
-}
 
 #[derive(Debug, Clone)]
 pub struct Built {
@@ -154,88 +51,6 @@ impl Built {
     pub fn elements(&self) -> u64 {
         self.blocking.elements()
     }
-}
-
-/// Boundary curves of the host block for block-order external numbers.
-pub fn curves(spec: &BlockSpec, ext: &[u32]) -> Result<Vec<Curve>, BuildError> {
-    let k = spec.corners.len();
-    let mut out: Vec<Curve> = Vec::with_capacity(k);
-    for (k, &n) in ext.iter().enumerate() {
-        let a = spec.corners[k];
-        let b = spec.corners[(k + 1) % spec.corners.len()];
-        let nodes = spec.edges[k]
-            .nodes(a, b, n)
-            .map_err(|error| BuildError::EdgeMesh { edge: k, error })?;
-        out.push(Curve {
-            name: spec.edge_names[k].clone(),
-            nodes,
-            interior: false,
-            named: spec.edge_named.get(k).copied().unwrap_or(false),
-        });
-    }
-    Ok(out)
-}
-
-/// A placed blocking: instantiated and solved, validity checked.
-pub struct Placed {
-    pub blocking: Blocking,
-    pub positions: Vec<DVec2>,
-}
-
-pub fn place(
-    def: &TemplateDef,
-    n: &[u32],
-    orient: Orientation,
-    curves: &[Curve],
-) -> Result<Placed, BuildError> {
-    let blocking =
-        template::instantiate(def, n, orient, curves).map_err(BuildError::Instantiate)?;
-    blocking.edges().map_err(BuildError::Topology)?;
-    let positions = solve::solve_positions(&blocking).map_err(BuildError::Solve)?;
-    check_valid(&blocking, &positions)?;
-    Ok(Placed {
-        blocking,
-        positions,
-    })
-}
-
-/// Inverted or degenerate sub-blocks, and zero-length edges, are errors.
-pub fn check_valid(blocking: &Blocking, positions: &[DVec2]) -> Result<(), BuildError> {
-    let scale = positions.iter().fold(
-        (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
-        |(lo, hi), p| (lo.min(*p), hi.max(*p)),
-    );
-    let diag = (scale.1 - scale.0).length().max(f64::MIN_POSITIVE);
-    let mut short = Vec::new();
-    if let Ok(edges) = blocking.edges() {
-        for (a, b) in edges.keys() {
-            if (positions[a.0 as usize] - positions[b.0 as usize]).length() <= 1e-9 * diag {
-                short.push((
-                    blocking.vertex(*a).name.clone(),
-                    blocking.vertex(*b).name.clone(),
-                ));
-            }
-        }
-    }
-    if !short.is_empty() {
-        return Err(BuildError::ZeroLength { edges: short });
-    }
-    let mut bad = Vec::new();
-    for sb in &blocking.sub_blocks {
-        let q = sb.corners.map(|c| positions[c.0 as usize]);
-        let angles = corner_angles(q);
-        let area = 0.5 * (0..4).map(|k| q[k].perp_dot(q[(k + 1) % 4])).sum::<f64>();
-        let worst = angles.iter().cloned().fold(0.0, f64::max);
-        let straight = (0..4)
-            .any(|k| quality::straight_or_reflex(q[(k + 1) % 4] - q[k], q[(k + 3) % 4] - q[k]));
-        if area <= 0.0 || straight {
-            bad.push((sb.name.clone(), worst));
-        }
-    }
-    if !bad.is_empty() {
-        return Err(BuildError::Inverted { sub_blocks: bad });
-    }
-    Ok(())
 }
 
 /// Resolves template, internal numbers and orientation, then places and
@@ -302,8 +117,7 @@ pub fn build_on(
             let ext = spec.divisions.clone().ok_or(BuildError::NoDivisions)?;
             let curves = make_curves(&ext)?;
             // the allocation-free evaluator for the paper's measure
-            let (best, count) =
-                crate::variant_eval::choose(def, orient, &ext, &curves, objective, min)?;
+            let (best, count) = variant_eval::choose(def, orient, &ext, &curves, objective, min)?;
             considered = Some(count);
             crate::blocking::check_size(def.elements(&best)).map_err(BuildError::Topology)?;
             let placed = place(def, &best, orient, &curves)?;
@@ -348,17 +162,6 @@ pub fn build_on(
         variants_considered: considered,
         exact,
     })
-}
-
-/// Score of one variant (higher is better) without making its mesh.
-pub fn score(def: &TemplateDef, n: &[u32], placed: &Placed, objective: Objective) -> f64 {
-    match objective {
-        Objective::MaxMinAngle => quality::min_block_angle(&placed.blocking, &placed.positions),
-        Objective::MaxMinElementAngle => {
-            quality::min_element_angle_bilinear(&placed.blocking, &placed.positions)
-        }
-        Objective::MinElements => -(def.elements(n) as f64),
-    }
 }
 
 /// Evaluates every feasible variant and returns the best. Ties (scores
@@ -439,16 +242,16 @@ pub fn family(
     let n_regular = n_regular(&ext);
     let mut variants = Vec::new();
     // the allocation-free evaluator; the generic placement where it declines
-    let mut ev = crate::variant_eval::VariantEvaluator::new(def, orient, &curves);
+    let mut ev = variant_eval::VariantEvaluator::new(def, orient, &curves);
     divisions::enumerate(def, &orient.from_block(&ext), Bounds { min }, &mut |n| {
         let elements = def.elements(n);
         let (a, lo, hi) = match ev.evaluate(n) {
-            crate::variant_eval::Outcome::Scored(a) => {
+            variant_eval::Outcome::Scored(a) => {
                 let (lo, hi) = ev.element_angle_range(n);
                 (Some(a), Some(lo), Some(hi))
             }
-            crate::variant_eval::Outcome::Invalid => (None, None, None),
-            crate::variant_eval::Outcome::Generic => match place(def, n, orient, &curves) {
+            variant_eval::Outcome::Invalid => (None, None, None),
+            variant_eval::Outcome::Generic => match place(def, n, orient, &curves) {
                 Ok(p) => {
                     let (lo, hi) = quality::element_angle_range_bilinear(&p.blocking, &p.positions);
                     (

@@ -17,8 +17,9 @@
 //! The results equal the generic path's up to round-off (positions to
 //! ~1e-15 relative; the same valid/invalid classification and scores).
 
+use super::place::{self as build};
+use super::spec::{BuildError, Objective};
 use crate::blocking::Curve;
-use crate::build::{self, BuildError, Objective};
 use crate::divisions::{self, Bounds};
 use crate::quality;
 use crate::template::{Orientation, Place, TemplateDef};
