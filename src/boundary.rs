@@ -181,15 +181,7 @@ pub fn patches_2d(mesh: &Mesh, names: &BoundaryNames) -> Patches2 {
     Patches2 { list, run_patch }
 }
 
-/// A labelled boundary face of a hex mesh: cell, local face (index into
-/// `hex::mesh::OUTWARD_FACES`) and a tag (index into
-/// `HexMesh::face_tag_names`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct FaceTag {
-    pub cell: u32,
-    pub face: u8,
-    pub tag: u32,
-}
+pub use crate::mesh::hex::FaceTag;
 
 /// The patches of a hex mesh (its labelled faces `face_tags` with the
 /// names `tag_names` they index) and the patch of each labelled boundary

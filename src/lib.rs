@@ -15,7 +15,6 @@ pub mod edge_mesh;
 pub mod eval;
 pub mod exact;
 pub mod fmt;
-pub mod hex;
 pub mod intervals;
 pub mod mesh;
 pub mod names;

@@ -984,3 +984,16 @@ pub fn auto_transitions(specs: &mut [BlockSpec], targets: &[Vec<f64>], ratio: f6
     }
     changed
 }
+/// `extrude(network(A, B), …)` sweeps the network's merged blocking.
+impl<'a> crate::build::solid::Sweep<'a> {
+    pub fn network(net: &'a Network) -> Self {
+        crate::build::solid::Sweep {
+            template: "extrude(network)".into(),
+            blocking: &net.blocking,
+            positions: &net.positions,
+            mesh: net.mesh.as_ref(),
+            external: vec![],
+            internal: vec![],
+        }
+    }
+}

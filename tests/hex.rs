@@ -2,10 +2,11 @@
 //! node of a straight, uniformly divided hex blocking is a fixed point of
 //! 3D iso-parametric smoothing to 1e-12 × mean edge length).
 
-use blkmesh::hex::blocking::structured;
-use blkmesh::hex::quality::{max_smoothing_move, min_scaled_jacobian};
-use blkmesh::hex::solve::stationarity_residual;
-use blkmesh::hex::{fill, solve_positions};
+use blkmesh::blocking::hex::structured;
+use blkmesh::mesh::hex::fill;
+use blkmesh::quality::hex::{max_smoothing_move, min_scaled_jacobian};
+use blkmesh::solve::hex::solve_positions;
+use blkmesh::solve::hex::stationarity_residual;
 use glam::DVec3;
 
 fn skewed() -> [DVec3; 8] {
@@ -86,7 +87,7 @@ fn conformal_numbering_has_no_duplicate_nodes() {
 #[test]
 fn extruded_pair_is_a_fixed_point_and_matches_the_extruded_blocking() {
     use blkmesh::build::{build, BlockSpec, Internal, Refinement};
-    use blkmesh::hex::extrude::{extrude_blocking, extrude_mesh, layer_levels};
+    use blkmesh::mesh::extrude::{extrude_blocking, extrude_mesh, layer_levels};
     use blkmesh::template::{Orientation, PAIR};
     use glam::DVec2;
     let spec = BlockSpec {

@@ -1,7 +1,7 @@
 //! Circular arcs on 3D block edges: `edge H[k] = arc((x, y, z))`.
 
+use blkmesh::build::solid::Solid;
 use blkmesh::eval::{Options, Session};
-use blkmesh::hex::lang::Solid;
 use glam::DVec3;
 use std::rc::Rc;
 

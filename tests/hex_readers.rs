@@ -3,8 +3,9 @@
 //! OpenFOAM blockMesh + checkMesh ("Mesh OK.") on the pair3d blockMeshDict.
 //! Skipped (loudly) with BLK_SKIP_READERS=1.
 
-use blkmesh::hex::template3d::Pair3d;
-use blkmesh::hex::{fill, solve_positions};
+use blkmesh::mesh::hex::fill;
+use blkmesh::solve::hex::solve_positions;
+use blkmesh::template::hex::Pair3d;
 use blkmesh::write::{write_hex, Encoding, Format, HexOutput};
 use glam::DVec3;
 use std::path::Path;
@@ -82,7 +83,7 @@ fn pair3d_files_read_back() {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("hex-readers");
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
-    let corners = blkmesh::hex::CORNER_STU
+    let corners = blkmesh::blocking::hex::CORNER_STU
         .map(|c| DVec3::new(2.0 * c[0] as f64, c[1] as f64, 1.5 * c[2] as f64));
     write_case(&dir, "p3", corners, &[2, 3, 4, 5, 6, 7, 3]);
     let py = std::env::var("PYTHON").unwrap_or_else(|_| "python3".into());

@@ -3,22 +3,26 @@
 //! faces equal to the 2D `pair` meshes.
 
 use blkmesh::build::{build, BlockSpec, Internal, Refinement};
-use blkmesh::hex::quality::{max_smoothing_move, min_scaled_jacobian, quality};
-use blkmesh::hex::solve::stationarity_residual;
-use blkmesh::hex::template3d::{Pair3d, Pair3dError};
-use blkmesh::hex::{fill, solve_positions, HexMesh};
+use blkmesh::mesh::hex::{fill, HexMesh};
+use blkmesh::quality::hex::{max_smoothing_move, min_scaled_jacobian, quality};
+use blkmesh::solve::hex::solve_positions;
+use blkmesh::solve::hex::stationarity_residual;
+use blkmesh::template::hex::{Pair3d, Pair3dError};
 use blkmesh::template::{Orientation, PAIR};
 use glam::{DVec2, DVec3};
 
 fn unit() -> [DVec3; 8] {
-    blkmesh::hex::CORNER_STU.map(|c| DVec3::new(c[0] as f64, c[1] as f64, c[2] as f64))
+    blkmesh::blocking::hex::CORNER_STU.map(|c| DVec3::new(c[0] as f64, c[1] as f64, c[2] as f64))
 }
 
 fn box3(l: [f64; 3]) -> [DVec3; 8] {
     unit().map(|p| p * DVec3::from(l))
 }
 
-fn make(n: &[u32], corners: [DVec3; 8]) -> (blkmesh::hex::HexBlocking, Vec<DVec3>, HexMesh) {
+fn make(
+    n: &[u32],
+    corners: [DVec3; 8],
+) -> (blkmesh::blocking::hex::HexBlocking, Vec<DVec3>, HexMesh) {
     let p = Pair3d::from_numbers(n).unwrap();
     let b = p.blocking(corners, None);
     let pos = solve_positions(&b).unwrap();
@@ -106,7 +110,7 @@ fn pair3d_is_exact_valid_and_conformal() {
         // boundary faces exactly on the box surface
         let mut faces = std::collections::HashMap::new();
         for cell in &m.cells {
-            for f in blkmesh::hex::quality::OUTWARD_FACES {
+            for f in blkmesh::quality::hex::OUTWARD_FACES {
                 let mut k = f.map(|i| cell[i]);
                 k.sort_unstable();
                 *faces.entry(k).or_insert(0) += 1;
@@ -198,7 +202,7 @@ fn pair_faces_equal_the_2d_template() {
 }
 
 /// Face-interior boundary vertices whose boundary valence is not 4.
-fn singular_on_boundary(b: &blkmesh::hex::HexBlocking) -> usize {
+fn singular_on_boundary(b: &blkmesh::blocking::hex::HexBlocking) -> usize {
     let quads = b.boundary_quads();
     let mut count = vec![0u32; b.vertices.len()];
     for (c, _) in &quads {
@@ -213,7 +217,7 @@ fn singular_on_boundary(b: &blkmesh::hex::HexBlocking) -> usize {
 
 #[test]
 fn symmetric_patterns_confine_the_refinement() {
-    use blkmesh::hex::mirror::mirror_union;
+    use blkmesh::template::patterns::mirror_union;
     let p = Pair3d::from_numbers(&[3, 2, 2, 2, 3, 2, 3]).unwrap();
     let mut b = p.blocking(unit(), None);
     let mut pos = solve_positions(&b).unwrap();
@@ -222,7 +226,7 @@ fn symmetric_patterns_confine_the_refinement() {
     for (axis, singular) in [(0usize, 8usize), (1, 8), (2, 0)] {
         let (u, r) = mirror_union(&b, &pos, axis, 0.0, 1e-12);
         b = u;
-        pos = blkmesh::hex::solve::solve_positions_near(&b, Some(&r)).unwrap();
+        pos = blkmesh::solve::hex::solve_positions_near(&b, Some(&r)).unwrap();
         let m = fill(&b, &pos).unwrap();
         let mv = max_smoothing_move(&m);
         let (sj, bad) = min_scaled_jacobian(&m);

@@ -4,6 +4,7 @@
 //! here; the evaluator turns `BuildError` into diagnostics.
 
 mod place;
+pub mod solid;
 mod spec;
 pub mod variant_eval;
 

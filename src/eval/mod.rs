@@ -150,7 +150,7 @@ pub struct Session {
     bindings: OrdMap<Name, Binding>,
     pub blocks: OrdMap<Name, BlockState>,
     /// 3D blocks (`box`, `hex`, `extrude`), see src/hex/lang.rs.
-    pub blocks3: OrdMap<Name, crate::hex::lang::Block3>,
+    pub blocks3: OrdMap<Name, crate::build::solid::Block3>,
     /// Block names in definition order.
     pub block_order: imbl::Vector<String>,
     pub options: Options,

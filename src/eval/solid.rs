@@ -1,10 +1,10 @@
 //! The evaluator's 3D statements and builtins (a child module of
 //! `eval`, so it reaches the session's private helpers; the logic lives in
-//! `crate::hex::lang`).
+//! `crate::build::solid`).
 
 use super::*;
-use crate::hex::lang::{self, Block3, LangError, Member, Objective3, Refine3, Solid};
-use crate::hex::template3d::Pair3d;
+use crate::build::solid::{self, Block3, LangError, Member, Objective3, Refine3, Solid};
+use crate::template::hex::Pair3d;
 use glam::DVec3;
 
 pub(super) fn lang_diag(e: LangError, span: Span, label: &str) -> Fail {
@@ -46,7 +46,7 @@ impl Session {
 
     /// The 2D source of an extrusion as it is now (a network with the
     /// numbers assigned so far), and its element count.
-    pub(super) fn extruded_source(&mut self, v: &Value, span: Span) -> R<(lang::Extruded, u64)> {
+    pub(super) fn extruded_source(&mut self, v: &Value, span: Span) -> R<(solid::Extruded, u64)> {
         match v {
             Value::Block(b) => {
                 let cells = self.ensure_built(b, true)?.elements();
@@ -56,7 +56,7 @@ impl Session {
                     .ok_or(Fail::Poisoned)?
                     .spec
                     .clone();
-                Ok((lang::Extruded::Block(Box::new(spec)), cells))
+                Ok((solid::Extruded::Block(Box::new(spec)), cells))
             }
             Value::Network(names) => {
                 let net = self.network(names, span, true)?;
@@ -71,7 +71,7 @@ impl Session {
                     spec.divisions = Some(e.clone());
                     specs.push(spec);
                 }
-                Ok((lang::Extruded::Network(specs), net.blocking.elements()))
+                Ok((solid::Extruded::Network(specs), net.blocking.elements()))
             }
             _ => Err(Fail::Poisoned),
         }
@@ -83,7 +83,7 @@ impl Session {
         &mut self,
         source: &Value,
         source_span: Span,
-        extrusion: lang::Extrusion,
+        extrusion: solid::Extrusion,
         span: Span,
     ) -> R<Value> {
         let want_mesh = !self.options.check_only;
@@ -92,9 +92,9 @@ impl Session {
         let s = match source {
             Value::Block(b) => {
                 let built = self.ensure_built(b, !want_mesh)?;
-                lang::extrude(
+                solid::extrude(
                     &format!("{b}_extruded"),
-                    lang::Sweep::block(&built),
+                    solid::Sweep::block(&built),
                     layers,
                     height,
                     ratio,
@@ -104,9 +104,9 @@ impl Session {
             }
             Value::Network(names) => {
                 let net = self.network(names, source_span, !want_mesh)?;
-                lang::extrude(
+                solid::extrude(
                     "network_extruded",
-                    lang::Sweep::network(&net),
+                    solid::Sweep::network(&net),
                     layers,
                     height,
                     ratio,
@@ -137,7 +137,7 @@ impl Session {
                     Some(d) => {
                         let (n, _) = self.division_list(d, "external division number", None)?;
                         Some(
-                            lang::expand_divisions(&n)
+                            solid::expand_divisions(&n)
                                 .map_err(|e| lang_diag(e, d.span, "wrong number of divisions"))?,
                         )
                     }
@@ -289,7 +289,7 @@ impl Session {
         block.pattern = pattern;
         block.built = None;
         let b = block.clone();
-        let s = lang::build_block3(name, &b, !self.options.check_only)
+        let s = solid::build_block3(name, &b, !self.options.check_only)
             .map_err(|e| lang_diag(e, stmt_span, "cannot refine"))?;
         if let Some(block) = self.blocks3.get_mut(name_key(name)) {
             block.built = Some(Rc::new(s));
@@ -364,7 +364,7 @@ impl Session {
             .get_mut(name_key(block))
             .ok_or(Fail::Poisoned)?;
         if let crate::edge_mesh::Shape::Arc3 { through } = m.shape {
-            lang::edge_arc(&b.corners, k, through)
+            solid::edge_arc(&b.corners, k, through)
                 .map_err(|e| lang_diag(e, span.unwrap_or_default(), "not an arc"))?;
         }
         if b.built.is_some() && b.refinement.is_none() && b.corners == [DVec3::ZERO; 8] {
@@ -389,7 +389,7 @@ impl Session {
         };
         if b.built.is_some() || b.divisions.is_some() || b.refinement.is_some() {
             if let Ok(s) = self.solid(&Value::Block3(name.to_string()), Span::default()) {
-                return lang::describe(&s);
+                return solid::describe(&s);
             }
         }
         let shape = self
@@ -439,7 +439,7 @@ impl Session {
             Value::Block3(name) => {
                 let block = self.blocks3.get(name_key(name)).ok_or(Fail::Poisoned)?;
                 let s = Rc::new(
-                    lang::build_block3(name, block, want_mesh)
+                    solid::build_block3(name, block, want_mesh)
                         .map_err(|e| lang_diag(e, span, "cannot be built"))?,
                 );
                 if let Some(block) = self.blocks3.get_mut(name_key(name)) {
@@ -452,7 +452,7 @@ impl Session {
     }
 
     /// An extrusion recorded under `blk check`, rebuilt with its mesh.
-    fn extrude_again(&mut self, x: &lang::Extrusion, span: Span) -> R<Solid> {
+    fn extrude_again(&mut self, x: &solid::Extrusion, span: Span) -> R<Solid> {
         let caps = [x.caps[0].as_str(), x.caps[1].as_str()];
         let fail = |message: String| -> Fail {
             Diagnostic::error(codes::EXTRUSION, message)
@@ -461,12 +461,12 @@ impl Session {
                 .into()
         };
         let s = match &x.of {
-            lang::Extruded::Block(spec) => {
+            solid::Extruded::Block(spec) => {
                 let built = crate::build::build(spec, false)
                     .map_err(|e| fail(format!("the extruded block cannot be built: {e:?}")))?;
-                lang::extrude(
+                solid::extrude(
                     "",
-                    lang::Sweep::block(&built),
+                    solid::Sweep::block(&built),
                     x.layers,
                     x.height,
                     x.ratio,
@@ -474,12 +474,12 @@ impl Session {
                     true,
                 )
             }
-            lang::Extruded::Network(specs) => {
+            solid::Extruded::Network(specs) => {
                 let net = network::build_network(specs, false)
                     .map_err(|e| fail(format!("the extruded network cannot be built: {e:?}")))?;
-                lang::extrude(
+                solid::extrude(
                     "",
-                    lang::Sweep::network(&net),
+                    solid::Sweep::network(&net),
                     x.layers,
                     x.height,
                     x.ratio,
@@ -498,12 +498,16 @@ impl Session {
         field: &str,
         field_span: Span,
     ) -> R<Value> {
-        let s = self.solid_with(v, span, !self.options.check_only || lang::needs_mesh(field))?;
-        match lang::member(&s, field) {
+        let s = self.solid_with(
+            v,
+            span,
+            !self.options.check_only || solid::needs_mesh(field),
+        )?;
+        match solid::member(&s, field) {
             Some(Member::Num(x)) => Ok(Value::Number(x)),
             Some(Member::List(xs)) => Ok(Value::List(xs.into_iter().map(Value::Number).collect())),
             Some(Member::Point(p)) => Ok(Value::Point3(p)),
-            None => Err(no_member("a 3D block", field, field_span, lang::MEMBERS)),
+            None => Err(no_member("a 3D block", field, field_span, solid::MEMBERS)),
         }
     }
 

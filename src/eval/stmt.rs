@@ -391,7 +391,7 @@ impl Session {
             Value::UserBlocking(u) => self.describe_user_blocking(u, value.span)?,
             Value::Block3(_) | Value::Solid(_) => {
                 let s = self.solid(&v, value.span)?;
-                crate::hex::lang::describe(&s)
+                crate::build::solid::describe(&s)
             }
             _ => self.show(&v)?,
         };

@@ -30,7 +30,7 @@ pub enum Value {
     /// A defined 3D block, by name (src/hex/lang.rs).
     Block3(String),
     /// A built 3D result (`extrude(...)`).
-    Solid(Rc<crate::hex::lang::Solid>),
+    Solid(Rc<crate::build::solid::Solid>),
 }
 
 impl Value {

@@ -369,7 +369,7 @@ struct Piece3 {
 /// d wherever a corner of any piece lies on its surface at that index (on
 /// an edge or inside a face), and the four nodes of the cut at the piece's
 /// edges become corners, until every piece face matches one other face.
-fn conforming_pieces3(m: &crate::hex::HexMesh) -> (Vec<Piece3>, Vec<bool>) {
+fn conforming_pieces3(m: &crate::mesh::hex::HexMesh) -> (Vec<Piece3>, Vec<bool>) {
     let mut corner = vec![false; m.nodes.len()];
     let mut pieces = Vec::with_capacity(m.grids.len());
     for (g, grid) in m.grids.iter().enumerate() {
@@ -456,7 +456,7 @@ fn conforming_pieces3(m: &crate::hex::HexMesh) -> (Vec<Piece3>, Vec<bool>) {
 /// `edgeGrading` per edge that reproduces blk's nodes (multi-section where
 /// they are not uniform), `polyLine`s for curved edges, and one patch per
 /// boundary name with its type (unnamed faces in the default patch).
-fn write_3d(w: &mut dyn Write, v: &MeshView, m: &crate::hex::HexMesh) -> io::Result<()> {
+fn write_3d(w: &mut dyn Write, v: &MeshView, m: &crate::mesh::hex::HexMesh) -> io::Result<()> {
     use super::polymesh::OUTWARD_FACES;
     let (pieces, corner) = conforming_pieces3(m);
     let mut vertex_of = vec![u32::MAX; m.nodes.len()];
@@ -501,7 +501,7 @@ fn write_3d(w: &mut dyn Write, v: &MeshView, m: &crate::hex::HexMesh) -> io::Res
         (3, 7, 2),
     ];
     let corner_idx = |p: &Piece3, c: usize| -> [u32; 3] {
-        let stu = crate::hex::CORNER_STU[c];
+        let stu = crate::blocking::hex::CORNER_STU[c];
         [0, 1, 2].map(|d| p.r[d][stu[d] as usize])
     };
     let mut curved: BTreeMap<(u32, u32), Vec<glam::DVec3>> = BTreeMap::new();

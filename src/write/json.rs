@@ -79,7 +79,7 @@ fn summary_2d(v: &MeshView, q: &Quads) -> Value {
 }
 
 fn summary_3d(v: &MeshView, h: &Hexes) -> Value {
-    let quality = crate::hex::quality::quality(h.mesh);
+    let quality = crate::quality::hex::quality(h.mesh);
     let vertices: Vec<Value> = h
         .blocking
         .vertices

@@ -555,8 +555,8 @@ pub struct HexOutput<'a> {
     /// External division numbers (the 12 host edges, VTK order) if any.
     pub external: &'a [u32],
     pub internal: &'a [u32],
-    pub mesh: &'a crate::hex::HexMesh,
-    pub blocking: &'a crate::hex::HexBlocking,
+    pub mesh: &'a crate::mesh::hex::HexMesh,
+    pub blocking: &'a crate::blocking::hex::HexBlocking,
     pub positions: &'a [glam::DVec3],
     /// Patch types of names and the default patch.
     pub names: &'a BoundaryNames,

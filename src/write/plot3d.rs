@@ -198,7 +198,7 @@ pub fn write_interfaces(w: &mut dyn Write, v: &MeshView) -> io::Result<()> {
 
 /// `[i, j, k]` of every node on the surface of every hex zone, by (zone,
 /// node id).
-fn surface_indices(m: &crate::hex::HexMesh) -> HashMap<(usize, u32), [u32; 3]> {
+fn surface_indices(m: &crate::mesh::hex::HexMesh) -> HashMap<(usize, u32), [u32; 3]> {
     let mut out = HashMap::new();
     for (z, g) in m.grids.iter().enumerate() {
         let [a, b, c] = g.dims;
@@ -228,7 +228,7 @@ const SIDES3: [&str; 6] = ["kmin", "kmax", "jmin", "imax", "jmax", "imin"];
 /// indices in the other zone — and the parts on the boundary with their
 /// names. Found on the fine mesh, so partial faces (an extruded plain
 /// block against a template) are exact.
-fn interfaces_3d(v: &MeshView, m: &crate::hex::HexMesh) -> io::Result<Value> {
+fn interfaces_3d(v: &MeshView, m: &crate::mesh::hex::HexMesh) -> io::Result<Value> {
     use super::polymesh::{face_neighbours, NONE, OUTWARD_FACES};
     let pm = v.boundary()?;
     let mut patch_of: HashMap<(u32, u8), usize> = HashMap::new();

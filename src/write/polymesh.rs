@@ -11,12 +11,12 @@
 //! two caps in `frontAndBack` (type `empty`).
 
 use crate::boundary::{BoundaryNames, Patch, PatchKind};
-use crate::hex::HexMesh;
+use crate::mesh::hex::HexMesh;
 use glam::DVec3;
 use std::collections::HashMap;
 use std::io::{self, Write};
 
-pub use crate::hex::mesh::OUTWARD_FACES;
+pub use crate::mesh::hex::OUTWARD_FACES;
 
 pub(crate) const NONE: u32 = u32::MAX;
 

@@ -8,9 +8,10 @@
 //! and 3D (VTK cell type 9 or 12, Abaqus CPS4 or C3D8, Gmsh element type 3
 //! or 5) a writer matches on [`CellKind`].
 
+use crate::blocking::hex::HexBlocking;
 use crate::blocking::Blocking;
 use crate::boundary::{BoundaryNames, Patch};
-use crate::hex::{HexBlocking, HexMesh};
+use crate::mesh::hex::HexMesh;
 use crate::mesh::Mesh;
 use crate::quality::Quality;
 use crate::template::Orientation;

@@ -2,7 +2,7 @@
 //! `field` (a size that varies in space) and `extrude` (2D into hexes).
 
 use super::*;
-use crate::hex::lang;
+use crate::build::solid;
 
 /// `blocking(vertices = [...], quads = [...], dims = [...], fixed = [...])`.
 pub(super) fn blocking(s: &mut Session, a: &Args) -> R<Value> {
@@ -267,9 +267,9 @@ pub(super) fn extrude(s: &mut Session, a: &Args) -> R<Value> {
     }
     // the 2D blocking alone first: the cap before any mesh
     let (of, cells) = s.extruded_source(source, source_span)?;
-    lang::extrusion_cap(cells, layers as u32)
+    solid::extrusion_cap(cells, layers as u32)
         .map_err(|e| lang_diag(e, a.span, "cannot extrude"))?;
-    let extrusion = lang::Extrusion {
+    let extrusion = solid::Extrusion {
         of,
         layers: layers as u32,
         height,

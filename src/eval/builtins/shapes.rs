@@ -1,7 +1,7 @@
 //! Block shapes: `quad`, `polygon` (2D corners), `box`, `hex` (3D corners).
 
 use super::*;
-use crate::hex::lang;
+use crate::build::solid;
 use glam::DVec3;
 
 pub(super) fn quad(s: &mut Session, a: &Args) -> R<Value> {
@@ -54,7 +54,7 @@ pub(super) fn box_shape(s: &mut Session, a: &Args) -> R<Value> {
     a.arity_positional(2, "box((x0, y0, z0), (x1, y1, z1))")?;
     let p0 = s.point3(&a.pos[0].0, a.pos[0].1)?;
     let p1 = s.point3(&a.pos[1].0, a.pos[1].1)?;
-    let c = lang::box_corners(p0, p1).map_err(|e| lang_diag(e, a.span, "not a box"))?;
+    let c = solid::box_corners(p0, p1).map_err(|e| lang_diag(e, a.span, "not a box"))?;
     check_range3(&c, a.span)?;
     Ok(Value::Shape3(Rc::new(c)))
 }
@@ -70,6 +70,6 @@ pub(super) fn hex_shape(s: &mut Session, a: &Args) -> R<Value> {
         c[k] = s.point3(v, *sp)?;
     }
     check_range3(&c, a.span)?;
-    lang::check_hex_corners(&c).map_err(|e| lang_diag(e, a.span, "inverted hex"))?;
+    solid::check_hex_corners(&c).map_err(|e| lang_diag(e, a.span, "inverted hex"))?;
     Ok(Value::Shape3(Rc::new(c)))
 }

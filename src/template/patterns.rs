@@ -6,7 +6,7 @@
 //! interior vertices (on the mirror plane) come from the hex energy, so the
 //! union is again exact.
 
-use super::blocking::{Curve3, Hex, HexBlocking, HexVertex};
+use crate::blocking::hex::{Curve3, Hex, HexBlocking, HexVertex};
 use crate::blocking::VertexId;
 use glam::DVec3;
 
@@ -15,7 +15,7 @@ const TAG: [&str; 3] = ["'x", "'y", "'z"];
 
 /// The union of `b` (placed at `pos`) and its mirror image across the plane
 /// x_axis = `plane`, with the reflected positions (a reference for
-/// [`super::solve::solve_positions_near`]: the 4- and 8-block unions have
+/// [`crate::solve::hex::solve_positions_near`]: the 4- and 8-block unions have
 /// a direction the energy does not fix). Vertices within `tol` of the plane
 /// are shared.
 pub fn mirror_union(

@@ -4,10 +4,10 @@
 //! D = D_bottom − D_top = 0: an extruded mesh is always a fixed point of 3D
 //! iso-parametric smoothing, whatever the 2D mesh.
 
-use super::blocking::{Curve3, Hex, HexBlocking, HexVertex};
-use super::mesh::HexMesh;
+use crate::blocking::hex::{Curve3, Hex, HexBlocking, HexVertex};
 use crate::blocking::{Blocking, VertexId};
-use crate::boundary::FaceTag;
+use crate::mesh::hex::FaceTag;
+use crate::mesh::hex::HexMesh;
 use crate::mesh::Mesh;
 use glam::DVec3;
 
@@ -86,7 +86,7 @@ pub fn extrude_mesh(mesh: &Mesh, z: &[f64], caps: [Option<&str>; 2]) -> HexMesh 
                     }
                 }
             }
-            grids.push(super::mesh::HexGrid {
+            grids.push(crate::mesh::hex::HexGrid {
                 name: if layers > 1 {
                     format!("{}_L{k}", g.name)
                 } else {

@@ -11,11 +11,21 @@
 //! 2D fill, arc-length parameters) and hex interiors trilinearly blended
 //! transfinite interpolation of their six faces.
 
-use super::blocking::{face_key, FaceKey, HexBlocking, HexTopologyError};
-use super::HEX_FACES;
+use crate::blocking::hex::HEX_FACES;
+use crate::blocking::hex::{face_key, FaceKey, HexBlocking, HexTopologyError};
 use crate::blocking::{edge_key, EdgeKey, VertexId};
 use glam::DVec3;
 use std::collections::BTreeMap;
+
+/// A labelled boundary face of a hex mesh: cell, local face (index into
+/// [`OUTWARD_FACES`]) and a tag (index into
+/// `HexMesh::face_tag_names`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct FaceTag {
+    pub cell: u32,
+    pub face: u8,
+    pub tag: u32,
+}
 
 /// Local faces of a VTK-ordered hex, each ordered so that its normal (right
 /// hand) points out of the cell: z−, z+, then the four sides over the
@@ -44,7 +54,7 @@ pub struct HexMesh {
     /// The structured grid of each sub-block.
     pub grids: Vec<HexGrid>,
     /// Boundary faces with a name (the rest go to the default patch).
-    pub face_tags: Vec<crate::boundary::FaceTag>,
+    pub face_tags: Vec<FaceTag>,
     /// The name of each face tag; `None` = the default patch.
     pub face_tag_names: Vec<Option<String>>,
 }
@@ -70,7 +80,7 @@ impl HexMesh {
     pub fn mean_edge_length(&self) -> f64 {
         let mut sum = 0.0;
         for c in &self.cells {
-            for &(a, b) in &super::HEX_EDGES {
+            for &(a, b) in &crate::blocking::hex::HEX_EDGES {
                 sum += (self.nodes[c[a] as usize] - self.nodes[c[b] as usize]).length();
             }
         }

@@ -34,8 +34,8 @@
 //! is the 2D `pair` (docs/design.md §3.3) with n = [t_a, t_b, c_t, c_c, s_a, s_b]
 //! in its axes (a, b) = (x, y), (x, z), (y, z) for d = z, y, x.
 
-use super::blocking::{straight_curve, uniform_params, Hex, HexBlocking, HexVertex};
-use super::{CORNER_STU, HEX_EDGES};
+use crate::blocking::hex::{straight_curve, uniform_params, Hex, HexBlocking, HexVertex};
+use crate::blocking::hex::{CORNER_STU, HEX_EDGES};
 use crate::blocking::VertexId;
 use glam::DVec3;
 use std::collections::BTreeMap;
@@ -229,7 +229,7 @@ impl Pair3d {
                 &pr,
             ));
         }
-        let axis_of = |e: usize| super::blocking::edge_axis(e);
+        let axis_of = |e: usize| crate::blocking::hex::edge_axis(e);
         // direction of each VTK edge in the host frame
         let dir_of = |e: usize| -> usize {
             let (a, b) = HEX_EDGES[e];

@@ -5,6 +5,8 @@
 //! Block vertices on an edge sit at the node with the cumulative division
 //! index, so grading carries over to the blocking "automatically".
 
+pub mod arc3;
+
 use glam::DVec2;
 
 /// How the nodes are distributed along the parameter of the curve.
@@ -28,7 +30,7 @@ pub enum Shape {
         through: DVec2,
     },
     /// Circular arc of a 3D block edge through a 3D point (see
-    /// [`crate::hex::arc3::Arc3`]); 2D blocks reject it.
+    /// [`crate::edge_mesh::arc3::Arc3`]); 2D blocks reject it.
     Arc3 {
         through: glam::DVec3,
     },

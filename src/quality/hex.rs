@@ -4,8 +4,8 @@
 //! incident hexes of the trilinear prediction from the other seven corners
 //! (the position that makes the hex's stu coefficient vanish).
 
-use super::mesh::HexMesh;
-use super::SIGN3;
+use crate::blocking::hex::SIGN3;
+use crate::mesh::hex::HexMesh;
 use glam::DVec3;
 use std::collections::HashMap;
 
@@ -35,7 +35,7 @@ const CORNER_EDGES: [[(usize, bool); 3]; 8] = {
             let nb = CORNER_NEIGHBOURS[i][k];
             let mut e = 0;
             while e < 12 {
-                let (a, b) = super::HEX_EDGES[e];
+                let (a, b) = crate::blocking::hex::HEX_EDGES[e];
                 if a == i && b == nb {
                     out[i][k] = (e, true);
                 } else if b == i && a == nb {
@@ -53,7 +53,7 @@ const CORNER_EDGES: [[(usize, bool); 3]; 8] = {
 /// Minimum over the 8 corners of the normalised corner Jacobian
 /// det[e1 e2 e3] / (|e1||e2||e3|); 1 for a box, ≤ 0 for an inverted corner.
 pub fn scaled_jacobian(x: &[DVec3; 8]) -> f64 {
-    let edge = super::HEX_EDGES.map(|(a, b)| x[b] - x[a]);
+    let edge = crate::blocking::hex::HEX_EDGES.map(|(a, b)| x[b] - x[a]);
     let len = edge.map(DVec3::length);
     // (negating an edge is exact: the same bits as x[nb] - x[i])
     let along = |(e, out): (usize, bool)| if out { edge[e] } else { -edge[e] };
@@ -272,7 +272,7 @@ mod jacobian_tests {
             (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
         };
         for _ in 0..2000 {
-            let x = super::super::CORNER_STU.map(|c| {
+            let x = crate::blocking::hex::CORNER_STU.map(|c| {
                 DVec3::new(c[0] as f64, c[1] as f64, c[2] as f64)
                     + 0.6 * DVec3::new(rnd(), rnd(), rnd())
             });

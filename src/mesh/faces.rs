@@ -22,10 +22,10 @@
 //! faces). Only where that leaves a choice (mirrored patterns, whose curves
 //! are per part, on axis-aligned boxes) does the outward normal decide.
 
-use super::blocking::HexBlocking;
-use super::mesh::HexMesh;
-use super::mesh::OUTWARD_FACES;
-use crate::boundary::FaceTag;
+use crate::blocking::hex::HexBlocking;
+use crate::mesh::hex::FaceTag;
+use crate::mesh::hex::HexMesh;
+use crate::mesh::hex::OUTWARD_FACES;
 use glam::DVec3;
 
 /// The index into [`OUTWARD_FACES`] of the same side of a cell as host face
@@ -44,7 +44,7 @@ fn normal(p: [DVec3; 4]) -> DVec3 {
 
 /// Host faces that contain both ends of host edge `e` (VTK edge order).
 fn faces_of_edge(e: usize) -> Vec<usize> {
-    let (a, b) = super::HEX_EDGES[e];
+    let (a, b) = crate::blocking::hex::HEX_EDGES[e];
     (0..6)
         .filter(|&f| host_face(f).contains(&a) && host_face(f).contains(&b))
         .collect()
@@ -72,7 +72,11 @@ pub fn host_face_tags(
         for side in 0..6 {
             let local = OUTWARD_FACES[HOST_TO_OUTWARD[side]];
             let corners = local.map(|i| hex.corners[i]);
-            if faces.get(&super::blocking::face_key(corners)).map(Vec::len) == Some(1) {
+            if faces
+                .get(&crate::blocking::hex::face_key(corners))
+                .map(Vec::len)
+                == Some(1)
+            {
                 bfaces.push((h, side, corners));
             }
         }
@@ -185,7 +189,7 @@ pub fn host_face_tags(
 }
 
 /// Tags every fine face of one sub-block side (host-face numbering).
-fn tag_side(grid: &super::mesh::HexGrid, side: usize, tag: u32, out: &mut Vec<FaceTag>) {
+fn tag_side(grid: &crate::mesh::hex::HexGrid, side: usize, tag: u32, out: &mut Vec<FaceTag>) {
     let [a, b, _] = grid.dims;
     let dims = grid.dims;
     let face = HOST_TO_OUTWARD[side] as u8;
@@ -211,8 +215,8 @@ fn tag_side(grid: &super::mesh::HexGrid, side: usize, tag: u32, out: &mut Vec<Fa
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::hex::lang::{box_corners, build_block3, Block3, Refine3};
-    use crate::hex::template3d::Pair3d;
+    use crate::build::solid::{box_corners, build_block3, Block3, Refine3};
+    use crate::template::hex::Pair3d;
 
     fn block(pattern: u32, n: &[u32]) -> Block3 {
         Block3 {

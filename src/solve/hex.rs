@@ -9,8 +9,8 @@
 //! w_h = 1/(a b c), with every boundary vertex fixed. Each stage is one
 //! symmetric solve (dense Cholesky; the blockings are small).
 
-use super::blocking::HexBlocking;
-use super::SIGN3;
+use crate::blocking::hex::HexBlocking;
+use crate::blocking::hex::SIGN3;
 use crate::blocking::VertexId;
 use glam::DVec3;
 use nalgebra::{DMatrix, DVector};

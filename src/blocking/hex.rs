@@ -1,7 +1,6 @@
 //! Hex blocking topology: block vertices, hex sub-blocks with dims [a, b, c],
 //! and straight-or-given boundary curves that pin vertices (as in 2D).
 
-use super::{HEX_EDGES, HEX_FACES};
 use crate::blocking::{edge_key, EdgeKey, VertexId};
 use glam::DVec3;
 use std::collections::BTreeMap;
@@ -296,7 +295,7 @@ pub fn structured(
         o
     });
     let mut curves = Vec::new();
-    for (e, &(a, b)) in super::HEX_EDGES.iter().enumerate() {
+    for (e, &(a, b)) in crate::blocking::hex::HEX_EDGES.iter().enumerate() {
         let axis = edge_axis(e);
         let pr = match params {
             Some(p) => p[e].clone(),
@@ -310,7 +309,7 @@ pub fn structured(
         ));
     }
     let corner_index = |stu: [u32; 3]| {
-        super::CORNER_STU
+        crate::blocking::hex::CORNER_STU
             .iter()
             .position(|c| *c == stu)
             .unwrap_or(0)
@@ -325,9 +324,12 @@ pub fn structured(
                     .map(|d| idx[d] == 0 || idx[d] == cnt[d] - 1)
                     .collect();
                 let mut on = Vec::new();
-                for (e, &(a, b)) in super::HEX_EDGES.iter().enumerate() {
+                for (e, &(a, b)) in crate::blocking::hex::HEX_EDGES.iter().enumerate() {
                     let axis = edge_axis(e);
-                    let (sa, sb) = (super::CORNER_STU[a], super::CORNER_STU[b]);
+                    let (sa, sb) = (
+                        crate::blocking::hex::CORNER_STU[a],
+                        crate::blocking::hex::CORNER_STU[b],
+                    );
                     let ok = (0..3).all(|d| d == axis || (ext[d] && (idx[d] == 0) == (sa[d] == 0)));
                     if ok {
                         let from_a = if sa[axis] == 0 {
@@ -374,3 +376,46 @@ pub fn structured(
         curves,
     }
 }
+
+pub const CORNER_STU: [[u32; 3]; 8] = [
+    [0, 0, 0],
+    [1, 0, 0],
+    [1, 1, 0],
+    [0, 1, 0],
+    [0, 0, 1],
+    [1, 0, 1],
+    [1, 1, 1],
+    [0, 1, 1],
+];
+
+/// Sign of each corner in the trilinear stu coefficient, (−1)^(s+t+u)
+/// (up to a global sign): D = Σ SIGN3[i] x_i.
+pub const SIGN3: [f64; 8] = [1.0, -1.0, 1.0, -1.0, -1.0, 1.0, -1.0, 1.0];
+
+/// The 12 hex edges (VTK order) as local corner pairs.
+pub const HEX_EDGES: [(usize, usize); 12] = [
+    (0, 1),
+    (1, 2),
+    (2, 3),
+    (3, 0),
+    (4, 5),
+    (5, 6),
+    (6, 7),
+    (7, 4),
+    (0, 4),
+    (1, 5),
+    (2, 6),
+    (3, 7),
+];
+
+/// The 6 hex faces as (local corners a, b, c, d cyclic with a at the
+/// face's local origin, b along its first free axis, d along its second;
+/// the fixed axis; its value; the two free axes).
+pub const HEX_FACES: [([usize; 4], usize, u32, [usize; 2]); 6] = [
+    ([0, 1, 2, 3], 2, 0, [0, 1]),
+    ([4, 5, 6, 7], 2, 1, [0, 1]),
+    ([0, 1, 5, 4], 1, 0, [0, 2]),
+    ([3, 2, 6, 7], 1, 1, [0, 2]),
+    ([0, 3, 7, 4], 0, 0, [1, 2]),
+    ([1, 2, 6, 5], 0, 1, [1, 2]),
+];

@@ -3,12 +3,14 @@
 //! 2D results, their summaries and members. Span-free: the evaluator turns
 //! a [`LangError`] into a diagnostic at the right place.
 
-use super::blocking::structured;
-use super::quality::{quality, scaled_jacobian, HexQuality};
-use super::template3d::{Pair3d, Pair3dError};
-use super::{fill, solve_positions, HexBlocking, HexMesh};
+use crate::blocking::hex::structured;
+use crate::blocking::hex::HexBlocking;
 use crate::build::Built;
 use crate::codes;
+use crate::mesh::hex::{fill, HexMesh};
+use crate::quality::hex::{quality, scaled_jacobian, HexQuality};
+use crate::solve::hex::solve_positions;
+use crate::template::hex::{Pair3d, Pair3dError};
 use glam::DVec3;
 use std::rc::Rc;
 
@@ -67,7 +69,7 @@ fn edge_params(b: &Block3, n: &[u32; 12]) -> Result<[Vec<f64>; 12], LangError> {
                     "give the edge mesh as many nodes as the edge has divisions + 1",
                 )
             })?,
-            None => super::blocking::uniform_params(n[k]),
+            None => crate::blocking::hex::uniform_params(n[k]),
         };
     }
     Ok(out)
@@ -78,9 +80,9 @@ pub fn edge_arc(
     corners: &[DVec3; 8],
     k: usize,
     through: DVec3,
-) -> Result<super::arc3::Arc3, LangError> {
-    let (a, b) = super::HEX_EDGES[k];
-    super::arc3::Arc3::through(corners[a], through, corners[b]).ok_or_else(|| {
+) -> Result<crate::edge_mesh::arc3::Arc3, LangError> {
+    let (a, b) = crate::blocking::hex::HEX_EDGES[k];
+    crate::edge_mesh::arc3::Arc3::through(corners[a], through, corners[b]).ok_or_else(|| {
         err(codes::EDGE_MESH,
             format!(
                 "edge {k}: the arc's through-point {} is on the straight line from corner {a} to corner {b}",
@@ -117,7 +119,7 @@ fn apply_arcs(b: &Block3, host: &[DVec3; 8], bl: &mut HexBlocking) -> Result<(),
     }
     for (k, through) in arcs {
         let arc = edge_arc(host, k, through)?;
-        let (a, e) = super::HEX_EDGES[k];
+        let (a, e) = crate::blocking::hex::HEX_EDGES[k];
         let c = &mut bl.curves[k];
         let len = (host[e] - host[a]).length();
         for p in &mut c.nodes {
@@ -209,7 +211,7 @@ pub fn box_corners(p0: DVec3, p1: DVec3) -> Result<[DVec3; 8], LangError> {
             "give two opposite corners that differ in x, y and z",
         ));
     }
-    Ok(super::CORNER_STU.map(|c| {
+    Ok(crate::blocking::hex::CORNER_STU.map(|c| {
         DVec3::new(
             if c[0] == 0 { lo.x } else { hi.x },
             if c[1] == 0 { lo.y } else { hi.y },
@@ -307,15 +309,15 @@ fn finish_near(
     if crate::blocking::check_size(elements).is_err() {
         return Err(too_large(elements));
     }
-    let positions = super::solve::solve_positions_near(&blocking, reference).map_err(|e| {
+    let positions = crate::solve::hex::solve_positions_near(&blocking, reference).map_err(|e| {
         err(
             codes::SINGULAR_SYSTEM,
             format!("the block-vertex solve failed: {e:?}"),
             "check the block's divisions",
         )
     })?;
-    let inconsistent = |e: super::blocking::HexTopologyError| match e {
-        super::blocking::HexTopologyError::TooLarge { elements, .. } => too_large(elements),
+    let inconsistent = |e: crate::blocking::hex::HexTopologyError| match e {
+        crate::blocking::hex::HexTopologyError::TooLarge { elements, .. } => too_large(elements),
         e => err(
             codes::TOPOLOGY,
             format!("the blocking is inconsistent: {e}"),
@@ -358,7 +360,7 @@ fn finish_near(
 pub fn build_block3(name: &str, b: &Block3, want_mesh: bool) -> Result<Solid, LangError> {
     let mut s = build_block3_mesh(name, b, want_mesh)?;
     if let Some(mesh) = s.mesh.as_mut() {
-        mesh.face_tags = super::faces::host_face_tags(
+        mesh.face_tags = crate::mesh::faces::host_face_tags(
             &s.blocking,
             &s.positions,
             mesh,
@@ -546,8 +548,8 @@ fn place(
         .enumerate()
         .take(mirrored_axes(b.pattern))
     {
-        let (u, r) = super::mirror::mirror_union(&union, &pos, d, plane, tol);
-        pos = super::solve::solve_positions_near(&u, Some(&r)).map_err(|e| {
+        let (u, r) = crate::template::patterns::mirror_union(&union, &pos, d, plane, tol);
+        pos = crate::solve::hex::solve_positions_near(&u, Some(&r)).map_err(|e| {
             err(
                 codes::SINGULAR_SYSTEM,
                 format!("the block-vertex solve failed: {e:?}"),
@@ -591,18 +593,6 @@ impl<'a> Sweep<'a> {
             internal: built.internal.clone(),
         }
     }
-
-    /// `extrude(network(A, B), …)`.
-    pub fn network(net: &'a crate::network::Network) -> Sweep<'a> {
-        Sweep {
-            template: "extrude(network)".into(),
-            blocking: &net.blocking,
-            positions: &net.positions,
-            mesh: net.mesh.as_ref(),
-            external: vec![],
-            internal: vec![],
-        }
-    }
 }
 
 /// The element cap for `layers` layers of `cells` quads.
@@ -639,8 +629,8 @@ pub fn extrude(
     }
     // the element cap, before the layers are allocated
     extrusion_cap(sweep.blocking.elements(), layers)?;
-    let z = super::extrude::layer_levels(0.0, height, layers, ratio);
-    let hb = super::extrude::extrude_blocking(sweep.blocking, sweep.positions, &z);
+    let z = crate::mesh::extrude::layer_levels(0.0, height, layers, ratio);
+    let hb = crate::mesh::extrude::extrude_blocking(sweep.blocking, sweep.positions, &z);
     let (z0, z1) = (z[0], z[z.len() - 1]);
     let positions: Vec<DVec3> = [z0, z1]
         .iter()
@@ -653,7 +643,7 @@ pub fn extrude(
         .collect();
     let (mesh, quality) = match sweep.mesh {
         Some(m2) if want_mesh => {
-            let mesh = super::extrude::extrude_mesh(m2, &z, caps.map(Some));
+            let mesh = crate::mesh::extrude::extrude_mesh(m2, &z, caps.map(Some));
             let quality = quality(&mesh);
             if quality.inverted > 0 {
                 return Err(err(
