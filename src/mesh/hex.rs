@@ -147,60 +147,6 @@ fn canonical_dims(r: usize, fwd: bool, m: u32, n: u32) -> (u32, u32) {
     }
 }
 
-fn normalized_lengths(pts: &[DVec3]) -> Vec<f64> {
-    crate::mesh::normalized_cumulative(pts.windows(2).map(|w| (w[1] - w[0]).length()))
-}
-
-/// Coons patch of four sides (bottom, top along i; left, right along j),
-/// arc-length parameters as in the 2D fill. The four parameter tables are
-/// made once per face, not once per point.
-pub struct Coons<'a> {
-    bottom: &'a [DVec3],
-    top: &'a [DVec3],
-    left: &'a [DVec3],
-    right: &'a [DVec3],
-    sb: Vec<f64>,
-    st: Vec<f64>,
-    tl: Vec<f64>,
-    tr: Vec<f64>,
-}
-
-impl<'a> Coons<'a> {
-    pub fn new(
-        bottom: &'a [DVec3],
-        top: &'a [DVec3],
-        left: &'a [DVec3],
-        right: &'a [DVec3],
-    ) -> Coons<'a> {
-        Coons {
-            bottom,
-            top,
-            left,
-            right,
-            sb: normalized_lengths(bottom),
-            st: normalized_lengths(top),
-            tl: normalized_lengths(left),
-            tr: normalized_lengths(right),
-        }
-    }
-
-    /// The patch point at grid node (i, j).
-    pub fn at(&self, i: usize, j: usize) -> DVec3 {
-        let (bottom, top, left, right) = (self.bottom, self.top, self.left, self.right);
-        let w = bottom.len();
-        let (s0, s1, t0, t1) = (self.sb[i], self.st[i], self.tl[j], self.tr[j]);
-        let den = 1.0 - (s1 - s0) * (t1 - t0);
-        let s = (s0 + t0 * (s1 - s0)) / den;
-        let t = (t0 + s0 * (t1 - t0)) / den;
-        let (p00, p10, p11, p01) = (bottom[0], bottom[w - 1], top[w - 1], top[0]);
-        (1.0 - t) * bottom[i] + t * top[i] + (1.0 - s) * left[j] + s * right[j]
-            - ((1.0 - s) * (1.0 - t) * p00
-                + s * (1.0 - t) * p10
-                + s * t * p11
-                + (1.0 - s) * t * p01)
-    }
-}
-
 /// Fills every hex of `blocking` placed at `positions`.
 pub fn fill(blocking: &HexBlocking, positions: &[DVec3]) -> Result<HexMesh, HexTopologyError> {
     let elements = blocking.elements();
@@ -314,7 +260,7 @@ pub fn fill(blocking: &HexBlocking, positions: &[DVec3]) -> Result<HexMesh, HexT
             pos[j * w + w - 1] = right_p[j];
             ids[j * w + w - 1] = right[j];
         }
-        let patch = Coons::new(&bottom_p, &top_p, &left_p, &right_p);
+        let patch = super::coons::Coons::new(&bottom_p, &top_p, &left_p, &right_p);
         for j in 1..hgt - 1 {
             for i in 1..w - 1 {
                 let x = patch.at(i, j);

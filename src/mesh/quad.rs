@@ -238,29 +238,6 @@ pub fn fill(blocking: &Blocking, positions: &[DVec2]) -> Result<Mesh, TopologyEr
     })
 }
 
-/// Cumulative chord length along a polyline, scaled to [0, 1].
-fn normalized_lengths(pts: &[DVec2]) -> Vec<f64> {
-    normalized_cumulative(pts.windows(2).map(|w| (w[1] - w[0]).length()))
-}
-
-/// Running sums of segment lengths, scaled to [0, 1] (the arc-length
-/// parameters of the Coons patches, 2D and 3D).
-pub fn normalized_cumulative(segments: impl ExactSizeIterator<Item = f64>) -> Vec<f64> {
-    let mut out = Vec::with_capacity(segments.len() + 1);
-    let mut acc = 0.0;
-    out.push(0.0);
-    for l in segments {
-        acc += l;
-        out.push(acc);
-    }
-    if acc > 0.0 {
-        for x in &mut out {
-            *x /= acc;
-        }
-    }
-    out
-}
-
 /// Fills one sub-block: its interior nodes (ids from `first_node`) into
 /// `out_nodes`, its cells into `out_cells`.
 fn fill_sub_block(
@@ -291,25 +268,11 @@ fn fill_sub_block(
         ids[j * w] = left[j];
         ids[j * w + w - 1] = right[j];
     }
-    let sb_param = normalized_lengths(&bottom_p);
-    let st_param = normalized_lengths(&top_p);
-    let tl_param = normalized_lengths(&left_p);
-    let tr_param = normalized_lengths(&right_p);
-    let (p00, p10, p11, p01) = (bottom_p[0], bottom_p[w - 1], top_p[w - 1], top_p[0]);
+    let patch = super::coons::Coons::new(&bottom_p, &top_p, &left_p, &right_p);
     let mut next = 0usize;
     for j in 1..h - 1 {
         for i in 1..w - 1 {
-            let (s0, s1) = (sb_param[i], st_param[i]);
-            let (t0, t1) = (tl_param[j], tr_param[j]);
-            // intersect s = s0 + (s1 - s0) t with t = t0 + (t1 - t0) s
-            let den = 1.0 - (s1 - s0) * (t1 - t0);
-            let s = (s0 + t0 * (s1 - s0)) / den;
-            let t = (t0 + s0 * (t1 - t0)) / den;
-            let x = (1.0 - t) * bottom_p[i] + t * top_p[i] + (1.0 - s) * left_p[j] + s * right_p[j]
-                - ((1.0 - s) * (1.0 - t) * p00
-                    + s * (1.0 - t) * p10
-                    + s * t * p11
-                    + (1.0 - s) * t * p01);
+            let x = patch.at(i, j);
             ids[j * w + i] = first_node + next as u32;
             out_nodes[next] = x;
             next += 1;
