@@ -31,7 +31,7 @@ fn boundary_faces_equal_the_polymesh_boundary() {
     });
     assert!(s.run_source(SOLIDS).is_empty());
     for name in ["H", "P", "K", "E", "F"] {
-        let solid = s.blocks3[name].built.clone().expect("built");
+        let solid = s.hex_blocks[name].built.clone().expect("built");
         let out = HexOutput {
             name: &solid.name,
             template: &solid.template,

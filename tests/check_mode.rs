@@ -37,8 +37,8 @@ fn check_answers_counts_from_the_blocking() {
     let mut check = session(true, "check");
     assert!(check.run_source(SOLIDS).is_empty());
     for name in ["H", "P", "K", "G", "E", "F"] {
-        let r = run.blocks3[name].built.clone().expect("built");
-        let c = check.blocks3[name].built.clone().expect("built");
+        let r = run.hex_blocks[name].built.clone().expect("built");
+        let c = check.hex_blocks[name].built.clone().expect("built");
         let mesh = r.mesh.as_ref().expect("blk run builds the mesh");
         assert!(c.mesh.is_none(), "{name}: blk check built a mesh");
         assert_eq!(c.elements(), mesh.cells.len() as u64, "{name}");

@@ -19,7 +19,7 @@ fn session(tag: &str) -> (Session, std::path::PathBuf) {
 }
 
 fn solid(s: &Session, name: &str) -> Rc<Solid> {
-    s.blocks3[name].built.clone().expect("built")
+    s.hex_blocks[name].built.clone().expect("built")
 }
 
 /// Circumcentre of three points (independent of the library's Arc3).

@@ -61,7 +61,7 @@ fn templates_and_objectives_are_known_to_the_stages() {
             o.name
         );
         assert_eq!(
-            blkmesh::build::solid::Objective3::parse(o.name).is_some(),
+            blkmesh::build::solid::HexObjective::parse(o.name).is_some(),
             o.hexes,
             "{}",
             o.name

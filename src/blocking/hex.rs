@@ -7,7 +7,7 @@ use std::collections::BTreeMap;
 
 /// A boundary curve: the fine nodes of one host-block edge, in order.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Curve3 {
+pub struct HexCurve {
     pub name: String,
     pub nodes: Vec<DVec3>,
 }
@@ -60,7 +60,7 @@ pub fn face_key(c: [VertexId; 4]) -> FaceKey {
 pub struct HexBlocking {
     pub vertices: Vec<HexVertex>,
     pub hexes: Vec<Hex>,
-    pub curves: Vec<Curve3>,
+    pub curves: Vec<HexCurve>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -264,8 +264,8 @@ impl HexBlocking {
 }
 
 /// Straight curve from `a` to `b` at node parameters `params` (0..=1).
-pub fn straight_curve(name: &str, a: DVec3, b: DVec3, params: &[f64]) -> Curve3 {
-    Curve3 {
+pub fn straight_curve(name: &str, a: DVec3, b: DVec3, params: &[f64]) -> HexCurve {
+    HexCurve {
         name: name.to_string(),
         nodes: params.iter().map(|&t| a.lerp(b, t)).collect(),
     }

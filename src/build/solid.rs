@@ -15,34 +15,34 @@ use glam::DVec3;
 use std::rc::Rc;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Objective3 {
+pub enum HexObjective {
     /// Largest minimum scaled Jacobian of the 14 sub-blocks (default).
     MaxMinJacobian,
     MinElements,
 }
 
-impl Objective3 {
-    pub fn parse(s: &str) -> Option<Objective3> {
+impl HexObjective {
+    pub fn parse(s: &str) -> Option<HexObjective> {
         match s {
-            "max_min_jacobian" => Some(Objective3::MaxMinJacobian),
-            "min_elements" => Some(Objective3::MinElements),
+            "max_min_jacobian" => Some(HexObjective::MaxMinJacobian),
+            "min_elements" => Some(HexObjective::MinElements),
             _ => None,
         }
     }
 }
 
 #[derive(Debug, Clone, PartialEq)]
-pub enum Refine3 {
+pub enum HexRefinement {
     Given(Pair3d),
-    Choose(Objective3),
+    Choose(HexObjective),
 }
 
 /// A 3D block as defined in a script (before or after `refine`).
 #[derive(Debug, Clone)]
-pub struct Block3 {
+pub struct HexBlock {
     pub corners: [DVec3; 8],
     pub divisions: Option<[u32; 12]>,
-    pub refinement: Option<Refine3>,
+    pub refinement: Option<HexRefinement>,
     /// 1, or the symmetric 2-, 4-, 8-block pattern (paper §9): the box is
     /// split at its mid-planes normal to x (2), x and y (4), x, y and z (8)
     /// and `pair3d` placed in each part, mirrored so that corner 0 of every
@@ -58,7 +58,7 @@ pub struct Block3 {
 }
 
 /// Node parameters of the 12 host edges for external numbers `n`.
-fn edge_params(b: &Block3, n: &[u32; 12]) -> Result<[Vec<f64>; 12], LangError> {
+fn edge_params(b: &HexBlock, n: &[u32; 12]) -> Result<[Vec<f64>; 12], LangError> {
     let mut out: [Vec<f64>; 12] = Default::default();
     for (k, p) in out.iter_mut().enumerate() {
         *p = match &b.edges[k] {
@@ -97,7 +97,7 @@ pub fn edge_arc(
 /// blocking is host edge `k`, its nodes at the edge mesh's parameters
 /// (angle fractions). Block vertices on the edge are pinned to these nodes,
 /// so they sit at the arc node with their cumulative index.
-fn apply_arcs(b: &Block3, host: &[DVec3; 8], bl: &mut HexBlocking) -> Result<(), LangError> {
+fn apply_arcs(b: &HexBlock, host: &[DVec3; 8], bl: &mut HexBlocking) -> Result<(), LangError> {
     let arcs: Vec<(usize, DVec3)> = b
         .edges
         .iter()
@@ -357,7 +357,7 @@ fn finish_near(
 /// Builds a 3D block and labels its boundary faces by host face (the names
 /// given with `face H[k] named …`; unnamed faces go to the default patch).
 /// Without `want_mesh` (`blk check`) only the blocking and its vertices.
-pub fn build_block3(name: &str, b: &Block3, want_mesh: bool) -> Result<Solid, LangError> {
+pub fn build_block3(name: &str, b: &HexBlock, want_mesh: bool) -> Result<Solid, LangError> {
     let mut s = build_block3_mesh(name, b, want_mesh)?;
     if let Some(mesh) = s.mesh.as_mut() {
         mesh.face_tags = crate::mesh::faces::host_face_tags(
@@ -372,7 +372,7 @@ pub fn build_block3(name: &str, b: &Block3, want_mesh: bool) -> Result<Solid, La
     Ok(s)
 }
 
-fn build_block3_mesh(name: &str, b: &Block3, want_mesh: bool) -> Result<Solid, LangError> {
+fn build_block3_mesh(name: &str, b: &HexBlock, want_mesh: bool) -> Result<Solid, LangError> {
     match &b.refinement {
         None => {
             let Some(n) = b.divisions else {
@@ -415,7 +415,7 @@ fn build_block3_mesh(name: &str, b: &Block3, want_mesh: bool) -> Result<Solid, L
                 want_mesh,
             )
         }
-        Some(Refine3::Given(p)) => {
+        Some(HexRefinement::Given(p)) => {
             if let Some(n) = b.divisions {
                 if n != p.external() {
                     return Err(err(codes::DIVISIONS_MISMATCH,
@@ -428,7 +428,7 @@ fn build_block3_mesh(name: &str, b: &Block3, want_mesh: bool) -> Result<Solid, L
             internal.extend_from_slice(&p.cut);
             place(name, b, p, internal, None, want_mesh)
         }
-        Some(Refine3::Choose(obj)) => {
+        Some(HexRefinement::Choose(obj)) => {
             let Some(n) = b.divisions else {
                 return Err(err(
                     codes::NO_DIVISIONS,
@@ -442,8 +442,10 @@ fn build_block3_mesh(name: &str, b: &Block3, want_mesh: bool) -> Result<Solid, L
             let mut best: Option<(f64, Pair3d)> = None;
             for p in &fam {
                 let score = match obj {
-                    Objective3::MinElements => -(p.blocking(host, Some(&params)).elements() as f64),
-                    Objective3::MaxMinJacobian => {
+                    HexObjective::MinElements => {
+                        -(p.blocking(host, Some(&params)).elements() as f64)
+                    }
+                    HexObjective::MaxMinJacobian => {
                         let mut bl = p.blocking(host, Some(&params));
                         apply_arcs(b, &host, &mut bl)?;
                         match solve_positions(&bl) {
@@ -471,7 +473,7 @@ fn build_block3_mesh(name: &str, b: &Block3, want_mesh: bool) -> Result<Solid, L
 }
 
 /// Corners of the part that carries corner 0 of the template.
-fn part_corners(b: &Block3) -> Result<[DVec3; 8], LangError> {
+fn part_corners(b: &HexBlock) -> Result<[DVec3; 8], LangError> {
     if b.pattern == 1 {
         return Ok(b.corners);
     }
@@ -507,7 +509,7 @@ fn mirrored_axes(pattern: u32) -> usize {
 /// Builds `pair3d` numbers `p` on the block (or its pattern of parts).
 fn place(
     name: &str,
-    b: &Block3,
+    b: &HexBlock,
     p: &Pair3d,
     internal: Vec<u32>,
     variants: Option<usize>,

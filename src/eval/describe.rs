@@ -176,14 +176,14 @@ impl Session {
             ),
             Value::Field(_) => "field(…)".to_string(),
             Value::Point3(p) => format!("({}, {}, {})", fmt_num(p.x), fmt_num(p.y), fmt_num(p.z)),
-            Value::Shape3(c) => format!(
+            Value::HexShape(c) => format!(
                 "hex({})",
                 c.iter()
                     .map(|p| format!("({}, {}, {})", fmt_num(p.x), fmt_num(p.y), fmt_num(p.z)))
                     .collect::<Vec<_>>()
                     .join(", ")
             ),
-            Value::Block3(name) => format!("3D block {name}"),
+            Value::HexBlock(name) => format!("3D block {name}"),
             Value::Solid(s) => format!("3D mesh {} ({} hexes)", s.name, s.elements()),
         })
     }
@@ -191,8 +191,8 @@ impl Session {
     /// What the REPL shows after `block B = ...`: the full description when
     /// the block can be built as it is, else its shape (a template may follow).
     pub(super) fn echo_block(&mut self, name: &str) -> String {
-        if self.blocks3.contains_key(name_key(name)) {
-            return self.echo3(name);
+        if self.hex_blocks.contains_key(name_key(name)) {
+            return self.echo_hex(name);
         }
         if let Ok(text) = self.describe_block(name) {
             return text;

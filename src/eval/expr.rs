@@ -157,7 +157,7 @@ impl Session {
                         ))
                         .into()
                     }),
-                    Value::Block3(name) if i < 12 => Ok(Value::Edge(name, i)),
+                    Value::HexBlock(name) if i < 12 => Ok(Value::Edge(name, i)),
                     Value::Block(name) => {
                         let sides = self
                             .blocks

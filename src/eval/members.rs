@@ -127,7 +127,9 @@ impl Session {
             Value::Block(name) => self.block_member(&name, obj_span, field, field_span),
             Value::Network(names) => self.network_member(&names, obj_span, field, field_span),
             Value::UserBlocking(u) => self.user_blocking_member(&u, obj_span, field, field_span),
-            Value::Block3(_) | Value::Solid(_) => self.member3(&v, obj_span, field, field_span),
+            Value::HexBlock(_) | Value::Solid(_) => {
+                self.hex_member(&v, obj_span, field, field_span)
+            }
             Value::Point3(p) => match field {
                 "x" => Ok(Value::Number(p.x)),
                 "y" => Ok(Value::Number(p.y)),

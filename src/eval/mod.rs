@@ -35,7 +35,7 @@ use expr::*;
 use networks::*;
 use patches::*;
 use refine::*;
-use solid::{check_range3, lang_diag};
+use solid::{check_hex_range, lang_diag};
 use value::*;
 
 use crate::build::{self, BlockSpec, BuildError, Built, Family, Internal, Objective, Refinement};
@@ -150,7 +150,7 @@ pub struct Session {
     bindings: OrdMap<Name, Binding>,
     pub blocks: OrdMap<Name, BlockState>,
     /// 3D blocks (`box`, `hex`, `extrude`), see src/hex/lang.rs.
-    pub blocks3: OrdMap<Name, crate::build::solid::Block3>,
+    pub hex_blocks: OrdMap<Name, crate::build::solid::HexBlock>,
     /// Block names in definition order.
     pub block_order: imbl::Vector<String>,
     pub options: Options,
@@ -174,7 +174,7 @@ impl Session {
         let mut s = Session {
             bindings: OrdMap::new(),
             blocks: OrdMap::new(),
-            blocks3: OrdMap::new(),
+            hex_blocks: OrdMap::new(),
             block_order: imbl::Vector::new(),
             options,
             output: String::new(),

@@ -111,9 +111,9 @@ impl Session {
         stmt_span: Span,
     ) -> R<()> {
         let shape = self.expr(value);
-        if let Ok(Value::Shape3(_) | Value::Solid(_)) = &shape {
+        if let Ok(Value::HexShape(_) | Value::Solid(_)) = &shape {
             let v = shape?;
-            return self.define_block3(name, v, divisions, stmt_span);
+            return self.define_hex_block(name, v, divisions, stmt_span);
         }
         // a shape that failed has no known number of sides: its divisions
         // are checked as numbers only (no arity error caused by the shape)
@@ -213,8 +213,8 @@ impl Session {
         stmt_span: Span,
         exact: bool,
     ) -> R<()> {
-        if let Ok(Value::Block3(b)) = self.lookup(&block.name, block.span) {
-            return self.refine3(&b, call, stmt_span);
+        if let Ok(Value::HexBlock(b)) = self.lookup(&block.name, block.span) {
+            return self.refine_hex(&b, call, stmt_span);
         }
         let st = self.block_state(block)?.clone();
         let (mut refinement, auto) = if call.func.name == "replica" {

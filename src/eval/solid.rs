@@ -3,7 +3,7 @@
 //! `crate::build::solid`).
 
 use super::*;
-use crate::build::solid::{self, Block3, LangError, Member, Objective3, Refine3, Solid};
+use crate::build::solid::{self, HexBlock, HexObjective, HexRefinement, LangError, Member, Solid};
 use crate::template::hex::Pair3d;
 use glam::DVec3;
 
@@ -15,7 +15,7 @@ pub(super) fn lang_diag(e: LangError, span: Span, label: &str) -> Fail {
 }
 
 /// The range of [`MAX_COORDINATE`] and [`MIN_BLOCK_SIZE`], for 3D corners.
-pub(super) fn check_range3(c: &[DVec3; 8], span: Span) -> R<()> {
+pub(super) fn check_hex_range(c: &[DVec3; 8], span: Span) -> R<()> {
     let far = c.iter().map(|p| p.abs().max_element()).fold(0.0, f64::max);
     let size = c
         .iter()
@@ -124,7 +124,7 @@ impl Session {
     }
 
     /// `block H = box(...) [divisions [...]]` or `block E = extrude(...)`.
-    pub(super) fn define_block3(
+    pub(super) fn define_hex_block(
         &mut self,
         name: &str,
         v: Value,
@@ -132,7 +132,7 @@ impl Session {
         stmt_span: Span,
     ) -> R<()> {
         let block = match v {
-            Value::Shape3(c) => {
+            Value::HexShape(c) => {
                 let div = match divisions {
                     Some(d) => {
                         let (n, _) = self.division_list(d, "external division number", None)?;
@@ -143,7 +143,7 @@ impl Session {
                     }
                     None => None,
                 };
-                Block3 {
+                HexBlock {
                     corners: *c,
                     divisions: div,
                     refinement: None,
@@ -165,7 +165,7 @@ impl Session {
                 }
                 let mut s = (*s).clone();
                 s.name = name.to_string();
-                Block3 {
+                HexBlock {
                     corners: [DVec3::ZERO; 8],
                     divisions: None,
                     refinement: None,
@@ -180,16 +180,16 @@ impl Session {
         let _ = stmt_span;
         self.blocks.remove(name_key(name));
         self.block_order.retain(|b| b != name);
-        self.blocks3.insert(name.to_string().into(), block);
+        self.hex_blocks.insert(name.to_string().into(), block);
         self.bindings.insert(
             name.to_string().into(),
-            Binding::Value(Value::Block3(name.to_string())),
+            Binding::Value(Value::HexBlock(name.to_string())),
         );
         Ok(())
     }
 
     /// `refine H with pair3d(n = [7 numbers] | choose = objective)`.
-    pub(super) fn refine3(&mut self, name: &str, call: &Call, stmt_span: Span) -> R<()> {
+    pub(super) fn refine_hex(&mut self, name: &str, call: &Call, stmt_span: Span) -> R<()> {
         if call.func.name != "pair3d" {
             return Err(Diagnostic::error(codes::UNKNOWN_TEMPLATE, format!("`{}` is not a 3D template", call.func.name))
                 .label(call.func.span, "not a 3D template")
@@ -221,14 +221,14 @@ impl Session {
                             "invalid radial numbers",
                         )
                     })?;
-                    refinement = Some(Refine3::Given(p));
+                    refinement = Some(HexRefinement::Given(p));
                 }
                 "choose" => {
                     let word = match &a.value.kind {
                         ExprKind::Name(w) => w.clone(),
                         _ => String::new(),
                     };
-                    let o = Objective3::parse(&word).ok_or_else(|| {
+                    let o = HexObjective::parse(&word).ok_or_else(|| {
                         Fail::from(
                             Diagnostic::error(codes::ARGUMENT, "unknown objective for `choose`")
                                 .label(a.value.span, "not an objective")
@@ -238,7 +238,7 @@ impl Session {
                                 )),
                         )
                     })?;
-                    refinement = Some(Refine3::Choose(o));
+                    refinement = Some(HexRefinement::Choose(o));
                 }
                 "pattern" => {
                     let v = self.expr(&a.value)?;
@@ -274,7 +274,10 @@ impl Session {
             .help("e.g. pair3d(n = [4, 3, 3, 3, 4, 3, 4])")
             .into());
         };
-        let block = self.blocks3.get_mut(name_key(name)).ok_or(Fail::Poisoned)?;
+        let block = self
+            .hex_blocks
+            .get_mut(name_key(name))
+            .ok_or(Fail::Poisoned)?;
         if block.built.is_some() && block.refinement.is_none() && block.corners == [DVec3::ZERO; 8]
         {
             return Err(Diagnostic::error(
@@ -291,14 +294,14 @@ impl Session {
         let b = block.clone();
         let s = solid::build_block3(name, &b, !self.options.check_only)
             .map_err(|e| lang_diag(e, stmt_span, "cannot refine"))?;
-        if let Some(block) = self.blocks3.get_mut(name_key(name)) {
+        if let Some(block) = self.hex_blocks.get_mut(name_key(name)) {
             block.built = Some(Rc::new(s));
         }
         Ok(())
     }
 
     /// `face H[k] named "…"`: names host face k (VTK order) of a 3D block.
-    pub(super) fn face3(
+    pub(super) fn name_hex_face(
         &mut self,
         block: &str,
         k: usize,
@@ -307,7 +310,7 @@ impl Session {
     ) -> R<()> {
         check_patch_name(&label.value, label.span)?;
         let b = self
-            .blocks3
+            .hex_blocks
             .get_mut(name_key(block))
             .ok_or(Fail::Poisoned)?;
         if b.built.is_some() && b.refinement.is_none() && b.corners == [DVec3::ZERO; 8] {
@@ -335,7 +338,7 @@ impl Session {
 
     /// `edge H[k] = graded(r) | nodes([...]) | line | arc((x, y, z))` on a
     /// 3D block (edges in VTK order).
-    pub(super) fn edge3(
+    pub(super) fn hex_edge(
         &mut self,
         block: &str,
         k: usize,
@@ -360,7 +363,7 @@ impl Session {
             .into());
         }
         let b = self
-            .blocks3
+            .hex_blocks
             .get_mut(name_key(block))
             .ok_or(Fail::Poisoned)?;
         if let crate::edge_mesh::Shape::Arc3 { through } = m.shape {
@@ -383,24 +386,24 @@ impl Session {
 
     /// What the REPL shows for a 3D block: its summary when it can be
     /// built as it is, else its shape.
-    pub(super) fn echo3(&mut self, name: &str) -> String {
-        let Some(b) = self.blocks3.get(name_key(name)).cloned() else {
+    pub(super) fn echo_hex(&mut self, name: &str) -> String {
+        let Some(b) = self.hex_blocks.get(name_key(name)).cloned() else {
             return format!("3D block {name}");
         };
         if b.built.is_some() || b.divisions.is_some() || b.refinement.is_some() {
-            if let Ok(s) = self.solid(&Value::Block3(name.to_string()), Span::default()) {
+            if let Ok(s) = self.solid(&Value::HexBlock(name.to_string()), Span::default()) {
                 return solid::describe(&s);
             }
         }
         let shape = self
-            .show(&Value::Shape3(Rc::new(b.corners)))
+            .show(&Value::HexShape(Rc::new(b.corners)))
             .unwrap_or_default();
         format!(
             "3D block {name} = {shape} (refine it with pair3d(...) or give divisions [nx, ny, nz])"
         )
     }
 
-    /// The built 3D result of a `Block3` or `Solid` value.
+    /// The built 3D result of a `HexBlock` or `Solid` value.
     /// The solid of a 3D value: with its mesh, or under `blk check` without.
     pub(super) fn solid(&mut self, v: &Value, span: Span) -> R<Rc<Solid>> {
         self.solid_with(v, span, !self.options.check_only)
@@ -411,8 +414,8 @@ impl Session {
     fn solid_with(&mut self, v: &Value, span: Span, want_mesh: bool) -> R<Rc<Solid>> {
         let have = match v {
             Value::Solid(s) => Some(s.clone()),
-            Value::Block3(name) => self
-                .blocks3
+            Value::HexBlock(name) => self
+                .hex_blocks
                 .get(name_key(name))
                 .ok_or(Fail::Poisoned)?
                 .built
@@ -427,8 +430,8 @@ impl Session {
                 let mut meshed = self.extrude_again(&x, span)?;
                 meshed.name = s.name.clone();
                 let meshed = Rc::new(meshed);
-                if let Value::Block3(name) = v {
-                    if let Some(block) = self.blocks3.get_mut(name_key(name)) {
+                if let Value::HexBlock(name) = v {
+                    if let Some(block) = self.hex_blocks.get_mut(name_key(name)) {
                         block.built = Some(meshed.clone());
                     }
                 }
@@ -436,13 +439,13 @@ impl Session {
             }
         }
         match v {
-            Value::Block3(name) => {
-                let block = self.blocks3.get(name_key(name)).ok_or(Fail::Poisoned)?;
+            Value::HexBlock(name) => {
+                let block = self.hex_blocks.get(name_key(name)).ok_or(Fail::Poisoned)?;
                 let s = Rc::new(
                     solid::build_block3(name, block, want_mesh)
                         .map_err(|e| lang_diag(e, span, "cannot be built"))?,
                 );
-                if let Some(block) = self.blocks3.get_mut(name_key(name)) {
+                if let Some(block) = self.hex_blocks.get_mut(name_key(name)) {
                     block.built = Some(s.clone());
                 }
                 Ok(s)
@@ -491,7 +494,7 @@ impl Session {
         s.map_err(|e| lang_diag(e, span, "cannot extrude"))
     }
 
-    pub(super) fn member3(
+    pub(super) fn hex_member(
         &mut self,
         v: &Value,
         span: Span,
@@ -511,7 +514,7 @@ impl Session {
         }
     }
 
-    pub(super) fn write3(
+    pub(super) fn write_hex_block(
         &mut self,
         v: &Value,
         span: Span,

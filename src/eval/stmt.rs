@@ -103,7 +103,7 @@ impl Session {
         patch_type: &Option<syntax::PatchTypeExpr>,
     ) -> R<()> {
         let (block, k) = match self.expr(target)? {
-            Value::Edge(b, k) if self.blocks3.contains_key(name_key(&b)) => (b, k),
+            Value::Edge(b, k) if self.hex_blocks.contains_key(name_key(&b)) => (b, k),
             other => {
                 return Err(Diagnostic::error(
                     codes::TYPE,
@@ -122,7 +122,7 @@ impl Session {
             Some(t) => Some(self.checked_patch_type(&label.value, t)?),
             None => None,
         };
-        self.face3(&block, k, target.span, label)?;
+        self.name_hex_face(&block, k, target.span, label)?;
         if let (Some(t), Some(kind)) = (patch_type, kind) {
             self.record_patch_type(&label.value, kind, t.span);
         }
@@ -214,8 +214,8 @@ impl Session {
             Some(v) => Some(self.edge_mesh_value(v)?),
             None => None,
         };
-        if self.blocks3.contains_key(name_key(&block)) {
-            return self.edge3(
+        if self.hex_blocks.contains_key(name_key(&block)) {
+            return self.hex_edge(
                 &block,
                 k,
                 mesh,
@@ -298,13 +298,13 @@ impl Session {
         if let Err(e) = self.refine(block, template, stmt_span, exact) {
             if !matches!(e, Fail::Poisoned) {
                 self.poison(&block.name);
-                self.blocks3.remove(name_key(&block.name));
+                self.hex_blocks.remove(name_key(&block.name));
             }
             return Err(e);
         }
         if echo {
-            let text = if self.blocks3.contains_key(name_key(&block.name)) {
-                self.echo3(&block.name)
+            let text = if self.hex_blocks.contains_key(name_key(&block.name)) {
+                self.echo_hex(&block.name)
             } else {
                 self.describe_block(&block.name)?
             };
@@ -389,7 +389,7 @@ impl Session {
             Value::Block(name) => self.describe_block(name)?,
             Value::Network(names) => self.describe_network(names, value.span)?,
             Value::UserBlocking(u) => self.describe_user_blocking(u, value.span)?,
-            Value::Block3(_) | Value::Solid(_) => {
+            Value::HexBlock(_) | Value::Solid(_) => {
                 let s = self.solid(&v, value.span)?;
                 crate::build::solid::describe(&s)
             }
@@ -429,8 +429,8 @@ impl Session {
             };
             return self.write_merged(merged, (format, encoding, target), path);
         }
-        if let Value::Block3(_) | Value::Solid(_) = &v {
-            return self.write3(&v, value.span, path, mode.as_ref());
+        if let Value::HexBlock(_) | Value::Solid(_) = &v {
+            return self.write_hex_block(&v, value.span, path, mode.as_ref());
         }
         let Value::Block(name) = v else {
             return Err(Diagnostic::error(
@@ -461,7 +461,7 @@ impl Session {
         if echo {
             let text = match &v {
                 Value::Block(name) => self.describe_block(name)?,
-                Value::Block3(name) => self.echo3(name),
+                Value::HexBlock(name) => self.echo_hex(name),
                 _ => self.show(&v)?,
             };
             self.emit(&text);

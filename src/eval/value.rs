@@ -26,9 +26,9 @@ pub enum Value {
     /// A 3D point `(x, y, z)`.
     Point3(glam::DVec3),
     /// Corners of a hex block shape, from `box(...)` or `hex(...)`.
-    Shape3(Rc<[glam::DVec3; 8]>),
+    HexShape(Rc<[glam::DVec3; 8]>),
     /// A defined 3D block, by name (src/hex/lang.rs).
-    Block3(String),
+    HexBlock(String),
     /// A built 3D result (`extrude(...)`).
     Solid(Rc<crate::build::solid::Solid>),
 }
@@ -49,8 +49,8 @@ impl Value {
             Value::UserBlocking(_) => "a blocking",
             Value::Field(_) => "a field",
             Value::Point3(_) => "a 3D point",
-            Value::Shape3(_) => "a hex block shape",
-            Value::Block3(_) => "a 3D block",
+            Value::HexShape(_) => "a hex block shape",
+            Value::HexBlock(_) => "a 3D block",
             Value::Solid(_) => "a 3D mesh",
         }
     }

@@ -4,7 +4,7 @@
 //! D = D_bottom − D_top = 0: an extruded mesh is always a fixed point of 3D
 //! iso-parametric smoothing, whatever the 2D mesh.
 
-use crate::blocking::hex::{Curve3, Hex, HexBlocking, HexVertex};
+use crate::blocking::hex::{Hex, HexBlocking, HexCurve, HexVertex};
 use crate::blocking::{Blocking, VertexId};
 use crate::mesh::hex::FaceTag;
 use crate::mesh::hex::HexMesh;
@@ -124,7 +124,7 @@ pub fn extrude_blocking(blocking: &Blocking, positions: &[glam::DVec2], z: &[f64
     let mut curves = Vec::new();
     for (zk, tag) in [(z0, "bottom"), (z1, "top")] {
         for c in &blocking.curves {
-            curves.push(Curve3 {
+            curves.push(HexCurve {
                 name: format!("{}_{tag}", c.name),
                 nodes: c.nodes.iter().map(|p| DVec3::new(p.x, p.y, zk)).collect(),
             });
@@ -149,7 +149,7 @@ pub fn extrude_blocking(blocking: &Blocking, positions: &[glam::DVec2], z: &[f64
     }
     for (i, v) in blocking.vertices.iter().enumerate() {
         let p = positions[i];
-        curves.push(Curve3 {
+        curves.push(HexCurve {
             name: format!("{}_z", v.name),
             nodes: z.iter().map(|&zk| DVec3::new(p.x, p.y, zk)).collect(),
         });

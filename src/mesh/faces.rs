@@ -215,14 +215,16 @@ fn tag_side(grid: &crate::mesh::hex::HexGrid, side: usize, tag: u32, out: &mut V
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::build::solid::{box_corners, build_block3, Block3, Refine3};
+    use crate::build::solid::{box_corners, build_block3, HexBlock, HexRefinement};
     use crate::template::hex::Pair3d;
 
-    fn block(pattern: u32, n: &[u32]) -> Block3 {
-        Block3 {
+    fn block(pattern: u32, n: &[u32]) -> HexBlock {
+        HexBlock {
             corners: box_corners(DVec3::ZERO, DVec3::ONE).expect("box"),
             divisions: None,
-            refinement: Some(Refine3::Given(Pair3d::from_numbers(n).expect("numbers"))),
+            refinement: Some(HexRefinement::Given(
+                Pair3d::from_numbers(n).expect("numbers"),
+            )),
             pattern,
             edges: Default::default(),
             face_names: std::array::from_fn(|k| Some(format!("f{k}"))),
@@ -273,7 +275,7 @@ mod tests {
     #[test]
     fn arcs_keep_the_face_counts() {
         let n = [4, 3, 3, 3, 4, 3, 4];
-        let count = |b: &Block3| {
+        let count = |b: &HexBlock| {
             let s = build_block3("K", b, true).expect("builds");
             let mut c = [0usize; 6];
             for t in &s.mesh.as_ref().expect("a mesh").face_tags {

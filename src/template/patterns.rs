@@ -6,7 +6,7 @@
 //! interior vertices (on the mirror plane) come from the hex energy, so the
 //! union is again exact.
 
-use crate::blocking::hex::{Curve3, Hex, HexBlocking, HexVertex};
+use crate::blocking::hex::{Hex, HexBlocking, HexCurve, HexVertex};
 use crate::blocking::VertexId;
 use glam::DVec3;
 
@@ -39,7 +39,7 @@ pub fn mirror_union(
             curve_map.push(curve_map.len() as u32);
         } else {
             curve_map.push(curves.len() as u32);
-            curves.push(Curve3 {
+            curves.push(HexCurve {
                 name: format!("{}{}", c.name, TAG[axis]),
                 nodes: c.nodes.iter().map(|&p| reflect(p)).collect(),
             });

@@ -55,8 +55,8 @@ pub(super) fn box_shape(s: &mut Session, a: &Args) -> R<Value> {
     let p0 = s.point3(&a.pos[0].0, a.pos[0].1)?;
     let p1 = s.point3(&a.pos[1].0, a.pos[1].1)?;
     let c = solid::box_corners(p0, p1).map_err(|e| lang_diag(e, a.span, "not a box"))?;
-    check_range3(&c, a.span)?;
-    Ok(Value::Shape3(Rc::new(c)))
+    check_hex_range(&c, a.span)?;
+    Ok(Value::HexShape(Rc::new(c)))
 }
 
 pub(super) fn hex_shape(s: &mut Session, a: &Args) -> R<Value> {
@@ -69,7 +69,7 @@ pub(super) fn hex_shape(s: &mut Session, a: &Args) -> R<Value> {
     for (k, (v, sp)) in a.pos.iter().enumerate() {
         c[k] = s.point3(v, *sp)?;
     }
-    check_range3(&c, a.span)?;
+    check_hex_range(&c, a.span)?;
     solid::check_hex_corners(&c).map_err(|e| lang_diag(e, a.span, "inverted hex"))?;
-    Ok(Value::Shape3(Rc::new(c)))
+    Ok(Value::HexShape(Rc::new(c)))
 }
