@@ -331,48 +331,7 @@ fn lower_stmt(p: Pair<Rule>, off: usize) -> Stmt {
                 divisions,
             }
         }
-        Rule::edge_stmt => {
-            it.next();
-            let target = lower_postfix(it.next().expect("edge target"), off);
-            let mut value = None;
-            let mut label = None;
-            let mut patch_type = None;
-            let mut limits = Vec::new();
-            for q in it {
-                match q.as_rule() {
-                    Rule::expr => value = Some(lower_expr(q, off)),
-                    Rule::edge_name => {
-                        let (l, t) = lower_edge_name(q, off);
-                        label = Some(l);
-                        patch_type = t;
-                    }
-                    Rule::edge_limit => {
-                        let sp = span(&q, off);
-                        let mut jt = q.into_inner();
-                        let head = jt.next().expect("limit kind");
-                        let kind = match head.as_str() {
-                            ">=" => LimitKind::AtLeast,
-                            "<=" => LimitKind::AtMost,
-                            _ => LimitKind::Count,
-                        };
-                        let value = lower_expr(jt.next().expect("limit value"), off);
-                        limits.push(EdgeLimitExpr {
-                            kind,
-                            value,
-                            span: sp,
-                        });
-                    }
-                    _ => {}
-                }
-            }
-            StmtKind::Edge {
-                target,
-                value,
-                label,
-                patch_type,
-                limits,
-            }
-        }
+        Rule::edge_stmt => lower_edge_stmt(it, off),
         Rule::face_stmt => {
             it.next();
             let target = lower_postfix(it.next().expect("face target"), off);
@@ -383,25 +342,7 @@ fn lower_stmt(p: Pair<Rule>, off: usize) -> Stmt {
                 patch_type,
             }
         }
-        Rule::boundary_stmt => {
-            it.next();
-            let mut default = false;
-            let mut name = None;
-            let mut patch_type = None;
-            for q in it {
-                match q.as_rule() {
-                    Rule::kw_default => default = true,
-                    Rule::string => name = Some(lower_str(q, off)),
-                    Rule::patch_type => patch_type = Some(lower_patch_type(q, off)),
-                    _ => {}
-                }
-            }
-            StmtKind::Boundary {
-                default,
-                name: name.expect("boundary name"),
-                patch_type,
-            }
-        }
+        Rule::boundary_stmt => lower_boundary_stmt(it, off),
         Rule::refine_stmt => {
             it.next();
             let block = ident(it.next().expect("refine block"), off);
@@ -421,27 +362,7 @@ fn lower_stmt(p: Pair<Rule>, off: usize) -> Stmt {
             let template = lower_call(it.next().expect("variants call"), off);
             StmtKind::Variants { block, template }
         }
-        Rule::constrain_stmt => {
-            it.next();
-            let lhs = lower_expr(it.next().expect("lhs"), off);
-            let op_pair = it.next().expect("cmp");
-            let op_span = span(&op_pair, off);
-            let op = match op_pair.as_str() {
-                "==" => CmpOp::Eq,
-                "!=" => CmpOp::Ne,
-                "<=" => CmpOp::Le,
-                ">=" => CmpOp::Ge,
-                "<" => CmpOp::Lt,
-                _ => CmpOp::Gt,
-            };
-            let rhs = lower_expr(it.next().expect("rhs"), off);
-            StmtKind::Constrain {
-                lhs,
-                op,
-                op_span,
-                rhs,
-            }
-        }
+        Rule::constrain_stmt => lower_constrain_stmt(it, off),
         Rule::print_stmt => {
             it.next();
             StmtKind::Print {
@@ -458,6 +379,94 @@ fn lower_stmt(p: Pair<Rule>, off: usize) -> Stmt {
         _ => StmtKind::Expr(lower_expr(it.next().expect("expr"), off)),
     };
     Stmt { kind, span: sp }
+}
+
+/// `edge B[k] [= mesh] [named "…" [type …]] [count n] [>= n] [<= n]`.
+fn lower_edge_stmt(mut it: pest::iterators::Pairs<Rule>, off: usize) -> StmtKind {
+    it.next();
+    let target = lower_postfix(it.next().expect("edge target"), off);
+    let mut value = None;
+    let mut label = None;
+    let mut patch_type = None;
+    let mut limits = Vec::new();
+    for q in it {
+        match q.as_rule() {
+            Rule::expr => value = Some(lower_expr(q, off)),
+            Rule::edge_name => {
+                let (l, t) = lower_edge_name(q, off);
+                label = Some(l);
+                patch_type = t;
+            }
+            Rule::edge_limit => {
+                let sp = span(&q, off);
+                let mut jt = q.into_inner();
+                let head = jt.next().expect("limit kind");
+                let kind = match head.as_str() {
+                    ">=" => LimitKind::AtLeast,
+                    "<=" => LimitKind::AtMost,
+                    _ => LimitKind::Count,
+                };
+                let value = lower_expr(jt.next().expect("limit value"), off);
+                limits.push(EdgeLimitExpr {
+                    kind,
+                    value,
+                    span: sp,
+                });
+            }
+            _ => {}
+        }
+    }
+    StmtKind::Edge {
+        target,
+        value,
+        label,
+        patch_type,
+        limits,
+    }
+}
+
+/// `boundary [default] "name" [type …]`.
+fn lower_boundary_stmt(mut it: pest::iterators::Pairs<Rule>, off: usize) -> StmtKind {
+    it.next();
+    let mut default = false;
+    let mut name = None;
+    let mut patch_type = None;
+    for q in it {
+        match q.as_rule() {
+            Rule::kw_default => default = true,
+            Rule::string => name = Some(lower_str(q, off)),
+            Rule::patch_type => patch_type = Some(lower_patch_type(q, off)),
+            _ => {}
+        }
+    }
+    StmtKind::Boundary {
+        default,
+        name: name.expect("boundary name"),
+        patch_type,
+    }
+}
+
+/// `constrain a op b`.
+fn lower_constrain_stmt(mut it: pest::iterators::Pairs<Rule>, off: usize) -> StmtKind {
+    it.next();
+    let lhs = lower_expr(it.next().expect("lhs"), off);
+    let op_pair = it.next().expect("cmp");
+    let op_span = span(&op_pair, off);
+    let op = match op_pair.as_str() {
+        "==" => CmpOp::Eq,
+        "!=" => CmpOp::Ne,
+        "<=" => CmpOp::Le,
+        ">=" => CmpOp::Ge,
+        "<" => CmpOp::Lt,
+        _ => CmpOp::Gt,
+    };
+    let rhs = lower_expr(it.next().expect("rhs"), off);
+    StmtKind::Constrain {
+        lhs,
+        op,
+        op_span,
+        rhs,
+    }
 }
 
 /// `named "…" [type …]`.
