@@ -12,8 +12,8 @@
 //! Method: presolve (canonical rows, singleton rows become bounds, fixed
 //! variables are substituted, rows split into independent components), then
 //! per component a depth-first branch and bound over LP relaxations solved
-//! by `minilp` (sparse revised simplex with warm-started dual simplex for
-//! the branching constraints). `|x − g|` is modelled as `p + m` with
+//! by `microlp` (the maintained fork of `minilp`: sparse revised simplex
+//! with warm-started dual simplex for the branching constraints). `|x − g|` is modelled as `p + m` with
 //! `x − p + m = g`, `p, m ≥ 0`.
 //!
 //! Tie rule (deterministic): by default the first optimum (within `1e-9`)
@@ -34,7 +34,7 @@
 //! bound (zero objective) with a node limit; if a test hits the limit the
 //! member is kept and the result is flagged `minimal: false`.
 
-use minilp::{ComparisonOp, OptimizationDirection, Variable};
+use microlp::{ComparisonOp, OptimizationDirection, Variable};
 use std::collections::BTreeMap;
 
 /// One integer unknown.
@@ -488,14 +488,14 @@ impl Sub<'_> {
         with_goals: bool,
         cap: Option<f64>,
     ) -> (
-        minilp::Problem,
+        microlp::Problem,
         Vec<Variable>,
         Vec<(Variable, Variable, f64)>,
     ) {
-        let mut lp = minilp::Problem::new(OptimizationDirection::Minimize);
+        let mut lp = microlp::Problem::new(OptimizationDirection::Minimize);
         let mut local = BTreeMap::new();
         let x_cost = if cap.is_some() { 1.0 } else { 0.0 };
-        // Each goal's slacks right after its variable (this order makes
+        // Each goal's slacks right after its variable (this order made
         // minilp's root solve about 3× faster than all slacks last).
         let mut xs = Vec::with_capacity(self.vars.len());
         let mut devs = Vec::new();
@@ -556,11 +556,13 @@ const IIS_NODE_LIMIT: usize = 2_000;
 /// Depth-first branch and bound. Branches on the most fractional variable
 /// (lowest index on ties), nearer side first. `first` stops at the first
 /// integer vector (feasibility test).
-fn branch_and_bound(lp: &minilp::Problem, xs: &[Variable], limit: usize, first: bool) -> Bb {
+fn branch_and_bound(lp: &microlp::Problem, xs: &[Variable], limit: usize, first: bool) -> Bb {
     let mut nodes = 1;
-    let root = match lp.solve() {
-        Ok(s) => s,
-        Err(_) => return Bb::Infeasible(nodes),
+    // No time or node limit is set, so every outcome that is not an error
+    // holds a solution; any error (infeasible, unbounded) ends the branch.
+    let root = match lp.solve().map(microlp::SolveOutcome::into_solution) {
+        Ok(Ok(s)) => s,
+        _ => return Bb::Infeasible(nodes),
     };
     let mut best: Option<(Vec<i64>, f64)> = None;
     let mut stack = vec![root];
@@ -573,7 +575,7 @@ fn branch_and_bound(lp: &minilp::Problem, xs: &[Variable], limit: usize, first: 
         }
         let mut pick: Option<(usize, f64, f64)> = None; // (k, value, fractionality)
         for (k, &x) in xs.iter().enumerate() {
-            let v = *sol.var_value(x);
+            let v = sol.var_value(x);
             let f = (v - v.round()).abs();
             if f > INT_TOL && pick.is_none_or(|p| f > p.2 + 1e-12) {
                 pick = Some((k, v, f));
@@ -595,22 +597,24 @@ fn branch_and_bound(lp: &minilp::Problem, xs: &[Variable], limit: usize, first: 
         }
         let (fl, ce) = (v.floor(), v.ceil());
         let down_first = v - fl <= 0.5;
-        let mut children = Vec::with_capacity(2);
-        for down in [!down_first, down_first] {
-            // pushed in this order: the preferred side is popped first
-            nodes += 1;
+        let branch = |s: microlp::Solution, down: bool| {
             let child = if down {
-                sol.clone()
-                    .add_constraint([(xs[k], 1.0)], ComparisonOp::Le, fl)
+                s.add_constraint([(xs[k], 1.0)], ComparisonOp::Le, fl)
             } else {
-                sol.clone()
-                    .add_constraint([(xs[k], 1.0)], ComparisonOp::Ge, ce)
+                s.add_constraint([(xs[k], 1.0)], ComparisonOp::Ge, ce)
             };
-            if let Ok(c) = child {
-                children.push(c);
+            child.map(microlp::SolveOutcome::into_solution)
+        };
+        // pushed in this order: the preferred side is popped first; the
+        // second child takes the node's own solver state (no copy)
+        nodes += 2;
+        let later = branch(sol.clone(), !down_first);
+        let sooner = branch(sol, down_first);
+        for child in [later, sooner] {
+            if let Ok(Ok(c)) = child {
+                stack.push(c);
             }
         }
-        stack.extend(children);
     }
     match best {
         Some((v, _)) => Bb::Found(v, nodes),
