@@ -1,10 +1,12 @@
 //! `blk test` (snapshot tests of recipes) and `blk check --format json`,
 //! driven through the binary in scratch folders.
 
+mod common;
+
+use common::{code, stdout};
 use std::fs;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::process::Output;
 
 const FIG8: &str = "\
 block B = quad((0, 0), (1, 0), (1, 1), (0, 1))
@@ -14,36 +16,22 @@ write B \"fig08.json\"
 ";
 
 /// A scratch folder removed on drop.
-struct Dir(PathBuf);
+struct Dir(tempfile::TempDir);
 
 impl Dir {
     fn new(tag: &str) -> Dir {
-        static N: AtomicUsize = AtomicUsize::new(0);
-        let p = std::env::temp_dir().join(format!(
-            "blk-it-{tag}-{}-{}",
-            std::process::id(),
-            N.fetch_add(1, Ordering::Relaxed)
-        ));
-        let _ = fs::remove_dir_all(&p);
-        fs::create_dir_all(&p).expect("create scratch dir");
-        Dir(p)
+        Dir(common::scratch(&format!("it-{tag}")))
     }
     fn path(&self) -> &Path {
-        &self.0
+        self.0.path()
     }
     fn write(&self, name: &str, text: &str) -> PathBuf {
-        let p = self.0.join(name);
+        let p = self.path().join(name);
         fs::write(&p, text).expect("write file");
         p
     }
     fn read(&self, name: &str) -> String {
-        fs::read_to_string(self.0.join(name)).expect("read file")
-    }
-}
-
-impl Drop for Dir {
-    fn drop(&mut self) {
-        let _ = fs::remove_dir_all(&self.0);
+        fs::read_to_string(self.path().join(name)).expect("read file")
     }
 }
 
@@ -52,20 +40,12 @@ fn blk(dir: &Path, args: &[&str]) -> Output {
 }
 
 fn blk_env(dir: &Path, args: &[&str], env: &[(&str, &str)]) -> Output {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_blk"));
+    let mut c = common::blk();
     c.args(args).current_dir(dir).env("NO_COLOR", "1");
     for (k, v) in env {
         c.env(k, v);
     }
     c.output().expect("run blk")
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn code(o: &Output) -> i32 {
-    o.status.code().unwrap_or(-1)
 }
 
 /// A folder with the Fig. 8 recipe and an accepted snapshot.

@@ -2,7 +2,8 @@
 //! the sub-block grids only) are exactly the boundary part of the full
 //! polyMesh: same patches, same faces, same order.
 
-use blkmesh::eval::{Options, Session};
+mod common;
+
 use blkmesh::write::{polymesh, HexOutput};
 
 const SOLIDS: &str = r#"
@@ -24,11 +25,7 @@ let sizes = [H.elements, P.elements, K.elements, E.elements, F.elements]
 
 #[test]
 fn boundary_faces_equal_the_polymesh_boundary() {
-    let dir = std::env::temp_dir().join(format!("blk-bfaces-{}", std::process::id()));
-    let mut s = Session::new(Options {
-        out_dir: dir,
-        ..Options::default()
-    });
+    let (mut s, _dir) = common::session("bfaces");
     assert!(s.run_source(SOLIDS).is_empty());
     for name in ["H", "P", "K", "E", "F"] {
         let solid = s.blocks3[name].built.clone().expect("built");

@@ -1,17 +1,19 @@
 //! `blk check` never builds a 3D mesh: it answers from the blocking, and the
 //! answers equal the ones the built mesh gives under `blk run`.
 
-use blkmesh::eval::{Options, Session};
+mod common;
 
-fn session(check_only: bool, tag: &str) -> Session {
-    let dir = std::env::temp_dir().join(format!("blk-check-mode-{}-{tag}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    Session::new(Options {
-        out_dir: dir,
-        check_only,
-        ..Options::default()
-    })
+use blkmesh::eval::{Options, Session};
+use tempfile::TempDir;
+
+fn session(check_only: bool, tag: &str) -> (Session, TempDir) {
+    common::session_with(
+        &format!("check-mode-{tag}"),
+        Options {
+            check_only,
+            ..Options::default()
+        },
+    )
 }
 
 const SOLIDS: &str = r#"
@@ -32,9 +34,9 @@ let sizes = [H.elements, P.elements, K.elements, G.elements, E.elements, F.eleme
 
 #[test]
 fn check_answers_counts_from_the_blocking() {
-    let mut run = session(false, "run");
+    let (mut run, _run_dir) = session(false, "run");
     assert!(run.run_source(SOLIDS).is_empty());
-    let mut check = session(true, "check");
+    let (mut check, _check_dir) = session(true, "check");
     assert!(check.run_source(SOLIDS).is_empty());
     for name in ["H", "P", "K", "G", "E", "F"] {
         let r = run.blocks3[name].built.clone().expect("built");
@@ -52,9 +54,9 @@ fn a_quality_member_builds_the_same_mesh_under_check() {
     let src = format!(
         "{SOLIDS}\nlet qe = E.min_scaled_jacobian\nlet qf = F.max_skewness\nlet qp = P.max_non_orthogonality\nlet q2 = B.min_element_angle\nlet n2 = network(B, C).nodes\nlet n3 = F.nodes\n"
     );
-    let mut run = session(false, "run-q");
+    let (mut run, _run_dir) = session(false, "run-q");
     assert!(run.run_source(&src).is_empty());
-    let mut check = session(true, "check-q");
+    let (mut check, _check_dir) = session(true, "check-q");
     assert!(check.run_source(&src).is_empty());
     for name in ["qe", "qf", "qp", "q2", "n2", "n3"] {
         let (a, b) = (run.bound_number(name), check.bound_number(name));

@@ -1,22 +1,20 @@
 //! The CLI and the REPL driven as a user would.
 
+mod common;
+
+use common::blk;
 use std::io::Write;
-use std::process::{Command, Stdio};
+use std::process::Stdio;
+use tempfile::TempDir;
 
-fn blk() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_blk"))
-}
-
-fn tmp(name: &str) -> std::path::PathBuf {
-    let d = std::env::temp_dir().join(format!("blk-cli-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+fn tmp(name: &str) -> TempDir {
+    common::scratch(&format!("cli-{name}"))
 }
 
 #[test]
 fn exit_codes() {
-    let d = tmp("codes");
+    let d_tmp = tmp("codes");
+    let d = d_tmp.path();
     let ok = d.join("ok.blk");
     std::fs::write(
         &ok,
@@ -51,15 +49,16 @@ fn exit_codes() {
     let o = run(&["--help"]);
     assert!(String::from_utf8_lossy(&o.stdout).contains("demo"));
     // check: no files, exit 0 / 1
-    let d2 = tmp("check");
+    let d2_tmp = tmp("check");
+    let d2 = d2_tmp.path();
     let o = blk()
-        .current_dir(&d2)
+        .current_dir(d2)
         .args(["check", ok.to_str().unwrap()])
         .output()
         .unwrap();
     assert_eq!(o.status.code(), Some(0));
     assert!(
-        std::fs::read_dir(&d2).unwrap().next().is_none(),
+        std::fs::read_dir(d2).unwrap().next().is_none(),
         "check wrote files"
     );
     assert_eq!(
@@ -70,7 +69,8 @@ fn exit_codes() {
 
 #[test]
 fn demo_writes_its_files() {
-    let d = tmp("demo");
+    let d_tmp = tmp("demo");
+    let d = d_tmp.path();
     let o = blk()
         .args(["demo", "--out", d.to_str().unwrap()])
         .output()
@@ -89,8 +89,9 @@ fn demo_writes_its_files() {
 }
 
 fn repl(input: &str) -> String {
+    let out = tmp("repl");
     let mut child = blk()
-        .args(["repl", "--out", tmp("repl").to_str().unwrap()])
+        .args(["repl", "--out", out.path().to_str().unwrap()])
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
@@ -144,7 +145,8 @@ fn repl_prints_values_recovers_from_errors_and_continues_lines() {
 
 #[test]
 fn repl_load_and_completion() {
-    let d = tmp("load");
+    let d_tmp = tmp("load");
+    let d = d_tmp.path();
     let f = d.join("s.blk");
     std::fs::write(
         &f,
@@ -170,7 +172,8 @@ fn stdout_failures_exit_2() {
         return;
     }
     let script = concat!(env!("CARGO_MANIFEST_DIR"), "/scripts/fig08.blk");
-    let d = tmp("full");
+    let d_tmp = tmp("full");
+    let d = d_tmp.path();
     let full = std::fs::OpenOptions::new()
         .write(true)
         .open("/dev/full")
@@ -215,8 +218,9 @@ fn endless_sources_are_refused() {
     assert!(String::from_utf8_lossy(&o.stderr).contains("16 MiB"));
     // the option moves the limit: a 2 MiB script is refused under 1 MiB
     // and read under 3
-    let dir = tmp("source-limit");
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir_tmp = tmp("source-limit");
+    let dir = dir_tmp.path();
+    std::fs::create_dir_all(dir).unwrap();
     let f = dir.join("big.blk");
     let mut text = "# padding\n".repeat(200_000);
     text.push_str("let a = 1\n");
@@ -268,7 +272,8 @@ fn repl_skips_lines_that_are_not_utf8() {
 /// `--out` naming a file is an I/O failure: exit 2 before the script runs.
 #[test]
 fn out_that_is_a_file_exits_2() {
-    let d = tmp("outfile");
+    let d_tmp = tmp("outfile");
+    let d = d_tmp.path();
     let f = d.join("plain");
     std::fs::write(&f, "x").unwrap();
     let script = concat!(env!("CARGO_MANIFEST_DIR"), "/scripts/fig08.blk");
@@ -283,8 +288,9 @@ fn out_that_is_a_file_exits_2() {
 
 #[test]
 fn repl_labels_point_into_earlier_inputs_and_loaded_files() {
-    let dir = tmp("repl-labels");
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir_tmp = tmp("repl-labels");
+    let dir = dir_tmp.path();
+    std::fs::create_dir_all(dir).unwrap();
     let f = dir.join("lib.blk");
     std::fs::write(
         &f,
@@ -307,11 +313,12 @@ fn repl_labels_point_into_earlier_inputs_and_loaded_files() {
 
 #[test]
 fn large_svg_pictures_draw_the_blocking_unless_full() {
-    let dir = tmp("svg-large");
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir_tmp = tmp("svg-large");
+    let dir = dir_tmp.path();
+    std::fs::create_dir_all(dir).unwrap();
     let src = "block B = quad((0, 0), (1, 0), (1, 1), (0, 1)) divisions [150, 150, 150, 150]\nwrite B \"big.svg\"\nwrite B \"all.svg\" full\nblock S = quad((0, 0), (1, 0), (1, 1), (0, 1)) divisions [100, 100, 100, 100]\nwrite S \"small.svg\"\n";
     let mut s = blkmesh::eval::Session::new(blkmesh::eval::Options {
-        out_dir: dir.clone(),
+        out_dir: dir.to_path_buf(),
         ..Default::default()
     });
     let d = s.run_source(src);

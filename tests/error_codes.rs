@@ -3,8 +3,10 @@
 //! `scripts/errors/` (`*.blk.snap`), unless it is listed in `UNREACHABLE`
 //! with the reason no script can produce it.
 
+mod common;
+
 use std::collections::BTreeSet;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 /// Codes that no script can trigger, with the reason (and the test under
 /// `tests/` that exercises the underlying error, where there is one).
@@ -42,22 +44,6 @@ fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// Every file below `dir`, recursively, in sorted order.
-fn files(dir: &Path, out: &mut Vec<PathBuf>) {
-    let mut entries: Vec<PathBuf> = std::fs::read_dir(dir)
-        .unwrap_or_else(|e| panic!("cannot read {}: {e}", dir.display()))
-        .map(|e| e.expect("directory entry").path())
-        .collect();
-    entries.sort();
-    for p in entries {
-        if p.is_dir() {
-            files(&p, out);
-        } else {
-            out.push(p);
-        }
-    }
-}
-
 fn is_code_char(c: char) -> bool {
     c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-'
 }
@@ -82,8 +68,7 @@ fn codes_in(text: &str, quoted: bool, out: &mut BTreeSet<String>) {
 }
 
 fn source_codes() -> BTreeSet<String> {
-    let mut paths = vec![];
-    files(&root().join("src"), &mut paths);
+    let paths = common::files_under(&root().join("src"));
     let mut codes = BTreeSet::new();
     for p in paths
         .iter()
@@ -97,8 +82,7 @@ fn source_codes() -> BTreeSet<String> {
 }
 
 fn fixture_codes() -> BTreeSet<String> {
-    let mut paths = vec![];
-    files(&root().join("scripts/errors"), &mut paths);
+    let paths = common::files_under(&root().join("scripts/errors"));
     let mut codes = BTreeSet::new();
     for p in paths
         .iter()

@@ -3,7 +3,6 @@
 //! iso-parametric smoothing — checked on the mesh as written (VTK read back),
 //! and shown to fail on a graded block (so the check can fail).
 
-use blkmesh::eval::{Options, Session};
 mod common;
 use common::read_vtk;
 
@@ -29,14 +28,10 @@ fn boundary(nodes: usize, cells: &[[u32; 4]]) -> Vec<bool> {
 
 /// Largest smoothing move relative to the mean edge length.
 fn relative_smoothing_move(script: &str) -> f64 {
-    let dir = tempdir();
-    let mut s = Session::new(Options {
-        out_dir: dir.clone(),
-        ..Options::default()
-    });
+    let (mut s, dir) = common::session("exact");
     let diags = s.run_source(&format!("{script}\nwrite B \"b.vtk\"\n"));
     assert!(diags.is_empty(), "{diags:?}");
-    let (nodes, cells) = read_vtk(&dir.join("b.vtk"));
+    let (nodes, cells) = read_vtk(&dir.path().join("b.vtk"));
     let b = boundary(nodes.len(), &cells);
     let targets = blkmesh::smoothing::smoothing_targets(&nodes, &cells, &b);
     let mut mean = 0.0;
@@ -51,20 +46,7 @@ fn relative_smoothing_move(script: &str) -> f64 {
         .zip(&nodes)
         .filter_map(|(t, p)| t.map(|t| (t - *p).length()))
         .fold(0.0, f64::max);
-    let _ = std::fs::remove_dir_all(&dir);
     moved / mean
-}
-
-fn tempdir() -> std::path::PathBuf {
-    use std::sync::atomic::{AtomicUsize, Ordering};
-    static N: AtomicUsize = AtomicUsize::new(0);
-    let d = std::env::temp_dir().join(format!(
-        "blk-exact-{}-{}",
-        std::process::id(),
-        N.fetch_add(1, Ordering::SeqCst)
-    ));
-    std::fs::create_dir_all(&d).unwrap();
-    d
 }
 
 const SHAPES: &[&str] = &[

@@ -4,16 +4,19 @@
 
 #![cfg(unix)]
 
+mod common;
+
 use std::os::unix::fs::{symlink, PermissionsExt};
 use std::path::{Path, PathBuf};
 use std::process::Command;
+use tempfile::TempDir;
 
 const BLOCK: &str = "block B = quad((0, 0), (1, 0), (1, 1), (0, 1)) divisions [2, 2, 2, 2]\n";
 
-fn scratch(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("files-{name}"));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(d.join("out")).expect("scratch");
+/// A scratch folder with an empty `out` inside.
+fn scratch(name: &str) -> TempDir {
+    let d = common::scratch(&format!("files-{name}"));
+    std::fs::create_dir_all(d.path().join("out")).expect("scratch");
     d
 }
 
@@ -21,7 +24,7 @@ fn scratch(name: &str) -> PathBuf {
 fn run(dir: &Path, writes: &str) -> (Option<i32>, String) {
     let script = dir.join("s.blk");
     std::fs::write(&script, format!("{BLOCK}{writes}")).expect("script");
-    let o = Command::new(env!("CARGO_BIN_EXE_blk"))
+    let o = common::blk()
         .arg("run")
         .arg(&script)
         .arg("--out")
@@ -45,19 +48,20 @@ fn listing(d: &Path) -> Vec<String> {
 
 #[test]
 fn links_inside_the_output_directory_are_not_followed() {
-    let d = scratch("links");
+    let scratch_dir = scratch("links");
+    let d = scratch_dir.path();
     let elsewhere = d.join("elsewhere");
     std::fs::create_dir_all(&elsewhere).expect("dir");
     std::fs::write(elsewhere.join("victim"), "keep").expect("victim");
     symlink(&elsewhere, d.join("out/link")).expect("dir link");
     symlink(elsewhere.join("victim"), d.join("out/x.vtk")).expect("file link");
-    let (code, err) = run(&d, "write B \"link/x.vtk\"\n");
+    let (code, err) = run(d, "write B \"link/x.vtk\"\n");
     assert_eq!(code, Some(1), "{err}");
     assert!(
         err.contains("blk::path") && err.contains("symbolic link"),
         "{err}"
     );
-    let (code, err) = run(&d, "write B \"x.vtk\"\n");
+    let (code, err) = run(d, "write B \"x.vtk\"\n");
     assert_eq!(code, Some(1), "{err}");
     assert_eq!(listing(&elsewhere), ["victim"]);
     assert_eq!(
@@ -65,7 +69,7 @@ fn links_inside_the_output_directory_are_not_followed() {
         "keep"
     );
     // a directory that does not exist yet is created as a real one
-    let (code, err) = run(&d, "write B \"new/dir/y.vtk\"\n");
+    let (code, err) = run(d, "write B \"new/dir/y.vtk\"\n");
     assert_eq!(code, Some(0), "{err}");
     let meta = std::fs::symlink_metadata(d.join("out/new/dir")).expect("made");
     assert!(meta.is_dir());
@@ -73,8 +77,9 @@ fn links_inside_the_output_directory_are_not_followed() {
 
 #[test]
 fn permissions_are_kept_and_new_files_follow_the_umask() {
-    let d = scratch("perms");
-    let (code, err) = run(&d, "write B \"a.vtk\"\n");
+    let scratch_dir = scratch("perms");
+    let d = scratch_dir.path();
+    let (code, err) = run(d, "write B \"a.vtk\"\n");
     assert_eq!(code, Some(0), "{err}");
     // what this process's umask makes of a plain new file
     let reference = d.join("reference");
@@ -83,18 +88,19 @@ fn permissions_are_kept_and_new_files_follow_the_umask() {
     assert_eq!(mode(&d.join("out/a.vtk")), mode(&reference));
     std::fs::set_permissions(d.join("out/a.vtk"), std::fs::Permissions::from_mode(0o444))
         .expect("chmod");
-    let (code, err) = run(&d, "write B \"a.vtk\"\n");
+    let (code, err) = run(d, "write B \"a.vtk\"\n");
     assert_eq!(code, Some(0), "{err}");
     assert_eq!(mode(&d.join("out/a.vtk")), 0o444);
 }
 
 #[test]
 fn a_mesh_and_its_companion_are_replaced_together() {
-    let d = scratch("pair");
+    let scratch_dir = scratch("pair");
+    let d = scratch_dir.path();
     std::fs::write(d.join("out/m.xyz"), "old").expect("old");
     // the companion's place is taken by a directory: nothing may change
     std::fs::create_dir_all(d.join("out/m.xyz.json/inside")).expect("dir");
-    let (code, err) = run(&d, "write B \"m.xyz\"\n");
+    let (code, err) = run(d, "write B \"m.xyz\"\n");
     assert_eq!(code, Some(2), "{err}");
     assert_eq!(
         std::fs::read_to_string(d.join("out/m.xyz")).expect("read"),
@@ -105,10 +111,11 @@ fn a_mesh_and_its_companion_are_replaced_together() {
 
 #[test]
 fn long_names_and_no_leftovers() {
-    let d = scratch("long");
+    let scratch_dir = scratch("long");
+    let d = scratch_dir.path();
     let name = format!("{}.vtk", "n".repeat(240));
     let (code, err) = run(
-        &d,
+        d,
         &format!("write B \"{name}\"\nwrite B \"p/constant/polyMesh\"\n"),
     );
     assert_eq!(code, Some(0), "{err}");
@@ -129,7 +136,8 @@ const DEAD_WRITER_TEMP: &str = ".x.vtk.4194305.AbC123.blk-tmp";
 
 #[test]
 fn stale_temporary_files_of_dead_writers_are_removed() {
-    let d = scratch("stale");
+    let scratch_dir = scratch("stale");
+    let d = scratch_dir.path();
     let out = d.join("out");
     let alive = format!(".x.vtk.{}.AbC123.blk-tmp", std::process::id());
     for f in [
@@ -142,7 +150,7 @@ fn stale_temporary_files_of_dead_writers_are_removed() {
     }
     // a directory of that form is not blk's
     std::fs::create_dir_all(out.join(".d.vtk.4194305.AbC123.blk-tmp")).expect("dir");
-    let (code, err) = run(&d, "write B \"x.vtk\"\n");
+    let (code, err) = run(d, "write B \"x.vtk\"\n");
     assert_eq!(code, Some(0), "{err}");
     assert_eq!(
         listing(&out),
@@ -179,7 +187,8 @@ fn wait_for_temp(dir: &Path, child: &mut std::process::Child) -> bool {
 
 #[test]
 fn a_write_killed_midway_leaves_the_old_file_and_the_next_run_cleans_up() {
-    let d = scratch("kill");
+    let scratch_dir = scratch("kill");
+    let d = scratch_dir.path();
     let out = d.join("out");
     std::fs::write(out.join("big.vtk"), "old").expect("old");
     let script = d.join("big.blk");
@@ -188,7 +197,7 @@ fn a_write_killed_midway_leaves_the_old_file_and_the_next_run_cleans_up() {
         "block B = quad((0, 0), (1, 0), (1, 1), (0, 1)) divisions [1500, 1500, 1500, 1500]\nwrite B \"big.vtk\"\n",
     )
     .expect("script");
-    let mut child = Command::new(env!("CARGO_BIN_EXE_blk"))
+    let mut child = common::blk()
         .arg("run")
         .arg(&script)
         .arg("--out")
@@ -215,7 +224,7 @@ fn a_write_killed_midway_leaves_the_old_file_and_the_next_run_cleans_up() {
     };
     assert_eq!(temps(&out), 1, "{:?}", listing(&out));
     // the next run in that directory removes what the killed one left
-    let (code, err) = run(&d, "write B \"small.vtk\"\n");
+    let (code, err) = run(d, "write B \"small.vtk\"\n");
     assert_eq!(code, Some(0), "{err}");
     assert_eq!(temps(&out), 0, "{:?}", listing(&out));
     assert_eq!(
@@ -226,7 +235,8 @@ fn a_write_killed_midway_leaves_the_old_file_and_the_next_run_cleans_up() {
 
 #[test]
 fn two_runs_writing_one_file_leave_one_whole_file() {
-    let d = scratch("race");
+    let scratch_dir = scratch("race");
+    let d = scratch_dir.path();
     let out = d.join("out");
     let scripts: Vec<PathBuf> = [40, 41]
         .iter()
@@ -243,7 +253,7 @@ fn two_runs_writing_one_file_leave_one_whole_file() {
     // each alone, for the two possible results
     let mut whole = Vec::new();
     for s in &scripts {
-        let o = Command::new(env!("CARGO_BIN_EXE_blk"))
+        let o = common::blk()
             .args(["run", s.to_str().expect("utf-8"), "--out"])
             .arg(&out)
             .output()
@@ -256,7 +266,7 @@ fn two_runs_writing_one_file_leave_one_whole_file() {
         let children: Vec<_> = scripts
             .iter()
             .map(|s| {
-                Command::new(env!("CARGO_BIN_EXE_blk"))
+                common::blk()
                     .args(["run", s.to_str().expect("utf-8"), "--out"])
                     .arg(&out)
                     .stdout(std::process::Stdio::null())
@@ -298,13 +308,14 @@ impl Drop for SmallDisk {
 
 #[test]
 fn a_full_disk_changes_nothing() {
-    let d = scratch("full");
+    let scratch_dir = scratch("full");
+    let d = scratch_dir.path();
     let out = d.join("out");
     let Some(_disk) = SmallDisk::mount(&out, 256) else {
         eprintln!("cannot mount a tmpfs here: the full-disk case runs as an injected failure only");
         return;
     };
-    let (code, err) = run(&d, "write B \"m.xyz\"\n");
+    let (code, err) = run(d, "write B \"m.xyz\"\n");
     assert_eq!(code, Some(0), "{err}");
     let before: Vec<Vec<u8>> = ["m.xyz", "m.xyz.json"]
         .iter()
@@ -321,7 +332,7 @@ fn a_full_disk_changes_nothing() {
         "block B = quad((0, 0), (1, 0), (1, 1), (0, 1)) divisions [300, 300, 300, 300]\nwrite B \"m.xyz\"\n",
     )
     .expect("script");
-    let o = Command::new(env!("CARGO_BIN_EXE_blk"))
+    let o = common::blk()
         .arg("run")
         .arg(&script)
         .arg("--out")

@@ -5,10 +5,13 @@
 //! help line — never a panic — and the answer is deterministic. Complements
 //! the byte-level fuzzers in fuzz/ (which mutate text).
 
+mod common;
+
 use blkmesh::diag::Diagnostic;
 use blkmesh::eval::{Options, Session};
+use common::scratch;
 use proptest::prelude::*;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 const TEMPLATES: &[&str] = &["pair", "pair_apart", "quadtree", "refine3"];
 const OBJECTIVES: &[&str] = &["max_min_angle", "min_elements", "max_min_element_angle"];
@@ -182,13 +185,6 @@ fn program(p: &Plan) -> String {
     s
 }
 
-fn scratch(tag: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("generated-{tag}"));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).expect("scratch");
-    d
-}
-
 /// What a run gave: diagnostics, printed output, written files (path, bytes).
 type Outcome = (Vec<Diagnostic>, String, Vec<(String, Vec<u8>)>);
 
@@ -200,19 +196,13 @@ fn run(src: &str, out: &Path, check_only: bool) -> Outcome {
     });
     let d = s.run_source(src);
     let printed = s.take_output();
-    let mut files = Vec::new();
-    let mut stack = vec![out.to_path_buf()];
-    while let Some(dir) = stack.pop() {
-        for e in std::fs::read_dir(&dir).into_iter().flatten().flatten() {
-            let p = e.path();
-            if p.is_dir() {
-                stack.push(p);
-            } else {
-                let rel = p.strip_prefix(out).expect("inside").display().to_string();
-                files.push((rel, std::fs::read(&p).expect("read")));
-            }
-        }
-    }
+    let mut files: Vec<(String, Vec<u8>)> = common::files_under(out)
+        .into_iter()
+        .map(|p| {
+            let rel = p.strip_prefix(out).expect("inside").display().to_string();
+            (rel, std::fs::read(&p).expect("read"))
+        })
+        .collect();
     files.sort();
     (d, printed, files)
 }
@@ -222,7 +212,7 @@ proptest! {
     #[test]
     fn generated_programs_get_a_mesh_or_coded_diagnostics(p in plan()) {
         let src = program(&p);
-        let (d1, out1, files1) = run(&src, &scratch("a"), false);
+        let (d1, out1, files1) = run(&src, scratch("generated-a").path(), false);
         for d in &d1 {
             prop_assert!(d.code.starts_with("blk::"), "{src}\n{d:?}");
             prop_assert!(d.primary_span().is_some(), "{src}\nno span: {d:?}");
@@ -231,7 +221,7 @@ proptest! {
         // rendering never fails
         let _ = blkmesh::diag::render(&d1, "gen.blk", &src, false);
         // deterministic: the same diagnostics, output and bytes again
-        let (d2, out2, files2) = run(&src, &scratch("b"), false);
+        let (d2, out2, files2) = run(&src, scratch("generated-b").path(), false);
         prop_assert_eq!(&d1, &d2);
         prop_assert_eq!(&out1, &out2);
         prop_assert!(files1 == files2, "{src}\nwritten files differ between runs");
@@ -241,7 +231,7 @@ proptest! {
             prop_assert!(files1.len() >= asked.len(), "{src}\n{:?}", files1.iter().map(|f| &f.0).collect::<Vec<_>>());
         }
         // blk check finds no error that blk run does not also report
-        let (dc, _, files_c) = run(&src, &scratch("c"), true);
+        let (dc, _, files_c) = run(&src, scratch("generated-c").path(), true);
         prop_assert!(files_c.is_empty(), "blk check wrote files");
         for d in &dc {
             prop_assert!(d1.contains(d), "{src}\ncheck only: {d:?}");
@@ -262,7 +252,7 @@ fn the_generator_reaches_meshes() {
     for _ in 0..120 {
         let p = strategy.new_tree(&mut runner).expect("a plan").current();
         let src = program(&p);
-        let (d, _, _) = run(&src, &scratch("sample"), false);
+        let (d, _, _) = run(&src, scratch("generated-sample").path(), false);
         total += 1;
         if d.is_empty() {
             ok += 1;

@@ -1,21 +1,15 @@
 //! Circular arcs on 3D block edges: `edge H[k] = arc((x, y, z))`.
 
-use blkmesh::eval::{Options, Session};
+mod common;
+
+use blkmesh::eval::Session;
 use blkmesh::hex::lang::Solid;
 use glam::DVec3;
 use std::rc::Rc;
+use tempfile::TempDir;
 
-fn session(tag: &str) -> (Session, std::path::PathBuf) {
-    let dir = std::env::temp_dir().join(format!("blk-hex-arcs-{}-{tag}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    (
-        Session::new(Options {
-            out_dir: dir.clone(),
-            ..Options::default()
-        }),
-        dir,
-    )
+fn session(tag: &str) -> (Session, TempDir) {
+    common::session(&format!("hex-arcs-{tag}"))
 }
 
 fn solid(s: &Session, name: &str) -> Rc<Solid> {
@@ -70,7 +64,7 @@ fn structured_block_with_an_arc_edge() {
     assert_eq!(edge[6], B);
     // the edge really bulges: interior nodes below y = 0
     assert!(edge[1..6].iter().all(|p| p.y < -0.05));
-    assert!(dir.join("h.vtk").exists());
+    assert!(dir.path().join("h.vtk").exists());
 }
 
 #[test]
@@ -111,12 +105,12 @@ fn pair3d_block_with_a_graded_arc_edge() {
         }
     }
     // blockMeshDict reproduces the curved edge as a polyLine
-    let dict = std::fs::read_to_string(dir.join("foam/system/blockMeshDict")).unwrap();
+    let dict = std::fs::read_to_string(dir.path().join("foam/system/blockMeshDict")).unwrap();
     assert!(dict.contains("polyLine"), "{dict}");
 }
 
 fn errors(src: &str) -> String {
-    let (mut s, _) = session("err");
+    let (mut s, _dir) = session("err");
     let d = s.run_source(src);
     assert!(!d.is_empty(), "expected a diagnostic for {src}");
     format!("{d:?}")
@@ -174,7 +168,7 @@ fn smoothing_move(h: &Solid) -> f64 {
 fn arc_meshes_are_not_smoothing_fixed_points() {
     // exactness (docs/design.md §8.7) needs straight, uniform host edges: the same
     // pair3d block is a fixed point when straight and is not with an arc
-    let (mut s, _) = session("fixed");
+    let (mut s, _dir) = session("fixed");
     let d = s.run_source(
         "block S = box((0, 0, 0), (1, 1, 1))\n\
          refine S with pair3d(n = [4, 3, 3, 3, 4, 3, 4])\n\

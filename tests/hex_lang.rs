@@ -4,21 +4,15 @@
 //! must be a fixed point of 3D iso-parametric smoothing to 1e-12 × mean
 //! edge length.
 
-use blkmesh::eval::{Options, Session};
+mod common;
+
+use blkmesh::eval::Session;
 use glam::DVec3;
 use std::collections::HashMap;
+use tempfile::TempDir;
 
-fn session(tag: &str) -> (Session, std::path::PathBuf) {
-    let dir = std::env::temp_dir().join(format!("blk-hex-lang-{}-{tag}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    (
-        Session::new(Options {
-            out_dir: dir.clone(),
-            ..Options::default()
-        }),
-        dir,
-    )
+fn session(tag: &str) -> (Session, TempDir) {
+    common::session(&format!("hex-lang-{tag}"))
 }
 
 fn read_vtk(path: &std::path::Path) -> (Vec<DVec3>, Vec<[usize; 8]>) {
@@ -128,7 +122,7 @@ fn written_hex_meshes_are_fixed_points_of_3d_smoothing() {
         ("k.vtk", 1184),
         ("e.vtk", 231),
     ] {
-        let (p, c) = read_vtk(&dir.join(f));
+        let (p, c) = read_vtk(&dir.path().join(f));
         assert_eq!(c.len(), cells, "{f}");
         let mv = smoothing_move(&p, &c);
         println!(
@@ -142,7 +136,7 @@ fn written_hex_meshes_are_fixed_points_of_3d_smoothing() {
 
 #[test]
 fn members_and_print() {
-    let (mut s, _) = session("members");
+    let (mut s, _dir) = session("members");
     let d = s.run_source(
         "block H = box((0, 0, 0), (1, 1, 1))\n\
          refine H with pair3d(n = [4, 3, 3, 3, 4, 3, 4])\n\
@@ -163,7 +157,7 @@ fn members_and_print() {
 
 #[test]
 fn choose_meets_the_divisions() {
-    let (mut s, _) = session("choose");
+    let (mut s, _dir) = session("choose");
     let d = s.run_source(
         "block G = box((0, 0, 0), (1, 1, 1)) divisions [11, 7, 7, 11, 7, 7, 7, 7, 10, 6, 6, 6]\n\
          refine G with pair3d(choose = max_min_jacobian)\n\
@@ -178,7 +172,7 @@ fn choose_meets_the_divisions() {
 }
 
 fn errors(src: &str) -> String {
-    let (mut s, _) = session("err");
+    let (mut s, _dir) = session("err");
     let d = s.run_source(src);
     assert!(!d.is_empty(), "expected a diagnostic for {src}");
     d.iter()
@@ -224,7 +218,7 @@ fn graded_edges_are_meshed_and_not_a_fixed_point() {
          write H \"g.vtk\"\n",
     );
     assert!(d.is_empty(), "{d:?}");
-    let (p, c) = read_vtk(&dir.join("g.vtk"));
+    let (p, c) = read_vtk(&dir.path().join("g.vtk"));
     // the explicit z nodes of edge 8 (x = y = 0) are in the mesh
     for z in [0.05, 0.1, 0.2] {
         assert!(
@@ -257,7 +251,7 @@ fn networks_extrude() {
     src.push_str("\nlet E = extrude(network(W0, W1, W2, W3, T0, T1, T2, T3, F0, F1, F2, F3), layers = 3, height = 0.6)\nprint E.elements\nwrite E \"e.vtk\"\n");
     let d = s.run_source(&src);
     assert!(d.is_empty(), "{d:?}");
-    let (p, c) = read_vtk(&dir.join("e.vtk"));
+    let (p, c) = read_vtk(&dir.path().join("e.vtk"));
     let out = s.take_output();
     assert_eq!(
         out.trim().lines().last().unwrap().parse::<usize>().unwrap(),
@@ -274,9 +268,10 @@ fn networks_extrude() {
 #[test]
 fn repl_echoes_3d_blocks() {
     use std::io::Write;
-    use std::process::{Command, Stdio};
-    let mut child = Command::new(env!("CARGO_BIN_EXE_blk"))
-        .args(["repl", "--out", std::env::temp_dir().to_str().unwrap()])
+    use std::process::Stdio;
+    let dir = common::scratch("hex-lang-repl");
+    let mut child = common::blk()
+        .args(["repl", "--out", dir.path().to_str().unwrap()])
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())

@@ -3,6 +3,8 @@
 //! OpenFOAM blockMesh + checkMesh ("Mesh OK.") on the pair3d blockMeshDict.
 //! Skipped (loudly) with BLK_SKIP_READERS=1.
 
+mod common;
+
 use blkmesh::hex::template3d::Pair3d;
 use blkmesh::hex::{fill, solve_positions};
 use blkmesh::write::{write_hex, Encoding, Format, HexOutput};
@@ -79,16 +81,15 @@ fn pair3d_files_read_back() {
     if skip() {
         return;
     }
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("hex-readers");
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir_tmp = common::scratch("hex-readers");
+    let dir = dir_tmp.path();
     let corners = blkmesh::hex::CORNER_STU
         .map(|c| DVec3::new(2.0 * c[0] as f64, c[1] as f64, 1.5 * c[2] as f64));
-    write_case(&dir, "p3", corners, &[2, 3, 4, 5, 6, 7, 3]);
+    write_case(dir, "p3", corners, &[2, 3, 4, 5, 6, 7, 3]);
     let py = std::env::var("PYTHON").unwrap_or_else(|_| "python3".into());
     let out = Command::new(py)
         .arg(Path::new(ROOT).join("tests/py/check_hex_readers.py"))
-        .arg(&dir)
+        .arg(dir)
         .arg("p3")
         .output()
         .expect("python");
@@ -188,9 +189,8 @@ fn script_cases_read_back_and_pass_check_mesh() {
     if skip() {
         return;
     }
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("hex-readers-scripts");
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir_tmp = common::scratch("hex-readers-scripts");
+    let dir = dir_tmp.path();
     let cases = [
         ("fig16", "block H = box((0, 0, 0), (1, 1, 1))\nrefine H with pair3d(n = [4, 3, 3, 3, 4, 3, 4])\n"),
         ("pattern8", "block H = box((0, 0, 0), (2, 2, 2))\nrefine H with pair3d(n = [3, 2, 2, 2, 3, 2, 3], pattern = 8)\n"),
@@ -203,7 +203,7 @@ fn script_cases_read_back_and_pass_check_mesh() {
     ];
     for (name, src) in cases {
         let mut s = blkmesh::eval::Session::new(blkmesh::eval::Options {
-            out_dir: dir.clone(),
+            out_dir: dir.to_path_buf(),
             ..Default::default()
         });
         let mut script = src.to_string();
@@ -228,7 +228,7 @@ fn script_cases_read_back_and_pass_check_mesh() {
         let py = std::env::var("PYTHON").unwrap_or_else(|_| "python3".into());
         let out = Command::new(py)
             .arg(Path::new(ROOT).join("tests/py/check_hex_readers.py"))
-            .arg(&dir)
+            .arg(dir)
             .arg(name)
             .output()
             .expect("python");

@@ -3,20 +3,9 @@
 
 mod common;
 
-use blkmesh::eval::{Options, Session};
+use blkmesh::eval::Session;
 use std::collections::HashMap;
-
-fn tmp() -> std::path::PathBuf {
-    use std::sync::atomic::{AtomicUsize, Ordering};
-    static N: AtomicUsize = AtomicUsize::new(0);
-    let d = std::env::temp_dir().join(format!(
-        "blk-net-{}-{}",
-        std::process::id(),
-        N.fetch_add(1, Ordering::SeqCst)
-    ));
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
+use tempfile::TempDir;
 
 /// Nodes and quads read back from the legacy VTK we write.
 fn read_vtk(path: &std::path::Path) -> (Vec<(f64, f64)>, Vec<[usize; 4]>) {
@@ -59,12 +48,8 @@ fn check_conformal(nodes: &[(f64, f64)], cells: &[[usize; 4]]) -> usize {
     count.values().filter(|&&n| n == 1).count()
 }
 
-fn run(script: &str) -> (Session, std::path::PathBuf, Vec<blkmesh::diag::Diagnostic>) {
-    let dir = tmp();
-    let mut s = Session::new(Options {
-        out_dir: dir.clone(),
-        ..Options::default()
-    });
+fn run(script: &str) -> (Session, TempDir, Vec<blkmesh::diag::Diagnostic>) {
+    let (mut s, dir) = common::session("net");
     let d = s.run_source(script);
     (s, dir, d)
 }
@@ -75,7 +60,7 @@ fn channel_is_one_conformal_mesh_with_local_refinement() {
         .unwrap();
     let (mut s, dir, d) = run(&src);
     assert!(d.is_empty(), "{d:?}");
-    let vtu = dir.join("channel.vtk");
+    let vtu = dir.path().join("channel.vtk");
     let d = s.run_source("write channel \"channel.vtk\"");
     assert!(d.is_empty(), "{d:?}");
     let (nodes, cells) = read_vtk(&vtu);
@@ -96,7 +81,6 @@ fn channel_is_one_conformal_mesh_with_local_refinement() {
         let d = s.run_source(&format!("constrain channel.N[{i}] == {n:?}"));
         assert!(d.is_empty(), "{b}: {d:?}");
     }
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
@@ -112,14 +96,13 @@ fn shared_edges_are_meshed_once_and_match_both_sides() {
          write W \"w.vtk\"\nwrite W \"w.json\"",
     );
     assert!(d.is_empty(), "{d:?}");
-    let (nodes, cells) = read_vtk(&dir.join("w.vtk"));
+    let (nodes, cells) = read_vtk(&dir.path().join("w.vtk"));
     check_conformal(&nodes, &cells);
     assert_eq!(cells.len(), 44 + 55 + 62 + 20);
     let json: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.join("w.json")).unwrap()).unwrap();
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("w.json")).unwrap()).unwrap();
     assert_eq!(json["template"], "network");
     assert_eq!(json["singular"].as_array().unwrap().len(), 2);
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
@@ -134,10 +117,10 @@ fn plain_networks_are_smoothing_fixed_points() {
          let W = network(A, B, C, D)",
     );
     assert!(d.is_empty(), "{d:?}");
-    let dir = tmp();
-    s.options.out_dir = dir.clone();
+    let dir = common::scratch("net");
+    s.options.out_dir = dir.path().to_path_buf();
     assert!(s.run_source("write W \"w.vtk\"").is_empty());
-    let (nodes, cells) = read_vtk(&dir.join("w.vtk"));
+    let (nodes, cells) = read_vtk(&dir.path().join("w.vtk"));
     check_conformal(&nodes, &cells);
     // iso-parametric smoothing moves nothing (interior nodes only)
     let pts: Vec<blkmesh::DVec2> = nodes
@@ -239,7 +222,7 @@ print(len(m.points), len(quads), boundary)
     let out = std::process::Command::new("python3")
         .arg("-c")
         .arg(script)
-        .arg(dir.join("channel.vtu"))
+        .arg(dir.path().join("channel.vtu"))
         .output()
         .expect("python3 (run scripts/ci/install-deps.sh)");
     assert!(
@@ -252,5 +235,4 @@ print(len(m.points), len(quads), boundary)
         .map(|x| x.parse().unwrap())
         .collect();
     assert_eq!(v[2], 4 * (16 + 8) + 2 * (4 + 8 + 5), "boundary edges");
-    let _ = std::fs::remove_dir_all(&dir);
 }

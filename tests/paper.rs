@@ -1,24 +1,16 @@
 //! The paper's facts (docs/design.md §3.3).
 
-use blkmesh::eval::{Options, Session};
+mod common;
 
 fn run(script: &str) -> serde_json::Value {
-    static N: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-    let k = N.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
-    let dir = std::env::temp_dir().join(format!("blk-paper-{}-{k}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let mut s = Session::new(Options {
-        out_dir: dir.clone(),
-        ..Options::default()
-    });
+    let (mut s, dir) = common::session("paper");
     let diags = s.run_source(&format!(
         "{script}\nwrite B \"b.json\"\nwrite B \"b.vtk\"\n"
     ));
     assert!(diags.is_empty(), "{diags:?}");
     let v: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.join("b.json")).unwrap()).unwrap();
-    let vtk = std::fs::read_to_string(dir.join("b.vtk")).unwrap();
-    let _ = std::fs::remove_dir_all(&dir);
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("b.json")).unwrap()).unwrap();
+    let vtk = std::fs::read_to_string(dir.path().join("b.vtk")).unwrap();
     serde_json::json!({"summary": v, "vtk": vtk})
 }
 

@@ -3,8 +3,11 @@
 //! tests/py/check_readers.py). Missing tools are a failure with a pointer to
 //! scripts/ci/install-deps.sh, unless BLK_SKIP_READERS=1.
 
-use std::path::{Path, PathBuf};
+mod common;
+
+use std::path::Path;
 use std::process::Command;
+use tempfile::TempDir;
 
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
@@ -54,11 +57,8 @@ fn readers_available() -> bool {
     true
 }
 
-fn scratch(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("readers-{name}"));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).expect("scratch dir");
-    d
+fn scratch(name: &str) -> TempDir {
+    common::scratch(&format!("readers-{name}"))
 }
 
 const SUFFIXES: &[(&str, &str)] = &[
@@ -86,7 +86,7 @@ fn write_all(dir: &Path, name: &str, block: &str) {
     src.push_str(&format!("write B \"{name}/system/blockMeshDict\"\n"));
     let script = dir.join(format!("{name}.blk"));
     std::fs::write(&script, src).expect("script");
-    let out = Command::new(env!("CARGO_BIN_EXE_blk"))
+    let out = common::blk()
         .arg("run")
         .arg(&script)
         .arg("--out")
@@ -146,8 +146,9 @@ fn check(name: &str, block: &str, foam_exact: bool) {
     if !readers_available() {
         return;
     }
-    let dir = scratch(name);
-    write_all(&dir, name, block);
+    let dir_tmp = scratch(name);
+    let dir = dir_tmp.path();
+    write_all(dir, name, block);
     let summary: serde_json::Value =
         serde_json::from_slice(&std::fs::read(dir.join(format!("{name}.json"))).expect("json"))
             .expect("parse json");
@@ -159,7 +160,7 @@ fn check(name: &str, block: &str, foam_exact: bool) {
     );
     let mut cmd = Command::new(python());
     cmd.arg(Path::new(ROOT).join("tests/py/check_readers.py"))
-        .arg(&dir)
+        .arg(dir)
         .arg(name)
         .arg("--foam")
         .arg(dir.join(name));
@@ -176,8 +177,9 @@ fn check(name: &str, block: &str, foam_exact: bool) {
     );
     eprintln!("{name}: {}", stdout.trim());
     // byte-identical output when written again
-    let again = scratch(&format!("{name}-again"));
-    write_all(&again, name, block);
+    let again_tmp = scratch(&format!("{name}-again"));
+    let again = again_tmp.path();
+    write_all(again, name, block);
     for (suffix, _) in SUFFIXES
         .iter()
         .chain([("xyz.json", ""), ("bin.xyz.json", "")].iter())
@@ -228,18 +230,19 @@ fn distorted_graded_arc() {
 
 #[test]
 fn unknown_extension_lists_supported_formats() {
-    let dir = scratch("unknown");
+    let dir_tmp = scratch("unknown");
+    let dir = dir_tmp.path();
     let script = dir.join("u.blk");
     std::fs::write(
         &script,
         "block B = quad((0,0),(1,0),(1,1),(0,1)) divisions [2, 2, 2, 2]\nwrite B \"x.stl\"\n",
     )
     .expect("script");
-    let out = Command::new(env!("CARGO_BIN_EXE_blk"))
+    let out = common::blk()
         .arg("run")
         .arg(&script)
         .arg("--out")
-        .arg(&dir)
+        .arg(dir)
         .output()
         .expect("run blk");
     assert!(!out.status.success());

@@ -2,8 +2,9 @@
 //! under `blk check`, an accepted but unbuilt) huge request runs in bounded
 //! time and peak memory. Measured on the real binary with `getrusage`.
 
+mod common;
+
 use nix::sys::resource::{getrusage, UsageWho};
-use std::process::Command;
 use std::time::{Duration, Instant};
 
 /// Peak resident memory of the largest child waited for so far, in bytes.
@@ -85,16 +86,15 @@ const MAX_TIME: Duration = Duration::from_secs(20);
 
 #[test]
 fn guards_trigger_before_allocation() {
-    let dir = std::env::temp_dir().join(format!("blk-resources-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir_tmp = common::scratch("resources");
+    let dir = dir_tmp.path();
     let out = dir.join("out");
     let mut report = Vec::new();
     for (i, (name, src, mode, code)) in CASES.iter().enumerate() {
         let script = dir.join(format!("case{i}.blk"));
         std::fs::write(&script, src).unwrap();
         let t = Instant::now();
-        let mut cmd = Command::new(env!("CARGO_BIN_EXE_blk"));
+        let mut cmd = common::blk();
         cmd.arg(mode).arg(&script);
         if *mode == "run" {
             cmd.arg("--out").arg(&out);

@@ -2,16 +2,7 @@
 //! blk's range (coordinates up to 1e100, blocks at least 1e-100 across)
 //! gives the same mesh, scaled; outside the range a `blk::range` diagnostic.
 
-use blkmesh::eval::{Options, Session};
-
-fn session() -> Session {
-    let dir = std::env::temp_dir().join(format!("blk-scale-{}", std::process::id()));
-    Session::new(Options {
-        out_dir: dir,
-        check_only: false,
-        ..Options::default()
-    })
-}
+mod common;
 
 /// (min scaled Jacobian, min element angle, singular point / s, hex
 /// Jacobian, an interior 3D vertex / s) of the recipe at scale `s`.
@@ -31,7 +22,7 @@ let bx = H.bt.x / s
 let bz = H.bt.z / s
 "
     );
-    let mut sess = session();
+    let (mut sess, _dir) = common::session("scale");
     let d = sess.run_source(&src);
     assert!(d.is_empty(), "scale {s:e}: {d:?}");
     ["j", "a", "px", "py", "hj", "bx", "bz"]
@@ -60,12 +51,14 @@ fn outside_the_range_is_a_diagnostic() {
         let src = format!(
             "block B = quad((0, 0), ({corner}, 0), ({corner}, {corner}), (0, {corner})) divisions [2, 2, 2, 2]\nblock H = box((0, 0, 0), ({corner}, {corner}, {corner})) divisions [2, 2, 2]\n"
         );
-        let d = session().run_source(&src);
+        let (mut sess, _dir) = common::session("scale");
+        let d = sess.run_source(&src);
         let codes: Vec<&str> = d.iter().map(|d| d.code).collect();
         assert_eq!(codes, ["blk::range", "blk::range"], "{what}: {d:?}");
     }
     // a small block far from the origin is still a block
-    let d = session().run_source(
+    let (mut sess, _dir) = common::session("scale");
+    let d = sess.run_source(
         "block B = quad((1000, 0), (1000.0000001, 0), (1000.0000001, 1e-7), (1000, 1e-7)) divisions [2, 2, 2, 2]\nlet j = B.min_scaled_jacobian\n",
     );
     assert!(d.is_empty(), "{d:?}");

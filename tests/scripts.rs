@@ -3,15 +3,13 @@
 //! `scripts/errors/**/*.blk` fails with coded, spanned diagnostics whose
 //! rendering (no colour, fixed width) is a snapshot.
 
+mod common;
+
 use blkmesh::diag;
 use blkmesh::eval::{Options, Session};
-use std::path::{Path, PathBuf};
 
-fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("blk-scripts-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).expect("scratch dir");
-    d
+fn scratch(name: &str) -> tempfile::TempDir {
+    common::scratch(&format!("scripts-{name}"))
 }
 
 /// Floats rounded to 9 significant decimals, so snapshots do not depend on
@@ -29,23 +27,6 @@ fn round_json(v: &mut serde_json::Value) {
     }
 }
 
-fn json_files(dir: &Path, base: &Path, out: &mut Vec<PathBuf>) {
-    let mut entries: Vec<_> = std::fs::read_dir(dir)
-        .into_iter()
-        .flatten()
-        .flatten()
-        .map(|e| e.path())
-        .collect();
-    entries.sort();
-    for p in entries {
-        if p.is_dir() {
-            json_files(&p, base, out);
-        } else if p.extension().is_some_and(|e| e == "json") {
-            out.push(p.strip_prefix(base).unwrap_or(&p).to_path_buf());
-        }
-    }
-}
-
 #[test]
 fn example_scripts() {
     insta::glob!("../scripts", "*.blk", |path| {
@@ -55,9 +36,10 @@ fn example_scripts() {
             .and_then(|s| s.to_str())
             .unwrap_or("x")
             .to_string();
-        let out = scratch(&stem);
+        let out_tmp = scratch(&stem);
+        let out = out_tmp.path();
         let mut session = Session::new(Options {
-            out_dir: out.clone(),
+            out_dir: out.to_path_buf(),
             ..Options::default()
         });
         let diags = session.run_source(&source);
@@ -89,8 +71,10 @@ fn example_scripts() {
         let mut snap = String::new();
         snap.push_str("--- stdout\n");
         snap.push_str(&session.take_output());
-        let mut files = vec![];
-        json_files(&out, &out, &mut files);
+        let files = common::files_under(out)
+            .into_iter()
+            .filter(|p| p.extension().is_some_and(|e| e == "json"))
+            .map(|p| p.strip_prefix(out).unwrap_or(&p).to_path_buf());
         for f in files {
             let text = std::fs::read_to_string(out.join(&f)).expect("json");
             let mut v: serde_json::Value = serde_json::from_str(&text).expect("valid JSON");
@@ -100,7 +84,6 @@ fn example_scripts() {
             snap.push('\n');
         }
         insta::assert_snapshot!(snap);
-        let _ = std::fs::remove_dir_all(&out);
     });
 }
 
@@ -116,9 +99,10 @@ fn error_scripts() {
                 .unwrap_or(""),
             path.file_name().and_then(|s| s.to_str()).unwrap_or("")
         );
-        let out = scratch(&name.replace('/', "-"));
+        let out_tmp = scratch(&name.replace('/', "-"));
+        let out = out_tmp.path();
         // on a stack as deep as the CLI's (the hostile fixtures recurse)
-        let (src, dir) = (source.clone(), out.clone());
+        let (src, dir) = (source.clone(), out.to_path_buf());
         let diags = std::thread::Builder::new()
             .stack_size(1 << 30)
             .spawn(move || {
@@ -149,13 +133,12 @@ fn error_scripts() {
             );
         }
         // no output file may be left behind by a failing write
-        let leftovers: Vec<_> = std::fs::read_dir(&out)
+        let leftovers: Vec<_> = std::fs::read_dir(out)
             .into_iter()
             .flatten()
             .flatten()
             .collect();
         assert!(leftovers.is_empty(), "{name} left files behind");
         insta::assert_snapshot!(diag::render(&diags, &name, &source, false));
-        let _ = std::fs::remove_dir_all(&out);
     });
 }

@@ -11,8 +11,11 @@
 //! `BLK_SKIP_READERS=1` skips loudly.
 
 use serde_json::Value;
+mod common;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
+use tempfile::TempDir;
 
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
@@ -28,18 +31,15 @@ fn skip() -> bool {
     false
 }
 
-fn scratch(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("solvers-{name}"));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).expect("scratch dir");
-    d
+fn scratch(name: &str) -> TempDir {
+    common::scratch(&format!("solvers-{name}"))
 }
 
 /// Runs `source` with blk into `dir`.
 fn blk(dir: &Path, name: &str, source: &str) {
     let script = dir.join(format!("{name}.blk"));
     std::fs::write(&script, source).expect("script");
-    let out = Command::new(env!("CARGO_BIN_EXE_blk"))
+    let out = common::blk()
         .arg("run")
         .arg(&script)
         .arg("--out")
@@ -152,7 +152,8 @@ fn every_volume_result_is_one_connected_labelled_mesh() {
     if skip() {
         return;
     }
-    let dir = scratch("all");
+    let dir_tmp = scratch("all");
+    let dir = dir_tmp.path();
     let mut cases: Vec<(String, String)> = Vec::new();
     let entries = std::fs::read_dir(Path::new(ROOT).join("scripts")).expect("scripts");
     let mut paths: Vec<PathBuf> = entries
@@ -189,7 +190,7 @@ fn every_volume_result_is_one_connected_labelled_mesh() {
                 "\nwrite {v} \"{case}_{v}.json\"\nwrite {v} \"{case}_{v}_pm/constant/polyMesh\" binary\nwrite {v} \"{case}_{v}_bm/system/blockMeshDict\"\n"
             ));
         }
-        blk(&dir, case, &full);
+        blk(dir, case, &full);
         for (v, three_d) in &values {
             let summary: Value = serde_json::from_slice(
                 &std::fs::read(dir.join(format!("{case}_{v}.json"))).expect("summary"),
@@ -234,9 +235,10 @@ fn block_mesh_points_equal_blk_nodes_on_straight_uniform_networks() {
     if skip() {
         return;
     }
-    let dir = scratch("exact");
+    let dir_tmp = scratch("exact");
+    let dir = dir_tmp.path();
     blk(
-        &dir,
+        dir,
         "tj",
         "block A = quad((0, 0), (1, 0), (1, 0.5), (0, 0.5)) divisions [8, 2, 8, 2]\n\
          block B = quad((0, 0.5), (1, 0.5), (1, 1.5), (0, 1.5)) divisions [8, 4, 4, 4]\n\
@@ -276,12 +278,13 @@ fn laplacian_foam_on_the_channel_through_every_route() {
     if skip() {
         return;
     }
-    let dir = scratch("laplace");
+    let dir_tmp = scratch("laplace");
+    let dir = dir_tmp.path();
     let src =
         std::fs::read_to_string(Path::new(ROOT).join("scripts/channel.blk")).expect("channel");
     let extra = "\nlet E = extrude(channel, layers = 1, height = 0.3, back = \"frontAndBack\", front = \"frontAndBack\")\n\
                  write E \"channel3d.msh\"\n";
-    blk(&dir, "channel", &(src + extra));
+    blk(dir, "channel", &(src + extra));
     let args = [
         "--hot", "wall", "--cold", "top", "--axis", "y", "--lo", "0", "--hi", "3",
     ];
@@ -349,7 +352,8 @@ fn scikit_fem_converges_at_second_order_on_a_pair_family() {
     if skip() {
         return;
     }
-    let dir = scratch("fem");
+    let dir_tmp = scratch("fem");
+    let dir = dir_tmp.path();
     let mut files = Vec::new();
     let mut src = String::new();
     for k in [1, 2, 4, 8] {
@@ -367,7 +371,7 @@ fn scikit_fem_converges_at_second_order_on_a_pair_family() {
         src.push_str(&format!("write B{k} \"pair{k}.msh\"\n"));
         files.push(dir.join(format!("pair{k}.msh")));
     }
-    blk(&dir, "family", &src);
+    blk(dir, "family", &src);
     let mut args = vec!["--dirichlet", "wall"];
     args.extend(files.iter().map(|f| f.to_str().unwrap_or("")));
     let r = py("fem_convergence.py", &args);
@@ -393,9 +397,10 @@ fn cyclic_pair_through_polymesh_and_block_mesh_dict() {
     if skip() {
         return;
     }
-    let dir = scratch("cyclic");
+    let dir_tmp = scratch("cyclic");
+    let dir = dir_tmp.path();
     blk(
-        &dir,
+        dir,
         "cyclic",
         "block A = quad((0, 0), (2, 0), (2, 1), (0, 1)) divisions [8, 4, 8, 4]\n\
          block B = quad((2, 0), (4, 0), (4, 1), (2, 1)) divisions [8, 4, 4, 4]\n\

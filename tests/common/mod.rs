@@ -1,7 +1,73 @@
-//! Helpers shared by the integration tests.
+//! Helpers shared by the integration tests: the `blk` binary, scratch
+//! folders, sessions writing into one, the files below a folder, and an
+//! independent reader of the ASCII VTK we write. Each test binary uses a
+//! part of them.
 
+#![allow(dead_code)]
+
+use blkmesh::eval::{Options, Session};
 use blkmesh::DVec2;
-use std::path::Path;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+use tempfile::TempDir;
+
+/// The `blk` binary built for these tests.
+pub fn blk() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_blk"))
+}
+
+/// Its standard output, lossily decoded.
+pub fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+/// Its standard error, lossily decoded.
+pub fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// Its exit code (-1 when killed by a signal).
+pub fn code(o: &Output) -> i32 {
+    o.status.code().unwrap_or(-1)
+}
+
+/// A fresh, empty folder `blk-TAG-XXXXXX` below cargo's per-target temporary
+/// folder, removed with everything in it when dropped. Keep the value
+/// alive (bind it to a named variable, not `_`) while the folder is used.
+pub fn scratch(tag: &str) -> TempDir {
+    tempfile::Builder::new()
+        .prefix(&format!("blk-{tag}-"))
+        .tempdir_in(env!("CARGO_TARGET_TMPDIR"))
+        .expect("create scratch dir")
+}
+
+/// A session writing into a fresh scratch folder (returned with it).
+pub fn session(tag: &str) -> (Session, TempDir) {
+    session_with(tag, Options::default())
+}
+
+/// A session with `options` except the output folder: a fresh scratch
+/// folder (returned with it).
+pub fn session_with(tag: &str, options: Options) -> (Session, TempDir) {
+    let dir = scratch(tag);
+    let s = Session::new(Options {
+        out_dir: dir.path().to_path_buf(),
+        ..options
+    });
+    (s, dir)
+}
+
+/// Every file below `dir` (recursively, links not followed), depth first,
+/// each folder's entries in name order; panics on an unreadable folder.
+pub fn files_under(dir: &Path) -> Vec<PathBuf> {
+    walkdir::WalkDir::new(dir)
+        .sort_by_file_name()
+        .into_iter()
+        .map(|e| e.unwrap_or_else(|e| panic!("cannot read below {}: {e}", dir.display())))
+        .filter(|e| e.file_type().is_file())
+        .map(walkdir::DirEntry::into_path)
+        .collect()
+}
 
 /// Nodes and quads read back from an ASCII legacy VTK file we wrote (an
 /// independent reader: it knows only the file format).
