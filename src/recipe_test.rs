@@ -3,9 +3,11 @@
 //! Each recipe runs into a fresh scratch folder; what it produced (per
 //! block: divisions, counts, singular vertices, quality; per written file:
 //! name, size, content hash) is turned into a plain-text snapshot and
-//! compared with `NAME.blk.snap` beside the recipe. A recipe that fails to
-//! run can have a snapshot that records the failure (its diagnostic codes
-//! and positions); it then passes as long as it fails the same way.
+//! compared with `NAME.blk.snap` beside the recipe, together with what the
+//! recipe printed. A recipe that fails to run can have a snapshot that
+//! records the failure (its diagnostic codes and positions, and the
+//! diagnostics as rendered); it then passes as long as it fails the same
+//! way.
 //!
 //! The snapshot format (v1) is line oriented:
 //!
@@ -13,6 +15,8 @@
 //! # blk snapshot v1 — ...comment...
 //! tolerance 1e-9
 //! warning blk::code at 3:7
+//! printed
+//! | block B: pair (corner = 0)
 //! block B
 //!   template pair (corner = 0)
 //!   external [12, 6, 7, 11]
@@ -22,8 +26,11 @@
 //! ```
 //!
 //! (a block that cannot be built: `build_error …`), or, for an expected
-//! failure, `fails` followed by `error CODE at L:C`
-//! lines. Numbers written in exponent form are floats and compare with the
+//! failure, `fails` followed by `error CODE at L:C` lines and `rendered`
+//! with the diagnostics as `blk run` shows them (no colour), one `| ` line
+//! each. `printed` and `rendered` compare exactly, line by line; a snapshot
+//! written before they were recorded has neither, and then only the rest
+//! is compared (`--update` adds them). Numbers written in exponent form are floats and compare with the
 //! recorded relative tolerance (absolute floor 1: `|a-b| <= tol*max(1,|a|)`);
 //! everything else compares exactly.
 
@@ -62,6 +69,12 @@ pub struct Snapshot {
     pub fails: bool,
     /// `error CODE at L:C` / `warning CODE at L:C` lines, in source order.
     pub diagnostics: Vec<String>,
+    /// What a recipe that runs printed (`printed`, then `| ` lines); `None`
+    /// in a snapshot written before output was recorded (not compared).
+    pub printed: Option<Vec<String>>,
+    /// An expected failure's diagnostics as rendered without colour
+    /// (`rendered`, then `| ` lines); `None` as for `printed`.
+    pub rendered: Option<Vec<String>>,
     /// Blocks in definition order: name and (key, value) figures.
     pub blocks: Vec<(String, Vec<(String, String)>)>,
     /// Written files, sorted by relative path.
@@ -87,6 +100,17 @@ impl Snapshot {
         for d in &self.diagnostics {
             let _ = writeln!(s, "{d}");
         }
+        for (marker, lines) in [("printed", &self.printed), ("rendered", &self.rendered)] {
+            let Some(lines) = lines else { continue };
+            let _ = writeln!(s, "{marker}");
+            for l in lines {
+                if l.is_empty() {
+                    s.push_str("|\n");
+                } else {
+                    let _ = writeln!(s, "| {l}");
+                }
+            }
+        }
         for (name, figs) in &self.blocks {
             let _ = writeln!(s, "block {name}");
             for (k, v) in figs {
@@ -104,12 +128,40 @@ impl Snapshot {
             tolerance: DEFAULT_TOLERANCE,
             fails: false,
             diagnostics: vec![],
+            printed: None,
+            rendered: None,
             blocks: vec![],
             files: vec![],
         };
-        let mut in_block = false;
+        // the section that indented (`block`) or `| ` (`printed`,
+        // `rendered`) lines continue
+        #[derive(PartialEq)]
+        enum In {
+            Nothing,
+            Block,
+            Printed,
+            Rendered,
+        }
+        let mut within = In::Nothing;
         for (i, raw) in text.lines().enumerate() {
             let lineno = i + 1;
+            if let Some(rest) = raw.strip_prefix('|') {
+                // text as printed: not trimmed, one space after `|` dropped
+                let rest = rest.strip_suffix('\r').unwrap_or(rest);
+                let rest = rest.strip_prefix(' ').unwrap_or(rest).to_string();
+                let lines = match within {
+                    In::Printed => snap.printed.as_mut(),
+                    In::Rendered => snap.rendered.as_mut(),
+                    _ => None,
+                };
+                let Some(lines) = lines else {
+                    return Err(format!(
+                        "line {lineno}: `|` line outside `printed` or `rendered`"
+                    ));
+                };
+                lines.push(rest);
+                continue;
+            }
             let line = raw.trim_end();
             if line.trim().is_empty() || line.trim_start().starts_with('#') {
                 continue;
@@ -118,14 +170,14 @@ impl Snapshot {
             let line = line.trim_start();
             let (head, rest) = line.split_once(' ').unwrap_or((line, ""));
             if indented {
-                let Some((_, figs)) = snap.blocks.last_mut().filter(|_| in_block) else {
+                let Some((_, figs)) = snap.blocks.last_mut().filter(|_| within == In::Block) else {
                     return Err(format!("line {lineno}: indented line outside a block"));
                 };
                 let (key, value) = split_key(line);
                 figs.push((key, value));
                 continue;
             }
-            in_block = false;
+            within = In::Nothing;
             match head {
                 "tolerance" => {
                     snap.tolerance = rest
@@ -138,10 +190,18 @@ impl Snapshot {
                         })?;
                 }
                 "fails" => snap.fails = true,
+                "printed" if rest.trim().is_empty() => {
+                    snap.printed = Some(vec![]);
+                    within = In::Printed;
+                }
+                "rendered" if rest.trim().is_empty() => {
+                    snap.rendered = Some(vec![]);
+                    within = In::Rendered;
+                }
                 "error" | "warning" => snap.diagnostics.push(line.to_string()),
                 "block" if !rest.trim().is_empty() => {
                     snap.blocks.push((rest.trim().to_string(), vec![]));
-                    in_block = true;
+                    within = In::Block;
                 }
                 "file" => {
                     let mut parts = rest.rsplitn(3, ' ');
@@ -392,6 +452,16 @@ pub fn compare(old: &Snapshot, new: &Snapshot) -> Vec<String> {
             out.push("diagnostics reported in another order".into());
         }
     }
+    for (what, old_lines, new_lines) in [
+        ("printed", &old.printed, &new.printed),
+        ("rendered", &old.rendered, &new.rendered),
+    ] {
+        // not recorded in the stored snapshot: not compared
+        let Some(old_lines) = old_lines else { continue };
+        let empty = Vec::new();
+        let new_lines = new_lines.as_ref().unwrap_or(&empty);
+        text_differences(what, old_lines, new_lines, &mut out);
+    }
     for (name, old_figs) in &old.blocks {
         let Some((_, new_figs)) = new.blocks.iter().find(|(n, _)| n == name) else {
             out.push(format!("block {name}: no longer defined"));
@@ -437,6 +507,29 @@ pub fn compare(old: &Snapshot, new: &Snapshot) -> Vec<String> {
         }
     }
     out
+}
+
+/// The first few lines where recorded text (`printed`, `rendered`) differs,
+/// and a changed line count.
+fn text_differences(what: &str, old: &[String], new: &[String], out: &mut Vec<String>) {
+    const SHOWN: usize = 3;
+    let mut shown = 0;
+    for k in 0..old.len().max(new.len()) {
+        let (o, n) = (old.get(k), new.get(k));
+        if o == n {
+            continue;
+        }
+        if shown == SHOWN {
+            out.push(format!("{what}: more lines differ"));
+            break;
+        }
+        let side = |l: Option<&String>| l.map_or("(absent)".to_string(), |l| format!("{l:?}"));
+        out.push(format!("{what} line {}: {} → {}", k + 1, side(o), side(n)));
+        shown += 1;
+    }
+    if old.len() != new.len() {
+        out.push(format!("{what}: {} lines → {}", old.len(), new.len()));
+    }
 }
 
 // ---------------------------------------------------------------- running
@@ -512,8 +605,9 @@ fn list_files(dir: &Path) -> std::io::Result<Vec<(String, PathBuf)>> {
 }
 
 /// Runs `source` with its output in a fresh scratch folder and builds the
-/// snapshot of what it produced. `tolerance` is recorded in the snapshot.
-pub fn produce(source: &str, tolerance: f64) -> std::io::Result<Produced> {
+/// snapshot of what it produced. `tolerance` is recorded in the snapshot;
+/// `file_name` names the source in rendered diagnostics.
+pub fn produce(source: &str, file_name: &str, tolerance: f64) -> std::io::Result<Produced> {
     let scratch = Scratch::new()?;
     let mut session = Session::new(Options {
         out_dir: scratch.path.clone(),
@@ -521,7 +615,7 @@ pub fn produce(source: &str, tolerance: f64) -> std::io::Result<Produced> {
         check_only: false,
     });
     let diags = session.run_source(source);
-    let _ = session.take_output();
+    let printed: Vec<String> = session.take_output().lines().map(str::to_string).collect();
     let fails = diags.iter().any(|d| d.severity == Severity::Error);
     let mut blocks = Vec::new();
     let mut files = Vec::new();
@@ -549,7 +643,15 @@ pub fn produce(source: &str, tolerance: f64) -> std::io::Result<Produced> {
         }
     }
     let mut diagnostics: Vec<String> = diags.iter().map(|d| diagnostic_line(d, source)).collect();
+    let (mut printed, mut rendered) = (Some(printed), None);
     if fails {
+        printed = None;
+        rendered = Some(
+            diag::render(&diags, file_name, source, false)
+                .lines()
+                .map(str::to_string)
+                .collect(),
+        );
         // an expected failure records only its errors
         blocks.clear();
         files.clear();
@@ -564,6 +666,8 @@ pub fn produce(source: &str, tolerance: f64) -> std::io::Result<Produced> {
             tolerance,
             fails,
             diagnostics,
+            printed,
+            rendered,
             blocks,
             files,
         },
@@ -643,7 +747,10 @@ pub fn test_recipe(recipe: &Path, update: bool) -> RecipeResult {
         Some(Ok(s)) => s.tolerance,
         _ => DEFAULT_TOLERANCE,
     };
-    let produced = match produce(&source, tolerance) {
+    let file_name = recipe
+        .file_name()
+        .map_or_else(|| name.clone(), |f| f.to_string_lossy().into_owned());
+    let produced = match produce(&source, &file_name, tolerance) {
         Ok(p) => p,
         Err(e) => {
             result.note = Some(format!("cannot run {name} in a scratch folder: {e}"));
@@ -675,7 +782,10 @@ pub fn test_recipe(recipe: &Path, update: bool) -> RecipeResult {
     result.status = status;
     result.differences = differences;
     result.note = note;
-    if update && status != Status::Passed {
+    // a snapshot from before output was recorded is rewritten with it
+    let unrecorded =
+        matches!(&stored, Some(Ok(old)) if old.printed.is_none() && old.rendered.is_none());
+    if update && (status != Status::Passed || unrecorded) {
         // atomic, with a fresh exclusive temporary name: a planted link at
         // the temporary name or at the snapshot is replaced, not followed
         let text = produced.snapshot.render();
@@ -894,6 +1004,13 @@ mod tests {
             tolerance: 1e-6,
             fails: false,
             diagnostics: vec!["warning blk::x at 1:2".into()],
+            printed: Some(vec![
+                "block B: pair".into(),
+                "  indented, trailing space ".into(),
+                String::new(),
+                "| # not a comment".into(),
+            ]),
+            rendered: None,
             blocks: vec![(
                 "B".into(),
                 vec![
@@ -912,5 +1029,36 @@ mod tests {
         assert!(Snapshot::parse("bogus line").is_err());
         assert!(Snapshot::parse("  indented first").is_err());
         assert!(Snapshot::parse("tolerance -1").is_err());
+        assert!(Snapshot::parse("| text outside a section").is_err());
+        assert!(Snapshot::parse("block B\n| text in a block").is_err());
+    }
+
+    #[test]
+    fn recorded_text_is_compared_only_when_recorded() {
+        let base = Snapshot {
+            tolerance: 1e-9,
+            fails: false,
+            diagnostics: vec![],
+            printed: Some(vec!["a".into(), "b".into()]),
+            rendered: None,
+            blocks: vec![],
+            files: vec![],
+        };
+        let mut changed = base.clone();
+        changed.printed = Some(vec!["a".into(), "c".into(), "d".into()]);
+        assert_eq!(
+            compare(&base, &changed),
+            [
+                "printed line 2: \"b\" → \"c\"",
+                "printed line 3: (absent) → \"d\"",
+                "printed: 2 lines → 3"
+            ]
+        );
+        assert!(compare(&base, &base).is_empty());
+        let old = Snapshot {
+            printed: None,
+            ..base.clone()
+        };
+        assert!(compare(&old, &changed).is_empty());
     }
 }

@@ -118,8 +118,8 @@ fn every_diagnostic_code_has_an_error_fixture() {
     assert!(
         missing.is_empty(),
         "diagnostic codes in src/ without a fixture under scripts/errors/ \
-         (add a failing .blk there and run `blk test scripts/errors/ --update` and \
-         `INSTA_UPDATE=always cargo test --test scripts`, or list the code in UNREACHABLE \
+         (add a failing .blk there and run `blk test --update scripts/errors/`, or list the \
+         code in UNREACHABLE \
          with the reason): {missing:?}"
     );
 

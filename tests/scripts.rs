@@ -1,47 +1,39 @@
-//! Snapshot tests of the example scripts: every `scripts/*.blk` runs, and
-//! its stdout and JSON summaries are snapshots; every
-//! `scripts/errors/**/*.blk` fails with coded, spanned diagnostics whose
-//! rendering (no colour, fixed width) is a snapshot.
+//! What every script must satisfy beyond its snapshot: every `scripts/*.blk`
+//! runs without a diagnostic, no block has an inverted element and every
+//! JSON file it writes is valid JSON; every
+//! `scripts/errors/**/*.blk` fails with coded, spanned diagnostics that have
+//! a help line, and leaves no file behind. What each script produces (values,
+//! printed output, rendered diagnostics, written files) is snapshotted once,
+//! in its `.blk.snap` beside it, which `tests/blk_test.rs` checks through
+//! `blk test scripts/` (update: `blk test --update scripts/`).
 
 mod common;
 
 use blkmesh::diag;
 use blkmesh::eval::{Options, Session};
+use std::path::{Path, PathBuf};
 
-fn scratch(name: &str) -> tempfile::TempDir {
-    common::scratch(&format!("scripts-{name}"))
-}
-
-/// Floats rounded to 9 significant decimals, so snapshots do not depend on
-/// the last bits of libm.
-fn round_json(v: &mut serde_json::Value) {
-    match v {
-        serde_json::Value::Number(n) if n.is_f64() => {
-            let x = n.as_f64().unwrap_or(0.0);
-            let r = format!("{x:.9}").parse::<f64>().unwrap_or(x);
-            *v = serde_json::json!(if r == 0.0 { 0.0 } else { r });
-        }
-        serde_json::Value::Array(a) => a.iter_mut().for_each(round_json),
-        serde_json::Value::Object(o) => o.values_mut().for_each(round_json),
-        _ => {}
-    }
+fn scripts(dir: &str, recursive: bool) -> Vec<PathBuf> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join(dir);
+    let found: Vec<PathBuf> = common::files_under(&root)
+        .into_iter()
+        .filter(|p| p.extension().is_some_and(|e| e == "blk"))
+        .filter(|p| recursive || p.parent() == Some(root.as_path()))
+        .collect();
+    assert!(!found.is_empty(), "no scripts in {}", root.display());
+    found
 }
 
 #[test]
-fn example_scripts() {
-    insta::glob!("../scripts", "*.blk", |path| {
-        let source = std::fs::read_to_string(path).expect("script");
+fn example_scripts_run_clean() {
+    for path in scripts("scripts", false) {
+        let source = std::fs::read_to_string(&path).expect("script");
         let stem = path
             .file_stem()
             .and_then(|s| s.to_str())
             .unwrap_or("x")
             .to_string();
-        let out_tmp = scratch(&stem);
-        let out = out_tmp.path();
-        let mut session = Session::new(Options {
-            out_dir: out.to_path_buf(),
-            ..Options::default()
-        });
+        let (mut session, out) = common::session(&format!("scripts-{stem}"));
         let diags = session.run_source(&source);
         let rendered = diag::render(&diags, &stem, &source, false);
         assert!(diags.is_empty(), "{} failed:\n{rendered}", path.display());
@@ -68,29 +60,26 @@ fn example_scripts() {
                 path.display()
             );
         }
-        let mut snap = String::new();
-        snap.push_str("--- stdout\n");
-        snap.push_str(&session.take_output());
-        let files = common::files_under(out)
-            .into_iter()
-            .filter(|p| p.extension().is_some_and(|e| e == "json"))
-            .map(|p| p.strip_prefix(out).unwrap_or(&p).to_path_buf());
-        for f in files {
-            let text = std::fs::read_to_string(out.join(&f)).expect("json");
-            let mut v: serde_json::Value = serde_json::from_str(&text).expect("valid JSON");
-            round_json(&mut v);
-            snap.push_str(&format!("--- {}\n", f.display()));
-            snap.push_str(&serde_json::to_string_pretty(&v).expect("json"));
-            snap.push('\n');
+        // every JSON file written is valid JSON
+        for f in common::files_under(out.path()) {
+            if f.extension().is_some_and(|e| e == "json") {
+                let text = std::fs::read_to_string(&f).expect("json");
+                let parsed: Result<serde_json::Value, _> = serde_json::from_str(&text);
+                assert!(
+                    parsed.is_ok(),
+                    "{}: {} is not valid JSON",
+                    path.display(),
+                    f.display()
+                );
+            }
         }
-        insta::assert_snapshot!(snap);
-    });
+    }
 }
 
 #[test]
-fn error_scripts() {
-    insta::glob!("../scripts/errors", "**/*.blk", |path| {
-        let source = std::fs::read_to_string(path).expect("script");
+fn error_scripts_fail_with_coded_diagnostics() {
+    for path in scripts("scripts/errors", true) {
+        let source = std::fs::read_to_string(&path).expect("script");
         let name = format!(
             "{}/{}",
             path.parent()
@@ -99,7 +88,7 @@ fn error_scripts() {
                 .unwrap_or(""),
             path.file_name().and_then(|s| s.to_str()).unwrap_or("")
         );
-        let out_tmp = scratch(&name.replace('/', "-"));
+        let out_tmp = common::scratch(&format!("scripts-{}", name.replace('/', "-")));
         let out = out_tmp.path();
         // on a stack as deep as the CLI's (the hostile fixtures recurse)
         let (src, dir) = (source.clone(), out.to_path_buf());
@@ -139,6 +128,7 @@ fn error_scripts() {
             .flatten()
             .collect();
         assert!(leftovers.is_empty(), "{name} left files behind");
-        insta::assert_snapshot!(diag::render(&diags, &name, &source, false));
-    });
+        // rendering never fails
+        let _ = diag::render(&diags, &name, &source, false);
+    }
 }
