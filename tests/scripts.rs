@@ -1,65 +1,39 @@
-//! Snapshot tests of the example scripts: every `scripts/*.blk` runs, and
-//! its stdout and JSON summaries are snapshots; every
-//! `scripts/errors/**/*.blk` fails with coded, spanned diagnostics whose
-//! rendering (no colour, fixed width) is a snapshot.
+//! What every script must satisfy beyond its snapshot: every `scripts/*.blk`
+//! runs without a diagnostic, no block has an inverted element and every
+//! JSON file it writes is valid JSON; every
+//! `scripts/errors/**/*.blk` fails with coded, spanned diagnostics that have
+//! a help line, and leaves no file behind. What each script produces (values,
+//! printed output, rendered diagnostics, written files) is snapshotted once,
+//! in its `.blk.snap` beside it, which `tests/blk_test.rs` checks through
+//! `blk test scripts/` (update: `blk test --update scripts/`).
+
+mod common;
 
 use blkmesh::diag;
 use blkmesh::eval::{Options, Session};
 use std::path::{Path, PathBuf};
 
-fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("blk-scripts-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).expect("scratch dir");
-    d
-}
-
-/// Floats rounded to 9 significant decimals, so snapshots do not depend on
-/// the last bits of libm.
-fn round_json(v: &mut serde_json::Value) {
-    match v {
-        serde_json::Value::Number(n) if n.is_f64() => {
-            let x = n.as_f64().unwrap_or(0.0);
-            let r = format!("{x:.9}").parse::<f64>().unwrap_or(x);
-            *v = serde_json::json!(if r == 0.0 { 0.0 } else { r });
-        }
-        serde_json::Value::Array(a) => a.iter_mut().for_each(round_json),
-        serde_json::Value::Object(o) => o.values_mut().for_each(round_json),
-        _ => {}
-    }
-}
-
-fn json_files(dir: &Path, base: &Path, out: &mut Vec<PathBuf>) {
-    let mut entries: Vec<_> = std::fs::read_dir(dir)
+fn scripts(dir: &str, recursive: bool) -> Vec<PathBuf> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join(dir);
+    let found: Vec<PathBuf> = common::files_under(&root)
         .into_iter()
-        .flatten()
-        .flatten()
-        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|e| e == "blk"))
+        .filter(|p| recursive || p.parent() == Some(root.as_path()))
         .collect();
-    entries.sort();
-    for p in entries {
-        if p.is_dir() {
-            json_files(&p, base, out);
-        } else if p.extension().is_some_and(|e| e == "json") {
-            out.push(p.strip_prefix(base).unwrap_or(&p).to_path_buf());
-        }
-    }
+    assert!(!found.is_empty(), "no scripts in {}", root.display());
+    found
 }
 
 #[test]
-fn example_scripts() {
-    insta::glob!("../scripts", "*.blk", |path| {
-        let source = std::fs::read_to_string(path).expect("script");
+fn example_scripts_run_clean() {
+    for path in scripts("scripts", false) {
+        let source = std::fs::read_to_string(&path).expect("script");
         let stem = path
             .file_stem()
             .and_then(|s| s.to_str())
             .unwrap_or("x")
             .to_string();
-        let out = scratch(&stem);
-        let mut session = Session::new(Options {
-            out_dir: out.clone(),
-            ..Options::default()
-        });
+        let (mut session, out) = common::session(&format!("scripts-{stem}"));
         let diags = session.run_source(&source);
         let rendered = diag::render(&diags, &stem, &source, false);
         assert!(diags.is_empty(), "{} failed:\n{rendered}", path.display());
@@ -86,28 +60,26 @@ fn example_scripts() {
                 path.display()
             );
         }
-        let mut snap = String::new();
-        snap.push_str("--- stdout\n");
-        snap.push_str(&session.take_output());
-        let mut files = vec![];
-        json_files(&out, &out, &mut files);
-        for f in files {
-            let text = std::fs::read_to_string(out.join(&f)).expect("json");
-            let mut v: serde_json::Value = serde_json::from_str(&text).expect("valid JSON");
-            round_json(&mut v);
-            snap.push_str(&format!("--- {}\n", f.display()));
-            snap.push_str(&serde_json::to_string_pretty(&v).expect("json"));
-            snap.push('\n');
+        // every JSON file written is valid JSON
+        for f in common::files_under(out.path()) {
+            if f.extension().is_some_and(|e| e == "json") {
+                let text = std::fs::read_to_string(&f).expect("json");
+                let parsed: Result<serde_json::Value, _> = serde_json::from_str(&text);
+                assert!(
+                    parsed.is_ok(),
+                    "{}: {} is not valid JSON",
+                    path.display(),
+                    f.display()
+                );
+            }
         }
-        insta::assert_snapshot!(snap);
-        let _ = std::fs::remove_dir_all(&out);
-    });
+    }
 }
 
 #[test]
-fn error_scripts() {
-    insta::glob!("../scripts/errors", "**/*.blk", |path| {
-        let source = std::fs::read_to_string(path).expect("script");
+fn error_scripts_fail_with_coded_diagnostics() {
+    for path in scripts("scripts/errors", true) {
+        let source = std::fs::read_to_string(&path).expect("script");
         let name = format!(
             "{}/{}",
             path.parent()
@@ -116,9 +88,10 @@ fn error_scripts() {
                 .unwrap_or(""),
             path.file_name().and_then(|s| s.to_str()).unwrap_or("")
         );
-        let out = scratch(&name.replace('/', "-"));
+        let out_tmp = common::scratch(&format!("scripts-{}", name.replace('/', "-")));
+        let out = out_tmp.path();
         // on a stack as deep as the CLI's (the hostile fixtures recurse)
-        let (src, dir) = (source.clone(), out.clone());
+        let (src, dir) = (source.clone(), out.to_path_buf());
         let diags = std::thread::Builder::new()
             .stack_size(1 << 30)
             .spawn(move || {
@@ -149,13 +122,13 @@ fn error_scripts() {
             );
         }
         // no output file may be left behind by a failing write
-        let leftovers: Vec<_> = std::fs::read_dir(&out)
+        let leftovers: Vec<_> = std::fs::read_dir(out)
             .into_iter()
             .flatten()
             .flatten()
             .collect();
         assert!(leftovers.is_empty(), "{name} left files behind");
-        insta::assert_snapshot!(diag::render(&diags, &name, &source, false));
-        let _ = std::fs::remove_dir_all(&out);
-    });
+        // rendering never fails
+        let _ = diag::render(&diags, &name, &source, false);
+    }
 }

@@ -75,8 +75,9 @@ fn list_files(dir: &Path) -> std::io::Result<Vec<(String, PathBuf)>> {
 }
 
 /// Runs `source` with its output in a fresh scratch folder and builds the
-/// snapshot of what it produced. `tolerance` is recorded in the snapshot.
-pub fn produce(source: &str, tolerance: f64) -> std::io::Result<Produced> {
+/// snapshot of what it produced. `tolerance` is recorded in the snapshot;
+/// `file_name` names the source in rendered diagnostics.
+pub fn produce(source: &str, file_name: &str, tolerance: f64) -> std::io::Result<Produced> {
     let scratch = Scratch::new()?;
     let mut session = Session::new(Options {
         out_dir: scratch.path.clone(),
@@ -84,7 +85,7 @@ pub fn produce(source: &str, tolerance: f64) -> std::io::Result<Produced> {
         check_only: false,
     });
     let diags = session.run_source(source);
-    let _ = session.take_output();
+    let printed: Vec<String> = session.take_output().lines().map(str::to_string).collect();
     let fails = diags.iter().any(|d| d.severity == Severity::Error);
     let mut blocks = Vec::new();
     let mut files = Vec::new();
@@ -112,7 +113,15 @@ pub fn produce(source: &str, tolerance: f64) -> std::io::Result<Produced> {
         }
     }
     let mut diagnostics: Vec<String> = diags.iter().map(|d| diagnostic_line(d, source)).collect();
+    let (mut printed, mut rendered) = (Some(printed), None);
     if fails {
+        printed = None;
+        rendered = Some(
+            diag::render(&diags, file_name, source, false)
+                .lines()
+                .map(str::to_string)
+                .collect(),
+        );
         // an expected failure records only its errors
         blocks.clear();
         files.clear();
@@ -127,6 +136,8 @@ pub fn produce(source: &str, tolerance: f64) -> std::io::Result<Produced> {
             tolerance,
             fails,
             diagnostics,
+            printed,
+            rendered,
             blocks,
             files,
         },

@@ -2,6 +2,9 @@
 
 use super::*;
 
+// ---------------------------------------------------------------- hashing
+
+/// FNV-1a, 64 bit: a small, stable content hash (not cryptographic; it
 /// only has to notice that output changed).
 pub fn fnv1a64(bytes: &[u8]) -> u64 {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
@@ -22,6 +25,12 @@ pub struct Snapshot {
     pub fails: bool,
     /// `error CODE at L:C` / `warning CODE at L:C` lines, in source order.
     pub diagnostics: Vec<String>,
+    /// What a recipe that runs printed (`printed`, then `| ` lines); `None`
+    /// in a snapshot written before output was recorded (not compared).
+    pub printed: Option<Vec<String>>,
+    /// An expected failure's diagnostics as rendered without colour
+    /// (`rendered`, then `| ` lines); `None` as for `printed`.
+    pub rendered: Option<Vec<String>>,
     /// Blocks in definition order: name and (key, value) figures.
     pub blocks: Vec<(String, Vec<(String, String)>)>,
     /// Written files, sorted by relative path.
@@ -47,6 +56,17 @@ impl Snapshot {
         for d in &self.diagnostics {
             let _ = writeln!(s, "{d}");
         }
+        for (marker, lines) in [("printed", &self.printed), ("rendered", &self.rendered)] {
+            let Some(lines) = lines else { continue };
+            let _ = writeln!(s, "{marker}");
+            for l in lines {
+                if l.is_empty() {
+                    s.push_str("|\n");
+                } else {
+                    let _ = writeln!(s, "| {l}");
+                }
+            }
+        }
         for (name, figs) in &self.blocks {
             let _ = writeln!(s, "block {name}");
             for (k, v) in figs {
@@ -64,12 +84,40 @@ impl Snapshot {
             tolerance: DEFAULT_TOLERANCE,
             fails: false,
             diagnostics: vec![],
+            printed: None,
+            rendered: None,
             blocks: vec![],
             files: vec![],
         };
-        let mut in_block = false;
+        // the section that indented (`block`) or `| ` (`printed`,
+        // `rendered`) lines continue
+        #[derive(PartialEq)]
+        enum In {
+            Nothing,
+            Block,
+            Printed,
+            Rendered,
+        }
+        let mut within = In::Nothing;
         for (i, raw) in text.lines().enumerate() {
             let lineno = i + 1;
+            if let Some(rest) = raw.strip_prefix('|') {
+                // text as printed: not trimmed, one space after `|` dropped
+                let rest = rest.strip_suffix('\r').unwrap_or(rest);
+                let rest = rest.strip_prefix(' ').unwrap_or(rest).to_string();
+                let lines = match within {
+                    In::Printed => snap.printed.as_mut(),
+                    In::Rendered => snap.rendered.as_mut(),
+                    _ => None,
+                };
+                let Some(lines) = lines else {
+                    return Err(format!(
+                        "line {lineno}: `|` line outside `printed` or `rendered`"
+                    ));
+                };
+                lines.push(rest);
+                continue;
+            }
             let line = raw.trim_end();
             if line.trim().is_empty() || line.trim_start().starts_with('#') {
                 continue;
@@ -78,14 +126,14 @@ impl Snapshot {
             let line = line.trim_start();
             let (head, rest) = line.split_once(' ').unwrap_or((line, ""));
             if indented {
-                let Some((_, figs)) = snap.blocks.last_mut().filter(|_| in_block) else {
+                let Some((_, figs)) = snap.blocks.last_mut().filter(|_| within == In::Block) else {
                     return Err(format!("line {lineno}: indented line outside a block"));
                 };
                 let (key, value) = split_key(line);
                 figs.push((key, value));
                 continue;
             }
-            in_block = false;
+            within = In::Nothing;
             match head {
                 "tolerance" => {
                     snap.tolerance = rest
@@ -98,10 +146,18 @@ impl Snapshot {
                         })?;
                 }
                 "fails" => snap.fails = true,
+                "printed" if rest.trim().is_empty() => {
+                    snap.printed = Some(vec![]);
+                    within = In::Printed;
+                }
+                "rendered" if rest.trim().is_empty() => {
+                    snap.rendered = Some(vec![]);
+                    within = In::Rendered;
+                }
                 "error" | "warning" => snap.diagnostics.push(line.to_string()),
                 "block" if !rest.trim().is_empty() => {
                     snap.blocks.push((rest.trim().to_string(), vec![]));
-                    in_block = true;
+                    within = In::Block;
                 }
                 "file" => {
                     let mut parts = rest.rsplitn(3, ' ');
@@ -352,6 +408,16 @@ pub fn compare(old: &Snapshot, new: &Snapshot) -> Vec<String> {
             out.push("diagnostics reported in another order".into());
         }
     }
+    for (what, old_lines, new_lines) in [
+        ("printed", &old.printed, &new.printed),
+        ("rendered", &old.rendered, &new.rendered),
+    ] {
+        // not recorded in the stored snapshot: not compared
+        let Some(old_lines) = old_lines else { continue };
+        let empty = Vec::new();
+        let new_lines = new_lines.as_ref().unwrap_or(&empty);
+        text_differences(what, old_lines, new_lines, &mut out);
+    }
     for (name, old_figs) in &old.blocks {
         let Some((_, new_figs)) = new.blocks.iter().find(|(n, _)| n == name) else {
             out.push(format!("block {name}: no longer defined"));
@@ -397,4 +463,27 @@ pub fn compare(old: &Snapshot, new: &Snapshot) -> Vec<String> {
         }
     }
     out
+}
+
+/// The first few lines where recorded text (`printed`, `rendered`) differs,
+/// and a changed line count.
+fn text_differences(what: &str, old: &[String], new: &[String], out: &mut Vec<String>) {
+    const SHOWN: usize = 3;
+    let mut shown = 0;
+    for k in 0..old.len().max(new.len()) {
+        let (o, n) = (old.get(k), new.get(k));
+        if o == n {
+            continue;
+        }
+        if shown == SHOWN {
+            out.push(format!("{what}: more lines differ"));
+            break;
+        }
+        let side = |l: Option<&String>| l.map_or("(absent)".to_string(), |l| format!("{l:?}"));
+        out.push(format!("{what} line {}: {} → {}", k + 1, side(o), side(n)));
+        shown += 1;
+    }
+    if old.len() != new.len() {
+        out.push(format!("{what}: {} lines → {}", old.len(), new.len()));
+    }
 }
