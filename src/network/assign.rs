@@ -1,0 +1,357 @@
+//! The division number of every chord: the given one, else an interval
+//! assignment (`crate::intervals`) of one variable per chord, with the
+//! user's counts and the size field as goals, the user's bounds, the given
+//! numbers, and the templates whose internal numbers are to be chosen.
+
+use super::chords::Chords;
+use super::{EdgeLimit, EdgeRef, NetworkError};
+use crate::build::{BlockSpec, Internal, Refinement};
+use crate::intervals::{self, Constraint, Relation, Var};
+use std::collections::BTreeMap;
+
+/// Constraint tags: a template's rows carry its block index; given numbers,
+/// lower and upper bounds carry their slot plus one of these bases, so a
+/// conflict set names what it is made of.
+const FIXED: usize = 1 << 40;
+const LOWER: usize = 1 << 42;
+const UPPER: usize = 1 << 43;
+
+/// One linear relation: terms, relation, right-hand side.
+type Row = (Vec<(usize, i64)>, Relation, i64);
+
+/// What the user and the size field want of each block edge.
+struct Wants<'a> {
+    targets: Option<&'a [Vec<f64>]>,
+    limits: Option<&'a [Vec<EdgeLimit>]>,
+}
+
+impl Wants<'_> {
+    fn limit(&self, e: EdgeRef) -> EdgeLimit {
+        self.limits
+            .and_then(|l| l.get(e.block))
+            .and_then(|l| l.get(e.edge))
+            .copied()
+            .unwrap_or_default()
+    }
+
+    /// The wanted count of an edge: its own `count`, else the size field's
+    /// (a bound alone asks for as few — or as many — elements as it allows).
+    fn goal(&self, e: EdgeRef) -> Option<f64> {
+        let l = self.limit(e);
+        l.count
+            .or_else(|| {
+                self.targets
+                    .and_then(|t| t.get(e.block))
+                    .and_then(|t| t.get(e.edge))
+                    .copied()
+            })
+            .or(l.min.map(f64::from))
+            .or(l.max.map(f64::from))
+    }
+}
+
+/// The external numbers of every block.
+pub(super) fn external_numbers(
+    specs: &[BlockSpec],
+    chords: &Chords,
+    targets: Option<&[Vec<f64>]>,
+    limits: Option<&[Vec<EdgeLimit>]>,
+) -> Result<Vec<Vec<u32>>, NetworkError> {
+    let wants = Wants { targets, limits };
+    let members = chords.members();
+    let mut external: Vec<Vec<u32>> = specs.iter().map(|s| vec![0; s.corners.len()]).collect();
+    for (c, edges) in &members {
+        if let Some(&(_, v)) = chords.given().get(c) {
+            for e in edges {
+                external[e.block][e.edge] = v;
+            }
+        }
+    }
+    // template blocks whose internal numbers are to be chosen and that have
+    // no divisions of their own tie their chords together: that, and size
+    // goals, make an interval assignment
+    let choosing: Vec<usize> = specs
+        .iter()
+        .enumerate()
+        .filter(|(_, s)| {
+            s.divisions.is_none()
+                && matches!(
+                    s.refinement.as_ref().map(|r| &r.internal),
+                    Some(Internal::Choose { .. })
+                )
+        })
+        .map(|(b, _)| b)
+        .collect();
+    let bounded = (0..chords.slots()).any(|s| {
+        let l = wants.limit(chords.edge(s));
+        l.min.is_some() || l.max.is_some()
+    });
+    let unresolved: Vec<&Vec<EdgeRef>> = members
+        .iter()
+        .filter(|(c, _)| !chords.given().contains_key(c))
+        .map(|(_, edges)| edges)
+        .collect();
+    if unresolved.is_empty() && choosing.is_empty() && !bounded {
+        return Ok(external);
+    }
+    // every chord needs a number: from a source, a goal, or a choosing
+    // template it ends at
+    let touches_choosing = |edges: &[EdgeRef]| edges.iter().any(|e| choosing.contains(&e.block));
+    if let Some(edges) = unresolved
+        .iter()
+        .find(|edges| !touches_choosing(edges) && edges.iter().all(|&e| wants.goal(e).is_none()))
+    {
+        return Err(NetworkError::Unresolved {
+            edges: edges.to_vec(),
+        });
+    }
+    let mut assignment = Assignment::new(specs, chords, &members, &wants);
+    assignment.given_numbers();
+    assignment.bounds();
+    for &b in &choosing {
+        assignment.template(b);
+    }
+    let solution = assignment.solve()?;
+    for s in 0..chords.slots() {
+        let e = chords.edge(s);
+        external[e.block][e.edge] = solution[assignment.var_of[&chords.chord(s)]].max(1) as u32;
+    }
+    Ok(external)
+}
+
+/// The interval-assignment problem being built.
+struct Assignment<'a> {
+    specs: &'a [BlockSpec],
+    chords: &'a Chords,
+    wants: &'a Wants<'a>,
+    vars: Vec<Var>,
+    constraints: Vec<Constraint>,
+    /// Chord → its variable.
+    var_of: BTreeMap<usize, usize>,
+}
+
+impl<'a> Assignment<'a> {
+    /// One variable per chord, named after its first edge, with the mean of
+    /// its edges' goals.
+    fn new(
+        specs: &'a [BlockSpec],
+        chords: &'a Chords,
+        members: &BTreeMap<usize, Vec<EdgeRef>>,
+        wants: &'a Wants<'a>,
+    ) -> Self {
+        let mut vars = Vec::with_capacity(members.len());
+        let mut var_of = BTreeMap::new();
+        for (&c, edges) in members {
+            var_of.insert(c, vars.len());
+            let first = edges[0];
+            let mut v = Var::new(format!("{}[{}]", specs[first.block].name, first.edge), 1);
+            let goals: Vec<f64> = edges.iter().filter_map(|&e| wants.goal(e)).collect();
+            if !goals.is_empty() {
+                let mean = goals.iter().sum::<f64>() / goals.len() as f64;
+                if mean > 0.0 && mean.is_finite() {
+                    v = v.goal(mean);
+                }
+            }
+            vars.push(v);
+        }
+        Assignment {
+            specs,
+            chords,
+            wants,
+            vars,
+            constraints: Vec::new(),
+            var_of,
+        }
+    }
+
+    fn push(&mut self, tag: usize, (terms, relation, rhs): Row) {
+        self.constraints.push(Constraint {
+            tag,
+            terms,
+            relation,
+            rhs,
+        });
+    }
+
+    /// The given numbers, one per chord.
+    fn given_numbers(&mut self) {
+        let chords = self.chords;
+        for (c, &(s, v)) in chords.given() {
+            let row = (vec![(self.var_of[c], 1)], Relation::Eq, v as i64);
+            self.push(FIXED + s, row);
+        }
+    }
+
+    /// The user's hard bounds `>= n`, `<= n` on every edge.
+    fn bounds(&mut self) {
+        for s in 0..self.chords.slots() {
+            let l = self.wants.limit(self.chords.edge(s));
+            let var = self.var_of[&self.chords.chord(s)];
+            if let Some(m) = l.min {
+                self.push(LOWER + s, (vec![(var, 1)], Relation::Ge, m as i64));
+            }
+            if let Some(m) = l.max {
+                self.push(UPPER + s, (vec![(var, 1)], Relation::Le, m as i64));
+            }
+        }
+    }
+
+    /// The rows of block `b`, a template whose internal numbers are chosen.
+    fn template(&mut self, b: usize) {
+        let Some(r) = &self.specs[b].refinement else {
+            return;
+        };
+        let Internal::Choose { min, .. } = r.internal else {
+            return;
+        };
+        // the paper's templates with all numbers >= 1 have exact closed-form
+        // feasibility conditions on their external numbers (docs/design.md
+        // §3.3, §3.4); they make a much tighter problem than the internal numbers
+        let rows = match r.template.name {
+            "pair" if min == 1 => self.pair_rows(b, r),
+            "pair_apart" if min == 1 => self.pair_apart_rows(b, r),
+            _ => self.internal_rows(b, r, min),
+        };
+        for row in rows {
+            self.push(b, row);
+        }
+    }
+
+    /// The chord variable of template edge `e` of block `b`.
+    fn template_chord(&self, b: usize, r: &Refinement, e: usize) -> usize {
+        let (k, _) = r.orientation.block_edge(e as u8);
+        self.var_of[&self.chords.chord_of(b, k as usize)]
+    }
+
+    fn template_chords(&self, b: usize, r: &Refinement) -> Vec<usize> {
+        (0..4).map(|e| self.template_chord(b, r, e)).collect()
+    }
+
+    fn pair_rows(&self, b: usize, r: &Refinement) -> Vec<Row> {
+        let n = self.template_chords(b, r);
+        vec![
+            // N0 − N2 = N3 − N1 = n2 + n3 >= 2, N1 = n1 + n5 >= 2, N2 = n0 + n4 >= 2
+            (
+                vec![(n[0], 1), (n[2], -1), (n[3], -1), (n[1], 1)],
+                Relation::Eq,
+                0,
+            ),
+            (vec![(n[0], 1), (n[2], -1)], Relation::Ge, 2),
+            (vec![(n[1], 1)], Relation::Ge, 2),
+            (vec![(n[2], 1)], Relation::Ge, 2),
+        ]
+    }
+
+    fn pair_apart_rows(&mut self, b: usize, r: &Refinement) -> Vec<Row> {
+        let n = self.template_chords(b, r);
+        let k = self.vars.len();
+        self.vars
+            .push(Var::new(format!("{}.half_sum", self.specs[b].name), 2));
+        vec![
+            // the sum is even; n2, n1 >= 1; n4 + n5 >= 2; n0 + n3 = N2 >= 2
+            (
+                vec![(n[0], 1), (n[1], 1), (n[2], 1), (n[3], 1), (k, -2)],
+                Relation::Eq,
+                0,
+            ),
+            (
+                vec![(n[0], 1), (n[1], -1), (n[2], -1), (n[3], 1)],
+                Relation::Ge,
+                2,
+            ),
+            (
+                vec![(n[0], 1), (n[1], 1), (n[2], -1), (n[3], -1)],
+                Relation::Ge,
+                2,
+            ),
+            (
+                vec![(n[0], -1), (n[1], 1), (n[2], 1), (n[3], 1)],
+                Relation::Ge,
+                4,
+            ),
+            (vec![(n[2], 1)], Relation::Ge, 2),
+        ]
+    }
+
+    /// Any other template: one variable per internal number (at least
+    /// `min`, or its fixed value), each external number their sum.
+    fn internal_rows(&mut self, b: usize, r: &Refinement, min: u32) -> Vec<Row> {
+        let def = r.template;
+        let base = self.vars.len();
+        for (i, p) in def.params.iter().enumerate() {
+            let fixed = def
+                .fixed
+                .iter()
+                .find(|(j, _)| *j == i)
+                .map(|(_, v)| *v as i64);
+            let mut v = Var::new(
+                format!("{}.{p}", self.specs[b].name),
+                fixed.unwrap_or(min as i64),
+            );
+            if let Some(f) = fixed {
+                v = v.max(f);
+            }
+            self.vars.push(v);
+        }
+        (0..def.sides)
+            .map(|e| {
+                let mut terms = vec![(self.template_chord(b, r, e), 1)];
+                for &i in def.external[e] {
+                    terms.push((base + i, -1));
+                }
+                (terms, Relation::Eq, 0)
+            })
+            .collect()
+    }
+
+    /// The value of every variable, or what makes the problem infeasible.
+    fn solve(&mut self) -> Result<Vec<i64>, NetworkError> {
+        let problem = intervals::Problem {
+            vars: std::mem::take(&mut self.vars),
+            constraints: std::mem::take(&mut self.constraints),
+        };
+        // the search limit: generous, the problems are small but the template
+        // parities make the relaxations weak
+        let options = intervals::Options {
+            node_limit: 400_000,
+            tie_break: false,
+        };
+        match intervals::solve_with(&problem, &options) {
+            Ok(sol) => Ok(sol.values),
+            Err(intervals::SolveError::Infeasible { conflict, minimal }) => {
+                Err(self.infeasible(conflict, minimal))
+            }
+            Err(_) => Err(NetworkError::TooLarge),
+        }
+    }
+
+    /// A conflict set in the network's terms: blocks, given numbers, bounds.
+    fn infeasible(&self, conflict: Vec<intervals::Conflict>, minimal: bool) -> NetworkError {
+        let mut templates = Vec::new();
+        let mut fixed = Vec::new();
+        let mut bounds = Vec::new();
+        for c in conflict {
+            let intervals::Conflict::Constraint(tag) = c else {
+                continue;
+            };
+            if tag >= UPPER {
+                let e = self.chords.edge(tag - UPPER);
+                bounds.push((e, false, self.wants.limit(e).max.unwrap_or(0)));
+            } else if tag >= LOWER {
+                let e = self.chords.edge(tag - LOWER);
+                bounds.push((e, true, self.wants.limit(e).min.unwrap_or(0)));
+            } else if tag >= FIXED {
+                let e = self.chords.edge(tag - FIXED);
+                fixed.push((e, self.chords.source(tag - FIXED).unwrap_or(0)));
+            } else if !templates.contains(&tag) {
+                templates.push(tag);
+            }
+        }
+        NetworkError::Infeasible {
+            templates,
+            fixed,
+            bounds,
+            minimal,
+        }
+    }
+}
