@@ -6,7 +6,7 @@
 
 use blkmesh::build::{BlockSpec, Internal, Objective, Refinement};
 use blkmesh::edge_mesh::EdgeMesh;
-use blkmesh::network::build_network;
+use blkmesh::network::{self, NetworkOptions};
 use blkmesh::template::{Orientation, PAIR_APART};
 use blkmesh::{mesh, solve, DVec2};
 use std::time::Instant;
@@ -77,7 +77,14 @@ fn main() {
     let n = 100;
     let specs = specs(n);
     let t0 = Instant::now();
-    let net = build_network(&specs, true).expect("network");
+    let net = network::build(
+        &specs,
+        &NetworkOptions {
+            mesh: false,
+            ..Default::default()
+        },
+    )
+    .expect("network");
     let t_place = t0.elapsed();
     let free = net
         .blocking

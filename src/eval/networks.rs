@@ -111,13 +111,13 @@ impl Session {
                     .collect()
             })
             .collect();
-        let net = network::build_network_limited(
-            &resolved_specs,
-            targets.as_deref(),
-            Some(&limits),
-            !want_mesh,
-        )
-        .map_err(|e| Fail::from(self.network_diag(names, e, use_span)))?;
+        let options = network::NetworkOptions {
+            targets: targets.as_deref(),
+            limits: Some(&limits),
+            mesh: want_mesh,
+        };
+        let net = network::build(&resolved_specs, &options)
+            .map_err(|e| Fail::from(self.network_diag(names, e, use_span)))?;
         let net = Rc::new(net);
         self.network_cache.insert(key, (specs, net.clone()));
         Ok(net)

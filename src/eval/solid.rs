@@ -478,7 +478,7 @@ impl Session {
                 )
             }
             solid::Extruded::Network(specs) => {
-                let net = network::build_network(specs, false)
+                let net = network::build(specs, &network::NetworkOptions::default())
                     .map_err(|e| fail(format!("the extruded network cannot be built: {e:?}")))?;
                 solid::extrude(
                     "",

@@ -114,35 +114,38 @@ pub struct Network {
     pub quality: Option<Quality>,
 }
 
-/// Builds the network: divisions, shared curves, each block on them, one
-/// merged blocking, one fill.
-pub fn build_network(specs: &[BlockSpec], check_only: bool) -> Result<Network, NetworkError> {
-    build_network_sized(specs, None, check_only)
+/// What to build a network with, besides its blocks.
+#[derive(Debug, Clone, Copy)]
+pub struct NetworkOptions<'a> {
+    /// `targets[b][k]`: the wanted number of elements on edge k of block b
+    /// (from a size field), a goal of the interval assignment.
+    pub targets: Option<&'a [Vec<f64>]>,
+    /// Per-edge counts and bounds (`edge B[k] count n`, `>= n`, `<= n`).
+    pub limits: Option<&'a [Vec<EdgeLimit>]>,
+    /// Fill the fine mesh (false under `blk check`).
+    pub mesh: bool,
 }
 
-/// As `build_network`; `targets[b][k]`, when given, is the wanted number of
-/// elements on edge k of block b (from a size field): chords that no
-/// division number reaches take the rounded mean of their edges' targets.
-pub fn build_network_sized(
-    specs: &[BlockSpec],
-    targets: Option<&[Vec<f64>]>,
-    check_only: bool,
-) -> Result<Network, NetworkError> {
-    build_network_limited(specs, targets, None, check_only)
+/// No size field, no limits, with the mesh.
+impl Default for NetworkOptions<'_> {
+    fn default() -> Self {
+        NetworkOptions {
+            targets: None,
+            limits: None,
+            mesh: true,
+        }
+    }
 }
 
-/// As `build_network_sized`, with per-edge target counts and bounds
-/// (`edge B[k] count n`, `>= n`, `<= n`) in the interval assignment.
-pub fn build_network_limited(
-    specs: &[BlockSpec],
-    targets: Option<&[Vec<f64>]>,
-    limits: Option<&[Vec<EdgeLimit>]>,
-    check_only: bool,
-) -> Result<Network, NetworkError> {
+/// Builds the network: corners and shared edges (`topology`), chords and
+/// their given numbers (`chords`), the interval assignment for the rest
+/// (`assign`), shared curves, each block on them, one merged blocking, one
+/// fill (`merge`).
+pub fn build(specs: &[BlockSpec], options: &NetworkOptions) -> Result<Network, NetworkError> {
     let topo = topology::topology(specs)?;
     let chords = chords::Chords::new(specs, &topo)?;
-    let external = assign::external_numbers(specs, &chords, targets, limits)?;
-    merge::merged_network(specs, &topo, external, !check_only)
+    let external = assign::external_numbers(specs, &chords, options.targets, options.limits)?;
+    merge::merged_network(specs, &topo, external, options.mesh)
 }
 
 /// `extrude(network(A, B), …)` sweeps the network's merged blocking.
