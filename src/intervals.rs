@@ -487,11 +487,7 @@ impl Sub<'_> {
         &self,
         with_goals: bool,
         cap: Option<f64>,
-    ) -> (
-        microlp::Problem,
-        Vec<Variable>,
-        Vec<(Variable, Variable, f64)>,
-    ) {
+    ) -> (microlp::Problem, Vec<Variable>, Vec<Variable>) {
         let mut lp = microlp::Problem::new(OptimizationDirection::Minimize);
         let mut local = BTreeMap::new();
         let x_cost = if cap.is_some() { 1.0 } else { 0.0 };
@@ -507,18 +503,11 @@ impl Sub<'_> {
             xs.push(x);
             if let (true, Some(g)) = (with_goals, self.goals[i].goal) {
                 assert!(g > 0.0, "goal of {} must be positive", self.goals[i].name);
-                let w = if cap.is_some() { 0.0 } else { 1.0 / g };
-                let pv = lp.add_var(w, (0.0, f64::INFINITY));
-                let mv = lp.add_var(w, (0.0, f64::INFINITY));
-                lp.add_constraint([(x, 1.0), (pv, -1.0), (mv, 1.0)], ComparisonOp::Eq, g);
-                devs.push((pv, mv, g));
+                devs.push(add_deviation(&mut lp, x, g, cap.is_none()));
             }
         }
         if let Some(cap) = cap {
-            let expr: Vec<(Variable, f64)> = devs
-                .iter()
-                .flat_map(|&(pv, mv, g)| [(pv, 1.0 / g), (mv, 1.0 / g)])
-                .collect();
+            let expr: Vec<(Variable, f64)> = devs.iter().map(|&z| (z, 1.0)).collect();
             lp.add_constraint(&expr[..], ComparisonOp::Le, cap);
         }
         for &r in self.rows {
@@ -540,6 +529,29 @@ impl Sub<'_> {
         }
         (lp, xs, devs)
     }
+}
+
+/// The deviation `|x − g| / g` of an integer `x` as an LP variable `z`:
+/// `z` above the convex hull of the deviation at the integers — the lines
+/// through the deviation at ⌊g⌋ and ⌈g⌉ and the two slopes ±1/g beyond
+/// them. At every integer the hull is the deviation itself, so integer
+/// optima are unchanged; between ⌊g⌋ and ⌈g⌉ it is the rounding cost
+/// (|x − g| alone is 0 at x = g), so the relaxation already pays for
+/// rounding and the branch and bound has far less to prove.
+/// `costed`: phase 1 minimises Σ z; phase 2 caps it instead.
+fn add_deviation(lp: &mut microlp::Problem, x: Variable, g: f64, costed: bool) -> Variable {
+    let z = lp.add_var(if costed { 1.0 } else { 0.0 }, (0.0, f64::INFINITY));
+    // z ≥ (g − x)/g and z ≥ (x − g)/g
+    lp.add_constraint([(z, 1.0), (x, 1.0 / g)], ComparisonOp::Ge, 1.0);
+    lp.add_constraint([(z, 1.0), (x, -1.0 / g)], ComparisonOp::Ge, -1.0);
+    let lo = g.floor();
+    if lo < g {
+        // the chord between (⌊g⌋, (g − ⌊g⌋)/g) and (⌊g⌋ + 1, (⌊g⌋ + 1 − g)/g)
+        let (e0, e1) = ((g - lo) / g, (lo + 1.0 - g) / g);
+        let slope = e1 - e0;
+        lp.add_constraint([(z, 1.0), (x, -slope)], ComparisonOp::Ge, e0 - slope * lo);
+    }
+    z
 }
 
 enum Bb {
