@@ -4,401 +4,37 @@
 //! name beside the target and renamed when complete, so a failed write
 //! leaves the previous file untouched and no partial file behind.
 
+mod atomic;
+mod chunk;
 pub mod csv;
 pub mod family;
 pub mod foam;
+mod format;
 pub mod inp;
 pub mod json;
 pub mod msh;
+mod path;
 pub mod plot3d;
 pub mod polymesh;
+mod progress;
 pub mod svg;
 pub mod view;
 pub mod vtk;
 pub mod vtu;
 
-use crate::boundary::BoundaryNames;
-use crate::build::{BlockSpec, Built};
-use std::collections::BTreeSet;
-use std::fmt;
-use std::io::{self, BufWriter, Write};
-use std::path::{Component, Path, PathBuf};
+pub use atomic::{atomic_write, commit, stage, Staged};
+pub(crate) use chunk::{Chunked, CHUNK};
+pub use format::{Encoding, Format, UnknownFormat};
+pub use path::{resolve_path, PathError};
+pub use progress::PROGRESS_ELEMENTS;
 pub use view::MeshView;
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Format {
-    Vtk,
-    Vtu,
-    Msh,
-    Inp,
-    Plot3d,
-    Foam,
-    PolyMesh,
-    Svg,
-    Csv,
-    Json,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Encoding {
-    Default,
-    Ascii,
-    Binary,
-    /// SVG only: every element drawn, however many (by default a picture
-    /// of more than [`svg::MAX_DRAWN_ELEMENTS`] elements draws the blocking
-    /// and says that the element lines are left out).
-    Full,
-}
-
-impl Encoding {
-    pub fn checked(self, format: Format) -> Result<Encoding, String> {
-        if self == Encoding::Binary && !format.has_binary() {
-            Err(format!("the {} format has no binary form", format.name()))
-        } else if self == Encoding::Full && format != Format::Svg {
-            Err(format!(
-                "`full` is for SVG pictures (every element drawn), not for {}",
-                format.name()
-            ))
-        } else {
-            Ok(self)
-        }
-    }
-}
-
-#[derive(Debug)]
-pub struct UnknownFormat(String);
-
-impl fmt::Display for UnknownFormat {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "unknown output format for {:?}", self.0)
-    }
-}
-
-impl Format {
-    pub const SUPPORTED: &'static [&'static str] = &[
-        ".vtk (legacy VTK; ascii default, binary)",
-        ".vtu (VTK XML; binary default = appended raw, ascii)",
-        ".msh (Gmsh 4.1; ascii default, binary)",
-        ".inp (Abaqus, ascii)",
-        ".xyz (Plot3D multi-block 2D; ascii default, binary) + .xyz.json interfaces",
-        "blockMeshDict (OpenFOAM, ascii)",
-        "…/polyMesh (OpenFOAM mesh directory; ascii default, binary)",
-        ".svg (picture of blocking and mesh)",
-        ".csv (node table id,x,y)",
-        ".json (summary)",
-    ];
-
-    pub fn from_path(path: &str) -> Result<Format, UnknownFormat> {
-        let p = Path::new(path);
-        if p.file_name().and_then(|n| n.to_str()) == Some("blockMeshDict") {
-            return Ok(Format::Foam);
-        }
-        if p.file_name().and_then(|n| n.to_str()) == Some("polyMesh") {
-            return Ok(Format::PolyMesh);
-        }
-        let ext = p
-            .extension()
-            .and_then(|e| e.to_str())
-            .map(|e| e.to_ascii_lowercase());
-        match ext.as_deref() {
-            Some("vtk") => Ok(Format::Vtk),
-            Some("vtu") => Ok(Format::Vtu),
-            Some("msh") => Ok(Format::Msh),
-            Some("inp") => Ok(Format::Inp),
-            Some("xyz") => Ok(Format::Plot3d),
-            Some("svg") => Ok(Format::Svg),
-            Some("csv") => Ok(Format::Csv),
-            Some("json") => Ok(Format::Json),
-            _ => Err(UnknownFormat(path.to_string())),
-        }
-    }
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Format::Vtk => "legacy VTK",
-            Format::Vtu => "VTK XML",
-            Format::Msh => "Gmsh",
-            Format::Inp => "Abaqus",
-            Format::Plot3d => "Plot3D",
-            Format::Foam => "OpenFOAM blockMeshDict",
-            Format::PolyMesh => "OpenFOAM polyMesh",
-            Format::Svg => "SVG",
-            Format::Csv => "CSV",
-            Format::Json => "JSON",
-        }
-    }
-
-    pub fn has_binary(self) -> bool {
-        matches!(
-            self,
-            Format::Vtk | Format::Vtu | Format::Msh | Format::Plot3d | Format::PolyMesh
-        )
-    }
-
-    /// Whether `encoding` means binary for this format.
-    pub fn is_binary(self, encoding: Encoding) -> bool {
-        match encoding {
-            Encoding::Binary => true,
-            Encoding::Ascii | Encoding::Full => false,
-            Encoding::Default => self == Format::Vtu,
-        }
-    }
-}
-
-#[derive(Debug)]
-pub enum PathError {
-    Absolute,
-    Escapes,
-    Empty,
-    /// A symbolic link inside the output directory (it could lead outside).
-    Symlink(PathBuf),
-}
-
-impl fmt::Display for PathError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            PathError::Absolute => write!(f, "absolute output paths are refused"),
-            PathError::Escapes => write!(
-                f,
-                "output paths may not leave the output directory with `..`"
-            ),
-            PathError::Empty => write!(f, "empty output path"),
-            PathError::Symlink(p) => write!(
-                f,
-                "{} is a symbolic link; writes do not follow links inside the output directory",
-                p.display()
-            ),
-        }
-    }
-}
-
-/// The target file for a script path: inside `out_dir` unless allowed.
-pub fn resolve_path(out_dir: &Path, path: &str, allow_outside: bool) -> Result<PathBuf, PathError> {
-    let p = Path::new(path);
-    if path.is_empty() || p.file_name().is_none() {
-        return Err(PathError::Empty);
-    }
-    if allow_outside {
-        return Ok(if p.is_absolute() {
-            p.to_path_buf()
-        } else {
-            out_dir.join(p)
-        });
-    }
-    if p.is_absolute() || p.has_root() {
-        return Err(PathError::Absolute);
-    }
-    for c in p.components() {
-        match c {
-            Component::ParentDir => return Err(PathError::Escapes),
-            Component::Prefix(_) | Component::RootDir => return Err(PathError::Absolute),
-            _ => {}
-        }
-    }
-    // the text stays inside; so must the directories it names: no existing
-    // component below the output directory may be a link (a missing one is
-    // created as a plain directory)
-    let mut at = out_dir.to_path_buf();
-    for c in p.components() {
-        at.push(c);
-        match std::fs::symlink_metadata(&at) {
-            Ok(m) if m.file_type().is_symlink() => return Err(PathError::Symlink(at)),
-            Ok(_) => {}
-            Err(_) => break,
-        }
-    }
-    Ok(out_dir.join(p))
-}
-
-const TEMP_SUFFIX: &str = ".blk-tmp";
-
-/// The writer's process id in a temporary name `.NAME.PID.RANDOM.blk-tmp`.
-fn temp_owner(file_name: &str) -> Option<u32> {
-    let stem = file_name.strip_prefix('.')?.strip_suffix(TEMP_SUFFIX)?;
-    let mut parts = stem.rsplitn(3, '.');
-    let random = parts.next()?;
-    let pid = parts.next()?;
-    parts.next()?;
-    if random.is_empty() || pid.is_empty() || !pid.bytes().all(|b| b.is_ascii_digit()) {
-        return None;
-    }
-    pid.parse().ok()
-}
-
-/// Whether process `pid` runs on this machine (`/proc`; where there is no
-/// `/proc`, every writer counts as alive and nothing is removed).
-fn process_alive(pid: u32) -> bool {
-    let proc_dir = Path::new("/proc");
-    !proc_dir.join("self").exists() || proc_dir.join(pid.to_string()).exists()
-}
-
-/// Removes temporary files of blk's own naming whose writer is no longer
-/// running (a run killed mid-write by SIGKILL or SIGTERM leaves one), once
-/// per directory and process. Files of live writers and every other file
-/// are left alone.
-fn remove_stale_temps(dir: &Path) {
-    static CLEANED: std::sync::Mutex<BTreeSet<PathBuf>> = std::sync::Mutex::new(BTreeSet::new());
-    let key = dir.canonicalize().unwrap_or_else(|_| dir.to_path_buf());
-    let first_time = CLEANED.lock().is_ok_and(|mut done| done.insert(key));
-    if !first_time {
-        return;
-    }
-    let Ok(entries) = std::fs::read_dir(dir) else {
-        return;
-    };
-    let me = std::process::id();
-    for entry in entries.flatten() {
-        let name = entry.file_name();
-        let Some(pid) = name.to_str().and_then(temp_owner) else {
-            continue;
-        };
-        let is_file = entry.file_type().is_ok_and(|t| t.is_file());
-        if is_file && pid != me && !process_alive(pid) {
-            // best effort: another run may remove it at the same time
-            let _ = std::fs::remove_file(entry.path());
-        }
-    }
-}
-
-/// A file written completely under a fresh temporary name beside its
-/// target, waiting to be renamed into place by [`commit`].
-pub struct Staged {
-    tmp: tempfile::NamedTempFile,
-    target: PathBuf,
-}
-
-/// Writes `body` to a temporary file in the target's directory: a random
-/// name, created exclusively (never through a planted symlink), flushed and
-/// synced. Dropping the result removes the temporary file.
-pub fn stage(
-    target: &Path,
-    body: impl FnOnce(&mut dyn Write) -> io::Result<()>,
-) -> io::Result<Staged> {
-    let dir = target
-        .parent()
-        .filter(|d| !d.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    std::fs::create_dir_all(dir)?;
-    let name = target
-        .file_name()
-        .ok_or_else(|| io::Error::new(io::ErrorKind::InvalidInput, "no file name"))?;
-    remove_stale_temps(dir);
-    // a short prefix keeps the temporary name within NAME_MAX for any
-    // target name the file system accepts; the process id lets a later run
-    // tell a temporary file left by a killed writer from a live one
-    let short: String = name.to_string_lossy().chars().take(16).collect();
-    let prefix = format!(".{short}.{}.", std::process::id());
-    let mut builder = tempfile::Builder::new();
-    builder.prefix(&prefix).suffix(TEMP_SUFFIX);
-    // a new file gets the usual 0666 & !umask (the kernel applies the umask
-    // to the mode of an exclusive create), not the temporary file's 0600
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::PermissionsExt;
-        builder.permissions(std::fs::Permissions::from_mode(0o666));
-    }
-    let tmp = builder.tempfile_in(dir)?;
-    let mut w = BufWriter::with_capacity(1 << 20, tmp);
-    body(&mut w)?;
-    w.flush()?;
-    let tmp = w.into_inner().map_err(|e| e.into_error())?;
-    // an overwritten file keeps its permissions
-    if let Ok(meta) = std::fs::symlink_metadata(target) {
-        if meta.is_file() {
-            std::fs::set_permissions(tmp.path(), meta.permissions())?;
-        }
-    }
-    tmp.as_file().sync_all()?;
-    Ok(Staged {
-        tmp,
-        target: target.to_path_buf(),
-    })
-}
-
-/// Renames staged files into place, in order. A target that is a symlink
-/// is replaced, never followed.
-pub fn commit(staged: Vec<Staged>) -> io::Result<()> {
-    // what would make a rename fail is checked for all files first, so a
-    // set of files (a mesh and its companion, a polyMesh) is replaced
-    // together or not at all
-    for s in &staged {
-        if std::fs::symlink_metadata(&s.target).is_ok_and(|m| m.is_dir()) {
-            return Err(io::Error::new(
-                io::ErrorKind::AlreadyExists,
-                format!("{} is a directory", s.target.display()),
-            ));
-        }
-    }
-    for s in staged {
-        s.tmp.persist(&s.target).map_err(|e| e.error)?;
-    }
-    Ok(())
-}
-
-/// Writes a file atomically: a temporary file in the same directory, then
-/// a rename.
-pub fn atomic_write(
-    target: &Path,
-    body: impl FnOnce(&mut dyn Write) -> io::Result<()>,
-) -> io::Result<()> {
-    commit(vec![stage(target, body)?])
-}
-
-/// Size of the chunks binary writers assemble before one `write_all`: at
-/// least the `BufWriter` capacity of `atomic_write`, so a full chunk goes
-/// straight to the file without a second copy.
-pub(crate) const CHUNK: usize = 1 << 20;
-/// Room for one record beyond a full chunk.
-const CHUNK_SLACK: usize = 256;
-
-/// Collects small binary records into `CHUNK`-sized blocks, so big arrays
-/// cost one dynamic `write_all` per chunk instead of one per number.
-pub(crate) struct Chunked<'w> {
-    w: &'w mut dyn Write,
-    buf: Vec<u8>,
-}
-
-impl<'w> Chunked<'w> {
-    pub(crate) fn new(w: &'w mut dyn Write) -> Self {
-        Chunked {
-            w,
-            buf: Vec::with_capacity(CHUNK + CHUNK_SLACK),
-        }
-    }
-    /// Appends one record (small, at most a few dozen bytes); a chunk is
-    /// passed on once it holds at least `CHUNK` bytes.
-    /// (A fixed-size record, so the copy is inlined, not a memcpy call.)
-    #[inline(always)]
-    pub(crate) fn put<const N: usize>(&mut self, bytes: &[u8; N]) -> io::Result<()> {
-        self.buf.extend_from_slice(bytes);
-        if self.buf.len() >= CHUNK {
-            self.flush_chunk()?;
-        }
-        Ok(())
-    }
-    /// Appends a record of any length (a cell of 4 or 8 ids).
-    #[inline]
-    pub(crate) fn put_slice(&mut self, bytes: &[u8]) -> io::Result<()> {
-        self.buf.extend_from_slice(bytes);
-        if self.buf.len() >= CHUNK {
-            self.flush_chunk()?;
-        }
-        Ok(())
-    }
-    #[cold]
-    #[inline(never)]
-    fn flush_chunk(&mut self) -> io::Result<()> {
-        self.w.write_all(&self.buf)?;
-        self.buf.clear();
-        Ok(())
-    }
-    /// Writes what is left; the inner writer is then free again.
-    pub(crate) fn finish(mut self) -> io::Result<()> {
-        self.w.write_all(&self.buf)?;
-        self.buf.clear();
-        Ok(())
-    }
-}
+use crate::boundary::BoundaryNames;
+use crate::build::{BlockSpec, Built};
+use progress::{progress_bar, Progress};
+use std::fmt;
+use std::io::{self, Write};
+use std::path::{Path, PathBuf};
 
 /// A boundary patch type the chosen format cannot carry (periodic pairs
 /// exist only in OpenFOAM's formats).
@@ -435,40 +71,6 @@ fn check_kinds(
         }
     }
     Ok(())
-}
-
-/// Element count above which a progress bar is shown (when stderr is a terminal).
-pub const PROGRESS_ELEMENTS: usize = 1_000_000;
-
-/// Counts bytes into a progress spinner.
-struct Progress<'w> {
-    inner: &'w mut dyn Write,
-    bar: indicatif::ProgressBar,
-}
-
-impl Write for Progress<'_> {
-    fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
-        let n = self.inner.write(buf)?;
-        self.bar.inc(n as u64);
-        Ok(n)
-    }
-    fn flush(&mut self) -> io::Result<()> {
-        self.inner.flush()
-    }
-}
-
-fn progress_bar(target: &Path, elements: usize) -> Option<indicatif::ProgressBar> {
-    use std::io::IsTerminal;
-    if elements <= PROGRESS_ELEMENTS || !io::stderr().is_terminal() {
-        return None;
-    }
-    let bar = indicatif::ProgressBar::new_spinner();
-    let style =
-        indicatif::ProgressStyle::with_template("{spinner} {msg} {bytes} ({bytes_per_sec})")
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_spinner());
-    bar.set_style(style);
-    bar.set_message(format!("writing {}", target.display()));
-    Some(bar)
 }
 
 /// Writes one format's body (a polyMesh is a directory: see
@@ -630,7 +232,6 @@ pub fn write_view(
     }
     commit(staged)
 }
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -718,29 +319,6 @@ mod tests {
         );
     }
 
-    #[test]
-    fn formats_from_paths() {
-        let cases = [
-            ("a.vtk", Format::Vtk),
-            ("a.VTU", Format::Vtu),
-            ("mesh.msh", Format::Msh),
-            ("a.inp", Format::Inp),
-            ("mesh.xyz", Format::Plot3d),
-            ("blockMeshDict", Format::Foam),
-            ("case/system/blockMeshDict", Format::Foam),
-            ("x.svg", Format::Svg),
-            ("x.csv", Format::Csv),
-            ("x.json", Format::Json),
-        ];
-        for (p, f) in cases {
-            assert_eq!(Format::from_path(p).ok(), Some(f), "{p}");
-        }
-        assert!(Format::from_path("x.stl").is_err());
-        assert!(Format::from_path("blockMeshDict.bak").is_err());
-        assert!(Encoding::Binary.checked(Format::Inp).is_err());
-        assert!(Encoding::Binary.checked(Format::Msh).is_ok());
-    }
-
     /// Accepts `limit` bytes, then fails.
     struct FailAfter<'a> {
         inner: &'a mut dyn Write,
@@ -775,22 +353,6 @@ mod tests {
             .collect();
         v.sort();
         v
-    }
-
-    #[test]
-    fn temporary_names_carry_their_writer() {
-        assert_eq!(temp_owner(".x.vtk.123.AbC9zq.blk-tmp"), Some(123));
-        assert_eq!(temp_owner(".a.b.c.7.q.blk-tmp"), Some(7));
-        for other in [
-            "x.vtk.123.AbC9zq.blk-tmp",
-            ".x.vtk.12a.AbC9zq.blk-tmp",
-            ".x.vtk.123..blk-tmp",
-            ".123.blk-tmp",
-            ".x.vtk.123.AbC9zq.tmp",
-        ] {
-            assert_eq!(temp_owner(other), None, "{other}");
-        }
-        assert!(process_alive(std::process::id()));
     }
 
     #[test]
