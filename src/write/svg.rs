@@ -6,8 +6,9 @@
 //! vertices as small open circles, and a legend. Scaled to fit 800 px wide,
 //! y up, coordinates with two decimals (deterministic).
 
-use super::view::{Cells, MeshView};
-use crate::blocking::edge_key;
+use super::view::{Cells, MeshView, Quads};
+use crate::blocking::{edge_key, EdgeKey};
+use crate::mesh::Mesh;
 use glam::DVec2;
 use std::collections::{BTreeMap, BTreeSet};
 use std::io::{self, Write};
@@ -44,36 +45,75 @@ pub fn write_svg(w: &mut dyn Write, v: &MeshView, full: bool) -> io::Result<()> 
     };
     let m = q.mesh;
     let draw_elements = full || m.cells.len() <= MAX_DRAWN_ELEMENTS;
-    let (lo, hi) = m.nodes.iter().fold(
-        (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
-        |(lo, hi), p| (lo.min(*p), hi.max(*p)),
-    );
-    let (lo, hi) = if lo.x <= hi.x {
-        (lo, hi)
-    } else {
-        (DVec2::ZERO, DVec2::ONE)
-    };
-    let ext = (hi - lo).max(DVec2::splat(1e-300));
-    let s = (WIDTH - 2.0 * MARGIN) / ext.x.max(ext.y);
-    let height = (ext.y * s + 2.0 * MARGIN + LEGEND).ceil();
-    let width = (ext.x * s + 2.0 * MARGIN).ceil().max(420.0);
-    let tx = |p: DVec2| (MARGIN + (p.x - lo.x) * s, MARGIN + (hi.y - p.y) * s);
-    let pt = |n: u32| tx(m.nodes[n as usize]);
+    let fr = Frame::of(&m.nodes);
 
     writeln!(
         w,
         "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\" font-family=\"Helvetica, Arial, sans-serif\">",
-        f(width),
-        f(height),
-        f(width),
-        f(height)
+        f(fr.width),
+        f(fr.height),
+        f(fr.width),
+        f(fr.height)
     )?;
     writeln!(w, "<title>blkmesh block {}</title>", esc(v.name))?;
     writeln!(w, "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>")?;
+    write_mesh_lines(w, m, &fr, draw_elements)?;
+    let edges = write_outlines(w, m, &fr)?;
+    write_divisions(w, m, &fr, &edges)?;
+    write_vertices(w, q, &fr)?;
+    write_legend(w, m, &fr, draw_elements)?;
+    writeln!(w, "</svg>")?;
+    Ok(())
+}
 
-    // fine mesh: every cell side once
+/// The picture's size and its map from mesh coordinates to pixels
+/// (scaled to fit [`WIDTH`], y up).
+struct Frame {
+    lo: DVec2,
+    hi: DVec2,
+    scale: f64,
+    width: f64,
+    height: f64,
+}
+
+impl Frame {
+    fn of(nodes: &[DVec2]) -> Frame {
+        let (lo, hi) = nodes.iter().fold(
+            (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
+            |(lo, hi), p| (lo.min(*p), hi.max(*p)),
+        );
+        let (lo, hi) = if lo.x <= hi.x {
+            (lo, hi)
+        } else {
+            (DVec2::ZERO, DVec2::ONE)
+        };
+        let ext = (hi - lo).max(DVec2::splat(1e-300));
+        let scale = (WIDTH - 2.0 * MARGIN) / ext.x.max(ext.y);
+        Frame {
+            lo,
+            hi,
+            scale,
+            height: (ext.y * scale + 2.0 * MARGIN + LEGEND).ceil(),
+            width: (ext.x * scale + 2.0 * MARGIN).ceil().max(420.0),
+        }
+    }
+
+    fn tx(&self, p: DVec2) -> (f64, f64) {
+        (
+            MARGIN + (p.x - self.lo.x) * self.scale,
+            MARGIN + (self.hi.y - p.y) * self.scale,
+        )
+    }
+
+    fn node(&self, m: &Mesh, n: u32) -> (f64, f64) {
+        self.tx(m.nodes[n as usize])
+    }
+}
+
+/// The fine mesh: every cell side once (none past the element limit).
+fn write_mesh_lines(w: &mut dyn Write, m: &Mesh, fr: &Frame, draw: bool) -> io::Result<()> {
     let mut sides = BTreeSet::new();
-    for c in m.cells.iter().filter(|_| draw_elements) {
+    for c in m.cells.iter().filter(|_| draw) {
         for k in 0..4 {
             let (a, b) = (c[k], c[(k + 1) % 4]);
             sides.insert((a.min(b), a.max(b)));
@@ -84,7 +124,7 @@ pub fn write_svg(w: &mut dyn Write, v: &MeshView, full: bool) -> io::Result<()> 
         "<g id=\"mesh\" stroke=\"#8c8c8c\" stroke-width=\"0.6\" fill=\"none\">"
     )?;
     for (a, b) in sides {
-        let (pa, pb) = (pt(a), pt(b));
+        let (pa, pb) = (fr.node(m, a), fr.node(m, b));
         writeln!(
             w,
             "<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\"/>",
@@ -94,10 +134,15 @@ pub fn write_svg(w: &mut dyn Write, v: &MeshView, full: bool) -> io::Result<()> 
             f(pb.1)
         )?;
     }
-    writeln!(w, "</g>")?;
+    writeln!(w, "</g>")
+}
 
-    // blocking edges with their fine nodes (first occurrence), and outlines
-    let mut edges: BTreeMap<_, (Vec<u32>, u32)> = BTreeMap::new();
+/// Each blocking edge: its fine nodes (first occurrence) and division number.
+type EdgeNodes = BTreeMap<EdgeKey, (Vec<u32>, u32)>;
+
+/// Sub-block outlines along their fine nodes; returns the blocking edges.
+fn write_outlines(w: &mut dyn Write, m: &Mesh, fr: &Frame) -> io::Result<EdgeNodes> {
+    let mut edges = EdgeNodes::new();
     writeln!(
         w,
         "<g id=\"blocking\" stroke=\"black\" stroke-width=\"2.2\" fill=\"none\" stroke-linejoin=\"round\">"
@@ -121,7 +166,7 @@ pub fn write_svg(w: &mut dyn Write, v: &MeshView, full: bool) -> io::Result<()> 
         let d: Vec<String> = ring
             .iter()
             .map(|&n| {
-                let p = pt(n);
+                let p = fr.node(m, n);
                 format!("{},{}", f(p.0), f(p.1))
             })
             .collect();
@@ -133,10 +178,14 @@ pub fn write_svg(w: &mut dyn Write, v: &MeshView, full: bool) -> io::Result<()> 
         )?;
     }
     writeln!(w, "</g>")?;
+    Ok(edges)
+}
 
-    // division numbers at the middle of each blocking edge, pushed outward
-    // from the sub-block centroid side
-    let centre = tx((lo + hi) * 0.5);
+/// Division numbers at the middle of each blocking edge, pushed outward
+/// from the picture's centre side.
+fn write_divisions(w: &mut dyn Write, m: &Mesh, fr: &Frame, edges: &EdgeNodes) -> io::Result<()> {
+    let pt = |n: u32| fr.node(m, n);
+    let centre = fr.tx((fr.lo + fr.hi) * 0.5);
     writeln!(
         w,
         "<g id=\"divisions\" font-size=\"12\" fill=\"#1f4e9c\" text-anchor=\"middle\" dominant-baseline=\"central\" stroke=\"white\" stroke-width=\"3\" paint-order=\"stroke\">"
@@ -164,9 +213,11 @@ pub fn write_svg(w: &mut dyn Write, v: &MeshView, full: bool) -> io::Result<()> 
             f(mid.1 + 9.0 * ny)
         )?;
     }
-    writeln!(w, "</g>")?;
+    writeln!(w, "</g>")
+}
 
-    // block vertices: markers and names
+/// Block vertices: markers (singular ones by valence) and names.
+fn write_vertices(w: &mut dyn Write, q: &Quads, fr: &Frame) -> io::Result<()> {
     let val = q.blocking.valences();
     let singular: BTreeSet<u32> = q.blocking.singular_vertices().iter().map(|v| v.0).collect();
     writeln!(w, "<g id=\"vertices\">")?;
@@ -174,7 +225,7 @@ pub fn write_svg(w: &mut dyn Write, v: &MeshView, full: bool) -> io::Result<()> 
         let Some(&p) = q.positions.get(i) else {
             continue;
         };
-        let (x, y) = tx(p);
+        let (x, y) = fr.tx(p);
         let valence = val.get(i).copied().unwrap_or(0);
         if singular.contains(&(i as u32)) {
             writeln!(w, "{}", marker(x, y, valence))?;
@@ -194,10 +245,12 @@ pub fn write_svg(w: &mut dyn Write, v: &MeshView, full: bool) -> io::Result<()> 
             esc(&v.name)
         )?;
     }
-    writeln!(w, "</g>")?;
+    writeln!(w, "</g>")
+}
 
-    // legend
-    let ly = height - LEGEND * 0.5;
+/// The legend below the picture, and the note when element lines are left out.
+fn write_legend(w: &mut dyn Write, m: &Mesh, fr: &Frame, drawn: bool) -> io::Result<()> {
+    let ly = fr.height - LEGEND * 0.5;
     writeln!(
         w,
         "<g id=\"legend\" font-size=\"12\" dominant-baseline=\"central\">"
@@ -224,7 +277,7 @@ pub fn write_svg(w: &mut dyn Write, v: &MeshView, full: bool) -> io::Result<()> 
         f(x),
         f(ly)
     )?;
-    if !draw_elements {
+    if !drawn {
         writeln!(
             w,
             "<text x=\"{}\" y=\"{}\" fill=\"#8c1c1c\">{} elements: element lines not drawn (more than {}; write … \"x.svg\" full draws them)</text>",
@@ -234,9 +287,7 @@ pub fn write_svg(w: &mut dyn Write, v: &MeshView, full: bool) -> io::Result<()> 
             MAX_DRAWN_ELEMENTS
         )?;
     }
-    writeln!(w, "</g>")?;
-    writeln!(w, "</svg>")?;
-    Ok(())
+    writeln!(w, "</g>")
 }
 
 fn marker(x: f64, y: f64, valence: u32) -> String {
