@@ -54,39 +54,7 @@ pub fn write_vtu_with(
     header_type: HeaderType,
 ) -> io::Result<()> {
     let (np, nc) = (v.point_count(), v.cell_count());
-    let k = v.nodes_per_cell();
-    let ty = super::vtk::cell_type(v.kind());
-    let array = |name, ty, comps, count, elem| Array {
-        name,
-        ty,
-        comps,
-        count,
-        elem,
-    };
-    let arrays = [
-        array("block_vertex", "Int32", 1, np, 4),
-        array("sub_block", "Int32", 1, nc, 4),
-        array("Points", "Float64", 3, np * 3, 8),
-        array("connectivity", "Int64", 1, nc * k, 8),
-        array("offsets", "Int64", 1, nc, 8),
-        array("types", "UInt8", 1, nc, 1),
-    ];
-    let mut offsets = Vec::with_capacity(arrays.len());
-    let mut off = 0usize;
-    for a in &arrays {
-        offsets.push(off);
-        off += header_type.bytes() + a.count * a.elem;
-    }
-    if header_type == HeaderType::UInt32 {
-        for a in &arrays {
-            if a.count * a.elem > u32::MAX as usize {
-                return Err(io::Error::other(format!(
-                    "array {} is too large for a UInt32 header",
-                    a.name
-                )));
-            }
-        }
-    }
+    let layout = Layout::of(v, header_type)?;
     writeln!(w, "<?xml version=\"1.0\"?>")?;
     writeln!(
         w,
@@ -94,13 +62,74 @@ pub fn write_vtu_with(
     )?;
     writeln!(w, "<UnstructuredGrid>")?;
     writeln!(w, "<Piece NumberOfPoints=\"{np}\" NumberOfCells=\"{nc}\">")?;
-    let open = |w: &mut dyn Write, k: usize| -> io::Result<()> {
-        let a = &arrays[k];
+    write_piece_arrays(w, v, &layout, binary)?;
+    writeln!(w, "</Piece>")?;
+    writeln!(w, "</UnstructuredGrid>")?;
+    if binary {
+        write_appended(w, v, &layout)?;
+    }
+    writeln!(w, "</VTKFile>")?;
+    Ok(())
+}
+
+/// The six arrays in file order and where each starts in the appended data.
+struct Layout {
+    arrays: [Array; 6],
+    offsets: [usize; 6],
+    header_type: HeaderType,
+}
+
+impl Layout {
+    fn of(v: &MeshView, header_type: HeaderType) -> io::Result<Layout> {
+        let (np, nc) = (v.point_count(), v.cell_count());
+        let k = v.nodes_per_cell();
+        let array = |name, ty, comps, count, elem| Array {
+            name,
+            ty,
+            comps,
+            count,
+            elem,
+        };
+        let arrays = [
+            array("block_vertex", "Int32", 1, np, 4),
+            array("sub_block", "Int32", 1, nc, 4),
+            array("Points", "Float64", 3, np * 3, 8),
+            array("connectivity", "Int64", 1, nc * k, 8),
+            array("offsets", "Int64", 1, nc, 8),
+            array("types", "UInt8", 1, nc, 1),
+        ];
+        let mut offsets = [0usize; 6];
+        let mut off = 0usize;
+        for (o, a) in offsets.iter_mut().zip(&arrays) {
+            *o = off;
+            off += header_type.bytes() + a.count * a.elem;
+        }
+        if header_type == HeaderType::UInt32 {
+            for a in &arrays {
+                if a.count * a.elem > u32::MAX as usize {
+                    return Err(io::Error::other(format!(
+                        "array {} is too large for a UInt32 header",
+                        a.name
+                    )));
+                }
+            }
+        }
+        Ok(Layout {
+            arrays,
+            offsets,
+            header_type,
+        })
+    }
+
+    /// The `<DataArray>` tag of array `k`: a reference into the appended
+    /// data (binary) or the start of inline ASCII values.
+    fn open(&self, w: &mut dyn Write, k: usize, binary: bool) -> io::Result<()> {
+        let a = &self.arrays[k];
         if binary {
             writeln!(
                 w,
                 "<DataArray type=\"{}\" Name=\"{}\" NumberOfComponents=\"{}\" format=\"appended\" offset=\"{}\"/>",
-                a.ty, a.name, a.comps, offsets[k]
+                a.ty, a.name, a.comps, self.offsets[k]
             )
         } else {
             writeln!(
@@ -109,16 +138,41 @@ pub fn write_vtu_with(
                 a.ty, a.name, a.comps
             )
         }
-    };
-    let close = |w: &mut dyn Write| -> io::Result<()> {
+    }
+
+    fn close(w: &mut dyn Write, binary: bool) -> io::Result<()> {
         if binary {
             Ok(())
         } else {
             writeln!(w, "</DataArray>")
         }
-    };
+    }
+
+    /// The byte count before array `k` in the appended data.
+    fn header(&self, c: &mut Chunked, k: usize) -> io::Result<()> {
+        let a = &self.arrays[k];
+        let n = a.count * a.elem;
+        match self.header_type {
+            HeaderType::UInt32 => c.put(&(n as u32).to_le_bytes()),
+            HeaderType::UInt64 => c.put(&(n as u64).to_le_bytes()),
+        }
+    }
+}
+
+/// Point data, cell data, points and cells: the tags, with the values
+/// inline when ASCII.
+fn write_piece_arrays(
+    w: &mut dyn Write,
+    v: &MeshView,
+    layout: &Layout,
+    binary: bool,
+) -> io::Result<()> {
+    let nc = v.cell_count();
+    let k = v.nodes_per_cell();
+    let ty = super::vtk::cell_type(v.kind());
+    let close = |w: &mut dyn Write| Layout::close(w, binary);
     writeln!(w, "<PointData Scalars=\"block_vertex\">")?;
-    open(w, 0)?;
+    layout.open(w, 0, binary)?;
     if !binary {
         for x in v.block_vertex_values() {
             writeln!(w, "{x}")?;
@@ -127,7 +181,7 @@ pub fn write_vtu_with(
     close(w)?;
     writeln!(w, "</PointData>")?;
     writeln!(w, "<CellData Scalars=\"sub_block\">")?;
-    open(w, 1)?;
+    layout.open(w, 1, binary)?;
     if !binary {
         for x in v.cell_zones() {
             writeln!(w, "{x}")?;
@@ -136,14 +190,14 @@ pub fn write_vtu_with(
     close(w)?;
     writeln!(w, "</CellData>")?;
     writeln!(w, "<Points>")?;
-    open(w, 2)?;
+    layout.open(w, 2, binary)?;
     if !binary {
         super::vtk::write_points_ascii(w, v)?;
     }
     close(w)?;
     writeln!(w, "</Points>")?;
     writeln!(w, "<Cells>")?;
-    open(w, 3)?;
+    layout.open(w, 3, binary)?;
     if !binary {
         for c in 0..nc {
             for (x, i) in v.cell(c).iter().enumerate() {
@@ -156,76 +210,69 @@ pub fn write_vtu_with(
         }
     }
     close(w)?;
-    open(w, 4)?;
+    layout.open(w, 4, binary)?;
     if !binary {
         for c in 1..=nc {
             writeln!(w, "{}", k * c)?;
         }
     }
     close(w)?;
-    open(w, 5)?;
+    layout.open(w, 5, binary)?;
     if !binary {
         for _ in 0..nc {
             writeln!(w, "{ty}")?;
         }
     }
     close(w)?;
-    writeln!(w, "</Cells>")?;
-    writeln!(w, "</Piece>")?;
-    writeln!(w, "</UnstructuredGrid>")?;
-    if binary {
-        // meshio's raw parser needs the tag to end in `">` and a newline
-        // right before `</AppendedData>`.
-        writeln!(w, "<AppendedData encoding=\"raw\">")?;
-        w.write_all(b"_")?;
-        let mut c = Chunked::new(w);
-        let header = |c: &mut Chunked, k: usize| -> io::Result<()> {
-            let a = &arrays[k];
-            let n = a.count * a.elem;
-            match header_type {
-                HeaderType::UInt32 => c.put(&(n as u32).to_le_bytes()),
-                HeaderType::UInt64 => c.put(&(n as u64).to_le_bytes()),
-            }
-        };
-        header(&mut c, 0)?;
-        for x in v.block_vertex_values() {
-            c.put(&x.to_le_bytes())?;
-        }
-        header(&mut c, 1)?;
-        for x in v.cell_zones() {
-            c.put(&(x as i32).to_le_bytes())?;
-        }
-        header(&mut c, 2)?;
-        for p in v.points() {
-            let mut rec = [0u8; 24];
-            rec[..8].copy_from_slice(&p.x.to_le_bytes());
-            rec[8..16].copy_from_slice(&p.y.to_le_bytes());
-            rec[16..].copy_from_slice(&p.z.to_le_bytes());
-            c.put(&rec)?;
-        }
-        header(&mut c, 3)?;
-        let mut rec = [0u8; 64];
-        for cell in 0..nc {
-            let ids = v.cell(cell);
-            for (x, &i) in ids.iter().enumerate() {
-                rec[8 * x..8 * x + 8].copy_from_slice(&i64::from(i).to_le_bytes());
-            }
-            c.put_slice(&rec[..8 * ids.len()])?;
-        }
-        header(&mut c, 4)?;
-        for cell in 1..=nc {
-            c.put(&((k * cell) as i64).to_le_bytes())?;
-        }
-        header(&mut c, 5)?;
-        for _ in 0..nc {
-            c.put(&[ty])?;
-        }
-        c.finish()?;
-        writeln!(w)?;
-        writeln!(w, "</AppendedData>")?;
+    writeln!(w, "</Cells>")
+}
+
+/// The binary arrays, raw little-endian, each after its byte count.
+fn write_appended(w: &mut dyn Write, v: &MeshView, layout: &Layout) -> io::Result<()> {
+    let nc = v.cell_count();
+    let k = v.nodes_per_cell();
+    let ty = super::vtk::cell_type(v.kind());
+    // meshio's raw parser needs the tag to end in `">` and a newline
+    // right before `</AppendedData>`.
+    writeln!(w, "<AppendedData encoding=\"raw\">")?;
+    w.write_all(b"_")?;
+    let mut c = Chunked::new(w);
+    layout.header(&mut c, 0)?;
+    for x in v.block_vertex_values() {
+        c.put(&x.to_le_bytes())?;
     }
-    writeln!(w, "</VTKFile>")?;
-    Ok(())
+    layout.header(&mut c, 1)?;
+    for x in v.cell_zones() {
+        c.put(&(x as i32).to_le_bytes())?;
+    }
+    layout.header(&mut c, 2)?;
+    for p in v.points() {
+        let mut rec = [0u8; 24];
+        rec[..8].copy_from_slice(&p.x.to_le_bytes());
+        rec[8..16].copy_from_slice(&p.y.to_le_bytes());
+        rec[16..].copy_from_slice(&p.z.to_le_bytes());
+        c.put(&rec)?;
+    }
+    layout.header(&mut c, 3)?;
+    let mut rec = [0u8; 64];
+    for cell in 0..nc {
+        let ids = v.cell(cell);
+        for (x, &i) in ids.iter().enumerate() {
+            rec[8 * x..8 * x + 8].copy_from_slice(&i64::from(i).to_le_bytes());
+        }
+        c.put_slice(&rec[..8 * ids.len()])?;
+    }
+    layout.header(&mut c, 4)?;
+    for cell in 1..=nc {
+        c.put(&((k * cell) as i64).to_le_bytes())?;
+    }
+    layout.header(&mut c, 5)?;
+    for _ in 0..nc {
+        c.put(&[ty])?;
+    }
+    c.finish()?;
+    writeln!(w)?;
+    writeln!(w, "</AppendedData>")
 }
 
 /// The boundary of a mesh as VTK sees it: boundary nodes (renumbered),
