@@ -155,6 +155,87 @@ pub fn write_block_mesh_dict(w: &mut dyn Write, v: &MeshView) -> io::Result<()> 
     }
 }
 
+/// The block vertices: the corner nodes, in node order, and the vertex
+/// label of each corner node (`u32::MAX` elsewhere).
+struct Vertices {
+    nodes: Vec<u32>,
+    label_of: Vec<u32>,
+}
+
+impl Vertices {
+    fn of(corner: &[bool]) -> Vertices {
+        let mut label_of = vec![u32::MAX; corner.len()];
+        let mut nodes = Vec::new();
+        for (n, &c) in corner.iter().enumerate() {
+            if c {
+                label_of[n] = nodes.len() as u32;
+                nodes.push(n as u32);
+            }
+        }
+        Vertices { nodes, label_of }
+    }
+}
+
+/// The dictionary header and the comment line naming the mesh.
+fn write_header(w: &mut dyn Write, comment: std::fmt::Arguments) -> io::Result<()> {
+    writeln!(
+        w,
+        "FoamFile\n{{\n    version     2.0;\n    format      ascii;\n    class       dictionary;\n    object      blockMeshDict;\n}}"
+    )?;
+    writeln!(w, "// blkmesh {comment}")?;
+    writeln!(w, "scale 1;")
+}
+
+/// Keeps the nodes of a curved edge between vertices `a` and `b`, from the
+/// lower label to the higher, the first time the edge is seen.
+fn note_curved<P: Copy>(curved: &mut BTreeMap<(u32, u32), Vec<P>>, a: u32, b: u32, pts: &[P]) {
+    curved.entry((a.min(b), a.max(b))).or_insert_with(|| {
+        if a <= b {
+            pts.to_vec()
+        } else {
+            pts.iter().rev().copied().collect()
+        }
+    });
+}
+
+/// One `polyLine` entry through the inner points of a curved edge.
+fn write_poly_line(
+    w: &mut dyn Write,
+    a: usize,
+    b: usize,
+    inner: impl Iterator<Item = glam::DVec3>,
+) -> io::Result<()> {
+    write!(w, "    polyLine {a} {b} (")?;
+    for (k, q) in inner.enumerate() {
+        if k > 0 {
+            w.write_all(b" ")?;
+        }
+        write!(w, "({:?} {:?} {:?})", q.x, q.y, q.z)?;
+    }
+    writeln!(w, ")")
+}
+
+/// `(a b c d)`, the vertex labels of a face.
+fn face<T: std::fmt::Display>(f: &[T; 4]) -> String {
+    format!("({} {} {} {})", f[0], f[1], f[2], f[3])
+}
+
+/// One patch of the `boundary` list with its type and faces.
+fn write_patch(
+    w: &mut dyn Write,
+    patch: &crate::boundary::Patch,
+    faces: &[String],
+) -> io::Result<()> {
+    writeln!(
+        w,
+        "    {}\n    {{\n        type {};\n{}        faces ( {} );\n    }}",
+        word(&patch.name),
+        patch.kind.word(),
+        neighbour_line(&patch.kind),
+        faces.join(" ")
+    )
+}
+
 /// OpenFOAM `blockMeshDict` of a 2D mesh, one cell thick: one `hex` per
 /// piece of a sub-block (see [`conforming_pieces`]), so blockMesh makes
 /// exactly blk's points and one connected region; patches by boundary
@@ -162,45 +243,19 @@ pub fn write_block_mesh_dict(w: &mut dyn Write, v: &MeshView) -> io::Result<()> 
 /// in `frontAndBack` (`empty`).
 fn write_2d(w: &mut dyn Write, v: &MeshView, m: &crate::mesh::Mesh) -> io::Result<()> {
     let (pieces, corner) = conforming_pieces(m);
-    // block vertices: the corner nodes, in node order
-    let mut vertex_of = vec![u32::MAX; m.nodes.len()];
-    let mut vertices = Vec::new();
-    for (n, &c) in corner.iter().enumerate() {
-        if c {
-            vertex_of[n] = vertices.len() as u32;
-            vertices.push(n as u32);
-        }
-    }
-    let nv = vertices.len();
+    let vs = Vertices::of(&corner);
+    let nv = vs.nodes.len();
     let dz = super::polymesh::thickness_2d(&m.nodes);
-    let run_pts = |g: &crate::mesh::SubBlockGrid, from: (u32, u32), to: (u32, u32)| -> Vec<DVec2> {
-        let steps = from.0.abs_diff(to.0).max(from.1.abs_diff(to.1));
-        (0..=steps)
-            .map(|k| {
-                let t = |a: u32, b: u32| if b >= a { a + k } else { a - k };
-                let (i, j) = if from.0 == to.0 {
-                    (from.0, t(from.1, to.1))
-                } else {
-                    (t(from.0, to.0), from.1)
-                };
-                m.nodes[g.node(i, j) as usize]
-            })
-            .collect()
-    };
-
-    writeln!(
+    write_header(
         w,
-        "FoamFile\n{{\n    version     2.0;\n    format      ascii;\n    class       dictionary;\n    object      blockMeshDict;\n}}"
+        format_args!(
+            "{}: the 2D mesh extruded one cell thick, blocks meeting face to face",
+            word(v.name)
+        ),
     )?;
-    writeln!(
-        w,
-        "// blkmesh {}: the 2D mesh extruded one cell thick, blocks meeting face to face",
-        word(v.name)
-    )?;
-    writeln!(w, "scale 1;")?;
     writeln!(w, "vertices\n(")?;
     for (z, zv) in [(0, 0.0), (1, dz)] {
-        for (i, &n) in vertices.iter().enumerate() {
+        for (i, &n) in vs.nodes.iter().enumerate() {
             let p = m.nodes[n as usize];
             writeln!(
                 w,
@@ -214,17 +269,70 @@ fn write_2d(w: &mut dyn Write, v: &MeshView, m: &crate::mesh::Mesh) -> io::Resul
         }
     }
     writeln!(w, ");")?;
+    let curved = write_blocks_2d(w, m, &pieces, &vs)?;
+    writeln!(w, "edges\n(")?;
+    for (&(a, b), p) in &curved {
+        for z in [0, nv] {
+            let zv = if z == 0 { 0.0 } else { dz };
+            let inner = p[1..p.len() - 1]
+                .iter()
+                .map(|q| glam::DVec3::new(q.x, q.y, zv));
+            write_poly_line(w, a as usize + z, b as usize + z, inner)?;
+        }
+    }
+    writeln!(w, ");")?;
+    write_boundary_2d(w, v, m, &pieces, &vs)?;
+    writeln!(w, "mergePatchPairs ();")?;
+    Ok(())
+}
+
+/// The fine nodes from grid index `from` to `to` along one grid line.
+fn run_pts(
+    m: &crate::mesh::Mesh,
+    g: &crate::mesh::SubBlockGrid,
+    from: (u32, u32),
+    to: (u32, u32),
+) -> Vec<DVec2> {
+    let steps = from.0.abs_diff(to.0).max(from.1.abs_diff(to.1));
+    (0..=steps)
+        .map(|k| {
+            let t = |a: u32, b: u32| if b >= a { a + k } else { a - k };
+            let (i, j) = if from.0 == to.0 {
+                (from.0, t(from.1, to.1))
+            } else {
+                (t(from.0, to.0), from.1)
+            };
+            m.nodes[g.node(i, j) as usize]
+        })
+        .collect()
+}
+
+/// The vertex labels of a piece's corners, counter-clockwise.
+fn corners_2d(g: &crate::mesh::SubBlockGrid, p: &Piece, vs: &Vertices) -> [usize; 4] {
+    let ([i0, i1], [j0, j1]) = (p.i, p.j);
+    [(i0, j0), (i1, j0), (i1, j1), (i0, j1)]
+        .map(|(i, j)| vs.label_of[g.node(i, j) as usize] as usize)
+}
+
+/// The `blocks` list of a 2D mesh (bottom and top vertices, gradings);
+/// returns the curved edges found on the way.
+fn write_blocks_2d(
+    w: &mut dyn Write,
+    m: &crate::mesh::Mesh,
+    pieces: &[Piece],
+    vs: &Vertices,
+) -> io::Result<BTreeMap<(u32, u32), Vec<DVec2>>> {
+    let nv = vs.nodes.len();
     writeln!(w, "blocks\n(")?;
     let mut curved: BTreeMap<(u32, u32), Vec<DVec2>> = BTreeMap::new();
-    for p in &pieces {
+    for p in pieces {
         let g = &m.grids[p.grid];
         let ([i0, i1], [j0, j1]) = (p.i, p.j);
-        let c = [(i0, j0), (i1, j0), (i1, j1), (i0, j1)]
-            .map(|(i, j)| vertex_of[g.node(i, j) as usize] as usize);
-        let bottom_p = run_pts(g, (i0, j0), (i1, j0));
-        let top_p = run_pts(g, (i0, j1), (i1, j1));
-        let left_p = run_pts(g, (i0, j0), (i0, j1));
-        let right_p = run_pts(g, (i1, j0), (i1, j1));
+        let c = corners_2d(g, p, vs);
+        let bottom_p = run_pts(m, g, (i0, j0), (i1, j0));
+        let top_p = run_pts(m, g, (i0, j1), (i1, j1));
+        let left_p = run_pts(m, g, (i0, j0), (i0, j1));
+        let right_p = run_pts(m, g, (i1, j0), (i1, j1));
         for (pts, a, b) in [
             (&bottom_p, c[0], c[1]),
             (&top_p, c[3], c[2]),
@@ -232,14 +340,7 @@ fn write_2d(w: &mut dyn Write, v: &MeshView, m: &crate::mesh::Mesh) -> io::Resul
             (&right_p, c[1], c[2]),
         ] {
             if pts.len() > 2 && !is_straight(pts) {
-                let (a, b) = (a as u32, b as u32);
-                curved.entry((a.min(b), a.max(b))).or_insert_with(|| {
-                    if a <= b {
-                        pts.clone()
-                    } else {
-                        pts.iter().rev().copied().collect()
-                    }
-                });
+                note_curved(&mut curved, a as u32, b as u32, pts);
             }
         }
         let g2 = |p: &[DVec2]| grading(&lengths(p, DVec2::length));
@@ -261,31 +362,23 @@ fn write_2d(w: &mut dyn Write, v: &MeshView, m: &crate::mesh::Mesh) -> io::Resul
         )?;
     }
     writeln!(w, ");")?;
-    writeln!(w, "edges\n(")?;
-    for (&(a, b), p) in &curved {
-        for z in [0, nv] {
-            write!(w, "    polyLine {} {} (", a as usize + z, b as usize + z)?;
-            for (k, q) in p[1..p.len() - 1].iter().enumerate() {
-                if k > 0 {
-                    w.write_all(b" ")?;
-                }
-                write!(
-                    w,
-                    "({:?} {:?} {:?})",
-                    q.x,
-                    q.y,
-                    if z == 0 { 0.0 } else { dz }
-                )?;
-            }
-            writeln!(w, ")")?;
-        }
-    }
-    writeln!(w, ");")?;
-    // boundary faces: piece sides whose fine edges are on the boundary
+    Ok(curved)
+}
+
+/// The `boundary` list of a 2D mesh: piece sides whose fine edges are on
+/// the boundary, by patch, then the caps in `frontAndBack`.
+fn write_boundary_2d(
+    w: &mut dyn Write,
+    v: &MeshView,
+    m: &crate::mesh::Mesh,
+    pieces: &[Piece],
+    vs: &Vertices,
+) -> io::Result<()> {
+    let nv = vs.nodes.len();
     let p2 = crate::boundary::patches_2d(m, v.names);
     let sides = p2.side_map(m);
     let mut faces: Vec<Vec<[usize; 4]>> = vec![Vec::new(); p2.patches().len()];
-    for p in &pieces {
+    for p in pieces {
         let g = &m.grids[p.grid];
         let ([i0, i1], [j0, j1]) = (p.i, p.j);
         // counter-clockwise sides: (from, to, a neighbour node along it)
@@ -297,34 +390,23 @@ fn write_2d(w: &mut dyn Write, v: &MeshView, m: &crate::mesh::Mesh) -> io::Resul
         ] {
             let (a, n) = (g.node(from.0, from.1), g.node(next.0, next.1));
             if let Some(&patch) = sides.get(&(a.min(n), a.max(n))) {
-                let u = vertex_of[a as usize] as usize;
-                let v = vertex_of[g.node(to.0, to.1) as usize] as usize;
+                let u = vs.label_of[a as usize] as usize;
+                let v = vs.label_of[g.node(to.0, to.1) as usize] as usize;
                 faces[patch].push([u, v, v + nv, u + nv]);
             }
         }
     }
     writeln!(w, "boundary\n(")?;
-    let face = |f: &[usize; 4]| format!("({} {} {} {})", f[0], f[1], f[2], f[3]);
     for (patch, list) in p2.patches().iter().zip(&faces) {
         if list.is_empty() {
             continue;
         }
         let fs: Vec<String> = list.iter().map(face).collect();
-        writeln!(
-            w,
-            "    {}\n    {{\n        type {};\n{}        faces ( {} );\n    }}",
-            word(&patch.name),
-            patch.kind.word(),
-            neighbour_line(&patch.kind),
-            fs.join(" ")
-        )?;
+        write_patch(w, patch, &fs)?;
     }
     let mut fb = Vec::new();
-    for p in &pieces {
-        let g = &m.grids[p.grid];
-        let ([i0, i1], [j0, j1]) = (p.i, p.j);
-        let c = [(i0, j0), (i1, j0), (i1, j1), (i0, j1)]
-            .map(|(i, j)| vertex_of[g.node(i, j) as usize] as usize);
+    for p in pieces {
+        let c = corners_2d(&m.grids[p.grid], p, vs);
         fb.push(face(&[c[0], c[3], c[2], c[1]]));
         fb.push(face(&[c[0] + nv, c[1] + nv, c[2] + nv, c[3] + nv]));
     }
@@ -333,9 +415,7 @@ fn write_2d(w: &mut dyn Write, v: &MeshView, m: &crate::mesh::Mesh) -> io::Resul
         "    frontAndBack\n    {{\n        type empty;\n        faces ( {} );\n    }}",
         fb.join(" ")
     )?;
-    writeln!(w, ");")?;
-    writeln!(w, "mergePatchPairs ();")?;
-    Ok(())
+    writeln!(w, ");")
 }
 
 /// `neighbourPatch` of a cyclic patch (blockMesh matches the faces).
@@ -457,34 +537,57 @@ fn conforming_pieces3(m: &crate::mesh::hex::HexMesh) -> (Vec<Piece3>, Vec<bool>)
 /// they are not uniform), `polyLine`s for curved edges, and one patch per
 /// boundary name with its type (unnamed faces in the default patch).
 fn write_3d(w: &mut dyn Write, v: &MeshView, m: &crate::mesh::hex::HexMesh) -> io::Result<()> {
-    use super::polymesh::OUTWARD_FACES;
     let (pieces, corner) = conforming_pieces3(m);
-    let mut vertex_of = vec![u32::MAX; m.nodes.len()];
-    let mut vertices = Vec::new();
-    for (n, &c) in corner.iter().enumerate() {
-        if c {
-            vertex_of[n] = vertices.len() as u32;
-            vertices.push(n as u32);
-        }
-    }
-    writeln!(
+    let vs = Vertices::of(&corner);
+    write_header(
         w,
-        "FoamFile\n{{\n    version     2.0;\n    format      ascii;\n    class       dictionary;\n    object      blockMeshDict;\n}}"
+        format_args!(
+            "block {}: hex blocking ({}), blocks meeting face to face",
+            word(v.name),
+            word(v.template)
+        ),
     )?;
-    writeln!(
-        w,
-        "// blkmesh block {}: hex blocking ({}), blocks meeting face to face",
-        word(v.name),
-        word(v.template)
-    )?;
-    writeln!(w, "scale 1;")?;
     writeln!(w, "vertices\n(")?;
-    for (i, &n) in vertices.iter().enumerate() {
+    for (i, &n) in vs.nodes.iter().enumerate() {
         let p = m.nodes[n as usize];
         let label = v.vertex_name(n as usize);
         writeln!(w, "    ({:?} {:?} {:?}) // {} {}", p.x, p.y, p.z, i, label)?;
     }
     writeln!(w, ");")?;
+    let (curved, piece_corners) = write_blocks_3d(w, m, &pieces, &vs)?;
+    writeln!(w, "edges\n(")?;
+    for (&(a, b), p) in &curved {
+        write_poly_line(w, a as usize, b as usize, p[1..p.len() - 1].iter().copied())?;
+    }
+    writeln!(w, ");")?;
+    let pm = super::polymesh::from_view(v, true).map_err(io::Error::other)?;
+    let faces = piece_faces_3d(m, &pm, &pieces, &piece_corners);
+    writeln!(w, "boundary\n(")?;
+    for (patch, list) in pm.patches.iter().zip(&faces) {
+        let fs: Vec<String> = list.iter().map(face).collect();
+        write_patch(w, patch, &fs)?;
+    }
+    writeln!(w, ");")?;
+    writeln!(w, "mergePatchPairs ();")?;
+    Ok(())
+}
+
+/// The grid index of corner `c` (VTK order) of a piece.
+fn corner_idx(p: &Piece3, c: usize) -> [u32; 3] {
+    let stu = crate::blocking::hex::CORNER_STU[c];
+    [0, 1, 2].map(|d| p.r[d][stu[d] as usize])
+}
+
+/// The curved edges of a hex mesh's blocks, and each piece's vertex labels.
+type Blocks3 = (BTreeMap<(u32, u32), Vec<glam::DVec3>>, Vec<[u32; 8]>);
+
+/// The `blocks` list of a hex mesh with an `edgeGrading` per edge.
+fn write_blocks_3d(
+    w: &mut dyn Write,
+    m: &crate::mesh::hex::HexMesh,
+    pieces: &[Piece3],
+    vs: &Vertices,
+) -> io::Result<Blocks3> {
     // blockMesh edge order: x (0-1 3-2 7-6 4-5), y (0-3 1-2 5-6 4-7), z (0-4 1-5 2-6 3-7)
     const ORDER: [(usize, usize, usize); 12] = [
         (0, 1, 0),
@@ -500,18 +603,14 @@ fn write_3d(w: &mut dyn Write, v: &MeshView, m: &crate::mesh::hex::HexMesh) -> i
         (2, 6, 2),
         (3, 7, 2),
     ];
-    let corner_idx = |p: &Piece3, c: usize| -> [u32; 3] {
-        let stu = crate::blocking::hex::CORNER_STU[c];
-        [0, 1, 2].map(|d| p.r[d][stu[d] as usize])
-    };
     let mut curved: BTreeMap<(u32, u32), Vec<glam::DVec3>> = BTreeMap::new();
     let mut piece_corners = Vec::with_capacity(pieces.len());
     writeln!(w, "blocks\n(")?;
-    for p in &pieces {
+    for p in pieces {
         let g = &m.grids[p.grid];
         let c: [u32; 8] = std::array::from_fn(|k| {
             let idx = corner_idx(p, k);
-            vertex_of[g.node(idx[0], idx[1], idx[2]) as usize]
+            vs.label_of[g.node(idx[0], idx[1], idx[2]) as usize]
         });
         piece_corners.push(c);
         let mut gr = Vec::with_capacity(12);
@@ -526,14 +625,7 @@ fn write_3d(w: &mut dyn Write, v: &MeshView, m: &crate::mesh::hex::HexMesh) -> i
                 .collect();
             gr.push(grading(&lengths(&pts, glam::DVec3::length)));
             if pts.len() > 2 && !is_straight3(&pts) {
-                let (va, vb) = (c[a], c[b]);
-                curved.entry((va.min(vb), va.max(vb))).or_insert_with(|| {
-                    if va <= vb {
-                        pts.clone()
-                    } else {
-                        pts.iter().rev().copied().collect()
-                    }
-                });
+                note_curved(&mut curved, c[a], c[b], &pts);
             }
         }
         writeln!(
@@ -555,20 +647,19 @@ fn write_3d(w: &mut dyn Write, v: &MeshView, m: &crate::mesh::hex::HexMesh) -> i
         )?;
     }
     writeln!(w, ");")?;
-    writeln!(w, "edges\n(")?;
-    for (&(a, b), p) in &curved {
-        write!(w, "    polyLine {a} {b} (")?;
-        for (k, q) in p[1..p.len() - 1].iter().enumerate() {
-            if k > 0 {
-                w.write_all(b" ")?;
-            }
-            write!(w, "({:?} {:?} {:?})", q.x, q.y, q.z)?;
-        }
-        writeln!(w, ")")?;
-    }
-    writeln!(w, ");")?;
-    // the patch of every boundary fine face, from the polyMesh's labelling
-    let pm = super::polymesh::from_view(v, true).map_err(io::Error::other)?;
+    Ok((curved, piece_corners))
+}
+
+/// The boundary piece faces of a hex mesh by patch, each patch taken from
+/// the polyMesh's labelling of one fine face on it.
+fn piece_faces_3d(
+    m: &crate::mesh::hex::HexMesh,
+    pm: &super::polymesh::PolyMesh,
+    pieces: &[Piece3],
+    piece_corners: &[[u32; 8]],
+) -> Vec<Vec<[u32; 4]>> {
+    use super::polymesh::OUTWARD_FACES;
+    // the patch of every boundary fine face
     let first = pm.neighbour.len();
     let mut face_patch: std::collections::HashMap<(u32, u8), usize> =
         std::collections::HashMap::with_capacity(pm.boundary_local.len());
@@ -580,7 +671,7 @@ fn write_3d(w: &mut dyn Write, v: &MeshView, m: &crate::mesh::hex::HexMesh) -> i
     let mut faces: Vec<Vec<[u32; 4]>> = vec![Vec::new(); pm.patches.len()];
     // OUTWARD_FACES[f] lies on axis FACE_AXIS[f] at its low (0) or high (1) end
     const FACE_SIDE: [(usize, usize); 6] = [(2, 0), (2, 1), (1, 0), (0, 1), (1, 1), (0, 0)];
-    for (p, c) in pieces.iter().zip(&piece_corners) {
+    for (p, c) in pieces.iter().zip(piece_corners) {
         let g = &m.grids[p.grid];
         let [a, b, _] = g.dims;
         for (f, &(axis, end)) in FACE_SIDE.iter().enumerate() {
@@ -597,22 +688,5 @@ fn write_3d(w: &mut dyn Write, v: &MeshView, m: &crate::mesh::hex::HexMesh) -> i
             }
         }
     }
-    writeln!(w, "boundary\n(")?;
-    for (patch, list) in pm.patches.iter().zip(&faces) {
-        let fs: Vec<String> = list
-            .iter()
-            .map(|f| format!("({} {} {} {})", f[0], f[1], f[2], f[3]))
-            .collect();
-        writeln!(
-            w,
-            "    {}\n    {{\n        type {};\n{}        faces ( {} );\n    }}",
-            word(&patch.name),
-            patch.kind.word(),
-            neighbour_line(&patch.kind),
-            fs.join(" ")
-        )?;
-    }
-    writeln!(w, ");")?;
-    writeln!(w, "mergePatchPairs ();")?;
-    Ok(())
+    faces
 }
