@@ -229,8 +229,54 @@ const SIDES3: [&str; 6] = ["kmin", "kmax", "jmin", "imax", "jmax", "imin"];
 /// names. Found on the fine mesh, so partial faces (an extruded plain
 /// block against a template) are exact.
 fn interfaces_3d(v: &MeshView, m: &crate::mesh::hex::HexMesh) -> io::Result<Value> {
-    use super::polymesh::{face_neighbours, NONE, OUTWARD_FACES};
     let pm = v.boundary()?;
+    let groups = face_groups(&pm, m);
+    let surface = surface_indices(m);
+    let mut ifaces = Vec::new();
+    let mut boundary = Vec::new();
+    for (&(z, f, target), faces) in &groups {
+        let g = &m.grids[z];
+        let Some((lo, hi)) = range_of(&surface, z, faces) else {
+            continue;
+        };
+        let side = json!({"zone": z, "name": g.name, "face": SIDES3[f], "from": lo, "to": hi});
+        match target {
+            Ok(partner) => {
+                if (z, f) > partner {
+                    continue; // listed from the other side
+                }
+                let a = ZoneFace { z, f, lo, hi };
+                if let Some(j) = interface_3d(m, &surface, &groups, &a, partner, side, faces.len())
+                {
+                    ifaces.push(j);
+                }
+            }
+            Err(p) => {
+                let patch = &pm.patches[p];
+                boundary.push(json!({"side": side, "name": patch.name, "type": patch.kind.word(), "faces": faces.len()}));
+            }
+        }
+    }
+    let zones: Vec<Value> = m
+        .grids
+        .iter()
+        .enumerate()
+        .map(|(z, g)| json!({"zone": z, "name": g.name, "idim": g.dims[0] + 1, "jdim": g.dims[1] + 1, "kdim": g.dims[2] + 1}))
+        .collect();
+    Ok(json!({
+        "format": "plot3d-3d-multiblock-whole",
+        "index_base": 0,
+        "zones": zones,
+        "interfaces": ifaces,
+        "boundary": boundary,
+    }))
+}
+
+/// The fine faces on the zone faces, by what each meets: a face between
+/// two zones by the other zone's face, a boundary face by its patch
+/// (faces inside a zone are left out).
+fn face_groups(pm: &super::view::Facets, m: &crate::mesh::hex::HexMesh) -> FaceGroups {
+    use super::polymesh::{face_neighbours, NONE, OUTWARD_FACES};
     let mut patch_of: HashMap<(u32, u8), usize> = HashMap::new();
     for &(k, start, n) in &pm.groups {
         for f in start..start + n {
@@ -238,8 +284,6 @@ fn interfaces_3d(v: &MeshView, m: &crate::mesh::hex::HexMesh) -> io::Result<Valu
         }
     }
     let nbr = face_neighbours(&m.cells, m.nodes.len());
-    let surface = surface_indices(m);
-    let zone_index = |z: usize, n: u32| surface.get(&(z, n)).copied();
     let mut zone_of = vec![0usize; m.cells.len()];
     for (z, g) in m.grids.iter().enumerate() {
         let n: usize = g.dims.iter().map(|&d| d as usize).product();
@@ -277,77 +321,73 @@ fn interfaces_3d(v: &MeshView, m: &crate::mesh::hex::HexMesh) -> io::Result<Valu
             }
         }
     }
-    let range_of = |z: usize, faces: &[[u32; 4]]| -> Option<([u32; 3], [u32; 3])> {
-        let mut lo = [u32::MAX; 3];
-        let mut hi = [0u32; 3];
-        for f in faces {
-            for &n in f {
-                let idx = zone_index(z, n)?;
-                for d in 0..3 {
-                    lo[d] = lo[d].min(idx[d]);
-                    hi[d] = hi[d].max(idx[d]);
-                }
-            }
-        }
-        Some((lo, hi))
-    };
-    let mut ifaces = Vec::new();
-    let mut boundary = Vec::new();
-    for ((z, f, target), faces) in &groups {
-        let g = &m.grids[*z];
-        let Some((lo, hi)) = range_of(*z, faces) else {
-            continue;
-        };
-        let side = json!({"zone": z, "name": g.name, "face": SIDES3[*f], "from": lo, "to": hi});
-        match target {
-            Ok((z2, f2)) => {
-                if (z, f) > (z2, f2) {
-                    continue; // listed from the other side
-                }
-                let g2 = &m.grids[*z2];
-                // the four corners of this range, over its two free axes
-                let free: Vec<usize> = (0..3).filter(|&d| lo[d] != hi[d]).collect();
-                if free.len() != 2 {
-                    continue;
-                }
-                let (p, q) = (free[0], free[1]);
-                let mut points = Vec::new();
-                for (up, uq) in [(false, false), (true, false), (true, true), (false, true)] {
-                    let mut idx = lo;
-                    idx[p] = if up { hi[p] } else { lo[p] };
-                    idx[q] = if uq { hi[q] } else { lo[q] };
-                    let node = g.node(idx[0], idx[1], idx[2]);
-                    points.push(json!({"a": idx, "b": zone_index(*z2, node)}));
-                }
-                let other = faces_of_partner(&groups, *z2, *f2, *z, *f);
-                let Some((lo2, hi2)) = range_of(*z2, other) else {
-                    continue;
-                };
-                ifaces.push(json!({
-                    "a": side,
-                    "b": {"zone": z2, "name": g2.name, "face": SIDES3[*f2], "from": lo2, "to": hi2},
-                    "corners": points,
-                    "faces": faces.len(),
-                }));
-            }
-            Err(p) => {
-                let patch = &pm.patches[*p];
-                boundary.push(json!({"side": side, "name": patch.name, "type": patch.kind.word(), "faces": faces.len()}));
+    groups
+}
+
+/// The `[i, j, k]` range a set of fine faces covers in zone `z` (none if a
+/// node is not on the zone's surface).
+fn range_of(
+    surface: &HashMap<(usize, u32), [u32; 3]>,
+    z: usize,
+    faces: &[[u32; 4]],
+) -> Option<([u32; 3], [u32; 3])> {
+    let mut lo = [u32::MAX; 3];
+    let mut hi = [0u32; 3];
+    for f in faces {
+        for &n in f {
+            let idx = *surface.get(&(z, n))?;
+            for d in 0..3 {
+                lo[d] = lo[d].min(idx[d]);
+                hi[d] = hi[d].max(idx[d]);
             }
         }
     }
-    let zones: Vec<Value> = m
-        .grids
-        .iter()
-        .enumerate()
-        .map(|(z, g)| json!({"zone": z, "name": g.name, "idim": g.dims[0] + 1, "jdim": g.dims[1] + 1, "kdim": g.dims[2] + 1}))
-        .collect();
-    Ok(json!({
-        "format": "plot3d-3d-multiblock-whole",
-        "index_base": 0,
-        "zones": zones,
-        "interfaces": ifaces,
-        "boundary": boundary,
+    Some((lo, hi))
+}
+
+/// One side of a 3D interface: zone, local face and its index range.
+struct ZoneFace {
+    z: usize,
+    f: usize,
+    lo: [u32; 3],
+    hi: [u32; 3],
+}
+
+/// The interface between zone face `a` (its JSON `side`, `count` fine
+/// faces) and the `partner` zone face: the partner's range and the four
+/// corners of `a`'s range with their indices in the partner zone.
+fn interface_3d(
+    m: &crate::mesh::hex::HexMesh,
+    surface: &HashMap<(usize, u32), [u32; 3]>,
+    groups: &FaceGroups,
+    a: &ZoneFace,
+    (z2, f2): (usize, usize),
+    side: Value,
+    count: usize,
+) -> Option<Value> {
+    let (g, g2) = (&m.grids[a.z], &m.grids[z2]);
+    let (lo, hi) = (a.lo, a.hi);
+    // the four corners of this range, over its two free axes
+    let free: Vec<usize> = (0..3).filter(|&d| lo[d] != hi[d]).collect();
+    if free.len() != 2 {
+        return None;
+    }
+    let (p, q) = (free[0], free[1]);
+    let mut points = Vec::new();
+    for (up, uq) in [(false, false), (true, false), (true, true), (false, true)] {
+        let mut idx = lo;
+        idx[p] = if up { hi[p] } else { lo[p] };
+        idx[q] = if uq { hi[q] } else { lo[q] };
+        let node = g.node(idx[0], idx[1], idx[2]);
+        points.push(json!({"a": idx, "b": surface.get(&(z2, node)).copied()}));
+    }
+    let other = faces_of_partner(groups, z2, f2, a.z, a.f);
+    let (lo2, hi2) = range_of(surface, z2, other)?;
+    Some(json!({
+        "a": side,
+        "b": {"zone": z2, "name": g2.name, "face": SIDES3[f2], "from": lo2, "to": hi2},
+        "corners": points,
+        "faces": count,
     }))
 }
 
