@@ -301,82 +301,137 @@ fn order_cyclics(
                 boundary[q].len()
             )));
         }
+        let faces = Faces { points, cells };
+        boundary[q] = faces.pair(&boundary[p], &boundary[q]).map_err(|c| {
+            bad(format!(
+                "its face at ({}, {}, {}) has no translated partner face in {partner}",
+                c.x, c.y, c.z
+            ))
+        })?;
+    }
+    Ok(())
+}
+
+/// The faces of a hex mesh's cells, by (cell, local face).
+#[derive(Clone, Copy)]
+struct Faces<'a> {
+    points: &'a [DVec3],
+    cells: &'a [[u32; 8]],
+}
+
+impl Faces<'_> {
+    fn centre(&self, c: usize, f: usize) -> DVec3 {
+        centre(self.points, &self.cells[c], f)
+    }
+
+    /// Point `j` of local face `f` of cell `c`.
+    fn point(&self, c: usize, f: usize, j: usize) -> DVec3 {
+        self.points[self.cells[c][OUTWARD_FACES[f][j]] as usize]
+    }
+
+    /// The faces of `other` in the order of their translates in `this`,
+    /// each rotated to start at the translate of its match's first point;
+    /// the centre of a face without a partner is the error.
+    fn pair(
+        self,
+        this: &[(usize, usize, usize)],
+        other: &[(usize, usize, usize)],
+    ) -> Result<Vec<(usize, usize, usize)>, DVec3> {
         let mean = |list: &[(usize, usize, usize)]| {
             list.iter()
-                .map(|&(c, f, _)| centre(points, &cells[c], f))
+                .map(|&(c, f, _)| self.centre(c, f))
                 .sum::<DVec3>()
                 / list.len().max(1) as f64
         };
-        let shift = mean(&boundary[q]) - mean(&boundary[p]);
-        let scale = boundary[p]
+        let shift = mean(other) - mean(this);
+        let scale = this
             .iter()
-            .map(|&(c, f, _)| {
-                let cell = &cells[c];
-                let a = points[cell[OUTWARD_FACES[f][0]] as usize];
-                let b = points[cell[OUTWARD_FACES[f][1]] as usize];
-                (a - b).length()
-            })
+            .map(|&(c, f, _)| (self.point(c, f, 0) - self.point(c, f, 1)).length())
             .fold(f64::INFINITY, f64::min);
-        let extent = points
+        let extent = self
+            .points
             .iter()
             .fold(0.0f64, |a, p| a.max(p.abs().max_element()));
         let tol = 1e-6 * scale.max(f64::MIN_POSITIVE) + 1e-12 * extent;
-        // partner face centres in a grid of cells one smallest edge wide:
-        // each face looks in the 27 cells around its translate (linear time)
-        let h = scale.max(f64::MIN_POSITIVE);
-        let cell_of = |x: DVec3| (x / h).floor().as_i64vec3().to_array();
-        let mut grid: HashMap<[i64; 3], Vec<usize>> = HashMap::new();
-        for (k, &(c2, f2, _)) in boundary[q].iter().enumerate() {
-            grid.entry(cell_of(centre(points, &cells[c2], f2)))
-                .or_default()
-                .push(k);
-        }
-        let mut taken = vec![false; boundary[q].len()];
-        let mut ordered = Vec::with_capacity(boundary[q].len());
-        for &(c, f, _) in &boundary[p] {
-            let target = centre(points, &cells[c], f) + shift;
-            let at = cell_of(target);
-            let mut best = (usize::MAX, f64::INFINITY);
-            for dx in -1..=1 {
-                for dy in -1..=1 {
-                    for dz in -1..=1 {
-                        let key = [at[0] + dx, at[1] + dy, at[2] + dz];
-                        for &k in grid.get(&key).map(Vec::as_slice).unwrap_or(&[]) {
-                            let (c2, f2, _) = boundary[q][k];
-                            let d = (centre(points, &cells[c2], f2) - target).length();
-                            if !taken[k] && d < best.1 {
-                                best = (k, d);
-                            }
-                        }
-                    }
-                }
-            }
-            let (k, d) = best;
+        let grid = CentreGrid::of(self, other, scale.max(f64::MIN_POSITIVE));
+        let mut taken = vec![false; other.len()];
+        let mut ordered = Vec::with_capacity(other.len());
+        for &(c, f, _) in this {
+            let target = self.centre(c, f) + shift;
+            let (k, d) = grid.nearest(self, other, &taken, target);
             if k == usize::MAX || d > tol {
-                let c = centre(points, &cells[c], f);
-                return Err(bad(format!(
-                    "its face at ({}, {}, {}) has no translated partner face in {partner}",
-                    c.x, c.y, c.z
-                )));
+                return Err(self.centre(c, f));
             }
             // OpenFOAM pairs point 0 with point 0 (the rest run the other
             // way): rotate the partner face so that its first point is the
             // translate of this face's first point
             taken[k] = true;
-            let (c2, f2, _) = boundary[q][k];
-            let first = points[cells[c][OUTWARD_FACES[f][0]] as usize] + shift;
+            let (c2, f2, _) = other[k];
+            let first = self.point(c, f, 0) + shift;
             let rot = (0..4)
                 .min_by(|&a, &b| {
-                    let da = (points[cells[c2][OUTWARD_FACES[f2][a]] as usize] - first).length();
-                    let db = (points[cells[c2][OUTWARD_FACES[f2][b]] as usize] - first).length();
+                    let da = (self.point(c2, f2, a) - first).length();
+                    let db = (self.point(c2, f2, b) - first).length();
                     da.total_cmp(&db)
                 })
                 .unwrap_or(0);
             ordered.push((c2, f2, rot));
         }
-        boundary[q] = ordered;
+        Ok(ordered)
     }
-    Ok(())
+}
+
+/// Partner face centres in a grid of cells one smallest edge wide: each
+/// face looks in the 27 cells around its translate (linear time).
+struct CentreGrid {
+    h: f64,
+    cells: HashMap<[i64; 3], Vec<usize>>,
+}
+
+impl CentreGrid {
+    fn of(faces: Faces, list: &[(usize, usize, usize)], h: f64) -> CentreGrid {
+        let mut grid = CentreGrid {
+            h,
+            cells: HashMap::new(),
+        };
+        for (k, &(c2, f2, _)) in list.iter().enumerate() {
+            let key = grid.cell_of(faces.centre(c2, f2));
+            grid.cells.entry(key).or_default().push(k);
+        }
+        grid
+    }
+
+    fn cell_of(&self, x: DVec3) -> [i64; 3] {
+        (x / self.h).floor().as_i64vec3().to_array()
+    }
+
+    /// The untaken face of `list` whose centre is nearest `target`, and its
+    /// distance (`usize::MAX` if none is in the 27 cells around it).
+    fn nearest(
+        &self,
+        faces: Faces,
+        list: &[(usize, usize, usize)],
+        taken: &[bool],
+        target: DVec3,
+    ) -> (usize, f64) {
+        let at = self.cell_of(target);
+        let mut best = (usize::MAX, f64::INFINITY);
+        for dx in -1..=1 {
+            for dy in -1..=1 {
+                for dz in -1..=1 {
+                    let key = [at[0] + dx, at[1] + dy, at[2] + dz];
+                    for &k in self.cells.get(&key).map(Vec::as_slice).unwrap_or(&[]) {
+                        let (c2, f2, _) = list[k];
+                        let d = (faces.centre(c2, f2) - target).length();
+                        if !taken[k] && d < best.1 {
+                            best = (k, d);
+                        }
+                    }
+                }
+            }
+        }
+        best
+    }
 }
 
 /// The five files of a polyMesh, in the order they are written.
