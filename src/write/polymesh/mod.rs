@@ -285,69 +285,7 @@ fn from_quads(m: &crate::mesh::Mesh, names: &BoundaryNames) -> Result<PolyMesh, 
 pub fn boundary_of_hexes(m: &HexMesh, names: &BoundaryNames) -> Result<PolyMesh, PolyMeshError> {
     let (list, labels) = crate::boundary::patches_3d(&m.face_tags, &m.face_tag_names, names);
     let default = list.find(&names.default.name);
-    let key = |c: usize, f: usize| -> [u32; 4] {
-        let mut k = OUTWARD_FACES[f].map(|j| m.cells[c][j]);
-        k.sort_unstable();
-        k
-    };
-    let covered: usize = m
-        .grids
-        .iter()
-        .map(|g| g.dims.iter().map(|&d| d as usize).product::<usize>())
-        .sum();
-    // faces that may lie on the boundary
-    let mut candidates: Vec<(usize, usize)> = Vec::new();
-    if covered == m.cells.len() {
-        for g in &m.grids {
-            let [a, b, c] = g.dims.map(|d| d as usize);
-            let at = |i: usize, j: usize, k: usize| g.first_cell + (k * b + j) * a + i;
-            for k in 0..c {
-                for j in 0..b {
-                    for i in 0..a {
-                        // OUTWARD_FACES: z−, z+, then the sides over
-                        // edges 0-1 (j = 0), 1-2 (i = a), 2-3 (j = b), 3-0 (i = 0)
-                        let on = [
-                            (k == 0, 0),
-                            (k + 1 == c, 1),
-                            (j == 0, 2),
-                            (i + 1 == a, 3),
-                            (j + 1 == b, 4),
-                            (i == 0, 5),
-                        ];
-                        for (side, f) in on {
-                            if side {
-                                candidates.push((at(i, j, k), f));
-                            }
-                        }
-                    }
-                }
-            }
-        }
-    } else {
-        candidates.extend((0..m.cells.len()).flat_map(|c| (0..6).map(move |f| (c, f))));
-    }
-    // a candidate met twice is a face between two grids
-    let mut open: std::collections::HashMap<[u32; 4], usize> =
-        std::collections::HashMap::with_capacity(candidates.len());
-    let mut paired = vec![false; candidates.len()];
-    for (x, &(c, f)) in candidates.iter().enumerate() {
-        match open.remove(&key(c, f)) {
-            Some(y) => {
-                paired[x] = true;
-                paired[y] = true;
-            }
-            None => {
-                open.insert(key(c, f), x);
-            }
-        }
-    }
-    let mut faces_on: Vec<(usize, usize)> = candidates
-        .iter()
-        .zip(&paired)
-        .filter(|(_, &p)| !p)
-        .map(|(&cf, _)| cf)
-        .collect();
-    faces_on.sort_unstable();
+    let faces_on = unpaired(m, &candidate_faces(m));
     let mut boundary: Vec<Vec<(usize, usize)>> = vec![Vec::new(); list.patches.len()];
     for (c, f) in faces_on {
         let p = labels
@@ -381,6 +319,80 @@ pub fn boundary_of_hexes(m: &HexMesh, names: &BoundaryNames) -> Result<PolyMesh,
         }
     }
     Ok(pm)
+}
+
+/// The (cell, local face) pairs that may lie on the boundary of a hex
+/// mesh: the faces on the sides of the sub-block grids, or every face
+/// when the grids do not cover all cells.
+fn candidate_faces(m: &HexMesh) -> Vec<(usize, usize)> {
+    let covered: usize = m
+        .grids
+        .iter()
+        .map(|g| g.dims.iter().map(|&d| d as usize).product::<usize>())
+        .sum();
+    let mut candidates: Vec<(usize, usize)> = Vec::new();
+    if covered == m.cells.len() {
+        for g in &m.grids {
+            let [a, b, c] = g.dims.map(|d| d as usize);
+            let at = |i: usize, j: usize, k: usize| g.first_cell + (k * b + j) * a + i;
+            for k in 0..c {
+                for j in 0..b {
+                    for i in 0..a {
+                        // OUTWARD_FACES: z−, z+, then the sides over
+                        // edges 0-1 (j = 0), 1-2 (i = a), 2-3 (j = b), 3-0 (i = 0)
+                        let on = [
+                            (k == 0, 0),
+                            (k + 1 == c, 1),
+                            (j == 0, 2),
+                            (i + 1 == a, 3),
+                            (j + 1 == b, 4),
+                            (i == 0, 5),
+                        ];
+                        for (side, f) in on {
+                            if side {
+                                candidates.push((at(i, j, k), f));
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    } else {
+        candidates.extend((0..m.cells.len()).flat_map(|c| (0..6).map(move |f| (c, f))));
+    }
+    candidates
+}
+
+/// The candidates met once, sorted (a candidate met twice is a face
+/// between two grids).
+fn unpaired(m: &HexMesh, candidates: &[(usize, usize)]) -> Vec<(usize, usize)> {
+    let key = |c: usize, f: usize| -> [u32; 4] {
+        let mut k = OUTWARD_FACES[f].map(|j| m.cells[c][j]);
+        k.sort_unstable();
+        k
+    };
+    let mut open: std::collections::HashMap<[u32; 4], usize> =
+        std::collections::HashMap::with_capacity(candidates.len());
+    let mut paired = vec![false; candidates.len()];
+    for (x, &(c, f)) in candidates.iter().enumerate() {
+        match open.remove(&key(c, f)) {
+            Some(y) => {
+                paired[x] = true;
+                paired[y] = true;
+            }
+            None => {
+                open.insert(key(c, f), x);
+            }
+        }
+    }
+    let mut faces_on: Vec<(usize, usize)> = candidates
+        .iter()
+        .zip(&paired)
+        .filter(|(_, &p)| !p)
+        .map(|(&cf, _)| cf)
+        .collect();
+    faces_on.sort_unstable();
+    faces_on
 }
 
 fn from_hexes(
