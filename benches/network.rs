@@ -85,9 +85,30 @@ fn main() {
         .iter()
         .filter(|v| !v.is_boundary())
         .count();
-    let t1 = Instant::now();
-    let positions = solve::solve_positions(&net.blocking).expect("solve");
-    let t_solve = t1.elapsed();
+    // median of 5 solves each, alternating: AMD order (what
+    // `solve_positions` does) and vertex order (no fill-reducing order)
+    let median = |mut v: Vec<std::time::Duration>| {
+        v.sort();
+        v[v.len() / 2]
+    };
+    let (mut amd, mut nat) = (vec![], vec![]);
+    let mut positions = vec![];
+    let mut natural = vec![];
+    for _ in 0..5 {
+        let t = Instant::now();
+        positions = solve::solve_positions(&net.blocking).expect("solve");
+        amd.push(t.elapsed());
+        let t = Instant::now();
+        natural = solve::solve_positions_ordered(&net.blocking, solve::SparseOrdering::Natural)
+            .expect("solve");
+        nat.push(t.elapsed());
+    }
+    let (t_solve, t_natural) = (median(amd), median(nat));
+    let order_dev = positions
+        .iter()
+        .zip(&natural)
+        .map(|(a, b)| (*a - *b).length())
+        .fold(0.0, f64::max);
     let dev = positions
         .iter()
         .zip(&net.positions)
@@ -111,6 +132,10 @@ fn main() {
     println!(
         "  one global block-vertex solve of the merged blocking: {:.3} s (max difference to per-block placement {dev:.1e})",
         t_solve.as_secs_f64()
+    );
+    println!(
+        "  the same solve in vertex order instead of AMD order: {:.3} s (max difference {order_dev:.1e})",
+        t_natural.as_secs_f64()
     );
     println!("  fine mesh fill: {:.3} s", t_fill.as_secs_f64());
 }

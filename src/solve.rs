@@ -21,9 +21,30 @@ pub enum SolveError {
     Singular { free: Vec<VertexId> },
 }
 
+/// The order in which the sparse Cholesky (more than [`DENSE_LIMIT`]
+/// unknowns) eliminates the free vertices.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SparseOrdering {
+    /// Free vertices in vertex order (as numbered by the caller; a user
+    /// blocking in a scattered order fills the factor almost completely).
+    Natural,
+    /// Approximate minimum degree (the `amd` crate, a port of SuiteSparse's
+    /// AMD): little fill in any vertex numbering.
+    Amd,
+}
+
 /// Positions of all block vertices: pinned ones from the curves, free ones
 /// from the energy minimum.
 pub fn solve_positions(blocking: &Blocking) -> Result<Vec<DVec2>, SolveError> {
+    solve_positions_ordered(blocking, SparseOrdering::Amd)
+}
+
+/// [`solve_positions`] with the given elimination order of a sparse solve
+/// (benchmarks compare them; up to [`DENSE_LIMIT`] unknowns it is unused).
+pub fn solve_positions_ordered(
+    blocking: &Blocking,
+    ordering: SparseOrdering,
+) -> Result<Vec<DVec2>, SolveError> {
     let nv = blocking.vertices.len();
     let mut pos = vec![DVec2::ZERO; nv];
     // unknown index of each free vertex
@@ -74,7 +95,7 @@ pub fn solve_positions(blocking: &Blocking) -> Result<Vec<DVec2>, SolveError> {
     let solution = if nf <= DENSE_LIMIT {
         solve_dense(nf, &entries, &rhs)
     } else {
-        solve_sparse(nf, &entries, &rhs)
+        solve_sparse(nf, &entries, &rhs, ordering)
     }
     .ok_or(SolveError::Singular { free: free.clone() })?;
     for (k, v) in free.iter().enumerate() {
@@ -84,7 +105,7 @@ pub fn solve_positions(blocking: &Blocking) -> Result<Vec<DVec2>, SolveError> {
 }
 
 /// Up to this many unknowns a dense Cholesky is fastest.
-const DENSE_LIMIT: usize = 64;
+pub const DENSE_LIMIT: usize = 64;
 
 fn solve_dense(nf: usize, entries: &[(usize, usize, f64)], rhs: &[DVec2]) -> Option<Vec<DVec2>> {
     let mut a = DMatrix::<f64>::zeros(nf, nf);
@@ -103,12 +124,64 @@ fn solve_dense(nf: usize, entries: &[(usize, usize, f64)], rhs: &[DVec2]) -> Opt
     Some(to_points(&chol.solve(&rhs_matrix(rhs))))
 }
 
-/// Sparse Cholesky for large blockings (networks of thousands of blocks).
-fn solve_sparse(nf: usize, entries: &[(usize, usize, f64)], rhs: &[DVec2]) -> Option<Vec<DVec2>> {
+/// Elimination order of the symmetric matrix with the pattern of `entries`:
+/// `order[k]` is the unknown eliminated k-th. Natural order where AMD
+/// refuses the pattern or does not return a permutation.
+fn elimination_order(
+    nf: usize,
+    entries: &[(usize, usize, f64)],
+    ordering: SparseOrdering,
+) -> Vec<usize> {
+    let natural: Vec<usize> = (0..nf).collect();
+    if ordering == SparseOrdering::Natural {
+        return natural;
+    }
+    // the pattern in compressed columns, rows sorted, duplicates merged
+    let mut pattern: Vec<(usize, usize)> = entries.iter().map(|&(i, j, _)| (j, i)).collect();
+    pattern.sort_unstable();
+    pattern.dedup();
+    let mut col_start = vec![0usize; nf + 1];
+    for &(j, _) in &pattern {
+        col_start[j + 1] += 1;
+    }
+    for j in 0..nf {
+        col_start[j + 1] += col_start[j];
+    }
+    let rows: Vec<usize> = pattern.iter().map(|&(_, i)| i).collect();
+    let Ok((order, _, _)) = amd::order(nf, &col_start, &rows, &amd::Control::default()) else {
+        return natural;
+    };
+    let mut seen = vec![false; nf];
+    let is_permutation = order.len() == nf
+        && order
+            .iter()
+            .all(|&i| i < nf && !std::mem::replace(&mut seen[i], true));
+    if is_permutation {
+        order
+    } else {
+        natural
+    }
+}
+
+/// Sparse Cholesky for large blockings (networks of thousands of blocks,
+/// user blockings with many free vertices), of the matrix permuted into
+/// `ordering`'s elimination order.
+fn solve_sparse(
+    nf: usize,
+    entries: &[(usize, usize, f64)],
+    rhs: &[DVec2],
+    ordering: SparseOrdering,
+) -> Option<Vec<DVec2>> {
     use nalgebra_sparse::{factorization::CscCholesky, CooMatrix, CscMatrix};
+    let order = elimination_order(nf, entries, ordering);
+    // position of each unknown in the elimination order
+    let mut at = vec![0usize; nf];
+    for (k, &i) in order.iter().enumerate() {
+        at[i] = k;
+    }
     let mut coo = CooMatrix::new(nf, nf);
     for &(i, j, v) in entries {
-        coo.push(i, j, v);
+        coo.push(at[i], at[j], v);
     }
     let csc = CscMatrix::from(&coo);
     let chol = CscCholesky::factor(&csc).ok()?;
@@ -129,7 +202,9 @@ fn solve_sparse(nf: usize, entries: &[(usize, usize, f64)], rhs: &[DVec2]) -> Op
     if dmin.is_nan() || dmin <= 1e-7 * dmax {
         return None;
     }
-    Some(to_points(&chol.solve(&rhs_matrix(rhs))))
+    let permuted: Vec<DVec2> = order.iter().map(|&i| rhs[i]).collect();
+    let x = to_points(&chol.solve(&rhs_matrix(&permuted)));
+    Some(at.iter().map(|&k| x[k]).collect())
 }
 
 /// Residual of the stationarity condition at each free vertex (for tests):
@@ -166,4 +241,28 @@ fn to_points(x: &DMatrix<f64>) -> Vec<DVec2> {
     (0..x.nrows())
         .map(|i| DVec2::new(x[(i, 0)], x[(i, 1)]))
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn amd_order_is_a_permutation_even_with_an_empty_column() {
+        // a chain of 70 unknowns, unknown 5 in no sub-block (no entries)
+        let mut entries = vec![];
+        for i in (0..70).filter(|&i| i != 5) {
+            entries.push((i, i, 2.0));
+            if i + 1 < 70 && i + 1 != 5 {
+                entries.push((i, i + 1, -1.0));
+                entries.push((i + 1, i, -1.0));
+            }
+        }
+        let mut order = elimination_order(70, &entries, SparseOrdering::Amd);
+        order.sort_unstable();
+        assert_eq!(order, (0..70).collect::<Vec<_>>());
+        // and the solve reports the singular matrix instead of panicking
+        let rhs = vec![DVec2::ONE; 70];
+        assert!(solve_sparse(70, &entries, &rhs, SparseOrdering::Amd).is_none());
+    }
 }

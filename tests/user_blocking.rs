@@ -51,6 +51,26 @@ fn dense_and_sparse_solves_give_smoothing_fixed_points() {
 }
 
 #[test]
+fn the_sparse_solve_gives_the_same_positions_in_any_elimination_order() {
+    use blkmesh::solve::{solve_positions_ordered, stationarity_residual, SparseOrdering};
+    // 361 free vertices: the sparse path
+    let p = build_user(&grid(20, [3, 2]), true).unwrap();
+    assert!(p.free > blkmesh::solve::DENSE_LIMIT);
+    let natural = solve_positions_ordered(&p.blocking, SparseOrdering::Natural).unwrap();
+    let amd = solve_positions_ordered(&p.blocking, SparseOrdering::Amd).unwrap();
+    let diff = natural
+        .iter()
+        .zip(&amd)
+        .map(|(a, b)| (*a - *b).length())
+        .fold(0.0, f64::max);
+    assert!(diff < 1e-12, "orders differ by {diff:e}");
+    assert!(stationarity_residual(&p.blocking, &natural) < 1e-11);
+    assert!(stationarity_residual(&p.blocking, &amd) < 1e-11);
+    // what build_user placed is the AMD solve
+    assert_eq!(p.positions, amd);
+}
+
+#[test]
 fn a_curved_boundary_is_not_a_fixed_point_of_the_guess() {
     // the check can fail: skip the solve by fixing every vertex
     let mut g = grid(3, [3, 2]);
