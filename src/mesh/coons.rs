@@ -9,17 +9,25 @@ use std::ops::{Add, Mul, Sub};
 pub trait Point: Copy + Add<Output = Self> + Sub<Output = Self> + Mul<f64, Output = Self> {
     /// The Euclidean length of the point as a vector.
     fn norm(self) -> f64;
+    /// glam's `lerp` (the straight edges of the fill use exactly it).
+    fn lerp(self, rhs: Self, s: f64) -> Self;
 }
 
 impl Point for DVec2 {
     fn norm(self) -> f64 {
         self.length()
     }
+    fn lerp(self, rhs: Self, s: f64) -> Self {
+        DVec2::lerp(self, rhs, s)
+    }
 }
 
 impl Point for DVec3 {
     fn norm(self) -> f64 {
         self.length()
+    }
+    fn lerp(self, rhs: Self, s: f64) -> Self {
+        DVec3::lerp(self, rhs, s)
     }
 }
 

@@ -11,9 +11,10 @@
 //! 2D fill, arc-length parameters) and hex interiors trilinearly blended
 //! transfinite interpolation of their six faces.
 
+use super::lines::{curve_span, edge_lines, CurveIds, Frame, Lines, OnCurve};
 use crate::blocking::hex::HEX_FACES;
-use crate::blocking::hex::{face_key, FaceKey, HexBlocking, HexTopologyError};
-use crate::blocking::{edge_key, EdgeKey, VertexId};
+use crate::blocking::hex::{face_key, FaceKey, Hex, HexBlocking, HexTopologyError};
+use crate::blocking::VertexId;
 use glam::DVec3;
 use std::collections::BTreeMap;
 
@@ -88,11 +89,6 @@ impl HexMesh {
     }
 }
 
-struct Line {
-    pos: Vec<DVec3>,
-    ids: Vec<u32>,
-}
-
 /// A face grid in its canonical frame: (p+1) × (q+1), row-major in i.
 struct FaceGrid {
     corners: [VertexId; 4],
@@ -159,230 +155,45 @@ pub fn fill(blocking: &HexBlocking, positions: &[DVec3]) -> Result<HexMesh, HexT
     let edges = blocking.edges()?;
     blocking.check_curve_spans()?;
     blocking.check_faces()?;
-    let nv = blocking.vertices.len();
     let mut nodes: Vec<DVec3> = positions.to_vec();
-    // curve nodes get one id each, shared by all edges along the curve
-    let mut curve_ids: Vec<Vec<u32>> = blocking
-        .curves
-        .iter()
-        .map(|c| vec![u32::MAX; c.nodes.len()])
-        .collect();
-    for (v, bv) in blocking.vertices.iter().enumerate() {
-        for &(c, i) in &bv.on_curves {
-            curve_ids[c as usize][i as usize] = v as u32;
-        }
-    }
-    let mut lines: BTreeMap<EdgeKey, Line> = BTreeMap::new();
-    for (&(a, b), &n) in &edges {
-        if let Some((c, ia, ib)) = blocking.shared_curve(a, b) {
-            let curve = &blocking.curves[c as usize].nodes;
-            let (lo, hi) = (ia.min(ib) as usize, ia.max(ib) as usize);
-            let mut pos = curve[lo..=hi].to_vec();
-            let mut ids = Vec::with_capacity(pos.len());
-            for k in lo..=hi {
-                let id = &mut curve_ids[c as usize][k];
-                if *id == u32::MAX {
-                    *id = nodes.len() as u32;
-                    nodes.push(curve[k]);
-                }
-                ids.push(*id);
-            }
-            if ia > ib {
-                pos.reverse();
-                ids.reverse();
-            }
-            lines.insert((a, b), Line { pos, ids });
-            continue;
-        }
-        let (pa, pb) = (positions[a.0 as usize], positions[b.0 as usize]);
-        let pos: Vec<DVec3> = (0..=n).map(|i| pa.lerp(pb, i as f64 / n as f64)).collect();
-        let mut ids = Vec::with_capacity(pos.len());
-        ids.push(a.0);
-        for p in &pos[1..pos.len() - 1] {
-            ids.push(nodes.len() as u32);
-            nodes.push(*p);
-        }
-        ids.push(b.0);
-        lines.insert((a, b), Line { pos, ids });
-    }
-    let side = |u: VertexId, v: VertexId| -> (Vec<DVec3>, Vec<u32>) {
-        let e = &lines[&edge_key(u, v)];
-        if u <= v {
-            (e.pos.clone(), e.ids.clone())
-        } else {
-            (
-                e.pos.iter().rev().copied().collect(),
-                e.ids.iter().rev().copied().collect(),
-            )
-        }
+    // curve nodes are numbered as the edges along them reach them
+    let pins = blocking.vertices.iter().enumerate().flat_map(|(v, bv)| {
+        bv.on_curves
+            .iter()
+            .map(move |&(c, i)| (c as usize, i as usize, v as u32))
+    });
+    let mut curve_ids = CurveIds::new(blocking.curves.iter().map(|c| c.nodes.len()), pins);
+    let on_curve = |a, b| {
+        let (c, ia, ib) = blocking.shared_curve(a, b)?;
+        Some(OnCurve {
+            curve: c as usize,
+            nodes: &blocking.curves[c as usize].nodes[..],
+            ia,
+            ib,
+        })
     };
-    // faces, canonical frames
-    let mut faces: BTreeMap<FaceKey, FaceGrid> = BTreeMap::new();
-    let mut boundary_faces: Vec<FaceKey> = Vec::new();
-    for (key, users) in blocking.faces() {
-        let (h, f) = users[0];
-        let hex = &blocking.hexes[h];
-        let face = &HEX_FACES[f];
-        let local = face.0.map(|i| hex.corners[i]);
-        let (m, n) = (hex.dims[face.3[0]], hex.dims[face.3[1]]);
-        if users.len() == 2 {
-            let (h2, f2) = users[1];
-            let face2 = &HEX_FACES[f2];
-            let hex2 = &blocking.hexes[h2];
-            let (c1, r1, fw1) = canonical(local);
-            let (_, r2, fw2) = canonical(face2.0.map(|i| hex2.corners[i]));
-            let d1 = canonical_dims(r1, fw1, m, n);
-            let d2 = canonical_dims(r2, fw2, hex2.dims[face2.3[0]], hex2.dims[face2.3[1]]);
-            if d1 != d2 || c1 != canonical(face2.0.map(|i| hex2.corners[i])).0 {
-                return Err(HexTopologyError::Face { face: key });
-            }
-        } else {
-            boundary_faces.push(key);
-        }
-        let (c, r, fwd) = canonical(local);
-        let (p, q) = canonical_dims(r, fwd, m, n);
-        let (bottom_p, bottom) = side(c[0], c[1]);
-        let (right_p, right) = side(c[1], c[2]);
-        let (top_p, top) = side(c[3], c[2]);
-        let (left_p, left) = side(c[0], c[3]);
-        let (w, hgt) = (p as usize + 1, q as usize + 1);
-        let mut pos = vec![DVec3::ZERO; w * hgt];
-        let mut ids = vec![0u32; w * hgt];
-        for i in 0..w {
-            pos[i] = bottom_p[i];
-            ids[i] = bottom[i];
-            pos[(hgt - 1) * w + i] = top_p[i];
-            ids[(hgt - 1) * w + i] = top[i];
-        }
-        for j in 0..hgt {
-            pos[j * w] = left_p[j];
-            ids[j * w] = left[j];
-            pos[j * w + w - 1] = right_p[j];
-            ids[j * w + w - 1] = right[j];
-        }
-        let patch = super::coons::Coons::new(&bottom_p, &top_p, &left_p, &right_p);
-        for j in 1..hgt - 1 {
-            for i in 1..w - 1 {
-                let x = patch.at(i, j);
-                pos[j * w + i] = x;
-                ids[j * w + i] = nodes.len() as u32;
-                nodes.push(x);
-            }
-        }
-        faces.insert(
-            key,
-            FaceGrid {
-                corners: c,
-                p,
-                pos,
-                ids,
-            },
-        );
-    }
+    let lines = edge_lines(&edges, positions, on_curve, &mut curve_ids, &mut nodes);
+    let (faces, boundary_faces) = face_grids(blocking, &lines, &mut nodes)?;
     let mut boundary = vec![false; nodes.len()];
     for key in &boundary_faces {
         for &id in &faces[key].ids {
             boundary[id as usize] = true;
         }
     }
-    // hexes
     let mut cells = Vec::with_capacity(blocking.elements() as usize);
     let mut cell_block = Vec::with_capacity(blocking.elements() as usize);
     let mut grids = Vec::with_capacity(blocking.hexes.len());
     for (hidx, hex) in blocking.hexes.iter().enumerate() {
-        let [a, b, c] = hex.dims;
-        let (wa, wb, wc) = (a as usize + 1, b as usize + 1, c as usize + 1);
-        let at = |i: usize, j: usize, k: usize| (k * wb + j) * wa + i;
-        let mut pos = vec![DVec3::ZERO; wa * wb * wc];
-        let mut ids = vec![u32::MAX; wa * wb * wc];
-        for face in HEX_FACES.iter() {
-            let local = face.0.map(|i| hex.corners[i]);
-            let fg = &faces[&face_key(local)];
-            let (m, n) = (hex.dims[face.3[0]], hex.dims[face.3[1]]);
-            let (_, r, fwd) = canonical(local);
-            debug_assert_eq!(canonical(local).0, fg.corners);
-            let map = local_to_canonical(r, fwd, m, n);
-            let fw = fg.p as usize + 1;
-            for jj in 0..=n {
-                for ii in 0..=m {
-                    let (ci, cj) = map(ii, jj);
-                    let src = cj as usize * fw + ci as usize;
-                    let mut ijk = [0usize; 3];
-                    ijk[face.1] = if face.2 == 0 {
-                        0
-                    } else {
-                        hex.dims[face.1] as usize
-                    };
-                    ijk[face.3[0]] = ii as usize;
-                    ijk[face.3[1]] = jj as usize;
-                    let dst = at(ijk[0], ijk[1], ijk[2]);
-                    pos[dst] = fg.pos[src];
-                    ids[dst] = fg.ids[src];
-                }
-            }
-        }
-        let (fa, fb, fc) = (a as f64, b as f64, c as f64);
-        let (ia, ib, ic) = (a as usize, b as usize, c as usize);
-        for k in 1..ic {
-            for j in 1..ib {
-                for i in 1..ia {
-                    let (s, t, u) = (i as f64 / fa, j as f64 / fb, k as f64 / fc);
-                    let p = |i, j, k| pos[at(i, j, k)];
-                    let faces_term = (1.0 - s) * p(0, j, k)
-                        + s * p(ia, j, k)
-                        + (1.0 - t) * p(i, 0, k)
-                        + t * p(i, ib, k)
-                        + (1.0 - u) * p(i, j, 0)
-                        + u * p(i, j, ic);
-                    let mut edges_term = DVec3::ZERO;
-                    for (wj, jj) in [(1.0 - t, 0), (t, ib)] {
-                        for (wk, kk) in [(1.0 - u, 0), (u, ic)] {
-                            edges_term += wj * wk * p(i, jj, kk);
-                        }
-                    }
-                    for (wi, ii) in [(1.0 - s, 0), (s, ia)] {
-                        for (wk, kk) in [(1.0 - u, 0), (u, ic)] {
-                            edges_term += wi * wk * p(ii, j, kk);
-                        }
-                        for (wj, jj) in [(1.0 - t, 0), (t, ib)] {
-                            edges_term += wi * wj * p(ii, jj, k);
-                        }
-                    }
-                    let mut corners_term = DVec3::ZERO;
-                    for (wi, ii) in [(1.0 - s, 0), (s, ia)] {
-                        for (wj, jj) in [(1.0 - t, 0), (t, ib)] {
-                            for (wk, kk) in [(1.0 - u, 0), (u, ic)] {
-                                corners_term += wi * wj * wk * p(ii, jj, kk);
-                            }
-                        }
-                    }
-                    let x = faces_term - edges_term + corners_term;
-                    let d = at(i, j, k);
-                    pos[d] = x;
-                    ids[d] = nodes.len() as u32;
-                    nodes.push(x);
-                    boundary.push(false);
-                }
-            }
-        }
+        let (pos, mut ids) = hex_frame(hex, &faces);
+        let g = Ijk::of(hex.dims);
+        tfi_interior(g, &pos, |d, x| {
+            ids[d] = nodes.len() as u32;
+            nodes.push(x);
+            boundary.push(false);
+        });
         let first_cell = cells.len();
-        for k in 0..ic {
-            for j in 0..ib {
-                for i in 0..ia {
-                    cells.push([
-                        ids[at(i, j, k)],
-                        ids[at(i + 1, j, k)],
-                        ids[at(i + 1, j + 1, k)],
-                        ids[at(i, j + 1, k)],
-                        ids[at(i, j, k + 1)],
-                        ids[at(i + 1, j, k + 1)],
-                        ids[at(i + 1, j + 1, k + 1)],
-                        ids[at(i, j + 1, k + 1)],
-                    ]);
-                    cell_block.push(hidx as u32);
-                }
-            }
-        }
+        push_cells(g, &ids, &mut cells);
+        cell_block.resize(cells.len(), hidx as u32);
         grids.push(HexGrid {
             name: hex.name.clone(),
             dims: hex.dims,
@@ -396,12 +207,202 @@ pub fn fill(blocking: &HexBlocking, positions: &[DVec3]) -> Result<HexMesh, HexT
         cells,
         cell_block,
         block_names: blocking.hexes.iter().map(|h| h.name.clone()).collect(),
-        block_vertex_count: nv,
+        block_vertex_count: blocking.vertices.len(),
         boundary,
         grids,
         face_tags: Vec::new(),
         face_tag_names: Vec::new(),
     })
+}
+
+/// The grid of every blocking face in its canonical frame (face-key
+/// order; interior nodes numbered here), and the keys of the boundary
+/// faces. A face shared by two hexes must have the same corners and dims
+/// seen from both.
+#[allow(clippy::type_complexity)]
+fn face_grids(
+    blocking: &HexBlocking,
+    lines: &Lines<DVec3>,
+    nodes: &mut Vec<DVec3>,
+) -> Result<(BTreeMap<FaceKey, FaceGrid>, Vec<FaceKey>), HexTopologyError> {
+    // corners and dims of face f of hex h, canonical
+    let canonical_face = |(h, f): (usize, usize)| {
+        let (hex, face) = (&blocking.hexes[h], &HEX_FACES[f]);
+        let (c, r, fwd) = canonical(face.0.map(|i| hex.corners[i]));
+        let dims = canonical_dims(r, fwd, hex.dims[face.3[0]], hex.dims[face.3[1]]);
+        (c, dims)
+    };
+    let mut faces: BTreeMap<FaceKey, FaceGrid> = BTreeMap::new();
+    let mut boundary_faces: Vec<FaceKey> = Vec::new();
+    for (key, users) in blocking.faces() {
+        let (c, (p, q)) = canonical_face(users[0]);
+        if users.len() == 2 {
+            if canonical_face(users[1]) != (c, (p, q)) {
+                return Err(HexTopologyError::Face { face: key });
+            }
+        } else {
+            boundary_faces.push(key);
+        }
+        let frame = Frame::new(lines, c);
+        debug_assert_eq!(frame.size(), (p as usize + 1, q as usize + 1));
+        let (w, h) = frame.size();
+        let mut pos = frame.positions();
+        let mut ids = frame.ids();
+        let patch = frame.patch();
+        for j in 1..h - 1 {
+            for i in 1..w - 1 {
+                let x = patch.at(i, j);
+                pos[j * w + i] = x;
+                ids[j * w + i] = nodes.len() as u32;
+                nodes.push(x);
+            }
+        }
+        let grid = FaceGrid {
+            corners: c,
+            p,
+            pos,
+            ids,
+        };
+        faces.insert(key, grid);
+    }
+    Ok((faces, boundary_faces))
+}
+
+/// Index of node (i, j, k) in a hex's node array ((k, j, i) order, i
+/// fastest), and the hex's dims.
+#[derive(Clone, Copy)]
+struct Ijk {
+    dims: [usize; 3],
+}
+
+impl Ijk {
+    fn of(dims: [u32; 3]) -> Ijk {
+        Ijk {
+            dims: dims.map(|d| d as usize),
+        }
+    }
+
+    fn len(self) -> usize {
+        let [a, b, c] = self.dims;
+        (a + 1) * (b + 1) * (c + 1)
+    }
+
+    #[inline]
+    fn at(self, i: usize, j: usize, k: usize) -> usize {
+        let [a, b, _] = self.dims;
+        (k * (b + 1) + j) * (a + 1) + i
+    }
+}
+
+/// Positions and ids of a hex's nodes on its six faces, copied from the
+/// face grids (interior: placeholders, `u32::MAX`).
+fn hex_frame(hex: &Hex, faces: &BTreeMap<FaceKey, FaceGrid>) -> (Vec<DVec3>, Vec<u32>) {
+    let g = Ijk::of(hex.dims);
+    let mut pos = vec![DVec3::ZERO; g.len()];
+    let mut ids = vec![u32::MAX; g.len()];
+    for face in HEX_FACES.iter() {
+        let local = face.0.map(|i| hex.corners[i]);
+        let fg = &faces[&face_key(local)];
+        let (m, n) = (hex.dims[face.3[0]], hex.dims[face.3[1]]);
+        let (_, r, fwd) = canonical(local);
+        debug_assert_eq!(canonical(local).0, fg.corners);
+        let map = local_to_canonical(r, fwd, m, n);
+        let fw = fg.p as usize + 1;
+        let mut ijk = [0usize; 3];
+        ijk[face.1] = if face.2 == 0 { 0 } else { g.dims[face.1] };
+        for jj in 0..=n {
+            for ii in 0..=m {
+                let (ci, cj) = map(ii, jj);
+                let src = cj as usize * fw + ci as usize;
+                ijk[face.3[0]] = ii as usize;
+                ijk[face.3[1]] = jj as usize;
+                let dst = g.at(ijk[0], ijk[1], ijk[2]);
+                pos[dst] = fg.pos[src];
+                ids[dst] = fg.ids[src];
+            }
+        }
+    }
+    (pos, ids)
+}
+
+/// Trilinearly blended transfinite interpolation of the hex's interior
+/// nodes from the nodes on its faces (`pos`), in (k, j, i) order: `emit`
+/// gets each node's index and point. Interior nodes only read face nodes,
+/// so `pos` is not updated.
+fn tfi_interior(g: Ijk, pos: &[DVec3], mut emit: impl FnMut(usize, DVec3)) {
+    let [ia, ib, ic] = g.dims;
+    for k in 1..ic {
+        for j in 1..ib {
+            for i in 1..ia {
+                emit(g.at(i, j, k), tfi_point(g, pos, i, j, k));
+            }
+        }
+    }
+}
+
+/// The transfinite point at interior node (i, j, k): faces − edges +
+/// corners, each term summed in a fixed order (the written bytes depend on
+/// it).
+#[inline]
+fn tfi_point(g: Ijk, pos: &[DVec3], i: usize, j: usize, k: usize) -> DVec3 {
+    let [ia, ib, ic] = g.dims;
+    let (s, t, u) = (
+        i as f64 / ia as f64,
+        j as f64 / ib as f64,
+        k as f64 / ic as f64,
+    );
+    let p = |i, j, k| pos[g.at(i, j, k)];
+    let faces_term = (1.0 - s) * p(0, j, k)
+        + s * p(ia, j, k)
+        + (1.0 - t) * p(i, 0, k)
+        + t * p(i, ib, k)
+        + (1.0 - u) * p(i, j, 0)
+        + u * p(i, j, ic);
+    let mut edges_term = DVec3::ZERO;
+    for (wj, jj) in [(1.0 - t, 0), (t, ib)] {
+        for (wk, kk) in [(1.0 - u, 0), (u, ic)] {
+            edges_term += wj * wk * p(i, jj, kk);
+        }
+    }
+    for (wi, ii) in [(1.0 - s, 0), (s, ia)] {
+        for (wk, kk) in [(1.0 - u, 0), (u, ic)] {
+            edges_term += wi * wk * p(ii, j, kk);
+        }
+        for (wj, jj) in [(1.0 - t, 0), (t, ib)] {
+            edges_term += wi * wj * p(ii, jj, k);
+        }
+    }
+    let mut corners_term = DVec3::ZERO;
+    for (wi, ii) in [(1.0 - s, 0), (s, ia)] {
+        for (wj, jj) in [(1.0 - t, 0), (t, ib)] {
+            for (wk, kk) in [(1.0 - u, 0), (u, ic)] {
+                corners_term += wi * wj * wk * p(ii, jj, kk);
+            }
+        }
+    }
+    faces_term - edges_term + corners_term
+}
+
+/// The hex's cells (VTK order), (k, j, i) order.
+fn push_cells(g: Ijk, ids: &[u32], cells: &mut Vec<[u32; 8]>) {
+    let [ia, ib, ic] = g.dims;
+    let id = |i, j, k| ids[g.at(i, j, k)];
+    for k in 0..ic {
+        for j in 0..ib {
+            for i in 0..ia {
+                cells.push([
+                    id(i, j, k),
+                    id(i + 1, j, k),
+                    id(i + 1, j + 1, k),
+                    id(i, j + 1, k),
+                    id(i, j, k + 1),
+                    id(i + 1, j, k + 1),
+                    id(i + 1, j + 1, k + 1),
+                    id(i, j + 1, k + 1),
+                ]);
+            }
+        }
+    }
 }
 
 /// Fine node positions along the blocking edge a → b with `n` divisions, as
@@ -414,13 +415,7 @@ pub fn edge_points(
     n: u32,
 ) -> Vec<DVec3> {
     if let Some((c, ia, ib)) = blocking.shared_curve(a, b) {
-        let curve = &blocking.curves[c as usize].nodes;
-        let (lo, hi) = (ia.min(ib) as usize, ia.max(ib) as usize);
-        let mut p = curve[lo..=hi].to_vec();
-        if ia > ib {
-            p.reverse();
-        }
-        return p;
+        return curve_span(&blocking.curves[c as usize].nodes, ia, ib);
     }
     let (pa, pb) = (positions[a.0 as usize], positions[b.0 as usize]);
     (0..=n)
