@@ -22,11 +22,13 @@
 //! faces). Only where that leaves a choice (mirrored patterns, whose curves
 //! are per part, on axis-aligned boxes) does the outward normal decide.
 
-use crate::blocking::hex::HexBlocking;
+use crate::blocking::hex::{face_key, HexBlocking};
+use crate::blocking::VertexId;
 use crate::mesh::hex::FaceTag;
 use crate::mesh::hex::HexMesh;
 use crate::mesh::hex::OUTWARD_FACES;
 use glam::DVec3;
+use std::collections::BTreeMap;
 
 /// The index into [`OUTWARD_FACES`] of the same side of a cell as host face
 /// k: a cell's x-min side is `OUTWARD_FACES[5]`, and so on.
@@ -50,6 +52,10 @@ fn faces_of_edge(e: usize) -> Vec<usize> {
         .collect()
 }
 
+/// A boundary sub-block face: hex, side (host-face numbering), corners
+/// (the cell face of [`OUTWARD_FACES`] on that side).
+type BoundaryFace = (usize, usize, [VertexId; 4]);
+
 /// Face tags (tag = host face 0..5) of every boundary face of `mesh`, a
 /// fill of `blocking` at `positions` inside the host hex `host`.
 /// `host_edges`: whether curve index e < 12 of the blocking is host edge e
@@ -65,115 +71,17 @@ pub fn host_face_tags(
     let host_normals: Vec<DVec3> = (0..6)
         .map(|f| normal(host_face(f).map(|i| host[i])).normalize_or_zero())
         .collect();
-    let faces = blocking.faces();
-    // the boundary sub-block faces: (hex, side, corners)
-    let mut bfaces = Vec::new();
-    for (h, hex) in blocking.hexes.iter().enumerate() {
-        for side in 0..6 {
-            let local = OUTWARD_FACES[HOST_TO_OUTWARD[side]];
-            let corners = local.map(|i| hex.corners[i]);
-            if faces
-                .get(&crate::blocking::hex::face_key(corners))
-                .map(Vec::len)
-                == Some(1)
-            {
-                bfaces.push((h, side, corners));
-            }
-        }
-    }
-    // host faces each vertex lies on (every face of every host edge it is on)
-    let on_faces = |v: crate::blocking::VertexId| -> Vec<usize> {
-        blocking.vertices[v.0 as usize]
-            .on_curves
-            .iter()
-            .filter(|&&(c, _)| (c as usize) < 12)
-            .flat_map(|&(c, _)| faces_of_edge(c as usize))
-            .collect()
+    let bfaces = boundary_faces(blocking);
+    // with host edges, the topological candidates of each face; without,
+    // every host face (the normal decides)
+    let candidates: Vec<Vec<usize>> = if host_edges {
+        topological_candidates(blocking, &bfaces)
+    } else {
+        vec![(0..6).collect(); bfaces.len()]
     };
-    let narrow = |candidates: &mut Vec<usize>, on: &[usize]| {
-        if on.is_empty() {
-            return;
-        }
-        let narrowed: Vec<usize> = candidates
-            .iter()
-            .copied()
-            .filter(|f| on.contains(f))
-            .collect();
-        if !narrowed.is_empty() {
-            *candidates = narrowed;
-        }
-    };
-    // Boundary faces that meet across a blocking edge off the host edges lie
-    // on one host face: join them, and narrow each group by all the corners
-    // of all its faces (a group touches the host edges around its face).
-    let mut group: Vec<usize> = (0..bfaces.len()).collect();
-    fn root(g: &mut [usize], mut x: usize) -> usize {
-        while g[x] != x {
-            g[x] = g[g[x]];
-            x = g[x];
-        }
-        x
-    }
-    if host_edges {
-        let mut by_edge: std::collections::BTreeMap<(u32, u32), usize> = Default::default();
-        for (i, (_, _, c)) in bfaces.iter().enumerate() {
-            for k in 0..4 {
-                let (a, b) = (c[k], c[(k + 1) % 4]);
-                let on_host = blocking
-                    .shared_curve(a, b)
-                    .is_some_and(|(curve, _, _)| curve < 12);
-                if on_host {
-                    continue;
-                }
-                let key = (a.0.min(b.0), a.0.max(b.0));
-                if let Some(&j) = by_edge.get(&key) {
-                    let (ri, rj) = (root(&mut group, i), root(&mut group, j));
-                    group[ri.max(rj)] = ri.min(rj);
-                } else {
-                    by_edge.insert(key, i);
-                }
-            }
-        }
-    }
-    let mut group_candidates: std::collections::BTreeMap<usize, Vec<usize>> = Default::default();
-    if host_edges {
-        for (i, (_, _, c)) in bfaces.iter().enumerate() {
-            let r = root(&mut group, i);
-            let cand = group_candidates
-                .entry(r)
-                .or_insert_with(|| (0..6).collect());
-            for &v in c {
-                narrow(cand, &on_faces(v));
-            }
-        }
-    }
     let mut tags = Vec::new();
-    for (i, &(h, side, corners)) in bfaces.iter().enumerate() {
-        let hex = &blocking.hexes[h];
-        let mut candidates: Vec<usize> = (0..6).collect();
-        if host_edges {
-            let r = root(&mut group, i);
-            match group_candidates.get(&r) {
-                Some(g) if g.len() == 1 => candidates = g.clone(),
-                _ => {
-                    for &v in &corners {
-                        narrow(&mut candidates, &on_faces(v));
-                    }
-                }
-            }
-        }
-        // oriented away from the sub-block's centre, whatever its handedness
-        let fp = corners.map(|v| positions[v.0 as usize]);
-        let mut n = normal(fp).normalize_or_zero();
-        let centre = hex
-            .corners
-            .iter()
-            .map(|v| positions[v.0 as usize])
-            .sum::<DVec3>()
-            / 8.0;
-        if n.dot(fp.iter().sum::<DVec3>() / 4.0 - centre) < 0.0 {
-            n = -n;
-        }
+    for (&(h, side, corners), candidates) in bfaces.iter().zip(&candidates) {
+        let n = outward_normal(&blocking.hexes[h].corners, corners, positions);
         let best = candidates
             .iter()
             .copied()
@@ -186,6 +94,129 @@ pub fn host_face_tags(
         tag_side(&mesh.grids[h], side, best as u32, &mut tags);
     }
     tags
+}
+
+/// The sub-block faces used by one hex only, hex by hex, side by side.
+fn boundary_faces(blocking: &HexBlocking) -> Vec<BoundaryFace> {
+    let faces = blocking.faces();
+    let mut out = Vec::new();
+    for (h, hex) in blocking.hexes.iter().enumerate() {
+        for side in 0..6 {
+            let local = OUTWARD_FACES[HOST_TO_OUTWARD[side]];
+            let corners = local.map(|i| hex.corners[i]);
+            if faces.get(&face_key(corners)).map(Vec::len) == Some(1) {
+                out.push((h, side, corners));
+            }
+        }
+    }
+    out
+}
+
+/// The host faces each boundary face can lie on, from the host edges its
+/// corners are pinned to.
+///
+/// Boundary faces that meet across a blocking edge off the host edges lie
+/// on one host face: join them, and narrow each group by all the corners
+/// of all its faces (a group touches the host edges around its face). A
+/// group left with one face gives it to all its faces; otherwise each face
+/// is narrowed by its own corners.
+fn topological_candidates(blocking: &HexBlocking, bfaces: &[BoundaryFace]) -> Vec<Vec<usize>> {
+    let roots = groups(blocking, bfaces);
+    let on_faces = |v: VertexId| on_host_faces(blocking, v);
+    let mut group_candidates: BTreeMap<usize, Vec<usize>> = BTreeMap::new();
+    for (&r, (_, _, c)) in roots.iter().zip(bfaces) {
+        let cand = group_candidates
+            .entry(r)
+            .or_insert_with(|| (0..6).collect());
+        for &v in c {
+            narrow(cand, &on_faces(v));
+        }
+    }
+    roots
+        .iter()
+        .zip(bfaces)
+        .map(|(r, (_, _, corners))| match group_candidates.get(r) {
+            Some(g) if g.len() == 1 => g.clone(),
+            _ => {
+                let mut candidates: Vec<usize> = (0..6).collect();
+                for &v in corners {
+                    narrow(&mut candidates, &on_faces(v));
+                }
+                candidates
+            }
+        })
+        .collect()
+}
+
+/// The group (union-find root) of each boundary face: faces sharing a
+/// blocking edge that is not on a host edge are joined.
+fn groups(blocking: &HexBlocking, bfaces: &[BoundaryFace]) -> Vec<usize> {
+    fn root(g: &mut [usize], mut x: usize) -> usize {
+        while g[x] != x {
+            g[x] = g[g[x]];
+            x = g[x];
+        }
+        x
+    }
+    let mut group: Vec<usize> = (0..bfaces.len()).collect();
+    let mut by_edge: BTreeMap<(u32, u32), usize> = BTreeMap::new();
+    for (i, (_, _, c)) in bfaces.iter().enumerate() {
+        for k in 0..4 {
+            let (a, b) = (c[k], c[(k + 1) % 4]);
+            let on_host = blocking
+                .shared_curve(a, b)
+                .is_some_and(|(curve, _, _)| curve < 12);
+            if on_host {
+                continue;
+            }
+            let key = (a.0.min(b.0), a.0.max(b.0));
+            if let Some(&j) = by_edge.get(&key) {
+                let (ri, rj) = (root(&mut group, i), root(&mut group, j));
+                group[ri.max(rj)] = ri.min(rj);
+            } else {
+                by_edge.insert(key, i);
+            }
+        }
+    }
+    (0..bfaces.len()).map(|i| root(&mut group, i)).collect()
+}
+
+/// Host faces vertex `v` lies on (every face of every host edge it is on).
+fn on_host_faces(blocking: &HexBlocking, v: VertexId) -> Vec<usize> {
+    blocking.vertices[v.0 as usize]
+        .on_curves
+        .iter()
+        .filter(|&&(c, _)| (c as usize) < 12)
+        .flat_map(|&(c, _)| faces_of_edge(c as usize))
+        .collect()
+}
+
+/// Keeps the candidates in `on`, unless that leaves none (or `on` is empty).
+fn narrow(candidates: &mut Vec<usize>, on: &[usize]) {
+    if on.is_empty() {
+        return;
+    }
+    let narrowed: Vec<usize> = candidates
+        .iter()
+        .copied()
+        .filter(|f| on.contains(f))
+        .collect();
+    if !narrowed.is_empty() {
+        *candidates = narrowed;
+    }
+}
+
+/// The unit normal of a sub-block face, oriented away from the sub-block's
+/// centre whatever its handedness.
+fn outward_normal(hex: &[VertexId; 8], corners: [VertexId; 4], positions: &[DVec3]) -> DVec3 {
+    let fp = corners.map(|v| positions[v.0 as usize]);
+    let n = normal(fp).normalize_or_zero();
+    let centre = hex.iter().map(|v| positions[v.0 as usize]).sum::<DVec3>() / 8.0;
+    if n.dot(fp.iter().sum::<DVec3>() / 4.0 - centre) < 0.0 {
+        -n
+    } else {
+        n
+    }
 }
 
 /// Tags every fine face of one sub-block side (host-face numbering).
