@@ -216,28 +216,45 @@ impl Pair3d {
     /// edges) with node parameters per host edge (uniform if None).
     pub fn blocking(&self, corners: [DVec3; 8], params: Option<&[Vec<f64>; 12]>) -> HexBlocking {
         let ext = self.external();
-        let mut curves = Vec::new();
-        for (e, &(a, b)) in HEX_EDGES.iter().enumerate() {
-            let pr = match params {
-                Some(p) => p[e].clone(),
-                None => uniform_params(ext[e]),
-            };
-            curves.push(straight_curve(
-                &format!("E{e}"),
-                corners[a],
-                corners[b],
-                &pr,
-            ));
+        let curves = HEX_EDGES
+            .iter()
+            .enumerate()
+            .map(|(e, &(a, b))| {
+                let pr = match params {
+                    Some(p) => p[e].clone(),
+                    None => uniform_params(ext[e]),
+                };
+                straight_curve(&format!("E{e}"), corners[a], corners[b], &pr)
+            })
+            .collect();
+        let verts = self.vertex_table();
+        let index: BTreeMap<&str, usize> = verts
+            .iter()
+            .enumerate()
+            .map(|(i, v)| (v.0.as_str(), i))
+            .collect();
+        let mut hexes = Vec::new();
+        for (poly, body, tag) in self.polyhedra() {
+            polyhedron_hexes(&poly, body, tag, &index, &mut hexes);
         }
-        let axis_of = |e: usize| crate::blocking::hex::edge_axis(e);
-        // direction of each VTK edge in the host frame
-        let dir_of = |e: usize| -> usize {
-            let (a, b) = HEX_EDGES[e];
-            (0..3)
-                .find(|&d| CORNER_STU[a][d] != CORNER_STU[b][d])
-                .unwrap_or(axis_of(e))
-        };
-        // (name, [(curve, index from the x_d = 0 end)])
+        let vertices = verts
+            .iter()
+            .map(|(name, on)| HexVertex {
+                name: name.clone(),
+                on_curves: on.iter().map(|&(e, k)| curve_index(&ext, e, k)).collect(),
+            })
+            .collect();
+        HexBlocking {
+            vertices,
+            hexes,
+            curves,
+        }
+    }
+
+    /// The block vertices in order: name and [(host edge, node index from
+    /// the edge's x_d = 0 end)].
+    fn vertex_table(&self) -> Vec<(String, Vec<(usize, u32)>)> {
+        let ext = self.external();
         let mut verts: Vec<(String, Vec<(usize, u32)>)> = Vec::new();
         for (c, stu) in CORNER_STU.iter().enumerate() {
             let mut on = Vec::new();
@@ -249,11 +266,10 @@ impl Pair3d {
             }
             verts.push((format!("C{c}"), on));
         }
-        let cut_names = ["X", "Y", "Z"];
         let end_corner = [1usize, 3, 4];
         for d in 0..3 {
             let e = O_EDGE[d];
-            let x = cut_names[d];
+            let x = CUT_NAMES[d];
             verts.push((format!("e0{x}"), vec![(e, self.t[d])]));
             verts.push((x.to_string(), vec![(e, self.t[d] + self.cut[0])]));
             verts.push((
@@ -271,67 +287,22 @@ impl Pair3d {
         ] {
             verts.push((name.to_string(), vec![]));
         }
-        // convert "index from the x_d = 0 end" into the curve's own index
-        let index: BTreeMap<String, usize> = verts
-            .iter()
-            .enumerate()
-            .map(|(i, v)| (v.0.clone(), i))
-            .collect();
-        let vertices: Vec<HexVertex> = verts
-            .iter()
-            .map(|(name, on)| HexVertex {
-                name: name.clone(),
-                on_curves: on
-                    .iter()
-                    .map(|&(e, k)| {
-                        let d = dir_of(e);
-                        let a = HEX_EDGES[e].0;
-                        let k = if CORNER_STU[a][d] == 0 { k } else { ext[e] - k };
-                        (e as u32, k)
-                    })
-                    .collect(),
-            })
-            .collect();
-        // nominal positions (unit cube, cut points at 1/2) for orientation
-        let nominal = |n: &str| -> DVec3 {
-            match n {
-                "X" => DVec3::new(0.5, 0.0, 0.0),
-                "Y" => DVec3::new(0.0, 0.5, 0.0),
-                "Z" => DVec3::new(0.0, 0.0, 0.5),
-                _ => {
-                    let c: usize = n[1..].parse().unwrap_or(0);
-                    let s = CORNER_STU[c];
-                    DVec3::new(s[0] as f64, s[1] as f64, s[2] as f64)
-                }
-            }
-        };
-        let mid = |a: &str, b: &str| -> String {
-            let (a, b) = if a <= b { (a, b) } else { (b, a) };
-            match (a, b) {
-                ("C0", x) if cut_names.contains(&x) => format!("e0{x}"),
-                ("C1", "X") => "eX1".into(),
-                ("C3", "Y") => "eY3".into(),
-                ("C4", "Z") => "eZ4".into(),
-                ("X", "Y") => "m_z".into(),
-                ("X", "Z") => "m_y".into(),
-                ("Y", "Z") => "m_x".into(),
-                _ => {
-                    let (i, j): (usize, usize) =
-                        (a[1..].parse().unwrap_or(0), b[1..].parse().unwrap_or(0));
-                    format!("e{}{}", i.min(j), i.max(j))
-                }
-            }
-        };
+        verts
+    }
+
+    /// The tetrahedron and the chip: their faces with centre and radial
+    /// number, body centre and the name tag of their hexes.
+    fn polyhedra(&self) -> [(Vec<PolyFace>, &'static str, &'static str); 2] {
         let [tx, ty, tz] = self.t;
         let [sx, sy, sz] = self.s;
         let [ct, cc] = self.cut;
-        let tet: Vec<(Vec<&str>, &str, u32)> = vec![
+        let tet: Vec<PolyFace> = vec![
             (vec!["X", "Y", "Z"], "fc", ct),
             (vec!["C0", "X", "Y"], "xt_z", tz),
             (vec!["C0", "X", "Z"], "xt_y", ty),
             (vec!["C0", "Y", "Z"], "xt_x", tx),
         ];
-        let chip: Vec<(Vec<&str>, &str, u32)> = vec![
+        let chip: Vec<PolyFace> = vec![
             (vec!["X", "Y", "Z"], "fc", cc),
             (vec!["X", "C1", "C2", "C3", "Y"], "xp_z", tz),
             (vec!["X", "C1", "C5", "C4", "Z"], "xp_y", ty),
@@ -340,65 +311,139 @@ impl Pair3d {
             (vec!["C3", "C2", "C6", "C7"], "s_y", sy),
             (vec!["C4", "C5", "C6", "C7"], "s_z", sz),
         ];
-        let id = |n: &str| VertexId(index[n] as u32);
-        let mut hexes = Vec::new();
-        for (poly, body, tag) in [(&tet, "bt", "T"), (&chip, "bc", "K")] {
-            let mut pv: Vec<&str> = poly.iter().flat_map(|f| f.0.iter().copied()).collect();
-            pv.sort_unstable();
-            pv.dedup();
-            // deterministic: polyhedron vertices in vertex-table order
-            pv.sort_by_key(|n| index[*n]);
-            for v in pv {
-                let at_v: Vec<&(Vec<&str>, &str, u32)> =
-                    poly.iter().filter(|f| f.0.contains(&v)).collect();
-                let mut nbrs: Vec<&str> = Vec::new();
-                for f in &at_v {
-                    let k = f.0.len();
-                    let i = f.0.iter().position(|x| *x == v).unwrap_or(0);
-                    for w in [f.0[(i + 1) % k], f.0[(i + k - 1) % k]] {
-                        if !nbrs.contains(&w) {
-                            nbrs.push(w);
-                        }
-                    }
-                }
-                let (pv0, p1, p2, p3) = (
-                    nominal(v),
-                    nominal(nbrs[0]),
-                    nominal(nbrs[1]),
-                    nominal(nbrs[2]),
-                );
-                if (p1 - pv0).cross(p2 - pv0).dot(p3 - pv0) < 0.0 {
-                    nbrs.swap(0, 1);
-                }
-                let face_with = |a: &str, b: &str| -> &(Vec<&str>, &str, u32) {
-                    at_v.iter()
-                        .find(|f| f.0.contains(&a) && f.0.contains(&b))
-                        .copied()
-                        .unwrap_or(at_v[0])
-                };
-                let (w1, w2, w3) = (nbrs[0], nbrs[1], nbrs[2]);
-                let (f12, f13, f23) = (face_with(w1, w2), face_with(w1, w3), face_with(w2, w3));
-                hexes.push(Hex {
-                    name: format!("{tag}_{v}"),
-                    corners: [
-                        id(v),
-                        id(&mid(v, w1)),
-                        id(f12.1),
-                        id(&mid(v, w2)),
-                        id(&mid(v, w3)),
-                        id(f13.1),
-                        id(body),
-                        id(f23.1),
-                    ],
-                    dims: [f23.2, f13.2, f12.2],
-                });
+        [(tet, "bt", "T"), (chip, "bc", "K")]
+    }
+}
+
+/// A face of a polyhedron: its vertices (cyclic), its centre vertex and
+/// its radial number.
+type PolyFace = (Vec<&'static str>, &'static str, u32);
+
+/// Names of the cut points on the O-edges.
+const CUT_NAMES: [&str; 3] = ["X", "Y", "Z"];
+
+/// Direction of VTK edge `e` in the host frame.
+fn dir_of(e: usize) -> usize {
+    let (a, b) = HEX_EDGES[e];
+    (0..3)
+        .find(|&d| CORNER_STU[a][d] != CORNER_STU[b][d])
+        .unwrap_or(crate::blocking::hex::edge_axis(e))
+}
+
+/// (curve, the curve's own node index) of node `k` counted from the x_d = 0
+/// end of host edge `e`.
+fn curve_index(ext: &[u32; 12], e: usize, k: u32) -> (u32, u32) {
+    let d = dir_of(e);
+    let a = HEX_EDGES[e].0;
+    let k = if CORNER_STU[a][d] == 0 { k } else { ext[e] - k };
+    (e as u32, k)
+}
+
+/// Nominal position of a polyhedron vertex (unit cube, cut points at 1/2),
+/// for orientation.
+fn nominal(n: &str) -> DVec3 {
+    match n {
+        "X" => DVec3::new(0.5, 0.0, 0.0),
+        "Y" => DVec3::new(0.0, 0.5, 0.0),
+        "Z" => DVec3::new(0.0, 0.0, 0.5),
+        _ => {
+            let c: usize = n[1..].parse().unwrap_or(0);
+            let s = CORNER_STU[c];
+            DVec3::new(s[0] as f64, s[1] as f64, s[2] as f64)
+        }
+    }
+}
+
+/// The block vertex at the midpoint of polyhedron edge a–b.
+fn mid(a: &str, b: &str) -> String {
+    let (a, b) = if a <= b { (a, b) } else { (b, a) };
+    match (a, b) {
+        ("C0", x) if CUT_NAMES.contains(&x) => format!("e0{x}"),
+        ("C1", "X") => "eX1".into(),
+        ("C3", "Y") => "eY3".into(),
+        ("C4", "Z") => "eZ4".into(),
+        ("X", "Y") => "m_z".into(),
+        ("X", "Z") => "m_y".into(),
+        ("Y", "Z") => "m_x".into(),
+        _ => {
+            let (i, j): (usize, usize) = (a[1..].parse().unwrap_or(0), b[1..].parse().unwrap_or(0));
+            format!("e{}{}", i.min(j), i.max(j))
+        }
+    }
+}
+
+/// The hexes of one polyhedron (3D midpoint subdivision): one per vertex,
+/// in vertex-table order.
+fn polyhedron_hexes(
+    poly: &[PolyFace],
+    body: &str,
+    tag: &str,
+    index: &BTreeMap<&str, usize>,
+    hexes: &mut Vec<Hex>,
+) {
+    let mut pv: Vec<&str> = poly.iter().flat_map(|f| f.0.iter().copied()).collect();
+    pv.sort_unstable();
+    pv.dedup();
+    // deterministic: polyhedron vertices in vertex-table order
+    pv.sort_by_key(|n| index[*n]);
+    for v in pv {
+        hexes.push(vertex_hex(poly, v, body, tag, index));
+    }
+}
+
+/// The hex at polyhedron vertex `v`: corner 0 at v, its three edges to the
+/// edge midpoints (right-handed), the face centres between them and the
+/// body centre opposite; the division along each edge is the radial number
+/// of the face at v that does not contain it.
+fn vertex_hex(
+    poly: &[PolyFace],
+    v: &str,
+    body: &str,
+    tag: &str,
+    index: &BTreeMap<&str, usize>,
+) -> Hex {
+    let at_v: Vec<&PolyFace> = poly.iter().filter(|f| f.0.contains(&v)).collect();
+    let mut nbrs: Vec<&str> = Vec::new();
+    for f in &at_v {
+        let k = f.0.len();
+        let i = f.0.iter().position(|x| *x == v).unwrap_or(0);
+        for w in [f.0[(i + 1) % k], f.0[(i + k - 1) % k]] {
+            if !nbrs.contains(&w) {
+                nbrs.push(w);
             }
         }
-        HexBlocking {
-            vertices,
-            hexes,
-            curves,
-        }
+    }
+    let (pv0, p1, p2, p3) = (
+        nominal(v),
+        nominal(nbrs[0]),
+        nominal(nbrs[1]),
+        nominal(nbrs[2]),
+    );
+    if (p1 - pv0).cross(p2 - pv0).dot(p3 - pv0) < 0.0 {
+        nbrs.swap(0, 1);
+    }
+    let face_with = |a: &str, b: &str| -> &PolyFace {
+        at_v.iter()
+            .find(|f| f.0.contains(&a) && f.0.contains(&b))
+            .copied()
+            .unwrap_or(at_v[0])
+    };
+    let (w1, w2, w3) = (nbrs[0], nbrs[1], nbrs[2]);
+    let (f12, f13, f23) = (face_with(w1, w2), face_with(w1, w3), face_with(w2, w3));
+    let id = |n: &str| VertexId(index[n] as u32);
+    Hex {
+        name: format!("{tag}_{v}"),
+        corners: [
+            id(v),
+            id(&mid(v, w1)),
+            id(f12.1),
+            id(&mid(v, w2)),
+            id(&mid(v, w3)),
+            id(f13.1),
+            id(body),
+            id(f23.1),
+        ],
+        dims: [f23.2, f13.2, f12.2],
     }
 }
 
