@@ -405,8 +405,7 @@ pub fn instantiate(
     curves: &[Curve],
 ) -> Result<Blocking, InstantiateError> {
     let ext = orient.to_block(&def.external_numbers(n));
-    let sides = def.sides;
-    for k in 0..sides {
+    for k in 0..def.sides {
         if curves[k].divisions() != ext[k] {
             return Err(InstantiateError::CurveDivisions {
                 edge: k,
@@ -415,36 +414,129 @@ pub fn instantiate(
             });
         }
     }
-    let nv = def.vertices.len();
-    let index: BTreeMap<&str, usize> = def
-        .vertices
-        .iter()
-        .enumerate()
-        .map(|(i, (name, _))| (*name, i))
-        .collect();
-    // Union-find over zero-division sides.
-    let mut parent: Vec<usize> = (0..nv).collect();
-    fn root(p: &mut [usize], mut i: usize) -> usize {
-        while p[i] != i {
-            p[i] = p[p[i]];
-            i = p[i];
-        }
-        i
+    let inst = Instance {
+        def,
+        n,
+        orient,
+        index: def
+            .vertices
+            .iter()
+            .enumerate()
+            .map(|(i, (name, _))| (*name, i))
+            .collect(),
+        ext,
+    };
+    let (class_of, members) = inst.merged_classes();
+    let vertices = inst.merged_vertices(&members, curves)?;
+    let sub_blocks = inst.sub_blocks(&class_of);
+    if sub_blocks.is_empty() {
+        return Err(InstantiateError::Empty);
     }
-    for s in def.sub_blocks {
-        for k in 0..4 {
-            if n[s.dims[k % 2]] == 0 {
-                let a = root(&mut parent, index[s.corners[k]]);
-                let b = root(&mut parent, index[s.corners[(k + 1) % 4]]);
-                if a != b {
-                    let (lo, hi) = (a.min(b), a.max(b));
-                    parent[hi] = lo;
+    Ok(Blocking {
+        vertices,
+        sub_blocks,
+        curves: curves.to_vec(),
+    })
+}
+
+/// A template with its internal vector and orientation, being instantiated.
+struct Instance<'a> {
+    def: &'a TemplateDef,
+    n: &'a [u32],
+    orient: Orientation,
+    /// External numbers, block edge order.
+    ext: Vec<u32>,
+    /// Template vertex index by name.
+    index: BTreeMap<&'static str, usize>,
+}
+
+impl Instance<'_> {
+    /// Template vertices joined by zero-division sides: the class of each
+    /// (classes numbered by their first vertex, in template order) and the
+    /// members of each class.
+    fn merged_classes(&self) -> (Vec<usize>, Vec<Vec<usize>>) {
+        let nv = self.def.vertices.len();
+        let mut parent: Vec<usize> = (0..nv).collect();
+        fn root(p: &mut [usize], mut i: usize) -> usize {
+            while p[i] != i {
+                p[i] = p[p[i]];
+                i = p[i];
+            }
+            i
+        }
+        for s in self.def.sub_blocks {
+            for k in 0..4 {
+                if self.n[s.dims[k % 2]] == 0 {
+                    let a = root(&mut parent, self.index[s.corners[k]]);
+                    let b = root(&mut parent, self.index[s.corners[(k + 1) % 4]]);
+                    if a != b {
+                        let (lo, hi) = (a.min(b), a.max(b));
+                        parent[hi] = lo;
+                    }
                 }
             }
         }
+        let mut class_of = vec![usize::MAX; nv];
+        let mut members: Vec<Vec<usize>> = Vec::new();
+        for i in 0..nv {
+            let r = root(&mut parent, i);
+            if class_of[r] == usize::MAX {
+                class_of[r] = members.len();
+                members.push(vec![]);
+            }
+            class_of[i] = class_of[r];
+            members[class_of[r]].push(i);
+        }
+        (class_of, members)
     }
-    // Curve memberships of each template vertex, in block labelling.
-    let on_curves = |place: &Place| -> Vec<(CurveId, u32)> {
+
+    /// One block vertex per class: the members' names joined by `=`, pinned
+    /// on every curve node any member is on. Members pinned at different
+    /// boundary nodes cannot merge.
+    fn merged_vertices(
+        &self,
+        members: &[Vec<usize>],
+        curves: &[Curve],
+    ) -> Result<Vec<BlockVertex>, InstantiateError> {
+        let host_size = host_size(&curves[..self.def.sides]);
+        let mut vertices = Vec::with_capacity(members.len());
+        for ms in members {
+            let names: Vec<&str> = ms.iter().map(|&i| self.def.vertices[i].0).collect();
+            let mut vertex = BlockVertex {
+                name: names.join("="),
+                on_curves: vec![],
+            };
+            let mut first_pin: Option<(usize, glam::DVec2)> = None;
+            for &i in ms {
+                for (cid, idx) in self.on_curves(&self.def.vertices[i].1) {
+                    let p = curves[cid.0 as usize].nodes[idx as usize];
+                    match first_pin {
+                        None => first_pin = Some((i, p)),
+                        Some((j, q)) => {
+                            let scale =
+                                1e-9 * host_size + 64.0 * f64::EPSILON * q.abs().max_element();
+                            if (p - q).length() > scale {
+                                return Err(InstantiateError::MergeConflict {
+                                    a: self.def.vertices[j].0.to_string(),
+                                    b: self.def.vertices[i].0.to_string(),
+                                });
+                            }
+                        }
+                    }
+                    if !vertex.on_curves.contains(&(cid, idx)) {
+                        vertex.on_curves.push((cid, idx));
+                    }
+                }
+            }
+            vertex.on_curves.sort();
+            vertices.push(vertex);
+        }
+        Ok(vertices)
+    }
+
+    /// Curve memberships of a template vertex, in block labelling.
+    fn on_curves(&self, place: &Place) -> Vec<(CurveId, u32)> {
+        let (orient, ext, sides) = (self.orient, &self.ext, self.def.sides);
         match *place {
             Place::Corner(c) => {
                 let bc = orient.block_corner(c) as usize;
@@ -453,7 +545,7 @@ pub fn instantiate(
             }
             Place::Edge(e, terms) => {
                 let (be, rev) = orient.block_edge(e);
-                let t: u32 = terms.iter().map(|&i| n[i]).sum();
+                let t: u32 = terms.iter().map(|&i| self.n[i]).sum();
                 let idx = if rev { ext[be as usize] - t } else { t };
                 let be = be as usize;
                 // a vertex at an edge's end is also on the neighbouring edge
@@ -469,87 +561,43 @@ pub fn instantiate(
             }
             Place::Interior => vec![],
         }
-    };
-    // the host block's size, for tolerances relative to it
-    let host_size = {
-        let ends: Vec<glam::DVec2> = curves[..sides]
-            .iter()
-            .filter_map(|c| c.nodes.first().copied())
-            .collect();
-        ends.iter()
-            .flat_map(|a| ends.iter().map(move |b| (a.x - b.x).hypot(a.y - b.y)))
-            .fold(0.0, f64::max)
-    };
-    // Merged classes become one vertex, numbered in template order.
-    let mut class_of = vec![usize::MAX; nv];
-    let mut vertices: Vec<BlockVertex> = Vec::new();
-    let mut members: Vec<Vec<usize>> = Vec::new();
-    for i in 0..nv {
-        let r = root(&mut parent, i);
-        if class_of[r] == usize::MAX {
-            class_of[r] = vertices.len();
-            vertices.push(BlockVertex {
-                name: String::new(),
-                on_curves: vec![],
-            });
-            members.push(vec![]);
-        }
-        class_of[i] = class_of[r];
-        members[class_of[r]].push(i);
     }
-    for (c, ms) in members.iter().enumerate() {
-        let names: Vec<&str> = ms.iter().map(|&i| def.vertices[i].0).collect();
-        vertices[c].name = names.join("=");
-        let mut first_pin: Option<(usize, glam::DVec2)> = None;
-        for &i in ms {
-            for (cid, idx) in on_curves(&def.vertices[i].1) {
-                let p = curves[cid.0 as usize].nodes[idx as usize];
-                match first_pin {
-                    None => first_pin = Some((i, p)),
-                    Some((j, q)) => {
-                        let scale = 1e-9 * host_size + 64.0 * f64::EPSILON * q.abs().max_element();
-                        if (p - q).length() > scale {
-                            return Err(InstantiateError::MergeConflict {
-                                a: def.vertices[j].0.to_string(),
-                                b: def.vertices[i].0.to_string(),
-                            });
-                        }
-                    }
-                }
-                if !vertices[c].on_curves.contains(&(cid, idx)) {
-                    vertices[c].on_curves.push((cid, idx));
-                }
+
+    /// The sub-blocks left with both dims non-zero, corners on the merged
+    /// vertices (kept counter-clockwise under a mirror).
+    fn sub_blocks(&self, class_of: &[usize]) -> Vec<SubBlock> {
+        let mut sub_blocks = Vec::new();
+        for s in self.def.sub_blocks {
+            let mut dims = [self.n[s.dims[0]], self.n[s.dims[1]]];
+            if dims[0] == 0 || dims[1] == 0 {
+                continue;
             }
+            let mut corners = s.corners.map(|c| VertexId(class_of[self.index[c]] as u32));
+            if self.orient.mirror {
+                // reflection reverses the winding: keep corners counter-clockwise
+                corners = [corners[0], corners[3], corners[2], corners[1]];
+                dims = [dims[1], dims[0]];
+            }
+            sub_blocks.push(SubBlock {
+                name: s.name.to_string(),
+                corners,
+                dims,
+            });
         }
-        vertices[c].on_curves.sort();
+        sub_blocks
     }
-    let mut sub_blocks = Vec::new();
-    for s in def.sub_blocks {
-        let dims = [n[s.dims[0]], n[s.dims[1]]];
-        if dims[0] == 0 || dims[1] == 0 {
-            continue;
-        }
-        let mut corners = s.corners.map(|c| VertexId(class_of[index[c]] as u32));
-        let mut dims = dims;
-        if orient.mirror {
-            // reflection reverses the winding: keep corners counter-clockwise
-            corners = [corners[0], corners[3], corners[2], corners[1]];
-            dims = [dims[1], dims[0]];
-        }
-        sub_blocks.push(SubBlock {
-            name: s.name.to_string(),
-            corners,
-            dims,
-        });
-    }
-    if sub_blocks.is_empty() {
-        return Err(InstantiateError::Empty);
-    }
-    Ok(Blocking {
-        vertices,
-        sub_blocks,
-        curves: curves.to_vec(),
-    })
+}
+
+/// The host block's size (largest distance between side starts), for
+/// tolerances relative to it.
+fn host_size(sides: &[Curve]) -> f64 {
+    let ends: Vec<glam::DVec2> = sides
+        .iter()
+        .filter_map(|c| c.nodes.first().copied())
+        .collect();
+    ends.iter()
+        .flat_map(|a| ends.iter().map(move |b| (a.x - b.x).hypot(a.y - b.y)))
+        .fold(0.0, f64::max)
 }
 
 impl PartialEq for TemplateDef {
