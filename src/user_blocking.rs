@@ -77,7 +77,6 @@ pub struct PlacedBlocking {
 type EdgeUse = (usize, usize, u32, bool);
 
 pub fn build_user(u: &UserBlocking, check_only: bool) -> Result<PlacedBlocking, UserBlockingError> {
-    let nv = u.vertices.len();
     // the element cap before any curve or node is made
     let elements = u
         .dims
@@ -86,7 +85,32 @@ pub fn build_user(u: &UserBlocking, check_only: bool) -> Result<PlacedBlocking, 
         .map(|d| u64::from(d[0]) * u64::from(d[1]))
         .fold(0u64, u64::saturating_add);
     crate::blocking::check_size(elements).map_err(UserBlockingError::Topology)?;
-    // edges: key → (quad, side, divisions, forward?)
+    let edges = edge_uses(u)?;
+    let (boundary, boundary_edges) = boundary_of(&edges, u.vertices.len())?;
+    let fixed: Vec<bool> = match &u.fixed {
+        Some(f) => {
+            let mut v = vec![false; u.vertices.len()];
+            for &i in f {
+                if i < v.len() {
+                    v[i] = true;
+                }
+            }
+            v
+        }
+        None => boundary,
+    };
+    let blocking = blocking_of(u, &boundary_edges, &fixed);
+    blocking.edges().map_err(UserBlockingError::Topology)?;
+    place(blocking, check_only)
+}
+
+/// Checks every quad (indices, distinct corners, dims, counter-clockwise)
+/// and collects the sub-block sides on each edge (key: the vertex pair,
+/// lower first); every vertex must be used.
+fn edge_uses(
+    u: &UserBlocking,
+) -> Result<BTreeMap<(usize, usize), Vec<EdgeUse>>, UserBlockingError> {
+    let nv = u.vertices.len();
     let mut edges: BTreeMap<(usize, usize), Vec<EdgeUse>> = BTreeMap::new();
     let mut used = vec![false; nv];
     for (q, c) in u.quads.iter().enumerate() {
@@ -123,9 +147,19 @@ pub fn build_user(u: &UserBlocking, check_only: bool) -> Result<PlacedBlocking, 
     if let Some(v) = used.iter().position(|&x| !x) {
         return Err(UserBlockingError::Unused { vertex: v });
     }
+    Ok(edges)
+}
+
+/// The boundary vertices and the boundary edges (one sub-block side each);
+/// every edge is used by at most two sides, from opposite directions and
+/// with the same divisions.
+fn boundary_of(
+    edges: &BTreeMap<(usize, usize), Vec<EdgeUse>>,
+    nv: usize,
+) -> Result<(Vec<bool>, Vec<EdgeUse>), UserBlockingError> {
     let mut boundary = vec![false; nv];
     let mut boundary_edges = Vec::new();
-    for (&(a, b), list) in &edges {
+    for (&(a, b), list) in edges {
         if list.len() > 2 || (list.len() == 2 && list[0].3 == list[1].3) {
             return Err(UserBlockingError::NonManifold {
                 quads: list.iter().map(|x| x.0).collect(),
@@ -140,23 +174,17 @@ pub fn build_user(u: &UserBlocking, check_only: bool) -> Result<PlacedBlocking, 
         if list.len() == 1 {
             boundary[a] = true;
             boundary[b] = true;
-            boundary_edges.push((a, b, list[0]));
+            boundary_edges.push(list[0]);
         }
     }
-    let fixed: Vec<bool> = match &u.fixed {
-        Some(f) => {
-            let mut v = vec![false; nv];
-            for &i in f {
-                if i < nv {
-                    v[i] = true;
-                }
-            }
-            v
-        }
-        None => boundary.clone(),
-    };
-    // boundary edges become curves (straight, uniform) in the direction
-    // their sub-block runs them; only fixed vertices are pinned
+    Ok((boundary, boundary_edges))
+}
+
+/// The blocking: boundary edges become curves (straight, uniform) in the
+/// direction their sub-block runs them; only fixed vertices are pinned,
+/// fixed interior vertices (user-listed) by a one-node curve.
+fn blocking_of(u: &UserBlocking, boundary_edges: &[EdgeUse], fixed: &[bool]) -> Blocking {
+    let nv = u.vertices.len();
     let mut vertices: Vec<BlockVertex> = (0..nv)
         .map(|i| BlockVertex {
             name: format!("v{i}"),
@@ -164,28 +192,24 @@ pub fn build_user(u: &UserBlocking, check_only: bool) -> Result<PlacedBlocking, 
         })
         .collect();
     let mut curves = Vec::new();
-    for (a, b, (q, k, n, _)) in &boundary_edges {
-        let (s, t) = (u.quads[*q][*k], u.quads[*q][(*k + 1) % 4]);
+    for &(q, k, n, _) in boundary_edges {
+        let (s, t) = (u.quads[q][k], u.quads[q][(k + 1) % 4]);
         let (ps, pt) = (u.vertices[s], u.vertices[t]);
         let id = CurveId(curves.len() as u32);
         curves.push(Curve {
             name: format!("q{q}.side{k}"),
-            nodes: (0..=*n)
-                .map(|i| ps.lerp(pt, i as f64 / *n as f64))
-                .collect(),
+            nodes: (0..=n).map(|i| ps.lerp(pt, i as f64 / n as f64)).collect(),
             interior: false,
             named: false,
         });
-        let _ = (a, b);
         if fixed[s] && fixed[t] {
             vertices[s].on_curves.push((id, 0));
-            vertices[t].on_curves.push((id, *n));
+            vertices[t].on_curves.push((id, n));
         }
     }
     for v in &mut vertices {
         v.on_curves.sort();
     }
-    // fixed interior vertices (user-listed) get a one-node curve as a pin
     for i in 0..nv {
         if fixed[i] && vertices[i].on_curves.is_empty() {
             let id = CurveId(curves.len() as u32);
@@ -208,12 +232,16 @@ pub fn build_user(u: &UserBlocking, check_only: bool) -> Result<PlacedBlocking, 
             dims: u.dims[q],
         })
         .collect();
-    let blocking = Blocking {
+    Blocking {
         vertices,
         sub_blocks,
         curves,
-    };
-    blocking.edges().map_err(UserBlockingError::Topology)?;
+    }
+}
+
+/// The one global solve, validity, and (unless `check_only`) the mesh and
+/// its quality.
+fn place(blocking: Blocking, check_only: bool) -> Result<PlacedBlocking, UserBlockingError> {
     let positions = solve::solve_positions(&blocking).map_err(|e| match e {
         SolveError::Singular { .. } => UserBlockingError::Singular,
     })?;
