@@ -1,0 +1,376 @@
+//! Building a 3D block: structured (equal divisions per direction) or
+//! `pair3d` with given or chosen internal numbers, arc edges, and the
+//! mirrored 2/4/8 patterns.
+
+use super::{box_corners, err, fmt3, HexBlock, HexObjective, HexRefinement, LangError, Solid};
+use crate::blocking::hex::structured;
+use crate::blocking::hex::HexBlocking;
+use crate::codes;
+use crate::mesh::hex::fill;
+use crate::quality::hex::{quality, scaled_jacobian};
+use crate::solve::hex::solve_positions;
+use crate::template::hex::{Pair3d, Pair3dError};
+use glam::DVec3;
+
+/// Node parameters of the 12 host edges for external numbers `n`.
+fn edge_params(b: &HexBlock, n: &[u32; 12]) -> Result<[Vec<f64>; 12], LangError> {
+    let mut out: [Vec<f64>; 12] = Default::default();
+    for (k, p) in out.iter_mut().enumerate() {
+        *p = match &b.edges[k] {
+            Some(m) => m.parameters(n[k]).map_err(|e| {
+                err(
+                    codes::EDGE_MESH,
+                    format!("edge {k}: {e}"),
+                    "give the edge mesh as many nodes as the edge has divisions + 1",
+                )
+            })?,
+            None => crate::blocking::hex::uniform_params(n[k]),
+        };
+    }
+    Ok(out)
+}
+
+/// The arc of host edge `k` of a block with `corners` through `through`.
+pub fn edge_arc(
+    corners: &[DVec3; 8],
+    k: usize,
+    through: DVec3,
+) -> Result<crate::edge_mesh::arc3::Arc3, LangError> {
+    let (a, b) = crate::blocking::hex::HEX_EDGES[k];
+    crate::edge_mesh::arc3::Arc3::through(corners[a], through, corners[b]).ok_or_else(|| {
+        err(codes::EDGE_MESH,
+            format!(
+                "edge {k}: the arc's through-point {} is on the straight line from corner {a} to corner {b}",
+                fmt3(through)
+            ),
+            "move the through-point off the edge (or use line / graded(r) for a straight edge)",
+        )
+    })
+}
+
+/// Puts the nodes of arc host edges on their circles: curve `k` of the
+/// blocking is host edge `k`, its nodes at the edge mesh's parameters
+/// (angle fractions). Block vertices on the edge are pinned to these nodes,
+/// so they sit at the arc node with their cumulative index.
+fn apply_arcs(b: &HexBlock, host: &[DVec3; 8], bl: &mut HexBlocking) -> Result<(), LangError> {
+    let arcs: Vec<(usize, DVec3)> = b
+        .edges
+        .iter()
+        .enumerate()
+        .filter_map(|(k, m)| match m.as_ref().map(|m| &m.shape) {
+            Some(crate::edge_mesh::Shape::Arc3 { through }) => Some((k, *through)),
+            _ => None,
+        })
+        .collect();
+    if arcs.is_empty() {
+        return Ok(());
+    }
+    if b.pattern != 1 {
+        return Err(err(
+            codes::ARGUMENT,
+            format!("pattern = {} cannot be combined with arc edges", b.pattern),
+            "use pattern = 1 (the default) on a block with arc edges",
+        ));
+    }
+    for (k, through) in arcs {
+        let arc = edge_arc(host, k, through)?;
+        let (a, e) = crate::blocking::hex::HEX_EDGES[k];
+        let c = &mut bl.curves[k];
+        let len = (host[e] - host[a]).length();
+        for p in &mut c.nodes {
+            // the straight node's parameter along the chord
+            let t = ((*p - host[a]).dot(host[e] - host[a]) / (len * len)).clamp(0.0, 1.0);
+            *p = arc.at(t);
+        }
+    }
+    Ok(())
+}
+
+fn pair3d_error(e: Pair3dError) -> LangError {
+    match e {
+        Pair3dError::Infeasible { reason, nearest } => err(codes::INFEASIBLE,
+            format!("pair3d cannot meet these divisions: {reason}"),
+            format!("the nearest feasible divisions are {nearest:?} (three parallel edges t + s, the edge through corner 0 one more by the cut sum c ≥ 2)"),
+        ),
+        other => err(codes::DIVISION, other.to_string(), "n = [t_x, t_y, t_z, s_x, s_y, s_z, c]: all ≥ 1, c ≥ 2"),
+    }
+}
+
+fn block_level_min_jacobian(b: &HexBlocking, pos: &[DVec3]) -> f64 {
+    b.hexes
+        .iter()
+        .map(|h| scaled_jacobian(&h.corners.map(|v| pos[v.0 as usize])))
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// What a solid is called and numbered by, besides its blocking.
+struct Labels<'a> {
+    name: &'a str,
+    template: String,
+    external: Vec<u32>,
+    internal: Vec<u32>,
+    /// Feasible variants considered by `choose`.
+    variants: Option<usize>,
+}
+
+fn too_large(elements: u64) -> LangError {
+    err(codes::TOO_LARGE,
+        format!(
+            "the mesh would have {elements} hexes, more than the limit of {}",
+            crate::blocking::max_elements()
+        ),
+        format!("use smaller division numbers, or run with --max-elements {elements} if the machine has the memory (about 100 bytes per hex)"),
+    )
+}
+
+fn solve_failed(e: impl std::fmt::Debug) -> LangError {
+    err(
+        codes::SINGULAR_SYSTEM,
+        format!("the block-vertex solve failed: {e:?}"),
+        "check the block's divisions",
+    )
+}
+
+/// Solves the block vertices (nearest `reference` where the energy is
+/// singular) and, with `want_mesh`, fills and checks the mesh.
+fn finish(
+    labels: Labels,
+    blocking: HexBlocking,
+    reference: Option<&[DVec3]>,
+    want_mesh: bool,
+) -> Result<Solid, LangError> {
+    let elements = blocking.elements();
+    if crate::blocking::check_size(elements).is_err() {
+        return Err(too_large(elements));
+    }
+    let positions =
+        crate::solve::hex::solve_positions_near(&blocking, reference).map_err(solve_failed)?;
+    let inconsistent = |e: crate::blocking::hex::HexTopologyError| match e {
+        crate::blocking::hex::HexTopologyError::TooLarge { elements, .. } => too_large(elements),
+        e => err(
+            codes::TOPOLOGY,
+            format!("the blocking is inconsistent: {e}"),
+            "this is a bug in the template data",
+        ),
+    };
+    let (mesh, quality) = if want_mesh {
+        let mesh = fill(&blocking, &positions).map_err(inconsistent)?;
+        let quality = quality(&mesh);
+        if quality.inverted > 0 {
+            return Err(err(codes::INVERTED_ELEMENTS,
+                format!("{} of {} hexes are inverted (minimum scaled Jacobian {:.3}); nothing is written", quality.inverted, mesh.cells.len(), quality.min_scaled_jacobian),
+                "move the block corners apart or choose other internal numbers (choose = max_min_jacobian)",
+            ));
+        }
+        (Some(mesh), Some(quality))
+    } else {
+        // the checks `fill` makes, without the mesh
+        blocking.edges().map_err(inconsistent)?;
+        blocking.check_faces().map_err(inconsistent)?;
+        (None, None)
+    };
+    Ok(Solid {
+        name: labels.name.to_string(),
+        template: labels.template,
+        external: labels.external,
+        internal: labels.internal,
+        blocking,
+        positions,
+        mesh,
+        quality,
+        variants: labels.variants,
+        extrusion: None,
+    })
+}
+
+/// Builds block `b` as its refinement says, without face names.
+pub(super) fn build(name: &str, b: &HexBlock, want_mesh: bool) -> Result<Solid, LangError> {
+    match &b.refinement {
+        None => structured_block(name, b, want_mesh),
+        Some(HexRefinement::Given(p)) => {
+            if let Some(n) = b.divisions {
+                if n != p.external() {
+                    return Err(err(codes::DIVISIONS_MISMATCH,
+                        format!("pair3d n = {:?} gives divisions {:?}, but the block has {:?}", p.radial(), p.external(), n),
+                        "leave out `divisions`, or use pair3d(choose = …) to pick the internal numbers",
+                    ));
+                }
+            }
+            place(name, b, p, None, want_mesh)
+        }
+        Some(HexRefinement::Choose(obj)) => {
+            let Some(n) = b.divisions else {
+                return Err(err(
+                    codes::NO_DIVISIONS,
+                    format!("pair3d(choose = …) needs the divisions of block {name}"),
+                    "add `divisions [N0, …, N11]` to the block",
+                ));
+            };
+            let fam = Pair3d::family(&n).map_err(pair3d_error)?;
+            let p = choose(b, &n, &fam, *obj)?;
+            place(name, b, &p, Some(fam.len()), want_mesh)
+        }
+    }
+}
+
+/// An unrefined block: one hex, equal divisions on the four edges of each
+/// direction.
+fn structured_block(name: &str, b: &HexBlock, want_mesh: bool) -> Result<Solid, LangError> {
+    let Some(n) = b.divisions else {
+        return Err(err(
+            codes::NO_DIVISIONS,
+            format!("block {name} has no divisions"),
+            "add `divisions [nx, ny, nz]` or refine it with pair3d(n = [...])",
+        ));
+    };
+    for (axis, edges) in [
+        ("x", [0, 2, 4, 6]),
+        ("y", [1, 3, 5, 7]),
+        ("z", [8, 9, 10, 11]),
+    ] {
+        let v = edges.map(|e| n[e]);
+        if v.iter().any(|&x| x != v[0]) {
+            return Err(err(codes::DIVISIONS_MISMATCH,
+                format!("a structured block needs equal divisions on its four {axis} edges {edges:?}, found {v:?}"),
+                "refine it with pair3d(choose = max_min_jacobian) to meet different divisions",
+            ));
+        }
+    }
+    if n.contains(&0) {
+        return Err(err(
+            codes::DIVISION,
+            "a block edge has 0 divisions",
+            "give every edge at least 1 division",
+        ));
+    }
+    let params = edge_params(b, &n)?;
+    let mut bl = structured(b.corners, [&[n[0]], &[n[1]], &[n[8]]], Some(&params));
+    apply_arcs(b, &b.corners, &mut bl)?;
+    let labels = Labels {
+        name,
+        template: "regular".to_string(),
+        external: n.to_vec(),
+        internal: vec![n[0], n[1], n[8]],
+        variants: None,
+    };
+    finish(labels, bl, None, want_mesh)
+}
+
+/// The best of the feasible internal numbers `fam` for divisions `n` by
+/// `obj` (the first of equal scores, up to 1e-9).
+fn choose(
+    b: &HexBlock,
+    n: &[u32; 12],
+    fam: &[Pair3d],
+    obj: HexObjective,
+) -> Result<Pair3d, LangError> {
+    let host = part_corners(b)?;
+    let params = edge_params(b, n)?;
+    let mut best: Option<(f64, Pair3d)> = None;
+    for p in fam {
+        let score = match obj {
+            HexObjective::MinElements => -(p.blocking(host, Some(&params)).elements() as f64),
+            HexObjective::MaxMinJacobian => {
+                let mut bl = p.blocking(host, Some(&params));
+                apply_arcs(b, &host, &mut bl)?;
+                match solve_positions(&bl) {
+                    Ok(pos) => block_level_min_jacobian(&bl, &pos),
+                    Err(_) => f64::NEG_INFINITY,
+                }
+            }
+        };
+        if best.as_ref().is_none_or(|(s, _)| score > s + 1e-9) {
+            best = Some((score, *p));
+        }
+    }
+    match best {
+        Some((_, p)) => Ok(p),
+        None => Err(err(
+            codes::INFEASIBLE,
+            "pair3d has no feasible internal numbers for these divisions",
+            "change the divisions",
+        )),
+    }
+}
+
+/// Corners of the part that carries corner 0 of the template.
+fn part_corners(b: &HexBlock) -> Result<[DVec3; 8], LangError> {
+    if b.pattern == 1 {
+        return Ok(b.corners);
+    }
+    let (lo, hi) = (b.corners[0], b.corners[6]);
+    let is_box = box_corners(lo, hi).map(|c| c == b.corners).unwrap_or(false);
+    if !is_box {
+        return Err(err(
+            codes::ARGUMENT,
+            format!(
+                "pattern = {} needs an axis-aligned block from box(...)",
+                b.pattern
+            ),
+            "define the block with box((x0, y0, z0), (x1, y1, z1))",
+        ));
+    }
+    let mid = (lo + hi) / 2.0;
+    let mut plo = lo;
+    for d in 0..mirrored_axes(b.pattern) {
+        plo[d] = mid[d];
+    }
+    box_corners(plo, hi)
+}
+
+fn mirrored_axes(pattern: u32) -> usize {
+    match pattern {
+        2 => 1,
+        4 => 2,
+        8 => 3,
+        _ => 0,
+    }
+}
+
+/// Builds `pair3d` numbers `p` on the block (or its pattern of parts).
+fn place(
+    name: &str,
+    b: &HexBlock,
+    p: &Pair3d,
+    variants: Option<usize>,
+    want_mesh: bool,
+) -> Result<Solid, LangError> {
+    // the element cap, before the edge meshes (all parts of a pattern)
+    let elements = p.elements().saturating_mul(u64::from(b.pattern.max(1)));
+    if crate::blocking::check_size(elements).is_err() {
+        return Err(too_large(elements));
+    }
+    let host = part_corners(b)?;
+    let params = edge_params(b, &p.external())?;
+    let mut bl = p.blocking(host, Some(&params));
+    apply_arcs(b, &host, &mut bl)?;
+    let mut internal = p.radial();
+    internal.extend_from_slice(&p.cut);
+    let mut labels = Labels {
+        name,
+        template: "pair3d".to_string(),
+        external: p.external().to_vec(),
+        internal,
+        variants,
+    };
+    if b.pattern == 1 {
+        return finish(labels, bl, None, want_mesh);
+    }
+    // mirror the part across each split plane in turn, re-solving the
+    // union near the mirrored positions
+    let mut pos = solve_positions(&bl).map_err(solve_failed)?;
+    let mut union = bl;
+    let tol = 1e-12 * (b.corners[6] - b.corners[0]).length();
+    for (d, &plane) in host[0]
+        .to_array()
+        .iter()
+        .enumerate()
+        .take(mirrored_axes(b.pattern))
+    {
+        let (u, r) = crate::template::patterns::mirror_union(&union, &pos, d, plane, tol);
+        pos = crate::solve::hex::solve_positions_near(&u, Some(&r)).map_err(solve_failed)?;
+        union = u;
+    }
+    labels.template = format!("pair3d, pattern {}", b.pattern);
+    finish(labels, union, Some(&pos), want_mesh)
+}

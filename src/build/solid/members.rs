@@ -1,0 +1,107 @@
+//! The summary (`echo`) and the members of a 3D result.
+
+use super::{fmt3, Solid};
+use glam::DVec3;
+
+pub fn describe(s: &Solid) -> String {
+    let mut out = format!(
+        "block {} ({}): {} sub-blocks, {} hexes, {} nodes\n",
+        s.name,
+        s.template,
+        s.blocking.hexes.len(),
+        s.elements(),
+        s.nodes().map_or("?".to_string(), |n| n.to_string())
+    );
+    out += &format!("  external N = {:?}\n", s.external);
+    if s.template.starts_with("pair3d") && s.internal.len() == 9 {
+        if s.template != "pair3d" {
+            out += "  (divisions and numbers of one part)\n";
+        }
+        out += &format!(
+            "  radial n = {:?} [t_x, t_y, t_z, s_x, s_y, s_z, c], cut split c_t = {}, c_c = {}\n",
+            &s.internal[..7],
+            s.internal[7],
+            s.internal[8]
+        );
+    } else if !s.internal.is_empty() {
+        out += &format!("  internal n = {:?}\n", s.internal);
+    }
+    if let Some(v) = s.variants {
+        out += &format!("  chosen among {v} feasible variants\n");
+    }
+    let boundary = s.blocking.boundary_vertices();
+    let interior: Vec<String> = s
+        .blocking
+        .vertices
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| !boundary[*i])
+        .map(|(i, v)| format!("{} {}", v.name, fmt3(s.positions[i])))
+        .collect();
+    if interior.len() > 8 {
+        out += &format!(
+            "  interior block vertices ({}): {}, …\n",
+            interior.len(),
+            interior[..6].join(", ")
+        );
+    } else if !interior.is_empty() {
+        out += &format!("  interior block vertices: {}\n", interior.join(", "));
+    }
+    if let Some(q) = &s.quality {
+        out += &format!(
+            "  quality: min scaled Jacobian {:.4}, max non-orthogonality {:.2}°, max skewness {:.3}",
+            q.min_scaled_jacobian, q.max_non_orthogonality, q.max_skewness
+        );
+    }
+    out.trim_end().to_string()
+}
+
+/// A member value: a number, a list of numbers, or a 3D point.
+pub enum Member {
+    Num(f64),
+    List(Vec<f64>),
+    Point(DVec3),
+}
+
+pub const MEMBERS: &[&str] = &[
+    "elements",
+    "nodes",
+    "sub_blocks",
+    "N",
+    "n",
+    "min_scaled_jacobian",
+    "max_non_orthogonality",
+    "max_skewness",
+];
+
+/// Members only the fine mesh can answer.
+pub fn needs_mesh(field: &str) -> bool {
+    matches!(
+        field,
+        "nodes" | "min_scaled_jacobian" | "max_non_orthogonality" | "max_skewness"
+    )
+}
+
+/// A member of `s`; `None` for an unknown name, or for a quality member of a
+/// solid built without its mesh (see [`needs_mesh`]).
+pub fn member(s: &Solid, field: &str) -> Option<Member> {
+    let q = s.quality.as_ref();
+    Some(match field {
+        "elements" => Member::Num(s.elements() as f64),
+        "nodes" => Member::Num(s.nodes()? as f64),
+        "sub_blocks" => Member::Num(s.blocking.hexes.len() as f64),
+        "N" => Member::List(s.external.iter().map(|&x| x as f64).collect()),
+        "n" => Member::List(s.internal.iter().map(|&x| x as f64).collect()),
+        "min_scaled_jacobian" => Member::Num(q?.min_scaled_jacobian),
+        "max_non_orthogonality" => Member::Num(q?.max_non_orthogonality),
+        "max_skewness" => Member::Num(q?.max_skewness),
+        f if f.starts_with('N') && f[1..].parse::<usize>().is_ok() => {
+            let k: usize = f[1..].parse().ok()?;
+            Member::Num(*s.external.get(k)? as f64)
+        }
+        f => {
+            let v = s.blocking.vertex_id(f)?;
+            Member::Point(*s.positions.get(v.0 as usize)?)
+        }
+    })
+}
