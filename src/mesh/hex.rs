@@ -97,6 +97,9 @@ struct FaceGrid {
     ids: Vec<u32>,
 }
 
+/// The grid of every blocking face, by face key.
+type FaceGrids = BTreeMap<FaceKey, FaceGrid>;
+
 /// Canonical cyclic order of a face: smallest vertex first, then its
 /// smaller neighbour.
 fn canonical(c: [VertexId; 4]) -> ([VertexId; 4], usize, bool) {
@@ -219,12 +222,11 @@ pub fn fill(blocking: &HexBlocking, positions: &[DVec3]) -> Result<HexMesh, HexT
 /// order; interior nodes numbered here), and the keys of the boundary
 /// faces. A face shared by two hexes must have the same corners and dims
 /// seen from both.
-#[allow(clippy::type_complexity)]
 fn face_grids(
     blocking: &HexBlocking,
     lines: &Lines<DVec3>,
     nodes: &mut Vec<DVec3>,
-) -> Result<(BTreeMap<FaceKey, FaceGrid>, Vec<FaceKey>), HexTopologyError> {
+) -> Result<(FaceGrids, Vec<FaceKey>), HexTopologyError> {
     // corners and dims of face f of hex h, canonical
     let canonical_face = |(h, f): (usize, usize)| {
         let (hex, face) = (&blocking.hexes[h], &HEX_FACES[f]);
@@ -232,7 +234,7 @@ fn face_grids(
         let dims = canonical_dims(r, fwd, hex.dims[face.3[0]], hex.dims[face.3[1]]);
         (c, dims)
     };
-    let mut faces: BTreeMap<FaceKey, FaceGrid> = BTreeMap::new();
+    let mut faces = FaceGrids::new();
     let mut boundary_faces: Vec<FaceKey> = Vec::new();
     for (key, users) in blocking.faces() {
         let (c, (p, q)) = canonical_face(users[0]);
@@ -296,7 +298,7 @@ impl Ijk {
 
 /// Positions and ids of a hex's nodes on its six faces, copied from the
 /// face grids (interior: placeholders, `u32::MAX`).
-fn hex_frame(hex: &Hex, faces: &BTreeMap<FaceKey, FaceGrid>) -> (Vec<DVec3>, Vec<u32>) {
+fn hex_frame(hex: &Hex, faces: &FaceGrids) -> (Vec<DVec3>, Vec<u32>) {
     let g = Ijk::of(hex.dims);
     let mut pos = vec![DVec3::ZERO; g.len()];
     let mut ids = vec![u32::MAX; g.len()];
