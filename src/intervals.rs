@@ -281,12 +281,49 @@ fn run(
     rows.dedup();
     let mut lo: Vec<Option<i64>> = bounds.iter().map(|b| b.0).collect();
     let mut hi: Vec<Option<i64>> = bounds.iter().map(|b| b.1).collect();
-    let fixed = |lo: &[Option<i64>], hi: &[Option<i64>], i: usize| match (lo[i], hi[i]) {
+    let Some(live) = presolve(&rows, &mut lo, &mut hi) else {
+        return Outcome::Infeasible;
+    };
+    let is_fixed: Vec<Option<i64>> = (0..n).map(|i| fixed(&lo, &hi, i)).collect();
+    let (comp_vars, comp_rows) = components(&rows, &live, &is_fixed);
+    let mut values: Vec<i64> = is_fixed.iter().map(|v| v.unwrap_or(0)).collect();
+    let mut nodes = 0;
+    for (root, vars) in &comp_vars {
+        let sub = Sub {
+            vars,
+            rows: comp_rows.get(root).map_or(&[][..], |v| &v[..]),
+            all_rows: &rows,
+            fixed: &is_fixed,
+            lo: &lo,
+            hi: &hi,
+            goals: &p.vars,
+        };
+        match sub.solve(mode, node_limit) {
+            Outcome::Solved(v, k) => {
+                nodes += k;
+                for (&i, x) in vars.iter().zip(v) {
+                    values[i] = x;
+                }
+            }
+            Outcome::Infeasible => return Outcome::Infeasible,
+            Outcome::Limit(k) => return Outcome::Limit(nodes + k),
+        }
+    }
+    Outcome::Solved(values, nodes)
+}
+
+/// The value of variable `i` if its bounds pin it.
+fn fixed(lo: &[Option<i64>], hi: &[Option<i64>], i: usize) -> Option<i64> {
+    match (lo[i], hi[i]) {
         (Some(a), Some(b)) if a == b => Some(a),
         _ => None,
-    };
+    }
+}
 
-    // Singleton rows → bounds, until nothing changes.
+/// Singleton rows become bounds, until nothing changes; rows left with no
+/// free variable are checked. The rows still live, or `None` if a row or a
+/// bound pair cannot hold.
+fn presolve(rows: &[Row], lo: &mut [Option<i64>], hi: &mut [Option<i64>]) -> Option<Vec<bool>> {
     let mut live = vec![true; rows.len()];
     loop {
         let mut changed = false;
@@ -297,7 +334,7 @@ fn run(
             let mut rhs = row.rhs;
             let mut free = Vec::new();
             for &(i, a) in &row.terms {
-                match fixed(&lo, &hi, i) {
+                match fixed(lo, hi, i) {
                     Some(v) => rhs -= a * v,
                     None => free.push((i, a)),
                 }
@@ -310,38 +347,13 @@ fn run(
                         Relation::Ge => 0 >= rhs,
                     };
                     if !ok {
-                        return Outcome::Infeasible;
+                        return None;
                     }
                     live[r] = false;
                 }
                 1 => {
                     let (i, a) = free[0];
-                    // a x (rel) rhs  →  bounds on x.
-                    let (up, down) = match (row.rel, a > 0) {
-                        (Relation::Eq, _) => {
-                            if rhs % a != 0 {
-                                return Outcome::Infeasible;
-                            }
-                            (Some(rhs / a), Some(rhs / a))
-                        }
-                        (Relation::Le, true) | (Relation::Ge, false) => {
-                            (Some(div_floor(rhs, a)), None)
-                        }
-                        (Relation::Le, false) | (Relation::Ge, true) => {
-                            (None, Some(div_ceil(rhs, a)))
-                        }
-                    };
-                    if let Some(u) = up {
-                        hi[i] = Some(hi[i].map_or(u, |h| h.min(u)));
-                    }
-                    if let Some(d) = down {
-                        lo[i] = Some(lo[i].map_or(d, |l| l.max(d)));
-                    }
-                    if let (Some(l), Some(h)) = (lo[i], hi[i]) {
-                        if l > h {
-                            return Outcome::Infeasible;
-                        }
-                    }
+                    tighten(i, a, row.rel, rhs, lo, hi)?;
                     live[r] = false;
                     changed = true;
                 }
@@ -349,11 +361,48 @@ fn run(
             }
         }
         if !changed {
-            break;
+            return Some(live);
         }
     }
+}
 
-    // Components of the free variables linked by live rows.
+/// `a x (rel) rhs` as bounds on x; `None` if they cross.
+fn tighten(
+    i: usize,
+    a: i64,
+    rel: Relation,
+    rhs: i64,
+    lo: &mut [Option<i64>],
+    hi: &mut [Option<i64>],
+) -> Option<()> {
+    let (up, down) = match (rel, a > 0) {
+        (Relation::Eq, _) => {
+            if rhs % a != 0 {
+                return None;
+            }
+            (Some(rhs / a), Some(rhs / a))
+        }
+        (Relation::Le, true) | (Relation::Ge, false) => (Some(div_floor(rhs, a)), None),
+        (Relation::Le, false) | (Relation::Ge, true) => (None, Some(div_ceil(rhs, a))),
+    };
+    if let Some(u) = up {
+        hi[i] = Some(hi[i].map_or(u, |h| h.min(u)));
+    }
+    if let Some(d) = down {
+        lo[i] = Some(lo[i].map_or(d, |l| l.max(d)));
+    }
+    match (lo[i], hi[i]) {
+        (Some(l), Some(h)) if l > h => None,
+        _ => Some(()),
+    }
+}
+
+/// Variables and rows keyed by component: the free variables linked by
+/// live rows (roots are the smallest member, so the order is fixed).
+type Components = (BTreeMap<usize, Vec<usize>>, BTreeMap<usize, Vec<usize>>);
+
+fn components(rows: &[Row], live: &[bool], is_fixed: &[Option<i64>]) -> Components {
+    let n = is_fixed.len();
     let mut parent: Vec<usize> = (0..n).collect();
     fn find(parent: &mut [usize], mut i: usize) -> usize {
         while parent[i] != i {
@@ -362,7 +411,6 @@ fn run(
         }
         i
     }
-    let is_fixed: Vec<Option<i64>> = (0..n).map(|i| fixed(&lo, &hi, i)).collect();
     for (r, row) in rows.iter().enumerate() {
         if !live[r] {
             continue;
@@ -403,31 +451,7 @@ fn run(
             comp_rows.entry(root).or_default().push(r);
         }
     }
-
-    let mut values: Vec<i64> = is_fixed.iter().map(|v| v.unwrap_or(0)).collect();
-    let mut nodes = 0;
-    for (root, vars) in &comp_vars {
-        let sub = Sub {
-            vars,
-            rows: comp_rows.get(root).map_or(&[][..], |v| &v[..]),
-            all_rows: &rows,
-            fixed: &is_fixed,
-            lo: &lo,
-            hi: &hi,
-            goals: &p.vars,
-        };
-        match sub.solve(mode, node_limit) {
-            Outcome::Solved(v, k) => {
-                nodes += k;
-                for (&i, x) in vars.iter().zip(v) {
-                    values[i] = x;
-                }
-            }
-            Outcome::Infeasible => return Outcome::Infeasible,
-            Outcome::Limit(k) => return Outcome::Limit(nodes + k),
-        }
-    }
-    Outcome::Solved(values, nodes)
+    (comp_vars, comp_rows)
 }
 
 /// One independent component after presolve.
