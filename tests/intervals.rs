@@ -465,3 +465,131 @@ fn timing_network_conflict() {
         r => panic!("{r:?}"),
     }
 }
+
+mod random_networks {
+    //! Random small interval problems shaped like networks: chords with
+    //! fractional goals, chord equalities (shared edges), `pair` rows
+    //! (N0 − N2 = N3 − N1 through internal numbers) and `pair_apart`
+    //! parities (a sum equal to twice an integer), with bounds. The solver's
+    //! optimum equals brute-force enumeration over the box, and it reports
+    //! infeasible exactly when enumeration finds nothing.
+    use super::*;
+    use proptest::prelude::*;
+
+    const HI: i64 = 9;
+
+    fn problem() -> impl Strategy<Value = Problem> {
+        let goals = prop::collection::vec(1.0f64..8.5, 3..=5);
+        (
+            goals,
+            prop::collection::vec((0u8..4, 0usize..5, 0usize..5, 0usize..5, 0usize..5), 1..=3),
+        )
+            .prop_map(|(goals, rows)| {
+                let n = goals.len();
+                let mut p = Problem::default();
+                for (k, g) in goals.iter().enumerate() {
+                    p.vars.push(Var::new(format!("N{k}"), 1).goal(*g).max(HI));
+                }
+                for (tag, (kind, a, b, c, d)) in rows.into_iter().enumerate() {
+                    let (a, b, c, d) = (a % n, b % n, c % n, d % n);
+                    match kind {
+                        // a shared edge: one number
+                        0 if a != b => p.constraints.push(eq(tag, &[(a, 1), (b, -1)], 0)),
+                        // pair: N_a − N_c = N_d − N_b = t with t ≥ 1
+                        1 => {
+                            let t = p.vars.len();
+                            p.vars.push(Var::new(format!("t{tag}"), 1).max(2 * HI));
+                            p.constraints.push(eq(tag, &[(a, 1), (c, -1), (t, -1)], 0));
+                            p.constraints.push(eq(tag, &[(d, 1), (b, -1), (t, -1)], 0));
+                        }
+                        // pair_apart parity: N_a + N_b + N_c = 2 h
+                        2 => {
+                            let h = p.vars.len();
+                            p.vars.push(Var::new(format!("h{tag}"), 0).max(2 * HI));
+                            p.constraints
+                                .push(eq(tag, &[(a, 1), (b, 1), (c, 1), (h, -2)], 0));
+                        }
+                        // a bound relation between chords
+                        _ => p
+                            .constraints
+                            .push(rel(tag, &[(a, 1), (d, -2)], Relation::Le, 1)),
+                    }
+                }
+                p
+            })
+    }
+
+    /// The best deviation over the chords' box; auxiliary variables follow
+    /// from the chords (t by difference, h by halving), so enumerating the
+    /// chords suffices.
+    fn best_over_chords(p: &Problem) -> Option<f64> {
+        let chords: Vec<usize> = (0..p.vars.len())
+            .filter(|&i| p.vars[i].goal.is_some())
+            .collect();
+        let mut x: Vec<i64> = vec![1; chords.len()];
+        let mut best: Option<f64> = None;
+        'outer: loop {
+            let mut full = vec![0i64; p.vars.len()];
+            for (k, &i) in chords.iter().enumerate() {
+                full[i] = x[k];
+            }
+            if complete(p, &mut full) && is_feasible(p, &full) {
+                let o = objective(p, &full);
+                best = Some(best.map_or(o, |b: f64| b.min(o)));
+            }
+            for xi in x.iter_mut() {
+                if *xi < HI {
+                    *xi += 1;
+                    continue 'outer;
+                }
+                *xi = 1;
+            }
+            return best;
+        }
+    }
+
+    /// Sets each auxiliary variable from its first equality (the chords are
+    /// set); false if it has no integer value.
+    fn complete(p: &Problem, full: &mut [i64]) -> bool {
+        for i in 0..p.vars.len() {
+            if p.vars[i].goal.is_some() {
+                continue;
+            }
+            let Some(c) = p
+                .constraints
+                .iter()
+                .find(|c| c.terms.iter().any(|t| t.0 == i))
+            else {
+                continue;
+            };
+            let a = c.terms.iter().find(|t| t.0 == i).map_or(1, |t| t.1);
+            let rest: i64 = c
+                .terms
+                .iter()
+                .filter(|t| t.0 != i)
+                .map(|t| t.1 * full[t.0])
+                .sum();
+            if (c.rhs - rest) % a != 0 {
+                return false;
+            }
+            full[i] = (c.rhs - rest) / a;
+        }
+        true
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
+        #[test]
+        fn optimum_equals_brute_force(p in problem()) {
+            let brute = best_over_chords(&p);
+            match (solve(&p), brute) {
+                (Ok(s), Some(best)) => {
+                    prop_assert!(is_feasible(&p, &s.values), "{:?}", s.values);
+                    prop_assert!((s.objective - best).abs() < 1e-9, "{} vs {best}: {:?}", s.objective, s.values);
+                }
+                (Err(SolveError::Infeasible { .. }), None) => {}
+                (r, b) => prop_assert!(false, "solver {r:?}, brute force {b:?}"),
+            }
+        }
+    }
+}
