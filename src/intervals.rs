@@ -99,6 +99,9 @@ pub struct Solution {
     pub objective: f64,
     /// LP relaxations solved (all components, both phases).
     pub nodes_explored: usize,
+    /// The proven relative gap: the optimum is at least
+    /// `objective × (1 − gap)` (0 when proven optimal).
+    pub gap: f64,
 }
 
 /// A member of a conflict set.
@@ -152,6 +155,12 @@ pub struct Options {
     /// Do the second phase (smallest `Σ x` among optimal vectors).
     /// Off by default.
     pub tie_break: bool,
+    /// Relative optimality gap: the search stops proving once no open
+    /// branch can beat the best vector found by more than `gap` of its
+    /// deviation, so the result is within `gap` of the optimum (the gap
+    /// actually proven is [`Solution::gap`]). 0 (the default) proves
+    /// optimality.
+    pub gap: f64,
 }
 
 impl Default for Options {
@@ -159,6 +168,7 @@ impl Default for Options {
         Options {
             node_limit: 20_000,
             tie_break: false,
+            gap: 0.0,
         }
     }
 }
@@ -173,11 +183,20 @@ pub fn solve_with(p: &Problem, opts: &Options) -> Result<Solution, SolveError> {
         p.vars.iter().map(|v| (Some(v.min), v.max)).collect();
     let rows: Vec<&Constraint> = p.constraints.iter().collect();
     match run(p, &bounds, &rows, Mode::Optimize(*opts), opts.node_limit) {
-        Outcome::Solved(values, nodes) => Ok(Solution {
-            objective: objective(p, &values),
-            values,
-            nodes_explored: nodes,
-        }),
+        Outcome::Solved(values, nodes, lower) => {
+            let objective = objective(p, &values);
+            let gap = if objective > 1e-12 {
+                ((objective - lower) / objective).max(0.0)
+            } else {
+                0.0
+            };
+            Ok(Solution {
+                objective,
+                values,
+                nodes_explored: nodes,
+                gap: if gap < 1e-9 { 0.0 } else { gap },
+            })
+        }
         Outcome::Limit(nodes) => Err(SolveError::TooLarge {
             nodes_explored: nodes,
             limit: opts.node_limit,
@@ -224,7 +243,8 @@ enum Mode {
 }
 
 enum Outcome {
-    Solved(Vec<i64>, usize),
+    /// Values, nodes, a proven lower bound of the deviation.
+    Solved(Vec<i64>, usize, f64),
     Infeasible,
     Limit(usize),
 }
@@ -288,6 +308,7 @@ fn run(
     let (comp_vars, comp_rows) = components(&rows, &live, &is_fixed);
     let mut values: Vec<i64> = is_fixed.iter().map(|v| v.unwrap_or(0)).collect();
     let mut nodes = 0;
+    let mut lower = 0.0;
     for (root, vars) in &comp_vars {
         let sub = Sub {
             vars,
@@ -299,8 +320,9 @@ fn run(
             goals: &p.vars,
         };
         match sub.solve(mode, node_limit) {
-            Outcome::Solved(v, k) => {
+            Outcome::Solved(v, k, l) => {
                 nodes += k;
+                lower += l;
                 for (&i, x) in vars.iter().zip(v) {
                     values[i] = x;
                 }
@@ -309,7 +331,7 @@ fn run(
             Outcome::Limit(k) => return Outcome::Limit(nodes + k),
         }
     }
-    Outcome::Solved(values, nodes)
+    Outcome::Solved(values, nodes, lower)
 }
 
 /// The value of variable `i` if its bounds pin it.
@@ -469,31 +491,35 @@ impl Sub<'_> {
     fn solve(&self, mode: Mode, node_limit: usize) -> Outcome {
         let with_goals = matches!(mode, Mode::Optimize(_));
         let (lp, xs, devs) = self.build(with_goals, None);
-        let (best, nodes) = match branch_and_bound(&lp, &xs, node_limit, !with_goals) {
-            Bb::Found(v, k) => (v, k),
+        let gap = match mode {
+            Mode::Optimize(o) => o.gap,
+            _ => 0.0,
+        };
+        let (best, nodes, lower) = match branch_and_bound(&lp, &xs, node_limit, !with_goals, gap) {
+            Bb::Found(v, k, lower) => (v, k, lower),
             Bb::Infeasible(_) => return Outcome::Infeasible,
             Bb::Limit(k) => return Outcome::Limit(k),
         };
         let Mode::Optimize(opts) = mode else {
-            return Outcome::Solved(best, nodes);
+            return Outcome::Solved(best, nodes, lower);
         };
         if !opts.tie_break || devs.is_empty() {
-            return Outcome::Solved(best, nodes);
+            return Outcome::Solved(best, nodes, lower);
         }
         // Phase 2: smallest Σ x among (near-)optimal vectors.
         let dev: f64 = self.deviation(&best);
         let (lp2, xs2, _) = self.build(true, Some(dev + 1e-7));
-        match branch_and_bound(&lp2, &xs2, node_limit, false) {
-            Bb::Found(v, k) => {
+        match branch_and_bound(&lp2, &xs2, node_limit, false, 0.0) {
+            Bb::Found(v, k, _) => {
                 // Guard against LP tolerances: keep phase 1 unless phase 2 is
                 // really as good.
                 if self.deviation(&v) <= dev + 1e-7 {
-                    Outcome::Solved(v, nodes + k)
+                    Outcome::Solved(v, nodes + k, lower)
                 } else {
-                    Outcome::Solved(best, nodes + k)
+                    Outcome::Solved(best, nodes + k, lower)
                 }
             }
-            Bb::Infeasible(k) | Bb::Limit(k) => Outcome::Solved(best, nodes + k),
+            Bb::Infeasible(k) | Bb::Limit(k) => Outcome::Solved(best, nodes + k, lower),
         }
     }
 
@@ -579,8 +605,8 @@ fn add_deviation(lp: &mut microlp::Problem, x: Variable, g: f64, costed: bool) -
 }
 
 enum Bb {
-    /// Values, nodes.
-    Found(Vec<i64>, usize),
+    /// Values, nodes, a proven lower bound of the objective.
+    Found(Vec<i64>, usize, f64),
     Infeasible(usize),
     Limit(usize),
 }
@@ -591,8 +617,16 @@ const IIS_NODE_LIMIT: usize = 2_000;
 
 /// Depth-first branch and bound. Branches on the most fractional variable
 /// (lowest index on ties), nearer side first. `first` stops at the first
-/// integer vector (feasibility test).
-fn branch_and_bound(lp: &microlp::Problem, xs: &[Variable], limit: usize, first: bool) -> Bb {
+/// integer vector (feasibility test). A node whose bound is within `gap`
+/// (relative) of the best vector is not explored; the least such bound
+/// is the proven lower bound returned with the result.
+fn branch_and_bound(
+    lp: &microlp::Problem,
+    xs: &[Variable],
+    limit: usize,
+    first: bool,
+    gap: f64,
+) -> Bb {
     let mut nodes = 1;
     // No time or node limit is set, so every outcome that is not an error
     // holds a solution; any error (infeasible, unbounded) ends the branch.
@@ -601,11 +635,17 @@ fn branch_and_bound(lp: &microlp::Problem, xs: &[Variable], limit: usize, first:
         _ => return Bb::Infeasible(nodes),
     };
     let mut best: Option<(Vec<i64>, f64)> = None;
+    let mut pruned_bound = f64::INFINITY;
     let mut stack = vec![root];
     while let Some(sol) = stack.pop() {
         let obj = sol.objective();
         if let Some((_, b)) = &best {
             if obj >= b - 1e-9 {
+                continue;
+            }
+            // could still win, but by less than the gap: not worth proving
+            if obj >= b - gap * b {
+                pruned_bound = pruned_bound.min(obj);
                 continue;
             }
         }
@@ -653,7 +693,7 @@ fn branch_and_bound(lp: &microlp::Problem, xs: &[Variable], limit: usize, first:
         }
     }
     match best {
-        Some((v, _)) => Bb::Found(v, nodes),
+        Some((v, b)) => Bb::Found(v, nodes, b.min(pruned_bound)),
         None => Bb::Infeasible(nodes),
     }
 }

@@ -26,10 +26,10 @@ const UNREACHABLE: &[(&str, &str)] = &[
     ),
     (
         "blk::interval-too-large",
-        "reached only when the interval assignment's branch and bound runs out of nodes: a \
-         size-driven 8 x 3 network with transitions = 1.6 gets there, but after 10-27 s on a \
-         2-core machine, too slow for a fixture (the interval assignment's speed is the scale \
-         issue's first item; bench: benches/network.rs)",
+        "reached only when the interval assignment's branch and bound runs out of its 400,000 \
+         LP solves; with the deviation's convex hull as the relaxation and the 1% gap \
+         (src/intervals.rs, network::ASSIGNMENT_GAP) no network we know of gets there: a \
+         size-driven 20 x 20 grid with transitions needs 76 (tests/network.rs)",
     ),
     (
         "blk::template",

@@ -593,3 +593,31 @@ mod random_networks {
         }
     }
 }
+
+/// With a gap the search stops early but stays within it of the optimum,
+/// and says how close it is.
+#[test]
+fn gap_bounds_the_distance_to_the_optimum() {
+    use blkmesh::intervals::{solve_with, Options};
+    let mut p = chords(&[12.3, 6.2, 7.4, 11.1, 9.6, 5.5]);
+    template(&mut p, [0, 1, 2, 3], PAIR, 1, 0);
+    p.constraints.push(eq(10, &[(4, 1), (5, 1), (0, -1)], 0));
+    let exact = solve(&p).unwrap();
+    assert_eq!(exact.gap, 0.0);
+    for gap in [0.01, 0.1, 0.5] {
+        let s = solve_with(
+            &p,
+            &Options {
+                gap,
+                ..Options::default()
+            },
+        )
+        .unwrap();
+        assert!(is_feasible(&p, &s.values));
+        assert!(s.gap <= gap + 1e-12, "{} > {gap}", s.gap);
+        // the proven bound holds for the true optimum
+        assert!(exact.objective >= s.objective * (1.0 - s.gap) - 1e-9);
+        assert!(s.objective <= exact.objective / (1.0 - gap) + 1e-9);
+        assert!(s.nodes_explored <= exact.nodes_explored);
+    }
+}

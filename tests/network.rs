@@ -236,3 +236,41 @@ print(len(m.points), len(quads), boundary)
         .collect();
     assert_eq!(v[2], 4 * (16 + 8) + 2 * (4 + 8 + 5), "boundary edges");
 }
+
+/// A size-driven grid of `nx × ny` blocks (rows 0.5, 1, 1.5 high, as in
+/// scripts/sized.blk) with automatic transitions.
+fn sized_grid(nx: usize, ny: usize) -> String {
+    let mut s = String::from("let h = field(0.04 + 0.12 * y)\n");
+    let mut y = vec![0.0];
+    for j in 0..ny {
+        y.push(y[j] + [0.5, 1.0, 1.5][j % 3]);
+    }
+    let mut names = vec![];
+    for j in 0..ny {
+        for i in 0..nx {
+            let (x0, x1, y0, y1) = (i as f64, i as f64 + 1.0, y[j], y[j + 1]);
+            s.push_str(&format!(
+                "block B{i}_{j} = quad(({x0}, {y0}), ({x1}, {y0}), ({x1}, {y1}), ({x0}, {y1}))\n"
+            ));
+            names.push(format!("B{i}_{j}"));
+        }
+    }
+    s.push_str(&format!(
+        "let W = network({}, size = h, transitions = 1.6)\nlet e = W.elements\nwrite W \"w.vtk\"\n",
+        names.join(", ")
+    ));
+    s
+}
+
+/// Size-driven networks with transitions are assigned (they used to run
+/// out of search nodes after a minute) and the mesh is conformal.
+#[test]
+fn size_driven_grids_with_transitions_are_assigned() {
+    for (nx, ny) in [(8, 3), (20, 20)] {
+        let (s, dir, diags) = run(&sized_grid(nx, ny));
+        assert!(diags.is_empty(), "{nx}x{ny}: {diags:?}");
+        assert!(s.bound_number("e").unwrap_or(0.0) > 0.0);
+        let (nodes, cells) = read_vtk(&dir.path().join("w.vtk"));
+        check_conformal(&nodes, &cells);
+    }
+}

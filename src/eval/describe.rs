@@ -337,6 +337,14 @@ impl Session {
                 ));
             }
         }
+        if net.assignment_gap > 0.0 {
+            // the search stops within 1% of the optimum (network::ASSIGNMENT_GAP)
+            s.push_str(&format!(
+                "  interval assignment: within {}% of the best fit (the search stops at {}%)\n",
+                fmt_fixed(100.0 * net.assignment_gap, 2),
+                fmt_num(100.0 * network::ASSIGNMENT_GAP)
+            ));
+        }
         s.push_str(&format!(
             "  shared edges {}, sub-blocks {}, block vertices {}\n",
             net.shared.len(),

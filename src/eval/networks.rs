@@ -90,15 +90,18 @@ impl Session {
         let key = names.join(",");
         let want_mesh = !(check_only || self.options.check_only);
         let mut resolved_specs = specs.clone();
+        let mut assigned_gap = None;
         if let Some((cached_specs, net)) = self.network_cache.get(&key) {
             if *cached_specs == specs {
                 if net.mesh.is_some() || !want_mesh {
                     return Ok(net.clone());
                 }
                 // same blocks: keep the division numbers already assigned
+                // (and how close to the optimum they were)
                 for (s, e) in resolved_specs.iter_mut().zip(&net.external) {
                     s.divisions = Some(e.clone());
                 }
+                assigned_gap = Some(net.assignment_gap);
             }
         }
         let limits: Vec<Vec<network::EdgeLimit>> = names
@@ -116,8 +119,11 @@ impl Session {
             limits: Some(&limits),
             mesh: want_mesh,
         };
-        let net = network::build(&resolved_specs, &options)
+        let mut net = network::build(&resolved_specs, &options)
             .map_err(|e| Fail::from(self.network_diag(names, e, use_span)))?;
+        if let Some(gap) = assigned_gap {
+            net.assignment_gap = gap;
+        }
         let net = Rc::new(net);
         self.network_cache.insert(key, (specs, net.clone()));
         Ok(net)

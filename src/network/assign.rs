@@ -50,13 +50,14 @@ impl Wants<'_> {
     }
 }
 
-/// The external numbers of every block.
+/// The external numbers of every block, and the relative gap to the
+/// optimum the interval assignment proved (0: optimal, or no assignment).
 pub(super) fn external_numbers(
     specs: &[BlockSpec],
     chords: &Chords,
     targets: Option<&[Vec<f64>]>,
     limits: Option<&[Vec<EdgeLimit>]>,
-) -> Result<Vec<Vec<u32>>, NetworkError> {
+) -> Result<(Vec<Vec<u32>>, f64), NetworkError> {
     let wants = Wants { targets, limits };
     let members = chords.members();
     let mut external: Vec<Vec<u32>> = specs.iter().map(|s| vec![0; s.corners.len()]).collect();
@@ -92,7 +93,7 @@ pub(super) fn external_numbers(
         .map(|(_, edges)| edges)
         .collect();
     if unresolved.is_empty() && choosing.is_empty() && !bounded {
-        return Ok(external);
+        return Ok((external, 0.0));
     }
     // every chord needs a number: from a source, a goal, or a choosing
     // template it ends at
@@ -111,12 +112,12 @@ pub(super) fn external_numbers(
     for &b in &choosing {
         assignment.template(b);
     }
-    let solution = assignment.solve()?;
+    let (solution, gap) = assignment.solve()?;
     for s in 0..chords.slots() {
         let e = chords.edge(s);
         external[e.block][e.edge] = solution[assignment.var_of[&chords.chord(s)]].max(1) as u32;
     }
-    Ok(external)
+    Ok((external, gap))
 }
 
 /// The interval-assignment problem being built.
@@ -304,8 +305,9 @@ impl<'a> Assignment<'a> {
             .collect()
     }
 
-    /// The value of every variable, or what makes the problem infeasible.
-    fn solve(&mut self) -> Result<Vec<i64>, NetworkError> {
+    /// The value of every variable and the proven gap, or what makes the
+    /// problem infeasible.
+    fn solve(&mut self) -> Result<(Vec<i64>, f64), NetworkError> {
         let problem = intervals::Problem {
             vars: std::mem::take(&mut self.vars),
             constraints: std::mem::take(&mut self.constraints),
@@ -315,9 +317,13 @@ impl<'a> Assignment<'a> {
         let options = intervals::Options {
             node_limit: 400_000,
             tie_break: false,
+            // within 1% of the optimum: proving the last fraction of a
+            // percent costs most of the search (20 × 20 blocks with
+            // transitions: 13,456 LP solves exact, 76 within 1%)
+            gap: super::ASSIGNMENT_GAP,
         };
         match intervals::solve_with(&problem, &options) {
-            Ok(sol) => Ok(sol.values),
+            Ok(sol) => Ok((sol.values, sol.gap)),
             Err(intervals::SolveError::Infeasible { conflict, minimal }) => {
                 Err(self.infeasible(conflict, minimal))
             }

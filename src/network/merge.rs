@@ -59,6 +59,7 @@ pub(super) fn merged_network(
         min_block_angle,
         mesh,
         quality,
+        assignment_gap: 0.0,
     })
 }
 

@@ -112,7 +112,15 @@ pub struct Network {
     pub min_block_angle: f64,
     pub mesh: Option<Mesh>,
     pub quality: Option<Quality>,
+    /// How far the interval assignment may be from the optimum, relative
+    /// to its deviation (0: proven optimal, or no assignment was needed).
+    pub assignment_gap: f64,
 }
+
+/// The relative optimality gap the interval assignment stops at: the
+/// division numbers are within 1% of the best possible fit to the size
+/// field and goals (`Network::assignment_gap` says how close they are).
+pub const ASSIGNMENT_GAP: f64 = 0.01;
 
 /// What to build a network with, besides its blocks.
 #[derive(Debug, Clone, Copy)]
@@ -144,8 +152,11 @@ impl Default for NetworkOptions<'_> {
 pub fn build(specs: &[BlockSpec], options: &NetworkOptions) -> Result<Network, NetworkError> {
     let topo = topology::topology(specs)?;
     let chords = chords::Chords::new(specs, &topo)?;
-    let external = assign::external_numbers(specs, &chords, options.targets, options.limits)?;
-    merge::merged_network(specs, &topo, external, options.mesh)
+    let (external, gap) =
+        assign::external_numbers(specs, &chords, options.targets, options.limits)?;
+    let mut net = merge::merged_network(specs, &topo, external, options.mesh)?;
+    net.assignment_gap = gap;
+    Ok(net)
 }
 
 /// `extrude(network(A, B), …)` sweeps the network's merged blocking.
