@@ -149,7 +149,7 @@ fn name_key(s: &str) -> &str {
 pub struct Session {
     bindings: OrdMap<Name, Binding>,
     pub blocks: OrdMap<Name, BlockState>,
-    /// 3D blocks (`box`, `hex`, `extrude`), see src/hex/lang.rs.
+    /// 3D blocks (`box`, `hex`, `extrude`), see src/build/solid/.
     pub hex_blocks: OrdMap<Name, crate::build::solid::HexBlock>,
     /// Block names in definition order.
     pub block_order: imbl::Vector<String>,

@@ -27,7 +27,7 @@ pub enum Value {
     Point3(glam::DVec3),
     /// Corners of a hex block shape, from `box(...)` or `hex(...)`.
     HexShape(Rc<[glam::DVec3; 8]>),
-    /// A defined 3D block, by name (src/hex/lang.rs).
+    /// A defined 3D block, by name (src/build/solid/).
     HexBlock(String),
     /// A built 3D result (`extrude(...)`).
     Solid(Rc<crate::build::solid::Solid>),
