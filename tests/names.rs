@@ -1,6 +1,6 @@
 //! Every set of names is one list (`blkmesh::names`, the builtin table):
 //! the grammar's keyword rule, the parser, the evaluator and the README
-//! agree with it. The README's "Every name" tables are generated from the
+//! agree with it, and so do the output formats (`write::FORMATS`). The README's "Every name" tables are generated from the
 //! lists; `BLK_UPDATE_README=1 cargo test --test names` rewrites them.
 
 use blkmesh::eval::{BuiltinFamily, BUILTINS};
@@ -70,6 +70,21 @@ fn templates_and_objectives_are_known_to_the_stages() {
 }
 
 #[test]
+fn every_format_is_found_by_its_name() {
+    use blkmesh::write::{Format, Named, FORMATS};
+    for f in FORMATS {
+        let path = match f.named_by {
+            Named::Extension(e) => format!("out/mesh.{e}"),
+            Named::FileName(n) => format!("case/x/{n}"),
+        };
+        assert_eq!(Format::from_path(&path).ok(), Some(f.format), "{path}");
+        assert_eq!(f.format.name(), f.name);
+        assert_eq!(f.format.has_binary(), f.binary);
+    }
+    assert_eq!(Format::supported().count(), FORMATS.len());
+}
+
+#[test]
 fn every_builtin_runs_and_unknown_ones_are_diagnosed() {
     for b in BUILTINS {
         // a call with no arguments is either a value or a diagnostic about
@@ -113,6 +128,20 @@ fn tables() -> String {
             TemplateKind::Hex => "hex block",
         };
         s.push_str(&format!("| `{}` | {kind} | {} |\n", t.name, t.summary));
+    }
+    s.push_str("\n| output (`write X \"…\"`) | format | binary | what |\n|---|---|---|---|\n");
+    for f in blkmesh::write::FORMATS {
+        let named = match f.named_by {
+            blkmesh::write::Named::Extension(e) => format!("`.{e}`"),
+            blkmesh::write::Named::FileName(n) => format!("`…/{n}`"),
+        };
+        let (_, what) = f.described.split_once(' ').unwrap_or(("", f.described));
+        s.push_str(&format!(
+            "| {named} | {} | {} | {} |\n",
+            f.name,
+            if f.binary { "yes" } else { "" },
+            what.trim_start_matches('(').replacen(')', "", 1)
+        ));
     }
     s.push_str("\n| objective (`choose = …`) | 2D | 3D | picks |\n|---|---|---|---|\n");
     for o in OBJECTIVES {

@@ -53,7 +53,7 @@ impl Session {
                     .label(path.span, "unknown format")
                     .help(format!(
                         "supported: {}",
-                        write::Format::SUPPORTED.join(", ")
+                        write::Format::supported().collect::<Vec<_>>().join(", ")
                     )),
             )
         })?;

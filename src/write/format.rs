@@ -53,65 +53,155 @@ impl fmt::Display for UnknownFormat {
     }
 }
 
-impl Format {
-    pub const SUPPORTED: &'static [&'static str] = &[
+/// One output format: how a path names it, what it is called, whether it
+/// has a binary form, and the one-line description the `blk::format`
+/// help and the README's table show.
+#[derive(Debug, Clone, Copy)]
+pub struct FormatInfo {
+    pub format: Format,
+    /// The extension (lower case, without the dot), or the whole file name
+    /// (`blockMeshDict`, `polyMesh`).
+    pub named_by: Named,
+    pub name: &'static str,
+    pub binary: bool,
+    /// How it is written in a `write` path, and what it holds.
+    pub described: &'static str,
+}
+
+/// How a path names a format.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Named {
+    Extension(&'static str),
+    FileName(&'static str),
+}
+
+const fn info(
+    format: Format,
+    named_by: Named,
+    name: &'static str,
+    binary: bool,
+    described: &'static str,
+) -> FormatInfo {
+    FormatInfo {
+        format,
+        named_by,
+        name,
+        binary,
+        described,
+    }
+}
+
+/// Every output format, once (variant families have their own formats,
+/// `write::family`).
+pub const FORMATS: &[FormatInfo] = &[
+    info(
+        Format::Vtk,
+        Named::Extension("vtk"),
+        "legacy VTK",
+        true,
         ".vtk (legacy VTK; ascii default, binary)",
+    ),
+    info(
+        Format::Vtu,
+        Named::Extension("vtu"),
+        "VTK XML",
+        true,
         ".vtu (VTK XML; binary default = appended raw, ascii)",
+    ),
+    info(
+        Format::Msh,
+        Named::Extension("msh"),
+        "Gmsh",
+        true,
         ".msh (Gmsh 4.1; ascii default, binary)",
+    ),
+    info(
+        Format::Inp,
+        Named::Extension("inp"),
+        "Abaqus",
+        false,
         ".inp (Abaqus, ascii)",
+    ),
+    info(
+        Format::Plot3d,
+        Named::Extension("xyz"),
+        "Plot3D",
+        true,
         ".xyz (Plot3D multi-block 2D; ascii default, binary) + .xyz.json interfaces",
+    ),
+    info(
+        Format::Foam,
+        Named::FileName("blockMeshDict"),
+        "OpenFOAM blockMeshDict",
+        false,
         "blockMeshDict (OpenFOAM, ascii)",
+    ),
+    info(
+        Format::PolyMesh,
+        Named::FileName("polyMesh"),
+        "OpenFOAM polyMesh",
+        true,
         "…/polyMesh (OpenFOAM mesh directory; ascii default, binary)",
+    ),
+    info(
+        Format::Svg,
+        Named::Extension("svg"),
+        "SVG",
+        false,
         ".svg (picture of blocking and mesh)",
+    ),
+    info(
+        Format::Csv,
+        Named::Extension("csv"),
+        "CSV",
+        false,
         ".csv (node table id,x,y)",
+    ),
+    info(
+        Format::Json,
+        Named::Extension("json"),
+        "JSON",
+        false,
         ".json (summary)",
-    ];
+    ),
+];
+
+impl Format {
+    /// Every format's description, in table order.
+    pub fn supported() -> impl Iterator<Item = &'static str> {
+        FORMATS.iter().map(|f| f.described)
+    }
+
+    fn info(self) -> &'static FormatInfo {
+        FORMATS
+            .iter()
+            .find(|f| f.format == self)
+            .expect("every format is in FORMATS")
+    }
 
     pub fn from_path(path: &str) -> Result<Format, UnknownFormat> {
         let p = Path::new(path);
-        if p.file_name().and_then(|n| n.to_str()) == Some("blockMeshDict") {
-            return Ok(Format::Foam);
-        }
-        if p.file_name().and_then(|n| n.to_str()) == Some("polyMesh") {
-            return Ok(Format::PolyMesh);
-        }
+        let file = p.file_name().and_then(|n| n.to_str());
         let ext = p
             .extension()
             .and_then(|e| e.to_str())
             .map(|e| e.to_ascii_lowercase());
-        match ext.as_deref() {
-            Some("vtk") => Ok(Format::Vtk),
-            Some("vtu") => Ok(Format::Vtu),
-            Some("msh") => Ok(Format::Msh),
-            Some("inp") => Ok(Format::Inp),
-            Some("xyz") => Ok(Format::Plot3d),
-            Some("svg") => Ok(Format::Svg),
-            Some("csv") => Ok(Format::Csv),
-            Some("json") => Ok(Format::Json),
-            _ => Err(UnknownFormat(path.to_string())),
-        }
+        FORMATS
+            .iter()
+            .find(|f| match f.named_by {
+                Named::FileName(n) => file == Some(n),
+                Named::Extension(e) => ext.as_deref() == Some(e),
+            })
+            .map(|f| f.format)
+            .ok_or_else(|| UnknownFormat(path.to_string()))
     }
 
     pub fn name(self) -> &'static str {
-        match self {
-            Format::Vtk => "legacy VTK",
-            Format::Vtu => "VTK XML",
-            Format::Msh => "Gmsh",
-            Format::Inp => "Abaqus",
-            Format::Plot3d => "Plot3D",
-            Format::Foam => "OpenFOAM blockMeshDict",
-            Format::PolyMesh => "OpenFOAM polyMesh",
-            Format::Svg => "SVG",
-            Format::Csv => "CSV",
-            Format::Json => "JSON",
-        }
+        self.info().name
     }
 
     pub fn has_binary(self) -> bool {
-        matches!(
-            self,
-            Format::Vtk | Format::Vtu | Format::Msh | Format::Plot3d | Format::PolyMesh
-        )
+        self.info().binary
     }
 
     /// Whether `encoding` means binary for this format.

@@ -24,7 +24,7 @@ pub mod vtu;
 
 pub use atomic::{atomic_write, commit, stage, Staged};
 pub(crate) use chunk::{Chunked, CHUNK};
-pub use format::{Encoding, Format, UnknownFormat};
+pub use format::{Encoding, Format, FormatInfo, Named, UnknownFormat, FORMATS};
 pub use path::{resolve_path, PathError};
 pub use progress::PROGRESS_ELEMENTS;
 pub use view::MeshView;
