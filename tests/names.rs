@@ -3,6 +3,8 @@
 //! agree with it, and so do the output formats (`write::FORMATS`). The README's "Every name" tables are generated from the
 //! lists; `BLK_UPDATE_README=1 cargo test --test names` rewrites them.
 
+mod common;
+
 use blkmesh::eval::{BuiltinFamily, BUILTINS};
 use blkmesh::names::{TemplateKind, KEYWORDS, OBJECTIVES, TEMPLATES};
 use std::collections::BTreeSet;
@@ -159,19 +161,6 @@ fn tables() -> String {
 
 #[test]
 fn readme_lists_every_name() {
-    let path = format!("{ROOT}/README.md");
-    let readme = std::fs::read_to_string(&path).expect("README");
-    let (Some(a), Some(b)) = (readme.find(BEGIN), readme.find(END)) else {
-        panic!("README.md lacks the markers {BEGIN} … {END}");
-    };
-    let want = format!("{BEGIN}\n{}{END}", tables());
-    let have = &readme[a..b + END.len()];
-    if have != want {
-        if std::env::var_os("BLK_UPDATE_README").is_some() {
-            let new = format!("{}{want}{}", &readme[..a], &readme[b + END.len()..]);
-            std::fs::write(&path, new).expect("write README");
-            return;
-        }
-        panic!("README.md's name tables are out of date: run BLK_UPDATE_README=1 cargo test --test names");
-    }
+    let path = std::path::Path::new(ROOT).join("README.md");
+    common::check_generated(&path, BEGIN, END, &tables(), "BLK_UPDATE_README");
 }

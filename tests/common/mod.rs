@@ -100,3 +100,27 @@ pub fn read_vtk(path: &Path) -> (Vec<DVec2>, Vec<[u32; 4]>) {
     }
     (nodes, cells)
 }
+
+/// A generated section of a document (`begin` … `end` markers) equals
+/// `text`; with the environment variable `update` set, it is rewritten
+/// instead.
+pub fn check_generated(path: &Path, begin: &str, end: &str, text: &str, update: &str) {
+    let doc = std::fs::read_to_string(path)
+        .unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()));
+    let (Some(a), Some(b)) = (doc.find(begin), doc.find(end)) else {
+        panic!("{} lacks the markers {begin} … {end}", path.display());
+    };
+    let want = format!("{begin}\n{text}{end}");
+    if doc[a..b + end.len()] == want {
+        return;
+    }
+    if std::env::var_os(update).is_some() {
+        let new = format!("{}{want}{}", &doc[..a], &doc[b + end.len()..]);
+        std::fs::write(path, new).expect("write the generated section");
+        return;
+    }
+    panic!(
+        "{} is out of date: run `{update}=1 cargo test` to regenerate it",
+        path.display()
+    );
+}
