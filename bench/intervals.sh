@@ -35,11 +35,11 @@ PY
 for f in sized_8x3 sized_20x20 sized_100x100 saw_100x100; do
   times=()
   for _ in $(seq "$runs"); do
-    s=$(date +%s.%N)
+    s=$(date +%s%N)
     target/release/blk run "$work/$f.blk" > "$work/out.txt" 2>&1 || { echo "$f failed:"; head -3 "$work/out.txt"; break; }
-    e=$(date +%s.%N)
-    times+=("$(echo "$e - $s" | bc)")
+    e=$(date +%s%N)
+    times+=("$(( (e - s) / 1000000 ))")
   done
   med=$(printf '%s\n' "${times[@]}" | sort -n | sed -n "$(( (${#times[@]} + 1) / 2 ))p")
-  echo "$f: ${med}s ($(head -1 "$work/out.txt") elements)"
+  echo "$f: ${med} ms ($(head -1 "$work/out.txt") elements)"
 done
