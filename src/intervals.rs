@@ -424,15 +424,7 @@ fn tighten(
 type Components = (BTreeMap<usize, Vec<usize>>, BTreeMap<usize, Vec<usize>>);
 
 fn components(rows: &[Row], live: &[bool], is_fixed: &[Option<i64>]) -> Components {
-    let n = is_fixed.len();
-    let mut parent: Vec<usize> = (0..n).collect();
-    fn find(parent: &mut [usize], mut i: usize) -> usize {
-        while parent[i] != i {
-            parent[i] = parent[parent[i]];
-            i = parent[i];
-        }
-        i
-    }
+    let mut parent = crate::union_find::UnionFind::new(is_fixed.len());
     for (r, row) in rows.iter().enumerate() {
         if !live[r] {
             continue;
@@ -444,19 +436,14 @@ fn components(rows: &[Row], live: &[bool], is_fixed: &[Option<i64>]) -> Componen
             }
             match first {
                 None => first = Some(i),
-                Some(f) => {
-                    let (a, b) = (find(&mut parent, f), find(&mut parent, i));
-                    if a != b {
-                        parent[a.max(b)] = a.min(b);
-                    }
-                }
+                Some(f) => parent.union(f, i),
             }
         }
     }
     let mut comp_vars: BTreeMap<usize, Vec<usize>> = BTreeMap::new();
     for (i, f) in is_fixed.iter().enumerate() {
         if f.is_none() {
-            let root = find(&mut parent, i);
+            let root = parent.find(i);
             comp_vars.entry(root).or_default().push(i);
         }
     }
@@ -469,7 +456,7 @@ fn components(rows: &[Row], live: &[bool], is_fixed: &[Option<i64>]) -> Componen
                 .find(|t| is_fixed[t.0].is_none())
                 .expect("live rows have two free variables")
                 .0;
-            let root = find(&mut parent, i);
+            let root = parent.find(i);
             comp_rows.entry(root).or_default().push(r);
         }
     }

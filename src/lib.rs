@@ -26,6 +26,7 @@ pub mod smoothing;
 pub mod solve;
 pub mod syntax;
 pub mod template;
+pub(crate) mod union_find;
 pub mod user_blocking;
 pub use build::variant_eval;
 pub mod write;

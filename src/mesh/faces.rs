@@ -151,14 +151,7 @@ fn topological_candidates(blocking: &HexBlocking, bfaces: &[BoundaryFace]) -> Ve
 /// The group (union-find root) of each boundary face: faces sharing a
 /// blocking edge that is not on a host edge are joined.
 fn groups(blocking: &HexBlocking, bfaces: &[BoundaryFace]) -> Vec<usize> {
-    fn root(g: &mut [usize], mut x: usize) -> usize {
-        while g[x] != x {
-            g[x] = g[g[x]];
-            x = g[x];
-        }
-        x
-    }
-    let mut group: Vec<usize> = (0..bfaces.len()).collect();
+    let mut group = crate::union_find::UnionFind::new(bfaces.len());
     let mut by_edge: BTreeMap<(u32, u32), usize> = BTreeMap::new();
     for (i, (_, _, c)) in bfaces.iter().enumerate() {
         for k in 0..4 {
@@ -171,14 +164,13 @@ fn groups(blocking: &HexBlocking, bfaces: &[BoundaryFace]) -> Vec<usize> {
             }
             let key = (a.0.min(b.0), a.0.max(b.0));
             if let Some(&j) = by_edge.get(&key) {
-                let (ri, rj) = (root(&mut group, i), root(&mut group, j));
-                group[ri.max(rj)] = ri.min(rj);
+                group.union(i, j);
             } else {
                 by_edge.insert(key, i);
             }
         }
     }
-    (0..bfaces.len()).map(|i| root(&mut group, i)).collect()
+    group.roots()
 }
 
 /// Host faces vertex `v` lies on (every face of every host edge it is on).

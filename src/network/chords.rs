@@ -4,9 +4,9 @@
 //! different numbers on one chord can be explained edge by edge.
 
 use super::topology::Topology;
-use super::union_find::UnionFind;
 use super::{EdgeRef, Link, NetworkError};
 use crate::build::{BlockSpec, Internal};
+use crate::union_find::UnionFind;
 use std::collections::{BTreeMap, VecDeque};
 
 /// The chords of a network. Block edges are numbered by slots:

@@ -3,13 +3,13 @@
 //! merged by identifying vertices on the same curve node, then one fill.
 
 use super::topology::Topology;
-use super::union_find::UnionFind;
 use super::{EdgeRef, Network, NetworkError};
 use crate::blocking::{self, BlockVertex, Blocking, Curve, CurveId, SubBlock, VertexId};
 use crate::build::{self, BlockSpec, BuildError, Built};
 use crate::edge_mesh::EdgeMesh;
 use crate::mesh;
 use crate::quality;
+use crate::union_find::UnionFind;
 use glam::DVec2;
 use std::collections::BTreeMap;
 

@@ -16,7 +16,6 @@ mod chords;
 mod merge;
 mod topology;
 mod transitions;
-mod union_find;
 
 pub use transitions::auto_transitions;
 

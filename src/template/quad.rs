@@ -456,30 +456,17 @@ impl Instance<'_> {
     /// members of each class.
     fn merged_classes(&self) -> (Vec<usize>, Vec<Vec<usize>>) {
         let nv = self.def.vertices.len();
-        let mut parent: Vec<usize> = (0..nv).collect();
-        fn root(p: &mut [usize], mut i: usize) -> usize {
-            while p[i] != i {
-                p[i] = p[p[i]];
-                i = p[i];
-            }
-            i
-        }
+        let mut classes = crate::union_find::UnionFind::new(nv);
         for s in self.def.sub_blocks {
             for k in 0..4 {
                 if self.n[s.dims[k % 2]] == 0 {
-                    let a = root(&mut parent, self.index[s.corners[k]]);
-                    let b = root(&mut parent, self.index[s.corners[(k + 1) % 4]]);
-                    if a != b {
-                        let (lo, hi) = (a.min(b), a.max(b));
-                        parent[hi] = lo;
-                    }
+                    classes.union(self.index[s.corners[k]], self.index[s.corners[(k + 1) % 4]]);
                 }
             }
         }
         let mut class_of = vec![usize::MAX; nv];
         let mut members: Vec<Vec<usize>> = Vec::new();
-        for i in 0..nv {
-            let r = root(&mut parent, i);
+        for (i, r) in classes.roots().into_iter().enumerate() {
             if class_of[r] == usize::MAX {
                 class_of[r] = members.len();
                 members.push(vec![]);

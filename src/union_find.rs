@@ -2,30 +2,30 @@
 //! class, so the classes' order (and with it every numbering made from
 //! them) does not depend on the order of the unions.
 
-pub(super) struct UnionFind {
+pub struct UnionFind {
     parent: Vec<usize>,
 }
 
 impl UnionFind {
-    pub(super) fn new(len: usize) -> Self {
+    pub fn new(len: usize) -> Self {
         UnionFind {
             parent: (0..len).collect(),
         }
     }
 
     /// A new singleton class; returns its member.
-    pub(super) fn push(&mut self) -> usize {
+    pub fn push(&mut self) -> usize {
         let id = self.parent.len();
         self.parent.push(id);
         id
     }
 
-    pub(super) fn len(&self) -> usize {
+    pub fn len(&self) -> usize {
         self.parent.len()
     }
 
     /// The smallest member of `i`'s class.
-    pub(super) fn find(&mut self, mut i: usize) -> usize {
+    pub fn find(&mut self, mut i: usize) -> usize {
         while self.parent[i] != i {
             self.parent[i] = self.parent[self.parent[i]];
             i = self.parent[i];
@@ -33,7 +33,7 @@ impl UnionFind {
         i
     }
 
-    pub(super) fn union(&mut self, a: usize, b: usize) {
+    pub fn union(&mut self, a: usize, b: usize) {
         let (ra, rb) = (self.find(a), self.find(b));
         if ra != rb {
             self.parent[ra.max(rb)] = ra.min(rb);
@@ -41,7 +41,7 @@ impl UnionFind {
     }
 
     /// The representative of every member, in member order.
-    pub(super) fn roots(mut self) -> Vec<usize> {
+    pub fn roots(mut self) -> Vec<usize> {
         (0..self.parent.len()).map(|i| self.find(i)).collect()
     }
 }
