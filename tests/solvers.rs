@@ -91,8 +91,13 @@ fn volume_values(source: &str) -> Vec<(String, bool)> {
         let three_d = ["box(", "hex(", "extrude("]
             .iter()
             .any(|f| value.starts_with(f));
-        if three_d || value.starts_with("network(") {
-            out.push((name.trim().to_string(), three_d));
+        // a box or hex without numbers of its own is meshed only in a network
+        let name = name.trim();
+        let meshable = value.contains("divisions")
+            || source.contains(&format!("refine {name} with"))
+            || value.starts_with("extrude(");
+        if (three_d && meshable) || value.starts_with("network(") {
+            out.push((name.to_string(), three_d));
         }
     }
     out
@@ -196,6 +201,8 @@ fn every_volume_result_is_one_connected_labelled_mesh() {
                 &std::fs::read(dir.join(format!("{case}_{v}.json"))).expect("summary"),
             )
             .expect("json");
+            // a network of 3D blocks reads like a 2D one; its summary counts faces
+            let three_d = &(*three_d || summary["boundary"][0].get("faces").is_some());
             let pm = dir.join(format!("{case}_{v}_pm"));
             let bm = dir.join(format!("{case}_{v}_bm"));
             check_case(
@@ -225,8 +232,8 @@ fn every_volume_result_is_one_connected_labelled_mesh() {
             checked += 1;
         }
     }
-    // channel, sized, counts, replica, fig15, fig16 and the three above
-    assert!(checked >= 9, "only {checked} volume results found");
+    // channel, sized, counts, replica, fig15, fig16, bend3d (two) and the three above
+    assert!(checked >= 11, "only {checked} volume results found");
 }
 
 /// Straight, uniform sub-blocks: blockMesh reproduces blk's nodes exactly.
@@ -438,4 +445,57 @@ fn cyclic_pair_through_polymesh_and_block_mesh_dict() {
         let e = l["max_error"].as_f64().unwrap_or(f64::INFINITY);
         assert!(e < 1e-2, "{case}: cyclic channel error {e}: {l}");
     }
+}
+
+/// A 3D network of four blocks, three of them with their local axes turned
+/// (one a cyclic turn, two a half turn about z), the right-hand pair graded
+/// along x (edges running both ways, shared gradings given once): T = 1 at x = 0 and 0 at x = 2 is linear in x,
+/// so laplacianFoam gets it to round-off on the one connected mesh, through
+/// blk's polyMesh and through blockMesh.
+#[test]
+fn laplacian_foam_on_a_3d_network_of_turned_blocks() {
+    if skip() {
+        return;
+    }
+    let dir_tmp = scratch("network3d");
+    let dir = dir_tmp.path();
+    blk(
+        dir,
+        "net",
+        "block BL = box((0, 0, 0), (1, 1, 1)) divisions [4, 3, 2]\n\
+         block TL = hex((0, 0, 1), (0, 0, 2), (1, 0, 2), (1, 0, 1), (0, 1, 1), (0, 1, 2), (1, 1, 2), (1, 1, 1))\n\
+         block BR = hex((2, 1, 0), (1, 1, 0), (1, 0, 0), (2, 0, 0), (2, 1, 1), (1, 1, 1), (1, 0, 1), (2, 0, 1)) divisions [5, 3, 2]\n\
+         block TR = hex((2, 1, 1), (1, 1, 1), (1, 0, 1), (2, 0, 1), (2, 1, 2), (1, 1, 2), (1, 0, 2), (2, 0, 2))\n\
+         edge BR[0] = graded(2)\nedge BR[2] = graded(0.5)\nedge BR[4] = graded(2)\nedge BR[6] = graded(0.5)\n\
+         edge TR[4] = graded(2)\nedge TR[6] = graded(0.5)\n\
+         face BL[0] named \"hot\"\nface TL[2] named \"hot\"\n\
+         face BR[0] named \"cold\"\nface TR[0] named \"cold\"\n\
+         let W = network(BL, TL, BR, TR, size = 0.25)\n\
+         write W \"pm/constant/polyMesh\"\nwrite W \"bm/system/blockMeshDict\"\nwrite W \"w.json\"\n",
+    );
+    let summary: Value =
+        serde_json::from_slice(&std::fs::read(dir.join("w.json")).expect("summary")).expect("json");
+    let r = foam("blockmesh", &dir.join("bm"));
+    check_case("network3d blockMeshDict", &r, &summary, true);
+    let mut errors = Vec::new();
+    for case in ["pm", "bm"] {
+        let c = dir.join(case);
+        check_case(&format!("network3d {case}"), &foam("check", &c), &summary, true);
+        let r = py(
+            "foam_case.py",
+            &[
+                "laplace",
+                c.to_str().unwrap_or(""),
+                "--hot", "hot", "--cold", "cold", "--axis", "x", "--lo", "0", "--hi", "2",
+            ],
+        );
+        assert_eq!(r["converged"], true, "{case}: {r}");
+        let e = r["max_error"].as_f64().unwrap_or(f64::INFINITY);
+        assert!(e < 1e-6, "{case}: max error {e} ({r})");
+        errors.push(e);
+    }
+    eprintln!(
+        "3D network laplacianFoam max error: polyMesh {:.1e}, blockMeshDict {:.1e}",
+        errors[0], errors[1]
+    );
 }

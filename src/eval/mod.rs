@@ -151,6 +151,8 @@ pub struct Session {
     pub blocks: OrdMap<Name, BlockState>,
     /// 3D blocks (`box`, `hex`, `extrude`), see src/build/solid/.
     pub hex_blocks: OrdMap<Name, crate::build::solid::HexBlock>,
+    /// Where each 3D block was defined (for diagnostics naming it).
+    hex_spans: OrdMap<Name, Span>,
     /// Block names in definition order.
     pub block_order: imbl::Vector<String>,
     pub options: Options,
@@ -175,6 +177,7 @@ impl Session {
             bindings: OrdMap::new(),
             blocks: OrdMap::new(),
             hex_blocks: OrdMap::new(),
+            hex_spans: OrdMap::new(),
             block_order: imbl::Vector::new(),
             options,
             output: String::new(),

@@ -177,7 +177,7 @@ impl Session {
             }
             _ => return Err(Fail::Poisoned),
         };
-        let _ = stmt_span;
+        self.hex_spans.insert(name.to_string().into(), stmt_span);
         self.blocks.remove(name_key(name));
         self.block_order.retain(|b| b != name);
         self.hex_blocks.insert(name.to_string().into(), block);
@@ -426,6 +426,9 @@ impl Session {
             if s.mesh.is_some() || !want_mesh {
                 return Ok(s);
             }
+            if let Some(source) = s.network.clone() {
+                return self.hex_network_from(&source, span, true);
+            }
             if let Some(x) = s.extrusion.clone() {
                 let mut meshed = self.extrude_again(&x, span)?;
                 meshed.name = s.name.clone();
@@ -544,5 +547,244 @@ impl Session {
         })?;
         self.written.push_back(PathBuf::from(&path.value));
         Ok(())
+    }
+}
+
+impl Session {
+    /// `network(H1, H2, …)` of 3D blocks: built now (under `blk check`
+    /// without its mesh, with its blocks kept to rebuild it with one).
+    pub(super) fn hex_network(
+        &mut self,
+        names: &[String],
+        size: Option<f64>,
+        span: Span,
+    ) -> R<Rc<Solid>> {
+        let mut blocks = Vec::with_capacity(names.len());
+        for n in names {
+            let b = self.hex_blocks.get(name_key(n)).ok_or(Fail::Poisoned)?;
+            if b.built.is_some() && b.refinement.is_none() && b.corners == [DVec3::ZERO; 8] {
+                return Err(Diagnostic::error(
+                    codes::NETWORK,
+                    format!("{n} is an extruded block; a 3D network joins box/hex blocks"),
+                )
+                .label(self.hex_span(n).unwrap_or(span), "extruded here")
+                .label(span, "in this network")
+                .help("extrude the whole 2D network instead: extrude(network(A, B, …), layers = n)")
+                .into());
+            }
+            blocks.push((n.clone(), b.clone()));
+        }
+        let source = solid::HexNetworkSource { blocks, size };
+        self.hex_network_from(&source, span, !self.options.check_only)
+    }
+
+    fn hex_network_from(
+        &self,
+        source: &solid::HexNetworkSource,
+        span: Span,
+        want_mesh: bool,
+    ) -> R<Rc<Solid>> {
+        let refs: Vec<(&str, &HexBlock)> =
+            source.blocks.iter().map(|(n, b)| (n.as_str(), b)).collect();
+        let options = network::hex::HexNetworkOptions {
+            size: source.size,
+            mesh: want_mesh,
+        };
+        let net = network::hex::build(&refs, &options)
+            .map_err(|e| self.hex_network_diag(e, &source.blocks, span))?;
+        let parts: Vec<(String, Vec<u32>)> = source
+            .blocks
+            .iter()
+            .zip(&net.external)
+            .map(|((n, _), e)| (n.clone(), e.to_vec()))
+            .collect();
+        Ok(Rc::new(Solid {
+            name: "network".to_string(),
+            template: "network".to_string(),
+            external: net.external.iter().flatten().copied().collect(),
+            internal: Vec::new(),
+            blocking: net.blocking,
+            positions: net.positions,
+            mesh: net.mesh,
+            quality: net.quality,
+            variants: None,
+            extrusion: None,
+            network: (!want_mesh).then(|| Rc::new(source.clone())),
+            parts,
+        }))
+    }
+
+    fn hex_span(&self, name: &str) -> Option<Span> {
+        self.hex_spans.get(name_key(name)).copied()
+    }
+
+    /// A 3D network error as a diagnostic naming the blocks, edges and faces.
+    fn hex_network_diag(
+        &self,
+        e: network::hex::HexNetworkError,
+        blocks: &[(String, HexBlock)],
+        span: Span,
+    ) -> Fail {
+        use network::hex::{Contact, HexNetworkError as E};
+        let name = |b: usize| blocks[b].0.as_str();
+        let at = |b: usize| self.hex_span(name(b)).unwrap_or(span);
+        let edge = |r: network::hex::HexEdgeRef| format!("{}[{}]", name(r.block), r.edge);
+        const FACES: [&str; 6] = ["x-min", "x-max", "y-min", "y-max", "z-min", "z-max"];
+        let face = |b: usize, f: usize| format!("face {f} ({}) of {}", FACES[f], name(b));
+        let d = match e {
+            E::Block { block, error } => Diagnostic::error(
+                error.code,
+                format!("block {} in the network: {}", name(block), error.message),
+            )
+            .label(at(block), format!("block {}", name(block)))
+            .label(span, "in this network")
+            .help(error.help),
+            E::Pattern { block } => Diagnostic::error(
+                codes::NETWORK,
+                format!("block {} uses a mirrored pair3d pattern, which a 3D network cannot join yet", name(block)),
+            )
+            .label(at(block), "pattern here")
+            .label(span, "in this network")
+            .help("use pattern = 1 in a network, or mesh the patterned block on its own"),
+            E::Gap { a, b, distance } => Diagnostic::error(
+                codes::GAP,
+                format!(
+                    "corner {} of {} and corner {} of {} are {} apart: a gap between the blocks",
+                    a.1, name(a.0), b.1, name(b.0), fmt_num(distance)
+                ),
+            )
+            .label(at(a.0), format!("block {}", name(a.0)))
+            .label(at(b.0), format!("block {}", name(b.0)))
+            .help("blocks join where their corners coincide; give both the same point (a named `let` point helps)"),
+            E::TJunction { block, corner, other, on } => {
+                let where_ = match on {
+                    Contact::Edge(k) => format!("edge {k} of {}", name(other)),
+                    Contact::Face(f) => face(other, f),
+                };
+                Diagnostic::error(
+                    codes::NON_MATCHING_EDGE,
+                    format!(
+                        "corner {corner} of {} lies inside {where_}: the blocks do not meet face to face (a T-junction)",
+                        name(block)
+                    ),
+                )
+                .label(at(block), format!("block {}", name(block)))
+                .label(at(other), format!("block {}", name(other)))
+                .help(format!("split {} so that it has a corner there, or move the corner to one of its corners", name(other)))
+            }
+            E::Overlap { a, b } => Diagnostic::error(
+                codes::OVERLAP,
+                format!("blocks {} and {} overlap", name(a), name(b)),
+            )
+            .label(at(a), format!("block {}", name(a)))
+            .label(at(b), format!("block {}", name(b)))
+            .help("blocks of a network meet at shared faces from opposite sides; move one of them"),
+            E::CrowdedFace { blocks: bs } => Diagnostic::error(
+                codes::OVERLAP,
+                format!(
+                    "{} blocks meet at one face: {}",
+                    bs.len(),
+                    bs.iter().map(|&b| name(b)).collect::<Vec<_>>().join(", ")
+                ),
+            )
+            .label(span, "in this network")
+            .help("a face joins at most two blocks, one on each side"),
+            E::SplitFace { block, face: f, other, other_face } => Diagnostic::error(
+                codes::NETWORK,
+                format!(
+                    "{} is split into sub-block faces by its template, but {} meets it with one whole face ({})",
+                    face(block, f),
+                    name(other),
+                    FACES[other_face]
+                ),
+            )
+            .label(at(block), format!("block {} is refined", name(block)))
+            .label(at(other), format!("block {}", name(other)))
+            .label(span, "in this network")
+            .help("in a 3D network a pair3d block can touch other blocks along edges only; keep its faces on the boundary"),
+            E::SheetConflict { chain, first, second } => {
+                let steps: Vec<String> = chain.iter().map(|r| edge(*r)).collect();
+                Diagnostic::error(
+                    codes::CHORD_CONFLICT,
+                    format!(
+                        "edge {} has {} divisions but edge {} has {}, and one sheet joins them: {}",
+                        edge(first.0),
+                        first.1,
+                        edge(second.0),
+                        second.1,
+                        steps.join(" → ")
+                    ),
+                )
+                .label(at(first.0.block), format!("{} divisions here", first.1))
+                .label(at(second.0.block), format!("{} divisions here", second.1))
+                .label(span, "in this network")
+                .help(format!(
+                    "parallel edges of a plain hex and edges shared by two blocks carry one number; make them equal ({} or {}), or refine a block on the chain with pair3d",
+                    first.1, second.1
+                ))
+            }
+            E::Unresolved { edges } => {
+                let list: Vec<String> = edges.iter().take(8).map(|r| edge(*r)).collect();
+                let b = edges.first().map_or(0, |r| r.block);
+                Diagnostic::error(
+                    codes::UNRESOLVED_DIVISIONS,
+                    format!(
+                        "no division number reaches the sheet of edges {}{}",
+                        list.join(", "),
+                        if edges.len() > 8 { ", …" } else { "" }
+                    ),
+                )
+                .label(at(b), format!("block {} has no number along this direction", name(b)))
+                .label(span, "in this network")
+                .help(format!("give {} divisions, or the network a size: network(…, size = h)", name(b)))
+            }
+            E::EdgeMeshConflict { a, b } => Diagnostic::error(
+                codes::NETWORK_EDGE_MESH,
+                format!("shared edge {} = {} has different edge meshes on the two sides", edge(a), edge(b)),
+            )
+            .label(at(a.block), format!("block {}", name(a.block)))
+            .label(at(b.block), format!("block {}", name(b.block)))
+            .help("give the edge mesh on one side only; the other block uses it"),
+            E::EdgeMesh { edge: r, message } => Diagnostic::error(
+                codes::EDGE_MESH,
+                format!("edge {}: {message}", edge(r)),
+            )
+            .label(at(r.block), format!("block {}", name(r.block)))
+            .help("give the edge mesh as many nodes as its sheet has divisions + 1"),
+            E::NamedInterior { block, face: f, other } => Diagnostic::error(
+                codes::INTERIOR_NAME,
+                format!(
+                    "{} is named {:?} but lies inside the network: it is shared with {}",
+                    face(block, f),
+                    blocks[block].1.face_names[f].clone().unwrap_or_default(),
+                    name(other)
+                ),
+            )
+            .label(at(block), "boundary name on an interior face")
+            .label(at(other), format!("block {} on the other side", name(other)))
+            .help("names mark boundary patches; remove this one, or name a face on the outer boundary"),
+            E::Topology(message) => Diagnostic::error(
+                codes::TOPOLOGY,
+                format!("the network's blocking is inconsistent: {message}"),
+            )
+            .label(span, "in this network")
+            .help("this is a bug; please report the script"),
+            E::TooLarge { elements } => Diagnostic::error(
+                codes::TOO_LARGE,
+                format!(
+                    "the network would have {elements} hexes, more than the limit of {}",
+                    crate::blocking::max_elements()
+                ),
+            )
+            .label(span, "this network")
+            .help(format!("use smaller division numbers, or run with --max-elements {elements} if the machine has the memory (about 100 bytes per hex)")),
+            E::Inverted { hexes, of, min } => Diagnostic::error(
+                codes::INVERTED_ELEMENTS,
+                format!("{hexes} of {of} hexes of the network are inverted (minimum scaled Jacobian {min:.3}); nothing is written"),
+            )
+            .label(span, "this network")
+            .help("check the blocks' corners and arc through-points"),
+        };
+        d.into()
     }
 }

@@ -68,6 +68,22 @@ pub fn host_face_tags(
     host: &[DVec3; 8],
     host_edges: bool,
 ) -> Vec<FaceTag> {
+    let mut tags = Vec::new();
+    for (h, side, f) in boundary_host_faces(blocking, positions, host, host_edges) {
+        tag_side(&mesh.grids[h], side, f as u32, &mut tags);
+    }
+    tags
+}
+
+/// Every boundary sub-block face of `blocking` at `positions` as (hex, side
+/// in host-face numbering, the host face 0..5 it lies on); see
+/// [`host_face_tags`].
+pub fn boundary_host_faces(
+    blocking: &HexBlocking,
+    positions: &[DVec3],
+    host: &[DVec3; 8],
+    host_edges: bool,
+) -> Vec<(usize, usize, usize)> {
     let host_normals: Vec<DVec3> = (0..6)
         .map(|f| normal(host_face(f).map(|i| host[i])).normalize_or_zero())
         .collect();
@@ -79,7 +95,7 @@ pub fn host_face_tags(
     } else {
         vec![(0..6).collect(); bfaces.len()]
     };
-    let mut tags = Vec::new();
+    let mut out = Vec::with_capacity(bfaces.len());
     for (&(h, side, corners), candidates) in bfaces.iter().zip(&candidates) {
         let n = outward_normal(&blocking.hexes[h].corners, corners, positions);
         let best = candidates
@@ -91,9 +107,9 @@ pub fn host_face_tags(
                     .then(b.cmp(&a))
             })
             .unwrap_or(0);
-        tag_side(&mesh.grids[h], side, best as u32, &mut tags);
+        out.push((h, side, best));
     }
-    tags
+    out
 }
 
 /// The sub-block faces used by one hex only, hex by hex, side by side.
@@ -212,7 +228,7 @@ fn outward_normal(hex: &[VertexId; 8], corners: [VertexId; 4], positions: &[DVec
 }
 
 /// Tags every fine face of one sub-block side (host-face numbering).
-fn tag_side(grid: &crate::mesh::hex::HexGrid, side: usize, tag: u32, out: &mut Vec<FaceTag>) {
+pub fn tag_side(grid: &crate::mesh::hex::HexGrid, side: usize, tag: u32, out: &mut Vec<FaceTag>) {
     let [a, b, _] = grid.dims;
     let dims = grid.dims;
     let face = HOST_TO_OUTWARD[side] as u8;

@@ -13,6 +13,7 @@
 
 mod assign;
 mod chords;
+pub mod hex;
 mod merge;
 mod topology;
 mod transitions;

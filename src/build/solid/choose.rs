@@ -180,6 +180,8 @@ fn finish(
         quality,
         variants: labels.variants,
         extrusion: None,
+        network: None,
+        parts: Vec::new(),
     })
 }
 

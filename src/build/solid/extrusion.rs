@@ -129,5 +129,7 @@ pub fn extrude(
         quality,
         variants: None,
         extrusion: None,
+        network: None,
+        parts: Vec::new(),
     })
 }

@@ -4,6 +4,9 @@ use super::{fmt3, Solid};
 use glam::DVec3;
 
 pub fn describe(s: &Solid) -> String {
+    if !s.parts.is_empty() {
+        return describe_network(s);
+    }
     let mut out = format!(
         "block {} ({}): {} sub-blocks, {} hexes, {} nodes\n",
         s.name,
@@ -46,6 +49,36 @@ pub fn describe(s: &Solid) -> String {
         );
     } else if !interior.is_empty() {
         out += &format!("  interior block vertices: {}\n", interior.join(", "));
+    }
+    if let Some(q) = &s.quality {
+        out += &format!(
+            "  quality: min scaled Jacobian {:.4}, max non-orthogonality {:.2}°, max skewness {:.3}",
+            q.min_scaled_jacobian, q.max_non_orthogonality, q.max_skewness
+        );
+    }
+    out.trim_end().to_string()
+}
+
+/// A 3D network: its blocks with their numbers, counts and quality.
+fn describe_network(s: &Solid) -> String {
+    let plural =
+        |n: usize, one: &str, many: &str| format!("{n} {}", if n == 1 { one } else { many });
+    let mut out = format!(
+        "3D network of {}: {}, {} hexes, {} nodes\n",
+        plural(s.parts.len(), "block", "blocks"),
+        plural(s.blocking.hexes.len(), "sub-block", "sub-blocks"),
+        s.elements(),
+        s.nodes().map_or("?".to_string(), |n| n.to_string())
+    );
+    for (name, n) in &s.parts {
+        let per_axis = [[0, 2, 4, 6], [1, 3, 5, 7], [8, 9, 10, 11]]
+            .iter()
+            .all(|edges| edges.iter().all(|&e| n.get(e) == n.get(edges[0])));
+        if per_axis && n.len() == 12 {
+            out += &format!("  {name}: divisions [{}, {}, {}]\n", n[0], n[1], n[8]);
+        } else {
+            out += &format!("  {name}: divisions {n:?}\n");
+        }
     }
     if let Some(q) = &s.quality {
         out += &format!(

@@ -85,6 +85,18 @@ pub struct Solid {
     /// What an extrusion built without its mesh sweeps, so that a member
     /// only the mesh can answer rebuilds exactly this solid.
     pub extrusion: Option<Rc<Extrusion>>,
+    /// What a 3D network built without its mesh joins, for the same reason.
+    pub network: Option<Rc<HexNetworkSource>>,
+    /// A network's blocks: name and 12 external numbers (empty otherwise).
+    pub parts: Vec<(String, Vec<u32>)>,
+}
+
+/// The blocks of a 3D network (`network(H1, H2, …, size = h)`), as they were
+/// when it was built.
+#[derive(Debug, Clone)]
+pub struct HexNetworkSource {
+    pub blocks: Vec<(String, HexBlock)>,
+    pub size: Option<f64>,
 }
 
 impl Solid {

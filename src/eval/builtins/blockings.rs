@@ -138,6 +138,9 @@ pub(super) fn network(s: &mut Session, a: &Args) -> R<Value> {
                 .into(),
         );
     }
+    if a.pos.iter().any(|(v, _)| holds_hex_block(v)) {
+        return hex_network(s, a, &names);
+    }
     let key = names.join(",");
     if let Some((v, sp, _)) = a.named.get("size") {
         match v {
@@ -185,9 +188,59 @@ pub(super) fn network(s: &mut Session, a: &Args) -> R<Value> {
     Ok(Value::Network(Rc::new(names)))
 }
 
+/// `network(H1, H2, …, size = h)` of 3D blocks: every block must be 3D.
+fn hex_network(s: &mut Session, a: &Args, names: &[String]) -> R<Value> {
+    for (v, sp) in &a.pos {
+        let items = match v {
+            Value::List(items) => items.as_slice(),
+            one => std::slice::from_ref(one),
+        };
+        if let Some(two_d) = items.iter().find(|v| !matches!(v, Value::HexBlock(_))) {
+            return Err(Diagnostic::error(
+                codes::NETWORK,
+                "a network joins either 2D blocks or 3D blocks, not both",
+            )
+            .label(*sp, format!("{} among 3D blocks", two_d.type_name()))
+            .help("extrude the 2D part first (extrude(network(…), layers = n)) and join 3D blocks only")
+            .into());
+        }
+    }
+    if let Some((_, sp, _)) = a.named.get("transitions") {
+        return Err(Diagnostic::error(
+            codes::ARGUMENT,
+            "automatic transitions are not available in 3D networks",
+        )
+        .label(*sp, "not in 3D")
+        .help("refine the block that needs it with pair3d(…)")
+        .into());
+    }
+    let size = match a.named.get("size") {
+        None => None,
+        Some((Value::Number(x), _, _)) if *x > 0.0 && x.is_finite() => Some(*x),
+        Some((other, sp, _)) => {
+            return Err(type_error(
+                "a positive element size (a number; fields are 2D only)",
+                other,
+                *sp,
+                "",
+            ))
+        }
+    };
+    let net = s.hex_network(names, size, a.span)?;
+    Ok(Value::Solid(net))
+}
+
+fn holds_hex_block(v: &Value) -> bool {
+    match v {
+        Value::HexBlock(_) => true,
+        Value::List(items) => items.iter().any(holds_hex_block),
+        _ => false,
+    }
+}
+
 fn add_block(v: &Value, sp: Span, names: &mut Vec<String>) -> R<()> {
     match v {
-        Value::Block(b) => {
+        Value::Block(b) | Value::HexBlock(b) => {
             if names.contains(b) {
                 return Err(Diagnostic::error(
                     codes::NETWORK,

@@ -1,0 +1,270 @@
+//! 3D networks (`network(H1, H2, …)` of hex blocks): conformity, sheets,
+//! orientation, smoothing fixed points, face names, and the language's
+//! diagnostics for blocks that do not fit together.
+
+use blkmesh::blocking::hex::CORNER_STU;
+use blkmesh::build::solid::{box_corners, expand_divisions, HexBlock};
+use blkmesh::mesh::hex::{HexMesh, OUTWARD_FACES};
+use blkmesh::network::hex::{build, HexNetwork, HexNetworkOptions};
+use glam::DVec3;
+use std::collections::BTreeMap;
+mod common;
+
+fn block(corners: [DVec3; 8], n: [u32; 3]) -> HexBlock {
+    HexBlock {
+        corners,
+        divisions: Some(expand_divisions(&n).expect("divisions")),
+        refinement: None,
+        pattern: 1,
+        edges: Default::default(),
+        face_names: Default::default(),
+        built: None,
+    }
+}
+
+/// The same hex with its local axes turned: new (s, t, u) = old (u, s, t)
+/// `turns` times (a cyclic permutation keeps it right-handed), then
+/// `flip`: a half turn about the new u axis. Returns the corners and how
+/// the old divisions [nx, ny, nz] map to the new ones.
+fn turned(c: [DVec3; 8], n: [u32; 3], turns: usize, flip: bool) -> ([DVec3; 8], [u32; 3]) {
+    let mut c = c;
+    let mut n = n;
+    for _ in 0..turns {
+        let old = c;
+        c = CORNER_STU.map(|stu| {
+            let want = [stu[1], stu[2], stu[0]];
+            old[CORNER_STU.iter().position(|x| *x == want).expect("corner")]
+        });
+        n = [n[2], n[0], n[1]];
+    }
+    if flip {
+        let old = c;
+        c = CORNER_STU.map(|stu| {
+            let want = [1 - stu[0], 1 - stu[1], stu[2]];
+            old[CORNER_STU.iter().position(|x| *x == want).expect("corner")]
+        });
+    }
+    (c, n)
+}
+
+/// A 2 × 2 × 2 network of parallelepipeds: the affine image of boxes with
+/// unequal widths, each block's local axes turned its own way.
+fn sheared_grid(turn: bool) -> (Vec<HexBlock>, [u32; 3]) {
+    let xs = [0.0, 0.7, 2.0];
+    let ys = [0.0, 1.1, 1.6];
+    let zs = [0.0, 0.4, 1.3];
+    let nx = [3, 5];
+    let ny = [4, 2];
+    let nz = [2, 6];
+    let affine = |p: DVec3| {
+        DVec3::new(
+            p.x + 0.3 * p.y + 0.1 * p.z,
+            0.9 * p.y + 0.2 * p.z,
+            p.z - 0.15 * p.x,
+        )
+    };
+    let mut out = Vec::new();
+    for k in 0..2 {
+        for j in 0..2 {
+            for i in 0..2 {
+                let c = box_corners(
+                    DVec3::new(xs[i], ys[j], zs[k]),
+                    DVec3::new(xs[i + 1], ys[j + 1], zs[k + 1]),
+                )
+                .expect("box")
+                .map(affine);
+                let n = [nx[i], ny[j], nz[k]];
+                let idx = i + 2 * j + 4 * k;
+                let (c, n) = if turn {
+                    turned(c, n, idx % 3, idx % 2 == 1)
+                } else {
+                    (c, n)
+                };
+                out.push(block(c, n));
+            }
+        }
+    }
+    (out, [8, 6, 8])
+}
+
+fn network(blocks: &[HexBlock], size: Option<f64>) -> HexNetwork {
+    let names: Vec<String> = (0..blocks.len()).map(|i| format!("B{i}")).collect();
+    let refs: Vec<(&str, &HexBlock)> = names.iter().map(String::as_str).zip(blocks).collect();
+    build(&refs, &HexNetworkOptions { size, mesh: true }).expect("network")
+}
+
+/// Every cell face by its sorted node ids, with how many cells use it.
+fn face_uses(m: &HexMesh) -> BTreeMap<[u32; 4], usize> {
+    let mut uses = BTreeMap::new();
+    for c in &m.cells {
+        for f in OUTWARD_FACES {
+            let mut k = f.map(|i| c[i]);
+            k.sort_unstable();
+            *uses.entry(k).or_insert(0) += 1;
+        }
+    }
+    uses
+}
+
+fn quantized(p: DVec3) -> [i64; 3] {
+    [p.x, p.y, p.z].map(|c| (c * 1e9).round() as i64)
+}
+
+#[test]
+fn a_network_of_turned_blocks_is_one_conformal_mesh() {
+    let (blocks, [nx, ny, nz]) = sheared_grid(true);
+    let net = network(&blocks, None);
+    let m = net.mesh.as_ref().expect("mesh");
+    assert_eq!(m.cells.len() as u32, nx * ny * nz);
+    // one structured grid: no node twice
+    assert_eq!(m.nodes.len() as u32, (nx + 1) * (ny + 1) * (nz + 1));
+    let mut seen = std::collections::BTreeSet::new();
+    for p in &m.nodes {
+        assert!(seen.insert(quantized(*p)), "duplicate node at {p}");
+    }
+    // every interior face in exactly two cells; the rest is the box's surface
+    let uses = face_uses(m);
+    assert!(uses.values().all(|&u| u <= 2));
+    let boundary = uses.values().filter(|&&u| u == 1).count() as u32;
+    assert_eq!(boundary, 2 * (nx * ny + ny * nz + nz * nx));
+    // 12 shared faces in a 2 × 2 × 2 arrangement
+    assert_eq!(net.shared_faces.len(), 12);
+    // the four parallel edges of each hex and every shared edge: one sheet per
+    // slab of blocks along each axis
+    assert_eq!(net.sheets, 6);
+}
+
+#[test]
+fn turning_the_blocks_leaves_the_nodes_where_they_were() {
+    let plain = network(&sheared_grid(false).0, None);
+    let turned = network(&sheared_grid(true).0, None);
+    let set = |n: &HexNetwork| -> Vec<[i64; 3]> {
+        let mut v: Vec<[i64; 3]> = n
+            .mesh
+            .as_ref()
+            .expect("mesh")
+            .nodes
+            .iter()
+            .map(|p| quantized(*p))
+            .collect();
+        v.sort_unstable();
+        v
+    };
+    assert_eq!(set(&plain), set(&turned));
+}
+
+#[test]
+fn a_straight_uniform_network_of_parallelepipeds_is_a_smoothing_fixed_point() {
+    let net = network(&sheared_grid(true).0, None);
+    let m = net.mesh.as_ref().expect("mesh");
+    let moved = blkmesh::quality::hex::max_smoothing_move(m);
+    let h = m.mean_edge_length();
+    assert!(
+        moved <= 1e-12 * h,
+        "smoothing moves a node by {moved:e} (h = {h})"
+    );
+}
+
+#[test]
+fn a_size_gives_the_sheets_without_numbers_their_counts() {
+    let mut blocks = sheared_grid(false).0;
+    for b in &mut blocks {
+        b.divisions = None;
+    }
+    blocks[0].divisions = Some(expand_divisions(&[3, 4, 2]).expect("n"));
+    let net = network(&blocks, Some(0.1));
+    // block 1 (the second along x) got its x count from its edges' mean length
+    let b = &blocks[1];
+    let mean = [0usize, 2, 4, 6]
+        .iter()
+        .map(|&e| {
+            let (a, z) = blkmesh::blocking::hex::HEX_EDGES[e];
+            (b.corners[a] - b.corners[z]).length()
+        })
+        .sum::<f64>()
+        / 4.0;
+    assert_eq!(net.external[1][0], (mean / 0.1).round() as u32);
+    // and shares y and z with block 0
+    assert_eq!(net.external[1][1], 4);
+    assert_eq!(net.external[1][8], 2);
+}
+
+/// Runs a script; its stderr and whether it failed.
+fn run(source: &str) -> (bool, String) {
+    let dir = common::scratch("hex-network");
+    let path = dir.path().join("case.blk");
+    std::fs::write(&path, source).expect("script");
+    let out = common::blk()
+        .arg("run")
+        .arg(&path)
+        .arg("--out")
+        .arg(dir.path())
+        .output()
+        .expect("blk");
+    (
+        out.status.success(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn blocks_that_do_not_fit_together_are_coded_diagnostics() {
+    let a = "block A = box((0, 0, 0), (1, 1, 1)) divisions [2, 2, 2]\n";
+    for (case, extra, code, words) in [
+        (
+            "gap",
+            "block B = box((1.00001, 0, 0), (2, 1, 1)) divisions [2, 2, 2]\nlet W = network(A, B)\n",
+            "blk::gap",
+            "apart",
+        ),
+        (
+            "t-junction",
+            "block B = box((1, 0, 0), (2, 0.5, 1)) divisions [2, 2, 2]\nlet W = network(A, B)\n",
+            "blk::non-matching-edge",
+            "T-junction",
+        ),
+        (
+            "overlap",
+            "block B = box((0.5, 0.5, 0.5), (1.5, 1.5, 1.5)) divisions [2, 2, 2]\nlet W = network(A, B)\n",
+            "blk::overlap",
+            "overlap",
+        ),
+        (
+            "sheet conflict",
+            "block B = box((1, 0, 0), (2, 1, 1)) divisions [2, 3, 2]\nlet W = network(A, B)\n",
+            "blk::chord-conflict",
+            "one sheet joins them",
+        ),
+        (
+            "unresolved",
+            "block B = box((1, 0, 0), (2, 1, 1))\nlet W = network(A, B)\n",
+            "blk::unresolved-divisions",
+            "size = h",
+        ),
+        (
+            "named interior face",
+            "block B = box((1, 0, 0), (2, 1, 1)) divisions [2, 2, 2]\nface A[1] named \"wall\"\nlet W = network(A, B)\n",
+            "blk::interior-name",
+            "inside the network",
+        ),
+        (
+            "split face",
+            "block B = box((-1, 0, 0), (0, 1, 1))\nrefine B with pair3d(n = [1, 1, 1, 1, 1, 1, 2])\nlet W = network(A, B)\n",
+            "blk::network",
+            "split into sub-block faces",
+        ),
+        (
+            "2D with 3D",
+            "block Q = quad((0, 0), (1, 0), (1, 1), (0, 1)) divisions [2, 2, 2, 2]\nlet W = network(A, Q)\n",
+            "blk::network",
+            "not both",
+        ),
+    ] {
+        let (ok, err) = run(&format!("{a}{extra}"));
+        assert!(!ok, "{case}: expected a failure");
+        assert!(err.contains(code), "{case}: no {code} in\n{err}");
+        assert!(err.contains(words), "{case}: no '{words}' in\n{err}");
+        assert!(err.contains("help"), "{case}: no help in\n{err}");
+        assert!(!err.contains("panicked"), "{case}: {err}");
+    }
+}
