@@ -248,10 +248,22 @@ fn blocks_that_do_not_fit_together_are_coded_diagnostics() {
             "inside the network",
         ),
         (
-            "split face",
-            "block B = box((-1, 0, 0), (0, 1, 1))\nrefine B with pair3d(n = [1, 1, 1, 1, 1, 1, 2])\nlet W = network(A, B)\n",
+            "pattern of 2",
+            "block B = box((1, 0, 0), (2, 1, 1))\nrefine B with pair3d(n = [1, 2, 2, 1, 2, 1, 2], pattern = 2)\nlet W = network(A, B)\n",
             "blk::network",
-            "split into sub-block faces",
+            "pattern = 8",
+        ),
+        (
+            "singular face shared",
+            "block B = box((1, 0, 0), (2, 1, 1))\nrefine B with pair3d(n = [2, 4, 2, 2, 4, 2, 2])\nlet W = network(A, B)\n",
+            "blk::network",
+            "corner 0",
+        ),
+        (
+            "graded pattern edge",
+            "block B = box((1, 0, 0), (2, 1, 1))\nrefine B with pair3d(n = [1, 2, 2, 1, 2, 1, 2], pattern = 8)\nedge B[0] = graded(2)\nblock A2 = box((0, 0, 0), (1, 1, 1))\nlet W = network(A2, B, size = 0.25)\n",
+            "blk::network",
+            "graded or curved",
         ),
         (
             "2D with 3D",
@@ -267,4 +279,183 @@ fn blocks_that_do_not_fit_together_are_coded_diagnostics() {
         assert!(err.contains("help"), "{case}: no help in\n{err}");
         assert!(!err.contains("panicked"), "{case}: {err}");
     }
+}
+
+fn pair3d_block(lo: [f64; 3], hi: [f64; 3], n: [u32; 7]) -> HexBlock {
+    let p = blkmesh::template::hex::Pair3d::from_numbers(&n).expect("pair3d numbers");
+    HexBlock {
+        corners: box_corners(DVec3::from(lo), DVec3::from(hi)).expect("box"),
+        divisions: None,
+        refinement: Some(blkmesh::build::solid::HexRefinement::Given(p)),
+        pattern: 1,
+        edges: Default::default(),
+        face_names: Default::default(),
+        built: None,
+    }
+}
+
+#[test]
+fn a_pair3d_block_inside_a_network_keeps_its_refinement_local() {
+    // B refined at its corner 0 (the far corner from A); A and C plain, C
+    // on B's other side in y: the neighbours see B's faces away from corner 0
+    let b = pair3d_block([0.0; 3], [1.0; 3], [2, 2, 3, 2, 3, 3, 2]);
+    let a = block(
+        box_corners(DVec3::new(1.0, 0.0, 0.0), DVec3::new(2.0, 1.0, 1.0)).expect("box"),
+        [4, 5, 6],
+    );
+    let mut c = block(
+        box_corners(DVec3::new(0.0, 1.0, 0.0), DVec3::new(1.0, 2.0, 1.0)).expect("box"),
+        [1, 1, 1],
+    );
+    c.divisions = None;
+    let net = network(&[a, b, c], Some(0.25));
+    let m = net.mesh.as_ref().expect("mesh");
+    // B's faces at x = 1 and y = 1 carry its regular layout: 5 × 6 and 4 × 6
+    assert_eq!(&net.external[1][..], &[6, 5, 4, 7, 4, 5, 4, 5, 8, 6, 6, 6]);
+    // C takes B's x and z away from corner 0, A keeps its numbers
+    assert_eq!(net.external[2][0], 4);
+    assert_eq!(net.external[2][8], 6);
+    assert_eq!(net.external[0][..3], [4, 5, 4]);
+    let uses = face_uses(m);
+    assert!(uses.values().all(|&u| u <= 2), "a face in three cells");
+    let mut seen = std::collections::BTreeSet::new();
+    for p in &m.nodes {
+        assert!(seen.insert(quantized(*p)), "duplicate node at {p}");
+    }
+    // the shared faces are interior: every boundary face lies on the outer
+    // surface of the L-shaped union
+    let boundary: Vec<&[u32; 4]> = uses
+        .iter()
+        .filter(|(_, &u)| u == 1)
+        .map(|(k, _)| k)
+        .collect();
+    for f in boundary {
+        let c = f.map(|i| m.nodes[i as usize]);
+        let centre = c.iter().copied().sum::<DVec3>() / 4.0;
+        let outer = [centre.x, centre.y, centre.z]
+            .iter()
+            .any(|&v| v.abs() < 1e-12 || (v - 1.0).abs() < 1e-12 || (v - 2.0).abs() < 1e-12);
+        assert!(outer, "a boundary face inside the union at {centre}");
+        let on_ab = (centre.x - 1.0).abs() < 1e-12 && centre.y < 1.0;
+        let on_bc = (centre.y - 1.0).abs() < 1e-12 && centre.x < 1.0;
+        assert!(
+            !on_ab && !on_bc,
+            "a shared face left as boundary at {centre}"
+        );
+    }
+    let q = net.quality.as_ref().expect("quality");
+    assert_eq!(q.inverted, 0);
+    let moved = blkmesh::quality::hex::max_smoothing_move(m) / m.mean_edge_length();
+    eprintln!("pair3d in a network: smoothing moves a node by {moved:.2e} × h");
+}
+
+/// Node positions of the grid of the sub-block called `name`.
+fn grid_nodes(m: &HexMesh, name: &str) -> Vec<[i64; 3]> {
+    let g = m.grids.iter().find(|g| g.name == name).expect("grid");
+    g.nodes
+        .iter()
+        .map(|&i| quantized(m.nodes[i as usize]))
+        .collect()
+}
+
+#[test]
+fn an_eight_part_pattern_refines_one_block_and_leaves_its_neighbours_alone() {
+    let plain = |lo: [f64; 3], hi: [f64; 3], n: [u32; 3]| {
+        block(
+            box_corners(DVec3::from(lo), DVec3::from(hi)).expect("box"),
+            n,
+        )
+    };
+    let mut k = pair3d_block([1.0, 0.0, 0.0], [2.0, 1.0, 1.0], [1, 2, 2, 1, 2, 1, 2]);
+    k.pattern = 8;
+    let around = [
+        plain([0.0, 0.0, 0.0], [1.0, 1.0, 1.0], [4, 8, 6]),
+        plain([2.0, 0.0, 0.0], [3.0, 1.0, 1.0], [4, 8, 6]),
+        plain([1.0, 1.0, 0.0], [2.0, 2.0, 1.0], [4, 4, 6]),
+    ];
+    let refined = network(
+        &[around[0].clone(), k, around[1].clone(), around[2].clone()],
+        None,
+    );
+    let unrefined = network(
+        &[
+            around[0].clone(),
+            plain([1.0, 0.0, 0.0], [2.0, 1.0, 1.0], [4, 8, 6]),
+            around[1].clone(),
+            around[2].clone(),
+        ],
+        None,
+    );
+    // the pattern's outer edges carry 2 × (t + s): a plain block's numbers
+    assert_eq!(refined.external, unrefined.external);
+    let (m, m0) = (
+        refined.mesh.as_ref().expect("mesh"),
+        unrefined.mesh.as_ref().expect("mesh"),
+    );
+    // more cells inside K only: 8 parts of 40 hexes against 4 × 8 × 6
+    assert_eq!(m.cells.len() - m0.cells.len(), 8 * 40 - 4 * 8 * 6);
+    // the neighbours' nodes are where they were without the refinement
+    for (b, name) in [(0, "B0"), (2, "B2"), (3, "B3")] {
+        let _ = b;
+        assert_eq!(grid_nodes(m, name), grid_nodes(m0, name), "{name} moved");
+    }
+    let uses = face_uses(m);
+    assert!(uses.values().all(|&u| u <= 2));
+    let boundary = uses.values().filter(|&&u| u == 1).count();
+    assert_eq!(
+        boundary,
+        face_uses(m0).values().filter(|&&u| u == 1).count()
+    );
+    let mut seen = std::collections::BTreeSet::new();
+    for p in &m.nodes {
+        assert!(seen.insert(quantized(*p)), "duplicate node at {p}");
+    }
+    assert_eq!(refined.quality.as_ref().expect("quality").inverted, 0);
+}
+
+#[test]
+fn two_templates_meeting_face_to_face_share_every_node_of_the_face() {
+    // scripts/refine3d.blk without I and O: K refined by the 8-part pattern,
+    // P by pair3d turned upside down so that its regular face (a 2 × 2
+    // layout around one face vertex) lies on K's top; the face vertex and
+    // K's part vertex at the face's centre are one node, not two
+    let mut k = pair3d_block([1.0, 0.0, 0.0], [2.0, 1.0, 1.0], [1, 2, 2, 1, 2, 1, 2]);
+    k.pattern = 8;
+    let mut p = pair3d_block([0.0; 3], [1.0; 3], [2, 4, 2, 2, 4, 2, 2]);
+    p.corners = [
+        [1.0, 1.0, 2.0],
+        [2.0, 1.0, 2.0],
+        [2.0, 0.0, 2.0],
+        [1.0, 0.0, 2.0],
+        [1.0, 1.0, 1.0],
+        [2.0, 1.0, 1.0],
+        [2.0, 0.0, 1.0],
+        [1.0, 0.0, 1.0],
+    ]
+    .map(DVec3::from);
+    let net = network(&[k, p], None);
+    let m = net.mesh.as_ref().expect("mesh");
+    let mut seen = std::collections::BTreeSet::new();
+    for q in &m.nodes {
+        assert!(seen.insert(quantized(*q)), "duplicate node at {q}");
+    }
+    let uses = face_uses(m);
+    assert!(uses.values().all(|&u| u <= 2));
+    // no boundary face on the shared face z = 1 inside the union
+    for (f, _) in uses.iter().filter(|(_, &u)| u == 1) {
+        let c = f.map(|i| m.nodes[i as usize]);
+        let centre = c.iter().copied().sum::<DVec3>() / 4.0;
+        assert!(
+            (centre.z - 1.0).abs() > 1e-12 || centre.x < 1.0 || centre.x > 2.0,
+            "a shared face left as boundary at {centre}"
+        );
+    }
+    // every node is used by a cell
+    let mut used = vec![false; m.nodes.len()];
+    for c in &m.cells {
+        for &i in c {
+            used[i as usize] = true;
+        }
+    }
+    assert!(used.iter().all(|&u| u), "a node no cell uses");
 }

@@ -480,13 +480,27 @@ fn laplacian_foam_on_a_3d_network_of_turned_blocks() {
     let mut errors = Vec::new();
     for case in ["pm", "bm"] {
         let c = dir.join(case);
-        check_case(&format!("network3d {case}"), &foam("check", &c), &summary, true);
+        check_case(
+            &format!("network3d {case}"),
+            &foam("check", &c),
+            &summary,
+            true,
+        );
         let r = py(
             "foam_case.py",
             &[
                 "laplace",
                 c.to_str().unwrap_or(""),
-                "--hot", "hot", "--cold", "cold", "--axis", "x", "--lo", "0", "--hi", "2",
+                "--hot",
+                "hot",
+                "--cold",
+                "cold",
+                "--axis",
+                "x",
+                "--lo",
+                "0",
+                "--hi",
+                "2",
             ],
         );
         assert_eq!(r["converged"], true, "{case}: {r}");

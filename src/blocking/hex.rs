@@ -61,6 +61,74 @@ pub struct HexBlocking {
     pub vertices: Vec<HexVertex>,
     pub hexes: Vec<Hex>,
     pub curves: Vec<HexCurve>,
+    /// Interior host faces meshed once for the blocks on both sides.
+    pub surfaces: Vec<HexSurface>,
+}
+
+/// Where a face lies on a surface: the node of its corner 0, and the index
+/// steps of its own i and j.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Rectangle {
+    pub origin: (u32, u32),
+    pub di: (i64, i64),
+    pub dj: (i64, i64),
+}
+
+/// A host face between two blocks, meshed once: its fine nodes, (p + 1) ×
+/// (q + 1) row-major in i (i along corner 0 → 1, j along corner 0 → 3), and
+/// the block vertices on it with their node (i, j). Every blocking face
+/// whose corners are pinned to it at the corners of an index rectangle
+/// takes its nodes from it, so blocks that split the face differently (a
+/// plain block's one face, a `pair3d` block's 2 × 2 layout) share one grid.
+/// Its border nodes are the nodes of the host-edge curves.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HexSurface {
+    pub p: u32,
+    pub q: u32,
+    pub nodes: Vec<DVec3>,
+    pub pins: Vec<(VertexId, u32, u32)>,
+}
+
+impl HexSurface {
+    pub fn node(&self, i: u32, j: u32) -> DVec3 {
+        self.nodes[(j * (self.p + 1) + i) as usize]
+    }
+
+    /// The node (i, j) vertex `v` is pinned to, if any.
+    pub fn pin_of(&self, v: VertexId) -> Option<(u32, u32)> {
+        self.pins
+            .iter()
+            .find(|(w, _, _)| *w == v)
+            .map(|&(_, i, j)| (i, j))
+    }
+
+    /// Where a face with corners `c` (cyclic, i along c0 → c1 with `m`
+    /// divisions, j along c0 → c3 with `n`) lies on this surface: the node
+    /// of c0 and the unit index steps of the face's i and j, if its corners
+    /// are pinned here at the corners of an m × n index rectangle.
+    pub fn rectangle(&self, c: [VertexId; 4], m: u32, n: u32) -> Option<Rectangle> {
+        let [Some(c0), Some(c1), Some(c2), Some(c3)] = c.map(|v| self.pin_of(v)) else {
+            return None;
+        };
+        let step = |to: (u32, u32), len: u32| -> Option<(i64, i64)> {
+            let d = (
+                i64::from(to.0) - i64::from(c0.0),
+                i64::from(to.1) - i64::from(c0.1),
+            );
+            ((d.0 == 0) != (d.1 == 0) && d.0.abs().max(d.1.abs()) == i64::from(len))
+                .then_some((d.0.signum(), d.1.signum()))
+        };
+        let (u, v) = (step(c1, m)?, step(c3, n)?);
+        let far = (
+            i64::from(c0.0) + u.0 * i64::from(m) + v.0 * i64::from(n),
+            i64::from(c0.1) + u.1 * i64::from(m) + v.1 * i64::from(n),
+        );
+        (far == (i64::from(c2.0), i64::from(c2.1))).then_some(Rectangle {
+            origin: c0,
+            di: u,
+            dj: v,
+        })
+    }
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -87,6 +155,9 @@ pub enum HexTopologyError {
     ZeroDivision {
         hex: usize,
     },
+    /// A surface whose corners are not pinned to it, or whose border is not
+    /// a host-edge curve of its size.
+    Surface,
     /// More hexes than the element cap allows.
     TooLarge {
         elements: u64,
@@ -113,6 +184,9 @@ impl std::fmt::Display for HexTopologyError {
                 "blocking edge {}–{} spans {span} nodes of curve {curve} but has {divisions} divisions",
                 edge.0 .0, edge.1 .0
             ),
+            HexTopologyError::Surface => {
+                write!(f, "a shared face's grid does not match its corners and edges")
+            }
             HexTopologyError::RepeatedCorner { hex } => write!(f, "hex {hex} repeats a corner"),
             HexTopologyError::ZeroDivision { hex } => {
                 write!(f, "hex {hex} has a zero division number")
@@ -225,6 +299,11 @@ impl HexBlocking {
             .on_curves
             .first()
             .map(|&(c, i)| self.curves[c as usize].nodes[i as usize])
+            .or_else(|| {
+                self.surfaces
+                    .iter()
+                    .find_map(|s| s.pin_of(v).map(|(i, j)| s.node(i, j)))
+            })
     }
 
     /// Checks every edge along a curve spans as many nodes as it has divisions.
@@ -374,6 +453,7 @@ pub fn structured(
         vertices,
         hexes,
         curves,
+        surfaces: Vec::new(),
     }
 }
 

@@ -641,11 +641,18 @@ impl Session {
             .help(error.help),
             E::Pattern { block } => Diagnostic::error(
                 codes::NETWORK,
-                format!("block {} uses a mirrored pair3d pattern, which a 3D network cannot join yet", name(block)),
+                format!("block {} uses a pair3d pattern of 2 or 4 parts, whose singularities lie on outer faces", name(block)),
             )
             .label(at(block), "pattern here")
             .label(span, "in this network")
-            .help("use pattern = 1 in a network, or mesh the patterned block on its own"),
+            .help("in a network use pattern = 8 (every outer face regular) or pattern = 1 with corner 0 on the boundary"),
+            E::PatternEdges { block, edge: e } => Diagnostic::error(
+                codes::NETWORK,
+                format!("edge {} of the 8-part pattern block {} is graded or curved", e, name(block)),
+            )
+            .label(at(block), "pattern = 8 here")
+            .label(span, "in this network")
+            .help("a mirrored pattern needs straight uniform edges; give the grading to a neighbour's other edges, or use pattern = 1"),
             E::Gap { a, b, distance } => Diagnostic::error(
                 codes::GAP,
                 format!(
@@ -692,7 +699,7 @@ impl Session {
             E::SplitFace { block, face: f, other, other_face } => Diagnostic::error(
                 codes::NETWORK,
                 format!(
-                    "{} is split into sub-block faces by its template, but {} meets it with one whole face ({})",
+                    "{} carries pair3d's singularity pair (it is at corner 0), but {} meets it with its {} face",
                     face(block, f),
                     name(other),
                     FACES[other_face]
@@ -701,7 +708,14 @@ impl Session {
             .label(at(block), format!("block {} is refined", name(block)))
             .label(at(other), format!("block {}", name(other)))
             .label(span, "in this network")
-            .help("in a 3D network a pair3d block can touch other blocks along edges only; keep its faces on the boundary"),
+            .help("a pair3d block joins other blocks with its faces away from corner 0 (x-max, y-max, z-max); list its corners so that corner 0 is on the boundary"),
+            E::UnmatchedFace { block, face: f } => Diagnostic::error(
+                codes::NETWORK,
+                format!("the sub-block faces of {} do not lie on one grid of the shared face", face(block, f)),
+            )
+            .label(at(block), format!("block {}", name(block)))
+            .label(span, "in this network")
+            .help("share this face with a plain block or keep it on the boundary"),
             E::SheetConflict { chain, first, second } => {
                 let steps: Vec<String> = chain.iter().map(|r| edge(*r)).collect();
                 Diagnostic::error(

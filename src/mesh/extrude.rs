@@ -180,6 +180,7 @@ pub fn extrude_blocking(blocking: &Blocking, positions: &[glam::DVec2], z: &[f64
         vertices,
         hexes,
         curves,
+        surfaces: Vec::new(),
     }
 }
 

@@ -166,8 +166,11 @@ pub fn fill(blocking: &HexBlocking, positions: &[DVec3]) -> Result<HexMesh, HexT
             .map(move |&(c, i)| (c as usize, i as usize, v as u32))
     });
     let mut curve_ids = CurveIds::new(blocking.curves.iter().map(|c| c.nodes.len()), pins);
+    let surfaces = SurfaceGrids::new(blocking, &mut curve_ids, &mut nodes)?;
     let on_curve = |a, b| {
-        let (c, ia, ib) = blocking.shared_curve(a, b)?;
+        let Some((c, ia, ib)) = blocking.shared_curve(a, b) else {
+            return surfaces.line(blocking, a, b);
+        };
         Some(OnCurve {
             curve: c as usize,
             nodes: &blocking.curves[c as usize].nodes[..],
@@ -176,7 +179,7 @@ pub fn fill(blocking: &HexBlocking, positions: &[DVec3]) -> Result<HexMesh, HexT
         })
     };
     let lines = edge_lines(&edges, positions, on_curve, &mut curve_ids, &mut nodes);
-    let (faces, boundary_faces) = face_grids(blocking, &lines, &mut nodes)?;
+    let (faces, boundary_faces) = face_grids(blocking, &lines, &surfaces, &mut nodes)?;
     let mut boundary = vec![false; nodes.len()];
     for key in &boundary_faces {
         for &id in &faces[key].ids {
@@ -225,6 +228,7 @@ pub fn fill(blocking: &HexBlocking, positions: &[DVec3]) -> Result<HexMesh, HexT
 fn face_grids(
     blocking: &HexBlocking,
     lines: &Lines<DVec3>,
+    surfaces: &SurfaceGrids,
     nodes: &mut Vec<DVec3>,
 ) -> Result<(FaceGrids, Vec<FaceKey>), HexTopologyError> {
     // corners and dims of face f of hex h, canonical
@@ -238,11 +242,23 @@ fn face_grids(
     let mut boundary_faces: Vec<FaceKey> = Vec::new();
     for (key, users) in blocking.faces() {
         let (c, (p, q)) = canonical_face(users[0]);
-        if users.len() == 2 {
-            if canonical_face(users[1]) != (c, (p, q)) {
-                return Err(HexTopologyError::Face { face: key });
-            }
-        } else {
+        if users.len() == 2 && canonical_face(users[1]) != (c, (p, q)) {
+            return Err(HexTopologyError::Face { face: key });
+        }
+        if let Some((pos, ids)) = surfaces.face(blocking, c, p, q) {
+            // on an interior surface: its nodes, and never the boundary
+            faces.insert(
+                key,
+                FaceGrid {
+                    corners: c,
+                    p,
+                    pos,
+                    ids,
+                },
+            );
+            continue;
+        }
+        if users.len() != 2 {
             boundary_faces.push(key);
         }
         let frame = Frame::new(lines, c);
@@ -268,6 +284,157 @@ fn face_grids(
         faces.insert(key, grid);
     }
     Ok((faces, boundary_faces))
+}
+
+/// The node ids of every surface (border nodes are their curves' nodes,
+/// pinned block vertices are themselves, the rest numbered here, surface by
+/// surface in row order), and each surface's interior grid lines as extra
+/// curves of `CurveIds` (all ids set), so that blocking edges along them
+/// take the surface's nodes.
+struct SurfaceGrids {
+    ids: Vec<Vec<u32>>,
+    /// Nodes of every interior grid line: per surface, rows j = 1..q, then
+    /// columns i = 1..p.
+    lines: Vec<Vec<DVec3>>,
+    /// Index (into `lines`) of each surface's first line.
+    first_line: Vec<usize>,
+    /// `CurveIds` index of `lines[0]`.
+    curve_base: usize,
+}
+
+impl SurfaceGrids {
+    fn new(
+        blocking: &HexBlocking,
+        curve_ids: &mut CurveIds,
+        nodes: &mut Vec<DVec3>,
+    ) -> Result<SurfaceGrids, HexTopologyError> {
+        let curve_base = curve_ids.0.len();
+        let mut out = SurfaceGrids {
+            ids: Vec::new(),
+            lines: Vec::new(),
+            first_line: Vec::new(),
+            curve_base,
+        };
+        for s in &blocking.surfaces {
+            let (p, q) = (s.p, s.q);
+            let w = p as usize + 1;
+            let mut ids = vec![u32::MAX; w * (q as usize + 1)];
+            for &(v, i, j) in &s.pins {
+                ids[j as usize * w + i as usize] = v.0;
+            }
+            let corner = |i: u32, j: u32| {
+                s.pins
+                    .iter()
+                    .find(|&&(_, a, b)| (a, b) == (i, j))
+                    .map(|&(v, _, _)| v)
+            };
+            // the border: along the host-edge curves between the corners
+            for ((i0, j0), (i1, j1)) in [
+                ((0, 0), (p, 0)),
+                ((0, q), (p, q)),
+                ((0, 0), (0, q)),
+                ((p, 0), (p, q)),
+            ] {
+                let (Some(a), Some(b)) = (corner(i0, j0), corner(i1, j1)) else {
+                    return Err(HexTopologyError::Surface);
+                };
+                let Some((c, ia, ib)) = blocking.shared_curve(a, b) else {
+                    return Err(HexTopologyError::Surface);
+                };
+                let n = i1 - i0 + j1 - j0;
+                if ia.abs_diff(ib) != n {
+                    return Err(HexTopologyError::Surface);
+                }
+                for k in 0..=n {
+                    let at = if ia < ib { ia + k } else { ia - k };
+                    let (i, j) = if i1 > i0 { (i0 + k, j0) } else { (i0, j0 + k) };
+                    let x = blocking.curves[c as usize].nodes[at as usize];
+                    ids[j as usize * w + i as usize] =
+                        curve_ids.id(c as usize, at as usize, x, nodes);
+                }
+            }
+            for (k, id) in ids.iter_mut().enumerate() {
+                if *id == u32::MAX {
+                    *id = nodes.len() as u32;
+                    nodes.push(s.nodes[k]);
+                }
+            }
+            out.first_line.push(out.lines.len());
+            let grid = |i: u32, j: u32| j as usize * w + i as usize;
+            for j in 1..q {
+                out.lines
+                    .push((0..=p).map(|i| s.nodes[grid(i, j)]).collect());
+                curve_ids.0.push((0..=p).map(|i| ids[grid(i, j)]).collect());
+            }
+            for i in 1..p {
+                out.lines
+                    .push((0..=q).map(|j| s.nodes[grid(i, j)]).collect());
+                curve_ids.0.push((0..=q).map(|j| ids[grid(i, j)]).collect());
+            }
+            out.ids.push(ids);
+        }
+        Ok(out)
+    }
+
+    /// The grid line blocking edge a–b runs along, if both ends are pinned
+    /// to one surface on one interior row or column.
+    fn line(&self, blocking: &HexBlocking, a: VertexId, b: VertexId) -> Option<OnCurve<'_, DVec3>> {
+        for (s, surface) in blocking.surfaces.iter().enumerate() {
+            let (Some((ia, ja)), Some((ib, jb))) = (surface.pin_of(a), surface.pin_of(b)) else {
+                continue;
+            };
+            let (index, from, to) = if ja == jb && ja > 0 && ja < surface.q {
+                (self.first_line[s] + ja as usize - 1, ia, ib)
+            } else if ia == ib && ia > 0 && ia < surface.p {
+                (
+                    self.first_line[s] + (surface.q as usize - 1) + ia as usize - 1,
+                    ja,
+                    jb,
+                )
+            } else {
+                continue;
+            };
+            return Some(OnCurve {
+                curve: self.curve_base + index,
+                nodes: &self.lines[index][..],
+                ia: from,
+                ib: to,
+            });
+        }
+        None
+    }
+
+    /// Positions and ids of a blocking face with canonical corners `c` and
+    /// dims p × q, if its corners are pinned to one surface at the corners
+    /// of a p × q index rectangle.
+    fn face(
+        &self,
+        blocking: &HexBlocking,
+        c: [VertexId; 4],
+        p: u32,
+        q: u32,
+    ) -> Option<(Vec<DVec3>, Vec<u32>)> {
+        for (s, surface) in blocking.surfaces.iter().enumerate() {
+            let Some(r) = surface.rectangle(c, p, q) else {
+                continue;
+            };
+            let (c0, u, v) = (r.origin, r.di, r.dj);
+            let w = surface.p as i64 + 1;
+            let mut pos = Vec::with_capacity(((p + 1) * (q + 1)) as usize);
+            let mut ids = Vec::with_capacity(pos.capacity());
+            for jj in 0..=q as i64 {
+                for ii in 0..=p as i64 {
+                    let i = c0.0 as i64 + ii * u.0 + jj * v.0;
+                    let j = c0.1 as i64 + ii * u.1 + jj * v.1;
+                    let k = (j * w + i) as usize;
+                    pos.push(surface.nodes[k]);
+                    ids.push(self.ids[s][k]);
+                }
+            }
+            return Some((pos, ids));
+        }
+        None
+    }
 }
 
 /// Index of node (i, j, k) in a hex's node array ((k, j, i) order, i

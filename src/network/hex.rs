@@ -20,7 +20,7 @@
 //! blocks by index, edges and faces in VTK order, and the evaluator adds
 //! names and spans.
 
-use crate::blocking::hex::{Hex, HexBlocking, HexCurve, HexVertex, HEX_EDGES};
+use crate::blocking::hex::{Hex, HexBlocking, HexCurve, HexSurface, HexVertex, HEX_EDGES};
 use crate::blocking::VertexId;
 use crate::build::solid::{self, HexBlock, HexRefinement, LangError, Solid};
 use crate::edge_mesh::{Distribution, EdgeMesh, Shape};
@@ -29,6 +29,8 @@ use crate::quality::hex::HexQuality;
 use crate::union_find::UnionFind;
 use glam::DVec3;
 use std::collections::{BTreeMap, VecDeque};
+
+mod surfaces;
 
 /// Edge `edge` (VTK order) of block `block` (network order).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
@@ -54,9 +56,15 @@ pub enum HexNetworkError {
         block: usize,
         error: LangError,
     },
-    /// A mirrored `pair3d` pattern (its faces are split across parts).
+    /// A mirrored `pair3d` pattern of 2 or 4 parts (singularities on outer
+    /// faces).
     Pattern {
         block: usize,
+    },
+    /// An 8-part pattern on a graded or curved edge.
+    PatternEdges {
+        block: usize,
+        edge: usize,
     },
     /// Two corners are very close but not equal.
     Gap {
@@ -81,13 +89,18 @@ pub enum HexNetworkError {
     CrowdedFace {
         blocks: Vec<usize>,
     },
-    /// A face shared with a block whose face is split into sub-faces
-    /// (`pair3d`): the two meshes of the face would not match.
+    /// A `pair3d` face at corner 0 (its singularity pair) shared with
+    /// another block: no grid of nodes meets it.
     SplitFace {
         block: usize,
         face: usize,
         other: usize,
         other_face: usize,
+    },
+    /// A shared face whose sub-block faces do not lie on one grid.
+    UnmatchedFace {
+        block: usize,
+        face: usize,
     },
     /// Two numbers on one sheet: the chain from one to the other.
     SheetConflict {
@@ -171,29 +184,50 @@ pub fn build(
     options: &HexNetworkOptions,
 ) -> Result<HexNetwork, HexNetworkError> {
     for (b, (_, blk)) in blocks.iter().enumerate() {
-        if blk.pattern != 1 {
+        if blk.pattern != 1 && blk.pattern != 8 {
             return Err(HexNetworkError::Pattern { block: b });
         }
     }
     let mut topo = Topology::of(blocks)?;
+    // which faces are shared, and whether a template may share them, before
+    // any number: a singular face met by a neighbour is the deeper problem
+    let shared_faces = topo.shared_faces(blocks)?;
     let (external, sheets) = sheet_numbers(blocks, &topo, options.size)?;
     topo.sheets = sheets;
     let curves = shared_curves(blocks, &topo, &external)?;
     let mut built = Vec::with_capacity(blocks.len());
     for (b, (name, blk)) in blocks.iter().enumerate() {
         let mut on_sheets = (*blk).clone();
-        on_sheets.divisions = Some(external[b]);
-        for e in 0..12 {
-            let (g, forward) = topo.edge_of(b, e);
-            on_sheets.edges[e] = Some(curves[g].in_direction(forward));
-        }
         on_sheets.built = None;
+        if blk.pattern == 1 {
+            on_sheets.divisions = Some(external[b]);
+            for e in 0..12 {
+                let (g, forward) = topo.edge_of(b, e);
+                on_sheets.edges[e] = Some(curves[g].in_direction(forward));
+            }
+        } else {
+            // the 8-part pattern is built from one part's numbers on straight
+            // uniform edges; its outer edges carry twice the part's
+            for e in 0..12 {
+                let c = &curves[topo.edge_of(b, e).0];
+                let n = c.params.len() - 1;
+                let uniform = c
+                    .params
+                    .iter()
+                    .enumerate()
+                    .all(|(i, t)| (t - i as f64 / n as f64).abs() <= 1e-12);
+                if c.shape != Shape::Line || !uniform {
+                    return Err(HexNetworkError::PatternEdges { block: b, edge: e });
+                }
+            }
+        }
         let s = solid::build_block3(name, &on_sheets, false)
             .map_err(|error| HexNetworkError::Block { block: b, error })?;
         built.push(s);
     }
-    let merged = merge(&built, &topo, &curves);
-    let shared_faces = topo.shared_faces(blocks, &merged)?;
+    let surfaces =
+        surfaces::pin_shared_faces(blocks, &topo, &curves, &external, &shared_faces, &mut built)?;
+    let merged = merge(blocks, &built, &topo, &curves, &surfaces);
     let (mesh, quality) = if options.mesh {
         let (mesh, quality) = mesh_of(blocks, &built, &merged, &shared_faces)?;
         (Some(mesh), Some(quality))
@@ -315,7 +349,6 @@ impl Topology {
     fn shared_faces(
         &self,
         blocks: &[(&str, &HexBlock)],
-        merged: &Merged,
     ) -> Result<Vec<(usize, usize, usize, usize)>, HexNetworkError> {
         let mut by_key: BTreeMap<[usize; 4], Vec<(usize, usize)>> = BTreeMap::new();
         for (b, ids) in self.corner.iter().enumerate() {
@@ -339,7 +372,12 @@ impl Topology {
                         return Err(HexNetworkError::Overlap { a, b });
                     }
                     for (x, fx, y, fy) in [(a, fa, b, fb), (b, fb, a, fa)] {
-                        if merged.split_faces[x][fx] {
+                        // a pair3d face at corner 0 carries the 2D pair
+                        // (a singularity pair), which no grid can meet
+                        if blocks[x].1.refinement.is_some()
+                            && blocks[x].1.pattern == 1
+                            && fx % 2 == 0
+                        {
                             return Err(HexNetworkError::SplitFace {
                                 block: x,
                                 face: fx,
@@ -543,7 +581,7 @@ fn sheet_numbers(
         }
     }
     for (b, (_, blk)) in blocks.iter().enumerate() {
-        if blk.refinement.is_none() {
+        if blk.refinement.is_none() || blk.pattern == 8 {
             for dir in PLAIN_SHEETS {
                 for w in dir.windows(2) {
                     link(12 * b + w[0], 12 * b + w[1], &mut classes);
@@ -564,6 +602,14 @@ fn sheet_numbers(
             let n: Option<[u32; 12]> = match &blk.refinement {
                 Some(HexRefinement::Given(p)) => Some(p.external()),
                 _ => blk.divisions,
+            };
+            // the 8-part pattern: one part's numbers, twice along every
+            // outer edge (the part's edges away from corner 0)
+            let n = match (n, blk.pattern) {
+                (Some(n), 8) => Some(std::array::from_fn(|e| {
+                    2 * n[PAIR3D_SHEETS[crate::blocking::hex::edge_axis(e)][0]]
+                })),
+                (n, _) => n,
             };
             (0..12).map(move |e| n.map(|n| n[e]))
         })
@@ -766,6 +812,75 @@ fn shared_curves(
     Ok(out)
 }
 
+/// Where a block vertex lies on its host block: a host corner, a node of a
+/// host edge's shared curve (global edge, canonical index), or neither.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum HostSpot {
+    Corner(usize),
+    Edge(usize, u32),
+    Inside,
+}
+
+/// The host spot of vertex `v` of block `b` (built as `s`): from its curve
+/// pins where curves 0..12 are the host edges; for a mirrored pattern,
+/// whose curves are per part, from where a pinned vertex sits on the host.
+fn host_spot(
+    blk: &HexBlock,
+    s: &Solid,
+    b: usize,
+    v: usize,
+    topo: &Topology,
+    curves: &[SharedCurve],
+) -> HostSpot {
+    let on = &s.blocking.vertices[v].on_curves;
+    if blk.pattern == 1 {
+        for &(c, i) in on {
+            if c >= 12 {
+                continue;
+            }
+            let (a, z) = HEX_EDGES[c as usize];
+            let last = s.blocking.curves[c as usize].nodes.len() as u32 - 1;
+            if i == 0 {
+                return HostSpot::Corner(a);
+            }
+            if i == last {
+                return HostSpot::Corner(z);
+            }
+        }
+        return match on.iter().find(|&&(c, _)| c < 12) {
+            Some(&(c, i)) => {
+                let (g, forward) = topo.edge_of(b, c as usize);
+                let last = curves[g].nodes.len() as u32 - 1;
+                HostSpot::Edge(g, if forward { i } else { last - i })
+            }
+            None => HostSpot::Inside,
+        };
+    }
+    if on.is_empty() {
+        return HostSpot::Inside;
+    }
+    let p = s.positions[v];
+    let size = (blk.corners[6] - blk.corners[0]).length();
+    let tol = 1e-9 * size;
+    if let Some(k) = blk.corners.iter().position(|c| (*c - p).length() <= tol) {
+        return HostSpot::Corner(k);
+    }
+    for (e, &(a, z)) in HEX_EDGES.iter().enumerate() {
+        if !on_segment(p, blk.corners[a], blk.corners[z], tol) {
+            continue;
+        }
+        let (g, _) = topo.edge_of(b, e);
+        if let Some(i) = curves[g]
+            .nodes
+            .iter()
+            .position(|n| (*n - p).length() <= 1e3 * tol)
+        {
+            return HostSpot::Edge(g, i as u32);
+        }
+    }
+    HostSpot::Inside
+}
+
 /// The blocks' blockings as one: corners and vertices on shared edges
 /// identified, one curve per global edge.
 struct Merged {
@@ -773,11 +888,15 @@ struct Merged {
     positions: Vec<DVec3>,
     /// First merged hex of each block.
     first_hex: Vec<usize>,
-    /// Whether face k of each block is split into several sub-block faces.
-    split_faces: Vec<[bool; 6]>,
 }
 
-fn merge(built: &[Solid], topo: &Topology, curves: &[SharedCurve]) -> Merged {
+fn merge(
+    blocks: &[(&str, &HexBlock)],
+    built: &[Solid],
+    topo: &Topology,
+    curves: &[SharedCurve],
+    surfaces: &[surfaces::SharedSurface],
+) -> Merged {
     let mut vertices: Vec<HexVertex> = Vec::new();
     let mut positions: Vec<DVec3> = Vec::new();
     for (g, p) in topo.points.iter().enumerate() {
@@ -790,47 +909,47 @@ fn merge(built: &[Solid], topo: &Topology, curves: &[SharedCurve]) -> Merged {
     }
     // a vertex on a global curve, by (curve, node index)
     let mut on_curve: BTreeMap<(usize, u32), usize> = BTreeMap::new();
+    // a vertex inside a shared face, by (surface, i, j): both blocks' face
+    // vertices at one grid node are one vertex, or the node would be doubled
+    let mut on_surface: BTreeMap<(usize, u32, u32), usize> = BTreeMap::new();
+    let mut surface_spot: BTreeMap<(usize, usize), (usize, u32, u32)> = BTreeMap::new();
+    for (k, sf) in surfaces.iter().enumerate() {
+        for (b, pins) in &sf.pins {
+            for &(v, i, j) in pins {
+                surface_spot.entry((*b, v.0 as usize)).or_insert((k, i, j));
+            }
+        }
+    }
     let mut hexes = Vec::new();
     let mut first_hex = Vec::with_capacity(built.len());
-    let mut split_faces = Vec::with_capacity(built.len());
+    let mut maps = Vec::with_capacity(built.len());
     for (b, s) in built.iter().enumerate() {
         let mut map = Vec::with_capacity(s.blocking.vertices.len());
         for (v, hv) in s.blocking.vertices.iter().enumerate() {
-            let corner = hv.on_curves.iter().find_map(|&(c, i)| {
-                let (c, i) = (c as usize, i as usize);
-                if c >= 12 {
-                    return None;
-                }
-                let (a, z) = HEX_EDGES[c];
-                if i == 0 {
-                    Some(a)
-                } else if i + 1 == s.blocking.curves[c].nodes.len() {
-                    Some(z)
-                } else {
-                    None
-                }
-            });
-            let id = if let Some(k) = corner {
-                topo.corner[b][k]
-            } else if let Some(&(c, i)) = hv.on_curves.iter().find(|&&(c, _)| c < 12) {
-                let (g, forward) = topo.edge_of(b, c as usize);
-                let last = curves[g].nodes.len() as u32 - 1;
-                let at = if forward { i } else { last - i };
-                *on_curve.entry((g, at)).or_insert_with(|| {
+            let id = match host_spot(blocks[b].1, s, b, v, topo, curves) {
+                HostSpot::Corner(k) => topo.corner[b][k],
+                HostSpot::Edge(g, at) => *on_curve.entry((g, at)).or_insert_with(|| {
                     vertices.push(HexVertex {
                         name: format!("{}_{}", s.name, hv.name),
                         on_curves: Vec::new(),
                     });
                     positions.push(curves[g].nodes[at as usize]);
                     vertices.len() - 1
-                })
-            } else {
-                vertices.push(HexVertex {
-                    name: format!("{}_{}", s.name, hv.name),
-                    on_curves: Vec::new(),
-                });
-                positions.push(s.positions[v]);
-                vertices.len() - 1
+                }),
+                HostSpot::Inside => {
+                    let mut fresh = || {
+                        vertices.push(HexVertex {
+                            name: format!("{}_{}", s.name, hv.name),
+                            on_curves: Vec::new(),
+                        });
+                        positions.push(s.positions[v]);
+                        vertices.len() - 1
+                    };
+                    match surface_spot.get(&(b, v)) {
+                        Some(&spot) => *on_surface.entry(spot).or_insert_with(fresh),
+                        None => fresh(),
+                    }
+                }
             };
             map.push(id);
         }
@@ -847,7 +966,7 @@ fn merge(built: &[Solid], topo: &Topology, curves: &[SharedCurve]) -> Merged {
                 dims: h.dims,
             });
         }
-        split_faces.push([!single; 6]);
+        maps.push(map);
     }
     // curve pins: corners at the ends, edge vertices at their index
     for (g, &(lo, hi)) in topo.edge_ends.iter().enumerate() {
@@ -865,15 +984,38 @@ fn merge(built: &[Solid], topo: &Topology, curves: &[SharedCurve]) -> Merged {
             nodes: c.nodes.clone(),
         })
         .collect();
+    let surfaces = surfaces
+        .iter()
+        .map(|sf| {
+            let mut pins: Vec<(VertexId, u32, u32)> = sf
+                .pins
+                .iter()
+                .flat_map(|(b, local)| {
+                    let map = &maps[*b];
+                    local
+                        .iter()
+                        .map(move |&(v, i, j)| (VertexId(map[v.0 as usize] as u32), i, j))
+                })
+                .collect();
+            pins.sort_unstable_by_key(|&(v, i, j)| (v.0, i, j));
+            pins.dedup();
+            HexSurface {
+                p: sf.p,
+                q: sf.q,
+                nodes: sf.nodes.clone(),
+                pins,
+            }
+        })
+        .collect();
     Merged {
         blocking: HexBlocking {
             vertices,
             hexes,
             curves,
+            surfaces,
         },
         positions,
         first_hex,
-        split_faces,
     }
 }
 
@@ -923,8 +1065,12 @@ fn mesh_of(
             }
         }
         let s = &built[b];
-        let sides =
-            crate::mesh::faces::boundary_host_faces(&s.blocking, &s.positions, &blk.corners, true);
+        let sides = crate::mesh::faces::boundary_host_faces(
+            &s.blocking,
+            &s.positions,
+            &blk.corners,
+            blk.pattern == 1,
+        );
         for (h, side, f) in sides {
             if is_shared[b][f].is_some() {
                 continue;

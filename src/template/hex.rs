@@ -248,6 +248,7 @@ impl Pair3d {
             vertices,
             hexes,
             curves,
+            surfaces: Vec::new(),
         }
     }
 

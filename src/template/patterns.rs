@@ -84,6 +84,7 @@ pub fn mirror_union(
         vertices,
         hexes,
         curves,
+        surfaces: Vec::new(),
     };
     // host edges that end up inside the union (e.g. the line x = y = 0 of
     // the 4-block pattern) no longer pin their vertices: those are unknowns
