@@ -45,6 +45,7 @@ pub const NON_MATCHING_EDGE: &str = "blk::non-matching-edge";
 pub const NUMBER: &str = "blk::number";
 pub const OVERLAP: &str = "blk::overlap";
 pub const PARSE: &str = "blk::parse";
+pub const PARTITIONS: &str = "blk::partitions";
 pub const PATCH_TYPE: &str = "blk::patch-type";
 pub const PATH: &str = "blk::path";
 pub const RANGE: &str = "blk::range";
@@ -209,6 +210,10 @@ pub const CODES: &[Code] = &[
     Code {
         code: PARSE,
         meaning: "the text is not a statement of the language",
+    },
+    Code {
+        code: PARTITIONS,
+        meaning: "`partitions = n` is not a whole number from 1 to the cell count, the format or target has no partitioned form, or a cyclic pair would be split",
     },
     Code {
         code: PATCH_TYPE,

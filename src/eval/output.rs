@@ -2,6 +2,10 @@
 
 use super::*;
 
+/// The help line of a plain I/O failure of a write.
+pub(super) const WRITE_HELP: &str =
+    "check that the output directory exists and is writable; nothing was left half-written";
+
 /// A blocking merged from several blocks (a network) or given vertex by
 /// vertex, with its fine mesh and quality.
 pub(super) struct Merged<'a> {
@@ -10,6 +14,74 @@ pub(super) struct Merged<'a> {
     pub positions: &'a [DVec2],
     pub mesh: Option<&'a crate::mesh::Mesh>,
     pub quality: Option<crate::quality::Quality>,
+}
+
+/// Where and how a `write` statement writes.
+pub(super) struct WriteTarget {
+    pub format: write::Format,
+    pub encoding: write::Encoding,
+    pub file: PathBuf,
+    /// `partitions = n`, with the span of `n`.
+    pub partitions: Option<(usize, Span)>,
+}
+
+/// The `n` of `partitions = n`: a whole number from 1 on (whether the
+/// mesh has that many cells is known only once it is built).
+pub(super) fn partition_count(v: &Value, span: Span) -> R<usize> {
+    let refuse = |what: String, label: &str| -> Fail {
+        Diagnostic::error(codes::PARTITIONS, what)
+            .label(span, label)
+            .help("write `partitions = n` with n from 1 to the number of cells, e.g. `partitions = 4`")
+            .into()
+    };
+    match v {
+        Value::Number(x) if x.is_finite() && x.fract() == 0.0 && *x >= 1.0 && *x <= 1e7 => {
+            Ok(*x as usize)
+        }
+        Value::Number(x) if x.is_finite() && x.fract() == 0.0 && *x < 1.0 => Err(refuse(
+            format!("a mesh cannot be cut into {} partitions", fmt_num(*x)),
+            "at least 1",
+        )),
+        Value::Number(x) => Err(refuse(
+            format!(
+                "partitions must be a whole number from 1 to 10,000,000, found {}",
+                fmt_num(*x)
+            ),
+            "not a partition count",
+        )),
+        other => Err(refuse(
+            format!("partitions must be a number, found {}", other.type_name()),
+            "not a number",
+        )),
+    }
+}
+
+/// A [`write::PartitionError`] as a diagnostic at the `n` of
+/// `partitions = n` (and the file name).
+pub(super) fn partition_failure(
+    e: &write::polymesh::PartitionError,
+    path: &syntax::StrLit,
+    at: Span,
+) -> Fail {
+    use write::polymesh::PartitionError as P;
+    let help = match e {
+        P::Zero | P::TooMany { .. } => "write `partitions = n` with n from 1 to the number of cells; nothing was written".to_string(),
+        P::CyclicSplit { .. } => "a cyclic pair must stay within one partition: use fewer partitions, or give the pair another type; nothing was written".to_string(),
+        P::Format { .. } => format!(
+            "partitions are written for {} (a polyMesh with processor directories) and .vtu (a .pvtu with pieces); nothing was written",
+            "…/constant/polyMesh"
+        ),
+        P::Layout { .. } => "write to \"CASE/constant/polyMesh\"; the processor directories go into CASE; nothing was written".to_string(),
+    };
+    Fail::from(
+        Diagnostic::error(
+            codes::PARTITIONS,
+            format!("cannot write {}: {e}", path.value),
+        )
+        .label(at, "partitions")
+        .label(path.span, "not written")
+        .help(help),
+    )
 }
 
 impl Session {
@@ -41,12 +113,13 @@ impl Session {
         Ok(())
     }
 
-    /// Format, encoding and file of a `write` statement.
+    /// Format, encoding, file and partitions of a `write` statement.
     pub(super) fn write_target(
         &self,
         path: &syntax::StrLit,
         mode: Option<&syntax::Ident>,
-    ) -> R<(write::Format, write::Encoding, PathBuf)> {
+        partitions: Option<(usize, Span)>,
+    ) -> R<WriteTarget> {
         let format = write::Format::from_path(&path.value).map_err(|e| {
             Fail::from(
                 Diagnostic::error(codes::FORMAT, e.to_string())
@@ -79,7 +152,60 @@ impl Session {
             self.options.allow_outside_out,
         )
         .map_err(|e| path_failure(e, path))?;
-        Ok((format, encoding, target))
+        if let Some((_, at)) = partitions {
+            if !write::Format::has_partitions(format) {
+                let e = write::polymesh::PartitionError::Format {
+                    format: format.name().to_string(),
+                };
+                return Err(partition_failure(&e, path, at));
+            }
+            if format == write::Format::PolyMesh && write::polymesh::case_of(&target).is_none() {
+                let e = write::polymesh::PartitionError::Layout {
+                    path: path.value.clone(),
+                };
+                return Err(partition_failure(&e, path, at));
+            }
+        }
+        Ok(WriteTarget {
+            format,
+            encoding,
+            file: target,
+            partitions,
+        })
+    }
+
+    /// Writes a view to a target, and reports the partitions when there
+    /// are any.
+    pub(super) fn write_view_to(
+        &mut self,
+        t: &WriteTarget,
+        view: &write::MeshView,
+        path: &syntax::StrLit,
+        value: Option<Span>,
+        io_help: &str,
+    ) -> R<()> {
+        let report = write::write_view_partitioned(
+            &t.file,
+            t.format,
+            t.encoding,
+            view,
+            t.partitions.map(|p| p.0),
+        )
+        .map_err(|e| {
+            match (
+                e.get_ref()
+                    .and_then(|r| r.downcast_ref::<write::polymesh::PartitionError>()),
+                t.partitions,
+            ) {
+                (Some(pe), Some((_, at))) => partition_failure(pe, path, at),
+                _ => write_failure_with(e, path, value, io_help),
+            }
+        })?;
+        if let Some(r) = report {
+            self.emit(&format!("wrote {}: {r}", path.value));
+        }
+        self.written.push_back(PathBuf::from(&path.value));
+        Ok(())
     }
 
     pub(super) fn write_block(
@@ -88,8 +214,9 @@ impl Session {
         value_span: Span,
         path: &syntax::StrLit,
         mode: Option<&syntax::Ident>,
+        partitions: Option<(usize, Span)>,
     ) -> R<()> {
-        let (format, encoding, target) = self.write_target(path, mode)?;
+        let t = self.write_target(path, mode, partitions)?;
         if self.options.check_only {
             // still validate the block
             self.ensure_built(name, true)?;
@@ -97,10 +224,17 @@ impl Session {
         }
         let b = self.ensure_built(name, false)?;
         let st = &self.blocks[name_key(name)];
-        write::write_block(&target, format, encoding, &st.spec, &b, &self.boundary)
-            .map_err(|e| write_failure(e, path, Some(value_span)))?;
-        self.written.push_back(PathBuf::from(&path.value));
-        Ok(())
+        let spec = st.spec.clone();
+        let mesh = b.mesh.as_ref().ok_or_else(|| {
+            write_failure(
+                std::io::Error::other("the block has no mesh"),
+                path,
+                Some(value_span),
+            )
+        })?;
+        let boundary = self.boundary.clone();
+        let view = write::MeshView::block(&spec, &b, mesh, &boundary);
+        self.write_view_to(&t, &view, path, Some(value_span), WRITE_HELP)
     }
 
     pub(super) fn write_network(
@@ -109,8 +243,9 @@ impl Session {
         span: Span,
         path: &syntax::StrLit,
         mode: Option<&syntax::Ident>,
+        partitions: Option<(usize, Span)>,
     ) -> R<()> {
-        let (format, encoding, target) = self.write_target(path, mode)?;
+        let t = self.write_target(path, mode, partitions)?;
         let net = self.network(names, span, false)?;
         if self.options.check_only {
             return Ok(());
@@ -123,7 +258,7 @@ impl Session {
             mesh: net.mesh.as_ref(),
             quality: net.quality,
         };
-        self.write_merged(merged, (format, encoding, target), path)
+        self.write_merged(merged, &t, path)
     }
 
     /// Writes a merged blocking (network or user blocking): a view of its
@@ -131,25 +266,23 @@ impl Session {
     pub(super) fn write_merged(
         &mut self,
         merged: Merged,
-        (format, encoding, target): (write::Format, write::Encoding, PathBuf),
+        t: &WriteTarget,
         path: &syntax::StrLit,
     ) -> R<()> {
         let Some(mesh) = merged.mesh else {
             return Err(Fail::Poisoned);
         };
+        let boundary = self.boundary.clone();
         let mut view = write::MeshView::quads(
             merged.name,
             mesh,
             merged.blocking,
             merged.positions,
-            &self.boundary,
+            &boundary,
         );
         if let write::view::Cells::Quads(q) = &mut view.cells {
             q.quality = merged.quality;
         }
-        write::write_view(&target, format, encoding, &view)
-            .map_err(|e| write_failure(e, path, None))?;
-        self.written.push_back(PathBuf::from(&path.value));
-        Ok(())
+        self.write_view_to(t, &view, path, None, WRITE_HELP)
     }
 }

@@ -520,8 +520,9 @@ impl Session {
         span: Span,
         path: &syntax::StrLit,
         mode: Option<&syntax::Ident>,
+        partitions: Option<(usize, Span)>,
     ) -> R<()> {
-        let (format, encoding, target) = self.write_target(path, mode)?;
+        let t = self.write_target(path, mode, partitions)?;
         let s = self.solid(v, span)?;
         if self.options.check_only {
             return Ok(());
@@ -529,6 +530,7 @@ impl Session {
         let Some(mesh) = s.mesh.as_ref() else {
             return Err(Fail::Poisoned);
         };
+        let boundary = self.boundary.clone();
         let out = write::HexOutput {
             name: &s.name,
             template: &s.template,
@@ -537,12 +539,8 @@ impl Session {
             mesh,
             blocking: &s.blocking,
             positions: &s.positions,
-            names: &self.boundary,
+            names: &boundary,
         };
-        write::write_hex(&target, format, encoding, &out).map_err(|e| {
-            write_failure_with(e, path, Some(span), "3D blocks write …/polyMesh, .vtk, .vtu, .msh, .inp, .xyz, blockMeshDict, .csv and .json; nothing was left half-written")
-        })?;
-        self.written.push_back(PathBuf::from(&path.value));
-        Ok(())
+        self.write_view_to(&t, &out.view(), path, Some(span), "3D blocks write …/polyMesh, .vtk, .vtu, .msh, .inp, .xyz, blockMeshDict, .csv and .json; nothing was left half-written")
     }
 }

@@ -41,7 +41,12 @@ impl Session {
                 rhs,
             } => self.constrain_stmt(lhs, *op, *op_span, rhs),
             StmtKind::Print { value } => self.print_stmt(value),
-            StmtKind::Write { value, path, mode } => self.write_stmt(value, path, mode),
+            StmtKind::Write {
+                value,
+                path,
+                mode,
+                partitions,
+            } => self.write_stmt(value, path, mode, partitions.as_ref()),
             StmtKind::Expr(e) => self.expr_stmt(e, echo),
         }
     }
@@ -405,17 +410,31 @@ impl Session {
         value: &Expr,
         path: &syntax::StrLit,
         mode: &Option<syntax::Ident>,
+        partitions: Option<&Expr>,
     ) -> R<()> {
         let v = self.expr(value)?;
+        let partitions = match partitions {
+            Some(e) => {
+                let n = self.expr(e)?;
+                Some((output::partition_count(&n, e.span)?, e.span))
+            }
+            None => None,
+        };
         if let Value::Variants(f) = &v {
+            if let Some((_, at)) = partitions {
+                let e = write::polymesh::PartitionError::Format {
+                    format: "variant family".to_string(),
+                };
+                return Err(output::partition_failure(&e, path, at));
+            }
             return self.write_family(f, path);
         }
         if let Value::Network(names) = &v {
-            return self.write_network(names, value.span, path, mode.as_ref());
+            return self.write_network(names, value.span, path, mode.as_ref(), partitions);
         }
         if let Value::UserBlocking(u) = &v {
             let u = u.clone();
-            let (format, encoding, target) = self.write_target(path, mode.as_ref())?;
+            let t = self.write_target(path, mode.as_ref(), partitions)?;
             let placed = user_build(&u, value.span, self.options.check_only)?;
             if self.options.check_only {
                 return Ok(());
@@ -427,10 +446,10 @@ impl Session {
                 mesh: placed.mesh.as_ref(),
                 quality: placed.quality,
             };
-            return self.write_merged(merged, (format, encoding, target), path);
+            return self.write_merged(merged, &t, path);
         }
         if let Value::HexBlock(_) | Value::Solid(_) = &v {
-            return self.write_hex_block(&v, value.span, path, mode.as_ref());
+            return self.write_hex_block(&v, value.span, path, mode.as_ref(), partitions);
         }
         let Value::Block(name) = v else {
             return Err(Diagnostic::error(
@@ -441,7 +460,7 @@ impl Session {
             .help("write a block defined with `block B = quad(...)`")
             .into());
         };
-        self.write_block(&name, value.span, path, mode.as_ref())
+        self.write_block(&name, value.span, path, mode.as_ref(), partitions)
     }
 
     /// A bare expression: shown in the REPL, an error in a script.

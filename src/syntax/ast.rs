@@ -100,6 +100,8 @@ pub enum StmtKind {
         value: Expr,
         path: StrLit,
         mode: Option<Ident>,
+        /// `partitions = n`.
+        partitions: Option<Expr>,
     },
     Expr(Expr),
 }

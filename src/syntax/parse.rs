@@ -209,6 +209,7 @@ fn describe(rule: Rule) -> Option<&'static str> {
         Rule::kw_default => "`default`",
         Rule::edge_limit | Rule::kw_count | Rule::limit_op => "`count n`, `>= n` or `<= n`",
         Rule::write_mode => "`ascii` or `binary`",
+        Rule::write_partitions | Rule::kw_partitions => "`partitions = n`",
         Rule::end_of_input => "the end of the script",
         Rule::let_stmt
         | Rule::block_stmt
@@ -373,8 +374,23 @@ fn lower_stmt(p: Pair<Rule>, off: usize) -> Stmt {
             it.next();
             let value = lower_expr(it.next().expect("write value"), off);
             let path = lower_str(it.next().expect("write path"), off);
-            let mode = it.next().map(|m| ident(m, off));
-            StmtKind::Write { value, path, mode }
+            let mut mode = None;
+            let mut partitions = None;
+            for p in it {
+                match p.as_rule() {
+                    Rule::write_mode => mode = Some(ident(p, off)),
+                    _ => {
+                        let n = p.into_inner().nth(1).expect("partitions value");
+                        partitions = Some(lower_expr(n, off));
+                    }
+                }
+            }
+            StmtKind::Write {
+                value,
+                path,
+                mode,
+                partitions,
+            }
         }
         _ => StmtKind::Expr(lower_expr(it.next().expect("expr"), off)),
     };

@@ -59,7 +59,8 @@ fn remove_stale_temps(dir: &Path) {
 /// A file written completely under a fresh temporary name beside its
 /// target, waiting to be renamed into place by [`commit`].
 pub struct Staged {
-    tmp: tempfile::NamedTempFile,
+    // a path, not an open file: a decomposed case stages hundreds of files
+    tmp: tempfile::TempPath,
     target: PathBuf,
 }
 
@@ -106,7 +107,7 @@ pub fn stage(
     }
     tmp.as_file().sync_all()?;
     Ok(Staged {
-        tmp,
+        tmp: tmp.into_temp_path(),
         target: target.to_path_buf(),
     })
 }

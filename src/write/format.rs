@@ -204,6 +204,12 @@ impl Format {
         self.info().binary
     }
 
+    /// Whether the format is written in partitions (`partitions = n`): a
+    /// polyMesh with processor directories, a `.vtu` as `.pvtu` + pieces.
+    pub fn has_partitions(self) -> bool {
+        matches!(self, Format::PolyMesh | Format::Vtu)
+    }
+
     /// Whether `encoding` means binary for this format.
     pub fn is_binary(self, encoding: Encoding) -> bool {
         match encoding {

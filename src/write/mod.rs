@@ -17,6 +17,7 @@ mod path;
 pub mod plot3d;
 pub mod polymesh;
 mod progress;
+pub mod pvtu;
 pub mod svg;
 pub mod view;
 pub mod vtk;
@@ -202,7 +203,24 @@ pub fn write_view(
     encoding: Encoding,
     v: &MeshView,
 ) -> io::Result<()> {
+    write_view_partitioned(target, format, encoding, v, None).map(|_| ())
+}
+
+/// [`write_view`], or with `partitions`: the mesh cut into that many parts
+/// (`polymesh::partition`) and written as a decomposed OpenFOAM case
+/// (`polymesh::write_decomposed`) or as `.pvtu` + pieces ([`pvtu`]); what
+/// was cut is returned for the report. Other formats are refused.
+pub fn write_view_partitioned(
+    target: &Path,
+    format: Format,
+    encoding: Encoding,
+    v: &MeshView,
+    partitions: Option<usize>,
+) -> io::Result<Option<polymesh::DecompositionReport>> {
     check_kinds(format, &mut v.patch_list().iter())?;
+    if let Some(parts) = partitions {
+        return write_partitioned(target, format, encoding, v, parts).map(Some);
+    }
     if format == Format::Foam && v.kind() == view::CellKind::Quad {
         // blockMesh would fail on the same cyclic or empty patches
         polymesh::from_view(v, true).map_err(io::Error::other)?;
@@ -210,7 +228,7 @@ pub fn write_view(
     if format == Format::PolyMesh {
         let pm = polymesh::from_view(v, true).map_err(io::Error::other)?;
         let note = format!("blkmesh {}", v.name);
-        return polymesh::write_dir(target, &pm, format.is_binary(encoding), &note);
+        return polymesh::write_dir(target, &pm, format.is_binary(encoding), &note).map(|()| None);
     }
     let bar = progress_bar(target, v.cell_count());
     let mut staged = vec![stage(target, |w| match &bar {
@@ -230,7 +248,52 @@ pub fn write_view(
     if let Some(c) = companion_path(target, format) {
         staged.push(stage(&c, |w| write_companion(w, format, v))?);
     }
-    commit(staged)
+    commit(staged).map(|()| None)
+}
+
+fn write_partitioned(
+    target: &Path,
+    format: Format,
+    encoding: Encoding,
+    v: &MeshView,
+    parts: usize,
+) -> io::Result<polymesh::DecompositionReport> {
+    use polymesh::PartitionError;
+    if !format.has_partitions() {
+        return Err(io::Error::other(PartitionError::Format {
+            format: format.name().to_string(),
+        }));
+    }
+    let partition = polymesh::partition(v, parts).map_err(io::Error::other)?;
+    let binary = format.is_binary(encoding);
+    if format == Format::PolyMesh {
+        let pm = polymesh::from_view(v, true).map_err(io::Error::other)?;
+        let note = format!("blkmesh {}", v.name);
+        return polymesh::write_decomposed(target, &pm, &partition, binary, &note);
+    }
+    // .vtu: the pieces, the .pvtu naming them and the boundary companion,
+    // renamed together
+    let (pvtu, pieces) = pvtu::piece_paths(target, parts);
+    let mut staged = Vec::with_capacity(parts + 2);
+    for (k, piece) in pieces.iter().enumerate() {
+        staged.push(stage(piece, |w| {
+            pvtu::write_piece(w, v, &partition, k, binary)
+        })?);
+    }
+    staged.push(stage(&pvtu, |w| pvtu::write_pvtu(w, v, &pieces))?);
+    if let Some(c) = companion_path(target, format) {
+        staged.push(stage(&c, |w| write_companion(w, format, v))?);
+    }
+    commit(staged)?;
+    // the faces between parts, from the faces of the mesh
+    let pm = polymesh::from_view(v, false).map_err(io::Error::other)?;
+    let counts = partition.cells_per_part();
+    Ok(polymesh::DecompositionReport {
+        parts,
+        min_cells: counts.iter().copied().min().unwrap_or(0),
+        max_cells: counts.iter().copied().max().unwrap_or(0),
+        interface_faces: polymesh::interface_faces(&pm, &partition),
+    })
 }
 #[cfg(test)]
 mod tests {

@@ -212,6 +212,14 @@ def blockmesh(case, env):
 
 
 def laplace(case, a, env):
+    laplace_setup(case, a)
+    log = run("laplacianFoam", case, env=env)
+    return laplace_result(case, a, log, env)
+
+
+def laplace_setup(case, a):
+    """The files of the Laplace problem (0/T, transportProperties,
+    controlDict, fvSchemes, fvSolution), as `laplace` uses them."""
     patches = read_boundary(case)
     for role, name in (("--hot", a.hot), ("--cold", a.cold)):
         if name not in patches:
@@ -260,7 +268,9 @@ def laplace(case, a, env):
           + " relTol 0; maxIter 10000; }\n}\n"
           + "SIMPLE { nNonOrthogonalCorrectors 0; residualControl { T 1e-10; } }\n")
 
-    log = run("laplacianFoam", case, env=env)
+
+def laplace_result(case, a, log, env):
+    """The error of the last T laplacianFoam wrote (log: its output)."""
     res = re.findall(rf"Solving for T, Initial residual = ({FLOAT}),", log)
     times = re.findall(r"^Time = (\S+)\s*$", log, re.M)
     if not res or not times:
@@ -276,7 +286,8 @@ def laplace(case, a, env):
     err = np.abs(T - (a.hi - coord) / (a.hi - a.lo))
     return {"max_error": float(err.max()), "l2_error": float(np.sqrt(np.mean(err**2))),
             "cells": int(len(T)), "residual": float(res[-1]),
-            "converged": "solution converged" in log, "steps": len(times)}
+            "converged": "solution converged" in log, "steps": len(times),
+            "time": t}
 
 
 def read_points(case):

@@ -1,8 +1,25 @@
 //! The five files of a polyMesh, ASCII or binary, and the directory
 //! written with all of them renamed into place together.
 
+use super::processor::ProcessorMesh;
 use super::{PatchKind, PolyMesh};
 use std::io::{self, Write};
+
+/// The directory a file's header names (`location`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Location {
+    PolyMesh,
+    Constant,
+}
+
+impl Location {
+    fn word(self) -> &'static str {
+        match self {
+            Location::PolyMesh => "constant/polyMesh",
+            Location::Constant => "constant",
+        }
+    }
+}
 
 /// The five files of a polyMesh, in the order they are written.
 pub const FILES: [&str; 5] = ["points", "faces", "owner", "neighbour", "boundary"];
@@ -90,14 +107,90 @@ pub fn write_file(
                 }
             }
         }
-        _ => return write_boundary(w, mesh, note),
+        _ => return write_boundary(w, mesh, None, note),
     }
     w.write_all(b")\n")
 }
 
-fn write_boundary(w: &mut dyn Write, mesh: &PolyMesh, note: &str) -> io::Result<()> {
+/// Writes file `name` of a processor's polyMesh (one of
+/// `decomposed::PROCESSOR_FILES`): the five mesh files, the boundary with
+/// the processor patches, and the four addressing lists.
+pub fn write_processor_file(
+    w: &mut dyn Write,
+    pm: &ProcessorMesh,
+    name: &str,
+    binary: bool,
+    note: &str,
+) -> io::Result<()> {
+    let at = Location::PolyMesh;
+    match name {
+        "boundary" => write_boundary(w, &pm.mesh, Some(pm), note),
+        "pointProcAddressing" => {
+            let list = pm.point_addressing.iter().map(|&x| x as i32);
+            write_labels(w, name, at, pm.point_addressing.len(), list, binary, note)
+        }
+        "faceProcAddressing" => {
+            let list = pm.face_addressing.iter().copied();
+            write_labels(w, name, at, pm.face_addressing.len(), list, binary, note)
+        }
+        "cellProcAddressing" => {
+            let list = pm.cell_addressing.iter().map(|&x| x as i32);
+            write_labels(w, name, at, pm.cell_addressing.len(), list, binary, note)
+        }
+        "boundaryProcAddressing" => {
+            let list = pm.boundary_addressing.iter().copied();
+            write_labels(
+                w,
+                name,
+                at,
+                pm.boundary_addressing.len(),
+                list,
+                binary,
+                note,
+            )
+        }
+        _ => write_file(w, &pm.mesh, name, binary, note),
+    }
+}
+
+/// A `labelList` file of `n` labels.
+pub fn write_labels(
+    w: &mut dyn Write,
+    object: &str,
+    location: Location,
+    n: usize,
+    labels: impl Iterator<Item = i32>,
+    binary: bool,
+    note: &str,
+) -> io::Result<()> {
+    use crate::write::Chunked;
+    header_at(w, "labelList", object, location, binary, note)?;
+    write_count(w, n, binary)?;
+    if binary {
+        let mut c = Chunked::new(w);
+        for x in labels {
+            c.put(&x.to_le_bytes())?;
+        }
+        c.finish()?;
+    } else {
+        for x in labels {
+            writeln!(w, "{x}")?;
+        }
+    }
+    w.write_all(b")\n")
+}
+
+/// The `boundary` file: the patches of `mesh`, then, for a processor's
+/// mesh, its processor patches.
+fn write_boundary(
+    w: &mut dyn Write,
+    mesh: &PolyMesh,
+    processor: Option<&ProcessorMesh>,
+    note: &str,
+) -> io::Result<()> {
     header(w, "polyBoundaryMesh", "boundary", false, note)?;
-    writeln!(w, "{}\n(", mesh.patches.len())?;
+    let procs = processor.map_or(&[][..], |p| &p.processor_patches[..]);
+    writeln!(w, "{}\n(", mesh.patches.len() + procs.len())?;
     for (patch, &(start, n)) in mesh.patches.iter().zip(&mesh.ranges) {
         writeln!(
             w,
@@ -121,6 +214,17 @@ fn write_boundary(w: &mut dyn Write, mesh: &PolyMesh, note: &str) -> io::Result<
             "        nFaces          {n};\n        startFace       {start};\n    }}"
         )?;
     }
+    for (pp, pm) in procs.iter().filter_map(|pp| Some((pp, processor?))) {
+        writeln!(
+            w,
+            "    {}\n    {{\n        type            processor;\n        inGroups        1(processor);\n        nFaces          {};\n        startFace       {};\n        matchTolerance  0.0001;\n        transform       unknown;\n        myProcNo        {};\n        neighbProcNo    {};\n    }}",
+            pm.patch_name(pp.neighbour),
+            pp.faces,
+            pp.start,
+            pm.me,
+            pp.neighbour
+        )?;
+    }
     writeln!(w, ")")
 }
 
@@ -131,11 +235,23 @@ fn header(
     binary: bool,
     note: &str,
 ) -> io::Result<()> {
+    header_at(w, class, object, Location::PolyMesh, binary, note)
+}
+
+fn header_at(
+    w: &mut dyn Write,
+    class: &str,
+    object: &str,
+    location: Location,
+    binary: bool,
+    note: &str,
+) -> io::Result<()> {
     write!(
         w,
-        "FoamFile\n{{\n    version     2.0;\n    format      {};\n    arch        \"LSB;label=32;scalar=64\";\n    class       {class};\n    note        \"{}\";\n    location    \"constant/polyMesh\";\n    object      {object};\n}}\n\n",
+        "FoamFile\n{{\n    version     2.0;\n    format      {};\n    arch        \"LSB;label=32;scalar=64\";\n    class       {class};\n    note        \"{}\";\n    location    \"{}\";\n    object      {object};\n}}\n\n",
         if binary { "binary" } else { "ascii" },
-        note.replace('"', "'")
+        note.replace('"', "'"),
+        location.word()
     )
 }
 
@@ -158,14 +274,29 @@ pub fn write_dir(
     binary: bool,
     note: &str,
 ) -> io::Result<()> {
+    crate::write::commit(stage_dir(dir, mesh, binary, note)?)?;
+    remove_stale_zones(dir)
+}
+
+/// Every file of `mesh` staged for the directory `dir` (see [`write_dir`]).
+pub fn stage_dir(
+    dir: &std::path::Path,
+    mesh: &PolyMesh,
+    binary: bool,
+    note: &str,
+) -> io::Result<Vec<crate::write::Staged>> {
     let mut staged = Vec::with_capacity(FILES.len());
     for name in FILES {
         staged.push(crate::write::stage(&dir.join(name), |w| {
             write_file(w, mesh, name, binary, note)
         })?);
     }
-    crate::write::commit(staged)?;
-    // zones of an earlier mesh in this directory would index the wrong cells
+    Ok(staged)
+}
+
+/// Zones of an earlier mesh in polyMesh directory `dir` would index the
+/// wrong cells: they go.
+pub fn remove_stale_zones(dir: &std::path::Path) -> io::Result<()> {
     for stale in ["cellZones", "faceZones", "pointZones"] {
         let p = dir.join(stale);
         if p.is_file() {

@@ -15,10 +15,15 @@ use crate::mesh::hex::HexMesh;
 use glam::DVec3;
 
 mod checks;
+mod decomposed;
 mod files;
+pub mod partition;
+pub mod processor;
 
 use checks::check_openfoam;
-pub use files::{write_dir, write_file, FILES};
+pub use decomposed::{case_of, write_decomposed, DecompositionReport, PROCESSOR_FILES};
+pub use files::{write_dir, write_file, write_processor_file, FILES};
+pub use partition::{interface_faces, partition, Partition, PartitionError};
 
 pub use crate::mesh::hex::OUTWARD_FACES;
 
