@@ -183,7 +183,10 @@ fn partitioned_output_is_the_same_bytes_every_run() {
         "box.pvtu",
         "box_2.vtu",
     ] {
-        assert!(names.iter().any(|n| n.as_str() == want), "no {want}: {names:?}");
+        assert!(
+            names.iter().any(|n| n.as_str() == want),
+            "no {want}: {names:?}"
+        );
     }
     assert!(!names.iter().any(|n| n.as_str() == "box.vtu"), "{names:?}");
     assert_eq!(runs[0].1, runs[1].1, "two runs wrote different files");
