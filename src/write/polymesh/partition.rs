@@ -270,9 +270,10 @@ impl Cutter<'_, '_> {
 
     /// Splits piece `p` between the halves: `before` cells are already in
     /// the first half, `after` in the second; each half must keep at least
-    /// as many cells as it has parts. The cut is across the longest index
-    /// axis that can meet the share (layers of the box towards the smaller
-    /// coordinate go to the first half).
+    /// as many cells as it has parts. The cut is across the index axis
+    /// that meets the share best, the longest of those that meet it
+    /// equally well (layers of the box towards the smaller coordinate go
+    /// to the first half).
     fn cut(
         &self,
         p: &Piece,
@@ -315,12 +316,10 @@ impl Cutter<'_, '_> {
             });
             if let Some(l) = found.into_iter().next() {
                 let dist = (before + l as usize * slab).abs_diff(target);
-                // the longest axis wins unless another meets the share better
+                // balance first; of equal cuts the longest axis (the
+                // fewest faces cut)
                 if best.is_none_or(|b| dist < b.0) {
                     best = Some((dist, a, l));
-                }
-                if dist <= slab / 2 {
-                    break;
                 }
             }
         }
