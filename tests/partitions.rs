@@ -142,6 +142,21 @@ fn openfoam_runs_the_decomposed_channel_and_box_in_parallel() {
     ];
     check_parallel(&dir.join("box2"), 2, &x);
     check_parallel(&dir.join("box4"), 4, &x);
+    // a 3D network with templates (its shared faces on one grid) cut in 3
+    let net =
+        std::fs::read_to_string(Path::new(ROOT).join("scripts/refine3d.blk")).expect("refine3d");
+    let net: String = net
+        .lines()
+        .filter(|l| !l.starts_with("write"))
+        .fold(String::new(), |acc, l| acc + l + "\n")
+        + "write W \"net3/constant/polyMesh\" partitions = 3\n";
+    let out = blk(dir, "refine3d", &net);
+    let (lo, hi, _) = report(&out, "net3/constant/polyMesh");
+    assert!(hi - lo <= hi / 10, "refine3d in 3: {lo}..{hi} cells");
+    let x = [
+        "--hot", "inlet", "--cold", "outlet", "--axis", "x", "--lo", "0", "--hi", "3",
+    ];
+    check_parallel(&dir.join("net3"), 3, &x);
 }
 
 /// Every file under `dir`, relative path → bytes.
