@@ -30,6 +30,12 @@ pub const EXTRUSION: &str = "blk::extrusion";
 pub const FACE_NAME: &str = "blk::face-name";
 pub const FORMAT: &str = "blk::format";
 pub const GAP: &str = "blk::gap";
+pub const IMPORT_EDGE_CONFLICT: &str = "blk::import-edge-conflict";
+pub const IMPORT_ENTRY: &str = "blk::import-entry";
+pub const IMPORT_EVAL: &str = "blk::import-eval";
+pub const IMPORT_INCLUDE: &str = "blk::import-include";
+pub const IMPORT_SYNTAX: &str = "blk::import-syntax";
+pub const IMPORT_UNSUPPORTED: &str = "blk::import-unsupported";
 pub const INDEX: &str = "blk::index";
 pub const INFEASIBLE: &str = "blk::infeasible";
 pub const INTERIOR_NAME: &str = "blk::interior-name";
@@ -149,6 +155,30 @@ pub const CODES: &[Code] = &[
     Code {
         code: GAP,
         meaning: "corners of two network blocks are close but not equal: a gap",
+    },
+    Code {
+        code: IMPORT_EDGE_CONFLICT,
+        meaning: "`blk import`: two blocks of a blockMeshDict share an edge but give it different cells (divisions or grading)",
+    },
+    Code {
+        code: IMPORT_ENTRY,
+        meaning: "`blk import`: a blockMeshDict entry is missing or malformed (no vertices/blocks, a wrong count, an unknown vertex or variable, a face of no block)",
+    },
+    Code {
+        code: IMPORT_EVAL,
+        meaning: "`blk import`: a `#calc`/`#eval` expression is not plain arithmetic or cannot be evaluated",
+    },
+    Code {
+        code: IMPORT_INCLUDE,
+        meaning: "`blk import`: an `#include` is refused (absolute, leaving the case, a variable) or cannot be read",
+    },
+    Code {
+        code: IMPORT_SYNTAX,
+        meaning: "`blk import`: the dictionary is not valid OpenFOAM syntax (unclosed bracket, comment or string, a missing `;`)",
+    },
+    Code {
+        code: IMPORT_UNSUPPORTED,
+        meaning: "`blk import`: a blockMesh feature blk does not express (projection, mergePatchPairs, polyLine/spline edges, collapsed hexes, #codeStream, other patch types); as a warning, something dropped that does not change the mesh (cell zones)",
     },
     Code {
         code: INDEX,

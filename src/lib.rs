@@ -15,6 +15,7 @@ pub mod edge_mesh;
 pub mod eval;
 pub mod exact;
 pub mod fmt;
+pub mod import;
 pub mod intervals;
 pub mod mesh;
 pub mod names;

@@ -56,6 +56,14 @@ enum Command {
         #[arg(long, value_enum, default_value = "text")]
         format: OutputFormat,
     },
+    /// Translate an OpenFOAM blockMeshDict into a .blk script (docs/import.md).
+    Import {
+        /// The dict, e.g. system/blockMeshDict.
+        file: PathBuf,
+        /// Write the script here (atomically) instead of to standard output.
+        #[arg(short = 'o', long = "output", value_name = "OUT")]
+        output: Option<PathBuf>,
+    },
     /// Interactive session.
     Repl {
         /// Output directory for `write` statements.
@@ -133,6 +141,7 @@ fn real_main() -> ExitCode {
             update,
             format,
         } => test(paths, update, format),
+        Command::Import { file, output } => import(&file, output.as_deref()),
         Command::Demo { out } => {
             if let Err(e) = std::fs::create_dir_all(&out) {
                 eprintln!("blk: cannot create {}: {e}", out.display());
@@ -205,6 +214,55 @@ fn run_source(name: &str, source: &str, out: PathBuf, allow: bool, check: bool) 
         ExitCode::from(if io_failed { 2 } else { 1 })
     } else {
         ExitCode::SUCCESS
+    }
+}
+
+/// `blk import`: exit 0 with the script, 1 when the dict cannot be
+/// translated (diagnostics on stderr), 2 when a file cannot be read or
+/// written.
+fn import(file: &std::path::Path, output: Option<&std::path::Path>) -> ExitCode {
+    let name = file.display().to_string();
+    let source = match blkmesh::syntax::read_source(file) {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("blk: cannot read {name}: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    let color = std::io::stderr().is_terminal() && std::env::var_os("NO_COLOR").is_none();
+    match blkmesh::import::import(&source, file) {
+        Ok(imported) => {
+            if !imported.warnings.is_empty() {
+                eprint!(
+                    "{}",
+                    diag::render(&imported.warnings, &name, &source, color)
+                );
+            }
+            match output {
+                None => match stdout(&imported.script) {
+                    Ok(()) => ExitCode::SUCCESS,
+                    Err(code) => code,
+                },
+                Some(out) => {
+                    let written = blkmesh::write::atomic_write(out, |w| {
+                        w.write_all(imported.script.as_bytes())
+                    });
+                    match written {
+                        Ok(()) => ExitCode::SUCCESS,
+                        Err(e) => {
+                            eprintln!("blk: cannot write {}: {e}", out.display());
+                            ExitCode::from(2)
+                        }
+                    }
+                }
+            }
+        }
+        Err(diags) => {
+            eprint!("{}", diag::render(&diags, &name, &source, color));
+            let n = diags.len();
+            eprintln!("{name}: {n} error{}", if n == 1 { "" } else { "s" });
+            ExitCode::from(1)
+        }
     }
 }
 
