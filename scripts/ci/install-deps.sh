@@ -2,7 +2,8 @@
 # Install the third-party mesh readers used by blkmesh's test suite:
 #   PyPI:   meshio, gmsh (Python API wheel, ships libgmsh.so), numpy,
 #           scikit-fem (module skfem; pulls in scipy) for tests/py/fem_convergence.py
-#   Debian: openfoam (blockMesh, checkMesh) + the X/GL runtime libs libgmsh needs
+#   Debian: openfoam (blockMesh, checkMesh), openfoam-examples (the tutorials, read by
+#           tests/import.rs) + the X/GL runtime libs libgmsh needs
 # Idempotent: every step is skipped when its result is already there.
 # Usage: bash scripts/ci/install-deps.sh        (as root, or with sudo available)
 # Env:   BLK_SKIP_OPENFOAM=1  skip the Debian openfoam package
@@ -27,7 +28,7 @@ PY="${PYTHON:-python3}"
 GMSH_LIBS=(libglu1-mesa libgl1 libxrender1 libxcursor1 libxfixes3 libxext6 libxft2
            libfontconfig1 libxinerama1 libx11-6 libgomp1 zlib1g)
 # libopenfoam pulls in an MPI runtime; Debian's package is named plainly "openfoam".
-FOAM_PKGS=(openfoam)
+FOAM_PKGS=(openfoam openfoam-examples)
 
 APT_UPDATED=0
 apt_update_once() {
@@ -88,6 +89,7 @@ fi
 if [ "${BLK_SKIP_OPENFOAM:-0}" != 1 ]; then
   if command -v blockMesh >/dev/null 2>&1 && command -v checkMesh >/dev/null 2>&1; then
     log "openfoam: blockMesh/checkMesh already on PATH"
+    apt_install_missing openfoam-examples
   else
     apt_install_missing "${FOAM_PKGS[@]}"
   fi
