@@ -307,7 +307,9 @@ fn translate_inner(t: &mut Tr, entries: &[Entry], dict_name: &str) -> R<String> 
             match e.value.as_slice() {
                 [n] => {
                     scale = t.num(n, key)?;
-                    scale_note = format!(" ({key} {} applied to the coordinates)", num(scale));
+                    if scale != 1.0 {
+                        scale_note = format!(" ({key} {} applied to the coordinates)", num(scale));
+                    }
                 }
                 _ => {
                     t.entry_err(
@@ -868,6 +870,33 @@ fn translate_inner(t: &mut Tr, entries: &[Entry], dict_name: &str) -> R<String> 
             b.n[1],
             b.n[2]
         );
+        // parallel edges graded differently: blockMesh fills the inside by
+        // its own weighting, blk transfinitely; the edges are the same
+        for dir in 0..3 {
+            let ps: Vec<Vec<f64>> = (0..4)
+                .map(|e| parameters(&normalise(&b.grading[4 * dir + e]), b.n[dir]))
+                .collect();
+            let differ = ps[1..]
+                .iter()
+                .any(|p| p.iter().zip(&ps[0]).any(|(a, c)| (a - c).abs() > 1e-12));
+            if differ {
+                let d = t
+                    .files
+                    .label(
+                        Diagnostic::warning(
+                            codes::IMPORT_UNSUPPORTED,
+                            format!(
+                                "block {bi} (dict line {line}) grades its four {} edges differently: its edges are blockMesh's, but blk fills the inside transfinitely, so interior points differ from blockMesh's",
+                                ["x", "y", "z"][dir]
+                            ),
+                        ),
+                        b.loc,
+                        "edgeGrading with unequal parallel edges",
+                    )
+                    .help("the mesh is valid and has blockMesh's cells, edges and patches; grade the four edges alike for blockMesh's points everywhere");
+                t.warnings.push(d);
+            }
+        }
         // the VTK-direction parameters of each of the 12 edges
         let mut vtk: Vec<Option<(Vec<f64>, Option<f64>)>> = vec![None; 12];
         for (bm, &(k, back)) in BLOCKMESH_EDGES.iter().enumerate() {
@@ -906,12 +935,14 @@ fn translate_inner(t: &mut Tr, entries: &[Entry], dict_name: &str) -> R<String> 
                         Diagnostic::error(
                             codes::IMPORT_EDGE_CONFLICT,
                             format!(
-                                "blocks {other} and {bi} (dict line {line}) share the edge v{}–v{} but mesh it differently ({} and {} cells{})",
+                                "blocks {other} and {bi} (dict line {line}) share the edge v{}–v{} but mesh it differently ({})",
                                 key.0,
                                 key.1,
-                                theirs.len() - 1,
-                                canonical.len() - 1,
-                                if theirs.len() == canonical.len() { ", other gradings" } else { "" }
+                                if theirs.len() == canonical.len() {
+                                    format!("{} cells on both, graded differently", theirs.len() - 1)
+                                } else {
+                                    format!("{} and {} cells", theirs.len() - 1, canonical.len() - 1)
+                                }
                             ),
                         ),
                         b.loc,

@@ -1,0 +1,372 @@
+//! `blk import`: blockMeshDicts → `.blk` scripts, checked against blockMesh
+//! itself. For tutorial dicts (Debian's `openfoam-examples`, installed by
+//! scripts/ci/install-deps.sh) and the cases under `tests/data/import/cases/`:
+//! blockMesh on the original; `blk import` → `blk run`; then the same
+//! points (foam_case.py `compare`, relative to the extent), cells, patch
+//! names, types and face counts, and checkMesh's one region.
+//! The refused features are fixtures under `tests/data/import/errors/`:
+//! each `NAME.blockMeshDict` with its rendered diagnostics in
+//! `NAME.blockMeshDict.snap` (`BLK_UPDATE_SNAPSHOTS=1` rewrites them).
+//! `BLK_SKIP_READERS=1` skips the OpenFOAM tests loudly.
+
+mod common;
+
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const ROOT: &str = env!("CARGO_MANIFEST_DIR");
+const TUTORIALS: &str = "/usr/share/doc/openfoam-examples/examples";
+
+fn skip() -> bool {
+    if std::env::var("BLK_SKIP_READERS").as_deref() == Ok("1") {
+        eprintln!("!!! BLK_SKIP_READERS=1: SKIPPING the blockMesh comparisons of blk import !!!");
+        return true;
+    }
+    false
+}
+
+fn foam(cmd: &str, args: &[&Path]) -> Value {
+    let out = Command::new("python3")
+        .arg(Path::new(ROOT).join("tests/py/foam_case.py"))
+        .arg(cmd)
+        .args(args)
+        .output()
+        .expect("run python3");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "foam_case.py {cmd} {args:?} failed:\n{stdout}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let line = stdout.lines().last().unwrap_or_default();
+    serde_json::from_str(line).unwrap_or_else(|e| panic!("foam_case.py: {e}: {stdout}"))
+}
+
+/// Copies a case's `system/` (decompressing Debian's `.gz` files) into
+/// `dest/system`, with writePrecision 17 so that blockMesh's points are
+/// written exactly.
+fn copy_system(src: &Path, dest: &Path) {
+    let sys = dest.join("system");
+    std::fs::create_dir_all(&sys).expect("mkdir");
+    for e in std::fs::read_dir(src).expect("read system").flatten() {
+        let p = e.path();
+        if !p.is_file() {
+            continue;
+        }
+        let name = e.file_name().to_string_lossy().to_string();
+        if let Some(stem) = name.strip_suffix(".gz") {
+            let out = Command::new("gzip")
+                .arg("-dc")
+                .arg(&p)
+                .output()
+                .expect("gzip");
+            std::fs::write(sys.join(stem), out.stdout).expect("write");
+        } else {
+            std::fs::copy(&p, sys.join(&name)).expect("copy");
+        }
+    }
+    let cd = sys.join("controlDict");
+    let text = std::fs::read_to_string(&cd).unwrap_or_default();
+    let mut lines: Vec<String> = text
+        .lines()
+        .filter(|l| !l.trim_start().starts_with("writePrecision"))
+        .map(String::from)
+        .collect();
+    if lines.is_empty() {
+        lines.push(
+            "FoamFile { version 2.0; format ascii; class dictionary; object controlDict; }".into(),
+        );
+        lines.push("deltaT 1; endTime 1; writeFormat ascii;".into());
+    }
+    lines.push("writePrecision 17;".into());
+    std::fs::write(&cd, lines.join("\n") + "\n").expect("controlDict");
+}
+
+struct Compared {
+    max_dev: f64,
+    cells: u64,
+    warnings: String,
+}
+
+/// blockMesh on `case`, blk import + run into `case/blk`, and the checks.
+fn import_and_compare(label: &str, case: &Path) -> Compared {
+    let script = case.join("imported.blk");
+    let out = common::blk()
+        .arg("import")
+        .arg(case.join("system/blockMeshDict"))
+        .arg("-o")
+        .arg(&script)
+        .output()
+        .expect("blk import");
+    let warnings = String::from_utf8_lossy(&out.stderr).to_string();
+    assert!(
+        out.status.success(),
+        "{label}: blk import failed:\n{warnings}"
+    );
+    let blk_case = case.join("blk");
+    std::fs::create_dir_all(blk_case.join("system")).expect("mkdir");
+    // the whole system/ (a controlDict may include its neighbours)
+    for e in std::fs::read_dir(case.join("system"))
+        .expect("system")
+        .flatten()
+    {
+        if e.path().is_file() {
+            std::fs::copy(e.path(), blk_case.join("system").join(e.file_name())).expect("copy");
+        }
+    }
+    let run = common::blk()
+        .arg("run")
+        .arg(&script)
+        .arg("--out")
+        .arg(&blk_case)
+        .output()
+        .expect("blk run");
+    assert!(
+        run.status.success(),
+        "{label}: blk run of the imported script failed:\n{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let bm = foam("blockmesh", &[case]);
+    let ours = foam("check", &[&blk_case]);
+    let cmp = foam("compare", &[case, &blk_case]);
+    assert_eq!(ours["regions"], 1, "{label}: {ours}");
+    assert_eq!(bm["cells"], ours["cells"], "{label}: cells");
+    assert_eq!(cmp["points_a"], cmp["points_b"], "{label}: {cmp}");
+    // blockMesh writes the patches a dict lists even when empty; blk writes
+    // no empty group
+    let nonempty = |v: &Value| -> Vec<(String, String, u64)> {
+        let mut p: Vec<(String, String, u64)> = v["patches"]
+            .as_object()
+            .map(|m| {
+                m.iter()
+                    .filter(|(_, p)| p["faces"].as_u64().unwrap_or(0) > 0)
+                    .map(|(k, p)| {
+                        (
+                            k.clone(),
+                            p["type"].as_str().unwrap_or("").to_string(),
+                            p["faces"].as_u64().unwrap_or(0),
+                        )
+                    })
+                    .collect()
+            })
+            .unwrap_or_default();
+        p.sort();
+        p
+    };
+    assert_eq!(nonempty(&bm), nonempty(&ours), "{label}: patches");
+    Compared {
+        max_dev: cmp["max_dev"].as_f64().unwrap_or(f64::INFINITY),
+        cells: ours["cells"].as_u64().unwrap_or(0),
+        warnings,
+    }
+}
+
+/// Tutorials (relative to the examples folder) whose points blk matches.
+const MATCHING_TUTORIALS: &[&str] = &[
+    // one block, scale
+    "incompressible/icoFoam/cavity/cavity",
+    // 13 blocks, scale, $variables holding multi-section gradings
+    "incompressible/simpleFoam/pitzDaily",
+    // arcs (a bend), several blocks
+    "compressible/rhoSimpleFoam/squareBend",
+];
+
+#[test]
+fn tutorials_match_blockmesh() {
+    if skip() {
+        return;
+    }
+    assert!(
+        Path::new(TUTORIALS).is_dir(),
+        "{TUTORIALS} missing: install openfoam-examples (scripts/ci/install-deps.sh) or set BLK_SKIP_READERS=1"
+    );
+    for t in MATCHING_TUTORIALS {
+        let dir = common::scratch("import-tutorial");
+        copy_system(&Path::new(TUTORIALS).join(t).join("system"), dir.path());
+        let c = import_and_compare(t, dir.path());
+        eprintln!("{t}: {} cells, max deviation {:e}", c.cells, c.max_dev);
+        assert!(c.max_dev < 1e-9, "{t}: points differ by {}", c.max_dev);
+    }
+}
+
+fn own_case(name: &str) -> PathBuf {
+    Path::new(ROOT).join("tests/data/import/cases").join(name)
+}
+
+#[test]
+fn own_cases_match_blockmesh() {
+    if skip() {
+        return;
+    }
+    // arcs both ways, edgeGrading, multi-section rounding, #include,
+    // $variables, #eval, convertToMeters, defaultPatch
+    let dir = common::scratch("import-annulus");
+    copy_system(&own_case("annulus/system"), dir.path());
+    let c = import_and_compare("annulus", dir.path());
+    eprintln!("annulus: {} cells, max deviation {:e}", c.cells, c.max_dev);
+    assert!(c.max_dev < 1e-12, "annulus: points differ by {}", c.max_dev);
+    assert!(c.warnings.is_empty(), "{}", c.warnings);
+
+    // parallel edges graded differently: the same edges, cells and patches,
+    // interior points by blk's own fill, and a warning that says so
+    let dir = common::scratch("import-annulus-edges");
+    copy_system(&own_case("annulus/system"), dir.path());
+    let dict = dir.path().join("system/blockMeshDict");
+    let text = std::fs::read_to_string(&dict).expect("dict");
+    let graded = text.replace("1.5 1.5 1.5 1.5", "1 1.5 1.5 1");
+    assert_ne!(text, graded);
+    std::fs::write(&dict, graded).expect("dict");
+    let c = import_and_compare("annulus (unequal parallel edges)", dir.path());
+    eprintln!(
+        "annulus, unequal parallel gradings: max deviation {:e}",
+        c.max_dev
+    );
+    assert!(
+        c.warnings.contains("blk::import-unsupported")
+            && c.warnings.contains("interior points differ"),
+        "{}",
+        c.warnings
+    );
+    assert!(c.max_dev < 1e-2);
+}
+
+/// `#calc` (which v1912's blockMesh compiles as C++) gives the script the
+/// plain numbers would.
+#[test]
+fn calc_and_old_patches_form() {
+    let dir = common::scratch("import-calc");
+    let run = |name: &str, text: &str| -> String {
+        let p = dir.path().join(name);
+        std::fs::write(&p, text).expect("write");
+        let out = common::blk().arg("import").arg(&p).output().expect("blk");
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let s = String::from_utf8_lossy(&out.stdout).to_string();
+        s.lines()
+            .skip(1)
+            .map(|l| l.split("   # dict line").next().unwrap_or(l))
+            .collect::<Vec<_>>()
+            .join("\n")
+    };
+    let a = run(
+        "a",
+        "L 3; h #calc \"$L/3 + 2*(1 - 0.5)\"; n #calc \"2*$L\";\n\
+         vertices ((0 0 0) ($L 0 0) ($L $h 0) (0 $h 0) (0 0 1) ($L 0 1) ($L $h 1) (0 $h 1));\n\
+         blocks (hex (0 1 2 3 4 5 6 7) ($n 2 1) simpleGrading (#calc \"1/4\" 1 1));\n\
+         patches ( wall bottom ((0 1 5 4)) patch top ((3 7 6 2)) );",
+    );
+    let b = run(
+        "b",
+        "vertices ((0 0 0) (3 0 0) (3 2 0) (0 2 0) (0 0 1) (3 0 1) (3 2 1) (0 2 1));\n\
+         blocks (hex (0 1 2 3 4 5 6 7) (6 2 1) simpleGrading (0.25 1 1));\n\
+         boundary ( bottom { type wall; faces ((0 1 5 4)); } top { type patch; faces ((3 7 6 2)); } );",
+    );
+    assert_eq!(a, b);
+    assert!(a.contains("graded(0.25)") && a.contains("graded(4)"), "{a}");
+}
+
+#[test]
+fn cli_writes_atomically_and_exits_like_run() {
+    let dir = common::scratch("import-cli");
+    let out_file = dir.path().join("case.blk");
+    let dict = own_case("annulus/system/blockMeshDict");
+    let st = common::blk()
+        .arg("import")
+        .arg(&dict)
+        .arg("-o")
+        .arg(&out_file)
+        .output()
+        .expect("blk");
+    assert!(st.status.success());
+    assert!(st.stdout.is_empty());
+    let written = std::fs::read_to_string(&out_file).expect("written");
+    let st = common::blk()
+        .arg("import")
+        .arg(&dict)
+        .output()
+        .expect("blk");
+    assert_eq!(String::from_utf8_lossy(&st.stdout), written);
+    // no temporary left beside it
+    let names: Vec<_> = std::fs::read_dir(dir.path())
+        .expect("dir")
+        .flatten()
+        .map(|e| e.file_name())
+        .collect();
+    assert_eq!(names.len(), 1, "{names:?}");
+    // the script it writes runs (blk check: no mesh)
+    let st = common::blk()
+        .arg("check")
+        .arg(&out_file)
+        .output()
+        .expect("blk");
+    assert!(
+        st.status.success(),
+        "{}",
+        String::from_utf8_lossy(&st.stderr)
+    );
+    // a missing file is an I/O error (2); a bad dict an input error (1)
+    let st = common::blk()
+        .arg("import")
+        .arg(dir.path().join("nope"))
+        .output()
+        .expect("blk");
+    assert_eq!(st.status.code(), Some(2));
+    let bad = Path::new(ROOT).join("tests/data/import/errors/syntax.blockMeshDict");
+    let st = common::blk().arg("import").arg(&bad).output().expect("blk");
+    assert_eq!(st.status.code(), Some(1));
+    // an output below a file: 2
+    let st = common::blk()
+        .arg("import")
+        .arg(&dict)
+        .arg("-o")
+        .arg(out_file.join("x.blk"))
+        .output()
+        .expect("blk");
+    assert_eq!(st.status.code(), Some(2));
+}
+
+/// Every fixture under tests/data/import/errors/ fails with the diagnostics
+/// of its snapshot.
+#[test]
+fn refused_features_are_diagnostics() {
+    let dir = Path::new(ROOT).join("tests/data/import/errors");
+    let update = std::env::var_os("BLK_UPDATE_SNAPSHOTS").is_some();
+    let mut n = 0;
+    let mut entries: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .expect("errors dir")
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|e| e == "blockMeshDict"))
+        .collect();
+    entries.sort();
+    for p in entries {
+        let rel = p.strip_prefix(ROOT).expect("under root");
+        let out = common::blk()
+            .arg("import")
+            .arg(rel)
+            .current_dir(ROOT)
+            .env("NO_COLOR", "1")
+            .output()
+            .expect("blk");
+        assert_eq!(out.status.code(), Some(1), "{}", rel.display());
+        let got = String::from_utf8_lossy(&out.stderr).to_string();
+        let snap = p.with_extension("blockMeshDict.snap");
+        if update {
+            std::fs::write(&snap, &got).expect("write snapshot");
+        } else {
+            let want = std::fs::read_to_string(&snap).unwrap_or_else(|_| {
+                panic!(
+                    "{} has no snapshot: BLK_UPDATE_SNAPSHOTS=1 cargo test --test import",
+                    rel.display()
+                )
+            });
+            assert_eq!(got, want, "{}: diagnostics changed", rel.display());
+        }
+        n += 1;
+    }
+    assert!(n >= 10, "only {n} fixtures");
+}
