@@ -1,7 +1,9 @@
 //! Every diagnostic code the program can emit has a bad-input fixture:
 //! each `"blk::…"` string literal in `src/` must appear in a snapshot under
-//! `scripts/errors/` (`*.blk.snap`), unless it is listed in `UNREACHABLE`
-//! with the reason no script can produce it.
+//! `scripts/errors/` (`*.blk.snap`) or, for `blk import`'s codes, in a
+//! snapshot under `tests/data/import/errors/` (`*.blockMeshDict.snap`,
+//! checked by tests/import.rs), unless it is listed in `UNREACHABLE` with
+//! the reason no script can produce it.
 
 mod common;
 
@@ -88,7 +90,8 @@ fn source_codes() -> BTreeSet<String> {
 }
 
 fn fixture_codes() -> BTreeSet<String> {
-    let paths = common::files_under(&root().join("scripts/errors"));
+    let mut paths = common::files_under(&root().join("scripts/errors"));
+    paths.extend(common::files_under(&root().join("tests/data/import/errors")));
     let mut codes = BTreeSet::new();
     for p in paths
         .iter()
