@@ -91,7 +91,9 @@ fn source_codes() -> BTreeSet<String> {
 
 fn fixture_codes() -> BTreeSet<String> {
     let mut paths = common::files_under(&root().join("scripts/errors"));
-    paths.extend(common::files_under(&root().join("tests/data/import/errors")));
+    paths.extend(common::files_under(
+        &root().join("tests/data/import/errors"),
+    ));
     let mut codes = BTreeSet::new();
     for p in paths
         .iter()
