@@ -21,6 +21,9 @@ pub enum PatchKind {
     SymmetryPlane,
     Empty,
     Wedge,
+    /// An overset (Chimera) boundary: OpenFOAM's overset solvers
+    /// interpolate across it; the mesh needs nothing more.
+    Overset,
     /// Periodic with the patch of the given name (faces matched by a
     /// translation).
     Cyclic {
@@ -30,13 +33,14 @@ pub enum PatchKind {
 
 impl PatchKind {
     /// The words of the language (`type WORD`), in OpenFOAM's spelling.
-    pub const WORDS: [&'static str; 7] = [
+    pub const WORDS: [&'static str; 8] = [
         "patch",
         "wall",
         "symmetry",
         "symmetryPlane",
         "empty",
         "wedge",
+        "overset",
         "cyclic",
     ];
 
@@ -49,6 +53,7 @@ impl PatchKind {
             "symmetryPlane" => PatchKind::SymmetryPlane,
             "empty" => PatchKind::Empty,
             "wedge" => PatchKind::Wedge,
+            "overset" => PatchKind::Overset,
             "cyclic" => PatchKind::Cyclic {
                 partner: partner?.to_string(),
             },
@@ -65,6 +70,7 @@ impl PatchKind {
             PatchKind::SymmetryPlane => "symmetryPlane",
             PatchKind::Empty => "empty",
             PatchKind::Wedge => "wedge",
+            PatchKind::Overset => "overset",
             PatchKind::Cyclic { .. } => "cyclic",
         }
     }

@@ -162,14 +162,60 @@ fn import_and_compare(label: &str, case: &Path) -> Compared {
     }
 }
 
-/// Tutorials (relative to the examples folder) whose points blk matches.
+/// Tutorials (relative to the examples folder) whose points blk matches:
+/// a representative subset of the corpus bench/import_corpus.py runs
+/// (docs/import.md has the whole table).
 const MATCHING_TUTORIALS: &[&str] = &[
     // one block, scale
     "incompressible/icoFoam/cavity/cavity",
+    // three blocks around a clipped corner
+    "incompressible/icoFoam/cavity/cavityClipped",
     // 13 blocks, scale, $variables holding multi-section gradings
     "incompressible/simpleFoam/pitzDaily",
     // arcs (a bend), several blocks
     "compressible/rhoSimpleFoam/squareBend",
+    // 51 blocks, multi-section gradings (Debian's .gz)
+    "combustion/PDRFoam/flamePropagationWithObstacles",
+    // 24 blocks
+    "heatTransfer/chtMultiRegionFoam/reverseBurner",
+    // 20 blocks and 32 arcs around a cylinder
+    "incompressible/nonNewtonianIcoFoam/offsetCylinder",
+    // 17 blocks, arcs, multi-section gradings
+    "incompressible/simpleFoam/simpleCar",
+    // 13 blocks around a prism
+    "compressible/sonicFoam/RAS/prism",
+    // 12 blocks, $variables and #calc (a combustor annulus)
+    "combustion/XiDyMFoam/annularCombustorTurbine",
+    // 11 blocks
+    "lagrangian/MPPICFoam/injectionChannel",
+    // 10 blocks, arcs
+    "finiteArea/liquidFilmFoam/cylinder",
+    // 7 blocks, a throttle
+    "multiphase/cavitatingFoam/RAS/throttle",
+    // arcs around a wire
+    "electromagnetics/electrostaticFoam/chargedWire",
+    // arcs around a hole, a quarter plate
+    "stressAnalysis/solidDisplacementFoam/plateHole",
+    // an ellipse by arcs
+    "incompressible/pimpleFoam/RAS/ellipsekkLOmega",
+    // four blocks, a listed empty `defaultFaces` of type wall takes the rest
+    "incompressible/pimpleFoam/RAS/TJunction",
+    // five blocks, gradings
+    "multiphase/interFoam/laminar/damBreak/damBreak",
+    // three blocks, a contraction
+    "incompressible/pimpleFoam/laminar/planarContraction",
+    // 1D: `empty` on four sides of every cell
+    "compressible/rhoCentralFoam/shockTube",
+    // the boundary list without its `;` (blockMesh reads the list)
+    "discreteMethods/dsmcFoam/freeSpaceStream",
+    // $variables
+    "multiphase/interIsoFoam/discInConstantFlow",
+    // two blocks, a wedge-shaped domain (not a wedge patch)
+    "compressible/rhoCentralFoam/wedge15Ma5",
+    // an arc, $variables
+    "mesh/refineMesh/refineFieldDirs",
+    // cyclic patches
+    "multiphase/interIsoFoam/discInConstantFlowCyclicBCs",
 ];
 
 #[test]
@@ -369,4 +415,128 @@ fn refused_features_are_diagnostics() {
         n += 1;
     }
     assert!(n >= 10, "only {n} fixtures");
+}
+
+/// Runs `blk run SCRIPT --out CASE` (the script writes constant/polyMesh).
+fn run_script(script: &Path, case: &Path) {
+    let run = common::blk()
+        .arg("run")
+        .arg(script)
+        .arg("--out")
+        .arg(case)
+        .output()
+        .expect("blk run");
+    assert!(
+        run.status.success(),
+        "blk run {}:\n{}",
+        script.display(),
+        String::from_utf8_lossy(&run.stderr)
+    );
+}
+
+/// The "refine an imported case": the TJunction tutorial (four
+/// blocks, the inlet channel and two branches) imported, then one branch
+/// refined near its outlet by pair3d with corner 0 on the boundary. The
+/// rest of the mesh keeps every point, checkMesh sees one region, and
+/// potentialFoam carries the inflow out through both outlets, split as on
+/// the unrefined mesh (the T is symmetric; the refinement breaks the mesh's
+/// symmetry only a little).
+#[test]
+fn an_imported_tutorial_refined_in_one_block_runs_potential_foam() {
+    if skip() {
+        return;
+    }
+    let t = "incompressible/pimpleFoam/RAS/TJunction";
+    let dir = common::scratch("import-refine");
+    let plain = dir.path().join("plain");
+    copy_system(&Path::new(TUTORIALS).join(t).join("system"), &plain);
+    let c = import_and_compare(t, &plain);
+    assert!(c.max_dev < 1e-9, "{t}: {}", c.max_dev);
+    let script = std::fs::read_to_string(plain.join("imported.blk")).expect("script");
+    // B2, the branch towards outlet1 (y from -0.21 to -0.01): its numbers
+    // come from pair3d, corner 0 at the outlet (faces x-min, y-min =
+    // outlet1, z-min: all on the boundary)
+    let b2 = "block B2 = hex(v6, v7, v4, v1, v16, v17, v14, v11) divisions [5, 50, 5]";
+    assert!(script.contains(b2), "{script}");
+    let refined_script = script
+        .replace(b2, "block B2 = hex(v6, v7, v4, v1, v16, v17, v14, v11)")
+        .replace(
+            "let mesh = network(",
+            "refine B2 with pair3d(n = [3, 3, 3, 2, 47, 2, 2])\nlet mesh = network(",
+        );
+    let refined = dir.path().join("refined");
+    copy_system(&plain.join("system"), &refined);
+    let path = refined.join("refined.blk");
+    std::fs::write(&path, &refined_script).expect("script");
+    run_script(&path, &refined);
+    let blk_plain = plain.join("blk");
+    let ours = foam("check", &[&refined]);
+    assert_eq!(ours["regions"], 1, "{ours}");
+    assert_eq!(ours["mesh_ok"], true, "{ours}");
+    // pair3d's 14 sub-blocks hold 1304 cells where the plain block had
+    // 5 × 50 × 5 = 1250; nothing else changes
+    let base = foam("check", &[&blk_plain]);
+    assert_eq!(
+        ours["cells"].as_u64().unwrap_or(0),
+        base["cells"].as_u64().unwrap_or(0) + 54,
+        "{ours}\n{base}"
+    );
+    let cmp = py_compare(&refined, &blk_plain, &["--skip", "y", "-1", "-0.01"]);
+    assert!(cmp["points_b"].as_u64().unwrap_or(0) > 3000, "{cmp}");
+    assert_eq!(cmp["matched_1e-9"], cmp["points_b"], "{cmp}");
+    let flow = |case: &Path| {
+        foam_args(
+            "potential",
+            case,
+            &["--inlet", "inlet", "--outlets", "outlet1,outlet2"],
+        )
+    };
+    let (a, b) = (flow(&blk_plain), flow(&refined));
+    for r in [&a, &b] {
+        assert_eq!(r["converged"], true, "{r}");
+        let imbalance = r["imbalance"].as_f64().unwrap_or(1.0);
+        assert!(imbalance < 1e-9, "mass not conserved: {r}");
+    }
+    let share = |r: &Value| {
+        r["outflow"]["outlet1"].as_f64().unwrap_or(0.0) / r["inflow"].as_f64().unwrap_or(1.0)
+    };
+    assert!((share(&a) - 0.5).abs() < 1e-9, "plain T not symmetric: {a}");
+    assert!(
+        (share(&b) - 0.5).abs() < 1e-2,
+        "refined T: outlet1 takes {}",
+        share(&b)
+    );
+    eprintln!(
+        "TJunction refined in B2: {} cells (plain {}), points outside B2 unchanged ({:e}), potentialFoam outlet1 share {:.5} (plain {:.5}), imbalance {:.1e}",
+        ours["cells"],
+        base["cells"],
+        cmp["max_dev"].as_f64().unwrap_or(f64::NAN),
+        share(&b),
+        share(&a),
+        b["imbalance"].as_f64().unwrap_or(f64::NAN)
+    );
+}
+
+fn foam_args(cmd: &str, case: &Path, extra: &[&str]) -> Value {
+    let out = Command::new("python3")
+        .arg(Path::new(ROOT).join("tests/py/foam_case.py"))
+        .arg(cmd)
+        .arg(case)
+        .args(extra)
+        .output()
+        .expect("run python3");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "foam_case.py {cmd} {extra:?} failed:\n{stdout}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let line = stdout.lines().last().unwrap_or_default();
+    serde_json::from_str(line).unwrap_or_else(|e| panic!("foam_case.py: {e}: {stdout}"))
+}
+
+fn py_compare(a: &Path, b: &Path, extra: &[&str]) -> Value {
+    let mut args: Vec<&str> = vec![b.to_str().unwrap_or("")];
+    args.extend_from_slice(extra);
+    foam_args("compare", a, &args)
 }

@@ -186,6 +186,15 @@ fn every_volume_result_is_one_connected_labelled_mesh() {
          face K[5] named \"lid\" type wall\nface K[0] named \"side\" type symmetryPlane\n"
             .into(),
     ));
+    // OpenFOAM's 1D form (four empty faces per cell) and an overset patch
+    cases.push((
+        "row1d".into(),
+        "block R = box((0, 0, 0), (10, 1, 1)) divisions [10, 1, 1]\n\
+         face R[2] named \"sides\" type empty\nface R[3] named \"sides\"\n\
+         face R[4] named \"sides\"\nface R[5] named \"sides\"\n\
+         face R[1] named \"chimera\" type overset\n"
+            .into(),
+    ));
     let mut checked = 0;
     for (case, src) in &cases {
         let values = volume_values(src);

@@ -130,20 +130,17 @@ fn is_delim(c: char) -> bool {
     c.is_whitespace() || matches!(c, '(' | ')' | '{' | '}' | '[' | ']' | ';' | '"')
 }
 
-fn syntax_error(
-    file: usize,
-    span: Span,
-    msg: impl Into<String>,
-    label: &str,
-) -> (Loc, Diagnostic, String) {
-    (
+fn syntax_error(file: usize, span: Span, msg: impl Into<String>, label: &str) -> TokErr {
+    Box::new((
         Loc { file, span },
         Diagnostic::error(codes::IMPORT_SYNTAX, msg),
         label.to_string(),
-    )
+    ))
 }
 
-type TokErr = (Loc, Diagnostic, String);
+/// Where, what and the label: boxed, as errors are rare and the Ok path
+/// should stay small.
+type TokErr = Box<(Loc, Diagnostic, String)>;
 
 fn tokenize(text: &str, file: usize) -> Result<Vec<Token>, TokErr> {
     let bytes = text.as_bytes();
@@ -308,7 +305,8 @@ pub fn parse(text: &str, path: &Path) -> (Files, Result<Vec<Entry>, Vec<Diagnost
         text: text.to_string(),
         included_at: None,
     });
-    let result = p.parse_file(0, 0).map_err(|(loc, d, label)| {
+    let result = p.parse_file(0, 0).map_err(|e| {
+        let (loc, d, label) = *e;
         let d = p.files.label(d, loc, &label);
         vec![d]
     });
@@ -626,7 +624,7 @@ impl Parser {
                     Ok(t) => t,
                     Err(_) if optional => return Ok(()),
                     Err(e) => {
-                        return Err((
+                        return Err(Box::new((
                             loc,
                             Diagnostic::error(
                                 codes::IMPORT_INCLUDE,
@@ -634,11 +632,11 @@ impl Parser {
                             )
                             .help("the path is relative to the including file's folder"),
                             "included here".into(),
-                        ))
+                        )))
                     }
                 };
                 if depth >= MAX_INCLUDE_DEPTH {
-                    return Err((
+                    return Err(Box::new((
                         loc,
                         Diagnostic::error(
                             codes::IMPORT_INCLUDE,
@@ -646,7 +644,7 @@ impl Parser {
                         )
                         .help("a file that includes itself never ends"),
                         "included here".into(),
-                    ));
+                    )));
                 }
                 let file = self.files.files.len();
                 self.files.files.push(SourceFile {
@@ -681,7 +679,7 @@ impl Parser {
             "#includeEtc" | "#includeFunc" => "copy the entries you need into the dict",
             _ => "blk import reads #include, #calc and #eval (arithmetic); write the value itself",
         };
-        (
+        Box::new((
             cur.loc(span),
             Diagnostic::error(
                 codes::IMPORT_UNSUPPORTED,
@@ -689,18 +687,18 @@ impl Parser {
             )
             .help(help),
             "unsupported directive".into(),
-        )
+        ))
     }
 
     /// The file an `#include "name"` means: relative to the including
     /// file, inside the case directory (see docs/import.md).
     fn include_path(&self, from: usize, name: &str, loc: Loc) -> PResult<Option<PathBuf>> {
         let refuse = |msg: String, help: &str| {
-            Err((
+            Err(Box::new((
                 loc,
                 Diagnostic::error(codes::IMPORT_INCLUDE, msg).help(help.to_string()),
                 "included here".to_string(),
-            ))
+            )))
         };
         if name.contains('$') || name.starts_with('<') || name.starts_with('~') {
             return refuse(
@@ -770,11 +768,11 @@ impl Parser {
             };
         }
         found.ok_or_else(|| {
-            (
+            Box::new((
                 loc,
                 Diagnostic::error(codes::IMPORT_ENTRY, format!("unknown variable `${name}`")),
                 "not defined before this use".into(),
-            )
+            ))
         })
     }
 
@@ -834,12 +832,12 @@ impl Parser {
             }
         };
         super::expr::eval(text, &vars).map_err(|msg| {
-            (
+            Box::new((
                 loc,
                 Diagnostic::error(codes::IMPORT_EVAL, format!("cannot evaluate `{}`: {msg}", text.trim()))
                     .help("blk import evaluates + - * / with parentheses, numbers, $variables, pi and pow/sqrt/sin/cos/tan/exp/log/abs/min/max/degToRad/radToDeg"),
                 "this expression".into(),
-            )
+            ))
         })
     }
 }

@@ -79,8 +79,8 @@ pub fn parameters(sections: &[Section], n: usize) -> Vec<f64> {
         let c = c as usize;
         let end = (first + c).min(n + 1);
         if s.ratio == 1.0 {
-            for i in first..end {
-                x[i] = start + s.length * (i - first + 1) as f64 / c as f64;
+            for (k, xi) in x[first..end].iter_mut().enumerate() {
+                *xi = start + s.length * (k + 1) as f64 / c as f64;
             }
         } else {
             let g = if c > 1 {
@@ -88,9 +88,8 @@ pub fn parameters(sections: &[Section], n: usize) -> Vec<f64> {
             } else {
                 0.0
             };
-            for i in first..end {
-                x[i] = start
-                    + s.length * (1.0 - g.powi((i - first + 1) as i32)) / (1.0 - g.powi(c as i32));
+            for (k, xi) in x[first..end].iter_mut().enumerate() {
+                *xi = start + s.length * (1.0 - g.powi((k + 1) as i32)) / (1.0 - g.powi(c as i32));
             }
         }
         start = x[end - 1];

@@ -186,6 +186,26 @@ impl Tr<'_> {
                 kind: Kind::List(items),
                 ..
             }] => Ok(items),
+            // `key ( … )` with its `;` missing runs on to the next `;`:
+            // OpenFOAM reads the list and ignores the rest, and so do we
+            [Node {
+                kind: Kind::List(items),
+                ..
+            }, rest @ ..] => {
+                let d = self
+                    .files
+                    .label(
+                        Diagnostic::warning(
+                            codes::IMPORT_SYNTAX,
+                            format!("`{}` ( … ) has no `;`: the {} entries after it up to the next `;` are ignored, as blockMesh ignores them", e.key, rest.len()),
+                        ),
+                        rest[0].loc,
+                        "ignored",
+                    )
+                    .help(format!("end the `{}` list with `);`", e.key));
+                self.warnings.push(d);
+                Ok(items)
+            }
             _ => {
                 self.entry_err(
                     e.key_loc,
@@ -837,6 +857,18 @@ fn translate_inner(t: &mut Tr, entries: &[Entry], dict_name: &str) -> R<String> 
             }
         }
     }
+    // a listed patch with the default patch's name and no faces takes the
+    // unlisted faces with its own type (what blockMesh does: TJunction's
+    // `defaultFaces { type wall; faces (); }`)
+    if let Some(i) = patches
+        .iter()
+        .position(|p| p.name == default_name && p.faces.is_empty())
+    {
+        default_type = patches[i].kind.clone();
+        default_loc = Some(patch_loc[i]);
+        patches.remove(i);
+        patch_loc.remove(i);
+    }
     for (p, loc) in patches.iter().zip(&patch_loc) {
         check_patch(t, &p.name, &p.kind, p.partner.as_deref(), *loc);
     }
@@ -1095,7 +1127,7 @@ fn check_patch(t: &mut Tr, name: &str, kind: &str, partner: Option<&str>, loc: L
         t.unsupported(loc, &format!("the patch name `{name}`"), "blk's boundary names use letters, digits and `_` and start with a letter; rename the patch");
     }
     match kind {
-        "patch" | "wall" | "symmetry" | "symmetryPlane" | "empty" => {}
+        "patch" | "wall" | "symmetry" | "symmetryPlane" | "empty" | "overset" => {}
         "cyclic" if partner.is_some() => {}
         "cyclic" => t.entry_err(
             loc,
@@ -1106,7 +1138,7 @@ fn check_patch(t: &mut Tr, name: &str, kind: &str, partner: Option<&str>, loc: L
         _ => t.unsupported(
             loc,
             &format!("the patch type `{kind}` of `{name}`"),
-            "blk writes patch, wall, symmetry, symmetryPlane, empty and cyclic patches",
+            "blk writes patch, wall, symmetry, symmetryPlane, empty, overset and cyclic patches",
         ),
     }
 }

@@ -204,7 +204,7 @@ fn describe(rule: Rule) -> Option<&'static str> {
         Rule::exact | Rule::kw_exact => "`exact`",
         Rule::edge_name | Rule::kw_named => "`named`",
         Rule::patch_type | Rule::kw_type => {
-            "`type wall` (or patch, symmetry, symmetryPlane, empty, wedge, cyclic(\"partner\"))"
+            "`type wall` (or patch, symmetry, symmetryPlane, empty, wedge, overset, cyclic(\"partner\"))"
         }
         Rule::kw_default => "`default`",
         Rule::edge_limit | Rule::kw_count | Rule::limit_op => "`count n`, `>= n` or `<= n`",

@@ -24,10 +24,19 @@ Usage:
       initial residual of the last laplacianFoam step.
       Overwrites 0/T, constant/transportProperties and system/{controlDict,
       fvSchemes,fvSolution} in CASE_DIR.
-  foam_case.py compare CASE_A CASE_B
+  foam_case.py potential CASE_DIR --inlet PATCH --outlets A,B,…
+      Potential flow with potentialFoam: unit speed along the inward normal
+      of --inlet (surfaceNormalFixedValue), p = 0 on every outlet, slip
+      walls elsewhere.
+      Prints {"converged","cells","inflow","outflow":{patch: flux},
+      "imbalance"} (fluxes from the written phi; imbalance = |in - out|/in).
+      Overwrites 0/U, 0/p, 0/phi and system/{controlDict,fvSchemes,fvSolution}.
+  foam_case.py compare CASE_A CASE_B [--skip AXIS LO HI]
       Distance of every point of CASE_B's polyMesh to the nearest point of
       CASE_A's (e.g. blk's own polyMesh against blockMesh's), relative to
       CASE_A's extent: {"points_a","points_b","max_dev","matched_1e-9"}.
+      --skip AXIS LO HI: leave out CASE_B's points with LO < coordinate < HI
+      (a refined part; what remains must be unchanged).
 
 Every OpenFOAM call logs to CASE_DIR/log.<tool>. Exit 1 (message on stderr,
 no traceback) when a tool cannot run or its output cannot be read.
@@ -290,6 +299,76 @@ def laplace_result(case, a, log, env):
             "time": t}
 
 
+def read_patch_sums(path, names):
+    """The sum of a surfaceScalarField's face values on each named patch."""
+    text = strip_comments(path.read_text())
+    body = text[text.index("boundaryField"):]
+    out = {}
+    for name in names:
+        m = re.search(rf"\b{re.escape(name)}\s*\{{(.*?)\}}", body, re.S)
+        if not m:
+            fail(f"{path}: no boundary entry {name}")
+        v = re.search(r"value\s+nonuniform\s+List<scalar>\s*(\d+)\s*\((.*?)\)", m.group(1), re.S)
+        if not v:
+            fail(f"{path}: no nonuniform value for {name}")
+        out[name] = float(np.array(re.findall(FLOAT, v.group(2)), dtype=float).sum())
+    return out
+
+
+def potential(case, a, env):
+    patches = read_boundary(case)
+    outlets = [o for o in a.outlets.split(",") if o]
+    for name in [a.inlet, *outlets]:
+        if name not in patches:
+            fail(f"patch '{name}' not in {case}/constant/polyMesh/boundary")
+    ubc, pbc = [], []
+    for name, p in patches.items():
+        if name == a.inlet:
+            # U = refValue × outward normal: -1 flows in at unit speed
+            ubc.append(f"    {name} {{ type surfaceNormalFixedValue; refValue uniform -1; }}")
+            pbc.append(f"    {name} {{ type zeroGradient; }}")
+        elif name in outlets:
+            ubc.append(f"    {name} {{ type zeroGradient; }}")
+            pbc.append(f"    {name} {{ type fixedValue; value uniform 0; }}")
+        elif p["type"] in CONSTRAINT_TYPES:
+            ubc.append(f"    {name} {{ type {p['type']}; }}")
+            pbc.append(f"    {name} {{ type {p['type']}; }}")
+        else:
+            ubc.append(f"    {name} {{ type slip; }}")
+            pbc.append(f"    {name} {{ type zeroGradient; }}")
+    nl = "\n"
+    write(case / "0/U", header("U", "volVectorField") + "dimensions [0 1 -1 0 0 0 0];" + nl
+          + "internalField uniform (0 0 0);" + nl + "boundaryField" + nl + "{" + nl
+          + nl.join(ubc) + nl + "}" + nl)
+    write(case / "0/p", header("p", "volScalarField") + "dimensions [0 2 -2 0 0 0 0];" + nl
+          + "internalField uniform 0;" + nl + "boundaryField" + nl + "{" + nl
+          + nl.join(pbc) + nl + "}" + nl)
+    write(case / "system/controlDict", header("controlDict")
+          + "application potentialFoam; startFrom startTime; startTime 0; stopAt endTime;"
+          + " endTime 1; deltaT 1; writeControl timeStep; writeInterval 1;"
+          + " writeFormat ascii; writePrecision 17; writeCompression off;"
+          + " timeFormat general; timePrecision 8; runTimeModifiable false;" + nl)
+    write(case / "system/fvSchemes", header("fvSchemes")
+          + "ddtSchemes { default steadyState; } gradSchemes { default Gauss linear; }" + nl
+          + "divSchemes { default none; div(phi,U) bounded Gauss linear;"
+          + " div(div(phi,U)) Gauss linear; }" + nl
+          + "laplacianSchemes { default Gauss linear corrected; }" + nl
+          + "interpolationSchemes { default linear; } snGradSchemes { default corrected; }" + nl)
+    write(case / "system/fvSolution", header("fvSolution")
+          + "solvers { Phi { solver PCG; preconditioner DIC; tolerance 1e-12; relTol 0;"
+          + " maxIter 10000; } p { solver PCG; preconditioner DIC; tolerance 1e-12;"
+          + " relTol 0; maxIter 10000; } }" + nl
+          + "potentialFlow { nNonOrthogonalCorrectors 5; }" + nl)
+    log = run("potentialFoam", case, "-writephi", "-writep", env=env)
+    sums = read_patch_sums(case / "0/phi", [a.inlet, *outlets])
+    inflow = -sums[a.inlet]
+    out = {o: sums[o] for o in outlets}
+    total = sum(out.values())
+    return {"converged": re.search(r"^End\s*$", log, re.M) is not None,
+            "cells": check(case, env)["cells"], "inflow": inflow,
+            "outflow": out, "imbalance": abs(inflow - total) / abs(inflow)}
+
+
 def read_points(case):
     """constant/polyMesh/points (ascii or binary) as an (n, 3) array."""
     path = case / "constant/polyMesh/points"
@@ -309,11 +388,15 @@ def read_points(case):
     return np.frombuffer(body, dtype="<f8", count=3 * n, offset=m.end()).reshape(n, 3)
 
 
-def compare(a, b):
+def compare(a, b, skip=None):
     """How far each point of case b is from the nearest point of case a
-    (blk's own polyMesh against blockMesh's), relative to a's extent."""
+    (blk's own polyMesh against blockMesh's), relative to a's extent;
+    skip = (axis, lo, hi) leaves out b's points strictly inside the slab."""
     from scipy.spatial import cKDTree
     pa, pb = read_points(a), read_points(b)
+    if skip is not None:
+        axis, lo, hi = "xyz".index(skip[0]), float(skip[1]), float(skip[2])
+        pb = pb[(pb[:, axis] <= lo) | (pb[:, axis] >= hi)]
     dist, _ = cKDTree(pa).query(pb)
     extent = float(np.ptp(pa, axis=0).max()) or 1.0
     return {"points_a": len(pa), "points_b": len(pb), "max_dev": float(dist.max()) / extent,
@@ -323,7 +406,7 @@ def compare(a, b):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     sub = ap.add_subparsers(dest="cmd", required=True)
-    for cmd in ("check", "blockmesh", "laplace"):
+    for cmd in ("check", "blockmesh", "laplace", "potential"):
         p = sub.add_parser(cmd)
         p.add_argument("case")
     lp = sub.choices["laplace"]
@@ -333,9 +416,13 @@ def main():
     lp.add_argument("--lo", type=float, required=True)
     lp.add_argument("--hi", type=float, required=True)
     lp.add_argument("--max-steps", type=int, default=500)
+    pp = sub.choices["potential"]
+    pp.add_argument("--inlet", required=True)
+    pp.add_argument("--outlets", required=True)
     cp = sub.add_parser("compare")
     cp.add_argument("case")
     cp.add_argument("other")
+    cp.add_argument("--skip", nargs=3, default=None, metavar=("AXIS", "LO", "HI"))
     a = ap.parse_args()
 
     case = Path(a.case).resolve()
@@ -344,11 +431,12 @@ def main():
     if a.cmd != "blockmesh" and not (case / "constant/polyMesh").is_dir():
         fail(f"no {case}/constant/polyMesh")
     if a.cmd == "compare":
-        print(json.dumps(compare(case, Path(a.other).resolve())))
+        print(json.dumps(compare(case, Path(a.other).resolve(), a.skip)))
         return
     env = foam_env()
     out = {"check": lambda: check(case, env), "blockmesh": lambda: blockmesh(case, env),
-           "laplace": lambda: laplace(case, a, env)}[a.cmd]()
+           "laplace": lambda: laplace(case, a, env),
+           "potential": lambda: potential(case, a, env)}[a.cmd]()
     print(json.dumps(out))
 
 

@@ -34,7 +34,8 @@ fn check_planar(
 }
 
 /// What OpenFOAM demands of the patches beyond topology: cyclic pairs
-/// matched face by face (and ordered so), `empty` faces two per cell,
+/// matched face by face (and ordered so), `empty` faces two (2D) or four
+/// (1D) per cell,
 /// `symmetryPlane`s flat.
 pub(super) fn check_openfoam(
     points: &[DVec3],
@@ -56,7 +57,9 @@ pub(super) fn check_openfoam(
             check_planar(points, cells, &p.name, list)?;
         }
     }
-    if empty > 0 && per_cell.iter().any(|&n| n != 2) {
+    // OpenFOAM's 2D (two empty faces per cell) or 1D (four: a row of cells
+    // one cell thick in two directions), the same for every cell
+    if empty > 0 && !(per_cell.iter().all(|&n| n == 2) || per_cell.iter().all(|&n| n == 4)) {
         return Err(PolyMeshError::Empty {
             faces: empty,
             cells: cells.len(),

@@ -121,8 +121,9 @@ impl std::fmt::Display for PolyMeshError {
             ),
             PolyMeshError::Empty { faces, cells } => write!(
                 f,
-                "`empty` patches hold {faces} faces, but OpenFOAM needs exactly two per cell ({}): only the front and back of a one-cell-thick mesh can be empty",
-                2 * cells
+                "`empty` patches hold {faces} faces, but OpenFOAM needs two for every cell ({}) or four ({}): only the front and back of a one-cell-thick mesh (or the four sides of a row of cells) can be empty",
+                2 * cells,
+                4 * cells
             ),
         }
     }
