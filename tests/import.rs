@@ -131,6 +131,7 @@ fn import_and_compare(label: &str, case: &Path) -> Compared {
     let ours = foam("check", &[&blk_case]);
     let cmp = foam("compare", &[case, &blk_case]);
     assert_eq!(ours["regions"], 1, "{label}: {ours}");
+    assert_eq!(ours["coincident_points"], 0, "{label}: {ours}");
     assert_eq!(bm["cells"], ours["cells"], "{label}: cells");
     assert_eq!(cmp["points_a"], cmp["points_b"], "{label}: {cmp}");
     // blockMesh writes the patches a dict lists even when empty; blk writes
@@ -472,6 +473,7 @@ fn an_imported_tutorial_refined_in_one_block_runs_potential_foam() {
     let blk_plain = plain.join("blk");
     let ours = foam("check", &[&refined]);
     assert_eq!(ours["regions"], 1, "{ours}");
+    assert_eq!(ours["coincident_points"], 0, "{ours}");
     assert_eq!(ours["mesh_ok"], true, "{ours}");
     // pair3d's 14 sub-blocks hold 1304 cells where the plain block had
     // 5 × 50 × 5 = 1250; nothing else changes

@@ -108,6 +108,8 @@ fn check_case(label: &str, report: &Value, summary: &Value, three_d: bool) {
     assert_eq!(report["regions"], 1, "{label}: not one region: {report}");
     assert_eq!(report["mesh_ok"], true, "{label}: checkMesh: {report}");
     assert_eq!(report["failed_checks"], 0, "{label}: {report}");
+    // no two points at one place (a crack that one region and Mesh OK hide)
+    assert_eq!(report["coincident_points"], 0, "{label}: {report}");
     assert_eq!(
         report["errors"].as_array().map(Vec::len),
         Some(0),

@@ -5,7 +5,9 @@ Usage:
   foam_case.py check CASE_DIR
       checkMesh on CASE_DIR/constant/polyMesh. Prints
       {"points","cells","faces","internal_faces","regions","mesh_ok",
-       "failed_checks","errors","patches":{name:{"type","faces"}}}
+       "failed_checks","errors","patches":{name:{"type","faces"}},
+       "coincident_points"} (pairs of points within 1e-9 of the extent:
+      a crack checkMesh does not report when the cells meet elsewhere)
       (patches from constant/polyMesh/boundary; errors = checkMesh's "***"
       lines). Exit 0 even when the mesh is not OK: the caller asserts.
       Note checkMesh says "Mesh OK." for a mesh of several regions too.
@@ -207,7 +209,18 @@ def check(case, env):
         # count as failed checks and still end in "Mesh OK.".
         "errors": [l.strip(" *") for l in log.splitlines() if l.lstrip().startswith("***")],
         "patches": read_boundary(case),
+        # checkMesh does not see two points at one place whose cells meet
+        # through other faces (a crack); count them
+        "coincident_points": coincident_points(case),
     }
+
+
+def coincident_points(case):
+    """Pairs of points closer than 1e-9 of the mesh's extent."""
+    from scipy.spatial import cKDTree
+    p = read_points(case)
+    extent = float(np.ptp(p, axis=0).max()) or 1.0
+    return len(cKDTree(p).query_pairs(1e-9 * extent))
 
 
 def blockmesh(case, env):
