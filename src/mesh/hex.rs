@@ -17,6 +17,7 @@ use crate::blocking::hex::{face_key, FaceKey, Hex, HexBlocking, HexTopologyError
 use crate::blocking::VertexId;
 use glam::DVec3;
 use std::collections::BTreeMap;
+use std::collections::HashMap;
 
 /// A labelled boundary face of a hex mesh: cell, local face (index into
 /// [`OUTWARD_FACES`]) and a tag (index into
@@ -300,6 +301,10 @@ struct SurfaceGrids {
     first_line: Vec<usize>,
     /// `CurveIds` index of `lines[0]`.
     curve_base: usize,
+    /// The surfaces each vertex is pinned to, in surface order: (surface,
+    /// i, j). Lookups by vertex keep a network of thousands of shared
+    /// faces linear.
+    by_vertex: HashMap<u32, Vec<(usize, u32, u32)>>,
 }
 
 impl SurfaceGrids {
@@ -314,7 +319,13 @@ impl SurfaceGrids {
             lines: Vec::new(),
             first_line: Vec::new(),
             curve_base,
+            by_vertex: HashMap::new(),
         };
+        for (k, s) in blocking.surfaces.iter().enumerate() {
+            for &(v, i, j) in &s.pins {
+                out.by_vertex.entry(v.0).or_default().push((k, i, j));
+            }
+        }
         for s in &blocking.surfaces {
             let (p, q) = (s.p, s.q);
             let w = p as usize + 1;
@@ -379,10 +390,12 @@ impl SurfaceGrids {
     /// The grid line blocking edge a–b runs along, if both ends are pinned
     /// to one surface on one interior row or column.
     fn line(&self, blocking: &HexBlocking, a: VertexId, b: VertexId) -> Option<OnCurve<'_, DVec3>> {
-        for (s, surface) in blocking.surfaces.iter().enumerate() {
-            let (Some((ia, ja)), Some((ib, jb))) = (surface.pin_of(a), surface.pin_of(b)) else {
+        let (on_a, on_b) = (self.by_vertex.get(&a.0)?, self.by_vertex.get(&b.0)?);
+        for &(s, ia, ja) in on_a {
+            let Some(&(_, ib, jb)) = on_b.iter().find(|e| e.0 == s) else {
                 continue;
             };
+            let surface = &blocking.surfaces[s];
             let (index, from, to) = if ja == jb && ja > 0 && ja < surface.q {
                 (self.first_line[s] + ja as usize - 1, ia, ib)
             } else if ia == ib && ia > 0 && ia < surface.p {
@@ -414,7 +427,8 @@ impl SurfaceGrids {
         p: u32,
         q: u32,
     ) -> Option<(Vec<DVec3>, Vec<u32>)> {
-        for (s, surface) in blocking.surfaces.iter().enumerate() {
+        for &(s, _, _) in self.by_vertex.get(&c[0].0)? {
+            let surface = &blocking.surfaces[s];
             let Some(r) = surface.rectangle(c, p, q) else {
                 continue;
             };

@@ -89,17 +89,27 @@ pub struct HexQuality {
 }
 
 pub fn min_scaled_jacobian(mesh: &HexMesh) -> (f64, usize) {
-    let mut min = f64::INFINITY;
-    let mut bad = 0;
-    for c in &mesh.cells {
-        let j = scaled_jacobian(&corners(mesh, c));
-        if j <= 0.0 {
-            bad += 1;
-        }
-        min = min.min(j);
-    }
-    (min, bad)
+    use rayon::prelude::*;
+    // min and count do not depend on the order: chunks in parallel
+    mesh.cells
+        .par_chunks(QUALITY_CHUNK)
+        .map(|chunk| {
+            let mut min = f64::INFINITY;
+            let mut bad = 0;
+            for c in chunk {
+                let j = scaled_jacobian(&corners(mesh, c));
+                if j <= 0.0 {
+                    bad += 1;
+                }
+                min = min.min(j);
+            }
+            (min, bad)
+        })
+        .reduce(|| (f64::INFINITY, 0), |a, b| (a.0.min(b.0), a.1 + b.1))
 }
+
+/// Cells per parallel task of the quality pass.
+const QUALITY_CHUNK: usize = 1 << 14;
 
 /// Faces of a VTK hex with outward orientation.
 pub const OUTWARD_FACES: [[usize; 4]; 6] = [
@@ -111,35 +121,63 @@ pub const OUTWARD_FACES: [[usize; 4]; 6] = [
     [1, 2, 6, 5],
 ];
 
-pub fn quality(mesh: &HexMesh) -> HexQuality {
-    let (min_sj, inverted) = min_scaled_jacobian(mesh);
-    let centre =
-        |c: &[u32; 8]| -> DVec3 { c.iter().map(|&i| mesh.nodes[i as usize]).sum::<DVec3>() / 8.0 };
-    // the largest non-orthogonality is the acos of the smallest cosine:
-    // one acos at the end instead of one per face
-    let mut min_cos: f64 = 1.0;
-    let mut max_sk: f64 = 0.0;
-    // face f of cell `own` (outward) shared with cell `other`
-    // `oc`: the centre of cell `own` (a cell's three forward faces share it)
-    let mut face = |own: usize, oc: DVec3, f: usize, other: usize| {
+/// The running extremes of the face measures: the smallest cosine between
+/// a face normal and the line of its two cell centres (NaN, from a
+/// degenerate face, counts as the worst, −1), and the largest skewness.
+#[derive(Clone, Copy)]
+struct FaceExtremes {
+    min_cos: f64,
+    max_skew: f64,
+}
+
+impl FaceExtremes {
+    const NONE: FaceExtremes = FaceExtremes {
+        min_cos: 1.0,
+        max_skew: 0.0,
+    };
+
+    /// Face f of cell `own` (outward, `oc` its centre) shared with `other`.
+    fn add(&mut self, mesh: &HexMesh, own: usize, oc: DVec3, f: usize, other: usize) {
         let c = &mesh.cells[own];
         let q = OUTWARD_FACES[f].map(|k| mesh.nodes[c[k] as usize]);
         let fc = (q[0] + q[1] + q[2] + q[3]) / 4.0;
         let s = 0.5 * (q[2] - q[0]).cross(q[3] - q[1]);
-        let nc = centre(&mesh.cells[other]);
-        let d = nc - oc;
+        let d = centre(mesh, &mesh.cells[other]) - oc;
         let cos = (d.dot(s) / (d.length() * s.length())).clamp(-1.0, 1.0);
-        // (a NaN cosine, from a degenerate face, counts as the worst)
-        min_cos = if cos.is_nan() { -1.0 } else { min_cos.min(cos) };
+        self.min_cos = if cos.is_nan() {
+            -1.0
+        } else {
+            self.min_cos.min(cos)
+        };
         let denom = d.dot(s);
         if denom.abs() > 0.0 {
             let t = (fc - oc).dot(s) / denom;
             let ip = oc + t * d;
-            max_sk = max_sk.max((fc - ip).length() / d.length());
+            self.max_skew = self.max_skew.max((fc - ip).length() / d.length());
         }
-    };
-    // inside each sub-block grid the neighbours are structural; faces on
-    // sub-block boundaries are matched through a (small) map
+    }
+
+    fn join(self, o: FaceExtremes) -> FaceExtremes {
+        FaceExtremes {
+            min_cos: self.min_cos.min(o.min_cos),
+            max_skew: self.max_skew.max(o.max_skew),
+        }
+    }
+}
+
+fn centre(mesh: &HexMesh, c: &[u32; 8]) -> DVec3 {
+    c.iter().map(|&i| mesh.nodes[i as usize]).sum::<DVec3>() / 8.0
+}
+
+pub fn quality(mesh: &HexMesh) -> HexQuality {
+    use rayon::prelude::*;
+    let (min_sj, inverted) = min_scaled_jacobian(mesh);
+    // the largest non-orthogonality is the acos of the smallest cosine:
+    // one acos at the end instead of one per face
+    let mut ext = FaceExtremes::NONE;
+    // inside each sub-block grid the neighbours are structural (grids in
+    // parallel: min and max do not depend on the order); faces on sub-block
+    // boundaries are matched through a (small) map
     let mut seen: HashMap<[u32; 4], usize> = HashMap::new();
     let covered: usize = mesh
         .grids
@@ -148,54 +186,71 @@ pub fn quality(mesh: &HexMesh) -> HexQuality {
         .sum();
     if covered != mesh.cells.len() {
         seen.reserve(mesh.cells.len() * 3);
-        for (ci, c) in mesh.cells.iter().enumerate() {
-            for (f, of) in OUTWARD_FACES.iter().enumerate() {
-                let mut key = of.map(|k| c[k]);
-                key.sort_unstable();
-                if let Some(other) = seen.remove(&key) {
-                    face(ci, centre(c), f, other);
-                } else {
-                    seen.insert(key, ci);
-                }
+    }
+    let mut match_face = |ext: &mut FaceExtremes, ci: usize, f: usize| {
+        let cell = &mesh.cells[ci];
+        let mut key = OUTWARD_FACES[f].map(|q| cell[q]);
+        key.sort_unstable();
+        if let Some(other) = seen.remove(&key) {
+            ext.add(mesh, ci, centre(mesh, cell), f, other);
+        } else {
+            seen.insert(key, ci);
+        }
+    };
+    if covered != mesh.cells.len() {
+        for ci in 0..mesh.cells.len() {
+            for f in 0..6 {
+                match_face(&mut ext, ci, f);
             }
         }
     } else {
+        let inside = mesh
+            .grids
+            .par_iter()
+            .map(|g| {
+                let mut ext = FaceExtremes::NONE;
+                let [a, b, c] = g.dims.map(|d| d as usize);
+                let at = |i: usize, j: usize, k: usize| g.first_cell + (k * b + j) * a + i;
+                for k in 0..c {
+                    for j in 0..b {
+                        for i in 0..a {
+                            let ci = at(i, j, k);
+                            let oc = centre(mesh, &mesh.cells[ci]);
+                            // +s face (5), +t face (3), +u face (1)
+                            if i + 1 < a {
+                                ext.add(mesh, ci, oc, 5, at(i + 1, j, k));
+                            }
+                            if j + 1 < b {
+                                ext.add(mesh, ci, oc, 3, at(i, j + 1, k));
+                            }
+                            if k + 1 < c {
+                                ext.add(mesh, ci, oc, 1, at(i, j, k + 1));
+                            }
+                        }
+                    }
+                }
+                ext
+            })
+            .reduce(|| FaceExtremes::NONE, FaceExtremes::join);
+        ext = ext.join(inside);
+        // the grids' outer faces, in grid order: +s, +t, +u, −s, −t, −u
         for g in &mesh.grids {
             let [a, b, c] = g.dims.map(|d| d as usize);
             let at = |i: usize, j: usize, k: usize| g.first_cell + (k * b + j) * a + i;
             for k in 0..c {
                 for j in 0..b {
                     for i in 0..a {
-                        let ci = at(i, j, k);
-                        let oc = centre(&mesh.cells[ci]);
-                        // +s face (5), +t face (3), +u face (1); −s (4), −t (2), −u (0)
-                        let nb = [
-                            (5, i + 1 < a, 0),
-                            (3, j + 1 < b, 1),
-                            (1, k + 1 < c, 2),
-                            (4, i > 0, 3),
-                            (2, j > 0, 4),
-                            (0, k > 0, 5),
+                        let outer = [
+                            (5, i + 1 == a),
+                            (3, j + 1 == b),
+                            (1, k + 1 == c),
+                            (4, i == 0),
+                            (2, j == 0),
+                            (0, k == 0),
                         ];
-                        for (f, inside, dir) in nb {
-                            if inside {
-                                if dir < 3 {
-                                    let other = match dir {
-                                        0 => at(i + 1, j, k),
-                                        1 => at(i, j + 1, k),
-                                        _ => at(i, j, k + 1),
-                                    };
-                                    face(ci, oc, f, other);
-                                }
-                                continue;
-                            }
-                            let cell = &mesh.cells[ci];
-                            let mut key = OUTWARD_FACES[f].map(|q| cell[q]);
-                            key.sort_unstable();
-                            if let Some(other) = seen.remove(&key) {
-                                face(ci, oc, f, other);
-                            } else {
-                                seen.insert(key, ci);
+                        for (f, on) in outer {
+                            if on {
+                                match_face(&mut ext, at(i, j, k), f);
                             }
                         }
                     }
@@ -205,8 +260,8 @@ pub fn quality(mesh: &HexMesh) -> HexQuality {
     }
     HexQuality {
         min_scaled_jacobian: min_sj,
-        max_non_orthogonality: min_cos.acos().to_degrees(),
-        max_skewness: max_sk,
+        max_non_orthogonality: ext.min_cos.acos().to_degrees(),
+        max_skewness: ext.max_skew,
         inverted,
     }
 }

@@ -9,7 +9,7 @@
 //! the face is pinned to a node of that grid — its corners and host-edge
 //! vertices where their curves put them, a face vertex at the row and
 //! column of its neighbours on the border — and a template block is solved
-//! again with them pinned, so its interior follows.
+//! again, once, with all of them pinned, so its interior follows.
 
 use super::{host_spot, HexNetworkError, HostSpot, SharedCurve, Topology};
 use crate::blocking::hex::{HexSurface, CORNER_STU, HEX_EDGES};
@@ -44,6 +44,7 @@ pub(super) fn pin_shared_faces(
     built: &mut [Solid],
 ) -> Result<Vec<SharedSurface>, HexNetworkError> {
     let mut out = Vec::new();
+    let mut pinned = vec![false; built.len()];
     for &(a, fa, b, fb) in shared {
         if built[a].blocking.hexes.len() == 1 && built[b].blocking.hexes.len() == 1 {
             continue; // two whole faces: the fill meshes the face once
@@ -87,16 +88,20 @@ pub(super) fn pin_shared_faces(
                 nodes: surface.nodes.clone(),
                 pins: pins.clone(),
             };
-            let s = &mut built[x];
-            s.blocking.surfaces.push(local_surface);
-            if s.blocking.hexes.len() > 1 {
-                s.positions =
-                    crate::solve::hex::solve_positions_near(&s.blocking, Some(&s.positions))
-                        .map_err(|e| HexNetworkError::Topology(format!("{e:?}")))?;
-            }
+            built[x].blocking.surfaces.push(local_surface);
+            pinned[x] = true;
             surface.pins.push((x, pins));
         }
         out.push(surface);
+    }
+    // each template block solved once, with all its shared faces pinned
+    for (s, _) in built
+        .iter_mut()
+        .zip(&pinned)
+        .filter(|(s, &p)| p && s.blocking.hexes.len() > 1)
+    {
+        s.positions = crate::solve::hex::solve_positions_near(&s.blocking, Some(&s.positions))
+            .map_err(|e| HexNetworkError::Topology(format!("{e:?}")))?;
     }
     Ok(out)
 }
