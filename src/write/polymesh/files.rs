@@ -51,9 +51,16 @@ pub fn write_file(
                 }
                 c.finish()?;
             } else {
+                // text lines into chunks: `{:?}` for the floats (the bytes
+                // OpenFOAM reads back exactly), one line buffer reused
+                let mut c = Chunked::new(w);
+                let mut line = Vec::with_capacity(80);
                 for p in &mesh.points {
-                    writeln!(w, "({:?} {:?} {:?})", p.x, p.y, p.z)?;
+                    line.clear();
+                    writeln!(line, "({:?} {:?} {:?})", p.x, p.y, p.z)?;
+                    c.put_slice(&line)?;
                 }
+                c.finish()?;
             }
         }
         "faces" if binary => {
@@ -79,9 +86,17 @@ pub fn write_file(
         "faces" => {
             header(w, "faceList", "faces", binary, note)?;
             write_count(w, nf, binary)?;
+            let mut c = Chunked::new(w);
+            let mut num = itoa::Buffer::new();
             for f in &mesh.faces {
-                writeln!(w, "4({} {} {} {})", f[0], f[1], f[2], f[3])?;
+                c.put(b"4(")?;
+                for (k, &v) in f.iter().enumerate() {
+                    c.put_slice(num.format(v).as_bytes())?;
+                    c.put(if k < 3 { b" " } else { b")" })?;
+                }
+                c.put(b"\n")?;
             }
+            c.finish()?;
         }
         "owner" | "neighbour" => {
             let list = if name == "owner" {
@@ -102,9 +117,7 @@ pub fn write_file(
                 }
                 c.finish()?;
             } else {
-                for &x in list.iter() {
-                    writeln!(w, "{x}")?;
-                }
+                write_text_labels(w, list.iter().copied())?;
             }
         }
         _ => return write_boundary(w, mesh, None, note),
@@ -153,6 +166,20 @@ pub fn write_processor_file(
     }
 }
 
+/// One label per line, as `{x}` would write it, gathered into chunks.
+fn write_text_labels<T: itoa::Integer>(
+    w: &mut dyn Write,
+    labels: impl Iterator<Item = T>,
+) -> io::Result<()> {
+    let mut c = crate::write::Chunked::new(w);
+    let mut num = itoa::Buffer::new();
+    for x in labels {
+        c.put_slice(num.format(x).as_bytes())?;
+        c.put(b"\n")?;
+    }
+    c.finish()
+}
+
 /// A `labelList` file of `n` labels.
 pub fn write_labels(
     w: &mut dyn Write,
@@ -173,9 +200,7 @@ pub fn write_labels(
         }
         c.finish()?;
     } else {
-        for x in labels {
-            writeln!(w, "{x}")?;
-        }
+        write_text_labels(w, labels)?;
     }
     w.write_all(b")\n")
 }
