@@ -27,20 +27,11 @@ fn skip() -> bool {
 }
 
 fn foam(cmd: &str, args: &[&Path]) -> Value {
-    let out = Command::new("python3")
-        .arg(Path::new(ROOT).join("tests/py/foam_case.py"))
-        .arg(cmd)
-        .args(args)
-        .output()
-        .expect("run python3");
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    assert!(
-        out.status.success(),
-        "foam_case.py {cmd} {args:?} failed:\n{stdout}{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let line = stdout.lines().last().unwrap_or_default();
-    serde_json::from_str(line).unwrap_or_else(|e| panic!("foam_case.py: {e}: {stdout}"))
+    let args: Vec<&str> = args
+        .iter()
+        .map(|p| p.to_str().expect("utf-8 path"))
+        .collect();
+    common::py("foam_case.py", &[&[cmd][..], &args].concat())
 }
 
 /// Copies a case's `system/` (decompressing Debian's `.gz` files) into
@@ -520,21 +511,8 @@ fn an_imported_tutorial_refined_in_one_block_runs_potential_foam() {
 }
 
 fn foam_args(cmd: &str, case: &Path, extra: &[&str]) -> Value {
-    let out = Command::new("python3")
-        .arg(Path::new(ROOT).join("tests/py/foam_case.py"))
-        .arg(cmd)
-        .arg(case)
-        .args(extra)
-        .output()
-        .expect("run python3");
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    assert!(
-        out.status.success(),
-        "foam_case.py {cmd} {extra:?} failed:\n{stdout}{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let line = stdout.lines().last().unwrap_or_default();
-    serde_json::from_str(line).unwrap_or_else(|e| panic!("foam_case.py: {e}: {stdout}"))
+    let case = case.to_str().expect("utf-8 path");
+    common::py("foam_case.py", &[&[cmd, case][..], extra].concat())
 }
 
 fn py_compare(a: &Path, b: &Path, extra: &[&str]) -> Value {

@@ -11,9 +11,7 @@
 
 mod common;
 
-use serde_json::Value;
 use std::path::Path;
-use std::process::Command;
 
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
@@ -44,25 +42,6 @@ fn blk(dir: &Path, name: &str, source: &str) -> String {
     String::from_utf8_lossy(&out.stdout).into_owned()
 }
 
-/// One JSON line from `tests/py/SCRIPT args…`.
-fn py(script: &str, args: &[&str]) -> Value {
-    let python = std::env::var("PYTHON").unwrap_or_else(|_| "python3".to_string());
-    let out = Command::new(python)
-        .arg(Path::new(ROOT).join("tests/py").join(script))
-        .args(args)
-        .current_dir(ROOT)
-        .output()
-        .expect("run python");
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    assert!(
-        out.status.success(),
-        "{script} {args:?} failed:\n{stdout}{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let line = stdout.lines().last().unwrap_or_default();
-    serde_json::from_str(line).unwrap_or_else(|e| panic!("{script}: {e}: {stdout}"))
-}
-
 /// The 3D case: a pair3d box, inlet at x = 0, outlet at x = 1.
 const BOX: &str = "block H = box((0, 0, 0), (1, 1, 1))\n\
                    refine H with pair3d(n = [4, 3, 3, 3, 4, 3, 4])\n\
@@ -77,7 +56,7 @@ fn check_parallel(case: &Path, parts: usize, laplace: &[&str]) {
     let np = parts.to_string();
     let mut args = vec![case.to_str().expect("utf-8 path"), "--np", &np];
     args.extend_from_slice(laplace);
-    let r = py("foam_parallel.py", &args);
+    let r = common::py("foam_parallel.py", &args);
     let label = case.display();
     assert_eq!(r["check_ok"], true, "{label}: checkMesh -parallel: {r}");
     assert_eq!(r["recon"], r["serial"], "{label}: reconstructParMesh: {r}");
@@ -255,7 +234,7 @@ fn meshio_reads_every_piece_of_a_pvtu() {
     let serial = dir.join("box.vtu");
     for (sub, parts) in [("p", 3), ("pa", 2)] {
         let pvtu = dir.join(sub).join("box.pvtu");
-        let r = py(
+        let r = common::py(
             "pvtu_pieces.py",
             &[
                 pvtu.to_str().expect("utf-8"),

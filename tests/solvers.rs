@@ -19,10 +19,6 @@ use tempfile::TempDir;
 
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
-fn python() -> String {
-    std::env::var("PYTHON").unwrap_or_else(|_| "python3".to_string())
-}
-
 fn skip() -> bool {
     if std::env::var("BLK_SKIP_READERS").as_deref() == Ok("1") {
         eprintln!("!!! BLK_SKIP_READERS=1: SKIPPING the OpenFOAM / scikit-fem solver tests !!!");
@@ -53,26 +49,8 @@ fn blk(dir: &Path, name: &str, source: &str) {
     );
 }
 
-/// One JSON line from `tests/py/SCRIPT args…`.
-fn py(script: &str, args: &[&str]) -> Value {
-    let out = Command::new(python())
-        .arg(Path::new(ROOT).join("tests/py").join(script))
-        .args(args)
-        .current_dir(ROOT)
-        .output()
-        .expect("run python");
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    assert!(
-        out.status.success(),
-        "{script} {args:?} failed:\n{stdout}{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let line = stdout.lines().last().unwrap_or_default();
-    serde_json::from_str(line).unwrap_or_else(|e| panic!("{script}: {e}: {stdout}"))
-}
-
 fn foam(cmd: &str, case: &Path) -> Value {
-    py("foam_case.py", &[cmd, case.to_str().expect("utf-8 path")])
+    common::py("foam_case.py", &[cmd, case.to_str().expect("utf-8 path")])
 }
 
 /// The names a script gives networks and 3D blocks (`let X = network(…)`,
@@ -224,7 +202,7 @@ fn every_volume_result_is_one_connected_labelled_mesh() {
             );
             let r = foam("blockmesh", &bm);
             check_case(&format!("{case} {v} blockMeshDict"), &r, &summary, *three_d);
-            let cmp = py(
+            let cmp = common::py(
                 "foam_case.py",
                 &[
                     "compare",
@@ -269,7 +247,7 @@ fn block_mesh_points_equal_blk_nodes_on_straight_uniform_networks() {
     for (a, b, points) in [("pm", "bm", 106), ("hpm", "hbm", 0)] {
         let r = foam("blockmesh", &dir.join(b));
         assert_eq!(r["regions"], 1, "{b}: {r}");
-        let cmp = py(
+        let cmp = common::py(
             "foam_case.py",
             &[
                 "compare",
@@ -315,7 +293,7 @@ fn laplacian_foam_on_the_channel_through_every_route() {
         }
         let mut a = vec!["laplace", c.to_str().unwrap_or("")];
         a.extend_from_slice(&args);
-        let r = py("foam_case.py", &a);
+        let r = common::py("foam_case.py", &a);
         assert_eq!(r["converged"], true, "{case}: {r}");
         let e = r["max_error"].as_f64().unwrap_or(f64::INFINITY);
         assert!(e < 5e-3, "{case}: max error {e} ({r})");
@@ -352,7 +330,7 @@ fn laplacian_foam_on_the_channel_through_every_route() {
     }
     let mut a = vec!["laplace", gm.to_str().unwrap_or("")];
     a.extend_from_slice(&args);
-    let r = py("foam_case.py", &a);
+    let r = common::py("foam_case.py", &a);
     let e = r["max_error"].as_f64().unwrap_or(f64::INFINITY);
     assert!(e < 5e-3, "gmshToFoam: max error {e} ({r})");
     errors.push(e);
@@ -392,7 +370,7 @@ fn scikit_fem_converges_at_second_order_on_a_pair_family() {
     blk(dir, "family", &src);
     let mut args = vec!["--dirichlet", "wall"];
     args.extend(files.iter().map(|f| f.to_str().unwrap_or("")));
-    let r = py("fem_convergence.py", &args);
+    let r = common::py("fem_convergence.py", &args);
     let rates: Vec<f64> = r["rates"]
         .as_array()
         .expect("rates")
@@ -436,7 +414,7 @@ fn cyclic_pair_through_polymesh_and_block_mesh_dict() {
         assert_eq!(r["mesh_ok"], true, "{case}: {r}");
         assert_eq!(r["patches"]["inlet"]["type"], "cyclic", "{case}: {r}");
         assert_eq!(r["patches"]["outlet"]["faces"], 4, "{case}: {r}");
-        let l = py(
+        let l = common::py(
             "foam_case.py",
             &[
                 "laplace",
@@ -497,7 +475,7 @@ fn laplacian_foam_on_a_3d_network_of_turned_blocks() {
             &summary,
             true,
         );
-        let r = py(
+        let r = common::py(
             "foam_case.py",
             &[
                 "laplace",

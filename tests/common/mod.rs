@@ -1,7 +1,7 @@
 //! Helpers shared by the integration tests: the `blk` binary, scratch
 //! folders, sessions writing into one, the files below a folder, and an
-//! independent reader of the ASCII VTK we write. Each test binary uses a
-//! part of them.
+//! independent reader of the ASCII VTK we write, and the runner of the
+//! Python reader scripts. Each test binary uses a part of them.
 
 #![allow(dead_code)]
 
@@ -123,4 +123,30 @@ pub fn check_generated(path: &Path, begin: &str, end: &str, text: &str, update: 
         "{} is out of date: run `{update}=1 cargo test` to regenerate it",
         path.display()
     );
+}
+
+/// The Python the reader tests run (`PYTHON`, else `python3`).
+pub fn python() -> String {
+    std::env::var("PYTHON").unwrap_or_else(|_| "python3".to_string())
+}
+
+/// Runs `tests/py/SCRIPT args…` from the repository root and parses the
+/// last line it prints as JSON; a failing script fails the test with its
+/// output.
+pub fn py(script: &str, args: &[&str]) -> serde_json::Value {
+    let root = env!("CARGO_MANIFEST_DIR");
+    let out = Command::new(python())
+        .arg(Path::new(root).join("tests/py").join(script))
+        .args(args)
+        .current_dir(root)
+        .output()
+        .expect("run python");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{script} {args:?} failed:\n{stdout}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let line = stdout.lines().last().unwrap_or_default();
+    serde_json::from_str(line).unwrap_or_else(|e| panic!("{script}: {e}: {stdout}"))
 }
