@@ -197,7 +197,7 @@ impl Tr<'_> {
                     .label(
                         Diagnostic::warning(
                             codes::IMPORT_SYNTAX,
-                            format!("`{}` ( … ) has no `;`: the {} entries after it up to the next `;` are ignored, as blockMesh ignores them", e.key, rest.len()),
+                            format!("`{}` ( … ) has no `;`: everything after it up to the next `;` ({} more values) is part of this entry and ignored, as blockMesh ignores it", e.key, rest.len()),
                         ),
                         rest[0].loc,
                         "ignored",
@@ -1105,6 +1105,18 @@ fn translate_inner(t: &mut Tr, entries: &[Entry], dict_name: &str) -> R<String> 
         .filter(|(k, v)| v.len() == 1 && !named.contains_key(*k))
         .count();
     if unnamed > 0 {
+        // blockMesh refuses to add the unlisted faces to a listed patch of
+        // the default patch's name that has faces of its own
+        if let Some(i) = patches.iter().position(|p| p.name == default_name) {
+            t.entry_err(
+                patch_loc[i],
+                format!(
+                    "the patch `{default_name}` has faces and is also the default patch, which gets the {unnamed} block faces no patch lists"
+                ),
+                "default patch listed with faces",
+                "blockMesh refuses this too; list the remaining faces in the patch, or rename it (or set `defaultPatch { name …; }`)",
+            );
+        }
         let _ = writeln!(s, "boundary default \"{default_name}\" type {default_type}   # blockMesh's defaultPatch: {unnamed} block faces");
     }
     let list: Vec<String> = (0..blocks.len()).map(|b| format!("B{b}")).collect();

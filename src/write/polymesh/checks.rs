@@ -1,6 +1,7 @@
 //! What OpenFOAM demands of a polyMesh's patches beyond topology: cyclic
-//! pairs matched and ordered face by face, `empty` faces two per cell,
-//! `symmetryPlane`s flat.
+//! pairs matched and ordered face by face, `empty` faces two (2D) or four
+//! (1D) per cell with their normals along one or two axes, `symmetryPlane`s
+//! flat.
 
 use super::{PolyMeshError, OUTWARD_FACES};
 use crate::boundary::{Patch, PatchKind};
@@ -46,11 +47,27 @@ pub(super) fn check_openfoam(
     order_cyclics(points, cells, patches, boundary)?;
     let mut per_cell = vec![0u8; cells.len()];
     let mut empty = 0;
+    // the axes the empty faces' normals lie along (None: a face along none)
+    let mut axes: Option<[bool; 3]> = Some([false; 3]);
     for (p, list) in patches.iter().zip(boundary.iter()) {
         if p.kind == PatchKind::Empty {
-            for &(c, _, _) in list {
+            for &(c, f, _) in list {
                 per_cell[c] = per_cell[c].saturating_add(1);
                 empty += 1;
+                let q = OUTWARD_FACES[f].map(|j| points[cells[c][j] as usize]);
+                let n = (q[2] - q[0]).cross(q[3] - q[1]).abs();
+                let k = if n.x >= n.y && n.x >= n.z {
+                    0
+                } else if n.y >= n.z {
+                    1
+                } else {
+                    2
+                };
+                let along = n[k] >= (1.0 - 1e-12) * n.length() && n[k] > 0.0;
+                axes = axes.filter(|_| along).map(|mut a| {
+                    a[k] = true;
+                    a
+                });
             }
         }
         if p.kind == PatchKind::SymmetryPlane {
@@ -59,10 +76,16 @@ pub(super) fn check_openfoam(
     }
     // OpenFOAM's 2D (two empty faces per cell) or 1D (four: a row of cells
     // one cell thick in two directions), the same for every cell
-    if empty > 0 && !(per_cell.iter().all(|&n| n == 2) || per_cell.iter().all(|&n| n == 4)) {
+    // ... and OpenFOAM takes the empty directions from the faces' normals
+    // (the components their areas add up to): one axis for 2D, two for 1D
+    let per = per_cell.first().copied().unwrap_or(0);
+    let uniform = per_cell.iter().all(|&n| n == per) && (per == 2 || per == 4);
+    let n_axes = axes.map(|a| a.iter().filter(|&&x| x).count());
+    if empty > 0 && !(uniform && n_axes == Some(usize::from(per / 2))) {
         return Err(PolyMeshError::Empty {
             faces: empty,
             cells: cells.len(),
+            counts_ok: uniform,
         });
     }
     Ok(())

@@ -96,8 +96,14 @@ pub enum PolyMeshError {
     Unlabelled { cell: usize, face: usize },
     /// A cyclic patch whose partner has no faces, or faces that do not match.
     Cyclic { patch: String, why: String },
-    /// `empty` patches that are not the two sides of a one-cell-thick mesh.
-    Empty { faces: usize, cells: usize },
+    /// `empty` patches that do not make a 2D or 1D mesh. `counts_ok` false:
+    /// not two (or four) on every cell; true: the counts are right but the
+    /// normals do not lie along one (or two) axes.
+    Empty {
+        faces: usize,
+        cells: usize,
+        counts_ok: bool,
+    },
     /// A 2D boundary name that is the name of the caps.
     Reserved { name: String },
     /// A `symmetryPlane` patch whose faces do not lie in one plane.
@@ -119,11 +125,19 @@ impl std::fmt::Display for PolyMeshError {
                 f,
                 "symmetryPlane patch {patch} is not planar (a face normal differs from the patch's mean normal by {deviation:.3})"
             ),
-            PolyMeshError::Empty { faces, cells } => write!(
+            PolyMeshError::Empty {
+                faces,
+                cells,
+                counts_ok: false,
+            } => write!(
                 f,
                 "`empty` patches hold {faces} faces, but OpenFOAM needs two for every cell ({}) or four ({}): only the front and back of a one-cell-thick mesh (or the four sides of a row of cells) can be empty",
                 2 * cells,
                 4 * cells
+            ),
+            PolyMeshError::Empty { faces, .. } => write!(
+                f,
+                "the {faces} faces of the `empty` patches do not face along one axis (a 2D mesh) or two (a row of cells): OpenFOAM takes the empty directions from their normals"
             ),
         }
     }
