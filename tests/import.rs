@@ -409,23 +409,6 @@ fn refused_features_are_diagnostics() {
     assert!(n >= 10, "only {n} fixtures");
 }
 
-/// Runs `blk run SCRIPT --out CASE` (the script writes constant/polyMesh).
-fn run_script(script: &Path, case: &Path) {
-    let run = common::blk()
-        .arg("run")
-        .arg(script)
-        .arg("--out")
-        .arg(case)
-        .output()
-        .expect("blk run");
-    assert!(
-        run.status.success(),
-        "blk run {}:\n{}",
-        script.display(),
-        String::from_utf8_lossy(&run.stderr)
-    );
-}
-
 /// The "refine an imported case": the TJunction tutorial (four
 /// blocks, the inlet channel and two branches) imported, then one branch
 /// refined near its outlet by pair3d with corner 0 on the boundary. The
@@ -460,7 +443,7 @@ fn an_imported_tutorial_refined_in_one_block_runs_potential_foam() {
     copy_system(&plain.join("system"), &refined);
     let path = refined.join("refined.blk");
     std::fs::write(&path, &refined_script).expect("script");
-    run_script(&path, &refined);
+    common::run_file(&path, &refined);
     let blk_plain = plain.join("blk");
     let ours = foam("check", &[&refined]);
     assert_eq!(ours["regions"], 1, "{ours}");

@@ -23,25 +23,6 @@ fn skip() -> bool {
     false
 }
 
-/// Runs `source` with blk into `dir`; its standard output.
-fn blk(dir: &Path, name: &str, source: &str) -> String {
-    let script = dir.join(format!("{name}.blk"));
-    std::fs::write(&script, source).expect("script");
-    let out = common::blk()
-        .arg("run")
-        .arg(&script)
-        .arg("--out")
-        .arg(dir)
-        .output()
-        .expect("run blk");
-    assert!(
-        out.status.success(),
-        "blk failed on {name}:\n{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8_lossy(&out.stdout).into_owned()
-}
-
 /// The 3D case: a pair3d box, inlet at x = 0, outlet at x = 1.
 const BOX: &str = "block H = box((0, 0, 0), (1, 1, 1))\n\
                    refine H with pair3d(n = [4, 3, 3, 3, 4, 3, 4])\n\
@@ -100,7 +81,7 @@ fn openfoam_runs_the_decomposed_channel_and_box_in_parallel() {
     let src = channel()
         + "\nwrite channel \"ch2/constant/polyMesh\" partitions = 2\n\
            write channel \"ch3/constant/polyMesh\" binary partitions = 3\n";
-    let out = blk(dir, "channel", &src);
+    let out = common::run_in(dir, "channel", &src);
     let (lo, hi, faces) = report(&out, "ch3/constant/polyMesh");
     assert!(hi - lo <= hi / 10, "channel in 3: {lo}..{hi} cells");
     assert!(faces > 0, "{out}");
@@ -113,7 +94,7 @@ fn openfoam_runs_the_decomposed_channel_and_box_in_parallel() {
         "{BOX}write H \"box2/constant/polyMesh\" partitions = 2\n\
          write H \"box4/constant/polyMesh\" binary partitions = 4\n"
     );
-    let out = blk(dir, "box", &src);
+    let out = common::run_in(dir, "box", &src);
     let (lo, hi, _) = report(&out, "box4/constant/polyMesh");
     assert!(hi - lo <= hi / 10, "box in 4: {lo}..{hi} cells");
     let x = [
@@ -129,7 +110,7 @@ fn openfoam_runs_the_decomposed_channel_and_box_in_parallel() {
         .filter(|l| !l.starts_with("write"))
         .fold(String::new(), |acc, l| acc + l + "\n")
         + "write W \"net3/constant/polyMesh\" partitions = 3\n";
-    let out = blk(dir, "refine3d", &net);
+    let out = common::run_in(dir, "refine3d", &net);
     let (lo, hi, _) = report(&out, "net3/constant/polyMesh");
     assert!(hi - lo <= hi / 10, "refine3d in 3: {lo}..{hi} cells");
     let x = [
@@ -164,7 +145,7 @@ fn partitioned_output_is_the_same_bytes_every_run() {
                  write H \"box.vtu\" partitions = 3\n\
                  write H \"boxa.vtu\" ascii partitions = 2\n"
             );
-            blk(tmp.path(), "box", &src);
+            common::run_in(tmp.path(), "box", &src);
             let t = tree(tmp.path());
             (tmp, t)
         })
@@ -190,13 +171,13 @@ fn partitioned_output_is_the_same_bytes_every_run() {
 fn fewer_partitions_remove_the_processor_directories_of_more() {
     let tmp = common::scratch("partitions-fewer");
     let dir = tmp.path();
-    blk(
+    common::run_in(
         dir,
         "four",
         &format!("{BOX}write H \"c/constant/polyMesh\" partitions = 4\n"),
     );
     std::fs::write(dir.join("c/processor3/keep"), "x").expect("seed");
-    blk(
+    common::run_in(
         dir,
         "two",
         &format!("{BOX}write H \"c/constant/polyMesh\" partitions = 2\n"),
@@ -208,7 +189,7 @@ fn fewer_partitions_remove_the_processor_directories_of_more() {
     assert!(dict.contains("numberOfSubdomains 2;"), "{dict}");
     // a decomposeParDict of the user's is kept
     std::fs::write(dir.join("c/system/decomposeParDict"), "mine").expect("seed");
-    blk(
+    common::run_in(
         dir,
         "three",
         &format!("{BOX}write H \"c/constant/polyMesh\" partitions = 3\n"),
@@ -230,7 +211,7 @@ fn meshio_reads_every_piece_of_a_pvtu() {
         "{BOX}write H \"box.vtu\"\nwrite H \"p/box.vtu\" partitions = 3\n\
          write H \"pa/box.vtu\" ascii partitions = 2\n"
     );
-    blk(dir, "box", &src);
+    common::run_in(dir, "box", &src);
     let serial = dir.join("box.vtu");
     for (sub, parts) in [("p", 3), ("pa", 2)] {
         let pvtu = dir.join(sub).join("box.pvtu");

@@ -31,24 +31,6 @@ fn scratch(name: &str) -> TempDir {
     common::scratch(&format!("solvers-{name}"))
 }
 
-/// Runs `source` with blk into `dir`.
-fn blk(dir: &Path, name: &str, source: &str) {
-    let script = dir.join(format!("{name}.blk"));
-    std::fs::write(&script, source).expect("script");
-    let out = common::blk()
-        .arg("run")
-        .arg(&script)
-        .arg("--out")
-        .arg(dir)
-        .output()
-        .expect("run blk");
-    assert!(
-        out.status.success(),
-        "blk failed on {name}:\n{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-}
-
 fn foam(cmd: &str, case: &Path) -> Value {
     common::py("foam_case.py", &[cmd, case.to_str().expect("utf-8 path")])
 }
@@ -184,7 +166,7 @@ fn every_volume_result_is_one_connected_labelled_mesh() {
                 "\nwrite {v} \"{case}_{v}.json\"\nwrite {v} \"{case}_{v}_pm/constant/polyMesh\" binary\nwrite {v} \"{case}_{v}_bm/system/blockMeshDict\"\n"
             ));
         }
-        blk(dir, case, &full);
+        common::run_in(dir, case, &full);
         for (v, three_d) in &values {
             let summary: Value = serde_json::from_slice(
                 &std::fs::read(dir.join(format!("{case}_{v}.json"))).expect("summary"),
@@ -233,7 +215,7 @@ fn block_mesh_points_equal_blk_nodes_on_straight_uniform_networks() {
     }
     let dir_tmp = scratch("exact");
     let dir = dir_tmp.path();
-    blk(
+    common::run_in(
         dir,
         "tj",
         "block A = quad((0, 0), (1, 0), (1, 0.5), (0, 0.5)) divisions [8, 2, 8, 2]\n\
@@ -280,7 +262,7 @@ fn laplacian_foam_on_the_channel_through_every_route() {
         std::fs::read_to_string(Path::new(ROOT).join("scripts/channel.blk")).expect("channel");
     let extra = "\nlet E = extrude(channel, layers = 1, height = 0.3, back = \"frontAndBack\", front = \"frontAndBack\")\n\
                  write E \"channel3d.msh\"\n";
-    blk(dir, "channel", &(src + extra));
+    common::run_in(dir, "channel", &(src + extra));
     let args = [
         "--hot", "wall", "--cold", "top", "--axis", "y", "--lo", "0", "--hi", "3",
     ];
@@ -367,7 +349,7 @@ fn scikit_fem_converges_at_second_order_on_a_pair_family() {
         src.push_str(&format!("write B{k} \"pair{k}.msh\"\n"));
         files.push(dir.join(format!("pair{k}.msh")));
     }
-    blk(dir, "family", &src);
+    common::run_in(dir, "family", &src);
     let mut args = vec!["--dirichlet", "wall"];
     args.extend(files.iter().map(|f| f.to_str().unwrap_or("")));
     let r = common::py("fem_convergence.py", &args);
@@ -395,7 +377,7 @@ fn cyclic_pair_through_polymesh_and_block_mesh_dict() {
     }
     let dir_tmp = scratch("cyclic");
     let dir = dir_tmp.path();
-    blk(
+    common::run_in(
         dir,
         "cyclic",
         "block A = quad((0, 0), (2, 0), (2, 1), (0, 1)) divisions [8, 4, 8, 4]\n\
@@ -448,7 +430,7 @@ fn laplacian_foam_on_a_3d_network_of_turned_blocks() {
     }
     let dir_tmp = scratch("network3d");
     let dir = dir_tmp.path();
-    blk(
+    common::run_in(
         dir,
         "net",
         "block BL = box((0, 0, 0), (1, 1, 1)) divisions [4, 3, 2]\n\

@@ -150,3 +150,29 @@ pub fn py(script: &str, args: &[&str]) -> serde_json::Value {
     let line = stdout.lines().last().unwrap_or_default();
     serde_json::from_str(line).unwrap_or_else(|e| panic!("{script}: {e}: {stdout}"))
 }
+
+/// `blk run SCRIPT --out DIR`, which must succeed; its standard output.
+pub fn run_file(script: &Path, dir: &Path) -> String {
+    let out = blk()
+        .arg("run")
+        .arg(script)
+        .arg("--out")
+        .arg(dir)
+        .output()
+        .expect("run blk");
+    assert!(
+        out.status.success(),
+        "blk failed on {}:\n{}",
+        script.display(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+/// Writes `source` to `DIR/NAME.blk` and runs it into `dir` (see
+/// [`run_file`]).
+pub fn run_in(dir: &Path, name: &str, source: &str) -> String {
+    let script = dir.join(format!("{name}.blk"));
+    std::fs::write(&script, source).expect("script");
+    run_file(&script, dir)
+}
