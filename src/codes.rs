@@ -215,7 +215,7 @@ pub const CODES: &[Code] = &[
     },
     Code {
         code: NETWORK,
-        meaning: "a network is given the same block twice, mixes 2D and 3D blocks, or meets a template face it cannot share (a `pair3d` face at corner 0, a 2- or 4-part pattern, a graded edge on an 8-part pattern, sub-block faces off the shared grid)",
+        meaning: "a network is given the same block twice, mixes 2D and 3D blocks, or meets a template face it cannot share (a `pair3d` face at corner 0, a cap of a swept 2D template, a 2- or 4-part pattern, a graded edge on an 8-part pattern, sub-block faces off the shared grid)",
     },
     Code {
         code: NETWORK_EDGE_MESH,

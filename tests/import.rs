@@ -503,3 +503,90 @@ fn py_compare(a: &Path, b: &Path, extra: &[&str]) -> Value {
     args.extend_from_slice(extra);
     foam_args("compare", a, &args)
 }
+
+/// The issue's "refine an imported case" with a 2D template swept through
+/// a block: pitzDaily (five blocks, one cell thick) imported, its inlet
+/// channel B0 refined across the inlet by pair_apart swept along z (30 → 36
+/// divisions on the inlet, the 30 that meet the next block kept). The rest
+/// keeps every point, checkMesh sees one region, and simpleFoam with the
+/// tutorial's own fields runs 50 iterations on it as on the unrefined mesh.
+#[test]
+fn pitz_daily_refined_by_a_swept_template_runs_simple_foam() {
+    if skip() {
+        return;
+    }
+    let t = "incompressible/simpleFoam/pitzDaily";
+    let dir = common::scratch("import-swept");
+    let plain = dir.path().join("plain");
+    copy_system(&Path::new(TUTORIALS).join(t).join("system"), &plain);
+    let c = import_and_compare(t, &plain);
+    assert_eq!(c.cells, 12225);
+    let script = std::fs::read_to_string(plain.join("imported.blk")).expect("script");
+    let b0 = "block B0 = hex(v0, v3, v4, v1, v11, v14, v15, v12) divisions [18, 30, 1]";
+    assert!(script.contains(b0), "{script}");
+    // the inlet edges (VTK 3 and 7) get 36 divisions, graded as the
+    // tutorial's other B0 edges towards the lower wall
+    let mut refined_script = script.replace(
+        b0,
+        "block B0 = hex(v0, v3, v4, v1, v11, v14, v15, v12) divisions [18, 30, 18, 36, 18, 30, 18, 36, 1, 1, 1, 1]",
+    );
+    let mut kept = Vec::new();
+    for line in refined_script.lines() {
+        if line.starts_with("edge B0[3] =") || line.starts_with("edge B0[7] =") {
+            continue;
+        }
+        kept.push(line.to_string());
+    }
+    refined_script = kept.join("\n").replace(
+        "let mesh = network(",
+        "edge B0[3] = graded(0.5)\nedge B0[7] = graded(0.5)\n\
+         refine B0 with pair_apart(choose = max_min_angle, corner = 3, along = z)\n\
+         let mesh = network(",
+    );
+    let refined = dir.path().join("refined");
+    copy_system(&plain.join("system"), &refined);
+    let path = refined.join("refined.blk");
+    std::fs::write(&path, &refined_script).expect("script");
+    common::run_file(&path, &refined);
+    let blk_plain = plain.join("blk");
+    let ours = foam("check", &[&refined]);
+    assert_eq!(ours["regions"], 1, "{ours}");
+    assert_eq!(ours["coincident_points"], 0, "{ours}");
+    assert_eq!(ours["mesh_ok"], true, "{ours}");
+    assert_eq!(ours["patches"]["inlet"]["faces"], 36, "{ours}");
+    // 18 × 30 = 540 cells in B0 become pair_apart's 603
+    assert_eq!(ours["cells"], 12225 - 540 + 603, "{ours}");
+    // every point downstream of the inlet channel (x ≥ 0) is where it was
+    let cmp = py_compare(&refined, &blk_plain, &["--skip", "x", "-1", "-0.000000001"]);
+    assert!(cmp["points_b"].as_u64().unwrap_or(0) > 20000, "{cmp}");
+    assert_eq!(cmp["matched_1e-9"], cmp["points_b"], "{cmp}");
+    let tutorial = Path::new(TUTORIALS).join(t);
+    let tut = tutorial.to_str().expect("utf-8 path");
+    let run = |case: &Path| foam_args("simple", case, &["--tutorial", tut, "--steps", "50"]);
+    let (a, b) = (run(&blk_plain), run(&refined));
+    for r in [&a, &b] {
+        assert_eq!(r["completed"], true, "{r}");
+        assert_eq!(r["steps"], 50, "{r}");
+        assert_eq!(r["bounded_last"], false, "{r}");
+    }
+    for field in ["Ux", "Uy", "p", "k", "epsilon"] {
+        let (x, y) = (
+            a["residuals"][field].as_f64().unwrap_or(f64::NAN),
+            b["residuals"][field].as_f64().unwrap_or(f64::NAN),
+        );
+        assert!(
+            y < 0.05 && y < 2.0 * x,
+            "{field}: refined {y}, plain {x}\n{a}\n{b}"
+        );
+    }
+    eprintln!(
+        "pitzDaily with B0 swept pair_apart: {} cells (plain {}), points outside B0 unchanged ({:e}); simpleFoam after 50 steps: Ux {} / {}, p {} / {} (refined / plain)",
+        ours["cells"],
+        c.cells,
+        cmp["max_dev"].as_f64().unwrap_or(f64::NAN),
+        b["residuals"]["Ux"],
+        a["residuals"]["Ux"],
+        b["residuals"]["p"],
+        a["residuals"]["p"]
+    );
+}

@@ -190,10 +190,16 @@ impl Session {
 
     /// `refine H with pair3d(n = [7 numbers] | choose = objective)`.
     pub(super) fn refine_hex(&mut self, name: &str, call: &Call, stmt_span: Span) -> R<()> {
+        let swept_2d =
+            call.func.name == "midpoint" || crate::template::find(&call.func.name).is_some();
+        if swept_2d {
+            let t = self.swept_template(call)?;
+            return self.set_hex_refinement(name, HexRefinement::Swept(t), 1, call, stmt_span);
+        }
         if call.func.name != "pair3d" {
             return Err(Diagnostic::error(codes::UNKNOWN_TEMPLATE, format!("`{}` is not a 3D template", call.func.name))
                 .label(call.func.span, "not a 3D template")
-                .help("3D blocks are refined with pair3d(n = [t_x, t_y, t_z, s_x, s_y, s_z, c]) or pair3d(choose = max_min_jacobian)")
+                .help("3D blocks are refined with pair3d(n = [t_x, t_y, t_z, s_x, s_y, s_z, c]), pair3d(choose = max_min_jacobian), or a 2D template swept through them: pair(n = [...], along = z)")
                 .into());
         }
         let mut refinement = None;
@@ -274,6 +280,96 @@ impl Session {
             .help("e.g. pair3d(n = [4, 3, 3, 3, 4, 3, 4])")
             .into());
         };
+        self.set_hex_refinement(name, r, pattern, call, stmt_span)
+    }
+
+    /// `refine H with pair(n = [...], along = z, layers = k, corner = c,
+    /// mirror = m)`: a 2D template swept through the block along one of its
+    /// local axes (x: corner 0 → 1, y: 0 → 3, z: 0 → 4; default z).
+    fn swept_template(&mut self, call: &Call) -> R<solid::SweptTemplate> {
+        let mut axis = 2usize;
+        let mut layers = None;
+        let mut rest = call.clone();
+        rest.args.clear();
+        for a in &call.args {
+            match a.name.as_ref().map(|n| n.name.as_str()) {
+                Some("along") => {
+                    let word = match &a.value.kind {
+                        ExprKind::Name(w) => w.as_str(),
+                        _ => "",
+                    };
+                    axis = match word {
+                        "x" => 0,
+                        "y" => 1,
+                        "z" => 2,
+                        _ => {
+                            return Err(Diagnostic::error(
+                                codes::ARGUMENT,
+                                "`along` takes the block's local axis x, y or z",
+                            )
+                            .label(a.value.span, "not an axis")
+                            .help("x runs from corner 0 to 1, y from 0 to 3, z from 0 to 4 (e.g. along = z)")
+                            .into())
+                        }
+                    };
+                }
+                Some("layers") => {
+                    let v = self.expr(&a.value)?;
+                    let x = self.number(&v, a.value.span)?;
+                    match x {
+                        x if x >= 1.0 && x.fract() == 0.0 && x <= f64::from(u32::MAX) => {
+                            layers = Some(x as u32)
+                        }
+                        _ => {
+                            return Err(Diagnostic::error(
+                                codes::ARGUMENT,
+                                "`layers` takes one whole number ≥ 1",
+                            )
+                            .label(a.value.span, "not a layer count")
+                            .help("e.g. layers = 4: the divisions across the swept template")
+                            .into())
+                        }
+                    }
+                }
+                _ => rest.args.push(a.clone()),
+            }
+        }
+        let (r, auto) = self.template_args(&rest, Some(Vec::new()), 4)?;
+        if auto.is_some() {
+            return Err(Diagnostic::error(
+                codes::ARGUMENT,
+                "a 2D template in a 3D block takes one orientation",
+            )
+            .label(call.span, "corner or mirror = auto")
+            .help("give corner = 0..3 and mirror = true | false")
+            .into());
+        }
+        let (n, objective, min) = match &r.internal {
+            crate::build::Internal::Given(n) => {
+                (Some(n.clone()), crate::build::Objective::MaxMinAngle, 1)
+            }
+            crate::build::Internal::Choose { objective, min } => (None, *objective, *min),
+        };
+        Ok(solid::SweptTemplate {
+            template: r.template.name,
+            n,
+            objective,
+            min,
+            orientation: r.orientation,
+            axis,
+            layers,
+        })
+    }
+
+    /// Sets the refinement of 3D block `name` and builds it.
+    fn set_hex_refinement(
+        &mut self,
+        name: &str,
+        r: HexRefinement,
+        pattern: u32,
+        call: &Call,
+        stmt_span: Span,
+    ) -> R<()> {
         let block = self
             .hex_blocks
             .get_mut(name_key(name))
@@ -282,7 +378,7 @@ impl Session {
         {
             return Err(Diagnostic::error(
                 codes::EXTRUDED_REFINE,
-                "an extruded block cannot be refined with pair3d",
+                "an extruded block cannot be refined by a template",
             )
             .label(call.span, "not a hex block")
             .help("refine a block defined by box(...) or hex(...)")
@@ -292,6 +388,13 @@ impl Session {
         block.pattern = pattern;
         block.built = None;
         let b = block.clone();
+        if let Some(HexRefinement::Swept(t)) = &b.refinement {
+            // without a number across, the block waits for its network (or
+            // for a use that builds it alone and reports what is missing)
+            if b.divisions.is_none() && (t.layers.is_none() || t.n.is_none()) {
+                return Ok(());
+            }
+        }
         let s = solid::build_block3(name, &b, !self.options.check_only)
             .map_err(|e| lang_diag(e, stmt_span, "cannot refine"))?;
         if let Some(block) = self.hex_blocks.get_mut(name_key(name)) {
@@ -694,6 +797,27 @@ impl Session {
             )
             .label(span, "in this network")
             .help("a face joins at most two blocks, one on each side"),
+            E::SplitFace { block, face: f, other, other_face }
+                if matches!(blocks[block].1.refinement, Some(HexRefinement::Swept(_))) =>
+            {
+                let t = match &blocks[block].1.refinement {
+                    Some(HexRefinement::Swept(t)) => t.describe(),
+                    _ => String::new(),
+                };
+                Diagnostic::error(
+                    codes::NETWORK,
+                    format!(
+                        "{} is a cap of the swept template ({t}): it carries the 2D template's blocking, which no grid meets, but {} meets it with its {} face",
+                        face(block, f),
+                        name(other),
+                        FACES[other_face]
+                    ),
+                )
+                .label(at(block), format!("block {} is refined", name(block)))
+                .label(at(other), format!("block {}", name(other)))
+                .label(span, "in this network")
+                .help("a swept template joins other blocks with its four faces along the sweep; keep its caps on the boundary, or sweep it along another axis (along = x | y | z)")
+            }
             E::SplitFace { block, face: f, other, other_face } => Diagnostic::error(
                 codes::NETWORK,
                 format!(
@@ -731,7 +855,7 @@ impl Session {
                 .label(at(second.0.block), format!("{} divisions here", second.1))
                 .label(span, "in this network")
                 .help(format!(
-                    "parallel edges of a plain hex and edges shared by two blocks carry one number; make them equal ({} or {}), or refine a block on the chain with pair3d",
+                    "parallel edges of a plain hex and edges shared by two blocks carry one number; make them equal ({} or {}), or refine a block on the chain with a template (pair3d, or a 2D template swept through it) that changes the number",
                     first.1, second.1
                 ))
             }

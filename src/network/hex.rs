@@ -374,10 +374,13 @@ impl Topology {
                     for (x, fx, y, fy) in [(a, fa, b, fb), (b, fb, a, fa)] {
                         // a pair3d face at corner 0 carries the 2D pair
                         // (a singularity pair), which no grid can meet
-                        if blocks[x].1.refinement.is_some()
-                            && blocks[x].1.pattern == 1
-                            && fx % 2 == 0
-                        {
+                        let split = match &blocks[x].1.refinement {
+                            // the caps carry the 2D template's blocking
+                            Some(HexRefinement::Swept(t)) => t.caps().contains(&fx),
+                            Some(_) => blocks[x].1.pattern == 1 && fx % 2 == 0,
+                            None => false,
+                        };
+                        if split {
                             return Err(HexNetworkError::SplitFace {
                                 block: x,
                                 face: fx,
@@ -581,17 +584,16 @@ fn sheet_numbers(
         }
     }
     for (b, (_, blk)) in blocks.iter().enumerate() {
-        if blk.refinement.is_none() || blk.pattern == 8 {
-            for dir in PLAIN_SHEETS {
-                for w in dir.windows(2) {
-                    link(12 * b + w[0], 12 * b + w[1], &mut classes);
-                }
+        let dirs: Vec<Vec<usize>> = match &blk.refinement {
+            Some(HexRefinement::Swept(t)) => t.sheets(),
+            _ if blk.refinement.is_none() || blk.pattern == 8 => {
+                PLAIN_SHEETS.iter().map(|d| d.to_vec()).collect()
             }
-        } else {
-            for dir in PAIR3D_SHEETS {
-                for w in dir.windows(2) {
-                    link(12 * b + w[0], 12 * b + w[1], &mut classes);
-                }
+            _ => PAIR3D_SHEETS.iter().map(|d| d.to_vec()).collect(),
+        };
+        for dir in dirs {
+            for w in dir.windows(2) {
+                link(12 * b + w[0], 12 * b + w[1], &mut classes);
             }
         }
     }
@@ -599,6 +601,15 @@ fn sheet_numbers(
     let given: Vec<Option<u32>> = blocks
         .iter()
         .flat_map(|(_, blk)| {
+            if let Some(HexRefinement::Swept(t)) = &blk.refinement {
+                // the template's numbers on its caps; across, `layers` or
+                // the block's own divisions
+                let fixed = t.external();
+                let own = blk.divisions;
+                return (0..12)
+                    .map(|e| fixed[e].or(own.map(|d| d[e])))
+                    .collect::<Vec<_>>();
+            }
             let n: Option<[u32; 12]> = match &blk.refinement {
                 Some(HexRefinement::Given(p)) => Some(p.external()),
                 _ => blk.divisions,
@@ -611,7 +622,7 @@ fn sheet_numbers(
                 })),
                 (n, _) => n,
             };
-            (0..12).map(move |e| n.map(|n| n[e]))
+            (0..12).map(|e| n.map(|n| n[e])).collect()
         })
         .collect();
     // the first given number of every sheet, and conflicts with the chain
@@ -977,13 +988,54 @@ fn merge(
     for (&(g, i), &v) in &on_curve {
         vertices[v].on_curves.push((g as u32, i));
     }
-    let curves = curves
+    let mut curves: Vec<HexCurve> = curves
         .iter()
         .map(|c| HexCurve {
             name: c.name.clone(),
             nodes: c.nodes.clone(),
         })
         .collect();
+    // a block's own curves inside it (a swept template's curves across)
+    // stay, so the fill puts the nodes of their edges on them — except on a
+    // shared face, whose grid gives its lines to both blocks
+    let on_surface: std::collections::BTreeSet<usize> = surfaces
+        .iter()
+        .flat_map(|sf| {
+            sf.pins
+                .iter()
+                .flat_map(|(b, pins)| pins.iter().map(|&(v, _, _)| maps[*b][v.0 as usize]))
+        })
+        .collect();
+    for (b, s) in built.iter().enumerate() {
+        if blocks[b].1.pattern != 1 {
+            continue;
+        }
+        for (c, curve) in s.blocking.curves.iter().enumerate().skip(12) {
+            let ends: Vec<usize> = s
+                .blocking
+                .vertices
+                .iter()
+                .enumerate()
+                .filter(|(_, hv)| hv.on_curves.iter().any(|&(k, _)| k as usize == c))
+                .map(|(v, _)| maps[b][v])
+                .collect();
+            if !ends.is_empty() && ends.iter().all(|v| on_surface.contains(v)) {
+                continue;
+            }
+            let g = curves.len() as u32;
+            curves.push(HexCurve {
+                name: format!("{}_{}", s.name, curve.name),
+                nodes: curve.nodes.clone(),
+            });
+            for (v, hv) in s.blocking.vertices.iter().enumerate() {
+                for &(k, i) in &hv.on_curves {
+                    if k as usize == c {
+                        vertices[maps[b][v]].on_curves.push((g, i));
+                    }
+                }
+            }
+        }
+    }
     let surfaces = surfaces
         .iter()
         .map(|sf| {

@@ -33,12 +33,21 @@ Usage:
       Prints {"converged","cells","inflow","outflow":{patch: flux},
       "imbalance"} (fluxes from the written phi; imbalance = |in - out|/in).
       Overwrites 0/U, 0/p, 0/phi and system/{controlDict,fvSchemes,fvSolution}.
-  foam_case.py compare CASE_A CASE_B [--skip AXIS LO HI]
+  foam_case.py simple CASE_DIR --tutorial DIR [--steps N]
+      simpleFoam for N iterations (default 50) on CASE_DIR's mesh with the
+      tutorial's 0/, constant/ (all but polyMesh) and system/ (Debian's .gz
+      files decompressed; endTime N, one write at the end; function objects
+      removed). The patch names must be the tutorial's. Prints
+      {"completed","steps","residuals":{field: initial residual of the last
+      step},"continuity":{"local","global"} of the last step,
+      "bounded_last":whether the last step bounded k or epsilon,"cells"}.
+  foam_case.py compare CASE_A CASE_B [--skip AXIS LO HI]…
       Distance of every point of CASE_B's polyMesh to the nearest point of
       CASE_A's (e.g. blk's own polyMesh against blockMesh's), relative to
       CASE_A's extent: {"points_a","points_b","max_dev","matched_1e-9"}.
       --skip AXIS LO HI: leave out CASE_B's points with LO < coordinate < HI
-      (a refined part; what remains must be unchanged).
+      (a refined part; what remains must be unchanged). Given several
+      times, the points inside all the slabs at once (a box) are left out.
 
 Every OpenFOAM call logs to CASE_DIR/log.<tool>. Exit 1 (message on stderr,
 no traceback) when a tool cannot run or its output cannot be read.
@@ -382,6 +391,55 @@ def potential(case, a, env):
             "outflow": out, "imbalance": abs(inflow - total) / abs(inflow)}
 
 
+def copy_tutorial(src, case):
+    """The tutorial's 0/, constant/ (not polyMesh) and system/ into case,
+    decompressing .gz files."""
+    import gzip
+    import shutil
+    for sub in ("0", "0.orig", "constant", "system"):
+        d = src / sub
+        if not d.is_dir():
+            continue
+        dest = case / ("0" if sub == "0.orig" else sub)
+        dest.mkdir(parents=True, exist_ok=True)
+        for f in d.iterdir():
+            if f.is_dir():
+                continue
+            if f.suffix == ".gz":
+                (dest / f.stem).write_bytes(gzip.decompress(f.read_bytes()))
+            else:
+                shutil.copyfile(f, dest / f.name)
+
+
+def simple(case, a, env):
+    src = Path(a.tutorial)
+    if not (src / "system/controlDict").exists() and not (src / "system/controlDict.gz").exists():
+        fail(f"{src} is not an OpenFOAM case (no system/controlDict)")
+    copy_tutorial(src, case)
+    cd = case / "system/controlDict"
+    text = cd.read_text()
+    # the run length, one write, and no function objects (streamlines etc.)
+    text = re.sub(r"^\s*endTime\s+[^;]*;", f"endTime {a.steps};", text, flags=re.M)
+    text = re.sub(r"^\s*writeInterval\s+[^;]*;", f"writeInterval {a.steps};", text, flags=re.M)
+    cut = text.find("functions")
+    if cut >= 0:
+        text = text[:cut]
+    cd.write_text(text + "\n")
+    log = run("simpleFoam", case, env=env)
+    steps = re.split(r"^Time = ", log, flags=re.M)[1:]
+    if not steps:
+        fail(f"simpleFoam wrote no iterations, see {case}/log.simpleFoam")
+    last = steps[-1]
+    res = {m.group(1): float(m.group(2)) for m in
+           re.finditer(r"Solving for (\w+), Initial residual = ([-+0-9.eE]+)", last)}
+    cont = re.search(r"sum local = ([-+0-9.eE]+), global = ([-+0-9.eE]+)", last)
+    return {"completed": re.search(r"^End\s*$", log, re.M) is not None,
+            "steps": len(steps), "residuals": res,
+            "continuity": {"local": float(cont.group(1)) if cont else None,
+                           "global": float(cont.group(2)) if cont else None},
+            "bounded_last": "bounding" in last, "cells": check(case, env)["cells"]}
+
+
 def read_points(case):
     """constant/polyMesh/points (ascii or binary) as an (n, 3) array."""
     path = case / "constant/polyMesh/points"
@@ -404,12 +462,16 @@ def read_points(case):
 def compare(a, b, skip=None):
     """How far each point of case b is from the nearest point of case a
     (blk's own polyMesh against blockMesh's), relative to a's extent;
-    skip = (axis, lo, hi) leaves out b's points strictly inside the slab."""
+    skip = [(axis, lo, hi), …] leaves out b's points strictly inside every
+    slab (one slab, or a box)."""
     from scipy.spatial import cKDTree
     pa, pb = read_points(a), read_points(b)
-    if skip is not None:
-        axis, lo, hi = "xyz".index(skip[0]), float(skip[1]), float(skip[2])
-        pb = pb[(pb[:, axis] <= lo) | (pb[:, axis] >= hi)]
+    if skip:
+        inside = np.ones(len(pb), dtype=bool)
+        for axis, lo, hi in skip:
+            c = pb[:, "xyz".index(axis)]
+            inside &= (c > float(lo)) & (c < float(hi))
+        pb = pb[~inside]
     dist, _ = cKDTree(pa).query(pb)
     extent = float(np.ptp(pa, axis=0).max()) or 1.0
     return {"points_a": len(pa), "points_b": len(pb), "max_dev": float(dist.max()) / extent,
@@ -419,7 +481,7 @@ def compare(a, b, skip=None):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     sub = ap.add_subparsers(dest="cmd", required=True)
-    for cmd in ("check", "blockmesh", "laplace", "potential"):
+    for cmd in ("check", "blockmesh", "laplace", "potential", "simple"):
         p = sub.add_parser(cmd)
         p.add_argument("case")
     lp = sub.choices["laplace"]
@@ -432,10 +494,14 @@ def main():
     pp = sub.choices["potential"]
     pp.add_argument("--inlet", required=True)
     pp.add_argument("--outlets", required=True)
+    sp = sub.choices["simple"]
+    sp.add_argument("--tutorial", required=True)
+    sp.add_argument("--steps", type=int, default=50)
     cp = sub.add_parser("compare")
     cp.add_argument("case")
     cp.add_argument("other")
-    cp.add_argument("--skip", nargs=3, default=None, metavar=("AXIS", "LO", "HI"))
+    cp.add_argument("--skip", nargs=3, action="append", default=None,
+                    metavar=("AXIS", "LO", "HI"))
     a = ap.parse_args()
 
     case = Path(a.case).resolve()
@@ -449,7 +515,7 @@ def main():
     env = foam_env()
     out = {"check": lambda: check(case, env), "blockmesh": lambda: blockmesh(case, env),
            "laplace": lambda: laplace(case, a, env),
-           "potential": lambda: potential(case, a, env)}[a.cmd]()
+           "potential": lambda: potential(case, a, env), "simple": lambda: simple(case, a, env)}[a.cmd]()
     print(json.dumps(out))
 
 

@@ -212,7 +212,121 @@ pub(super) fn build(name: &str, b: &HexBlock, want_mesh: bool) -> Result<Solid, 
             let p = choose(b, &n, &fam, *obj)?;
             place(name, b, &p, Some(fam.len()), want_mesh)
         }
+        Some(HexRefinement::Swept(t)) => swept_block(name, b, t, want_mesh),
     }
+}
+
+/// A 2D template swept through the block: its numbers on both caps, the
+/// block's (or `layers`) across.
+fn swept_block(
+    name: &str,
+    b: &HexBlock,
+    t: &super::SweptTemplate,
+    want_mesh: bool,
+) -> Result<Solid, LangError> {
+    if b.pattern != 1 {
+        return Err(err(
+            codes::ARGUMENT,
+            "a swept 2D template cannot be combined with a pattern",
+            "use pattern only with pair3d",
+        ));
+    }
+    let fixed = t.external();
+    let sheets = t.sheets();
+    let across_edges = sheets[4].clone();
+    if let Some(d) = b.divisions {
+        if let Some(cap) = t.cap_numbers() {
+            for (e, f) in fixed.iter().enumerate() {
+                if let Some(x) = f {
+                    if d[e] != *x {
+                        return Err(err(codes::DIVISIONS_MISMATCH,
+                            format!("{} gives edge {e} {x} divisions, but the block has {}", t.describe(), d[e]),
+                            format!("leave out `divisions`, or give the template numbers whose cap edges are {cap:?}"),
+                        ));
+                    }
+                }
+            }
+        }
+        for edges in &sheets {
+            let v: Vec<u32> = edges.iter().map(|&e| d[e]).collect();
+            if v.iter().any(|&x| x != v[0]) {
+                return Err(err(codes::DIVISIONS_MISMATCH,
+                    format!("a swept template needs equal divisions on the edges {edges:?} (one cap edge and its copy, or the four edges across), found {v:?}"),
+                    "give parallel edges of the two caps, and the four edges across, one number each",
+                ));
+            }
+        }
+    }
+    let Some(layers) = t.layers.or_else(|| b.divisions.map(|d| d[across_edges[0]])) else {
+        return Err(err(
+            codes::NO_DIVISIONS,
+            format!("block {name} has no divisions across the swept template"),
+            format!("add `layers = k` to the template call, or give the block divisions (edges {across_edges:?} across)"),
+        ));
+    };
+    if layers == 0 {
+        return Err(err(
+            codes::DIVISION,
+            "a swept template needs at least 1 layer",
+            "give layers ≥ 1",
+        ));
+    }
+    // the caps' numbers: the template's, or the block's to choose for
+    let cap = match (t.cap_numbers(), b.divisions) {
+        (Some(c), _) => c,
+        (None, Some(d)) => (0..4).map(|e| d[sheets[e][0]]).collect(),
+        (None, None) => {
+            return Err(err(
+                codes::NO_DIVISIONS,
+                format!("{}(choose = …) needs the divisions of block {name}'s caps", t.template),
+                format!("give the block divisions, put it in a network whose neighbours give them, or give {}(n = [...])", t.template),
+            ))
+        }
+    };
+    let n12: [u32; 12] = std::array::from_fn(|e| {
+        (0..5)
+            .find(|&k| sheets[k].contains(&e))
+            .map_or(layers, |k| if k < 4 { cap[k] } else { layers })
+    });
+    let params = edge_params(b, &n12)?;
+    let mut host = HexBlocking {
+        curves: crate::blocking::hex::HEX_EDGES
+            .iter()
+            .enumerate()
+            .map(|(e, &(a, z))| {
+                crate::blocking::hex::straight_curve(
+                    &format!("E{e}"),
+                    b.corners[a],
+                    b.corners[z],
+                    &params[e],
+                )
+            })
+            .collect(),
+        ..HexBlocking::default()
+    };
+    apply_arcs(b, &b.corners, &mut host)?;
+    let (n, variants) = match &t.n {
+        Some(n) => (n.clone(), None),
+        None => {
+            let (n, count) = super::swept::choose(t, &cap, &host.curves)?;
+            (n, Some(count))
+        }
+    };
+    let elements = t.elements(&n, layers);
+    if crate::blocking::check_size(elements).is_err() {
+        return Err(too_large(elements));
+    }
+    let bl = super::swept::blocking(t, &n, &params, host.curves)?;
+    let mut internal = n;
+    internal.push(layers);
+    let labels = Labels {
+        name,
+        template: t.describe(),
+        external: n12.to_vec(),
+        internal,
+        variants,
+    };
+    finish(labels, bl, None, want_mesh)
 }
 
 /// An unrefined block: one hex, equal divisions on the four edges of each

@@ -1,12 +1,13 @@
 //! 3D blocks for the language: `box`/`hex` blocks with 12 (or 3) external
-//! divisions, `refine H with pair3d(n = [...] | choose = ...)`, extrusion of
-//! 2D results, their summaries and members. Span-free: the evaluator turns
+//! divisions, `refine H with pair3d(n = [...] | choose = ...)` or a swept
+//! 2D template, extrusion of 2D results, their summaries and members. Span-free: the evaluator turns
 //! a [`LangError`] into a diagnostic at the right place.
 //!
 //! Here: the block and result types, corners and divisions; `choose.rs`:
 //! building a block (structured, or `pair3d` given or chosen, with arcs
-//! and mirrored patterns); `extrusion.rs`: `extrude`; `members.rs`: the
-//! summary and members of a result.
+//! and mirrored patterns); `swept.rs`: a 2D template swept through a
+//! block (`refine H with pair(…, along = z)`); `extrusion.rs`: `extrude`;
+//! `members.rs`: the summary and members of a result.
 
 use crate::blocking::hex::HexBlocking;
 use crate::codes;
@@ -19,10 +20,12 @@ use std::rc::Rc;
 mod choose;
 mod extrusion;
 mod members;
+mod swept;
 
 pub use choose::edge_arc;
 pub use extrusion::{extrude, extrusion_cap, Extruded, Extrusion, Sweep};
 pub use members::{describe, member, needs_mesh, Member, MEMBERS};
+pub use swept::SweptTemplate;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum HexObjective {
@@ -45,6 +48,8 @@ impl HexObjective {
 pub enum HexRefinement {
     Given(Pair3d),
     Choose(HexObjective),
+    /// A 2D template swept through the block (`refine H with pair(…)`).
+    Swept(SweptTemplate),
 }
 
 /// A 3D block as defined in a script (before or after `refine`).
