@@ -10,6 +10,16 @@
 
 use crate::template::{Orientation, TemplateDef};
 
+/// What the user asked of one block edge's division number: a soft target
+/// count and hard bounds (`edge B[k] count n / >= n / <= n`), for the
+/// interval assignment of 2D and 3D networks.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct EdgeLimit {
+    pub count: Option<f64>,
+    pub min: Option<u32>,
+    pub max: Option<u32>,
+}
+
 /// Lower bound for every free internal number (1 for "all ≥ 1"; 0 also
 /// admits the zero-division variants).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -90,7 +90,15 @@ fn sheared_grid(turn: bool) -> (Vec<HexBlock>, [u32; 3]) {
 fn network(blocks: &[HexBlock], size: Option<f64>) -> HexNetwork {
     let names: Vec<String> = (0..blocks.len()).map(|i| format!("B{i}")).collect();
     let refs: Vec<(&str, &HexBlock)> = names.iter().map(String::as_str).zip(blocks).collect();
-    build(&refs, &HexNetworkOptions { size, mesh: true }).expect("network")
+    build(
+        &refs,
+        &HexNetworkOptions {
+            size,
+            mesh: true,
+            ..Default::default()
+        },
+    )
+    .expect("network")
 }
 
 /// Every cell face by its sorted node ids, with how many cells use it.

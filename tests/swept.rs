@@ -231,6 +231,7 @@ fn a_swept_block_in_a_network_changes_only_the_sheets_it_promises() {
         &HexNetworkOptions {
             size: Some(0.1),
             mesh: true,
+            ..Default::default()
         },
     )
     .expect("network");

@@ -79,6 +79,15 @@ pub struct EdgeLimits {
 }
 
 impl EdgeLimits {
+    /// Records `count n`, `>= n` or `<= n` (the last of each kind wins).
+    pub(super) fn set(&mut self, kind: syntax::LimitKind, n: u32, sp: Span) {
+        match kind {
+            syntax::LimitKind::Count => self.count = Some((n, sp)),
+            syntax::LimitKind::AtLeast => self.min = Some((n, sp)),
+            syntax::LimitKind::AtMost => self.max = Some((n, sp)),
+        }
+    }
+
     fn plain(&self) -> network::EdgeLimit {
         network::EdgeLimit {
             count: self.count.map(|c| c.0 as f64),
@@ -153,6 +162,8 @@ pub struct Session {
     pub hex_blocks: OrdMap<Name, crate::build::solid::HexBlock>,
     /// Where each 3D block was defined (for diagnostics naming it).
     hex_spans: OrdMap<Name, Span>,
+    /// `edge H[k] count n / >= n / <= n` of each 3D block (12 entries).
+    hex_limits: OrdMap<Name, Vec<EdgeLimits>>,
     /// Block names in definition order.
     pub block_order: imbl::Vector<String>,
     pub options: Options,
@@ -178,6 +189,7 @@ impl Session {
             blocks: OrdMap::new(),
             hex_blocks: OrdMap::new(),
             hex_spans: OrdMap::new(),
+            hex_limits: OrdMap::new(),
             block_order: imbl::Vector::new(),
             options,
             output: String::new(),

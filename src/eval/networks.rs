@@ -181,16 +181,43 @@ impl Session {
 
     /// Evaluates a field expression at a point: a positive number.
     pub(super) fn eval_field(&mut self, expr: &Expr, p: DVec2) -> R<f64> {
-        let saved = (
-            self.bindings.get("x").cloned(),
-            self.bindings.get("y").cloned(),
-        );
-        self.bindings
-            .insert("x".into(), Binding::Value(Value::Number(p.x)));
-        self.bindings
-            .insert("y".into(), Binding::Value(Value::Number(p.y)));
+        self.eval_field_at(
+            expr,
+            &[("x", p.x), ("y", p.y)],
+            &fmt_point(p),
+            "(x, y), e.g. field(0.02 + 0.1 * y)",
+        )
+    }
+
+    /// Evaluates a field expression at a 3D point (x, y and z bound).
+    pub(super) fn eval_field3(&mut self, expr: &Expr, p: glam::DVec3) -> R<f64> {
+        let shown = format!("({}, {}, {})", fmt_num(p.x), fmt_num(p.y), fmt_num(p.z));
+        self.eval_field_at(
+            expr,
+            &[("x", p.x), ("y", p.y), ("z", p.z)],
+            &shown,
+            "(x, y, z), e.g. field(0.02 + 0.1 * z)",
+        )
+    }
+
+    /// The field at the coordinates `at` (bound for the evaluation only).
+    fn eval_field_at(
+        &mut self,
+        expr: &Expr,
+        at: &[(&str, f64)],
+        shown: &str,
+        form: &str,
+    ) -> R<f64> {
+        let saved: Vec<(&str, Option<Binding>)> = at
+            .iter()
+            .map(|&(k, _)| (k, self.bindings.get(k).cloned()))
+            .collect();
+        for &(k, x) in at {
+            self.bindings
+                .insert(Name::from(k), Binding::Value(Value::Number(x)));
+        }
         let r = self.expr(expr);
-        for (k, v) in [("x", saved.0), ("y", saved.1)] {
+        for (k, v) in saved {
             match v {
                 Some(v) => {
                     self.bindings.insert(Name::from(k), v);
@@ -205,10 +232,15 @@ impl Session {
         if !(h.is_finite() && h > 0.0) {
             return Err(Diagnostic::error(
                 codes::SIZE_FIELD,
-                format!("the element size is {} at {}; it must be positive", fmt_num(h), fmt_point(p)),
+                format!(
+                    "the element size is {} at {shown}; it must be positive",
+                    fmt_num(h)
+                ),
             )
             .label(expr.span, "not a positive size here")
-            .help("a size field gives the wanted element length at (x, y), e.g. field(0.02 + 0.1 * y)")
+            .help(format!(
+                "a size field gives the wanted element length at {form}"
+            ))
             .into());
         }
         Ok(h)

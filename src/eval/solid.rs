@@ -448,12 +448,26 @@ impl Session {
         mesh: Option<crate::edge_mesh::EdgeMesh>,
         span: Option<Span>,
         label: Option<&syntax::StrLit>,
+        limits: &[(syntax::LimitKind, u32, Span)],
     ) -> R<()> {
         if let Some(l) = label {
             return Err(Diagnostic::error(codes::EDGE_NAME, "an edge of a 3D block is not a boundary patch")
                 .label(l.span, "edges of 3D blocks cannot be named")
                 .help("name its faces instead: face H[k] named \"inlet\" (faces 0..5 = x-min, x-max, y-min, y-max, z-min, z-max)")
                 .into());
+        }
+        if !limits.is_empty() {
+            let mut all = self
+                .hex_limits
+                .get(name_key(block))
+                .cloned()
+                .unwrap_or_else(|| vec![EdgeLimits::default(); 12]);
+            for &(kind, n, sp) in limits {
+                if let Some(l) = all.get_mut(k) {
+                    l.set(kind, n, sp);
+                }
+            }
+            self.hex_limits.insert(block.to_string().into(), all);
         }
         let Some(m) = mesh else { return Ok(()) };
         if matches!(m.shape, crate::edge_mesh::Shape::Arc { .. }) {
@@ -657,7 +671,7 @@ impl Session {
     pub(super) fn hex_network(
         &mut self,
         names: &[String],
-        size: Option<f64>,
+        size: Option<Value>,
         span: Span,
     ) -> R<Rc<Solid>> {
         let mut blocks = Vec::with_capacity(names.len());
@@ -675,8 +689,86 @@ impl Session {
             }
             blocks.push((n.clone(), b.clone()));
         }
-        let source = solid::HexNetworkSource { blocks, size };
+        let targets = match &size {
+            Some(Value::Field(expr)) => {
+                let expr = expr.clone();
+                Some(self.hex_edge_targets(&blocks, &expr, span)?)
+            }
+            _ => None,
+        };
+        let size = match size {
+            Some(Value::Number(x)) => Some(x),
+            _ => None,
+        };
+        let limits = names
+            .iter()
+            .map(|n| {
+                let l = self.hex_limits.get(name_key(n));
+                std::array::from_fn(|e| {
+                    l.and_then(|l| l.get(e))
+                        .map(|l| l.plain())
+                        .unwrap_or_default()
+                })
+            })
+            .collect();
+        let source = solid::HexNetworkSource {
+            blocks,
+            size,
+            targets,
+            limits,
+        };
         self.hex_network_from(&source, span, !self.options.check_only)
+    }
+
+    /// Wanted counts on every block edge of a 3D network: the edge's length
+    /// over the mean of the size field at five points along it.
+    fn hex_edge_targets(
+        &mut self,
+        blocks: &[(String, HexBlock)],
+        field: &Expr,
+        span: Span,
+    ) -> R<Vec<[f64; 12]>> {
+        let mut out = Vec::with_capacity(blocks.len());
+        for (name, b) in blocks {
+            let mut t = [0.0; 12];
+            for (e, want) in t.iter_mut().enumerate() {
+                let (i, j) = crate::blocking::hex::HEX_EDGES[e];
+                let arc = match b.edges[e].as_ref().map(|m| &m.shape) {
+                    Some(crate::edge_mesh::Shape::Arc3 { through }) => {
+                        solid::edge_arc(&b.corners, e, *through).ok()
+                    }
+                    _ => None,
+                };
+                let at = |u: f64| match &arc {
+                    Some(a) => a.at(u),
+                    None => b.corners[i].lerp(b.corners[j], u),
+                };
+                let length = match &arc {
+                    Some(a) => a.radius * a.sweep.abs(),
+                    None => (b.corners[j] - b.corners[i]).length(),
+                };
+                let mut h = 0.0;
+                for k in 0..5 {
+                    h += self.eval_field3(field, at((k as f64 + 0.5) / 5.0))? / 5.0;
+                }
+                let n = length / h;
+                if !(n.is_finite() && n <= 1e7) {
+                    return Err(Diagnostic::error(
+                        codes::SIZE_FIELD,
+                        format!(
+                            "the element size asks for {} divisions on edge {name}[{e}], more than the 10^7 an edge may have",
+                            if n.is_finite() { fmt_num(n.round()) } else { "infinitely many".to_string() },
+                        ),
+                    )
+                    .label(span, "element size too small for this edge")
+                    .help("give a size of at least the edge length / 10^7")
+                    .into());
+                }
+                *want = n;
+            }
+            out.push(t);
+        }
+        Ok(out)
     }
 
     fn hex_network_from(
@@ -689,6 +781,10 @@ impl Session {
             source.blocks.iter().map(|(n, b)| (n.as_str(), b)).collect();
         let options = network::hex::HexNetworkOptions {
             size: source.size,
+            wants: network::hex::SheetWants {
+                targets: source.targets.as_deref(),
+                limits: Some(&source.limits),
+            },
             mesh: want_mesh,
         };
         let net = network::hex::build(&refs, &options)
@@ -859,6 +955,68 @@ impl Session {
                     first.1, second.1
                 ))
             }
+            E::Infeasible {
+                templates,
+                fixed,
+                bounds,
+                minimal,
+            } => {
+                let mut parts: Vec<String> = templates
+                    .iter()
+                    .map(|&b| {
+                        let t = match &blocks[b].1.refinement {
+                            Some(HexRefinement::Swept(t)) => t.describe(),
+                            _ => "pair3d".to_string(),
+                        };
+                        format!("the {t} template of {}", name(b))
+                    })
+                    .collect();
+                parts.extend(fixed.iter().map(|(e, v)| format!("{} = {v}", edge(*e))));
+                parts.extend(bounds.iter().map(|(e, lower, v)| {
+                    format!("{} {} {v}", edge(*e), if *lower { ">=" } else { "<=" })
+                }));
+                let mut d = Diagnostic::error(
+                    codes::INTERVAL_INFEASIBLE,
+                    format!(
+                        "no division numbers satisfy {}: {}",
+                        if minimal {
+                            "this smallest set of conflicting constraints"
+                        } else {
+                            "these conflicting constraints"
+                        },
+                        parts.join(", ")
+                    ),
+                );
+                let mut seen = Vec::new();
+                for b in templates
+                    .iter()
+                    .copied()
+                    .chain(fixed.iter().map(|(e, _)| e.block))
+                {
+                    if !seen.contains(&b) {
+                        seen.push(b);
+                        d = d.label(at(b), format!("block {}", name(b)));
+                    }
+                }
+                for (e, lower, v) in &bounds {
+                    let lim = self
+                        .hex_limits
+                        .get(name_key(name(e.block)))
+                        .and_then(|l| l.get(e.edge))
+                        .and_then(|l| if *lower { l.min } else { l.max });
+                    if let Some((_, sp)) = lim {
+                        d = d.label(sp, format!("{} {} {v}", edge(*e), if *lower { ">=" } else { "<=" }));
+                    }
+                }
+                d.label(span, "in this network")
+                    .help("change one of these numbers or bounds, or turn a template (corner = …) so that it meets its neighbours")
+            }
+            E::AssignmentTooLarge => Diagnostic::error(
+                codes::INTERVAL_TOO_LARGE,
+                "the interval assignment of this 3D network is too large to solve",
+            )
+            .label(span, "in this network")
+            .help("give more division numbers explicitly"),
             E::Unresolved { edges } => {
                 let list: Vec<String> = edges.iter().take(8).map(|r| edge(*r)).collect();
                 let b = edges.first().map_or(0, |r| r.block);

@@ -219,26 +219,6 @@ impl Session {
             Some(v) => Some(self.edge_mesh_value(v)?),
             None => None,
         };
-        if self.hex_blocks.contains_key(name_key(&block)) {
-            return self.hex_edge(
-                &block,
-                k,
-                mesh,
-                value.as_ref().map(|v| v.span),
-                label.as_ref(),
-            );
-        }
-        if let Some(m) = &mesh {
-            if matches!(m.shape, Shape::Arc3 { .. }) {
-                return Err(Diagnostic::error(
-                    codes::EDGE,
-                    "a 2D block edge needs a 2D arc through-point",
-                )
-                .label(value.as_ref().map(|v| v.span).unwrap_or_default(), "3D point on a 2D block")
-                .help("write arc((x, y)) on 2D blocks; arc((x, y, z)) is for box(...)/hex(...) blocks")
-                .into());
-            }
-        }
         // `count n`, `>= n`, `<= n`: whole numbers >= 1
         let mut parsed = Vec::with_capacity(limits.len());
         for l in limits {
@@ -255,6 +235,27 @@ impl Session {
             }
             parsed.push((l.kind, n, l.span));
         }
+        if self.hex_blocks.contains_key(name_key(&block)) {
+            return self.hex_edge(
+                &block,
+                k,
+                mesh,
+                value.as_ref().map(|v| v.span),
+                label.as_ref(),
+                &parsed,
+            );
+        }
+        if let Some(m) = &mesh {
+            if matches!(m.shape, Shape::Arc3 { .. }) {
+                return Err(Diagnostic::error(
+                    codes::EDGE,
+                    "a 2D block edge needs a 2D arc through-point",
+                )
+                .label(value.as_ref().map(|v| v.span).unwrap_or_default(), "3D point on a 2D block")
+                .help("write arc((x, y)) on 2D blocks; arc((x, y, z)) is for box(...)/hex(...) blocks")
+                .into());
+            }
+        }
         if let Some(l) = label {
             check_patch_name(&l.value, l.span)?;
             if let Some(t) = patch_type {
@@ -265,13 +266,8 @@ impl Session {
             .blocks
             .get_mut(name_key(&block))
             .ok_or(Fail::Poisoned)?;
-        for (kind, n, sp) in parsed {
-            let lim = &mut st.edge_limits[k];
-            match kind {
-                syntax::LimitKind::Count => lim.count = Some((n, sp)),
-                syntax::LimitKind::AtLeast => lim.min = Some((n, sp)),
-                syntax::LimitKind::AtMost => lim.max = Some((n, sp)),
-            }
+        for &(kind, n, sp) in &parsed {
+            st.edge_limits[k].set(kind, n, sp);
         }
         if let Some(m) = mesh {
             st.spec.edges[k] = m;

@@ -5,8 +5,9 @@
 
 use super::chords::Chords;
 use super::{EdgeLimit, EdgeRef, NetworkError};
-use crate::build::{BlockSpec, Internal, Refinement};
+use crate::build::{BlockSpec, Internal};
 use crate::intervals::{self, Constraint, Relation, Var};
+use crate::template::TemplateDef;
 use std::collections::BTreeMap;
 
 /// Constraint tags: a template's rows carry its block index; given numbers,
@@ -17,7 +18,7 @@ const LOWER: usize = 1 << 42;
 const UPPER: usize = 1 << 43;
 
 /// One linear relation: terms, relation, right-hand side.
-type Row = (Vec<(usize, i64)>, Relation, i64);
+pub(crate) type Row = (Vec<(usize, i64)>, Relation, i64);
 
 /// What the user and the size field want of each block edge.
 struct Wants<'a> {
@@ -205,104 +206,22 @@ impl<'a> Assignment<'a> {
         let Internal::Choose { min, .. } = r.internal else {
             return;
         };
-        // the paper's templates with all numbers >= 1 have exact closed-form
-        // feasibility conditions on their external numbers (docs/design.md
-        // §3.3, §3.4); they make a much tighter problem than the internal numbers
-        let rows = match r.template.name {
-            "pair" if min == 1 => self.pair_rows(b, r),
-            "pair_apart" if min == 1 => self.pair_apart_rows(b, r),
-            _ => self.internal_rows(b, r, min),
-        };
+        let chords: Vec<usize> = (0..r.template.sides)
+            .map(|e| {
+                let (k, _) = r.orientation.block_edge(e as u8);
+                self.var_of[&self.chords.chord_of(b, k as usize)]
+            })
+            .collect();
+        let rows = template_rows(
+            r.template,
+            min,
+            &chords,
+            &mut self.vars,
+            &self.specs[b].name,
+        );
         for row in rows {
             self.push(b, row);
         }
-    }
-
-    /// The chord variable of template edge `e` of block `b`.
-    fn template_chord(&self, b: usize, r: &Refinement, e: usize) -> usize {
-        let (k, _) = r.orientation.block_edge(e as u8);
-        self.var_of[&self.chords.chord_of(b, k as usize)]
-    }
-
-    fn template_chords(&self, b: usize, r: &Refinement) -> Vec<usize> {
-        (0..4).map(|e| self.template_chord(b, r, e)).collect()
-    }
-
-    fn pair_rows(&self, b: usize, r: &Refinement) -> Vec<Row> {
-        let n = self.template_chords(b, r);
-        vec![
-            // N0 − N2 = N3 − N1 = n2 + n3 >= 2, N1 = n1 + n5 >= 2, N2 = n0 + n4 >= 2
-            (
-                vec![(n[0], 1), (n[2], -1), (n[3], -1), (n[1], 1)],
-                Relation::Eq,
-                0,
-            ),
-            (vec![(n[0], 1), (n[2], -1)], Relation::Ge, 2),
-            (vec![(n[1], 1)], Relation::Ge, 2),
-            (vec![(n[2], 1)], Relation::Ge, 2),
-        ]
-    }
-
-    fn pair_apart_rows(&mut self, b: usize, r: &Refinement) -> Vec<Row> {
-        let n = self.template_chords(b, r);
-        let k = self.vars.len();
-        self.vars
-            .push(Var::new(format!("{}.half_sum", self.specs[b].name), 2));
-        vec![
-            // the sum is even; n2, n1 >= 1; n4 + n5 >= 2; n0 + n3 = N2 >= 2
-            (
-                vec![(n[0], 1), (n[1], 1), (n[2], 1), (n[3], 1), (k, -2)],
-                Relation::Eq,
-                0,
-            ),
-            (
-                vec![(n[0], 1), (n[1], -1), (n[2], -1), (n[3], 1)],
-                Relation::Ge,
-                2,
-            ),
-            (
-                vec![(n[0], 1), (n[1], 1), (n[2], -1), (n[3], -1)],
-                Relation::Ge,
-                2,
-            ),
-            (
-                vec![(n[0], -1), (n[1], 1), (n[2], 1), (n[3], 1)],
-                Relation::Ge,
-                4,
-            ),
-            (vec![(n[2], 1)], Relation::Ge, 2),
-        ]
-    }
-
-    /// Any other template: one variable per internal number (at least
-    /// `min`, or its fixed value), each external number their sum.
-    fn internal_rows(&mut self, b: usize, r: &Refinement, min: u32) -> Vec<Row> {
-        let def = r.template;
-        let base = self.vars.len();
-        for (i, p) in def.params.iter().enumerate() {
-            let fixed = def
-                .fixed
-                .iter()
-                .find(|(j, _)| *j == i)
-                .map(|(_, v)| *v as i64);
-            let mut v = Var::new(
-                format!("{}.{p}", self.specs[b].name),
-                fixed.unwrap_or(min as i64),
-            );
-            if let Some(f) = fixed {
-                v = v.max(f);
-            }
-            self.vars.push(v);
-        }
-        (0..def.sides)
-            .map(|e| {
-                let mut terms = vec![(self.template_chord(b, r, e), 1)];
-                for &i in def.external[e] {
-                    terms.push((base + i, -1));
-                }
-                (terms, Relation::Eq, 0)
-            })
-            .collect()
     }
 
     /// The value of every variable and the proven gap, or what makes the
@@ -358,6 +277,90 @@ impl<'a> Assignment<'a> {
             fixed,
             bounds,
             minimal,
+        }
+    }
+}
+
+/// The rows that make the variables `chords` (one per template edge, in
+/// the template's own edge order) external numbers of template `def` with
+/// every internal number at least `min`; new variables (named after
+/// `block`) go to `vars`. The paper's templates with all numbers ≥ 1 have
+/// exact closed-form feasibility conditions on their external numbers
+/// (docs/design.md §3.3, §3.4): a much tighter problem than the internal
+/// numbers. Shared by 2D networks and the swept templates of 3D ones.
+pub(crate) fn template_rows(
+    def: &TemplateDef,
+    min: u32,
+    chords: &[usize],
+    vars: &mut Vec<Var>,
+    block: &str,
+) -> Vec<Row> {
+    let n = chords;
+    match def.name {
+        "pair" if min == 1 => vec![
+            // N0 − N2 = N3 − N1 = n2 + n3 >= 2, N1 = n1 + n5 >= 2, N2 = n0 + n4 >= 2
+            (
+                vec![(n[0], 1), (n[2], -1), (n[3], -1), (n[1], 1)],
+                Relation::Eq,
+                0,
+            ),
+            (vec![(n[0], 1), (n[2], -1)], Relation::Ge, 2),
+            (vec![(n[1], 1)], Relation::Ge, 2),
+            (vec![(n[2], 1)], Relation::Ge, 2),
+        ],
+        "pair_apart" if min == 1 => {
+            let k = vars.len();
+            vars.push(Var::new(format!("{block}.half_sum"), 2));
+            vec![
+                // the sum is even; n2, n1 >= 1; n4 + n5 >= 2; n0 + n3 = N2 >= 2
+                (
+                    vec![(n[0], 1), (n[1], 1), (n[2], 1), (n[3], 1), (k, -2)],
+                    Relation::Eq,
+                    0,
+                ),
+                (
+                    vec![(n[0], 1), (n[1], -1), (n[2], -1), (n[3], 1)],
+                    Relation::Ge,
+                    2,
+                ),
+                (
+                    vec![(n[0], 1), (n[1], 1), (n[2], -1), (n[3], -1)],
+                    Relation::Ge,
+                    2,
+                ),
+                (
+                    vec![(n[0], -1), (n[1], 1), (n[2], 1), (n[3], 1)],
+                    Relation::Ge,
+                    4,
+                ),
+                (vec![(n[2], 1)], Relation::Ge, 2),
+            ]
+        }
+        // any other template: one variable per internal number (at least
+        // `min`, or its fixed value), each external number their sum
+        _ => {
+            let base = vars.len();
+            for (i, p) in def.params.iter().enumerate() {
+                let fixed = def
+                    .fixed
+                    .iter()
+                    .find(|(j, _)| *j == i)
+                    .map(|(_, v)| *v as i64);
+                let mut v = Var::new(format!("{block}.{p}"), fixed.unwrap_or(min as i64));
+                if let Some(f) = fixed {
+                    v = v.max(f);
+                }
+                vars.push(v);
+            }
+            (0..def.sides)
+                .map(|e| {
+                    let mut terms = vec![(n[e], 1)];
+                    for &i in def.external[e] {
+                        terms.push((base + i, -1));
+                    }
+                    (terms, Relation::Eq, 0)
+                })
+                .collect()
         }
     }
 }

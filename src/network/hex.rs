@@ -30,7 +30,10 @@ use crate::union_find::UnionFind;
 use glam::DVec3;
 use std::collections::{BTreeMap, VecDeque};
 
+mod assign;
 mod surfaces;
+
+pub use assign::SheetWants;
 
 /// Edge `edge` (VTK order) of block `block` (network order).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
@@ -112,6 +115,17 @@ pub enum HexNetworkError {
     Unresolved {
         edges: Vec<HexEdgeRef>,
     },
+    /// No division numbers meet the templates, given numbers and bounds
+    /// together: a conflict set (minimal when proven so).
+    Infeasible {
+        templates: Vec<usize>,
+        fixed: Vec<(HexEdgeRef, u32)>,
+        /// Edge, lower (true) or upper bound, value.
+        bounds: Vec<(HexEdgeRef, bool, u32)>,
+        minimal: bool,
+    },
+    /// The interval assignment hit its search limit.
+    AssignmentTooLarge,
     /// Two blocks give one shared edge different edge meshes.
     EdgeMeshConflict {
         a: HexEdgeRef,
@@ -159,9 +173,12 @@ pub struct HexNetwork {
 
 /// What to build a 3D network with, besides its blocks.
 #[derive(Debug, Clone, Copy, Default)]
-pub struct HexNetworkOptions {
-    /// A uniform element size for the sheets without a number.
+pub struct HexNetworkOptions<'a> {
+    /// A uniform element size: every edge wants its length over it (when
+    /// `wants` has no targets of its own).
     pub size: Option<f64>,
+    /// Wanted counts and bounds of the block edges (interval assignment).
+    pub wants: SheetWants<'a>,
     /// Fill the fine mesh (false under `blk check`).
     pub mesh: bool,
 }
@@ -192,7 +209,21 @@ pub fn build(
     // which faces are shared, and whether a template may share them, before
     // any number: a singular face met by a neighbour is the deeper problem
     let shared_faces = topo.shared_faces(blocks)?;
-    let (external, sheets) = sheet_numbers(blocks, &topo, options.size)?;
+    // a uniform size is a target on every edge
+    let uniform: Option<Vec<[f64; 12]>> = match (options.wants.targets, options.size) {
+        (None, Some(h)) => Some(
+            blocks
+                .iter()
+                .map(|(_, b)| std::array::from_fn(|e| edge_length(b, e) / h))
+                .collect(),
+        ),
+        _ => None,
+    };
+    let wants = SheetWants {
+        targets: options.wants.targets.or(uniform.as_deref()),
+        limits: options.wants.limits,
+    };
+    let (external, sheets) = sheet_numbers(blocks, &topo, &wants)?;
     topo.sheets = sheets;
     let curves = shared_curves(blocks, &topo, &external)?;
     let mut built = Vec::with_capacity(blocks.len());
@@ -556,7 +587,7 @@ fn inside_hex(p: DVec3, c: &[DVec3; 8], tol: f64) -> bool {
 fn sheet_numbers(
     blocks: &[(&str, &HexBlock)],
     topo: &Topology,
-    size: Option<f64>,
+    wants: &SheetWants,
 ) -> Result<(Vec<[u32; 12]>, usize), HexNetworkError> {
     let slots = 12 * blocks.len();
     let mut classes = UnionFind::new(slots);
@@ -647,28 +678,12 @@ fn sheet_numbers(
             Some(_) => {}
         }
     }
-    // sheets without a number: the best fit to the size, else an error
+    // sheets without a number: the interval assignment
     let mut members: BTreeMap<usize, Vec<usize>> = BTreeMap::new();
     for (s, &root) in sheet.iter().enumerate() {
         members.entry(root).or_default().push(s);
     }
-    for (root, slots_of) in &members {
-        if number.contains_key(root) {
-            continue;
-        }
-        let Some(h) = size else {
-            return Err(HexNetworkError::Unresolved {
-                edges: slots_of.iter().map(|&s| slot_ref(s)).collect(),
-            });
-        };
-        let lengths: Vec<f64> = slots_of
-            .iter()
-            .map(|&s| edge_length(blocks[s / 12].1, s % 12))
-            .collect();
-        let mean = lengths.iter().sum::<f64>() / lengths.len().max(1) as f64;
-        let n = (mean / h).round().clamp(1.0, f64::from(u32::MAX));
-        number.insert(*root, (slots_of[0], n as u32));
-    }
+    assign::assign(blocks, &sheet, &members, &mut number, wants)?;
     let mut out = vec![[0u32; 12]; blocks.len()];
     for s in 0..slots {
         out[s / 12][s % 12] = number[&sheet[s]].1;
@@ -1173,7 +1188,14 @@ mod tests {
             .map(|(i, b)| (format!("B{i}"), b))
             .collect();
         let refs: Vec<(&str, &HexBlock)> = named.iter().map(|(n, b)| (n.as_str(), *b)).collect();
-        build(&refs, &HexNetworkOptions { size, mesh: true })
+        build(
+            &refs,
+            &HexNetworkOptions {
+                size,
+                mesh: true,
+                ..Default::default()
+            },
+        )
     }
 
     fn n3(n: [u32; 3]) -> Option<[u32; 12]> {

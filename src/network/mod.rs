@@ -33,14 +33,7 @@ pub struct EdgeRef {
     pub edge: usize,
 }
 
-/// What the user asked of one block edge's division number: a soft target
-/// count and hard bounds.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct EdgeLimit {
-    pub count: Option<f64>,
-    pub min: Option<u32>,
-    pub max: Option<u32>,
-}
+pub use crate::divisions::EdgeLimit;
 
 /// Why two edges are linked in one chord.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

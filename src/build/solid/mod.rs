@@ -102,6 +102,10 @@ pub struct Solid {
 pub struct HexNetworkSource {
     pub blocks: Vec<(String, HexBlock)>,
     pub size: Option<f64>,
+    /// Wanted counts of every block edge from a size field.
+    pub targets: Option<Vec<[f64; 12]>>,
+    /// `edge H[k] count n / >= n / <= n` of every block.
+    pub limits: Vec<[crate::divisions::EdgeLimit; 12]>,
 }
 
 impl Solid {

@@ -216,10 +216,11 @@ fn hex_network(s: &mut Session, a: &Args, names: &[String]) -> R<Value> {
     }
     let size = match a.named.get("size") {
         None => None,
-        Some((Value::Number(x), _, _)) if *x > 0.0 && x.is_finite() => Some(*x),
+        Some((Value::Number(x), _, _)) if *x > 0.0 && x.is_finite() => Some(Value::Number(*x)),
+        Some((Value::Field(f), _, _)) => Some(Value::Field(f.clone())),
         Some((other, sp, _)) => {
             return Err(type_error(
-                "a positive element size (a number; fields are 2D only)",
+                "a positive element size or a field(…) of x, y and z",
                 other,
                 *sp,
                 "",

@@ -1,0 +1,248 @@
+//! The interval assignment of 3D networks: sheets get their numbers from
+//! size goals, the edges' bounds and the templates that choose their
+//! internal numbers (a swept 2D template, `pair3d`), checked against
+//! brute-force enumeration and through the language.
+
+use blkmesh::build::solid::{box_corners, HexBlock, HexObjective, HexRefinement, SweptTemplate};
+use blkmesh::build::Objective;
+use blkmesh::divisions::{feasible, Bounds};
+use blkmesh::network::hex::{build, HexNetwork, HexNetworkError, HexNetworkOptions, SheetWants};
+use blkmesh::network::EdgeLimit;
+use blkmesh::template::Orientation;
+use glam::DVec3;
+mod common;
+
+fn bx(lo: [f64; 3], hi: [f64; 3], n: Option<[u32; 3]>) -> HexBlock {
+    HexBlock {
+        corners: box_corners(DVec3::from(lo), DVec3::from(hi)).expect("box"),
+        divisions: n.map(|n| blkmesh::build::solid::expand_divisions(&n).expect("n")),
+        refinement: None,
+        pattern: 1,
+        edges: Default::default(),
+        face_names: Default::default(),
+        built: None,
+    }
+}
+
+fn swept_choose(b: &mut HexBlock, template: &'static str, corner: u8) {
+    b.refinement = Some(HexRefinement::Swept(SweptTemplate {
+        template,
+        n: None,
+        objective: Objective::MaxMinAngle,
+        min: 1,
+        orientation: Orientation::new(corner, false, 4),
+        axis: 2,
+        layers: None,
+    }));
+}
+
+fn net(
+    blocks: &[(&str, &HexBlock)],
+    size: Option<f64>,
+    limits: Option<&[[EdgeLimit; 12]]>,
+) -> Result<HexNetwork, HexNetworkError> {
+    build(
+        blocks,
+        &HexNetworkOptions {
+            size,
+            wants: SheetWants {
+                targets: None,
+                limits,
+            },
+            mesh: true,
+        },
+    )
+}
+
+/// `Σ |N − goal| / goal` over the sheets, one goal per sheet (the mean of
+/// its edges' lengths over h — here every edge of a sheet has one length).
+fn objective(pairs: &[(u32, f64)]) -> f64 {
+    pairs
+        .iter()
+        .map(|&(n, g)| (f64::from(n) - g).abs() / g)
+        .sum()
+}
+
+#[test]
+fn a_swept_choice_gets_numbers_it_can_meet_and_the_best_ones() {
+    // W (wall row, plain) under T (pair_apart swept along z, choosing) under
+    // F (core, plain); only the z-layers are given. The free sheets: W's x
+    // (= T's bottom), T's top (= F's x), T's two sides, W's and F's y.
+    let (h1, h2, h3) = (0.3, 1.4, 3.0);
+    let w = bx([0.0, 0.0, 0.0], [2.0, h1, 1.0], None);
+    let mut t = bx([0.0, h1, 0.0], [2.0, h2, 1.0], None);
+    swept_choose(&mut t, "pair_apart", 0);
+    let f = bx([0.0, h2, 0.0], [2.0, h3, 1.0], Some([1, 1, 3]));
+    let mut f = f;
+    f.divisions = None;
+    let mut limits = vec![[EdgeLimit::default(); 12]; 3];
+    limits[0][8].count = Some(3.0); // W's z
+    limits[0][8].min = Some(3);
+    limits[0][8].max = Some(3);
+    for h in [0.1, 0.13, 0.17, 0.25] {
+        let blocks = [("W", &w), ("T", &t), ("F", &f)];
+        let n = net(&blocks, Some(h), Some(&limits)).expect("network");
+        let e = &n.external;
+        let cap = [e[1][0], e[1][1], e[1][2], e[1][3]];
+        assert!(
+            feasible(&blkmesh::template::PAIR_APART, &cap, Bounds { min: 1 }),
+            "h = {h}: T's caps {cap:?} are not pair_apart's"
+        );
+        // brute force over the four free cap numbers and W's, F's y
+        let g_x = 2.0 / h;
+        let g_side = (h2 - h1) / h;
+        let (g_wy, g_fy) = (h1 / h, (h3 - h2) / h);
+        let got = objective(&[
+            (cap[0], g_x),
+            (cap[2], g_x),
+            (cap[1], g_side),
+            (cap[3], g_side),
+            (e[0][1], g_wy),
+            (e[2][1], g_fy),
+        ]);
+        let mut best = f64::INFINITY;
+        let span = |g: f64| (1..=(3.0 * g).ceil() as u32 + 2).collect::<Vec<u32>>();
+        for &n0 in &span(g_x) {
+            for &n2 in &span(g_x) {
+                for &n1 in &span(g_side) {
+                    for &n3 in &span(g_side) {
+                        // pair_apart keeps its sides equal and changes N0 by
+                        // an even number: a cheap filter before the exact test
+                        if n1 != n3 || n0 < n2 + 2 || (n0 - n2) % 2 != 0 {
+                            continue;
+                        }
+                        if !feasible(
+                            &blkmesh::template::PAIR_APART,
+                            &[n0, n1, n2, n3],
+                            Bounds { min: 1 },
+                        ) {
+                            continue;
+                        }
+                        let o = objective(&[(n0, g_x), (n2, g_x), (n1, g_side), (n3, g_side)]);
+                        best = best.min(o);
+                    }
+                }
+            }
+        }
+        // W's and F's y are free: their best is the rounded goal
+        best += objective(&[
+            (g_wy.round().max(1.0) as u32, g_wy),
+            (g_fy.round().max(1.0) as u32, g_fy),
+        ]);
+        assert!(
+            got <= best * 1.01 + 1e-12,
+            "h = {h}: assignment {got} (caps {cap:?}), brute force {best}"
+        );
+        assert_eq!(e[0][8], 3);
+        assert_eq!(
+            n.mesh.as_ref().map(|m| m.cells.len() as u64),
+            Some(n.blocking.elements())
+        );
+    }
+}
+
+#[test]
+fn a_pair3d_choice_in_a_network_gets_its_cut_sum() {
+    // B (pair3d choosing, corner 0 at the origin: its faces at corner 0 on
+    // the boundary) with A beyond its x-max face, sized
+    let mut b = bx([0.0; 3], [1.0; 3], None);
+    b.refinement = Some(HexRefinement::Choose(HexObjective::MaxMinJacobian));
+    let a = bx([1.0, 0.0, 0.0], [2.0, 1.0, 1.0], None);
+    let blocks = [("B", &b), ("A", &a)];
+    let n = net(&blocks, Some(0.2), None).expect("network");
+    let e = n.external[0];
+    let c: Vec<i64> = [(0, 2), (3, 1), (8, 9)]
+        .iter()
+        .map(|&(o, away)| i64::from(e[o]) - i64::from(e[away]))
+        .collect();
+    assert!(
+        c[0] >= 2 && c.iter().all(|&x| x == c[0]),
+        "cut sums {c:?} of {e:?}"
+    );
+    // A's face against B is B's x-max face: A's y and z are B's away numbers
+    assert_eq!(n.external[1][1], e[1]);
+    assert_eq!(n.external[1][8], e[9]);
+}
+
+#[test]
+fn bounds_and_counts_steer_the_sheets_and_conflicts_name_them() {
+    let a = bx([0.0; 3], [1.0; 3], None);
+    let b = bx([1.0, 0.0, 0.0], [2.0, 1.0, 1.0], None);
+    let blocks = [("A", &a), ("B", &b)];
+    let mut limits = vec![[EdgeLimit::default(); 12]; 2];
+    limits[1][1].min = Some(9); // B's y edge: at least 9 (A's y too: one sheet)
+                                // A's x edge 0 wants 7: a count is the goal of its edge, the sheet's
+                                // goal the mean over its four edges (7, 4, 4, 4 → 4.75)
+    limits[0][0].count = Some(7.0);
+    let n = net(&blocks, Some(0.25), Some(&limits)).expect("network");
+    assert_eq!(n.external[0][1], 9);
+    assert_eq!(n.external[0][3], 9);
+    assert_eq!(n.external[0][0], 5);
+    assert_eq!(n.external[1][0], 4);
+    assert_eq!(n.external[0][8], 4);
+    // a lower bound above an upper one on the same sheet
+    limits[0][3].max = Some(5);
+    match net(&blocks, Some(0.25), Some(&limits)) {
+        Err(HexNetworkError::Infeasible { bounds, .. }) => {
+            assert_eq!(bounds.len(), 2, "{bounds:?}");
+        }
+        other => panic!(
+            "expected an infeasible assignment, got {:?}",
+            other.map(|n| n.external)
+        ),
+    }
+}
+
+#[test]
+fn the_language_gives_3d_networks_size_fields_bounds_and_choices() {
+    let dir = common::scratch("hex-intervals");
+    let src = "block W = box((0, 0, 0), (2, 0.3, 1))\n\
+               block T = box((0, 0.3, 0), (2, 1.4, 1))\n\
+               refine T with pair_apart(choose = max_min_angle, along = z)\n\
+               block F = box((0, 1.4, 0), (2, 3, 1))\n\
+               edge W[8] <= 4\n\
+               edge F[1] <= 5\n\
+               let D = network(W, T, F, size = field(0.1 + 0.05 * y))\n\
+               print D.N\n";
+    let path = dir.path().join("d.blk");
+    std::fs::write(&path, src).expect("script");
+    let out = common::blk().arg("run").arg(&path).output().expect("blk");
+    assert!(out.status.success(), "{}", common::stderr(&out));
+    let text = common::stdout(&out);
+    let n: Vec<u32> = text
+        .trim()
+        .trim_start_matches('[')
+        .trim_end_matches(']')
+        .split(',')
+        .map(|x| x.trim().parse().expect("number"))
+        .collect();
+    assert_eq!(n.len(), 36, "{text}");
+    let (w, t, f) = (&n[0..12], &n[12..24], &n[24..36]);
+    // W's z sheet is every z edge of the network (they share faces)
+    assert!(w[8] == 4 && t[8] == 4 && f[11] == 4, "W's z bound: {text}");
+    assert!(f[1] <= 5, "F's y bound: {text}");
+    // the field is finer at the wall: W's x (its goal 2 / 0.1075) above F's
+    assert!(w[0] > f[0], "{text}");
+    assert!(feasible(
+        &blkmesh::template::PAIR_APART,
+        &[t[0], t[1], t[2], t[3]],
+        Bounds { min: 1 }
+    ));
+    // bounds the template cannot meet (pair_apart changes N0 against N2)
+    // are a coded diagnostic with the conflicting set
+    let bad = src.replace(
+        "edge F[1] <= 5\n",
+        "edge F[1] <= 5\nedge T[0] >= 10\nedge T[0] <= 10\nedge T[2] >= 10\nedge T[2] <= 10\n",
+    );
+    std::fs::write(&path, bad).expect("script");
+    let out = common::blk().arg("run").arg(&path).output().expect("blk");
+    assert!(!out.status.success());
+    let err = common::stderr(&out);
+    assert!(err.contains("blk::interval-infeasible"), "{err}");
+    assert!(err.contains("pair_apart swept"), "{err}");
+    assert!(err.contains("template of T"), "{err}");
+    assert!(
+        err.contains("T[0] >= 10") || err.contains("T[0] <= 10"),
+        "{err}"
+    );
+}
