@@ -149,8 +149,10 @@ def one_case(dict_path: Path, blk: Path, env, keep: Path | None):
         diffs = []
         if mine["cells"] != bm["cells"]:
             diffs.append(f"cells {mine['cells']} vs {bm['cells']}")
-        if mine["regions"] != 1:
-            diffs.append(f"{mine['regions']} regions")
+        # one region, or as many as blockMesh's (an overset mesh and its
+        # background are two)
+        if mine["regions"] != bm["regions"]:
+            diffs.append(f"{mine['regions']} regions vs {bm['regions']}")
         if cmp["points_a"] != cmp["points_b"]:
             diffs.append(f"points {cmp['points_b']} vs {cmp['points_a']}")
         if cmp["max_dev"] > 1e-9:

@@ -29,11 +29,50 @@ pub enum PatchKind {
     Cyclic {
         partner: String,
     },
+    /// OpenFOAM's `mappedPatch` (or `mappedWall` with `wall`): values are
+    /// sampled from elsewhere (an inlet fed from a plane downstream, a
+    /// region coupling). `entries` are its dictionary entries
+    /// (`sampleMode nearestCell; offset (0 0.1 0); …`), checked by
+    /// [`mapped_entries`] and written as given.
+    Mapped {
+        wall: bool,
+        entries: String,
+    },
+}
+
+/// The entries of a mapped patch, one `key value…` per `;`, checked: keys
+/// are words, values hold no braces, quotes or `;`, and `sampleMode` is
+/// there (OpenFOAM needs it). Returns them trimmed, or what is wrong.
+pub fn mapped_entries(text: &str) -> Result<Vec<String>, String> {
+    let mut out = Vec::new();
+    for raw in text.split(';') {
+        let e = raw.split_whitespace().collect::<Vec<_>>().join(" ");
+        if e.is_empty() {
+            continue;
+        }
+        let key = e.split(' ').next().unwrap_or_default();
+        let word = key.chars().next().is_some_and(|c| c.is_ascii_alphabetic())
+            && key.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
+        if !word {
+            return Err(format!("`{key}` is not an entry name"));
+        }
+        if e.split_once(' ').is_none() {
+            return Err(format!("the entry `{key}` has no value"));
+        }
+        if e.contains(['{', '}', '"', '\\']) {
+            return Err(format!("the entry `{e}` holds braces or quotes"));
+        }
+        out.push(e);
+    }
+    if !out.iter().any(|e| e.starts_with("sampleMode ")) {
+        return Err("a mapped patch needs `sampleMode` (nearestCell, nearestPatchFace, …)".into());
+    }
+    Ok(out)
 }
 
 impl PatchKind {
     /// The words of the language (`type WORD`), in OpenFOAM's spelling.
-    pub const WORDS: [&'static str; 8] = [
+    pub const WORDS: [&'static str; 10] = [
         "patch",
         "wall",
         "symmetry",
@@ -42,9 +81,12 @@ impl PatchKind {
         "wedge",
         "overset",
         "cyclic",
+        "mappedPatch",
+        "mappedWall",
     ];
 
-    /// A kind from its word; `cyclic` needs its partner patch's name.
+    /// A kind from its word; `cyclic` needs its partner patch's name, a
+    /// mapped patch its entries (checked by the caller).
     pub fn from_word(word: &str, partner: Option<&str>) -> Option<PatchKind> {
         Some(match word {
             "patch" => PatchKind::Patch,
@@ -56,6 +98,10 @@ impl PatchKind {
             "overset" => PatchKind::Overset,
             "cyclic" => PatchKind::Cyclic {
                 partner: partner?.to_string(),
+            },
+            "mappedPatch" | "mappedWall" => PatchKind::Mapped {
+                wall: word == "mappedWall",
+                entries: mapped_entries(partner?).ok()?.join("; ") + ";",
             },
             _ => return None,
         })
@@ -72,6 +118,8 @@ impl PatchKind {
             PatchKind::Wedge => "wedge",
             PatchKind::Overset => "overset",
             PatchKind::Cyclic { .. } => "cyclic",
+            PatchKind::Mapped { wall: false, .. } => "mappedPatch",
+            PatchKind::Mapped { wall: true, .. } => "mappedWall",
         }
     }
 }

@@ -1,28 +1,18 @@
 //! The interval assignment of 3D networks: sheets get their numbers from
 //! size goals, the edges' bounds and the templates that choose their
 //! internal numbers (a swept 2D template, `pair3d`), checked against
-//! brute-force enumeration and through the language.
+//! brute-force enumeration and through the language; and `apart`, which
+//! keeps touching blocks apart instead of refusing the T-junction.
 
-use blkmesh::build::solid::{box_corners, HexBlock, HexObjective, HexRefinement, SweptTemplate};
+use blkmesh::build::solid::{HexBlock, HexObjective, HexRefinement, SweptTemplate};
 use blkmesh::build::Objective;
 use blkmesh::divisions::{feasible, Bounds};
 use blkmesh::network::hex::{build, HexNetwork, HexNetworkError, HexNetworkOptions, SheetWants};
 use blkmesh::network::EdgeLimit;
 use blkmesh::template::Orientation;
-use glam::DVec3;
 mod common;
 
-fn bx(lo: [f64; 3], hi: [f64; 3], n: Option<[u32; 3]>) -> HexBlock {
-    HexBlock {
-        corners: box_corners(DVec3::from(lo), DVec3::from(hi)).expect("box"),
-        divisions: n.map(|n| blkmesh::build::solid::expand_divisions(&n).expect("n")),
-        refinement: None,
-        pattern: 1,
-        edges: Default::default(),
-        face_names: Default::default(),
-        built: None,
-    }
-}
+use common::hex_box as bx;
 
 fn swept_choose(b: &mut HexBlock, template: &'static str, corner: u8) {
     b.refinement = Some(HexRefinement::Swept(SweptTemplate {
@@ -50,6 +40,7 @@ fn net(
                 limits,
             },
             mesh: true,
+            apart: false,
         },
     )
 }
@@ -245,4 +236,29 @@ fn the_language_gives_3d_networks_size_fields_bounds_and_choices() {
         err.contains("T[0] >= 10") || err.contains("T[0] <= 10"),
         "{err}"
     );
+}
+
+#[test]
+fn apart_keeps_touching_blocks_apart_instead_of_refusing_them() {
+    // B sits on A's top face, smaller than it: a T-junction
+    let a = bx([0.0; 3], [4.0, 4.0, 1.0], Some([4, 4, 1]));
+    let b = bx([1.0, 1.0, 1.0], [2.0, 2.0, 2.0], Some([3, 3, 3]));
+    let blocks = [("A", &a), ("B", &b)];
+    match net(&blocks, None, None) {
+        Err(HexNetworkError::TJunction { .. }) => {}
+        other => panic!("expected a T-junction, got {:?}", other.map(|n| n.external)),
+    }
+    let n = build(
+        &blocks,
+        &HexNetworkOptions {
+            apart: true,
+            mesh: true,
+            ..Default::default()
+        },
+    )
+    .expect("apart");
+    let m = n.mesh.as_ref().expect("mesh");
+    // two separate meshes: every node of one, then the other's
+    assert_eq!(m.cells.len(), 16 + 27);
+    assert_eq!(m.nodes.len(), 5 * 5 * 2 + 4 * 4 * 4);
 }

@@ -197,22 +197,8 @@ fn a_size_gives_the_sheets_without_numbers_their_counts() {
     assert_eq!(net.external[1][8], 2);
 }
 
-/// Runs a script; its stderr and whether it failed.
 fn run(source: &str) -> (bool, String) {
-    let dir = common::scratch("hex-network");
-    let path = dir.path().join("case.blk");
-    std::fs::write(&path, source).expect("script");
-    let out = common::blk()
-        .arg("run")
-        .arg(&path)
-        .arg("--out")
-        .arg(dir.path())
-        .output()
-        .expect("blk");
-    (
-        out.status.success(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
+    common::run_script("hex-network", source)
 }
 
 #[test]

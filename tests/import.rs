@@ -121,8 +121,13 @@ fn import_and_compare(label: &str, case: &Path) -> Compared {
     let bm = foam("blockmesh", &[case]);
     let ours = foam("check", &[&blk_case]);
     let cmp = foam("compare", &[case, &blk_case]);
-    assert_eq!(ours["regions"], 1, "{label}: {ours}");
-    assert_eq!(ours["coincident_points"], 0, "{label}: {ours}");
+    // one region, or blockMesh's count (an overset mesh and its background)
+    assert_eq!(ours["regions"], bm["regions"], "{label}: {ours}\n{bm}");
+    // none, or as many as blockMesh's (separate meshes may touch at nodes)
+    assert_eq!(
+        ours["coincident_points"], bm["coincident_points"],
+        "{label}: {ours}\n{bm}"
+    );
     assert_eq!(bm["cells"], ours["cells"], "{label}: cells");
     assert_eq!(cmp["points_a"], cmp["points_b"], "{label}: {cmp}");
     // blockMesh writes the patches a dict lists even when empty; blk writes
@@ -208,6 +213,12 @@ const MATCHING_TUTORIALS: &[&str] = &[
     "mesh/refineMesh/refineFieldDirs",
     // cyclic patches
     "multiphase/interIsoFoam/discInConstantFlowCyclicBCs",
+    // an overset rotor inside its background: two regions, kept apart
+    "incompressible/overPimpleDyMFoam/simpleRotor",
+    // a mappedPatch inlet with its sampling entries
+    "multiphase/reactingTwoPhaseEulerFoam/RAS/wallBoiling1D",
+    // a listed patch called `walls` of type symmetry
+    "multiphase/interPhaseChangeFoam/cavitatingBullet",
 ];
 
 #[test]

@@ -207,15 +207,7 @@ fn a_swept_template_on_a_straight_uniform_box_is_a_smoothing_fixed_point() {
 fn a_swept_block_in_a_network_changes_only_the_sheets_it_promises() {
     // I | K | O along x, one cell thick in z; K is a pair swept along z with
     // N = [12, 5, 7, 10]: I meets its left side (10), O its right side (5)
-    let bx = |lo: [f64; 3], hi: [f64; 3], n: Option<[u32; 3]>| HexBlock {
-        corners: box_corners(DVec3::from(lo), DVec3::from(hi)).expect("box"),
-        divisions: n.map(|n| blkmesh::build::solid::expand_divisions(&n).expect("n")),
-        refinement: None,
-        pattern: 1,
-        edges: Default::default(),
-        face_names: Default::default(),
-        built: None,
-    };
+    let bx = common::hex_box;
     let i = bx([0.0, 0.0, 0.0], [1.0, 1.0, 0.1], Some([6, 10, 2]));
     let mut k = bx([1.0, 0.0, 0.0], [2.0, 1.0, 0.1], None);
     k.refinement = Some(HexRefinement::Swept(swept(
@@ -273,21 +265,6 @@ fn a_swept_block_in_a_network_changes_only_the_sheets_it_promises() {
     assert_eq!(interior_at(2.0), 10);
 }
 
-/// Runs a script; whether it succeeded and its stderr.
-fn run(source: &str) -> (bool, String) {
-    let dir = common::scratch("swept");
-    let path = dir.path().join("case.blk");
-    std::fs::write(&path, source).expect("script");
-    let out = common::blk()
-        .arg("run")
-        .arg(&path)
-        .arg("--out")
-        .arg(dir.path())
-        .output()
-        .expect("blk");
-    (out.status.success(), common::stderr(&out))
-}
-
 #[test]
 fn misuses_of_a_swept_template_are_coded_diagnostics() {
     let plain = "block A = box((0, 0, 0), (1, 1, 1)) divisions [4, 4, 4]\n";
@@ -329,7 +306,7 @@ fn misuses_of_a_swept_template_are_coded_diagnostics() {
             "takes one orientation",
         ),
     ] {
-        let (ok, err) = run(&source);
+        let (ok, err) = common::run_script("swept", &source);
         assert!(!ok, "{case}: the script ran");
         assert!(err.contains(code), "{case}: expected {code}:\n{err}");
         assert!(err.contains(words), "{case}: expected «{words}»:\n{err}");

@@ -115,6 +115,9 @@ pub(super) fn quality_line(q: &crate::quality::Quality) -> String {
 pub(super) fn describe_kind(k: &crate::boundary::PatchKind) -> String {
     match k {
         crate::boundary::PatchKind::Cyclic { partner } => format!("cyclic({partner:?})"),
+        k @ crate::boundary::PatchKind::Mapped { entries, .. } => {
+            format!("{}({entries:?})", k.word())
+        }
         k => k.word().to_string(),
     }
 }

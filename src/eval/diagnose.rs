@@ -461,15 +461,7 @@ impl Session {
         );
         let mut d = Diagnostic::error(
             codes::INTERVAL_INFEASIBLE,
-            format!(
-                "no division numbers satisfy {}: {}",
-                if minimal {
-                    "this smallest set of conflicting constraints"
-                } else {
-                    "these conflicting constraints"
-                },
-                parts.join(", ")
-            ),
+            conflict_message(&parts, minimal),
         );
         let mut seen = vec![];
         for &b in &templates {
@@ -624,4 +616,18 @@ impl Session {
         }
         d.help(help.join("\n")).into()
     }
+}
+
+/// The message of an infeasible interval assignment (2D or 3D): what
+/// conflicts, and whether the set is proven smallest.
+pub(super) fn conflict_message(parts: &[String], minimal: bool) -> String {
+    format!(
+        "no division numbers satisfy {}: {}",
+        if minimal {
+            "this smallest set of conflicting constraints"
+        } else {
+            "these conflicting constraints"
+        },
+        parts.join(", ")
+    )
 }

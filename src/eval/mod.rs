@@ -314,6 +314,9 @@ impl Session {
         match self.bindings.get(name_key(name)) {
             Some(Binding::Value(v)) => Ok(v.clone()),
             Some(Binding::Poisoned) => Err(Fail::Poisoned),
+            // flags (`network(…, apart = true)`) are the numbers 1 and 0
+            None if name == "true" => Ok(Value::Number(1.0)),
+            None if name == "false" => Ok(Value::Number(0.0)),
             None => {
                 let cands: Vec<&str> = self.bindings.keys().map(|s| &**s).collect();
                 let mut d =

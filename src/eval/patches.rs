@@ -30,8 +30,21 @@ impl Session {
         use crate::boundary::PatchKind;
         let partner = t.partner.as_ref().map(|p| p.value.as_str());
         if let Some(p) = &t.partner {
-            check_patch_name(&p.value, p.span)?;
-            if t.word.name != "cyclic" {
+            let mapped = t.word.name == "mappedPatch" || t.word.name == "mappedWall";
+            if mapped {
+                if let Err(why) = crate::boundary::mapped_entries(&p.value) {
+                    return Err(Diagnostic::error(
+                        codes::PATCH_TYPE,
+                        format!("the entries of a {} patch: {why}", t.word.name),
+                    )
+                    .label(p.span, "OpenFOAM entries")
+                    .help("write them as in a blockMeshDict: type mappedPatch(\"sampleMode nearestCell; sampleRegion region0; samplePatch none; offset (0.05 0 0);\")")
+                    .into());
+                }
+            } else {
+                check_patch_name(&p.value, p.span)?;
+            }
+            if t.word.name != "cyclic" && !mapped {
                 return Err(Diagnostic::error(
                     codes::PATCH_TYPE,
                     format!("only `cyclic` names a partner, not `{}`", t.word.name),
@@ -46,6 +59,10 @@ impl Session {
                 Diagnostic::error(codes::PATCH_TYPE, "a cyclic patch needs its partner")
                     .label(t.word.span, "no partner")
                     .help("write type cyclic(\"outlet\") on the inlet, naming the patch it repeats")
+            } else if t.word.name.starts_with("mapped") {
+                Diagnostic::error(codes::PATCH_TYPE, format!("a {} patch needs its entries", t.word.name))
+                    .label(t.word.span, "no entries")
+                    .help(format!("write type {}(\"sampleMode nearestCell; sampleRegion region0; samplePatch none; offset (0.05 0 0);\")", t.word.name))
             } else {
                 let mut d = Diagnostic::error(
                     codes::PATCH_TYPE,

@@ -672,6 +672,7 @@ impl Session {
         &mut self,
         names: &[String],
         size: Option<Value>,
+        apart: bool,
         span: Span,
     ) -> R<Rc<Solid>> {
         let mut blocks = Vec::with_capacity(names.len());
@@ -716,6 +717,7 @@ impl Session {
             size,
             targets,
             limits,
+            apart,
         };
         self.hex_network_from(&source, span, !self.options.check_only)
     }
@@ -786,6 +788,7 @@ impl Session {
                 limits: Some(&source.limits),
             },
             mesh: want_mesh,
+            apart: source.apart,
         };
         let net = network::hex::build(&refs, &options)
             .map_err(|e| self.hex_network_diag(e, &source.blocks, span))?;
@@ -893,17 +896,21 @@ impl Session {
             )
             .label(span, "in this network")
             .help("a face joins at most two blocks, one on each side"),
-            E::SplitFace { block, face: f, other, other_face }
-                if matches!(blocks[block].1.refinement, Some(HexRefinement::Swept(_))) =>
-            {
-                let t = match &blocks[block].1.refinement {
-                    Some(HexRefinement::Swept(t)) => t.describe(),
-                    _ => String::new(),
+            E::SplitFace { block, face: f, other, other_face } => {
+                let (what, help) = match &blocks[block].1.refinement {
+                    Some(HexRefinement::Swept(t)) => (
+                        format!("is a cap of the swept template ({}): it carries the 2D template's blocking, which no grid meets", t.describe()),
+                        "a swept template joins other blocks with its four faces along the sweep; keep its caps on the boundary, or sweep it along another axis (along = x | y | z)",
+                    ),
+                    _ => (
+                        "carries pair3d's singularity pair (it is at corner 0)".to_string(),
+                        "a pair3d block joins other blocks with its faces away from corner 0 (x-max, y-max, z-max); list its corners so that corner 0 is on the boundary",
+                    ),
                 };
                 Diagnostic::error(
                     codes::NETWORK,
                     format!(
-                        "{} is a cap of the swept template ({t}): it carries the 2D template's blocking, which no grid meets, but {} meets it with its {} face",
+                        "{} {what}, but {} meets it with its {} face",
                         face(block, f),
                         name(other),
                         FACES[other_face]
@@ -912,21 +919,8 @@ impl Session {
                 .label(at(block), format!("block {} is refined", name(block)))
                 .label(at(other), format!("block {}", name(other)))
                 .label(span, "in this network")
-                .help("a swept template joins other blocks with its four faces along the sweep; keep its caps on the boundary, or sweep it along another axis (along = x | y | z)")
+                .help(help)
             }
-            E::SplitFace { block, face: f, other, other_face } => Diagnostic::error(
-                codes::NETWORK,
-                format!(
-                    "{} carries pair3d's singularity pair (it is at corner 0), but {} meets it with its {} face",
-                    face(block, f),
-                    name(other),
-                    FACES[other_face]
-                ),
-            )
-            .label(at(block), format!("block {} is refined", name(block)))
-            .label(at(other), format!("block {}", name(other)))
-            .label(span, "in this network")
-            .help("a pair3d block joins other blocks with its faces away from corner 0 (x-max, y-max, z-max); list its corners so that corner 0 is on the boundary"),
             E::UnmatchedFace { block, face: f } => Diagnostic::error(
                 codes::NETWORK,
                 format!("the sub-block faces of {} do not lie on one grid of the shared face", face(block, f)),
@@ -977,15 +971,7 @@ impl Session {
                 }));
                 let mut d = Diagnostic::error(
                     codes::INTERVAL_INFEASIBLE,
-                    format!(
-                        "no division numbers satisfy {}: {}",
-                        if minimal {
-                            "this smallest set of conflicting constraints"
-                        } else {
-                            "these conflicting constraints"
-                        },
-                        parts.join(", ")
-                    ),
+                    super::diagnose::conflict_message(&parts, minimal),
                 );
                 let mut seen = Vec::new();
                 for b in templates

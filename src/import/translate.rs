@@ -762,6 +762,9 @@ fn translate_inner(t: &mut Tr, entries: &[Entry], dict_name: &str) -> R<String> 
                         ..
                     }],
                 ) => Some(w.clone()),
+                // a mapped patch carries its entries where a cyclic names
+                // its partner
+                _ if kind == "mappedPatch" || kind == "mappedWall" => Some(mapped_text(body)),
                 _ => None,
             };
             if let Some(tr) = find(body, "transform") {
@@ -1050,9 +1053,13 @@ fn translate_inner(t: &mut Tr, entries: &[Entry], dict_name: &str) -> R<String> 
         }
     }
     let mut named: BTreeMap<[usize; 4], String> = BTreeMap::new();
+    // the default patch's line goes before the faces: a listed patch may
+    // share a name with blk's own default
+    let faces_at = s.len();
     for p in &patches {
         let ty = match (&p.partner, p.kind.as_str()) {
             (Some(q), "cyclic") => format!("cyclic(\"{q}\")"),
+            (Some(q), k @ ("mappedPatch" | "mappedWall")) => format!("{k}(\"{q}\")"),
             _ => p.kind.clone(),
         };
         for (face, loc) in &p.faces {
@@ -1117,16 +1124,90 @@ fn translate_inner(t: &mut Tr, entries: &[Entry], dict_name: &str) -> R<String> 
                 "blockMesh refuses this too; list the remaining faces in the patch, or rename it (or set `defaultPatch { name …; }`)",
             );
         }
-        let _ = writeln!(s, "boundary default \"{default_name}\" type {default_type}   # blockMesh's defaultPatch: {unnamed} block faces");
+        s.insert_str(faces_at, &format!("boundary default \"{default_name}\" type {default_type}   # blockMesh's defaultPatch: {unnamed} block faces\n"));
+    } else if patches.iter().any(|p| p.name == "walls") {
+        // every face is listed, but blk's own default patch is called
+        // `walls` (a wall): give it blockMesh's name so the listed `walls`
+        // keeps its type
+        s.insert_str(faces_at, &format!("boundary default \"{default_name}\" type {default_type}   # blockMesh's defaultPatch (no block face is left for it)\n"));
     }
     let list: Vec<String> = (0..blocks.len()).map(|b| format!("B{b}")).collect();
-    let _ = writeln!(s, "let mesh = network({})", list.join(", "));
+    // blocks that share no vertex with the rest (an overset mesh in its
+    // background, the sides of a sliding interface) are separate meshes
+    // to blockMesh, however they touch: keep them apart in blk too
+    let mut groups = crate::union_find::UnionFind::new(blocks.len());
+    let mut first_user: BTreeMap<usize, usize> = BTreeMap::new();
+    for (bi, b) in blocks.iter().enumerate() {
+        for &v in &b.corners {
+            match first_user.get(&v) {
+                Some(&other) => groups.union(bi, other),
+                None => {
+                    first_user.insert(v, bi);
+                }
+            }
+        }
+    }
+    let mut roots = groups.roots();
+    roots.sort_unstable();
+    roots.dedup();
+    if roots.len() > 1 {
+        let _ = writeln!(
+            s,
+            "# {} groups of blocks share no vertex: separate meshes, as blockMesh keeps them",
+            roots.len()
+        );
+        let _ = writeln!(s, "let mesh = network({}, apart = true)", list.join(", "));
+    } else {
+        let _ = writeln!(s, "let mesh = network({})", list.join(", "));
+    }
     let _ = writeln!(s, "write mesh \"constant/polyMesh\"");
     if t.errors.is_empty() {
         Ok(s)
     } else {
         Err(())
     }
+}
+
+/// A mapped patch's entries as OpenFOAM text (`sampleMode nearestCell;
+/// offset (0 0.1 0);`): every entry but the type, the faces and the groups.
+fn mapped_text(body: &[Entry]) -> String {
+    fn node(n: &Node, out: &mut String) {
+        match &n.kind {
+            Kind::Num(x) => out.push_str(format!("{x:?}").trim_end_matches(".0")),
+            Kind::Word(w) => out.push_str(w),
+            Kind::Str(s) => out.push_str(&format!("\"{s}\"")),
+            Kind::List(items) => {
+                out.push('(');
+                for (i, it) in items.iter().enumerate() {
+                    if i > 0 {
+                        out.push(' ');
+                    }
+                    node(it, out);
+                }
+                out.push(')');
+            }
+            Kind::Dict(_) => out.push('{'),
+        }
+    }
+    let mut out = String::new();
+    for e in body {
+        if matches!(
+            e.key.as_str(),
+            "type" | "faces" | "inGroups" | "physicalType"
+        ) {
+            continue;
+        }
+        if !out.is_empty() {
+            out.push(' ');
+        }
+        out.push_str(&e.key);
+        for n in &e.value {
+            out.push(' ');
+            node(n, &mut out);
+        }
+        out.push(';');
+    }
+    out
 }
 
 fn check_patch(t: &mut Tr, name: &str, kind: &str, partner: Option<&str>, loc: Loc) {
@@ -1141,6 +1222,15 @@ fn check_patch(t: &mut Tr, name: &str, kind: &str, partner: Option<&str>, loc: L
     match kind {
         "patch" | "wall" | "symmetry" | "symmetryPlane" | "empty" | "overset" => {}
         "cyclic" if partner.is_some() => {}
+        "mappedPatch" | "mappedWall" => {
+            if let Err(why) = crate::boundary::mapped_entries(partner.unwrap_or_default()) {
+                t.unsupported(
+                    loc,
+                    &format!("the entries of the mapped patch `{name}` ({why})"),
+                    "blk writes a mapped patch's plain `key value;` entries as they are",
+                );
+            }
+        }
         "cyclic" => t.entry_err(
             loc,
             format!("the cyclic patch `{name}` has no `neighbourPatch`"),
@@ -1150,7 +1240,7 @@ fn check_patch(t: &mut Tr, name: &str, kind: &str, partner: Option<&str>, loc: L
         _ => t.unsupported(
             loc,
             &format!("the patch type `{kind}` of `{name}`"),
-            "blk writes patch, wall, symmetry, symmetryPlane, empty, overset and cyclic patches",
+            "blk writes patch, wall, symmetry, symmetryPlane, empty, overset, cyclic, mappedPatch and mappedWall patches",
         ),
     }
 }

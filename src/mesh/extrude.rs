@@ -157,30 +157,34 @@ pub fn extrude_blocking(blocking: &Blocking, positions: &[glam::DVec2], z: &[f64
     let hexes = blocking
         .sub_blocks
         .iter()
-        .map(|sb| {
-            let c = sb.corners;
-            let top = |v: VertexId| VertexId(v.0 + nv as u32);
-            Hex {
-                name: sb.name.clone(),
-                corners: [
-                    c[0],
-                    c[1],
-                    c[2],
-                    c[3],
-                    top(c[0]),
-                    top(c[1]),
-                    top(c[2]),
-                    top(c[3]),
-                ],
-                dims: [sb.dims[0], sb.dims[1], layers],
-            }
-        })
+        .map(|sb| prism(sb, nv as u32, layers))
         .collect();
     HexBlocking {
         vertices,
         hexes,
         curves,
         surfaces: Vec::new(),
+    }
+}
+
+/// The hex swept from 2D sub-block `sb` through `layers` layers, its top
+/// vertices `nv` after its bottom ones (2D vertex v at v and v + nv).
+pub fn prism(sb: &crate::blocking::SubBlock, nv: u32, layers: u32) -> Hex {
+    let c = sb.corners;
+    let top = |v: VertexId| VertexId(v.0 + nv);
+    Hex {
+        name: sb.name.clone(),
+        corners: [
+            c[0],
+            c[1],
+            c[2],
+            c[3],
+            top(c[0]),
+            top(c[1]),
+            top(c[2]),
+            top(c[3]),
+        ],
+        dims: [sb.dims[0], sb.dims[1], layers],
     }
 }
 

@@ -146,15 +146,10 @@ impl<'a> Assignment<'a> {
         for (&c, edges) in members {
             var_of.insert(c, vars.len());
             let first = edges[0];
-            let mut v = Var::new(format!("{}[{}]", specs[first.block].name, first.edge), 1);
-            let goals: Vec<f64> = edges.iter().filter_map(|&e| wants.goal(e)).collect();
-            if !goals.is_empty() {
-                let mean = goals.iter().sum::<f64>() / goals.len() as f64;
-                if mean > 0.0 && mean.is_finite() {
-                    v = v.goal(mean);
-                }
-            }
-            vars.push(v);
+            vars.push(goal_var(
+                format!("{}[{}]", specs[first.block].name, first.edge),
+                edges.iter().filter_map(|&e| wants.goal(e)),
+            ));
         }
         Assignment {
             specs,
@@ -278,6 +273,19 @@ impl<'a> Assignment<'a> {
             bounds,
             minimal,
         }
+    }
+}
+
+/// A division-number variable (≥ 1) whose soft goal is the mean of
+/// `goals` (none when there are none): one chord's in 2D, one sheet's in 3D.
+pub(crate) fn goal_var(name: String, goals: impl Iterator<Item = f64>) -> Var {
+    let (sum, n) = goals.fold((0.0, 0usize), |(s, n), g| (s + g, n + 1));
+    let v = Var::new(name, 1);
+    let mean = sum / n.max(1) as f64;
+    if n > 0 && mean > 0.0 && mean.is_finite() {
+        v.goal(mean)
+    } else {
+        v
     }
 }
 

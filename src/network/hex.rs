@@ -181,6 +181,10 @@ pub struct HexNetworkOptions<'a> {
     pub wants: SheetWants<'a>,
     /// Fill the fine mesh (false under `blk check`).
     pub mesh: bool,
+    /// Blocks that touch without sharing a whole face (an overset mesh in
+    /// its background, the two sides of a sliding interface) stay apart,
+    /// as blockMesh leaves them: no T-junction or overlap check.
+    pub apart: bool,
 }
 
 /// The host faces in VTK face order (x-min, x-max, y-min, y-max, z-min,
@@ -205,7 +209,7 @@ pub fn build(
             return Err(HexNetworkError::Pattern { block: b });
         }
     }
-    let mut topo = Topology::of(blocks)?;
+    let mut topo = Topology::of(blocks, options.apart)?;
     // which faces are shared, and whether a template may share them, before
     // any number: a singular face met by a neighbour is the deeper problem
     let shared_faces = topo.shared_faces(blocks)?;
@@ -300,7 +304,7 @@ struct Topology {
 }
 
 impl Topology {
-    fn of(blocks: &[(&str, &HexBlock)]) -> Result<Topology, HexNetworkError> {
+    fn of(blocks: &[(&str, &HexBlock)], apart: bool) -> Result<Topology, HexNetworkError> {
         let (tol, near) = tolerances(blocks);
         let mut points: Vec<DVec3> = Vec::new();
         let mut owner: Vec<(usize, usize)> = Vec::new();
@@ -344,7 +348,9 @@ impl Topology {
             }
             corner.push(ids);
         }
-        check_contacts(blocks, &corner, &points, tol)?;
+        if !apart {
+            check_contacts(blocks, &corner, &points, tol)?;
+        }
         let mut edge_index: BTreeMap<(usize, usize), usize> = BTreeMap::new();
         let mut edge_ends = Vec::new();
         let mut edges = Vec::with_capacity(blocks.len());

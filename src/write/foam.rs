@@ -418,12 +418,19 @@ fn write_boundary_2d(
     writeln!(w, ");")
 }
 
-/// `neighbourPatch` of a cyclic patch (blockMesh matches the faces).
+/// `neighbourPatch` of a cyclic patch (blockMesh matches the faces), the
+/// entries of a mapped one.
 fn neighbour_line(kind: &crate::boundary::PatchKind) -> String {
     match kind {
         crate::boundary::PatchKind::Cyclic { partner } => {
             format!("        neighbourPatch {};\n", word(partner))
         }
+        crate::boundary::PatchKind::Mapped { entries, .. } => entries
+            .split(';')
+            .map(str::trim)
+            .filter(|e| !e.is_empty())
+            .map(|e| format!("        {e};\n"))
+            .collect(),
         _ => String::new(),
     }
 }

@@ -176,3 +176,34 @@ pub fn run_in(dir: &Path, name: &str, source: &str) -> String {
     std::fs::write(&script, source).expect("script");
     run_file(&script, dir)
 }
+
+/// Runs `source` as a script with `blk run` in a scratch folder: whether it
+/// succeeded, and its stderr.
+pub fn run_script(tag: &str, source: &str) -> (bool, String) {
+    let dir = scratch(tag);
+    let path = dir.path().join("case.blk");
+    std::fs::write(&path, source).expect("script");
+    let out = blk()
+        .arg("run")
+        .arg(&path)
+        .arg("--out")
+        .arg(dir.path())
+        .output()
+        .expect("blk");
+    (out.status.success(), stderr(&out))
+}
+
+/// An axis-aligned hex block from `lo` to `hi`, with `[nx, ny, nz]` or no
+/// divisions.
+pub fn hex_box(lo: [f64; 3], hi: [f64; 3], n: Option<[u32; 3]>) -> blkmesh::build::solid::HexBlock {
+    use blkmesh::build::solid::{box_corners, expand_divisions, HexBlock};
+    HexBlock {
+        corners: box_corners(glam::DVec3::from(lo), glam::DVec3::from(hi)).expect("box"),
+        divisions: n.map(|n| expand_divisions(&n).expect("divisions")),
+        refinement: None,
+        pattern: 1,
+        edges: Default::default(),
+        face_names: Default::default(),
+        built: None,
+    }
+}

@@ -106,6 +106,8 @@ pub struct HexNetworkSource {
     pub targets: Option<Vec<[f64; 12]>>,
     /// `edge H[k] count n / >= n / <= n` of every block.
     pub limits: Vec<[crate::divisions::EdgeLimit; 12]>,
+    /// `network(…, apart = true)`: touching blocks stay apart.
+    pub apart: bool,
 }
 
 impl Solid {

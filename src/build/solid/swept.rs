@@ -17,7 +17,7 @@
 
 use super::{err, LangError};
 use crate::blocking::hex::{Hex, HexBlocking, HexCurve, HexVertex, CORNER_STU, HEX_EDGES};
-use crate::blocking::{Blocking, Curve, CurveId, VertexId};
+use crate::blocking::{Blocking, Curve, CurveId};
 use crate::build::Objective;
 use crate::codes;
 use crate::template::{instantiate, Orientation, TemplateDef};
@@ -295,24 +295,7 @@ pub fn blocking(
     let hexes: Vec<Hex> = b2
         .sub_blocks
         .iter()
-        .map(|sb| {
-            let c = sb.corners;
-            let top = |v: VertexId| VertexId(v.0 + nv as u32);
-            Hex {
-                name: sb.name.clone(),
-                corners: [
-                    c[0],
-                    c[1],
-                    c[2],
-                    c[3],
-                    top(c[0]),
-                    top(c[1]),
-                    top(c[2]),
-                    top(c[3]),
-                ],
-                dims: [sb.dims[0], sb.dims[1], layers],
-            }
-        })
+        .map(|sb| crate::mesh::extrude::prism(sb, nv as u32, layers))
         .collect();
     let mut bl = HexBlocking {
         vertices,

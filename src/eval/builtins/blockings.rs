@@ -118,7 +118,7 @@ fn sub_block_dims(dims: Option<(Value, Span)>, quads: usize) -> R<Vec<[u32; 2]>>
 /// `network(A, B, …, size = h, transitions = r)`: the blocks are checked
 /// and the network built (without a mesh) now, so errors point at the call.
 pub(super) fn network(s: &mut Session, a: &Args) -> R<Value> {
-    a.allow(&["size", "transitions"])?;
+    a.allow(&["size", "transitions", "apart"])?;
     let mut names: Vec<String> = Vec::new();
     for (v, sp) in &a.pos {
         match v {
@@ -140,6 +140,14 @@ pub(super) fn network(s: &mut Session, a: &Args) -> R<Value> {
     }
     if a.pos.iter().any(|(v, _)| holds_hex_block(v)) {
         return hex_network(s, a, &names);
+    }
+    if let Some((_, sp, _)) = a.named.get("apart") {
+        return Err(
+            Diagnostic::error(codes::ARGUMENT, "`apart` is for networks of 3D blocks")
+                .label(*sp, "in a 2D network")
+                .help("2D blocks of a network must meet edge to edge")
+                .into(),
+        );
     }
     let key = names.join(",");
     if let Some((v, sp, _)) = a.named.get("size") {
@@ -227,7 +235,12 @@ fn hex_network(s: &mut Session, a: &Args, names: &[String]) -> R<Value> {
             ))
         }
     };
-    let net = s.hex_network(names, size, a.span)?;
+    let apart = match a.named.get("apart") {
+        None => false,
+        Some((Value::Number(x), _, _)) if *x == 1.0 || *x == 0.0 => *x == 1.0,
+        Some((other, sp, _)) => return Err(type_error("true or false", other, *sp, "")),
+    };
+    let net = s.hex_network(names, size, apart, a.span)?;
     Ok(Value::Solid(net))
 }
 

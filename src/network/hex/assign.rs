@@ -11,7 +11,7 @@
 use super::{HexEdgeRef, HexNetworkError};
 use crate::build::solid::{HexBlock, HexRefinement};
 use crate::intervals::{self, Constraint, Relation, Var};
-use crate::network::assign::template_rows;
+use crate::network::assign::{goal_var, template_rows};
 use crate::network::EdgeLimit;
 use crate::template::hex::{OTHER_EDGES, O_EDGE};
 use std::collections::BTreeMap;
@@ -169,15 +169,10 @@ impl<'a> Problem<'a> {
         for (&root, of) in members {
             var_of.insert(root, vars.len());
             let first = of[0];
-            let mut v = Var::new(format!("{}[{}]", blocks[first / 12].0, first % 12), 1);
-            let goals: Vec<f64> = of.iter().filter_map(|&s| wants.goal(s)).collect();
-            if !goals.is_empty() {
-                let mean = goals.iter().sum::<f64>() / goals.len() as f64;
-                if mean > 0.0 && mean.is_finite() {
-                    v = v.goal(mean);
-                }
-            }
-            vars.push(v);
+            vars.push(goal_var(
+                format!("{}[{}]", blocks[first / 12].0, first % 12),
+                of.iter().filter_map(|&s| wants.goal(s)),
+            ));
         }
         Problem {
             blocks,

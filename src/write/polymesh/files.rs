@@ -226,6 +226,11 @@ fn write_boundary(
         if patch.kind != PatchKind::Patch {
             writeln!(w, "        inGroups        1({});", patch.kind.word())?;
         }
+        if let PatchKind::Mapped { entries, .. } = &patch.kind {
+            for e in entries.split(';').map(str::trim).filter(|e| !e.is_empty()) {
+                writeln!(w, "        {e};")?;
+            }
+        }
         if let PatchKind::Cyclic { partner } = &patch.kind {
             // OpenFOAM works out the translation from the matched faces
             writeln!(
