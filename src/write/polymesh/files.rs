@@ -51,13 +51,22 @@ pub fn write_file(
                 }
                 c.finish()?;
             } else {
-                // text lines into chunks: `{:?}` for the floats (the bytes
-                // OpenFOAM reads back exactly), one line buffer reused
+                // text lines into chunks: the shortest round-trip text of
+                // each float (the bytes OpenFOAM reads back exactly), one
+                // line buffer reused
                 let mut c = Chunked::new(w);
                 let mut line = Vec::with_capacity(80);
+                let mut f = ryu::Buffer::new();
                 for p in &mesh.points {
                     line.clear();
-                    writeln!(line, "({:?} {:?} {:?})", p.x, p.y, p.z)?;
+                    line.push(b'(');
+                    for (k, x) in [p.x, p.y, p.z].into_iter().enumerate() {
+                        if k > 0 {
+                            line.push(b' ');
+                        }
+                        push_float(&mut line, x, &mut f);
+                    }
+                    line.extend_from_slice(b")\n");
                     c.put_slice(&line)?;
                 }
                 c.finish()?;
@@ -334,4 +343,65 @@ pub fn remove_stale_zones(dir: &std::path::Path) -> io::Result<()> {
         }
     }
     Ok(())
+}
+
+/// Appends the shortest text of `x` that reads back as `x` (what OpenFOAM
+/// needs to read the points exactly): ryu's digits in the decimal form of
+/// Rust's `{:?}` for |x| in [1e-4, 1e16), `{:?}` itself (its exponent
+/// form) elsewhere. The two pick different digits only when two shortest
+/// texts are equally close (…797.2 or …797.3 for a value between them).
+fn push_float(out: &mut Vec<u8>, x: f64, f: &mut ryu::Buffer) {
+    let a = x.abs();
+    if x.is_finite() && (a == 0.0 || (1e-4..1e16).contains(&a)) {
+        out.extend_from_slice(f.format_finite(x).as_bytes());
+    } else {
+        out.extend_from_slice(format!("{x:?}").as_bytes());
+    }
+}
+
+#[cfg(test)]
+mod float_tests {
+    use super::push_float;
+
+    #[test]
+    fn floats_are_the_shortest_text_that_reads_back() {
+        let mut f = ryu::Buffer::new();
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let mut check = |x: f64| {
+            let mut out = Vec::new();
+            push_float(&mut out, x, &mut f);
+            let text = String::from_utf8(out).unwrap_or_default();
+            let debug = format!("{x:?}");
+            // reads back exactly, as short as `{:?}`, in its form
+            assert_eq!(text.parse::<f64>().ok(), Some(x), "{text}");
+            assert_eq!(text.len(), debug.len(), "{text} vs {debug}");
+            assert_eq!(text.contains('e'), debug.contains('e'), "{text} vs {debug}");
+            if x.abs() < 1e9 {
+                // everyday coordinates: the very same bytes
+                assert_eq!(text, debug);
+            }
+        };
+        for x in [
+            0.0, -0.0, 1.0, -1.0, 0.1, 1e-4, 9.99e-5, 1e-5, 1e15, 1e16, 9.999e15, 123.456, 1e-300,
+            1e300,
+        ] {
+            check(x);
+        }
+        for _ in 0..200_000 {
+            let bits = next();
+            let x = f64::from_bits(bits);
+            if x.is_finite() {
+                check(x);
+            }
+            // coordinates of everyday sizes
+            let m = (next() % 1_000_000_007) as f64 / 1e3 - 5e5;
+            check(m * 10f64.powi((next() % 30) as i32 - 15));
+        }
+    }
 }
