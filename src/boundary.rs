@@ -40,9 +40,12 @@ pub enum PatchKind {
     },
 }
 
-/// The entries of a mapped patch, one `key value…` per `;`, checked: keys
-/// are words, values hold no braces, quotes or `;`, and `sampleMode` is
-/// there (OpenFOAM needs it). Returns them trimmed, or what is wrong.
+/// The entries of a mapped patch, one `key value…` per `;`, checked so
+/// that they cannot break the file they are written into: keys are words
+/// and not the ones blk writes (`type`, `nFaces`, …), values hold no
+/// braces, quotes, comments, `#`, `$` or `/`, their parentheses balance,
+/// and `sampleMode` is there (OpenFOAM needs it). Returns them trimmed,
+/// or what is wrong.
 pub fn mapped_entries(text: &str) -> Result<Vec<String>, String> {
     let mut out = Vec::new();
     for raw in text.split(';') {
@@ -59,8 +62,38 @@ pub fn mapped_entries(text: &str) -> Result<Vec<String>, String> {
         if e.split_once(' ').is_none() {
             return Err(format!("the entry `{key}` has no value"));
         }
-        if e.contains(['{', '}', '"', '\\']) {
-            return Err(format!("the entry `{e}` holds braces or quotes"));
+        if e.contains(['{', '}', '"', '\\', '#', '$', '/']) {
+            return Err(format!(
+                "the entry `{e}` holds braces, quotes, comments, `#`, `$` or `/`"
+            ));
+        }
+        let mut depth = 0i32;
+        for c in e.chars() {
+            depth += match c {
+                '(' => 1,
+                ')' => -1,
+                _ => 0,
+            };
+            if depth < 0 {
+                break;
+            }
+        }
+        if depth != 0 {
+            return Err(format!("the parentheses of `{e}` do not balance"));
+        }
+        // what the writers put there themselves
+        if [
+            "type",
+            "faces",
+            "nFaces",
+            "startFace",
+            "inGroups",
+            "physicalType",
+            "neighbourPatch",
+        ]
+        .contains(&key)
+        {
+            return Err(format!("`{key}` is written by blk itself"));
         }
         out.push(e);
     }

@@ -262,3 +262,80 @@ fn apart_keeps_touching_blocks_apart_instead_of_refusing_them() {
     assert_eq!(m.cells.len(), 16 + 27);
     assert_eq!(m.nodes.len(), 5 * 5 * 2 + 4 * 4 * 4);
 }
+
+#[test]
+fn the_review_cases_are_diagnostics_or_right_meshes() {
+    let plain = "block A = box((0, 0, 0), (1, 1, 1)) divisions [4, 4, 4]\n";
+    for (case, source, code, words) in [
+        (
+            "entries that would break the boundary file",
+            format!("{plain}face A[0] named \"inlet\" type mappedPatch(\"sampleMode nearestCell; offset (0 0 0)) /*\")\n"),
+            "blk::patch-type",
+            "comments",
+        ),
+        (
+            "an entry blk writes itself",
+            format!("{plain}face A[1] named \"outlet\" type mappedPatch(\"sampleMode nearestCell; startFace 0\")\n"),
+            "blk::patch-type",
+            "written by blk itself",
+        ),
+        (
+            "unbalanced parentheses",
+            format!("{plain}face A[1] named \"outlet\" type mappedPatch(\"sampleMode nearestCell; offset (0 0 0\")\n"),
+            "blk::patch-type",
+            "do not balance",
+        ),
+        (
+            "layers beyond the limit",
+            "block H = box((0, 0, 0), (1, 1, 1))\nrefine H with pair(n = [4, 3, 1, 4, 3, 2], layers = 4000000000)\n".to_string(),
+            "blk::argument",
+            "from 1 to 10^7",
+        ),
+        (
+            "a choosing swept block in a network without a number across",
+            "block B = box((0, 0, 0), (1, 1, 1))\nrefine B with pair(choose = max_min_angle, along = z)\nprint network(B)\n".to_string(),
+            "blk::unresolved-divisions",
+            "",
+        ),
+        (
+            "layers against the block's divisions while choosing",
+            "block B = box((0, 0, 0), (1, 1, 1)) divisions [12, 5, 7, 10, 12, 5, 7, 10, 8, 8, 8, 8]\nrefine B with pair(choose = max_min_angle, along = z, layers = 3)\nprint B\n".to_string(),
+            "blk::divisions-mismatch",
+            "8",
+        ),
+        (
+            "a numeric size too small",
+            format!("{plain}print network(A, size = 0.0000000001)\n"),
+            "blk::size-field",
+            "10^7",
+        ),
+    ] {
+        let (ok, err) = common::run_script("review", &source);
+        assert!(!ok, "{case}: the script ran:\n{err}");
+        assert!(err.contains(code), "{case}: expected {code}:\n{err}");
+        assert!(err.contains(words), "{case}: expected «{words}»:\n{err}");
+        assert!(!err.contains("panicked"), "{case}: {err}");
+    }
+    // apart: blocks touching along an edge stay apart (no sheet between
+    // them), and their nodes are not shared
+    let a = bx([0.0; 3], [1.0; 3], Some([4, 4, 4]));
+    let c = bx([1.0, 1.0, 0.0], [2.0, 2.0, 1.0], Some([3, 3, 3]));
+    let blocks = [("A", &a), ("C", &c)];
+    let n = build(
+        &blocks,
+        &HexNetworkOptions {
+            apart: true,
+            mesh: true,
+            ..Default::default()
+        },
+    )
+    .expect("apart");
+    let m = n.mesh.as_ref().expect("mesh");
+    assert_eq!(m.nodes.len(), 125 + 64);
+    // a limit given before a block is defined again is gone with it
+    let (ok, err) = common::run_script(
+        "review-limits",
+        "block A = box((0, 0, 0), (1, 1, 1))\nedge A[0] >= 50\nblock A = box((0, 0, 0), (1, 1, 1))\nlet W = network(A, size = 0.1)\nconstrain W.N[0] == 10\n",
+    );
+    assert!(ok, "{err}");
+}

@@ -178,6 +178,7 @@ impl Session {
             _ => return Err(Fail::Poisoned),
         };
         self.hex_spans.insert(name.to_string().into(), stmt_span);
+        self.hex_limits.remove(name_key(name));
         self.blocks.remove(name_key(name));
         self.block_order.retain(|b| b != name);
         self.hex_blocks.insert(name.to_string().into(), block);
@@ -317,13 +318,11 @@ impl Session {
                     let v = self.expr(&a.value)?;
                     let x = self.number(&v, a.value.span)?;
                     match x {
-                        x if x >= 1.0 && x.fract() == 0.0 && x <= f64::from(u32::MAX) => {
-                            layers = Some(x as u32)
-                        }
+                        x if x >= 1.0 && x.fract() == 0.0 && x <= 1e7 => layers = Some(x as u32),
                         _ => {
                             return Err(Diagnostic::error(
                                 codes::ARGUMENT,
-                                "`layers` takes one whole number ≥ 1",
+                                "`layers` takes one whole number from 1 to 10^7",
                             )
                             .label(a.value.span, "not a layer count")
                             .help("e.g. layers = 4: the divisions across the swept template")
@@ -997,6 +996,16 @@ impl Session {
                 d.label(span, "in this network")
                     .help("change one of these numbers or bounds, or turn a template (corner = …) so that it meets its neighbours")
             }
+            E::SizeTooSmall { edge: e, want } => Diagnostic::error(
+                codes::SIZE_FIELD,
+                format!(
+                    "the element size asks for {} divisions on edge {}, more than the 10^7 an edge may have",
+                    if want.is_finite() { fmt_num(want.round()) } else { "infinitely many".to_string() },
+                    edge(e)
+                ),
+            )
+            .label(span, "element size too small for this edge")
+            .help("give a size of at least the edge length / 10^7"),
             E::AssignmentTooLarge => Diagnostic::error(
                 codes::INTERVAL_TOO_LARGE,
                 "the interval assignment of this 3D network is too large to solve",

@@ -126,6 +126,11 @@ pub enum HexNetworkError {
     },
     /// The interval assignment hit its search limit.
     AssignmentTooLarge,
+    /// `size = h` asks more than 10^7 divisions of an edge.
+    SizeTooSmall {
+        edge: HexEdgeRef,
+        want: f64,
+    },
     /// Two blocks give one shared edge different edge meshes.
     EdgeMeshConflict {
         a: HexEdgeRef,
@@ -223,6 +228,17 @@ pub fn build(
         ),
         _ => None,
     };
+    if let Some(t) = &uniform {
+        // a size so small that a count leaves the representable numbers
+        for (b, row) in t.iter().enumerate() {
+            if let Some(e) = (0..12).find(|&e| !(row[e].is_finite() && row[e] <= 1e7)) {
+                return Err(HexNetworkError::SizeTooSmall {
+                    edge: HexEdgeRef { block: b, edge: e },
+                    want: row[e],
+                });
+            }
+        }
+    }
     let wants = SheetWants {
         targets: options.wants.targets.or(uniform.as_deref()),
         limits: options.wants.limits,
@@ -348,7 +364,9 @@ impl Topology {
             }
             corner.push(ids);
         }
-        if !apart {
+        if apart {
+            (corner, points) = split_by_face_groups(corner, &points);
+        } else {
             check_contacts(blocks, &corner, &points, tol)?;
         }
         let mut edge_index: BTreeMap<(usize, usize), usize> = BTreeMap::new();
@@ -438,6 +456,46 @@ impl Topology {
         shared.sort_unstable();
         Ok(shared)
     }
+}
+
+/// `apart`: blocks joined by whole shared faces form groups, and a corner
+/// is one vertex only within a group — blocks of two groups that touch at a
+/// corner or along an edge stay apart, as blockMesh keeps them. The ids
+/// are renumbered in order of first use (the same ids for one group).
+fn split_by_face_groups(
+    corner: Vec<[usize; 8]>,
+    points: &[DVec3],
+) -> (Vec<[usize; 8]>, Vec<DVec3>) {
+    let mut groups = UnionFind::new(corner.len());
+    let mut by_face: BTreeMap<[usize; 4], usize> = BTreeMap::new();
+    for (b, ids) in corner.iter().enumerate() {
+        for f in 0..6 {
+            let mut k = host_face(f).map(|c| ids[c]);
+            k.sort_unstable();
+            match by_face.get(&k) {
+                Some(&other) => groups.union(b, other),
+                None => {
+                    by_face.insert(k, b);
+                }
+            }
+        }
+    }
+    let root = groups.roots();
+    let mut id_of: BTreeMap<(usize, usize), usize> = BTreeMap::new();
+    let mut new_points = Vec::new();
+    let corner = corner
+        .iter()
+        .enumerate()
+        .map(|(b, ids)| {
+            ids.map(|id| {
+                *id_of.entry((id, root[b])).or_insert_with(|| {
+                    new_points.push(points[id]);
+                    new_points.len() - 1
+                })
+            })
+        })
+        .collect();
+    (corner, new_points)
 }
 
 /// Identity tolerance (1e-9 of the network's size) and the gap distance

@@ -235,15 +235,23 @@ fn swept_block(
     let sheets = t.sheets();
     let across_edges = sheets[4].clone();
     if let Some(d) = b.divisions {
-        if let Some(cap) = t.cap_numbers() {
-            for (e, f) in fixed.iter().enumerate() {
-                if let Some(x) = f {
-                    if d[e] != *x {
-                        return Err(err(codes::DIVISIONS_MISMATCH,
-                            format!("{} gives edge {e} {x} divisions, but the block has {}", t.describe(), d[e]),
-                            format!("leave out `divisions`, or give the template numbers whose cap edges are {cap:?}"),
-                        ));
-                    }
+        // the template's cap numbers and `layers`, against the block's
+        for (e, f) in fixed.iter().enumerate() {
+            if let Some(x) = f {
+                if d[e] != *x {
+                    let fix = match t.cap_numbers() {
+                        Some(cap) if !across_edges.contains(&e) => format!("leave out `divisions`, or give the template numbers whose cap edges are {cap:?}"),
+                        _ => format!("leave out `divisions` or `layers`, or make them agree (edges {across_edges:?} across)"),
+                    };
+                    return Err(err(
+                        codes::DIVISIONS_MISMATCH,
+                        format!(
+                            "{} gives edge {e} {x} divisions, but the block has {}",
+                            t.describe(),
+                            d[e]
+                        ),
+                        fix,
+                    ));
                 }
             }
         }
@@ -283,6 +291,13 @@ fn swept_block(
             ))
         }
     };
+    if let Some(n) = &t.n {
+        // the element cap before the edge meshes are allocated
+        let elements = t.elements(n, layers);
+        if crate::blocking::check_size(elements).is_err() {
+            return Err(too_large(elements));
+        }
+    }
     let n12: [u32; 12] = std::array::from_fn(|e| {
         (0..5)
             .find(|&k| sheets[k].contains(&e))

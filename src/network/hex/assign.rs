@@ -87,7 +87,17 @@ pub(super) fn assign(
 ) -> Result<(), HexNetworkError> {
     let slots = sheet.len();
     let choosing = choosing(blocks);
-    let touches_choosing = |edges: &[usize]| edges.iter().any(|&s| choosing.contains(&(s / 12)));
+    // the edges a choosing template's rows tie: a swept template's caps
+    // (its edges across are in no row), every edge of pair3d
+    let tied = |s: usize| {
+        let b = s / 12;
+        choosing.contains(&b)
+            && match &blocks[b].1.refinement {
+                Some(HexRefinement::Swept(t)) => !t.sheets()[4].contains(&(s % 12)),
+                _ => true,
+            }
+    };
+    let touches_choosing = |edges: &[usize]| edges.iter().any(|&s| tied(s));
     for (root, of) in members {
         if number.contains_key(root) {
             continue;
