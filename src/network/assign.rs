@@ -12,10 +12,51 @@ use std::collections::BTreeMap;
 
 /// Constraint tags: a template's rows carry its block index; given numbers,
 /// lower and upper bounds carry their slot plus one of these bases, so a
-/// conflict set names what it is made of.
-const FIXED: usize = 1 << 40;
-const LOWER: usize = 1 << 42;
-const UPPER: usize = 1 << 43;
+/// conflict set names what it is made of (2D and 3D alike).
+pub(crate) const FIXED: usize = 1 << 40;
+pub(crate) const LOWER: usize = 1 << 42;
+pub(crate) const UPPER: usize = 1 << 43;
+
+/// A conflict set by kind: template blocks (each once), the slots of given
+/// numbers, and the bounds (slot, lower or upper), in the set's order.
+#[derive(Debug, Default)]
+pub(crate) struct ConflictTags {
+    pub templates: Vec<usize>,
+    pub fixed: Vec<usize>,
+    pub bounds: Vec<(usize, bool)>,
+}
+
+pub(crate) fn conflict_tags(conflict: Vec<intervals::Conflict>) -> ConflictTags {
+    let mut out = ConflictTags::default();
+    for c in conflict {
+        let intervals::Conflict::Constraint(tag) = c else {
+            continue;
+        };
+        if tag >= UPPER {
+            out.bounds.push((tag - UPPER, false));
+        } else if tag >= LOWER {
+            out.bounds.push((tag - LOWER, true));
+        } else if tag >= FIXED {
+            out.fixed.push(tag - FIXED);
+        } else if !out.templates.contains(&tag) {
+            out.templates.push(tag);
+        }
+    }
+    out
+}
+
+/// The search of a network's interval assignment: generous node limit (the
+/// problems are small but the template parities make the relaxations
+/// weak), and within 1% of the optimum — proving the last fraction of a
+/// percent costs most of the search (20 × 20 blocks with transitions:
+/// 13,456 LP solves exact, 76 within 1%).
+pub(crate) fn search_options() -> intervals::Options {
+    intervals::Options {
+        node_limit: 400_000,
+        tie_break: false,
+        gap: super::ASSIGNMENT_GAP,
+    }
+}
 
 /// One linear relation: terms, relation, right-hand side.
 pub(crate) type Row = (Vec<(usize, i64)>, Relation, i64);
@@ -226,17 +267,7 @@ impl<'a> Assignment<'a> {
             vars: std::mem::take(&mut self.vars),
             constraints: std::mem::take(&mut self.constraints),
         };
-        // the search limit: generous, the problems are small but the template
-        // parities make the relaxations weak
-        let options = intervals::Options {
-            node_limit: 400_000,
-            tie_break: false,
-            // within 1% of the optimum: proving the last fraction of a
-            // percent costs most of the search (20 × 20 blocks with
-            // transitions: 13,456 LP solves exact, 76 within 1%)
-            gap: super::ASSIGNMENT_GAP,
-        };
-        match intervals::solve_with(&problem, &options) {
+        match intervals::solve_with(&problem, &search_options()) {
             Ok(sol) => Ok((sol.values, sol.gap)),
             Err(intervals::SolveError::Infeasible { conflict, minimal }) => {
                 Err(self.infeasible(conflict, minimal))
@@ -247,26 +278,23 @@ impl<'a> Assignment<'a> {
 
     /// A conflict set in the network's terms: blocks, given numbers, bounds.
     fn infeasible(&self, conflict: Vec<intervals::Conflict>, minimal: bool) -> NetworkError {
-        let mut templates = Vec::new();
-        let mut fixed = Vec::new();
-        let mut bounds = Vec::new();
-        for c in conflict {
-            let intervals::Conflict::Constraint(tag) = c else {
-                continue;
-            };
-            if tag >= UPPER {
-                let e = self.chords.edge(tag - UPPER);
-                bounds.push((e, false, self.wants.limit(e).max.unwrap_or(0)));
-            } else if tag >= LOWER {
-                let e = self.chords.edge(tag - LOWER);
-                bounds.push((e, true, self.wants.limit(e).min.unwrap_or(0)));
-            } else if tag >= FIXED {
-                let e = self.chords.edge(tag - FIXED);
-                fixed.push((e, self.chords.source(tag - FIXED).unwrap_or(0)));
-            } else if !templates.contains(&tag) {
-                templates.push(tag);
-            }
-        }
+        let tags = conflict_tags(conflict);
+        let chords = self.chords;
+        let bounds = tags
+            .bounds
+            .iter()
+            .map(|&(s, lower)| {
+                let e = chords.edge(s);
+                let l = self.wants.limit(e);
+                (e, lower, if lower { l.min } else { l.max }.unwrap_or(0))
+            })
+            .collect();
+        let fixed = tags
+            .fixed
+            .iter()
+            .map(|&s| (chords.edge(s), chords.source(s).unwrap_or(0)))
+            .collect();
+        let templates = tags.templates;
         NetworkError::Infeasible {
             templates,
             fixed,

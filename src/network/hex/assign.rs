@@ -11,16 +11,12 @@
 use super::{HexEdgeRef, HexNetworkError};
 use crate::build::solid::{HexBlock, HexRefinement};
 use crate::intervals::{self, Constraint, Relation, Var};
-use crate::network::assign::{goal_var, template_rows};
+use crate::network::assign::{
+    conflict_tags, goal_var, search_options, template_rows, FIXED, LOWER, UPPER,
+};
 use crate::network::EdgeLimit;
 use crate::template::hex::{OTHER_EDGES, O_EDGE};
 use std::collections::BTreeMap;
-
-/// Tags of the rows that are not a template's (a template's carry its
-/// block index), so a conflict set names what it is made of.
-const FIXED: usize = 1 << 40;
-const LOWER: usize = 1 << 42;
-const UPPER: usize = 1 << 43;
 
 /// What the user and the size ask of each block edge.
 #[derive(Debug, Clone, Copy, Default)]
@@ -249,37 +245,29 @@ impl<'a> Problem<'a> {
             vars: std::mem::take(&mut self.vars),
             constraints: std::mem::take(&mut self.constraints),
         };
-        let options = intervals::Options {
-            node_limit: 400_000,
-            tie_break: false,
-            gap: crate::network::ASSIGNMENT_GAP,
-        };
-        match intervals::solve_with(&problem, &options) {
+        match intervals::solve_with(&problem, &search_options()) {
             Ok(sol) => Ok(sol.values),
             Err(intervals::SolveError::Infeasible { conflict, minimal }) => {
-                let mut templates = Vec::new();
-                let mut fixed = Vec::new();
-                let mut bounds = Vec::new();
-                for c in conflict {
-                    let intervals::Conflict::Constraint(tag) = c else {
-                        continue;
-                    };
-                    if tag >= UPPER {
-                        let s = tag - UPPER;
-                        bounds.push((slot_ref(s), false, wants.limit(s).max.unwrap_or(0)));
-                    } else if tag >= LOWER {
-                        let s = tag - LOWER;
-                        bounds.push((slot_ref(s), true, wants.limit(s).min.unwrap_or(0)));
-                    } else if tag >= FIXED {
-                        let s = tag - FIXED;
-                        let n = number.get(&self.sheet[s]).map_or(0, |x| x.1);
-                        fixed.push((slot_ref(s), n));
-                    } else if !templates.contains(&tag) {
-                        templates.push(tag);
-                    }
-                }
+                let tags = conflict_tags(conflict);
+                let bounds = tags
+                    .bounds
+                    .iter()
+                    .map(|&(s, lower)| {
+                        let l = wants.limit(s);
+                        (
+                            slot_ref(s),
+                            lower,
+                            if lower { l.min } else { l.max }.unwrap_or(0),
+                        )
+                    })
+                    .collect();
+                let fixed = tags
+                    .fixed
+                    .iter()
+                    .map(|&s| (slot_ref(s), number.get(&self.sheet[s]).map_or(0, |x| x.1)))
+                    .collect();
                 Err(HexNetworkError::Infeasible {
-                    templates,
+                    templates: tags.templates,
                     fixed,
                     bounds,
                     minimal,
