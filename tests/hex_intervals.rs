@@ -339,3 +339,82 @@ fn the_review_cases_are_diagnostics_or_right_meshes() {
     );
     assert!(ok, "{err}");
 }
+
+#[test]
+fn random_swept_choices_match_brute_force() {
+    // W | T | F stacked in y, T choosing a 2D template swept along z in a
+    // random orientation; random lengths and size. Every sheet's goal is
+    // its length over h; the assignment's deviation must be within the 1%
+    // gap of the best feasible one found by enumerating T's cap numbers
+    // (the other sheets are free: their best is the rounded goal).
+    let mut state = 0x9e37_79b9_7f4a_7c15u64;
+    let mut rnd = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state % 1_000_000) as f64 / 1e6
+    };
+    for case in 0..10 {
+        let template: &'static str = if case % 2 == 0 { "pair" } else { "pair_apart" };
+        let def = blkmesh::template::find(template).expect("template");
+        let corner = (case / 2 % 4) as u8;
+        let (lx, hw, ht, hf, depth) = (
+            0.6 + 1.4 * rnd(),
+            0.2 + 0.5 * rnd(),
+            0.4 + 0.8 * rnd(),
+            0.3 + 0.9 * rnd(),
+            0.2 + 0.4 * rnd(),
+        );
+        let h = 0.15 + 0.1 * rnd();
+        let w = bx([0.0, 0.0, 0.0], [lx, hw, depth], None);
+        let mut t = bx([0.0, hw, 0.0], [lx, hw + ht, depth], None);
+        swept_choose(&mut t, template, corner);
+        let f = bx([0.0, hw + ht, 0.0], [lx, hw + ht + hf, depth], None);
+        let blocks = [("W", &w), ("T", &t), ("F", &f)];
+        let n = net(&blocks, Some(h), None).expect("network");
+        let e = &n.external;
+        let cap = [e[1][0], e[1][1], e[1][2], e[1][3]];
+        let o = Orientation::new(corner, false, 4);
+        assert!(
+            feasible(def, &o.from_block(&cap), Bounds { min: 1 }),
+            "case {case}: caps {cap:?} not feasible for {template} corner {corner}"
+        );
+        let (gx, gt) = (lx / h, ht / h);
+        let free = objective(&[
+            ((hw / h).round().max(1.0) as u32, hw / h),
+            ((hf / h).round().max(1.0) as u32, hf / h),
+            ((depth / h).round().max(1.0) as u32, depth / h),
+        ]);
+        let got = objective(&[
+            (cap[0], gx),
+            (cap[2], gx),
+            (cap[1], gt),
+            (cap[3], gt),
+            (e[0][1], hw / h),
+            (e[2][1], hf / h),
+            (e[0][8], depth / h),
+        ]);
+        let range = |g: f64| 1..=(2.5 * g).ceil() as u32 + 3;
+        let mut best = f64::INFINITY;
+        for n0 in range(gx) {
+            for n2 in range(gx) {
+                for n1 in range(gt) {
+                    for n3 in range(gt) {
+                        let o0 = objective(&[(n0, gx), (n2, gx), (n1, gt), (n3, gt)]);
+                        if o0 >= best {
+                            continue;
+                        }
+                        if feasible(def, &o.from_block(&[n0, n1, n2, n3]), Bounds { min: 1 }) {
+                            best = o0;
+                        }
+                    }
+                }
+            }
+        }
+        let best = best + free;
+        assert!(
+            got <= best * 1.01 + 1e-12,
+            "case {case} ({template}, corner {corner}): assignment {got} (caps {cap:?}), brute force {best}"
+        );
+    }
+}
