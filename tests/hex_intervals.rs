@@ -45,6 +45,19 @@ fn net(
     )
 }
 
+/// The network of `blocks` with `apart = true`, meshed.
+fn apart(blocks: &[(&str, &HexBlock)]) -> HexNetwork {
+    build(
+        blocks,
+        &HexNetworkOptions {
+            apart: true,
+            mesh: true,
+            ..Default::default()
+        },
+    )
+    .expect("apart")
+}
+
 /// `Σ |N − goal| / goal` over the sheets, one goal per sheet (the mean of
 /// its edges' lengths over h — here every edge of a sheet has one length).
 fn objective(pairs: &[(u32, f64)]) -> f64 {
@@ -248,15 +261,7 @@ fn apart_keeps_touching_blocks_apart_instead_of_refusing_them() {
         Err(HexNetworkError::TJunction { .. }) => {}
         other => panic!("expected a T-junction, got {:?}", other.map(|n| n.external)),
     }
-    let n = build(
-        &blocks,
-        &HexNetworkOptions {
-            apart: true,
-            mesh: true,
-            ..Default::default()
-        },
-    )
-    .expect("apart");
+    let n = apart(&blocks);
     let m = n.mesh.as_ref().expect("mesh");
     // two separate meshes: every node of one, then the other's
     assert_eq!(m.cells.len(), 16 + 27);
@@ -321,15 +326,7 @@ fn the_review_cases_are_diagnostics_or_right_meshes() {
     let a = bx([0.0; 3], [1.0; 3], Some([4, 4, 4]));
     let c = bx([1.0, 1.0, 0.0], [2.0, 2.0, 1.0], Some([3, 3, 3]));
     let blocks = [("A", &a), ("C", &c)];
-    let n = build(
-        &blocks,
-        &HexNetworkOptions {
-            apart: true,
-            mesh: true,
-            ..Default::default()
-        },
-    )
-    .expect("apart");
+    let n = apart(&blocks);
     let m = n.mesh.as_ref().expect("mesh");
     assert_eq!(m.nodes.len(), 125 + 64);
     // a limit given before a block is defined again is gone with it

@@ -420,6 +420,17 @@ fn refused_features_are_diagnostics() {
     assert!(n >= 10, "only {n} fixtures");
 }
 
+/// Tutorial `t` imported and compared with blockMesh in a scratch folder
+/// (its `plain/` case), with the imported script, for a refinement on top.
+fn import_tutorial(t: &str, tag: &str) -> (tempfile::TempDir, PathBuf, Compared, String) {
+    let dir = common::scratch(tag);
+    let plain = dir.path().join("plain");
+    copy_system(&Path::new(TUTORIALS).join(t).join("system"), &plain);
+    let c = import_and_compare(t, &plain);
+    let script = std::fs::read_to_string(plain.join("imported.blk")).expect("script");
+    (dir, plain, c, script)
+}
+
 /// The "refine an imported case": the TJunction tutorial (four
 /// blocks, the inlet channel and two branches) imported, then one branch
 /// refined near its outlet by pair3d with corner 0 on the boundary. The
@@ -433,12 +444,8 @@ fn an_imported_tutorial_refined_in_one_block_runs_potential_foam() {
         return;
     }
     let t = "incompressible/pimpleFoam/RAS/TJunction";
-    let dir = common::scratch("import-refine");
-    let plain = dir.path().join("plain");
-    copy_system(&Path::new(TUTORIALS).join(t).join("system"), &plain);
-    let c = import_and_compare(t, &plain);
+    let (dir, plain, c, script) = import_tutorial(t, "import-refine");
     assert!(c.max_dev < 1e-9, "{t}: {}", c.max_dev);
-    let script = std::fs::read_to_string(plain.join("imported.blk")).expect("script");
     // B2, the branch towards outlet1 (y from -0.21 to -0.01): its numbers
     // come from pair3d, corner 0 at the outlet (faces x-min, y-min =
     // outlet1, z-min: all on the boundary)
@@ -527,12 +534,8 @@ fn pitz_daily_refined_by_a_swept_template_runs_simple_foam() {
         return;
     }
     let t = "incompressible/simpleFoam/pitzDaily";
-    let dir = common::scratch("import-swept");
-    let plain = dir.path().join("plain");
-    copy_system(&Path::new(TUTORIALS).join(t).join("system"), &plain);
-    let c = import_and_compare(t, &plain);
+    let (dir, plain, c, script) = import_tutorial(t, "import-swept");
     assert_eq!(c.cells, 12225);
-    let script = std::fs::read_to_string(plain.join("imported.blk")).expect("script");
     let b0 = "block B0 = hex(v0, v3, v4, v1, v11, v14, v15, v12) divisions [18, 30, 1]";
     assert!(script.contains(b0), "{script}");
     // the inlet edges (VTK 3 and 7) get 36 divisions, graded as the

@@ -84,20 +84,7 @@ fn write_all(dir: &Path, name: &str, block: &str) {
         src.push_str(&format!("write B \"{name}.{suffix}\" {mode}\n"));
     }
     src.push_str(&format!("write B \"{name}/system/blockMeshDict\"\n"));
-    let script = dir.join(format!("{name}.blk"));
-    std::fs::write(&script, src).expect("script");
-    let out = common::blk()
-        .arg("run")
-        .arg(&script)
-        .arg("--out")
-        .arg(dir)
-        .output()
-        .expect("run blk");
-    assert!(
-        out.status.success(),
-        "blk failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    common::run_in(dir, name, &src);
 }
 
 const CONTROL: &str =
