@@ -54,6 +54,7 @@ pub const PARSE: &str = "blk::parse";
 pub const PARTITIONS: &str = "blk::partitions";
 pub const PATCH_TYPE: &str = "blk::patch-type";
 pub const PATH: &str = "blk::path";
+pub const POINTS_FILE: &str = "blk::points-file";
 pub const RANGE: &str = "blk::range";
 pub const REPLICA: &str = "blk::replica";
 pub const SINGULAR_SYSTEM: &str = "blk::singular-system";
@@ -252,6 +253,10 @@ pub const CODES: &[Code] = &[
     Code {
         code: PATH,
         meaning: "a write path outside the output directory or through a symbolic link",
+    },
+    Code {
+        code: POINTS_FILE,
+        meaning: "`points(\"file\")`: a point file that cannot be read, a line that is not a row of 2 or 3 numbers (with its line number), or a row index out of range",
     },
     Code {
         code: RANGE,

@@ -147,7 +147,7 @@ fn real_main() -> ExitCode {
                 eprintln!("blk: cannot create {}: {e}", out.display());
                 return ExitCode::from(1);
             }
-            run_source("demo.blk", DEMO, out, false, false)
+            run_source("demo.blk", DEMO, out, false, false, PathBuf::from("."))
         }
         Command::Repl { out } => match blkmesh::repl::run(Options {
             out_dir: out,
@@ -176,14 +176,25 @@ fn run_file(file: &std::path::Path, out: PathBuf, allow: bool, check: bool) -> E
             return ExitCode::from(2);
         }
     };
-    run_source(&file.display().to_string(), &source, out, allow, check)
+    let dir = file
+        .parent()
+        .map_or_else(|| PathBuf::from("."), PathBuf::from);
+    run_source(&file.display().to_string(), &source, out, allow, check, dir)
 }
 
-fn run_source(name: &str, source: &str, out: PathBuf, allow: bool, check: bool) -> ExitCode {
+fn run_source(
+    name: &str,
+    source: &str,
+    out: PathBuf,
+    allow: bool,
+    check: bool,
+    source_dir: PathBuf,
+) -> ExitCode {
     let mut session = Session::new(Options {
         out_dir: out,
         allow_outside_out: allow,
         check_only: check,
+        source_dir,
     });
     let diags = session.run_source(source);
     if let Err(code) = stdout(&session.take_output()) {
@@ -279,6 +290,9 @@ fn check_json(file: &std::path::Path) -> ExitCode {
         out_dir: PathBuf::from("."),
         allow_outside_out: false,
         check_only: true,
+        source_dir: file
+            .parent()
+            .map_or_else(|| PathBuf::from("."), PathBuf::from),
     });
     let diags = session.run_source(&source);
     let report = recipe_test::check_json(&name, &source, &diags);

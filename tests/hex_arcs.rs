@@ -125,11 +125,11 @@ fn bad_arcs_are_diagnostics() {
     let e = errors(
         "block H = box((0, 0, 0), (1, 1, 1)) divisions [4, 4, 4]\nedge H[0] = arc((0.5, -0.2))\n",
     );
-    assert!(e.contains("3D arc"), "{e}");
+    assert!(e.contains("3D points"), "{e}");
     let e = errors(
         "block B = quad((0, 0), (1, 0), (1, 1), (0, 1)) divisions [4, 4, 4, 4]\nedge B[0] = arc((0.5, -0.2, 0))\n",
     );
-    assert!(e.contains("2D arc"), "{e}");
+    assert!(e.contains("2D points"), "{e}");
     // an arc bulging far inward inverts hexes: a diagnostic, nothing written
     let e = errors(
         "block H = box((0, 0, 0), (1, 1, 1)) divisions [4, 4, 4]\nedge H[0] = arc((0.5, 1.6, 0))\nwrite H \"x.vtk\"\n",

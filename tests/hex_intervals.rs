@@ -41,6 +41,7 @@ fn net(
             },
             mesh: true,
             apart: false,
+            fill: Default::default(),
         },
     )
 }

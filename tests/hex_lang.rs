@@ -234,7 +234,7 @@ fn graded_edges_are_meshed_and_not_a_fixed_point() {
         "block H = box((0, 0, 0), (1, 1, 1)) divisions [2, 2, 2]\nedge H[0] = arc((0.5, 0.2))\n",
     );
     // 3D arcs take a 3D through-point (tests/hex_arcs.rs)
-    assert!(e.contains("3D arc through-point"), "{e}");
+    assert!(e.contains("3D points"), "{e}");
 }
 
 #[test]

@@ -257,8 +257,22 @@ fn own_cases_match_blockmesh() {
     assert!(c.max_dev < 1e-12, "annulus: points differ by {}", c.max_dev);
     assert!(c.warnings.is_empty(), "{}", c.warnings);
 
-    // parallel edges graded differently: the same edges, cells and patches,
-    // interior points by blk's own fill, and a warning that says so
+    // polyLine, spline and BSpline edges (both directions, graded, shared
+    // between the blocks): blockMesh's curves and node placement
+    let dir = common::scratch("import-curves");
+    copy_system(&own_case("curves/system"), dir.path());
+    let c = import_and_compare("curves", dir.path());
+    eprintln!("curves: {} cells, max deviation {:e}", c.cells, c.max_dev);
+    assert_eq!(c.cells, (9 + 7) * 5 * 3);
+    assert!(c.max_dev < 1e-12, "curves: points differ by {}", c.max_dev);
+    assert!(c.warnings.is_empty(), "{}", c.warnings);
+    let script = std::fs::read_to_string(dir.path().join("imported.blk")).expect("script");
+    for word in ["foam_spline([", "foam_bspline([", "polyline(["] {
+        assert!(script.contains(word), "{word} in\n{script}");
+    }
+
+    // parallel edges graded differently: blockMesh's own interpolation
+    // (`fill = "blockmesh"`) gives its points inside too
     let dir = common::scratch("import-annulus-edges");
     copy_system(&own_case("annulus/system"), dir.path());
     let dict = dir.path().join("system/blockMeshDict");
@@ -271,13 +285,8 @@ fn own_cases_match_blockmesh() {
         "annulus, unequal parallel gradings: max deviation {:e}",
         c.max_dev
     );
-    assert!(
-        c.warnings.contains("blk::import-unsupported")
-            && c.warnings.contains("interior points differ"),
-        "{}",
-        c.warnings
-    );
-    assert!(c.max_dev < 1e-2);
+    assert!(c.max_dev < 1e-12, "points differ by {}", c.max_dev);
+    assert!(c.warnings.is_empty(), "{}", c.warnings);
 }
 
 /// `#calc` (which v1912's blockMesh compiles as C++) gives the script the

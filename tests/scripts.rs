@@ -33,7 +33,13 @@ fn example_scripts_run_clean() {
             .and_then(|s| s.to_str())
             .unwrap_or("x")
             .to_string();
-        let (mut session, out) = common::session(&format!("scripts-{stem}"));
+        let (mut session, out) = common::session_with(
+            &format!("scripts-{stem}"),
+            Options {
+                source_dir: path.parent().expect("folder").to_path_buf(),
+                ..Options::default()
+            },
+        );
         let diags = session.run_source(&source);
         let rendered = diag::render(&diags, &stem, &source, false);
         assert!(diags.is_empty(), "{} failed:\n{rendered}", path.display());

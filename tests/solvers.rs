@@ -121,6 +121,12 @@ fn every_volume_result_is_one_connected_labelled_mesh() {
     }
     let dir_tmp = scratch("all");
     let dir = dir_tmp.path();
+    // the scripts' point files, where the copied scripts look for them
+    std::fs::create_dir_all(dir.join("data")).expect("mkdir");
+    for e in std::fs::read_dir(Path::new(ROOT).join("scripts/data")).expect("data") {
+        let e = e.expect("entry");
+        std::fs::copy(e.path(), dir.join("data").join(e.file_name())).expect("copy");
+    }
     let mut cases: Vec<(String, String)> = Vec::new();
     let entries = std::fs::read_dir(Path::new(ROOT).join("scripts")).expect("scripts");
     let mut paths: Vec<PathBuf> = entries

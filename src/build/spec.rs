@@ -71,6 +71,25 @@ pub struct BlockSpec {
     pub refinement: Option<Refinement>,
 }
 
+impl BlockSpec {
+    /// What each edge's nodes achieve for the external numbers (an edge
+    /// whose mesh fails reports nothing; building reports the error).
+    pub fn edge_cell_sizes(&self, external: &[u32]) -> Vec<crate::edge_mesh::CellSizes> {
+        let k = self.corners.len();
+        external
+            .iter()
+            .enumerate()
+            .filter_map(|(e, &n)| {
+                let nodes = self.edges[e]
+                    .nodes(self.corners[e], self.corners[(e + 1) % k], n)
+                    .ok()?;
+                let nodes: Vec<glam::DVec3> = nodes.iter().map(|p| p.extend(0.0)).collect();
+                Some(crate::edge_mesh::CellSizes::of(&nodes))
+            })
+            .collect()
+    }
+}
+
 #[derive(Debug, Clone, PartialEq)]
 pub enum BuildError {
     /// Neither `divisions` nor a template with internal numbers.

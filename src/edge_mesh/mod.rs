@@ -6,8 +6,13 @@
 //! index, so grading carries over to the blocking "automatically".
 
 pub mod arc3;
+pub mod curve;
+pub mod sections;
+pub mod sizing;
 
-use glam::DVec2;
+use glam::{DVec2, DVec3};
+
+pub use curve::{EdgeCurve, PathError, PathKind};
 
 /// How the nodes are distributed along the parameter of the curve.
 #[derive(Debug, Clone, PartialEq)]
@@ -19,6 +24,19 @@ pub enum Distribution {
     },
     /// Explicit node parameters, 0 = start, 1 = end, strictly increasing.
     Explicit(Vec<f64>),
+    /// Every cell `factor` times the one before (cell-to-cell expansion).
+    Expansion {
+        factor: f64,
+    },
+    /// Cell sizes at the ends, in the units of the coordinates: `first`
+    /// alone is geometric, `last` alone the same from the other end, both
+    /// together a two-sided stretching ([`sizing`]).
+    Sized {
+        first: Option<f64>,
+        last: Option<f64>,
+    },
+    /// blockMesh's multi-section grading (normalised, [`sections`]).
+    Sections(Vec<sections::Section>),
 }
 
 /// The geometric shape of the edge between its two end corners.
@@ -34,6 +52,121 @@ pub enum Shape {
     Arc3 {
         through: glam::DVec3,
     },
+    /// A circular arc about a centre (`arc(centre = …)`): the shorter way
+    /// round, or the way of the signed sweep `angle` (degrees; positive is
+    /// counter-clockwise in 2D).
+    ArcCentre {
+        centre: DVec3,
+        angle: Option<f64>,
+        planar: bool,
+    },
+    /// A curve through (or controlled by) points between the corners
+    /// (docs/curves.md); `planar` when given as 2D points.
+    Path {
+        kind: PathKind,
+        points: Vec<DVec3>,
+        planar: bool,
+    },
+}
+
+impl Shape {
+    /// The curve of this shape from corner `a` to corner `b`, sampled by
+    /// arc-length fraction.
+    pub fn curve(&self, a: DVec3, b: DVec3) -> Result<EdgeCurve, EdgeMeshError> {
+        match self {
+            Shape::Line => Ok(EdgeCurve::line(a, b)),
+            Shape::Arc { through } => arc3::Arc3::through(a, through.extend(0.0), b)
+                .map(EdgeCurve::arc)
+                .ok_or(EdgeMeshError::CollinearArc),
+            Shape::Arc3 { through } => arc3::Arc3::through(a, *through, b)
+                .map(EdgeCurve::arc)
+                .ok_or(EdgeMeshError::CollinearArc),
+            Shape::ArcCentre {
+                centre,
+                angle,
+                planar,
+            } => {
+                let through = centre_arc_point(a, b, *centre, *angle, *planar)?;
+                arc3::Arc3::through(a, through, b)
+                    .map(EdgeCurve::arc)
+                    .ok_or(EdgeMeshError::CollinearArc)
+            }
+            Shape::Path {
+                kind,
+                points,
+                planar,
+            } => {
+                let all = curve::through_corners(a, points, b).map_err(EdgeMeshError::Path)?;
+                EdgeCurve::path(*kind, all, *planar).map_err(EdgeMeshError::Path)
+            }
+        }
+    }
+
+    /// Whether the shape was given in 3D coordinates (a 2D block refuses it).
+    pub fn is_3d(&self) -> bool {
+        matches!(
+            self,
+            Shape::Arc3 { .. }
+                | Shape::Path { planar: false, .. }
+                | Shape::ArcCentre { planar: false, .. }
+        )
+    }
+
+    /// Whether the shape was given in 2D coordinates (a 3D block refuses it).
+    pub fn is_2d(&self) -> bool {
+        matches!(
+            self,
+            Shape::Arc { .. }
+                | Shape::Path { planar: true, .. }
+                | Shape::ArcCentre { planar: true, .. }
+        )
+    }
+
+    /// The shape of the same edge walked from its other end.
+    pub fn reversed(&self) -> Shape {
+        match self {
+            Shape::Path {
+                kind,
+                points,
+                planar,
+            } => Shape::Path {
+                kind: *kind,
+                points: points.iter().rev().copied().collect(),
+                planar: *planar,
+            },
+            s => s.clone(),
+        }
+    }
+
+    /// The same curve given from the other end (a point list reversed).
+    pub fn same_curve(&self, other: &Shape, tol: f64) -> bool {
+        let close = |x: &[DVec3], y: &mut dyn Iterator<Item = DVec3>| {
+            x.iter().zip(y).all(|(p, q)| (*p - q).length() <= tol)
+        };
+        match (self, other) {
+            (Shape::Arc3 { through: x }, Shape::Arc3 { through: y }) => {
+                (*x - *y).length() <= tol * (1.0 + x.length())
+            }
+            (
+                Shape::Path {
+                    kind: k1,
+                    points: p1,
+                    ..
+                },
+                Shape::Path {
+                    kind: k2,
+                    points: p2,
+                    ..
+                },
+            ) => {
+                k1 == k2
+                    && p1.len() == p2.len()
+                    && (close(p1, &mut p2.iter().copied())
+                        || close(p1, &mut p2.iter().rev().copied()))
+            }
+            (a, b) => a == b,
+        }
+    }
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -62,8 +195,14 @@ pub enum EdgeMeshError {
     BadRatio(f64),
     /// Arc through a point collinear with its ends (or coincident with one).
     CollinearArc,
+    /// End cell sizes that the edge cannot have.
+    Sizing(sizing::SizingError),
     /// A 3D arc (through (x, y, z)) on a 2D block edge.
     Arc3In2D,
+    /// A point list that makes no curve between the corners.
+    Path(PathError),
+    /// An arc's centre that does not make an arc between the corners.
+    Centre(String),
 }
 
 impl std::fmt::Display for EdgeMeshError {
@@ -87,15 +226,52 @@ impl std::fmt::Display for EdgeMeshError {
                 f,
                 "a 2D block edge needs a 2D through-point (x, y), not a 3D one"
             ),
+            EdgeMeshError::Path(e) => e.fmt(f),
+            EdgeMeshError::Sizing(e) => e.fmt(f),
+            EdgeMeshError::Centre(m) => f.write_str(m),
         }
     }
 }
 
 impl EdgeMesh {
-    /// Node parameters t_0 = 0 < … < t_n = 1 for `n` divisions.
-    pub fn parameters(&self, n: u32) -> Result<Vec<f64>, EdgeMeshError> {
+    /// Node parameters t_0 = 0 < … < t_n = 1 (fractions of the edge's
+    /// length) for `n` divisions on an edge of length `length`.
+    pub fn parameters(&self, n: u32, length: f64) -> Result<Vec<f64>, EdgeMeshError> {
+        let cells = n;
         let n = n as usize;
         match &self.distribution {
+            Distribution::Expansion { factor } => {
+                if !(factor.is_finite() && *factor > 0.0) {
+                    return Err(EdgeMeshError::BadRatio(*factor));
+                }
+                let ratio = factor.powi(n.max(1) as i32 - 1);
+                EdgeMesh {
+                    shape: Shape::Line,
+                    distribution: Distribution::Geometric { ratio },
+                }
+                .parameters(cells, length)
+            }
+            Distribution::Sized { first, last } => {
+                let frac = |h: f64| h / length;
+                let t = match (first, last) {
+                    (Some(h0), Some(h1)) => sizing::both(cells, frac(*h0), frac(*h1)),
+                    (Some(h0), None) => sizing::first(cells, frac(*h0)),
+                    (None, Some(h1)) => sizing::first(cells, frac(*h1))
+                        .map(|t| t.iter().rev().map(|x| 1.0 - x).collect()),
+                    (None, None) => Ok((0..=n).map(|i| i as f64 / n.max(1) as f64).collect()),
+                };
+                t.map_err(|e| match e {
+                    sizing::SizingError::TooLarge { sizes, cells, .. } => {
+                        EdgeMeshError::Sizing(sizing::SizingError::TooLarge {
+                            sizes: sizes * length,
+                            length,
+                            cells,
+                        })
+                    }
+                    e => EdgeMeshError::Sizing(e),
+                })
+            }
+            Distribution::Sections(s) => Ok(sections::parameters(s, n)),
             Distribution::Uniform => Ok((0..=n).map(|i| i as f64 / n.max(1) as f64).collect()),
             Distribution::Geometric { ratio } => {
                 if !(ratio.is_finite() && *ratio > 0.0) {
@@ -136,20 +312,135 @@ impl EdgeMesh {
 
     /// Node positions for `n` divisions from `a` to `b`.
     pub fn nodes(&self, a: DVec2, b: DVec2, n: u32) -> Result<Vec<DVec2>, EdgeMeshError> {
-        let ts = self.parameters(n)?;
         match &self.shape {
-            Shape::Line => Ok(ts.iter().map(|&t| a.lerp(b, t)).collect()),
+            Shape::Line => {
+                let ts = self.parameters(n, (b - a).length())?;
+                Ok(ts.iter().map(|&t| a.lerp(b, t)).collect())
+            }
             Shape::Arc { through } => {
                 let arc = Arc::through(a, *through, b).ok_or(EdgeMeshError::CollinearArc)?;
+                let ts = self.parameters(n, arc.radius * arc.sweep.abs())?;
                 Ok(ts.iter().map(|&t| arc.at(t)).collect())
             }
-            Shape::Arc3 { .. } => Err(EdgeMeshError::Arc3In2D),
+            s if s.is_3d() => Err(EdgeMeshError::Arc3In2D),
+            shape => {
+                let c = shape.curve(a.extend(0.0), b.extend(0.0))?;
+                let ts = self.parameters(n, c.length())?;
+                Ok(ts.iter().map(|&t| c.at(t).truncate()).collect())
+            }
         }
+    }
+
+    /// Node positions for `n` divisions along the 3D edge from `a` to `b`.
+    pub fn nodes3(&self, a: DVec3, b: DVec3, n: u32) -> Result<Vec<DVec3>, EdgeMeshError> {
+        let c = self.shape.curve(a, b)?;
+        let ts = self.parameters(n, c.length())?;
+        Ok(ts.iter().map(|&t| c.at(t)).collect())
     }
 
     /// Whether this edge mesh is a straight line with uniform spacing.
     pub fn is_straight_uniform(&self) -> bool {
         self.shape == Shape::Line && self.distribution == Distribution::Uniform
+    }
+}
+
+/// What an edge's nodes achieved: the measure `print B[k]` and the JSON
+/// summary report for a graded edge.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct CellSizes {
+    pub divisions: usize,
+    /// Along the nodes (the chords between consecutive nodes).
+    pub length: f64,
+    pub first: f64,
+    pub last: f64,
+    /// The largest ratio of neighbouring cells, the larger over the smaller.
+    pub max_expansion: f64,
+}
+
+impl CellSizes {
+    pub fn of(nodes: &[DVec3]) -> CellSizes {
+        let h: Vec<f64> = nodes.windows(2).map(|w| (w[1] - w[0]).length()).collect();
+        let max_expansion = h
+            .windows(2)
+            .map(|w| (w[1] / w[0]).max(w[0] / w[1]))
+            .fold(1.0, f64::max);
+        CellSizes {
+            divisions: h.len(),
+            length: h.iter().sum(),
+            first: h.first().copied().unwrap_or(0.0),
+            last: h.last().copied().unwrap_or(0.0),
+            max_expansion,
+        }
+    }
+}
+
+/// A point halfway along the arc about `centre` from `a` to `b`.
+fn centre_arc_point(
+    a: DVec3,
+    b: DVec3,
+    centre: DVec3,
+    angle: Option<f64>,
+    planar: bool,
+) -> Result<DVec3, EdgeMeshError> {
+    let (ra, rb) = ((a - centre).length(), (b - centre).length());
+    if (ra - rb).abs() > 1e-6 * ra.max(rb) || ra <= 0.0 {
+        return Err(EdgeMeshError::Centre(format!(
+            "the corners are {ra:.6} and {rb:.6} from the centre: an arc about it needs them equally far"
+        )));
+    }
+    let tau = std::f64::consts::TAU;
+    let tol = 1e-6;
+    if planar {
+        let ang = |p: DVec3| (p.y - centre.y).atan2(p.x - centre.x);
+        let ccw = (ang(b) - ang(a)).rem_euclid(tau);
+        let sweep = match angle {
+            Some(deg) => {
+                let th = deg.to_radians();
+                let want = if th >= 0.0 { ccw } else { ccw - tau };
+                if (th - want).abs() > tol {
+                    return Err(EdgeMeshError::Centre(format!(
+                        "a sweep of {deg}° about the centre does not join the corners ({:.6}° counter-clockwise, {:.6}° clockwise do)",
+                        ccw.to_degrees(),
+                        (ccw - tau).to_degrees()
+                    )));
+                }
+                want
+            }
+            None if (ccw - std::f64::consts::PI).abs() <= tol => {
+                return Err(EdgeMeshError::Centre(
+                    "the corners are opposite each other about the centre: say which way with angle = 180 or angle = -180".into(),
+                ))
+            }
+            None if ccw < std::f64::consts::PI => ccw,
+            None => ccw - tau,
+        };
+        let th = ang(a) + 0.5 * sweep;
+        return Ok(centre + ra * DVec3::new(th.cos(), th.sin(), 0.0));
+    }
+    let (u, v) = (a - centre, b - centre);
+    let short = u.angle_between(v);
+    let mid = (0.5 * (a + b) - centre).normalize_or_zero();
+    if u.cross(v).length() <= 1e-9 * ra * ra || mid == DVec3::ZERO {
+        return Err(EdgeMeshError::Centre(
+            "the corners and the centre are on one line, which fixes no plane: give a point on the arc, arc((x, y, z))".into(),
+        ));
+    }
+    match angle {
+        None => Ok(centre + ra * mid),
+        Some(deg) => {
+            let th = deg.to_radians().abs();
+            if (th - short).abs() <= tol {
+                Ok(centre + ra * mid)
+            } else if (th - (tau - short)).abs() <= tol {
+                Ok(centre - ra * mid)
+            } else {
+                Err(EdgeMeshError::Centre(format!(
+                    "a sweep of {deg}° about the centre does not join the corners ({:.6}° or {:.6}° do)",
+                    short.to_degrees(),
+                    (tau - short).to_degrees()
+                )))
+            }
+        }
     }
 }
 
@@ -207,7 +498,7 @@ mod tests {
             shape: Shape::Line,
             distribution: Distribution::Geometric { ratio: 4.0 },
         };
-        let t = e.parameters(5).unwrap();
+        let t = e.parameters(5, 1.0).unwrap();
         let first = t[1] - t[0];
         let last = t[5] - t[4];
         assert!((last / first - 4.0).abs() < 1e-12);

@@ -130,29 +130,145 @@ pub(super) fn describe_edge_mesh(m: &EdgeMesh) -> String {
             let parts: Vec<String> = ts.iter().map(|&t| fmt_num(t)).collect();
             format!("nodes = [{}]", parts.join(", "))
         }
-    };
-    match &m.shape {
-        Shape::Line if dist.is_empty() => "uniform()".into(),
-        Shape::Line => format!("line({dist})"),
-        Shape::Arc { through } if dist.is_empty() => format!("arc({})", fmt_point(*through)),
-        Shape::Arc { through } => format!("arc({}, {dist})", fmt_point(*through)),
-        Shape::Arc3 { through } => {
-            let p = format!(
-                "({}, {}, {})",
-                fmt_num(through.x),
-                fmt_num(through.y),
-                fmt_num(through.z)
-            );
-            if dist.is_empty() {
-                format!("arc({p})")
-            } else {
-                format!("arc({p}, {dist})")
+        Distribution::Expansion { factor } => format!("expansion = {}", fmt_num(*factor)),
+        Distribution::Sized { first, last } => {
+            let mut parts = vec![];
+            if let Some(h) = first {
+                parts.push(format!("first = {}", fmt_num(*h)));
             }
+            if let Some(h) = last {
+                parts.push(format!("last = {}", fmt_num(*h)));
+            }
+            parts.join(", ")
         }
+        Distribution::Sections(ss) => {
+            let parts: Vec<String> = ss
+                .iter()
+                .map(|s| {
+                    format!(
+                        "({}, {}, {})",
+                        fmt_num(s.length),
+                        fmt_num(s.cells),
+                        fmt_num(s.ratio)
+                    )
+                })
+                .collect();
+            format!("sections = [{}]", parts.join(", "))
+        }
+    };
+    let p3 = |p: glam::DVec3| format!("({}, {}, {})", fmt_num(p.x), fmt_num(p.y), fmt_num(p.z));
+    let (head, first) = match &m.shape {
+        Shape::Line if dist.is_empty() => return "uniform()".into(),
+        Shape::Line => return format!("line({dist})"),
+        Shape::Arc { through } => ("arc", fmt_point(*through)),
+        Shape::Arc3 { through } => ("arc", p3(*through)),
+        Shape::ArcCentre {
+            centre,
+            angle,
+            planar,
+        } => {
+            let c = if *planar {
+                fmt_point(centre.truncate())
+            } else {
+                p3(*centre)
+            };
+            let a = angle.map_or(String::new(), |d| format!(", angle = {}", fmt_num(d)));
+            ("arc", format!("centre = {c}{a}"))
+        }
+        Shape::Path {
+            kind,
+            points,
+            planar,
+        } => {
+            let show = |p: &glam::DVec3| {
+                if *planar {
+                    fmt_point(p.truncate())
+                } else {
+                    p3(*p)
+                }
+            };
+            let list = if points.len() > 6 {
+                // the ends and the count: an airfoil surface is 40 points
+                format!(
+                    "[{}, {}, …, {}] ({} points)",
+                    show(&points[0]),
+                    show(&points[1]),
+                    show(&points[points.len() - 1]),
+                    points.len()
+                )
+            } else {
+                let pts: Vec<String> = points.iter().map(show).collect();
+                format!("[{}]", pts.join(", "))
+            };
+            (kind.word(), list)
+        }
+    };
+    if dist.is_empty() {
+        format!("{head}({first})")
+    } else {
+        format!("{head}({first}, {dist})")
     }
 }
 
 impl Session {
+    /// `print B[k]`: the edge's mesh and what its nodes achieve (divisions,
+    /// length, first and last cell, largest neighbour ratio).
+    fn describe_edge(&mut self, block: &str, k: usize) -> String {
+        let head = format!("edge {block}[{k}]");
+        let (mesh, nodes) = if let Some(b) = self.hex_blocks.get(name_key(block)).cloned() {
+            let n = b
+                .built
+                .as_ref()
+                .and_then(|s| s.external.get(k).copied())
+                .or_else(|| b.divisions.map(|d| d[k]));
+            let m = b.edges[k].clone().unwrap_or_default();
+            let (i, j) = crate::blocking::hex::HEX_EDGES[k];
+            let nodes = n.and_then(|n| m.nodes3(b.corners[i], b.corners[j], n).ok());
+            (m, nodes)
+        } else {
+            // a block in a network has the network's numbers
+            let in_network = self.network_cache.values().find_map(|(specs, net)| {
+                let i = specs.iter().position(|sp| sp.name == block)?;
+                Some((specs[i].clone(), net.external[i].get(k).copied()))
+            });
+            let (spec, n) = match in_network {
+                Some(found) => found,
+                None => {
+                    let n = self
+                        .built(block)
+                        .ok()
+                        .and_then(|b| b.external.get(k).copied());
+                    let Some(st) = self.blocks.get(name_key(block)) else {
+                        return head;
+                    };
+                    (st.spec.clone(), n)
+                }
+            };
+            let m = spec.edges[k].clone();
+            let c = spec.corners.len();
+            let nodes = n.and_then(|n| {
+                m.nodes(spec.corners[k], spec.corners[(k + 1) % c], n)
+                    .ok()
+                    .map(|v| v.iter().map(|p| p.extend(0.0)).collect())
+            });
+            (m, nodes)
+        };
+        let Some(nodes) = nodes else {
+            return format!("{head} = {}", describe_edge_mesh(&mesh));
+        };
+        let c = crate::edge_mesh::CellSizes::of(&nodes);
+        format!(
+            "{head} = {}: {} division{}, length {}, cells {} … {}, max expansion {}",
+            describe_edge_mesh(&mesh),
+            c.divisions,
+            if c.divisions == 1 { "" } else { "s" },
+            fmt_num(c.length),
+            fmt_num(c.first),
+            fmt_num(c.last),
+            fmt_num(c.max_expansion)
+        )
+    }
+
     /// Text form of a value.
     pub(super) fn show(&mut self, v: &Value) -> R<String> {
         Ok(match v {
@@ -169,7 +285,7 @@ impl Session {
             Value::EdgeMesh(m) => describe_edge_mesh(m),
             Value::Shape(c) => shape_text(c),
             Value::Block(name) => format!("block {name}"),
-            Value::Edge(b, k) => format!("edge {b}[{k}]"),
+            Value::Edge(b, k) => self.describe_edge(b, *k),
             Value::Variants(f) => family_table(f, usize::MAX),
             Value::Network(names) => format!("network({})", names.join(", ")),
             Value::UserBlocking(u) => format!(

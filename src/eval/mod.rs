@@ -129,6 +129,8 @@ pub struct Options {
     pub allow_outside_out: bool,
     /// `blk check`: no mesh, no files, no printing.
     pub check_only: bool,
+    /// The script's folder: `points("file")` reads relative to it.
+    pub source_dir: PathBuf,
 }
 
 impl Default for Options {
@@ -137,6 +139,7 @@ impl Default for Options {
             out_dir: PathBuf::from("."),
             allow_outside_out: false,
             check_only: false,
+            source_dir: PathBuf::from("."),
         }
     }
 }

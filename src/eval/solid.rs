@@ -469,22 +469,22 @@ impl Session {
             self.hex_limits.insert(block.to_string().into(), all);
         }
         let Some(m) = mesh else { return Ok(()) };
-        if matches!(m.shape, crate::edge_mesh::Shape::Arc { .. }) {
+        if m.shape.is_2d() {
             return Err(Diagnostic::error(
                 codes::EDGE,
-                "a 3D block edge needs a 3D arc through-point",
+                "a 3D block edge needs 3D points (x, y, z)",
             )
-            .label(span.unwrap_or_default(), "2D through-point on a 3D block")
-            .help("write arc((x, y, z)) (optionally with ratio = r) on 3D blocks")
+            .label(span.unwrap_or_default(), "2D point on a 3D block")
+            .help("write arc((x, y, z)) or spline([(x, y, z), …]) (optionally with ratio = r) on 3D blocks")
             .into());
         }
         let b = self
             .hex_blocks
             .get_mut(name_key(block))
             .ok_or(Fail::Poisoned)?;
-        if let crate::edge_mesh::Shape::Arc3 { through } = m.shape {
-            solid::edge_arc(&b.corners, k, through)
-                .map_err(|e| lang_diag(e, span.unwrap_or_default(), "not an arc"))?;
+        if m.shape != crate::edge_mesh::Shape::Line {
+            solid::edge_curve(&b.corners, k, &m.shape)
+                .map_err(|e| lang_diag(e, span.unwrap_or_default(), "not a curve of this edge"))?;
         }
         if b.built.is_some() && b.refinement.is_none() && b.corners == [DVec3::ZERO; 8] {
             return Err(Diagnostic::error(
@@ -672,6 +672,7 @@ impl Session {
         names: &[String],
         size: Option<Value>,
         apart: bool,
+        fill: crate::mesh::blockmesh_fill::HexFill,
         span: Span,
     ) -> R<Rc<Solid>> {
         let mut blocks = Vec::with_capacity(names.len());
@@ -717,6 +718,7 @@ impl Session {
             targets,
             limits,
             apart,
+            fill,
         };
         self.hex_network_from(&source, span, !self.options.check_only)
     }
@@ -734,18 +736,18 @@ impl Session {
             let mut t = [0.0; 12];
             for (e, want) in t.iter_mut().enumerate() {
                 let (i, j) = crate::blocking::hex::HEX_EDGES[e];
-                let arc = match b.edges[e].as_ref().map(|m| &m.shape) {
-                    Some(crate::edge_mesh::Shape::Arc3 { through }) => {
-                        solid::edge_arc(&b.corners, e, *through).ok()
+                let curve = match b.edges[e].as_ref().map(|m| &m.shape) {
+                    Some(shape) if *shape != crate::edge_mesh::Shape::Line => {
+                        solid::edge_curve(&b.corners, e, shape).ok()
                     }
                     _ => None,
                 };
-                let at = |u: f64| match &arc {
-                    Some(a) => a.at(u),
+                let at = |u: f64| match &curve {
+                    Some(c) => c.at(u),
                     None => b.corners[i].lerp(b.corners[j], u),
                 };
-                let length = match &arc {
-                    Some(a) => a.radius * a.sweep.abs(),
+                let length = match &curve {
+                    Some(c) => c.length(),
                     None => (b.corners[j] - b.corners[i]).length(),
                 };
                 let mut h = 0.0;
@@ -788,6 +790,7 @@ impl Session {
             },
             mesh: want_mesh,
             apart: source.apart,
+            fill: source.fill,
         };
         let net = network::hex::build(&refs, &options)
             .map_err(|e| self.hex_network_diag(e, &source.blocks, span))?;

@@ -246,13 +246,13 @@ impl Session {
             );
         }
         if let Some(m) = &mesh {
-            if matches!(m.shape, Shape::Arc3 { .. }) {
+            if m.shape.is_3d() {
                 return Err(Diagnostic::error(
                     codes::EDGE,
-                    "a 2D block edge needs a 2D arc through-point",
+                    "a 2D block edge needs 2D points (x, y)",
                 )
                 .label(value.as_ref().map(|v| v.span).unwrap_or_default(), "3D point on a 2D block")
-                .help("write arc((x, y)) on 2D blocks; arc((x, y, z)) is for box(...)/hex(...) blocks")
+                .help("write arc((x, y)) or spline([(x, y), …]) on 2D blocks; 3D points are for box(...)/hex(...) blocks")
                 .into());
             }
         }

@@ -1,11 +1,11 @@
 //! `blk import`: a blockMeshDict → a readable `.blk` script
 //! (docs/import.md). Stages: `dict` (tokens, entries, `$var`, `#include`,
-//! `#calc`/`#eval` through `expr`) → `translate` (blocks, gradings by the
-//! `grading` rule, arcs, patches → script text).
+//! `#calc`/`#eval` through `expr`) → `translate` (blocks, gradings by
+//! blockMesh's section rule in `edge_mesh::sections`, arcs, patches →
+//! script text).
 
 pub mod dict;
 pub mod expr;
-pub mod grading;
 pub mod translate;
 
 use crate::diag::Diagnostic;

@@ -5,9 +5,9 @@
 //! default patch, one `network(…)` and a `write` of `constant/polyMesh`.
 
 use super::dict::{Entry, Files, Kind, Loc, Node};
-use super::grading::{normalise, parameters, Section};
 use crate::codes;
 use crate::diag::Diagnostic;
+use crate::edge_mesh::sections::{normalise, parameters, Section};
 use std::collections::{BTreeMap, HashMap};
 use std::fmt::Write as _;
 
@@ -71,12 +71,20 @@ struct Block {
     loc: Loc,
 }
 
+/// A curved edge of the dict, from vertex `a` to vertex `b`.
 struct Arc {
     a: usize,
     b: usize,
-    through: [f64; 3],
+    curve: Curve,
     loc: Loc,
     used: bool,
+}
+
+/// An arc through a point, or a curve through points from `a` to `b`
+/// (blk's builtin for it, scaled points).
+enum Curve {
+    Through([f64; 3]),
+    Path(&'static str, Vec<[f64; 3]>),
 }
 
 struct Patch {
@@ -244,6 +252,43 @@ fn num(x: f64) -> String {
         return "0".into();
     }
     format!("{x}")
+}
+
+/// The midpoint of the arc blockMesh makes from `a` to `b` "through" `m`
+/// when `m` is not on it: blockMesh takes the circle through the three
+/// points and sweeps from `a` towards the side `m` lies on (the angle of
+/// `b` from `a`, or 360° minus it when `m` and `b` lie on different sides
+/// of the line through the centre and `a`), which misses `m` when `m` is
+/// beyond `b`. `None` when `m` is on that arc (blk's arc through `m` is
+/// the same).
+fn blockmesh_arc_midpoint(a: [f64; 3], m: [f64; 3], b: [f64; 3]) -> Option<[f64; 3]> {
+    use glam::DVec3;
+    let (a, m, b) = (DVec3::from(a), DVec3::from(m), DVec3::from(b));
+    let arc = crate::edge_mesh::arc3::Arc3::through(a, m, b)?;
+    let c = arc.centre;
+    let (r1, r2, r3) = (a - c, m - c, b - c);
+    let mut ang = r1.angle_between(r3);
+    let side = r1.cross(r2).dot(r1.cross(r3));
+    if side < 0.0 {
+        ang = std::f64::consts::TAU - ang;
+    }
+    // blk's arc through m sweeps arc.sweep; the same arc when the sizes agree
+    if (ang - arc.sweep.abs()).abs() <= 1e-9 {
+        return None;
+    }
+    let axis = if side < 0.0 {
+        r3.cross(r1)
+    } else {
+        r1.cross(r3)
+    };
+    let axis = if axis.length() > 1e-12 * r1.length_squared() {
+        axis.normalize()
+    } else {
+        r1.cross(r2).normalize()
+    };
+    let half = 0.5 * ang;
+    let mid = c + half.cos() * r1 + half.sin() * axis.cross(r1);
+    Some(mid.to_array())
 }
 
 fn point(p: [f64; 3]) -> String {
@@ -636,8 +681,9 @@ fn translate_inner(t: &mut Tr, entries: &[Entry], dict_name: &str) -> R<String> 
                     i += 3;
                     continue;
                 }
-                "polyLine" | "spline" | "simpleSpline" | "BSpline" | "polySpline" | "lineEdge" => {
-                    t.unsupported(head.loc, &format!("a `{kind}` edge"), "blk has straight edges and circular arcs only; approximate the curve by an arc or split the block");
+                "polyLine" | "spline" | "BSpline" => {}
+                "simpleSpline" | "polySpline" | "lineEdge" => {
+                    t.unsupported(head.loc, &format!("a `{kind}` edge"), "OpenFOAM v1912's blockMesh has polyLine, spline and BSpline edges; write the curve as one of them");
                     return Err(());
                 }
                 "project" | "projectCurve" => {
@@ -671,20 +717,42 @@ fn translate_inner(t: &mut Tr, entries: &[Entry], dict_name: &str) -> R<String> 
                     return Err(());
                 }
             }
-            match items.get(i + 3) {
-                Some(Node {
-                    kind: Kind::Word(w),
-                    loc,
-                }) if w == "origin" => {
+            let builtin = match kind.as_str() {
+                "polyLine" => Some("polyline"),
+                "spline" => Some("foam_spline"),
+                "BSpline" => Some("foam_bspline"),
+                _ => None,
+            };
+            match (builtin, items.get(i + 3)) {
+                (
+                    None,
+                    Some(Node {
+                        kind: Kind::Word(w),
+                        loc,
+                    }),
+                ) if w == "origin" => {
                     t.unsupported(*loc, "`arc … origin …` (an arc by its centre)", "OpenFOAM v1912's blockMesh does not read this form either; give a point on the arc: `arc a b (x y z)`");
                     return Err(());
                 }
-                Some(pn) => {
-                    let p = t.point(pn, "the arc's point")?;
+                (Some(word), Some(pn)) => {
+                    let Kind::List(list) = &pn.kind else {
+                        t.entry_err(
+                            pn.loc,
+                            format!("`{kind} a b` needs a list of points ((x y z) …)"),
+                            "not a list of points",
+                            &format!("write `{kind} a b ((x y z) (x y z))`"),
+                        );
+                        return Err(());
+                    };
+                    let mut pts = Vec::with_capacity(list.len());
+                    for q in list {
+                        let p = t.point(q, "a point of the curve")?;
+                        pts.push([p[0] * scale, p[1] * scale, p[2] * scale]);
+                    }
                     arcs.push(Arc {
                         a,
                         b,
-                        through: [p[0] * scale, p[1] * scale, p[2] * scale],
+                        curve: Curve::Path(word, pts),
                         loc: Loc {
                             file: head.loc.file,
                             span: head.loc.span.join(pn.loc.span),
@@ -692,12 +760,25 @@ fn translate_inner(t: &mut Tr, entries: &[Entry], dict_name: &str) -> R<String> 
                         used: false,
                     });
                 }
-                None => {
+                (None, Some(pn)) => {
+                    let p = t.point(pn, "the arc's point")?;
+                    arcs.push(Arc {
+                        a,
+                        b,
+                        curve: Curve::Through([p[0] * scale, p[1] * scale, p[2] * scale]),
+                        loc: Loc {
+                            file: head.loc.file,
+                            span: head.loc.span.join(pn.loc.span),
+                        },
+                        used: false,
+                    });
+                }
+                (_, None) => {
                     t.entry_err(
                         head.loc,
-                        "`arc a b` needs a point (x y z) on the arc".into(),
-                        "incomplete arc",
-                        "write `arc a b (x y z)`",
+                        format!("`{kind} a b` needs its point(s)"),
+                        "incomplete edge",
+                        "write `arc a b (x y z)` or `polyLine a b ((x y z) …)`",
                     );
                     return Err(());
                 }
@@ -905,33 +986,6 @@ fn translate_inner(t: &mut Tr, entries: &[Entry], dict_name: &str) -> R<String> 
             b.n[1],
             b.n[2]
         );
-        // parallel edges graded differently: blockMesh fills the inside by
-        // its own weighting, blk transfinitely; the edges are the same
-        for dir in 0..3 {
-            let ps: Vec<Vec<f64>> = (0..4)
-                .map(|e| parameters(&normalise(&b.grading[4 * dir + e]), b.n[dir]))
-                .collect();
-            let differ = ps[1..]
-                .iter()
-                .any(|p| p.iter().zip(&ps[0]).any(|(a, c)| (a - c).abs() > 1e-12));
-            if differ {
-                let d = t
-                    .files
-                    .label(
-                        Diagnostic::warning(
-                            codes::IMPORT_UNSUPPORTED,
-                            format!(
-                                "block {bi} (dict line {line}) grades its four {} edges differently: its edges are blockMesh's, but blk fills the inside transfinitely, so interior points differ from blockMesh's",
-                                ["x", "y", "z"][dir]
-                            ),
-                        ),
-                        b.loc,
-                        "edgeGrading with unequal parallel edges",
-                    )
-                    .help("the mesh is valid and has blockMesh's cells, edges and patches; grade the four edges alike for blockMesh's points everywhere");
-                t.warnings.push(d);
-            }
-        }
         // the VTK-direction parameters of each of the 12 edges
         let mut vtk: Vec<Option<(Vec<f64>, Option<f64>)>> = vec![None; 12];
         for (bm, &(k, back)) in BLOCKMESH_EDGES.iter().enumerate() {
@@ -998,9 +1052,42 @@ fn translate_inner(t: &mut Tr, entries: &[Entry], dict_name: &str) -> R<String> 
             let arc = arcs
                 .iter_mut()
                 .find(|r| (r.a, r.b) == key || (r.b, r.a) == key);
-            let through = arc.map(|r| {
+            // the curve's text, its points in blk's edge direction (a → bv)
+            let shape = arc.map(|r| {
                 r.used = true;
-                r.through
+                match &r.curve {
+                    Curve::Through(p) => {
+                        let (pa, pb) = (vertices[a].0, vertices[bv].0);
+                        match blockmesh_arc_midpoint(pa, *p, pb) {
+                            Some(mid) => {
+                                let d = t
+                                    .files
+                                    .label(
+                                        Diagnostic::warning(
+                                            codes::IMPORT_UNSUPPORTED,
+                                            format!(
+                                                "the point {} of the arc {} {} is not on the circle between its ends: blockMesh sweeps from {} towards the point's side and misses it; the script gives that arc (through {})",
+                                                point(*p), r.a, r.b, r.a, point(mid)
+                                            ),
+                                        ),
+                                        r.loc,
+                                        "point off the arc",
+                                    )
+                                    .help("the mesh is blockMesh's; put a point between the ends in the dict to silence this");
+                                t.warnings.push(d);
+                                format!("arc({}", point(mid))
+                            }
+                            None => format!("arc({}", point(*p)),
+                        }
+                    }
+                    Curve::Path(word, pts) => {
+                        let mut pts: Vec<String> = pts.iter().map(|p| point(*p)).collect();
+                        if r.a != a {
+                            pts.reverse();
+                        }
+                        format!("{word}([{}]", pts.join(", "))
+                    }
+                }
             });
             let mesh = if uniform {
                 None
@@ -1011,16 +1098,16 @@ fn translate_inner(t: &mut Tr, entries: &[Entry], dict_name: &str) -> R<String> 
                 let l = format!("[{}]", list.join(", "));
                 Some(("nodes", format!("nodes({l})"), l))
             };
-            match (through, mesh) {
+            match (shape, mesh) {
                 (None, None) => {}
                 (None, Some((_, m, _))) => {
                     let _ = writeln!(s, "edge B{bi}[{k}] = {m}");
                 }
-                (Some(p), None) => {
-                    let _ = writeln!(s, "edge B{bi}[{k}] = arc({})", point(p));
+                (Some(c), None) => {
+                    let _ = writeln!(s, "edge B{bi}[{k}] = {c})");
                 }
-                (Some(p), Some((arg, _, v))) => {
-                    let _ = writeln!(s, "edge B{bi}[{k}] = arc({}, {arg} = {v})", point(p));
+                (Some(c), Some((arg, _, v))) => {
+                    let _ = writeln!(s, "edge B{bi}[{k}] = {c}, {arg} = {v})");
                 }
             }
         }
@@ -1033,12 +1120,12 @@ fn translate_inner(t: &mut Tr, entries: &[Entry], dict_name: &str) -> R<String> 
                 .label(
                     Diagnostic::error(
                         codes::IMPORT_ENTRY,
-                        format!("the arc {} {} (dict line {line}) is not an edge of any block", r.a, r.b),
+                        format!("the curved edge {} {} (dict line {line}) is not an edge of any block", r.a, r.b),
                     ),
                     r.loc,
                     "no block has this edge",
                 )
-                .help("an arc joins the two vertices of a block edge; remove it or fix its vertex numbers");
+                .help("a curved edge joins the two vertices of a block edge; remove it or fix its vertex numbers");
             t.errors.push(d);
         }
     }
@@ -1156,9 +1243,17 @@ fn translate_inner(t: &mut Tr, entries: &[Entry], dict_name: &str) -> R<String> 
             "# {} groups of blocks share no vertex: separate meshes, as blockMesh keeps them",
             roots.len()
         );
-        let _ = writeln!(s, "let mesh = network({}, apart = true)", list.join(", "));
+        let _ = writeln!(
+            s,
+            "let mesh = network({}, apart = true, fill = \"blockmesh\")",
+            list.join(", ")
+        );
     } else {
-        let _ = writeln!(s, "let mesh = network({})", list.join(", "));
+        let _ = writeln!(
+            s,
+            "let mesh = network({}, fill = \"blockmesh\")",
+            list.join(", ")
+        );
     }
     let _ = writeln!(s, "write mesh \"constant/polyMesh\"");
     if t.errors.is_empty() {
@@ -1345,4 +1440,33 @@ fn faces(t: &mut Tr, e: &Entry) -> R<Vec<([usize; 4], Loc)>> {
         }
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod arc_tests {
+    use super::blockmesh_arc_midpoint;
+
+    #[test]
+    fn blockmesh_sweeps_towards_the_points_side() {
+        let s = std::f64::consts::FRAC_1_SQRT_2 * 4.0;
+        let a = [-s, -s, 0.0]; // 225°
+        let b = [
+            -4.0 * 15f64.to_radians().cos(),
+            -4.0 * 15f64.to_radians().sin(),
+            0.0,
+        ]; // 195°
+           // a point between the ends: blk's arc is blockMesh's
+        let between = [
+            -4.0 * 30f64.to_radians().cos(),
+            -4.0 * 30f64.to_radians().sin(),
+            0.0,
+        ];
+        assert_eq!(blockmesh_arc_midpoint(a, between, b), None);
+        // the tutorial's point at 150°: blockMesh sweeps the 30° arc clockwise
+        let off = [-3.46410161513775, 2.0, 0.0];
+        let mid = blockmesh_arc_midpoint(a, off, b).expect("off the arc");
+        let ang = mid[1].atan2(mid[0]).to_degrees();
+        assert!((ang - (-150.0)).abs() < 1e-9, "{ang}");
+        assert!(((mid[0] * mid[0] + mid[1] * mid[1]).sqrt() - 4.0).abs() < 1e-12);
+    }
 }

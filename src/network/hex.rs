@@ -190,7 +190,11 @@ pub struct HexNetworkOptions<'a> {
     /// its background, the two sides of a sliding interface) stay apart,
     /// as blockMesh leaves them: no T-junction or overlap check.
     pub apart: bool,
+    /// How structured blocks are filled from their edges.
+    pub fill: HexFill,
 }
+
+pub use crate::mesh::blockmesh_fill::HexFill;
 
 /// The host faces in VTK face order (x-min, x-max, y-min, y-max, z-min,
 /// z-max), corners cyclic.
@@ -280,7 +284,8 @@ pub fn build(
         surfaces::pin_shared_faces(blocks, &topo, &curves, &external, &shared_faces, &mut built)?;
     let merged = merge(blocks, &built, &topo, &curves, &surfaces);
     let (mesh, quality) = if options.mesh {
-        let (mesh, quality) = mesh_of(blocks, &built, &merged, &shared_faces)?;
+        let refill = (options.fill == HexFill::BlockMesh).then_some((&topo, &curves[..]));
+        let (mesh, quality) = mesh_of(blocks, &built, &merged, &shared_faces, refill)?;
         (Some(mesh), Some(quality))
     } else {
         merged
@@ -766,8 +771,8 @@ fn slot_ref(s: usize) -> HexEdgeRef {
 fn edge_length(b: &HexBlock, e: usize) -> f64 {
     let (a, z) = HEX_EDGES[e];
     match b.edges[e].as_ref().map(|m| &m.shape) {
-        Some(Shape::Arc3 { through }) => solid::edge_arc(&b.corners, e, *through)
-            .map(|arc| arc.radius * arc.sweep.abs())
+        Some(shape) if *shape != Shape::Line => solid::edge_curve(&b.corners, e, shape)
+            .map(|c| c.length())
             .unwrap_or_else(|_| (b.corners[a] - b.corners[z]).length()),
         _ => (b.corners[a] - b.corners[z]).length(),
     }
@@ -843,21 +848,21 @@ fn shared_curves(
             first_user[g].get_or_insert(at);
             let Some(m) = mesh else { continue };
             let params = m
-                .parameters(external[b][e])
+                .parameters(external[b][e], edge_length(blk, e))
                 .map_err(|err| HexNetworkError::EdgeMesh {
                     edge: at,
                     message: err.to_string(),
                 })?;
             let params = oriented(&params, forward);
+            let shape = if forward {
+                m.shape.clone()
+            } else {
+                m.shape.reversed()
+            };
             match &given[g] {
-                None => given[g] = Some((at, m.shape.clone(), params)),
-                Some((first, shape, p)) => {
-                    let same_shape = match (shape, &m.shape) {
-                        (Shape::Arc3 { through: x }, Shape::Arc3 { through: y }) => {
-                            (*x - *y).length() <= 1e-9 * (1.0 + x.length())
-                        }
-                        (a, b) => a == b,
-                    };
+                None => given[g] = Some((at, shape, params)),
+                Some((first, first_shape, p)) => {
+                    let same_shape = first_shape.same_curve(&shape, 1e-9);
                     let same_params = p.len() == params.len()
                         && p.iter().zip(&params).all(|(x, y)| (x - y).abs() <= 1e-12);
                     if !same_shape || !same_params {
@@ -880,17 +885,14 @@ fn shared_curves(
             }
         };
         let nodes = match &shape {
-            Shape::Arc3 { through } => {
-                let arc =
-                    solid::edge_arc(&[a, b, a, a, a, a, a, a], 0, *through).map_err(|err| {
-                        HexNetworkError::EdgeMesh {
-                            edge: user,
-                            message: err.message,
-                        }
-                    })?;
-                params.iter().map(|&t| arc.at(t)).collect()
+            Shape::Line => params.iter().map(|&t| a.lerp(b, t)).collect(),
+            shape => {
+                let curve = shape.curve(a, b).map_err(|err| HexNetworkError::EdgeMesh {
+                    edge: user,
+                    message: err.to_string(),
+                })?;
+                params.iter().map(|&t| curve.at(t)).collect()
             }
-            _ => params.iter().map(|&t| a.lerp(b, t)).collect(),
         };
         out.push(SharedCurve {
             name,
@@ -1157,6 +1159,7 @@ fn mesh_of(
     built: &[Solid],
     merged: &Merged,
     shared: &[(usize, usize, usize, usize)],
+    blockmesh: Option<(&Topology, &[SharedCurve])>,
 ) -> Result<(HexMesh, HexQuality), HexNetworkError> {
     let elements = merged.blocking.elements();
     if crate::blocking::check_size(elements).is_err() {
@@ -1173,6 +1176,9 @@ fn mesh_of(
     for &(a, fa, b, fb) in shared {
         is_shared[a][fa] = Some(b);
         is_shared[b][fb] = Some(a);
+    }
+    if let Some((topo, curves)) = blockmesh {
+        blockmesh_refill(blocks, built, merged, &is_shared, topo, curves, &mut mesh);
     }
     let mut names: Vec<Option<String>> = Vec::new();
     let mut tag_of = |n: &Option<String>| -> u32 {
@@ -1226,6 +1232,85 @@ fn mesh_of(
         });
     }
     Ok((mesh, quality))
+}
+
+/// Refills the structured blocks by blockMesh's interpolation from their
+/// edges (the nodes and parameters of the shared curves): interior nodes,
+/// and face nodes except on faces shared with a refined block (whose own
+/// nodes were placed from the face as it was).
+fn blockmesh_refill(
+    blocks: &[(&str, &HexBlock)],
+    built: &[Solid],
+    merged: &Merged,
+    is_shared: &[[Option<usize>; 6]],
+    topo: &Topology,
+    curves: &[SharedCurve],
+    mesh: &mut HexMesh,
+) {
+    use crate::mesh::blockmesh_fill::{fill, BLOCKMESH_EDGES};
+    let structured =
+        |b: usize| blocks[b].1.refinement.is_none() && built[b].blocking.hexes.len() == 1;
+    for (b, (_, blk)) in blocks.iter().enumerate() {
+        if !structured(b) {
+            continue;
+        }
+        let grid = &mesh.grids[merged.first_hex[b]];
+        let dims = grid.dims.map(|d| d as usize);
+        let mut points: [Vec<DVec3>; 12] = Default::default();
+        let mut weights: [Vec<f64>; 12] = Default::default();
+        for (e, &(a, z)) in BLOCKMESH_EDGES.iter().enumerate() {
+            // the VTK edge between the same corners, and its direction
+            let Some((k, forward)) = HEX_EDGES.iter().enumerate().find_map(|(k, &(p, q))| {
+                if (p, q) == (a, z) {
+                    Some((k, true))
+                } else if (p, q) == (z, a) {
+                    Some((k, false))
+                } else {
+                    None
+                }
+            }) else {
+                return;
+            };
+            let (g, along) = topo.edge_of(b, k);
+            let fwd = along == forward;
+            weights[e] = oriented(&curves[g].params, fwd);
+            points[e] = if fwd {
+                curves[g].nodes.clone()
+            } else {
+                curves[g].nodes.iter().rev().copied().collect()
+            };
+        }
+        let lens = [
+            dims[0], dims[0], dims[0], dims[0], dims[1], dims[1], dims[1], dims[1],
+        ];
+        let ok = (0..12).all(|e| {
+            let n = if e < 8 { lens[e] } else { dims[2] };
+            points[e].len() == n + 1 && weights[e].len() == n + 1
+        });
+        if !ok {
+            continue;
+        }
+        let pts = fill(&blk.corners, dims, &points, &weights);
+        let ids = grid.nodes.clone();
+        let [ni, nj, nk] = dims;
+        let mut n = 0;
+        for k in 0..=nk {
+            for j in 0..=nj {
+                for i in 0..=ni {
+                    let on = [i == 0, i == ni, j == 0, j == nj, k == 0, k == nk];
+                    let count = on.iter().filter(|x| **x).count();
+                    let keep = count >= 2
+                        || on.iter().enumerate().any(|(f, &o)| {
+                            o && is_shared[b][f].is_some_and(|other| !structured(other))
+                        });
+                    if !keep {
+                        mesh.nodes[ids[n] as usize] = pts[n];
+                    }
+                    n += 1;
+                }
+            }
+        }
+    }
 }
 
 #[cfg(test)]

@@ -126,7 +126,8 @@ pub fn test_recipe(recipe: &Path, update: bool) -> RecipeResult {
     let file_name = recipe
         .file_name()
         .map_or_else(|| name.clone(), |f| f.to_string_lossy().into_owned());
-    let produced = match produce(&source, &file_name, tolerance) {
+    let dir = recipe.parent().unwrap_or(std::path::Path::new("."));
+    let produced = match produce(&source, &file_name, dir, tolerance) {
         Ok(p) => p,
         Err(e) => {
             result.note = Some(format!("cannot run {name} in a scratch folder: {e}"));

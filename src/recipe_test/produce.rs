@@ -77,12 +77,18 @@ fn list_files(dir: &Path) -> std::io::Result<Vec<(String, PathBuf)>> {
 /// Runs `source` with its output in a fresh scratch folder and builds the
 /// snapshot of what it produced. `tolerance` is recorded in the snapshot;
 /// `file_name` names the source in rendered diagnostics.
-pub fn produce(source: &str, file_name: &str, tolerance: f64) -> std::io::Result<Produced> {
+pub fn produce(
+    source: &str,
+    file_name: &str,
+    source_dir: &std::path::Path,
+    tolerance: f64,
+) -> std::io::Result<Produced> {
     let scratch = Scratch::new()?;
     let mut session = Session::new(Options {
         out_dir: scratch.path.clone(),
         allow_outside_out: false,
         check_only: false,
+        source_dir: source_dir.to_path_buf(),
     });
     let diags = session.run_source(source);
     let printed: Vec<String> = session.take_output().lines().map(str::to_string).collect();

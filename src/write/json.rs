@@ -73,6 +73,7 @@ fn summary_2d(v: &MeshView, q: &Quads) -> Value {
             "min_scaled_jacobian": quality.map(|q| q.min_scaled_jacobian),
         },
         "edges": q.edges,
+        "grading": q.grading,
         "boundary": boundary(v.boundary().ok().as_ref(), true),
         "exact_deviation": q.exact,
     })

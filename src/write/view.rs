@@ -42,6 +42,8 @@ pub struct Quads<'a> {
     pub exact: Option<f64>,
     /// The names of the boundary runs (the summary's `edges`).
     pub edges: Vec<&'a str>,
+    /// A single block's edges as meshed (the summary's `grading`).
+    pub grading: Vec<crate::edge_mesh::CellSizes>,
 }
 
 /// A hex mesh and its blocking.
@@ -167,6 +169,7 @@ impl<'a> MeshView<'a> {
                 quality: None,
                 exact: None,
                 edges: mesh.boundary.iter().map(|b| b.name.as_str()).collect(),
+                grading: vec![],
             }),
         }
     }
@@ -193,6 +196,7 @@ impl<'a> MeshView<'a> {
                 quality: built.quality,
                 exact: built.exact.map(|e| e.0),
                 edges: spec.edge_names.iter().map(String::as_str).collect(),
+                grading: spec.edge_cell_sizes(&built.external),
             }),
         }
     }

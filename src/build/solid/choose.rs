@@ -17,70 +17,81 @@ fn edge_params(b: &HexBlock, n: &[u32; 12]) -> Result<[Vec<f64>; 12], LangError>
     let mut out: [Vec<f64>; 12] = Default::default();
     for (k, p) in out.iter_mut().enumerate() {
         *p = match &b.edges[k] {
-            Some(m) => m.parameters(n[k]).map_err(|e| {
-                err(
-                    codes::EDGE_MESH,
-                    format!("edge {k}: {e}"),
-                    "give the edge mesh as many nodes as the edge has divisions + 1",
-                )
-            })?,
+            Some(m) => m
+                .parameters(n[k], edge_curve(&b.corners, k, &m.shape)?.length())
+                .map_err(|e| {
+                    err(
+                        codes::EDGE_MESH,
+                        format!("edge {k}: {e}"),
+                        "give the edge mesh as many nodes as the edge has divisions + 1",
+                    )
+                })?,
             None => crate::blocking::hex::uniform_params(n[k]),
         };
     }
     Ok(out)
 }
 
-/// The arc of host edge `k` of a block with `corners` through `through`.
-pub fn edge_arc(
+/// The curve of host edge `k` of a block with `corners` in shape `shape`.
+pub fn edge_curve(
     corners: &[DVec3; 8],
     k: usize,
-    through: DVec3,
-) -> Result<crate::edge_mesh::arc3::Arc3, LangError> {
+    shape: &crate::edge_mesh::Shape,
+) -> Result<crate::edge_mesh::EdgeCurve, LangError> {
     let (a, b) = crate::blocking::hex::HEX_EDGES[k];
-    crate::edge_mesh::arc3::Arc3::through(corners[a], through, corners[b]).ok_or_else(|| {
-        err(codes::EDGE_MESH,
+    shape.curve(corners[a], corners[b]).map_err(|e| match (e, shape) {
+        (crate::edge_mesh::EdgeMeshError::CollinearArc, crate::edge_mesh::Shape::Arc3 { through }) => err(
+            codes::EDGE_MESH,
             format!(
                 "edge {k}: the arc's through-point {} is on the straight line from corner {a} to corner {b}",
-                fmt3(through)
+                fmt3(*through)
             ),
             "move the through-point off the edge (or use line / graded(r) for a straight edge)",
-        )
+        ),
+        (e, _) => err(
+            codes::EDGE_MESH,
+            format!("edge {k} (corner {a} to corner {b}): {e}"),
+            "give the points between the edge's corners, in order, each different from the one before",
+        ),
     })
 }
 
-/// Puts the nodes of arc host edges on their circles: curve `k` of the
+/// Puts the nodes of curved host edges on their curves: curve `k` of the
 /// blocking is host edge `k`, its nodes at the edge mesh's parameters
-/// (angle fractions). Block vertices on the edge are pinned to these nodes,
-/// so they sit at the arc node with their cumulative index.
-fn apply_arcs(b: &HexBlock, host: &[DVec3; 8], bl: &mut HexBlocking) -> Result<(), LangError> {
-    let arcs: Vec<(usize, DVec3)> = b
+/// (arc-length fractions). Block vertices on the edge are pinned to these
+/// nodes, so they sit at the curve node with their cumulative index.
+fn apply_curves(b: &HexBlock, host: &[DVec3; 8], bl: &mut HexBlocking) -> Result<(), LangError> {
+    let curved: Vec<(usize, &crate::edge_mesh::Shape)> = b
         .edges
         .iter()
         .enumerate()
         .filter_map(|(k, m)| match m.as_ref().map(|m| &m.shape) {
-            Some(crate::edge_mesh::Shape::Arc3 { through }) => Some((k, *through)),
-            _ => None,
+            Some(crate::edge_mesh::Shape::Line) | None => None,
+            Some(shape) => Some((k, shape)),
         })
         .collect();
-    if arcs.is_empty() {
+    if curved.is_empty() {
         return Ok(());
     }
     if b.pattern != 1 {
         return Err(err(
             codes::ARGUMENT,
-            format!("pattern = {} cannot be combined with arc edges", b.pattern),
-            "use pattern = 1 (the default) on a block with arc edges",
+            format!(
+                "pattern = {} cannot be combined with curved edges",
+                b.pattern
+            ),
+            "use pattern = 1 (the default) on a block with curved edges",
         ));
     }
-    for (k, through) in arcs {
-        let arc = edge_arc(host, k, through)?;
+    for (k, shape) in curved {
+        let curve = edge_curve(host, k, shape)?;
         let (a, e) = crate::blocking::hex::HEX_EDGES[k];
         let c = &mut bl.curves[k];
         let len = (host[e] - host[a]).length();
         for p in &mut c.nodes {
             // the straight node's parameter along the chord
             let t = ((*p - host[a]).dot(host[e] - host[a]) / (len * len)).clamp(0.0, 1.0);
-            *p = arc.at(t);
+            *p = curve.at(t);
         }
     }
     Ok(())
@@ -319,7 +330,7 @@ fn swept_block(
             .collect(),
         ..HexBlocking::default()
     };
-    apply_arcs(b, &b.corners, &mut host)?;
+    apply_curves(b, &b.corners, &mut host)?;
     let (n, variants) = match &t.n {
         Some(n) => (n.clone(), None),
         None => {
@@ -376,7 +387,7 @@ fn structured_block(name: &str, b: &HexBlock, want_mesh: bool) -> Result<Solid, 
     }
     let params = edge_params(b, &n)?;
     let mut bl = structured(b.corners, [&[n[0]], &[n[1]], &[n[8]]], Some(&params));
-    apply_arcs(b, &b.corners, &mut bl)?;
+    apply_curves(b, &b.corners, &mut bl)?;
     let labels = Labels {
         name,
         template: "regular".to_string(),
@@ -403,7 +414,7 @@ fn choose(
             HexObjective::MinElements => -(p.blocking(host, Some(&params)).elements() as f64),
             HexObjective::MaxMinJacobian => {
                 let mut bl = p.blocking(host, Some(&params));
-                apply_arcs(b, &host, &mut bl)?;
+                apply_curves(b, &host, &mut bl)?;
                 match solve_positions(&bl) {
                     Ok(pos) => block_level_min_jacobian(&bl, &pos),
                     Err(_) => f64::NEG_INFINITY,
@@ -474,7 +485,7 @@ fn place(
     let host = part_corners(b)?;
     let params = edge_params(b, &p.external())?;
     let mut bl = p.blocking(host, Some(&params));
-    apply_arcs(b, &host, &mut bl)?;
+    apply_curves(b, &host, &mut bl)?;
     let mut internal = p.radial();
     internal.extend_from_slice(&p.cut);
     let mut labels = Labels {

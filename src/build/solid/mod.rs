@@ -22,7 +22,7 @@ mod extrusion;
 mod members;
 mod swept;
 
-pub use choose::edge_arc;
+pub use choose::edge_curve;
 pub use extrusion::{extrude, extrusion_cap, Extruded, Extrusion, Sweep};
 pub use members::{describe, member, needs_mesh, Member, MEMBERS};
 pub use swept::SweptTemplate;
@@ -108,6 +108,8 @@ pub struct HexNetworkSource {
     pub limits: Vec<[crate::divisions::EdgeLimit; 12]>,
     /// `network(…, apart = true)`: touching blocks stay apart.
     pub apart: bool,
+    /// `network(…, fill = "blockmesh")`.
+    pub fill: crate::mesh::blockmesh_fill::HexFill,
 }
 
 impl Solid {

@@ -118,7 +118,7 @@ fn sub_block_dims(dims: Option<(Value, Span)>, quads: usize) -> R<Vec<[u32; 2]>>
 /// `network(A, B, …, size = h, transitions = r)`: the blocks are checked
 /// and the network built (without a mesh) now, so errors point at the call.
 pub(super) fn network(s: &mut Session, a: &Args) -> R<Value> {
-    a.allow(&["size", "transitions", "apart"])?;
+    a.allow(&["size", "transitions", "apart", "fill"])?;
     let mut names: Vec<String> = Vec::new();
     for (v, sp) in &a.pos {
         match v {
@@ -141,13 +141,14 @@ pub(super) fn network(s: &mut Session, a: &Args) -> R<Value> {
     if a.pos.iter().any(|(v, _)| holds_hex_block(v)) {
         return hex_network(s, a, &names);
     }
-    if let Some((_, sp, _)) = a.named.get("apart") {
-        return Err(
-            Diagnostic::error(codes::ARGUMENT, "`apart` is for networks of 3D blocks")
-                .label(*sp, "in a 2D network")
-                .help("2D blocks of a network must meet edge to edge")
-                .into(),
-        );
+    if let Some((k, (_, sp, _))) = a.named.iter().find(|(k, _)| *k == "apart" || *k == "fill") {
+        return Err(Diagnostic::error(
+            codes::ARGUMENT,
+            format!("`{k}` is for networks of 3D blocks"),
+        )
+        .label(*sp, "in a 2D network")
+        .help("2D blocks of a network must meet edge to edge")
+        .into());
     }
     let key = names.join(",");
     if let Some((v, sp, _)) = a.named.get("size") {
@@ -240,7 +241,21 @@ fn hex_network(s: &mut Session, a: &Args, names: &[String]) -> R<Value> {
         Some((Value::Number(x), _, _)) if *x == 1.0 || *x == 0.0 => *x == 1.0,
         Some((other, sp, _)) => return Err(type_error("true or false", other, *sp, "")),
     };
-    let net = s.hex_network(names, size, apart, a.span)?;
+    use crate::mesh::blockmesh_fill::HexFill;
+    let fill = match a.named.get("fill") {
+        None => HexFill::Transfinite,
+        Some((Value::Str(w), _, _)) if w == "transfinite" => HexFill::Transfinite,
+        Some((Value::Str(w), _, _)) if w == "blockmesh" => HexFill::BlockMesh,
+        Some((other, sp, _)) => {
+            return Err(type_error(
+                "\"transfinite\" or \"blockmesh\"",
+                other,
+                *sp,
+                "",
+            ))
+        }
+    };
+    let net = s.hex_network(names, size, apart, fill, a.span)?;
     Ok(Value::Solid(net))
 }
 

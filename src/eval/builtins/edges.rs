@@ -1,57 +1,283 @@
-//! Edge meshes: `uniform`, `graded`, `nodes`, `arc`, `line` — the shape of
-//! one block edge (straight or a circular arc) and the distribution of its
-//! nodes (uniform, geometric, explicit).
+//! Edge meshes: the shape of one block edge (straight, a circular arc, a
+//! curve through points) and the distribution of its nodes (uniform,
+//! geometric, by end cell sizes, multi-section, explicit) — docs/curves.md.
 
 use super::*;
+use crate::edge_mesh::sections::{self, Section};
+use crate::edge_mesh::PathKind;
+use glam::DVec3;
 
-/// Every edge-mesh builtin: the shape from `arc`'s through-point, the
-/// distribution from `ratio` or `nodes`.
+/// The named arguments that give a distribution, on every edge builtin.
+const DISTRIBUTION: &[&str] = &[
+    "ratio",
+    "nodes",
+    "first",
+    "last",
+    "expansion",
+    "sections",
+    "bump",
+];
+
+const GRADED_FORMS: &str = "graded(ratio = r), graded(first = h), graded(last = h), graded(first = h, last = h), graded(expansion = e), or sections([(length, cells, ratio), …]) for several sections";
+
+/// Every edge-mesh builtin.
 pub(super) fn edge_mesh(s: &mut Session, a: &Args) -> R<Value> {
     let mut em = EdgeMesh::default();
-    let allowed: &[&str] = match a.name {
-        "arc" => &["through", "ratio", "nodes"],
-        "line" => &["ratio", "nodes"],
-        "graded" => &["ratio"],
-        _ => &[],
+    let with = |extra: &[&'static str]| -> Vec<&'static str> {
+        extra.iter().chain(DISTRIBUTION).copied().collect()
     };
-    a.allow(allowed)?;
-    let mut ratio = a.get("ratio");
-    let mut list = a.get("nodes");
     match a.name {
-        "uniform" => a.arity(0, "uniform()")?,
-        "line" => a.arity(0, "line(ratio = 2) or line(nodes = [...])")?,
-        "graded" => {
-            if ratio.is_none() {
-                a.arity(1, "graded(2.0)")?;
-                ratio = Some(a.pos[0].clone());
-            } else {
-                a.arity(0, "graded(ratio = 2.0)")?;
-            }
+        "uniform" => {
+            a.allow(&[])?;
+            a.arity(0, "uniform()")?;
         }
         "nodes" => {
+            a.allow(&[])?;
             a.arity(1, "nodes([0, 0.2, 0.5, 1])")?;
-            list = Some(a.pos[0].clone());
+            let (v, sp) = &a.pos[0];
+            em.distribution = explicit(s, v, *sp)?;
+            return Ok(Value::EdgeMesh(em));
         }
-        _ => em.shape = arc_shape(s, a)?,
+        "line" => {
+            a.allow(DISTRIBUTION)?;
+            a.arity(0, "line(ratio = 2) or line(first = 0.01)")?;
+        }
+        "graded" => {
+            a.allow(DISTRIBUTION)?;
+            if a.pos.len() == 1 && !a.named.contains_key("ratio") {
+                let (v, sp) = &a.pos[0];
+                em.distribution = geometric(s, v, *sp)?;
+                return Ok(Value::EdgeMesh(em));
+            }
+            if !a.pos.is_empty() {
+                return Err(Diagnostic::error(
+                    codes::ARITY,
+                    format!(
+                        "`graded` takes one ratio or named sizes, found {} values",
+                        a.pos.len()
+                    ),
+                )
+                .label(a.span, "too many values")
+                .help(format!("write {GRADED_FORMS}"))
+                .into());
+            }
+            if a.named.is_empty() {
+                return Err(Diagnostic::error(codes::ARITY, "`graded` needs a grading")
+                    .label(a.span, "no grading given")
+                    .help(format!("write {GRADED_FORMS}"))
+                    .into());
+            }
+        }
+        "bump" => {
+            a.allow(&[])?;
+            a.arity(1, "bump(4)")?;
+            let (v, sp) = &a.pos[0];
+            let r = positive(s, v, *sp, "a ratio")?;
+            em.distribution = Distribution::Sections(sections::normalise(&[
+                Section {
+                    length: 0.5,
+                    cells: 0.5,
+                    ratio: r,
+                },
+                Section {
+                    length: 0.5,
+                    cells: 0.5,
+                    ratio: 1.0 / r,
+                },
+            ]));
+            return Ok(Value::EdgeMesh(em));
+        }
+        "sections" => {
+            a.allow(&[])?;
+            a.arity(
+                1,
+                "sections([(0.2, 0.3, 4), (0.6, 0.4, 1), (0.2, 0.3, 0.25)])",
+            )?;
+            let (v, sp) = &a.pos[0];
+            em.distribution = section_list(s, v, *sp)?;
+            return Ok(Value::EdgeMesh(em));
+        }
+        "arc" => {
+            a.allow(&with(&["through", "centre", "angle"]))?;
+            em.shape = arc_shape(s, a)?;
+        }
+        _ => {
+            a.allow(&with(&["points"]))?;
+            em.shape = path_shape(s, a)?;
+        }
     }
-    if let Some((v, sp)) = ratio {
-        em.distribution = geometric(s, &v, sp)?;
-    }
-    if let Some((v, sp)) = list {
-        em.distribution = explicit(s, &v, sp)?;
-    }
+    em.distribution = distribution(s, a)?;
     Ok(Value::EdgeMesh(em))
 }
 
-/// `arc((x, y))`, `arc(through = (x, y))`, or a 3D through-point.
+/// The distribution from the named arguments (uniform when none).
+fn distribution(s: &mut Session, a: &Args) -> R<Distribution> {
+    let given: Vec<&str> = DISTRIBUTION
+        .iter()
+        .copied()
+        .filter(|k| a.named.contains_key(*k))
+        .collect();
+    let sized = given.iter().all(|k| *k == "first" || *k == "last");
+    if given.len() > 1 && !sized {
+        let (_, sp, _) = &a.named[given[1]];
+        return Err(Diagnostic::error(
+            codes::EDGE_MESH,
+            format!(
+                "`{}` and `{}` both give the edge's distribution",
+                given[0], given[1]
+            ),
+        )
+        .label(*sp, "a second distribution")
+        .help("give one of ratio, nodes, expansion, sections, bump, or first and/or last")
+        .into());
+    }
+    let get = |k: &str| a.named.get(k).map(|(v, sp, _)| (v.clone(), *sp));
+    Ok(match given.first().copied() {
+        None => Distribution::Uniform,
+        Some("ratio") => {
+            let (v, sp) = get("ratio").ok_or(Fail::Poisoned)?;
+            geometric(s, &v, sp)?
+        }
+        Some("nodes") => {
+            let (v, sp) = get("nodes").ok_or(Fail::Poisoned)?;
+            explicit(s, &v, sp)?
+        }
+        Some("expansion") => {
+            let (v, sp) = get("expansion").ok_or(Fail::Poisoned)?;
+            Distribution::Expansion {
+                factor: positive(s, &v, sp, "a cell-to-cell factor")?,
+            }
+        }
+        Some("sections") => {
+            let (v, sp) = get("sections").ok_or(Fail::Poisoned)?;
+            section_list(s, &v, sp)?
+        }
+        Some("bump") => {
+            let (v, sp) = get("bump").ok_or(Fail::Poisoned)?;
+            let r = positive(s, &v, sp, "a ratio")?;
+            Distribution::Sections(sections::normalise(&[
+                Section {
+                    length: 0.5,
+                    cells: 0.5,
+                    ratio: r,
+                },
+                Section {
+                    length: 0.5,
+                    cells: 0.5,
+                    ratio: 1.0 / r,
+                },
+            ]))
+        }
+        Some(_) => {
+            let size = |s: &mut Session, k: &str| -> R<Option<f64>> {
+                match get(k) {
+                    Some((v, sp)) => Ok(Some(positive(s, &v, sp, "a cell size")?)),
+                    None => Ok(None),
+                }
+            };
+            Distribution::Sized {
+                first: size(s, "first")?,
+                last: size(s, "last")?,
+            }
+        }
+    })
+}
+
+fn positive(s: &mut Session, v: &Value, sp: Span, what: &str) -> R<f64> {
+    let x = s.number(v, sp)?;
+    if !(x.is_finite() && x > 0.0) {
+        return Err(Diagnostic::error(
+            codes::EDGE_MESH,
+            format!("{what} must be positive, found {}", fmt_num(x)),
+        )
+        .label(sp, "not positive")
+        .help(format!("give {what} greater than 0"))
+        .into());
+    }
+    Ok(x)
+}
+
+/// `sections([(length, cells, ratio), …])`: blockMesh's multi-section
+/// grading (fractions normalised to sum 1).
+fn section_list(_: &mut Session, v: &Value, sp: Span) -> R<Distribution> {
+    let bad = |found: &Value| {
+        type_error(
+            "a list of (length fraction, cell fraction, ratio) like [(0.2, 0.3, 4), (0.8, 0.7, 1)]",
+            found,
+            sp,
+            "",
+        )
+    };
+    let Value::List(items) = v else {
+        return Err(bad(v));
+    };
+    if items.is_empty() {
+        return Err(bad(v));
+    }
+    let mut out = vec![];
+    for it in items {
+        let Value::Point3(p) = it else {
+            return Err(bad(it));
+        };
+        if !(p.x > 0.0 && p.y > 0.0 && p.z > 0.0 && p.is_finite()) {
+            return Err(Diagnostic::error(
+                codes::EDGE_MESH,
+                format!(
+                    "a section needs positive fractions and ratio, found ({}, {}, {})",
+                    fmt_num(p.x),
+                    fmt_num(p.y),
+                    fmt_num(p.z)
+                ),
+            )
+            .label(sp, "not a section")
+            .help("each section is (fraction of the length, fraction of the cells, last / first cell)")
+            .into());
+        }
+        out.push(Section {
+            length: p.x,
+            cells: p.y,
+            ratio: p.z,
+        });
+    }
+    Ok(Distribution::Sections(sections::normalise(&out)))
+}
+
+/// `arc((x, y))`, `arc(through = …)`, `arc(centre = …, angle = …)`.
 fn arc_shape(s: &mut Session, a: &Args) -> R<Shape> {
-    let (v, sp) = match a.get("through") {
-        Some(t) => {
-            a.arity(0, "arc(through = (x, y))")?;
-            t
+    if let Some((v, sp, _)) = a.named.get("centre") {
+        a.arity_positional(0, "arc(centre = (x, y))")?;
+        let angle = match a.named.get("angle") {
+            Some((v, sp, _)) => Some(s.number(v, *sp)?),
+            None => None,
+        };
+        return Ok(match v {
+            Value::Point3(c) => Shape::ArcCentre {
+                centre: *c,
+                angle,
+                planar: false,
+            },
+            v => Shape::ArcCentre {
+                centre: s.point(v, *sp)?.extend(0.0),
+                angle,
+                planar: true,
+            },
+        });
+    }
+    if let Some((_, _, ns)) = a.named.get("angle") {
+        return Err(
+            Diagnostic::error(codes::ARGUMENT, "`angle` goes with `centre`")
+                .label(*ns, "no centre given")
+                .help("write arc(centre = (x, y), angle = 90), or arc((x, y)) through a point")
+                .into(),
+        );
+    }
+    let (v, sp) = match a.named.get("through") {
+        Some((v, sp, _)) => {
+            a.arity_positional(0, "arc(through = (x, y))")?;
+            (v.clone(), *sp)
         }
         None => {
-            a.arity(1, "arc((x, y))")?;
+            a.arity_positional(1, "arc((x, y))")?;
             a.pos[0].clone()
         }
     };
@@ -62,6 +288,202 @@ fn arc_shape(s: &mut Session, a: &Args) -> R<Shape> {
             through: s.point(&v, sp)?,
         },
     })
+}
+
+/// `polyline([…])`, `spline([…])`, `bspline([…])`, `foam_spline([…])`,
+/// `foam_bspline([…])`: the points between the edge's corners.
+fn path_shape(s: &mut Session, a: &Args) -> R<Shape> {
+    let kind = match a.name {
+        "polyline" => PathKind::Polyline,
+        "spline" => PathKind::Spline,
+        "bspline" => PathKind::BSpline,
+        "foam_spline" => PathKind::FoamSpline,
+        _ => PathKind::FoamBSpline,
+    };
+    let form = format!("{}([(x, y), …])", a.name);
+    let (v, sp) = match a.named.get("points") {
+        Some((v, sp, _)) => {
+            a.arity_positional(0, &form)?;
+            (v.clone(), *sp)
+        }
+        None => {
+            a.arity_positional(1, &form)?;
+            a.pos[0].clone()
+        }
+    };
+    let (points, planar) = point_list(s, &v, sp)?;
+    if points.is_empty() {
+        return Err(Diagnostic::error(
+            codes::EDGE_MESH,
+            format!("`{}` needs at least one point between the corners", a.name),
+        )
+        .label(sp, "no points")
+        .help(format!(
+            "write {form}: the points the edge passes through between its corners"
+        ))
+        .into());
+    }
+    Ok(Shape::Path {
+        kind,
+        points,
+        planar,
+    })
+}
+
+/// A list of 2D or 3D points (all of one kind).
+fn point_list(s: &mut Session, v: &Value, sp: Span) -> R<(Vec<DVec3>, bool)> {
+    let Value::List(items) = v else {
+        return Err(type_error(
+            "a list of points like [(0.5, 0.1), (1, 0.2)]",
+            v,
+            sp,
+            "",
+        ));
+    };
+    let mut out = Vec::with_capacity(items.len());
+    let planar = !matches!(items.first(), Some(Value::Point3(_)));
+    for it in items {
+        match (it, planar) {
+            (Value::Point3(p), false) => out.push(*p),
+            (it, true) if !matches!(it, Value::Point3(_)) => out.push(s.point(it, sp)?.extend(0.0)),
+            (it, _) => {
+                return Err(type_error(
+                    if planar {
+                        "2D points (x, y) like the first"
+                    } else {
+                        "3D points (x, y, z) like the first"
+                    },
+                    it,
+                    sp,
+                    "",
+                ))
+            }
+        }
+    }
+    Ok((out, planar))
+}
+
+/// `points("file", from = i, to = j)`: the rows of a point file (columns
+/// separated by spaces, tabs, commas or semicolons; `#` comments and a
+/// header before the first row skipped), rows `from` to `to` (0-based,
+/// inclusive; `from > to` reads them backwards).
+pub(super) fn points(s: &mut Session, a: &Args) -> R<Value> {
+    a.allow(&["from", "to"])?;
+    a.arity_positional(1, "points(\"airfoil.dat\", from = 0, to = 80)")?;
+    let (v, sp) = &a.pos[0];
+    let Value::Str(file) = v else {
+        return Err(type_error("a file name in quotes", v, *sp, ""));
+    };
+    let path = s.options.source_dir.join(file);
+    let fail = |msg: String, help: &str| -> Fail {
+        Diagnostic::error(codes::POINTS_FILE, msg)
+            .label(*sp, "this file")
+            .help(help.to_string())
+            .into()
+    };
+    let text = std::fs::read_to_string(&path).map_err(|e| {
+        fail(
+            format!("cannot read the point file {}: {e}", path.display()),
+            "the file name is relative to the script's folder",
+        )
+    })?;
+    let rows = parse_point_file(&text).map_err(|(line, msg)| {
+        fail(
+            format!("{}, line {line}: {msg}", path.display()),
+            "each row is x y or x y z (separated by spaces, tabs, commas or semicolons); `#` starts a comment",
+        )
+    })?;
+    let index = |k: &str, default: usize| -> R<usize> {
+        match a.named.get(k) {
+            None => Ok(default),
+            Some((v, vsp, _)) => {
+                let x = s.number(v, *vsp)?;
+                if x.fract() != 0.0 || x < 0.0 || x as usize >= rows.len() {
+                    return Err(Diagnostic::error(
+                        codes::POINTS_FILE,
+                        format!(
+                            "`{k} = {}` is not a row of {} (rows 0 to {})",
+                            fmt_num(x),
+                            file,
+                            rows.len() - 1
+                        ),
+                    )
+                    .label(*vsp, "no such row")
+                    .help(format!("give a whole number from 0 to {}", rows.len() - 1))
+                    .into());
+                }
+                Ok(x as usize)
+            }
+        }
+    };
+    let from = index("from", 0)?;
+    let to = index("to", rows.len() - 1)?;
+    let pick: Vec<&Vec<f64>> = if from <= to {
+        rows[from..=to].iter().collect()
+    } else {
+        rows[to..=from].iter().rev().collect()
+    };
+    Ok(Value::List(
+        pick.into_iter()
+            .map(|r| match r[..] {
+                [x, y] => Value::Point(glam::DVec2::new(x, y)),
+                [x, y, z] => Value::Point3(DVec3::new(x, y, z)),
+                _ => Value::Point(glam::DVec2::ZERO),
+            })
+            .collect(),
+    ))
+}
+
+/// Rows of 2 or 3 numbers; a line number (1-based) and message otherwise.
+pub fn parse_point_file(text: &str) -> Result<Vec<Vec<f64>>, (usize, String)> {
+    let mut rows: Vec<Vec<f64>> = vec![];
+    for (i, line) in text.lines().enumerate() {
+        let line = line.split('#').next().unwrap_or("").trim();
+        if line.is_empty() {
+            continue;
+        }
+        let fields: Vec<&str> = line
+            .split(|c: char| c.is_whitespace() || c == ',' || c == ';')
+            .filter(|f| !f.is_empty())
+            .collect();
+        let nums: Vec<Option<f64>> = fields
+            .iter()
+            .map(|f| f.parse::<f64>().ok().filter(|x| x.is_finite()))
+            .collect();
+        if nums.iter().any(Option::is_none) {
+            if rows.is_empty() {
+                continue; // a header before the rows (an airfoil's name)
+            }
+            return Err((i + 1, format!("`{line}` is not a row of numbers")));
+        }
+        let row: Vec<f64> = nums.into_iter().flatten().collect();
+        if !(2..=3).contains(&row.len()) {
+            return Err((
+                i + 1,
+                format!("{} numbers; a row is x y or x y z", row.len()),
+            ));
+        }
+        if let Some(first) = rows.first() {
+            if first.len() != row.len() {
+                return Err((
+                    i + 1,
+                    format!(
+                        "{} numbers where the first row has {}",
+                        row.len(),
+                        first.len()
+                    ),
+                ));
+            }
+        }
+        rows.push(row);
+    }
+    if rows.len() < 2 {
+        return Err((
+            text.lines().count().max(1),
+            "fewer than 2 points in the file".into(),
+        ));
+    }
+    Ok(rows)
 }
 
 fn geometric(s: &mut Session, v: &Value, sp: Span) -> R<Distribution> {

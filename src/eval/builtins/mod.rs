@@ -81,8 +81,22 @@ pub static BUILTINS: &[Builtin] = &[
     builtin!(
         "graded",
         Edge,
-        "graded(ratio)",
-        "a straight edge graded geometrically (last / first cell length)",
+        "graded(ratio), graded(first = h, last = h, expansion = e)",
+        "a straight edge graded by a ratio (last / first cell), end cell sizes or a cell-to-cell factor",
+        edges::edge_mesh
+    ),
+    builtin!(
+        "bump",
+        Edge,
+        "bump(ratio)",
+        "a straight edge fine at both ends (middle cell / end cell = ratio)",
+        edges::edge_mesh
+    ),
+    builtin!(
+        "sections",
+        Edge,
+        "sections([(length, cells, ratio), …])",
+        "blockMesh's multi-section grading (fractions of length and cells, a ratio each)",
         edges::edge_mesh
     ),
     builtin!(
@@ -95,14 +109,56 @@ pub static BUILTINS: &[Builtin] = &[
     builtin!(
         "arc",
         Edge,
-        "arc(through, ratio = r, nodes = […])",
-        "a circular arc through a point (2D or 3D)",
+        "arc(through), arc(centre = c, angle = a)",
+        "a circular arc through a point or about a centre (2D or 3D)",
         edges::edge_mesh
+    ),
+    builtin!(
+        "polyline",
+        Edge,
+        "polyline([p, …])",
+        "straight segments through points between the corners",
+        edges::edge_mesh
+    ),
+    builtin!(
+        "spline",
+        Edge,
+        "spline([p, …])",
+        "the C2 cubic spline through points (centripetal, nodes by arc length)",
+        edges::edge_mesh
+    ),
+    builtin!(
+        "bspline",
+        Edge,
+        "bspline([p, …])",
+        "the clamped cubic B-spline of control points (through the corners only)",
+        edges::edge_mesh
+    ),
+    builtin!(
+        "foam_spline",
+        Edge,
+        "foam_spline([p, …])",
+        "blockMesh's `spline` edge exactly (Catmull-Rom, blockMesh's node placement)",
+        edges::edge_mesh
+    ),
+    builtin!(
+        "foam_bspline",
+        Edge,
+        "foam_bspline([p, …])",
+        "blockMesh's `BSpline` edge exactly (uniform B-spline, blockMesh's node placement)",
+        edges::edge_mesh
+    ),
+    builtin!(
+        "points",
+        Edge,
+        "points(\"file\", from = i, to = j)",
+        "the points of a file (x y or x y z per row), rows from to to",
+        edges::points
     ),
     builtin!(
         "line",
         Edge,
-        "line(ratio = r, nodes = […])",
+        "line(ratio = r, first = h, …)",
         "a straight edge with a distribution",
         edges::edge_mesh
     ),

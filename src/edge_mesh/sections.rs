@@ -1,4 +1,4 @@
-//! blockMesh's grading of one block edge, as node parameters in 0..1.
+//! Multi-section grading (blockMesh's meaning), as node parameters in 0..1.
 //!
 //! A grading is a list of sections `(length fraction, cell fraction,
 //! expansion ratio)`; a plain ratio r is the one section `(1 1 r)`. The
