@@ -22,7 +22,14 @@ pub fn fmt_num(x: f64) -> String {
         let mantissa = mantissa.trim_end_matches('0').trim_end_matches('.');
         return format!("{mantissa}e{exponent}");
     }
-    let s = format!("{x:.9}");
+    // nine significant digits below 0.001 too (a first-cell height of
+    // 2.35287986e-5 is not 0.000023529)
+    let decimals = if x.abs() < 1e-3 && x != 0.0 {
+        (8 - x.abs().log10().floor() as i32).clamp(9, 15) as usize
+    } else {
+        9
+    };
+    let s = format!("{x:.decimals$}");
     let s = s.trim_end_matches('0').trim_end_matches('.');
     if s == "-0" {
         "0".to_string()

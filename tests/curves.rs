@@ -344,3 +344,75 @@ fn bad_curves_and_sizes_are_diagnostics() {
         assert!(!err.contains("panicked"), "{err}");
     }
 }
+
+#[test]
+fn counts_come_from_a_first_size_and_a_growth_bound() {
+    // a wall row without counts across it, a pair_apart row above: the
+    // interval assignment gives the wall row the fewest cells that meet a
+    // first cell of 0.001 with neighbours within 1.2 of each other
+    let (mut s, _dir) = common::session("curves-max-ratio");
+    let d = s.run_source(
+        "block W0 = quad((0, 0), (1, 0), (1, 0.5), (0, 0.5))\n\
+         block W1 = quad((1, 0), (2, 0), (2, 0.5), (1, 0.5))\n\
+         edge W0[3] = graded(last = 0.001, max_ratio = 1.2)\n\
+         edge W0[1] = graded(first = 0.001, max_ratio = 1.2)\n\
+         edge W1[1] = graded(first = 0.001, max_ratio = 1.2)\n\
+         block T0 = quad((0, 0.5), (1, 0.5), (1, 2), (0, 2)) divisions [16, 8, 8, 8]\n\
+         block T1 = quad((1, 0.5), (2, 0.5), (2, 2), (1, 2)) divisions [16, 8, 8, 8]\n\
+         refine T0 with pair_apart(choose = max_min_angle)\n\
+         refine T1 with pair_apart(choose = max_min_angle)\n\
+         let W = network(W0, W1, T0, T1)\n\
+         print W.N\n\
+         print W1[1]\n",
+    );
+    assert!(d.is_empty(), "{d:?}");
+    let out = s.take_output();
+    // ceil(log(1 + 0.5 (1.2 − 1) / 0.001) / log 1.2) = ceil(25.31) = 26
+    let n = ((1.0f64 + 0.5 * 0.2 / 0.001).ln() / 1.2f64.ln()).ceil();
+    assert_eq!(n, 26.0);
+    assert!(
+        out.contains("[[16, 26, 16, 26], [16, 26, 16, 26], [16, 8, 8, 8], [16, 8, 8, 8]]"),
+        "{out}"
+    );
+    assert!(out.contains("edge W1[1] = line(first = 0.001, max_ratio = 1.2): 26 divisions, length 0.5, cells 0.001 …"), "{out}");
+    let growth: f64 = out
+        .lines()
+        .find_map(|l| l.split("max expansion ").nth(1))
+        .and_then(|x| x.trim().parse().ok())
+        .expect("max expansion");
+    assert!(growth <= 1.2 && growth > 1.19, "{growth}");
+    // one cell fewer would grow faster than 1.2
+    let t = blkmesh::edge_mesh::sizing::sized(25, 0.5, Some(0.001), None, None).expect("25 cells");
+    assert!(blkmesh::edge_mesh::sizing::growth(&t) > 1.2);
+
+    // a count given and too small: the error says how many it takes
+    let (ok, err) = common::run_script(
+        "curves-max-ratio-bad",
+        "block C = quad((0, 0), (1, 0), (1, 0.5), (0, 0.5)) divisions [4, 10, 4, 10]\n\
+         edge C[1] = graded(first = 0.001, max_ratio = 1.2)\nprint C\n",
+    );
+    assert!(!ok);
+    assert!(
+        err.contains("more than max_ratio") && err.contains("it takes at least 26 cells"),
+        "{err}"
+    );
+}
+
+#[test]
+fn y_plus_gives_the_flat_plate_first_cell() {
+    let (mut s, _dir) = common::session("curves-yplus");
+    let d = s.run_source("print y_plus(1, 1e6, 1)\nprint y_plus(30, 5e5, 0.2)\n");
+    assert!(d.is_empty(), "{d:?}");
+    let out = s.take_output();
+    let vals: Vec<f64> = out
+        .lines()
+        .map(|l| l.trim().parse().expect("number"))
+        .collect();
+    // Cf = 0.026 Re^(-1/7), y = y+ L / (Re sqrt(Cf / 2))
+    for (v, (yp, re, l)) in vals.iter().zip([(1.0, 1e6, 1.0), (30.0, 5e5, 0.2)]) {
+        let cf: f64 = 0.026 * f64::powf(re, -1.0 / 7.0);
+        let want = yp * l / (re * (cf / 2.0).sqrt());
+        assert!((v - want).abs() < 1e-9 * want, "{v} {want}");
+    }
+    assert!((vals[0] - 2.35e-5).abs() < 0.01e-5, "{}", vals[0]);
+}

@@ -34,6 +34,10 @@ pub enum Distribution {
     Sized {
         first: Option<f64>,
         last: Option<f64>,
+        /// The largest ratio of neighbouring cells allowed: too few cells
+        /// is an error, and a network assigns at least
+        /// [`sizing::min_cells`] to the edge.
+        max_ratio: Option<f64>,
     },
     /// blockMesh's multi-section grading (normalised, [`sections`]).
     Sections(Vec<sections::Section>),
@@ -251,26 +255,12 @@ impl EdgeMesh {
                 }
                 .parameters(cells, length)
             }
-            Distribution::Sized { first, last } => {
-                let frac = |h: f64| h / length;
-                let t = match (first, last) {
-                    (Some(h0), Some(h1)) => sizing::both(cells, frac(*h0), frac(*h1)),
-                    (Some(h0), None) => sizing::first(cells, frac(*h0)),
-                    (None, Some(h1)) => sizing::first(cells, frac(*h1))
-                        .map(|t| t.iter().rev().map(|x| 1.0 - x).collect()),
-                    (None, None) => Ok((0..=n).map(|i| i as f64 / n.max(1) as f64).collect()),
-                };
-                t.map_err(|e| match e {
-                    sizing::SizingError::TooLarge { sizes, cells, .. } => {
-                        EdgeMeshError::Sizing(sizing::SizingError::TooLarge {
-                            sizes: sizes * length,
-                            length,
-                            cells,
-                        })
-                    }
-                    e => EdgeMeshError::Sizing(e),
-                })
-            }
+            Distribution::Sized {
+                first,
+                last,
+                max_ratio,
+            } => sizing::sized(cells, length, *first, *last, *max_ratio)
+                .map_err(EdgeMeshError::Sizing),
             Distribution::Sections(s) => Ok(sections::parameters(s, n)),
             Distribution::Uniform => Ok((0..=n).map(|i| i as f64 / n.max(1) as f64).collect()),
             Distribution::Geometric { ratio } => {

@@ -14,6 +14,13 @@ pub enum SizingError {
     TooLarge { sizes: f64, length: f64, cells: u32 },
     /// Both end sizes cannot be met with this many cells.
     Unreachable { cells: u32 },
+    /// The cells grow faster than `max_ratio` allows: `needs` cells would do.
+    TooFewCells {
+        cells: u32,
+        max_ratio: f64,
+        growth: f64,
+        needs: Option<u32>,
+    },
 }
 
 impl std::fmt::Display for SizingError {
@@ -32,8 +39,105 @@ impl std::fmt::Display for SizingError {
                 f,
                 "the first and last sizes cannot both be met with {cells} cells"
             ),
+            SizingError::TooFewCells {
+                cells,
+                max_ratio,
+                growth,
+                needs,
+            } => {
+                write!(
+                    f,
+                    "with {cells} cells neighbouring cells differ by {growth:.4}×, more than max_ratio = {max_ratio}"
+                )?;
+                match needs {
+                    Some(m) => write!(f, "; it takes at least {m} cells"),
+                    None => write!(f, "; no count up to 10^6 cells meets it"),
+                }
+            }
         }
     }
+}
+
+/// Node parameters (fractions of `length`) of `n` cells with the given end
+/// sizes (lengths), and the growth bound checked.
+pub fn sized(
+    n: u32,
+    length: f64,
+    first: Option<f64>,
+    last: Option<f64>,
+    max_ratio: Option<f64>,
+) -> Result<Vec<f64>, SizingError> {
+    let frac = |h: f64| h / length;
+    let t = match (first, last) {
+        (Some(h0), Some(h1)) => both(n, frac(h0), frac(h1)),
+        (Some(h0), None) => self::first(n, frac(h0)),
+        (None, Some(h1)) => {
+            self::first(n, frac(h1)).map(|t| t.iter().rev().map(|x| 1.0 - x).collect())
+        }
+        (None, None) => Ok((0..=n).map(|i| i as f64 / n.max(1) as f64).collect()),
+    }
+    .map_err(|e| match e {
+        SizingError::TooLarge { sizes, cells, .. } => SizingError::TooLarge {
+            sizes: sizes * length,
+            length,
+            cells,
+        },
+        e => e,
+    })?;
+    if let Some(q) = max_ratio {
+        let g = growth(&t);
+        if g > q * (1.0 + 1e-9) {
+            return Err(SizingError::TooFewCells {
+                cells: n,
+                max_ratio: q,
+                growth: g,
+                needs: min_cells(length, first, last, q),
+            });
+        }
+    }
+    Ok(t)
+}
+
+/// The largest ratio of neighbouring cells (the larger over the smaller).
+pub fn growth(t: &[f64]) -> f64 {
+    let h: Vec<f64> = t.windows(2).map(|w| w[1] - w[0]).collect();
+    h.windows(2)
+        .map(|w| (w[1] / w[0]).max(w[0] / w[1]))
+        .fold(1.0, f64::max)
+}
+
+/// The fewest cells whose end sizes are met with neighbouring cells within
+/// `max_ratio` of each other (none up to 10^6). More cells only slow the
+/// growth, so the count is found by doubling and bisection.
+pub fn min_cells(
+    length: f64,
+    first: Option<f64>,
+    last: Option<f64>,
+    max_ratio: f64,
+) -> Option<u32> {
+    // one cell meets no size but the edge's own length
+    let ok = |n: u32| {
+        n >= 2
+            && sized(n, length, first, last, None)
+                .is_ok_and(|t| growth(&t) <= max_ratio * (1.0 + 1e-9))
+    };
+    let mut hi = 2u32;
+    while !ok(hi) {
+        if hi >= 1 << 20 {
+            return None;
+        }
+        hi *= 2;
+    }
+    let mut lo = hi / 2; // fails (1 always does)
+    while hi - lo > 1 {
+        let mid = lo + (hi - lo) / 2;
+        if ok(mid) {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    Some(hi)
 }
 
 /// Node parameters of `n` cells growing geometrically from a first cell of

@@ -131,13 +131,20 @@ pub(super) fn describe_edge_mesh(m: &EdgeMesh) -> String {
             format!("nodes = [{}]", parts.join(", "))
         }
         Distribution::Expansion { factor } => format!("expansion = {}", fmt_num(*factor)),
-        Distribution::Sized { first, last } => {
+        Distribution::Sized {
+            first,
+            last,
+            max_ratio,
+        } => {
             let mut parts = vec![];
             if let Some(h) = first {
                 parts.push(format!("first = {}", fmt_num(*h)));
             }
             if let Some(h) = last {
                 parts.push(format!("last = {}", fmt_num(*h)));
+            }
+            if let Some(q) = max_ratio {
+                parts.push(format!("max_ratio = {}", fmt_num(*q)));
             }
             parts.join(", ")
         }

@@ -58,6 +58,36 @@ pub(super) fn user_build(
     })
 }
 
+/// An edge graded by end sizes with a `max_ratio` needs at least the fewest
+/// cells that keep the growth within it: a hard lower bound, and the wanted
+/// count when the edge has none (the interval assignment then gives the
+/// edge the fewest cells that meet both the sizes and the growth bound).
+pub(super) fn size_limit(
+    m: &crate::edge_mesh::EdgeMesh,
+    a: glam::DVec3,
+    b: glam::DVec3,
+    lim: &mut network::EdgeLimit,
+) {
+    let crate::edge_mesh::Distribution::Sized {
+        first,
+        last,
+        max_ratio: Some(q),
+    } = m.distribution
+    else {
+        return;
+    };
+    let Ok(curve) = m.shape.curve(a, b) else {
+        return;
+    };
+    let Some(n) = crate::edge_mesh::sizing::min_cells(curve.length(), first, last, q) else {
+        return;
+    };
+    lim.min = Some(lim.min.map_or(n, |m| m.max(n)));
+    if lim.count.is_none() {
+        lim.count = Some(n as f64);
+    }
+}
+
 impl Session {
     /// Builds a network of the named blocks; errors get the blocks' spans.
     pub(super) fn network(
@@ -106,12 +136,20 @@ impl Session {
         }
         let limits: Vec<Vec<network::EdgeLimit>> = names
             .iter()
-            .map(|n| {
-                self.blocks[name_key(n)]
+            .zip(&specs)
+            .map(|(n, spec)| {
+                let mut l: Vec<network::EdgeLimit> = self.blocks[name_key(n)]
                     .edge_limits
                     .iter()
                     .map(EdgeLimits::plain)
-                    .collect()
+                    .collect();
+                l.resize(spec.corners.len(), Default::default());
+                let k = spec.corners.len();
+                for (e, lim) in l.iter_mut().enumerate() {
+                    let (a, b) = (spec.corners[e], spec.corners[(e + 1) % k]);
+                    size_limit(&spec.edges[e], a.extend(0.0), b.extend(0.0), lim);
+                }
+                l
             })
             .collect();
         let options = network::NetworkOptions {

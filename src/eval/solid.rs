@@ -703,12 +703,19 @@ impl Session {
         };
         let limits = names
             .iter()
-            .map(|n| {
+            .zip(&blocks)
+            .map(|(n, (_, b))| {
                 let l = self.hex_limits.get(name_key(n));
                 std::array::from_fn(|e| {
-                    l.and_then(|l| l.get(e))
+                    let mut lim = l
+                        .and_then(|l| l.get(e))
                         .map(|l| l.plain())
-                        .unwrap_or_default()
+                        .unwrap_or_default();
+                    if let Some(m) = &b.edges[e] {
+                        let (i, j) = crate::blocking::hex::HEX_EDGES[e];
+                        super::networks::size_limit(m, b.corners[i], b.corners[j], &mut lim);
+                    }
+                    lim
                 })
             })
             .collect();

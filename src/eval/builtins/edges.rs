@@ -13,6 +13,7 @@ const DISTRIBUTION: &[&str] = &[
     "nodes",
     "first",
     "last",
+    "max_ratio",
     "expansion",
     "sections",
     "bump",
@@ -117,7 +118,9 @@ fn distribution(s: &mut Session, a: &Args) -> R<Distribution> {
         .copied()
         .filter(|k| a.named.contains_key(*k))
         .collect();
-    let sized = given.iter().all(|k| *k == "first" || *k == "last");
+    let sized = given
+        .iter()
+        .all(|k| *k == "first" || *k == "last" || *k == "max_ratio");
     if given.len() > 1 && !sized {
         let (_, sp, _) = &a.named[given[1]];
         return Err(Diagnostic::error(
@@ -175,9 +178,36 @@ fn distribution(s: &mut Session, a: &Args) -> R<Distribution> {
                     None => Ok(None),
                 }
             };
+            let max_ratio = match get("max_ratio") {
+                Some((v, sp)) => {
+                    let q = positive(s, &v, sp, "a ratio of neighbouring cells")?;
+                    if q < 1.0 {
+                        return Err(Diagnostic::error(
+                            codes::EDGE_MESH,
+                            format!("max_ratio = {} is below 1: no two neighbouring cells could differ", fmt_num(q)),
+                        )
+                        .label(sp, "below 1")
+                        .help("max_ratio bounds the larger of two neighbouring cells over the smaller, e.g. 1.2")
+                        .into());
+                    }
+                    Some(q)
+                }
+                None => None,
+            };
+            if !a.named.contains_key("first") && !a.named.contains_key("last") {
+                let (_, sp, _) = &a.named["max_ratio"];
+                return Err(Diagnostic::error(
+                    codes::EDGE_MESH,
+                    "`max_ratio` goes with a first or last cell size",
+                )
+                .label(*sp, "no size given")
+                .help("write graded(first = 0.001, max_ratio = 1.2): the count then comes from the sizes")
+                .into());
+            }
             Distribution::Sized {
                 first: size(s, "first")?,
                 last: size(s, "last")?,
+                max_ratio,
             }
         }
     })

@@ -1,4 +1,5 @@
-//! Numbers: `sqrt`, trigonometry in degrees, rounding, `min`/`max`, `len`.
+//! Numbers: `sqrt`, trigonometry in degrees, rounding, `min`/`max`, `len`,
+//! `y_plus`.
 
 use super::*;
 
@@ -78,4 +79,35 @@ pub(super) fn len(_: &mut Session, a: &Args) -> R<Value> {
         Value::List(items) => Ok(Value::Number(items.len() as f64)),
         other => Err(type_error("a list", other, a.pos[0].1, "")),
     }
+}
+
+/// `y_plus(target, re, length)`: the first-cell height that gives y+ =
+/// `target` on a flat plate of `length` at Reynolds number `re` (based on
+/// that length), from the turbulent skin friction Cf = 0.026 Re^(−1/7):
+/// u_τ = U √(Cf / 2), ν = U L / Re, so y = y+ ν / u_τ = y+ L / (Re √(Cf / 2)).
+pub(super) fn y_plus(s: &mut Session, a: &Args) -> R<Value> {
+    a.arity(3, "y_plus(1, 1e6, 1)")?;
+    a.allow(&[])?;
+    let mut x = [0.0; 3];
+    for (k, (v, sp)) in a.pos.iter().enumerate() {
+        x[k] = s.number(v, *sp)?;
+        if !(x[k].is_finite() && x[k] > 0.0) {
+            return Err(Diagnostic::error(
+                codes::DOMAIN,
+                format!(
+                    "y_plus needs a positive {}, found {}",
+                    ["target y+", "Reynolds number", "length"][k],
+                    fmt_num(x[k])
+                ),
+            )
+            .label(*sp, "not positive")
+            .help(
+                "y_plus(target y+, Reynolds number of the length, length), e.g. y_plus(1, 1e6, 1)",
+            )
+            .into());
+        }
+    }
+    let [target, re, length] = x;
+    let cf = 0.026 * re.powf(-1.0 / 7.0);
+    Ok(Value::Number(target * length / (re * (0.5 * cf).sqrt())))
 }

@@ -229,6 +229,13 @@ pub static BUILTINS: &[Builtin] = &[
     ),
     builtin!("len", Math, "len(list)", "the length of a list", math::len),
     builtin!(
+        "y_plus",
+        Math,
+        "y_plus(target, re, length)",
+        "the first-cell height for a y+ on a flat plate (Cf = 0.026 Re^(-1/7))",
+        math::y_plus
+    ),
+    builtin!(
         "network",
         Blocking,
         "network(A, B, …, size = h, transitions = r)",
