@@ -416,3 +416,74 @@ fn y_plus_gives_the_flat_plate_first_cell() {
     }
     assert!((vals[0] - 2.35e-5).abs() < 0.01e-5, "{}", vals[0]);
 }
+
+#[test]
+fn template_vertices_on_a_curved_edge_sit_on_the_curve() {
+    let (_s, dir) = run(
+        "template",
+        "block A = quad((0, 0), (2, 0), (2, 1), (0, 1)) divisions [12, 6, 8, 6]\n\
+         edge A[0] = polyline([(0.5, -0.3), (1.5, -0.3)])\n\
+         refine A with pair_apart(choose = max_min_angle)\n\
+         write A \"a.json\"\n\
+         write A \"a.vtk\"\n",
+    );
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("a.json")).expect("json"))
+            .expect("json");
+    let poly = [(0.0, 0.0), (0.5, -0.3), (1.5, -0.3), (2.0, 0.0)];
+    let dist = |x: f64, y: f64| {
+        poly.windows(2)
+            .map(|w| {
+                let (dx, dy) = (w[1].0 - w[0].0, w[1].1 - w[0].1);
+                let t =
+                    (((x - w[0].0) * dx + (y - w[0].1) * dy) / (dx * dx + dy * dy)).clamp(0.0, 1.0);
+                (w[0].0 + t * dx - x).hypot(w[0].1 + t * dy - y)
+            })
+            .fold(f64::INFINITY, f64::min)
+    };
+    let on_edge: Vec<(f64, f64)> = json["block_vertices"]
+        .as_array()
+        .expect("vertices")
+        .iter()
+        .map(|v| (v["pos"][0].as_f64().unwrap(), v["pos"][1].as_f64().unwrap()))
+        .filter(|&(x, y)| y < 0.0 && x > 0.0 && x < 2.0)
+        .collect();
+    assert!(
+        !on_edge.is_empty(),
+        "no template vertex inside the curved edge"
+    );
+    for &(x, y) in &on_edge {
+        assert!(
+            dist(x, y) < 1e-12,
+            "({x}, {y}) is {} off the polyline",
+            dist(x, y)
+        );
+    }
+    // and every mesh node below the chord is on the polyline
+    let (nodes, _) = common::read_vtk(&dir.path().join("a.vtk"));
+    let below: Vec<_> = nodes.iter().filter(|p| p.y < -1e-9).collect();
+    assert!(below.len() >= 11, "{}", below.len());
+    for p in below.iter().filter(|p| dist(p.x, p.y) < 1e-6) {
+        assert!(dist(p.x, p.y) < 1e-12);
+    }
+    let on_curve = below.iter().filter(|p| dist(p.x, p.y) < 1e-12).count();
+    assert_eq!(on_curve, 11, "the 11 interior nodes of edge 0");
+}
+
+#[test]
+fn the_cylinder_scripts_wall_nodes_are_on_the_cylinder() {
+    let src = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/scripts/cylinder.blk"))
+        .expect("script")
+        + "write mesh \"c.vtk\"\n";
+    let (_s, dir) = run("cylinder", &src);
+    let (nodes, _) = common::read_vtk(&dir.path().join("c.vtk"));
+    let wall: Vec<f64> = nodes
+        .iter()
+        .map(|p| p.length())
+        .filter(|r| *r < 0.5 + 1e-3)
+        .collect();
+    assert_eq!(wall.len(), 64, "the cylinder's 4 × 16 wall nodes");
+    let dev = wall.iter().map(|r| (r - 0.5).abs()).fold(0.0, f64::max);
+    println!("cylinder: wall nodes within {dev:e} of radius 0.5");
+    assert!(dev < 1e-12, "{dev}");
+}

@@ -219,6 +219,10 @@ const MATCHING_TUTORIALS: &[&str] = &[
     "multiphase/reactingTwoPhaseEulerFoam/RAS/wallBoiling1D",
     // a listed patch called `walls` of type symmetry
     "multiphase/interPhaseChangeFoam/cavitatingBullet",
+    // an arc whose point lies beyond its end: blockMesh's short arc
+    "combustion/XiDyMFoam/oscillatingCylinder",
+    // parallel edges graded differently: blockMesh's interpolation
+    "incompressible/simpleFoam/backwardFacingStep2D",
 ];
 
 #[test]
@@ -236,6 +240,13 @@ fn tutorials_match_blockmesh() {
         let c = import_and_compare(t, dir.path());
         eprintln!("{t}: {} cells, max deviation {:e}", c.cells, c.max_dev);
         assert!(c.max_dev < 1e-9, "{t}: points differ by {}", c.max_dev);
+        if t.ends_with("oscillatingCylinder") {
+            assert!(
+                c.warnings.contains("is not on the circle"),
+                "{}",
+                c.warnings
+            );
+        }
     }
 }
 
