@@ -55,10 +55,12 @@ pub const PARTITIONS: &str = "blk::partitions";
 pub const PATCH_TYPE: &str = "blk::patch-type";
 pub const PATH: &str = "blk::path";
 pub const POINTS_FILE: &str = "blk::points-file";
+pub const PROJECTION: &str = "blk::projection";
 pub const RANGE: &str = "blk::range";
 pub const REPLICA: &str = "blk::replica";
 pub const SINGULAR_SYSTEM: &str = "blk::singular-system";
 pub const SIZE_FIELD: &str = "blk::size-field";
+pub const SURFACE: &str = "blk::surface";
 pub const TEMPLATE: &str = "blk::template";
 pub const TEMPLATE_FIXED: &str = "blk::template-fixed";
 pub const TEMPLATE_SIDES: &str = "blk::template-sides";
@@ -259,6 +261,10 @@ pub const CODES: &[Code] = &[
         meaning: "`points(\"file\")`: a point file that cannot be read, a line that is not a row of 2 or 3 numbers (with its line number), or a row index out of range",
     },
     Code {
+        code: PROJECTION,
+        meaning: "`project`: a corner off the surface it is projected onto, a chord through a sphere's centre or a cylinder's axis, a face projected that is not a boundary face, a 2D surface on a 3D block or the reverse",
+    },
+    Code {
         code: RANGE,
         meaning: "block corners outside the coordinate range blk computes in",
     },
@@ -273,6 +279,10 @@ pub const CODES: &[Code] = &[
     Code {
         code: SIZE_FIELD,
         meaning: "a size field is not positive, or asks for more than 10^7 divisions on an edge",
+    },
+    Code {
+        code: SURFACE,
+        meaning: "a surface that cannot be made: a radius that is not positive, a zero normal or axis, an STL file that cannot be read or has no triangles",
     },
     Code {
         code: TEMPLATE,

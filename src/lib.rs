@@ -25,6 +25,7 @@ pub mod recipe_test;
 pub mod repl;
 pub mod smoothing;
 pub mod solve;
+pub mod surface;
 pub mod syntax;
 pub mod template;
 pub(crate) mod union_find;

@@ -18,6 +18,7 @@ fn block(corners: [DVec3; 8], n: [u32; 3]) -> HexBlock {
         pattern: 1,
         edges: Default::default(),
         face_names: Default::default(),
+        face_surfaces: Default::default(),
         built: None,
     }
 }
@@ -284,6 +285,7 @@ fn pair3d_block(lo: [f64; 3], hi: [f64; 3], n: [u32; 7]) -> HexBlock {
         pattern: 1,
         edges: Default::default(),
         face_names: Default::default(),
+        face_surfaces: Default::default(),
         built: None,
     }
 }

@@ -114,6 +114,7 @@ fn tables() -> String {
             BuiltinFamily::Edge => "edge mesh",
             BuiltinFamily::Math => "number",
             BuiltinFamily::Blocking => "blocks together",
+            BuiltinFamily::Surface => "surface",
         };
         s.push_str(&format!(
             "| `{}` | {family} | {} |\n",

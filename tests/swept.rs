@@ -125,6 +125,7 @@ fn compare_with_2d(template: &'static str, n: &[u32], orientation: Orientation, 
         pattern: 1,
         edges,
         face_names: Default::default(),
+        face_surfaces: Default::default(),
         built: None,
     };
     let s = build_block3("H", &block, true).expect("swept build");
@@ -195,6 +196,7 @@ fn a_swept_template_on_a_straight_uniform_box_is_a_smoothing_fixed_point() {
         pattern: 1,
         edges: Default::default(),
         face_names: Default::default(),
+        face_surfaces: Default::default(),
         built: None,
     };
     let s = build_block3("H", &block, true).expect("build");

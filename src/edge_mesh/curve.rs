@@ -13,6 +13,8 @@
 use glam::DVec3;
 
 use super::arc3::Arc3;
+use super::EdgeMeshError;
+use crate::surface::{ProjectionError, Surface};
 
 /// Which curve a point list describes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -139,6 +141,9 @@ pub struct EdgeCurve {
     chord: Option<Vec<f64>>,
     /// The corners, returned exactly at fractions 0 and 1.
     ends: (DVec3, DVec3),
+    /// A polyline of projected chord samples whose points are projected
+    /// again (edges on triangulated surfaces, see [`EdgeCurve::projected`]).
+    onto: Option<Surface>,
 }
 
 #[derive(Debug, Clone)]
@@ -166,7 +171,26 @@ enum Geom {
     /// The uniform cubic B-spline of the same mirrored list: segment i
     /// blends points i .. i + 3, through the corners only.
     UniformBSpline(Vec<DVec3>),
+    /// The chord a → b projected onto `surface`, over parameter [0, pieces]
+    /// (chord fraction t / pieces); `da`, `db`: the corners' offsets from
+    /// the surface, blended linearly so that the curve ends at the corners.
+    Projected {
+        a: DVec3,
+        b: DVec3,
+        da: DVec3,
+        db: DVec3,
+        surface: Surface,
+        pieces: usize,
+    },
 }
+
+/// Parameter step of the central differences of projected curves without
+/// an exact derivative (truncation ~h², round-off ~1e-16 / h: both near
+/// 1e-10).
+const PROJECTED_STEP: f64 = 1e-5;
+
+/// Chord samples of an edge projected onto triangles.
+const PROJECTED_SAMPLES: usize = 2048;
 
 impl EdgeCurve {
     pub fn line(a: DVec3, b: DVec3) -> EdgeCurve {
@@ -175,6 +199,7 @@ impl EdgeCurve {
             geom: Geom::Line(a, b),
             chord: None,
             ends: (a, b),
+            onto: None,
         }
     }
 
@@ -184,6 +209,7 @@ impl EdgeCurve {
             ends: (arc.start, arc.end),
             geom: Geom::Arc(arc),
             chord: None,
+            onto: None,
         }
     }
 
@@ -238,11 +264,85 @@ impl EdgeCurve {
             table,
             chord,
             ends,
+            onto: None,
         };
         if planar {
             curve.check_crossing()?;
         }
         Ok(curve)
+    }
+
+    /// The straight edge from `a` to `b` projected onto `surface`: corners
+    /// off the surface by more than 0.1% of the edge's length, and chords
+    /// through a centre or an axis, are errors.
+    pub fn projected(a: DVec3, b: DVec3, surface: &Surface) -> Result<EdgeCurve, EdgeMeshError> {
+        let length = (b - a).length();
+        let closest = match surface {
+            Surface::Sphere { centre, .. } => Some(segment_distance(a - *centre, b - *centre)),
+            Surface::Cylinder { point, axis, .. } => {
+                let radial = |p: DVec3| {
+                    let d = p - *point;
+                    d - d.dot(*axis) * *axis
+                };
+                Some(segment_distance(radial(a), radial(b)))
+            }
+            _ => None,
+        };
+        if let Some((d, at)) = closest {
+            if d <= 1e-9 * surface.scale() {
+                return Err(EdgeMeshError::Projection(ProjectionError::Ambiguous(
+                    a.lerp(b, at),
+                )));
+            }
+        }
+        let mut offset = [DVec3::ZERO; 2];
+        for (k, p) in [a, b].into_iter().enumerate() {
+            let q = surface.project(p).map_err(EdgeMeshError::Projection)?;
+            let distance = (p - q).length();
+            if distance > 1e-3 * length {
+                return Err(EdgeMeshError::OffSurface {
+                    corner: k,
+                    distance,
+                    length,
+                });
+            }
+            offset[k] = p - q;
+        }
+        if let Surface::Triangles(_) = surface {
+            // The nearest point on facets jumps where the chord crosses
+            // the plane bisecting two facets (from inside a convex part):
+            // a polyline through dense projected samples bridges the jumps
+            // with short segments, nodes go by its exact arc length, and
+            // each node is projected again.
+            let n = PROJECTED_SAMPLES;
+            let pts: Vec<DVec3> = (0..=n)
+                .map(|i| {
+                    let s = i as f64 / n as f64;
+                    let p = a.lerp(b, s);
+                    surface.project(p).unwrap_or(p) + offset[0].lerp(offset[1], s)
+                })
+                .collect();
+            let mut curve =
+                EdgeCurve::path(PathKind::Polyline, pts, false).map_err(EdgeMeshError::Path)?;
+            curve.ends = (a, b);
+            curve.onto = Some(surface.clone());
+            return Ok(curve);
+        }
+        let geom = Geom::Projected {
+            a,
+            b,
+            da: offset[0],
+            db: offset[1],
+            surface: surface.clone(),
+            pieces: 1,
+        };
+        Ok(EdgeCurve {
+            table: LengthTable::measured(&geom),
+            geom,
+            chord: None,
+            ends: (a, b),
+            onto: None,
+        })
     }
 
     /// The length of the curve.
@@ -265,10 +365,14 @@ impl EdgeCurve {
             let local = (u - chord[k]) / (chord[k + 1] - chord[k]);
             return self.geom.eval_local(k, local);
         }
-        match &self.geom {
+        let p = match &self.geom {
             Geom::Line(a, b) => a.lerp(*b, u),
             Geom::Arc(arc) => arc.at(u),
             g => g.eval(self.table.parameter(g, u * self.table.total())),
+        };
+        match &self.onto {
+            Some(s) => s.project(p).unwrap_or(p),
+            None => p,
         }
     }
 
@@ -322,6 +426,7 @@ impl Geom {
                 control, degree, ..
             } => (0.0, (control.len() - degree) as f64),
             Geom::CatmullRom(p) | Geom::UniformBSpline(p) => (0.0, (p.len() - 3) as f64),
+            Geom::Projected { pieces, .. } => (0.0, *pieces as f64),
         }
     }
 
@@ -377,6 +482,20 @@ impl Geom {
                 let (i, s) = self.segment(t);
                 self.eval_local(i, s)
             }
+            Geom::Projected {
+                a,
+                b,
+                da,
+                db,
+                surface,
+                pieces,
+            } => {
+                let s = (t / *pieces as f64).clamp(0.0, 1.0);
+                let on_chord = a.lerp(*b, s);
+                // checked where it is made: the chord keeps off the centre
+                let q = surface.project(on_chord).unwrap_or(on_chord);
+                q + da.lerp(*db, s)
+            }
         }
     }
 
@@ -427,6 +546,22 @@ impl Geom {
             }
             Geom::Line(a, b) => (*b - *a).length(),
             Geom::Arc(arc) => arc.radius * arc.sweep.abs(),
+            Geom::Projected {
+                a,
+                b,
+                da,
+                db,
+                surface,
+                pieces,
+            } => {
+                let hi = *pieces as f64;
+                let s = (t / hi).clamp(0.0, 1.0);
+                if let Some(d) = surface.project_derivative(a.lerp(*b, s), *b - *a) {
+                    return (d + (*db - *da)).length() / hi;
+                }
+                let (t0, t1) = ((t - PROJECTED_STEP).max(0.0), (t + PROJECTED_STEP).min(hi));
+                (self.eval(t1) - self.eval(t0)).length() / (t1 - t0)
+            }
             Geom::Polyline(p, _) => {
                 let (i, _) = self.segment(t);
                 (p[i + 1] - p[i]).length()
@@ -445,6 +580,19 @@ impl Geom {
             .sum::<f64>()
             * half
     }
+}
+
+/// The distance from the origin to the segment p → q, and the segment
+/// fraction where it is smallest.
+fn segment_distance(p: DVec3, q: DVec3) -> (f64, f64) {
+    let d = q - p;
+    let len2 = d.length_squared();
+    let s = if len2 > 0.0 {
+        (-p.dot(d) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    ((p + s * d).length(), s)
 }
 
 /// 8-point Gauss–Legendre nodes (±x) and weights on [-1, 1].

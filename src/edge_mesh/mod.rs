@@ -71,6 +71,11 @@ pub enum Shape {
         points: Vec<DVec3>,
         planar: bool,
     },
+    /// The straight edge projected onto a surface (`project(S)`): each
+    /// point of the chord goes to its nearest surface point
+    /// ([`crate::surface`]); corners off the surface by a little are kept,
+    /// the difference fading along the edge.
+    Projected(crate::surface::Surface),
 }
 
 impl Shape {
@@ -103,6 +108,7 @@ impl Shape {
                 let all = curve::through_corners(a, points, b).map_err(EdgeMeshError::Path)?;
                 EdgeCurve::path(*kind, all, *planar).map_err(EdgeMeshError::Path)
             }
+            Shape::Projected(surface) => EdgeCurve::projected(a, b, surface),
         }
     }
 
@@ -113,7 +119,7 @@ impl Shape {
             Shape::Arc3 { .. }
                 | Shape::Path { planar: false, .. }
                 | Shape::ArcCentre { planar: false, .. }
-        )
+        ) || matches!(self, Shape::Projected(s) if !s.is_planar())
     }
 
     /// Whether the shape was given in 2D coordinates (a 3D block refuses it).
@@ -123,7 +129,7 @@ impl Shape {
             Shape::Arc { .. }
                 | Shape::Path { planar: true, .. }
                 | Shape::ArcCentre { planar: true, .. }
-        )
+        ) || matches!(self, Shape::Projected(s) if s.is_planar())
     }
 
     /// The shape of the same edge walked from its other end.
@@ -207,6 +213,16 @@ pub enum EdgeMeshError {
     Path(PathError),
     /// An arc's centre that does not make an arc between the corners.
     Centre(String),
+    /// A corner of a projected edge too far from the surface (corner 0 or
+    /// 1 of the edge, its distance, the edge's length).
+    OffSurface {
+        corner: usize,
+        distance: f64,
+        length: f64,
+    },
+    /// A projected edge whose chord passes through the centre or axis of
+    /// its surface: no nearest point there.
+    Projection(crate::surface::ProjectionError),
 }
 
 impl std::fmt::Display for EdgeMeshError {
@@ -233,6 +249,18 @@ impl std::fmt::Display for EdgeMeshError {
             EdgeMeshError::Path(e) => e.fmt(f),
             EdgeMeshError::Sizing(e) => e.fmt(f),
             EdgeMeshError::Centre(m) => f.write_str(m),
+            EdgeMeshError::OffSurface {
+                corner,
+                distance,
+                length,
+            } => write!(
+                f,
+                "the edge's {} corner is {} from the surface it is projected onto (more than 0.1% of the edge's length {})",
+                if *corner == 0 { "first" } else { "second" },
+                crate::fmt::fmt_num(*distance),
+                crate::fmt::fmt_num(*length)
+            ),
+            EdgeMeshError::Projection(e) => write!(f, "the edge cannot be projected: {e}"),
         }
     }
 }

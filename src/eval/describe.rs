@@ -182,6 +182,7 @@ pub(super) fn describe_edge_mesh(m: &EdgeMesh) -> String {
             let a = angle.map_or(String::new(), |d| format!(", angle = {}", fmt_num(d)));
             ("arc", format!("centre = {c}{a}"))
         }
+        Shape::Projected(surface) => ("project", describe_surface(surface)),
         Shape::Path {
             kind,
             points,
@@ -214,6 +215,52 @@ pub(super) fn describe_edge_mesh(m: &EdgeMesh) -> String {
         format!("{head}({first})")
     } else {
         format!("{head}({first}, {dist})")
+    }
+}
+
+/// A surface as the language writes it.
+pub(super) fn describe_surface(s: &crate::surface::Surface) -> String {
+    use crate::surface::Surface;
+    let p3 = |p: glam::DVec3| format!("({}, {}, {})", fmt_num(p.x), fmt_num(p.y), fmt_num(p.z));
+    let pt = |p: glam::DVec3, planar: bool| {
+        if planar {
+            fmt_point(p.truncate())
+        } else {
+            p3(p)
+        }
+    };
+    match s {
+        Surface::Plane {
+            point,
+            normal,
+            planar,
+        } => format!("plane({}, {})", pt(*point, *planar), pt(*normal, *planar)),
+        Surface::Sphere { centre, radius } => {
+            format!("sphere({}, {})", p3(*centre), fmt_num(*radius))
+        }
+        Surface::Cylinder {
+            point,
+            radius,
+            planar: true,
+            ..
+        } => format!("circle({}, {})", pt(*point, true), fmt_num(*radius)),
+        Surface::Cylinder {
+            point,
+            axis,
+            radius,
+            ..
+        } => format!(
+            "cylinder({}, {}, {})",
+            p3(*point),
+            p3(*axis),
+            fmt_num(*radius)
+        ),
+        Surface::Triangles(t) => format!(
+            "surface({:?}) ({} triangle{})",
+            t.name,
+            t.triangles,
+            if t.triangles == 1 { "" } else { "s" }
+        ),
     }
 }
 
@@ -311,6 +358,7 @@ impl Session {
             ),
             Value::HexBlock(name) => format!("3D block {name}"),
             Value::Solid(s) => format!("3D mesh {} ({} hexes)", s.name, s.elements()),
+            Value::Surface(s) => describe_surface(s),
         })
     }
 

@@ -122,6 +122,7 @@ impl Session {
                 match v {
                     Value::Number(x) => Ok(Value::Number(-x)),
                     Value::Point(p) => Ok(Value::Point(-p)),
+                    Value::Point3(p) => Ok(Value::Point3(-p)),
                     other => Err(type_error(
                         "a number or a point",
                         &other,

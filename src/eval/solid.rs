@@ -150,6 +150,7 @@ impl Session {
                     pattern: 1,
                     edges: Default::default(),
                     face_names: Default::default(),
+                    face_surfaces: Default::default(),
                     built: None,
                 }
             }
@@ -172,6 +173,7 @@ impl Session {
                     pattern: 1,
                     edges: Default::default(),
                     face_names: Default::default(),
+                    face_surfaces: Default::default(),
                     built: Some(Rc::new(s)),
                 }
             }
@@ -440,6 +442,114 @@ impl Session {
 
     /// `edge H[k] = graded(r) | nodes([...]) | line | arc((x, y, z))` on a
     /// 3D block (edges in VTK order).
+    /// The surface of `face H[k] = …`: a surface, or `project(S)`.
+    pub(super) fn face_surface(&mut self, e: &Expr) -> R<crate::surface::Surface> {
+        match self.expr(e)? {
+            Value::Surface(s) => Ok(s),
+            Value::EdgeMesh(crate::edge_mesh::EdgeMesh {
+                shape: crate::edge_mesh::Shape::Projected(s),
+                distribution: crate::edge_mesh::Distribution::Uniform,
+            }) => Ok(s),
+            other => Err(Diagnostic::error(
+                codes::TYPE,
+                format!(
+                    "a face is projected onto a surface, found {}",
+                    other.type_name()
+                ),
+            )
+            .label(e.span, "not a surface")
+            .help("write face H[k] = project(sphere((x, y, z), r)) (or cylinder, plane, surface(\"wall.stl\")); distributions go on edges")
+            .into()),
+        }
+    }
+
+    /// `face H[k] = project(S)`: the face and its straight edges projected
+    /// onto `surface` (its corners must be on it).
+    pub(super) fn project_hex_face(
+        &mut self,
+        block: &str,
+        k: usize,
+        target: Span,
+        surface: crate::surface::Surface,
+        span: Span,
+    ) -> R<()> {
+        let b = self
+            .hex_blocks
+            .get_mut(name_key(block))
+            .ok_or(Fail::Poisoned)?;
+        if b.built.is_some() && b.refinement.is_none() && b.corners == [DVec3::ZERO; 8] {
+            return Err(Diagnostic::error(
+                codes::PROJECTION,
+                "an extruded block takes its faces from the 2D block",
+            )
+            .label(target, "a face of an extruded block")
+            .help(
+                "project the 2D block's edges before extruding: edge B[k] = project(circle(c, r))",
+            )
+            .into());
+        }
+        if k >= 6 {
+            return Err(Diagnostic::error(
+                codes::PROJECTION,
+                format!("a hex block has faces 0..5, not {k}"),
+            )
+            .label(target, "no such face")
+            .help("faces 0..5 = x-min, x-max, y-min, y-max, z-min, z-max (VTK order, see docs/formats.md)")
+            .into());
+        }
+        if surface.is_planar() {
+            return Err(Diagnostic::error(
+                codes::PROJECTION,
+                format!(
+                    "a {} is 2D: a 3D block face needs a 3D surface",
+                    surface.word()
+                ),
+            )
+            .label(span, "a 2D surface")
+            .help(
+                "project 3D faces onto sphere, cylinder, plane((x, y, z), n) or surface(\"….stl\")",
+            )
+            .into());
+        }
+        let corners = crate::mesh::faces::host_face(k);
+        let size = (0..4)
+            .map(|i| (b.corners[corners[i]] - b.corners[corners[(i + 1) % 4]]).length())
+            .fold(0.0, f64::max);
+        for &c in &corners {
+            let d = surface.distance(b.corners[c]);
+            if d > 1e-3 * size {
+                let p = b.corners[c];
+                return Err(Diagnostic::error(
+                    codes::PROJECTION,
+                    format!(
+                        "corner {c} ({}, {}, {}) of face {k} is {} from the {} (more than 0.1% of the face's size {})",
+                        fmt_num(p.x),
+                        fmt_num(p.y),
+                        fmt_num(p.z),
+                        fmt_num(d),
+                        surface.word(),
+                        fmt_num(size)
+                    ),
+                )
+                .label(span, "the face's corners are not on this surface")
+                .help("put the face's corners on the surface, e.g. project((x, y, z), S) for each corner")
+                .into());
+            }
+        }
+        for (e, &(p, q)) in crate::blocking::hex::HEX_EDGES.iter().enumerate() {
+            if !(corners.contains(&p) && corners.contains(&q)) {
+                continue;
+            }
+            let m = b.edges[e].get_or_insert_with(Default::default);
+            if m.shape == crate::edge_mesh::Shape::Line {
+                m.shape = crate::edge_mesh::Shape::Projected(surface.clone());
+            }
+        }
+        b.face_surfaces[k] = Some(surface);
+        b.built = None;
+        Ok(())
+    }
+
     pub(super) fn hex_edge(
         &mut self,
         block: &str,
@@ -494,6 +604,20 @@ impl Session {
             .label(span.unwrap_or_default(), "not allowed here")
             .help("set the 2D block's edges before extruding")
             .into());
+        }
+        let mut m = m;
+        if m.shape == crate::edge_mesh::Shape::Line {
+            // a straight edge of a projected face lies on its surface
+            if let Some(s) = (0..6)
+                .filter(|&f| {
+                    let c = crate::mesh::faces::host_face(f);
+                    let (p, q) = crate::blocking::hex::HEX_EDGES[k];
+                    c.contains(&p) && c.contains(&q)
+                })
+                .find_map(|f| b.face_surfaces[f].clone())
+            {
+                m.shape = crate::edge_mesh::Shape::Projected(s);
+            }
         }
         b.edges[k] = Some(m);
         b.built = None;
@@ -1062,6 +1186,27 @@ impl Session {
             .label(at(block), "boundary name on an interior face")
             .label(at(other), format!("block {} on the other side", name(other)))
             .help("names mark boundary patches; remove this one, or name a face on the outer boundary"),
+            E::ProjectedInterior { block, face: f, other } => Diagnostic::error(
+                codes::PROJECTION,
+                format!(
+                    "{} is projected onto a surface but lies inside the network: it is shared with {}",
+                    face(block, f),
+                    name(other)
+                ),
+            )
+            .label(at(block), "projected face inside the network")
+            .label(at(other), format!("block {} on the other side", name(other)))
+            .help("project faces on the outer boundary only (a shared face follows its edges)"),
+            E::ProjectedBlockmeshFill { block, face: f } => Diagnostic::error(
+                codes::PROJECTION,
+                format!(
+                    "{} is projected onto a surface, which fill = \"blockmesh\" cannot keep (it interpolates faces from their edges)",
+                    face(block, f)
+                ),
+            )
+            .label(at(block), "projected face")
+            .label(span, "fill = \"blockmesh\"")
+            .help("leave out fill = \"blockmesh\" (blk's fill projects the face), or the projection"),
             E::Topology(message) => Diagnostic::error(
                 codes::TOPOLOGY,
                 format!("the network's blocking is inconsistent: {message}"),

@@ -13,9 +13,10 @@ impl Session {
             } => self.block_stmt(name, value, divisions, stmt.span, echo),
             StmtKind::Face {
                 target,
+                value,
                 label,
                 patch_type,
-            } => self.face_stmt(target, label, patch_type),
+            } => self.face_stmt(target, value.as_ref(), label.as_ref(), patch_type),
             StmtKind::Boundary {
                 default,
                 name,
@@ -100,11 +101,12 @@ impl Session {
         }
     }
 
-    /// `face H[k] named "…" [type …]` on a 3D block.
+    /// `face H[k] [= project(S)] [named "…" [type …]]` on a 3D block.
     fn face_stmt(
         &mut self,
         target: &Expr,
-        label: &syntax::StrLit,
+        value: Option<&Expr>,
+        label: Option<&syntax::StrLit>,
         patch_type: &Option<syntax::PatchTypeExpr>,
     ) -> R<()> {
         let (block, k) = match self.expr(target)? {
@@ -123,13 +125,22 @@ impl Session {
             }
         };
         // everything is checked before anything changes
-        let kind = match patch_type {
-            Some(t) => Some(self.checked_patch_type(&label.value, t)?),
+        let kind = match (patch_type, label) {
+            (Some(t), Some(label)) => Some(self.checked_patch_type(&label.value, t)?),
+            _ => None,
+        };
+        let surface = match value {
+            Some(e) => Some((self.face_surface(e)?, e.span)),
             None => None,
         };
-        self.name_hex_face(&block, k, target.span, label)?;
-        if let (Some(t), Some(kind)) = (patch_type, kind) {
-            self.record_patch_type(&label.value, kind, t.span);
+        if let Some((surface, span)) = surface {
+            self.project_hex_face(&block, k, target.span, surface, span)?;
+        }
+        if let Some(label) = label {
+            self.name_hex_face(&block, k, target.span, label)?;
+            if let (Some(t), Some(kind)) = (patch_type, kind) {
+                self.record_patch_type(&label.value, kind, t.span);
+            }
         }
         Ok(())
     }
@@ -270,6 +281,19 @@ impl Session {
             st.edge_limits[k].set(kind, n, sp);
         }
         if let Some(m) = mesh {
+            if let (crate::edge_mesh::Shape::Projected(_), Some(&a), Some(&b)) = (
+                &m.shape,
+                st.spec.corners.get(k),
+                st.spec.corners.get((k + 1) % st.spec.corners.len().max(1)),
+            ) {
+                // a projection that cannot be made is this statement's error
+                if let Err(e) = m.shape.curve(a.extend(0.0), b.extend(0.0)) {
+                    return Err(Diagnostic::error(codes::PROJECTION, format!("edge {block}[{k}]: {e}"))
+                        .label(value.as_ref().map(|v| v.span).unwrap_or_default(), "cannot project this edge")
+                        .help("put the edge's corners on the surface (project(p, S) gives the nearest point), and keep its chord off a circle's centre")
+                        .into());
+                }
+            }
             st.spec.edges[k] = m;
         }
         if let Some(l) = label {

@@ -31,6 +31,8 @@ pub enum Value {
     HexBlock(String),
     /// A built 3D result (`extrude(...)`).
     Solid(Rc<crate::build::solid::Solid>),
+    /// A surface to project onto (`circle`, `sphere`, `surface("….stl")`, …).
+    Surface(crate::surface::Surface),
 }
 
 impl Value {
@@ -49,6 +51,7 @@ impl Value {
             Value::UserBlocking(_) => "a blocking",
             Value::Field(_) => "a field",
             Value::Point3(_) => "a 3D point",
+            Value::Surface(_) => "a surface",
             Value::HexShape(_) => "a hex block shape",
             Value::HexBlock(_) => "a 3D block",
             Value::Solid(_) => "a 3D mesh",
@@ -139,6 +142,11 @@ pub(super) fn binary(op: BinOp, l: Value, r: Value, ls: Span, rs: Span, whole: S
         (BinOp::Mul, Number(a), Point(b)) => Point(*a * *b),
         (BinOp::Mul, Point(a), Number(b)) => Point(*a * *b),
         (BinOp::Div, Point(a), Number(b)) if *b != 0.0 => Point(*a / *b),
+        (BinOp::Add, Point3(a), Point3(b)) => Point3(*a + *b),
+        (BinOp::Sub, Point3(a), Point3(b)) => Point3(*a - *b),
+        (BinOp::Mul, Number(a), Point3(b)) => Point3(*a * *b),
+        (BinOp::Mul, Point3(a), Number(b)) => Point3(*a * *b),
+        (BinOp::Div, Point3(a), Number(b)) if *b != 0.0 => Point3(*a / *b),
         _ => {
             return Err(Diagnostic::error(
                 codes::TYPE,

@@ -75,6 +75,37 @@ pub fn host_face_tags(
     tags
 }
 
+/// The key of side `side` (host-face numbering) of `hex`.
+pub fn side_key(hex: &crate::blocking::hex::Hex, side: usize) -> crate::blocking::hex::FaceKey {
+    face_key(OUTWARD_FACES[HOST_TO_OUTWARD[side]].map(|i| hex.corners[i]))
+}
+
+/// Adds the boundary faces of one host block that lie on host faces with a
+/// surface (`surfaces`, VTK face order) to `out`: the block's `blocking` at
+/// `positions` inside `host` (see [`host_face_tags`]), its hexes at
+/// `first_hex` onwards in `target` (the blocking that is filled: the same
+/// one, or a network's merged blocking).
+#[allow(clippy::too_many_arguments)]
+pub fn add_projected_faces(
+    blocking: &HexBlocking,
+    positions: &[DVec3],
+    host: &[DVec3; 8],
+    host_edges: bool,
+    surfaces: &[Option<crate::surface::Surface>; 6],
+    target: &HexBlocking,
+    first_hex: usize,
+    out: &mut crate::mesh::hex::ProjectedFaces,
+) {
+    if surfaces.iter().all(Option::is_none) {
+        return;
+    }
+    for (h, side, f) in boundary_host_faces(blocking, positions, host, host_edges) {
+        if let Some(s) = &surfaces[f] {
+            out.add(side_key(&target.hexes[first_hex + h], side), s);
+        }
+    }
+}
+
 /// Every boundary sub-block face of `blocking` at `positions` as (hex, side
 /// in host-face numbering, the host face 0..5 it lies on); see
 /// [`host_face_tags`].
@@ -267,6 +298,7 @@ mod tests {
             pattern,
             edges: Default::default(),
             face_names: std::array::from_fn(|k| Some(format!("f{k}"))),
+            face_surfaces: Default::default(),
             built: None,
         }
     }

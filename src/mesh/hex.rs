@@ -147,8 +147,46 @@ fn canonical_dims(r: usize, fwd: bool, m: u32, n: u32) -> (u32, u32) {
     }
 }
 
+/// Boundary faces of a blocking projected onto surfaces (`face H[k] =
+/// project(S)`): face key → index into `surfaces`.
+#[derive(Debug, Clone, Default)]
+pub struct ProjectedFaces {
+    pub faces: BTreeMap<FaceKey, usize>,
+    pub surfaces: Vec<crate::surface::Surface>,
+}
+
+impl ProjectedFaces {
+    /// Projects face `key` onto `surface`.
+    pub fn add(&mut self, key: FaceKey, surface: &crate::surface::Surface) {
+        let i = match self.surfaces.iter().position(|s| s == surface) {
+            Some(i) => i,
+            None => {
+                self.surfaces.push(surface.clone());
+                self.surfaces.len() - 1
+            }
+        };
+        self.faces.insert(key, i);
+    }
+
+    fn surface(&self, key: &FaceKey) -> Option<&crate::surface::Surface> {
+        self.faces.get(key).map(|&i| &self.surfaces[i])
+    }
+}
+
 /// Fills every hex of `blocking` placed at `positions`.
 pub fn fill(blocking: &HexBlocking, positions: &[DVec3]) -> Result<HexMesh, HexTopologyError> {
+    fill_projected(blocking, positions, &ProjectedFaces::default())
+}
+
+/// As [`fill`], with boundary faces projected onto surfaces: their block
+/// vertices off the boundary curves, the straight blocking edges on them
+/// and their interior nodes go to the nearest surface point before the hex
+/// interiors are interpolated from the faces, so the volume follows.
+pub fn fill_projected(
+    blocking: &HexBlocking,
+    positions: &[DVec3],
+    projected: &ProjectedFaces,
+) -> Result<HexMesh, HexTopologyError> {
     let elements = blocking.elements();
     if crate::blocking::check_size(elements).is_err() {
         return Err(HexTopologyError::TooLarge {
@@ -159,6 +197,22 @@ pub fn fill(blocking: &HexBlocking, positions: &[DVec3]) -> Result<HexMesh, HexT
     let edges = blocking.edges()?;
     blocking.check_curve_spans()?;
     blocking.check_faces()?;
+    let mut moved: Vec<DVec3>;
+    let positions = if projected.faces.is_empty() {
+        positions
+    } else {
+        moved = positions.to_vec();
+        for (key, &i) in &projected.faces {
+            for &v in key {
+                let on_curve = !blocking.vertices[v as usize].on_curves.is_empty();
+                if !on_curve {
+                    let p = moved[v as usize];
+                    moved[v as usize] = projected.surfaces[i].project(p).unwrap_or(p);
+                }
+            }
+        }
+        &moved[..]
+    };
     let mut nodes: Vec<DVec3> = positions.to_vec();
     // curve nodes are numbered as the edges along them reach them
     let pins = blocking.vertices.iter().enumerate().flat_map(|(v, bv)| {
@@ -179,8 +233,9 @@ pub fn fill(blocking: &HexBlocking, positions: &[DVec3]) -> Result<HexMesh, HexT
             ib,
         })
     };
-    let lines = edge_lines(&edges, positions, on_curve, &mut curve_ids, &mut nodes);
-    let (faces, boundary_faces) = face_grids(blocking, &lines, &surfaces, &mut nodes)?;
+    let mut lines = edge_lines(&edges, positions, on_curve, &mut curve_ids, &mut nodes);
+    project_face_edges(blocking, projected, &mut lines, &mut nodes);
+    let (faces, boundary_faces) = face_grids(blocking, &lines, &surfaces, projected, &mut nodes)?;
     let mut boundary = vec![false; nodes.len()];
     for key in &boundary_faces {
         for &id in &faces[key].ids {
@@ -230,6 +285,7 @@ fn face_grids(
     blocking: &HexBlocking,
     lines: &Lines<DVec3>,
     surfaces: &SurfaceGrids,
+    projected: &ProjectedFaces,
     nodes: &mut Vec<DVec3>,
 ) -> Result<(FaceGrids, Vec<FaceKey>), HexTopologyError> {
     // corners and dims of face f of hex h, canonical
@@ -268,9 +324,17 @@ fn face_grids(
         let mut pos = frame.positions();
         let mut ids = frame.ids();
         let patch = frame.patch();
+        let onto = projected.surface(&key).filter(|_| users.len() == 1);
+        if let Some(s) = onto {
+            project_patch(&mut pos, w, h, s);
+        }
         for j in 1..h - 1 {
             for i in 1..w - 1 {
-                let x = patch.at(i, j);
+                let x = if onto.is_some() {
+                    pos[j * w + i]
+                } else {
+                    patch.at(i, j)
+                };
                 pos[j * w + i] = x;
                 ids[j * w + i] = nodes.len() as u32;
                 nodes.push(x);
@@ -285,6 +349,86 @@ fn face_grids(
         faces.insert(key, grid);
     }
     Ok((faces, boundary_faces))
+}
+
+/// Fills the interior of the w × h grid `pos` (its border set) on
+/// `surface`: the middle grid lines of the Coons patch of the border are
+/// projected, then each of the (up to) four parts is filled the same way
+/// from its own border. Each level halves the patch, so the patch a node
+/// is projected from lies within a distance of the surface that falls
+/// fourfold per level: nodes keep the patch's spacing on a curved
+/// surface, and on a triangulated one (whose nearest point jumps across
+/// the planes bisecting two facets, by a fraction of that distance) the
+/// jumps shrink to nothing at the finest level.
+fn project_patch(pos: &mut [DVec3], w: usize, h: usize, surface: &crate::surface::Surface) {
+    let mut todo = vec![(0usize, w - 1, 0usize, h - 1)];
+    while let Some((i0, i1, j0, j1)) = todo.pop() {
+        if i1 - i0 < 2 && j1 - j0 < 2 {
+            continue;
+        }
+        let bottom: Vec<DVec3> = (i0..=i1).map(|i| pos[j0 * w + i]).collect();
+        let top: Vec<DVec3> = (i0..=i1).map(|i| pos[j1 * w + i]).collect();
+        let left: Vec<DVec3> = (j0..=j1).map(|j| pos[j * w + i0]).collect();
+        let right: Vec<DVec3> = (j0..=j1).map(|j| pos[j * w + i1]).collect();
+        let patch = super::coons::Coons::new(&bottom, &top, &left, &right);
+        let mut put = |i: usize, j: usize| {
+            let x = patch.at(i - i0, j - j0);
+            pos[j * w + i] = surface.project(x).unwrap_or(x);
+        };
+        let im = (i1 - i0 >= 2).then_some((i0 + i1) / 2);
+        let jm = (j1 - j0 >= 2).then_some((j0 + j1) / 2);
+        if let Some(im) = im {
+            for j in j0 + 1..j1 {
+                put(im, j);
+            }
+        }
+        if let Some(jm) = jm {
+            for i in i0 + 1..i1 {
+                if Some(i) != im {
+                    put(i, jm);
+                }
+            }
+        }
+        let is = im.map_or(vec![(i0, i1)], |m| vec![(i0, m), (m, i1)]);
+        let js = jm.map_or(vec![(j0, j1)], |m| vec![(j0, m), (m, j1)]);
+        for &(a, b) in &is {
+            for &(c, d) in &js {
+                todo.push((a, b, c, d));
+            }
+        }
+    }
+}
+
+/// Moves the interior nodes of the straight blocking edges of projected
+/// faces onto their surfaces (edges along boundary curves are the curves'
+/// own nodes, projected where the curve is).
+fn project_face_edges(
+    blocking: &HexBlocking,
+    projected: &ProjectedFaces,
+    lines: &mut Lines<DVec3>,
+    nodes: &mut [DVec3],
+) {
+    for (key, &i) in &projected.faces {
+        let Some(corners) = face_corners(blocking, key) else {
+            continue;
+        };
+        for k in 0..4 {
+            let (a, b) = (corners[k], corners[(k + 1) % 4]);
+            lines.project_straight(a, b, nodes, |p| {
+                projected.surfaces[i].project(p).unwrap_or(p)
+            });
+        }
+    }
+}
+
+/// The corners of the blocking face `key`, cyclic, from the hex that has it.
+fn face_corners(blocking: &HexBlocking, key: &FaceKey) -> Option<[VertexId; 4]> {
+    blocking.hexes.iter().find_map(|hex| {
+        HEX_FACES.iter().find_map(|face| {
+            let c = face.0.map(|i| hex.corners[i]);
+            (face_key(c) == *key).then_some(c)
+        })
+    })
 }
 
 /// The node ids of every surface (border nodes are their curves' nodes,

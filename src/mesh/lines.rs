@@ -45,6 +45,9 @@ impl CurveIds {
 pub(super) struct Line<P> {
     pub pos: Vec<P>,
     pub ids: Vec<u32>,
+    /// Straight between block vertices, its interior nodes its own (not a
+    /// curve's).
+    pub straight: bool,
 }
 
 /// The nodes of `curve` from index `ia` to `ib` (either way round).
@@ -90,6 +93,7 @@ pub(super) fn edge_lines<'a, P: Point + 'a>(
                 Line {
                     pos: curve_span(on.nodes, on.ia, on.ib),
                     ids,
+                    straight: false,
                 }
             }
             None => straight(positions, a, b, n, nodes),
@@ -117,7 +121,11 @@ fn straight<P: Point>(
         nodes.push(*p);
     }
     ids.push(b.0);
-    Line { pos, ids }
+    Line {
+        pos,
+        ids,
+        straight: true,
+    }
 }
 
 /// The node lines of all blocking edges.
@@ -131,12 +139,37 @@ impl<P: Copy> Lines<P> {
             Line {
                 pos: e.pos.clone(),
                 ids: e.ids.clone(),
+                straight: e.straight,
             }
         } else {
             Line {
                 pos: e.pos.iter().rev().copied().collect(),
                 ids: e.ids.iter().rev().copied().collect(),
+                straight: e.straight,
             }
+        }
+    }
+
+    /// Maps the interior nodes of edge u–v by `f` (in the line and in
+    /// `nodes`) if the edge is straight (its nodes its own).
+    pub fn project_straight(
+        &mut self,
+        u: VertexId,
+        v: VertexId,
+        nodes: &mut [P],
+        f: impl Fn(P) -> P,
+    ) {
+        let Some(e) = self.0.get_mut(&edge_key(u, v)) else {
+            return;
+        };
+        if !e.straight {
+            return;
+        }
+        let n = e.pos.len();
+        for k in 1..n.saturating_sub(1) {
+            let p = f(e.pos[k]);
+            e.pos[k] = p;
+            nodes[e.ids[k] as usize] = p;
         }
     }
 }

@@ -147,6 +147,18 @@ pub enum HexNetworkError {
         face: usize,
         other: usize,
     },
+    /// A face projected onto a surface that the network makes interior.
+    ProjectedInterior {
+        block: usize,
+        face: usize,
+        other: usize,
+    },
+    /// `fill = "blockmesh"` interpolates faces from their edges: it cannot
+    /// keep a projected face on its surface.
+    ProjectedBlockmeshFill {
+        block: usize,
+        face: usize,
+    },
     /// The merged blocking failed a check of the fill (a bug if it happens).
     Topology(String),
     TooLarge {
@@ -1165,18 +1177,45 @@ fn mesh_of(
     if crate::blocking::check_size(elements).is_err() {
         return Err(HexNetworkError::TooLarge { elements });
     }
-    let mut mesh =
-        crate::mesh::hex::fill(&merged.blocking, &merged.positions).map_err(|e| match e {
-            crate::blocking::hex::HexTopologyError::TooLarge { elements, .. } => {
-                HexNetworkError::TooLarge { elements }
-            }
-            e => HexNetworkError::Topology(e.to_string()),
-        })?;
     let mut is_shared = vec![[None; 6]; blocks.len()];
     for &(a, fa, b, fb) in shared {
         is_shared[a][fa] = Some(b);
         is_shared[b][fb] = Some(a);
     }
+    let mut projected = crate::mesh::hex::ProjectedFaces::default();
+    for (b, (_, blk)) in blocks.iter().enumerate() {
+        for (f, s) in blk.face_surfaces.iter().enumerate() {
+            if s.is_some() && blockmesh.is_some() {
+                return Err(HexNetworkError::ProjectedBlockmeshFill { block: b, face: f });
+            }
+            if let (Some(other), Some(_)) = (is_shared[b][f], s) {
+                return Err(HexNetworkError::ProjectedInterior {
+                    block: b,
+                    face: f,
+                    other,
+                });
+            }
+        }
+        crate::mesh::faces::add_projected_faces(
+            &built[b].blocking,
+            &built[b].positions,
+            &blk.corners,
+            blk.pattern == 1,
+            &blk.face_surfaces,
+            &merged.blocking,
+            merged.first_hex[b],
+            &mut projected,
+        );
+    }
+    let mut mesh =
+        crate::mesh::hex::fill_projected(&merged.blocking, &merged.positions, &projected).map_err(
+            |e| match e {
+                crate::blocking::hex::HexTopologyError::TooLarge { elements, .. } => {
+                    HexNetworkError::TooLarge { elements }
+                }
+                e => HexNetworkError::Topology(e.to_string()),
+            },
+        )?;
     if let Some((topo, curves)) = blockmesh {
         blockmesh_refill(blocks, built, merged, &is_shared, topo, curves, &mut mesh);
     }
@@ -1326,6 +1365,7 @@ mod tests {
             pattern: 1,
             edges: Default::default(),
             face_names: Default::default(),
+            face_surfaces: Default::default(),
             built: None,
         }
     }

@@ -69,7 +69,9 @@ pub enum StmtKind {
     /// `face H[k] named "…" [type …]`.
     Face {
         target: Expr,
-        label: StrLit,
+        /// `= project(S)` (or a surface): the face projected onto it.
+        value: Option<Expr>,
+        label: Option<StrLit>,
         patch_type: Option<PatchTypeExpr>,
     },
     /// `boundary [default] "name" [type …]`.

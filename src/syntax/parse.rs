@@ -336,9 +336,24 @@ fn lower_stmt(p: Pair<Rule>, off: usize) -> Stmt {
         Rule::face_stmt => {
             it.next();
             let target = lower_postfix(it.next().expect("face target"), off);
-            let (label, patch_type) = lower_edge_name(it.next().expect("face name"), off);
+            let mut value = None;
+            let (mut label, mut patch_type) = (None, None);
+            for p in it {
+                match p.as_rule() {
+                    Rule::face_value => {
+                        let e = p.into_inner().next().expect("face value");
+                        value = Some(lower_expr(e, off));
+                    }
+                    _ => {
+                        let (l, t) = lower_edge_name(p, off);
+                        label = Some(l);
+                        patch_type = t;
+                    }
+                }
+            }
             StmtKind::Face {
                 target,
+                value,
                 label,
                 patch_type,
             }

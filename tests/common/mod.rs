@@ -204,6 +204,7 @@ pub fn hex_box(lo: [f64; 3], hi: [f64; 3], n: Option<[u32; 3]>) -> blkmesh::buil
         pattern: 1,
         edges: Default::default(),
         face_names: Default::default(),
+        face_surfaces: Default::default(),
         built: None,
     }
 }

@@ -6,7 +6,7 @@ use super::{box_corners, err, fmt3, HexBlock, HexObjective, HexRefinement, LangE
 use crate::blocking::hex::structured;
 use crate::blocking::hex::HexBlocking;
 use crate::codes;
-use crate::mesh::hex::fill;
+use crate::mesh::hex::fill_projected;
 use crate::quality::hex::{quality, scaled_jacobian};
 use crate::solve::hex::solve_positions;
 use crate::template::hex::{Pair3d, Pair3dError};
@@ -47,6 +47,15 @@ pub fn edge_curve(
                 fmt3(*through)
             ),
             "move the through-point off the edge (or use line / graded(r) for a straight edge)",
+        ),
+        (
+            e @ (crate::edge_mesh::EdgeMeshError::OffSurface { .. }
+            | crate::edge_mesh::EdgeMeshError::Projection(_)),
+            _,
+        ) => err(
+            codes::PROJECTION,
+            format!("edge {k} (corner {a} to corner {b}): {e}"),
+            "put the edge's corners on the surface (project(p, S) gives the nearest point), and keep its chord off a sphere's centre or a cylinder's axis",
         ),
         (e, _) => err(
             codes::EDGE_MESH,
@@ -145,6 +154,7 @@ fn solve_failed(e: impl std::fmt::Debug) -> LangError {
 /// Solves the block vertices (nearest `reference` where the energy is
 /// singular) and, with `want_mesh`, fills and checks the mesh.
 fn finish(
+    b: &HexBlock,
     labels: Labels,
     blocking: HexBlocking,
     reference: Option<&[DVec3]>,
@@ -165,7 +175,18 @@ fn finish(
         ),
     };
     let (mesh, quality) = if want_mesh {
-        let mesh = fill(&blocking, &positions).map_err(inconsistent)?;
+        let mut projected = crate::mesh::hex::ProjectedFaces::default();
+        crate::mesh::faces::add_projected_faces(
+            &blocking,
+            &positions,
+            &b.corners,
+            b.pattern == 1,
+            &b.face_surfaces,
+            &blocking,
+            0,
+            &mut projected,
+        );
+        let mesh = fill_projected(&blocking, &positions, &projected).map_err(inconsistent)?;
         let quality = quality(&mesh);
         if quality.inverted > 0 {
             return Err(err(codes::INVERTED_ELEMENTS,
@@ -352,7 +373,7 @@ fn swept_block(
         internal,
         variants,
     };
-    finish(labels, bl, None, want_mesh)
+    finish(b, labels, bl, None, want_mesh)
 }
 
 /// An unrefined block: one hex, equal divisions on the four edges of each
@@ -395,7 +416,7 @@ fn structured_block(name: &str, b: &HexBlock, want_mesh: bool) -> Result<Solid, 
         internal: vec![n[0], n[1], n[8]],
         variants: None,
     };
-    finish(labels, bl, None, want_mesh)
+    finish(b, labels, bl, None, want_mesh)
 }
 
 /// The best of the feasible internal numbers `fam` for divisions `n` by
@@ -496,7 +517,7 @@ fn place(
         variants,
     };
     if b.pattern == 1 {
-        return finish(labels, bl, None, want_mesh);
+        return finish(b, labels, bl, None, want_mesh);
     }
     // mirror the part across each split plane in turn, re-solving the
     // union near the mirrored positions
@@ -514,5 +535,5 @@ fn place(
         union = u;
     }
     labels.template = format!("pair3d, pattern {}", b.pattern);
-    finish(labels, union, Some(&pos), want_mesh)
+    finish(b, labels, union, Some(&pos), want_mesh)
 }

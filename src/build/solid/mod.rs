@@ -69,6 +69,9 @@ pub struct HexBlock {
     /// Names of the six faces (`face H[k] named …`, VTK face order, see
     /// src/mesh/faces.rs); `None`: the default patch.
     pub face_names: [Option<String>; 6],
+    /// Surfaces the faces are projected onto (`face H[k] = project(S)`);
+    /// their straight edges are projected too.
+    pub face_surfaces: [Option<crate::surface::Surface>; 6],
     pub built: Option<Rc<Solid>>,
 }
 

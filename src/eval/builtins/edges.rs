@@ -8,7 +8,7 @@ use crate::edge_mesh::PathKind;
 use glam::DVec3;
 
 /// The named arguments that give a distribution, on every edge builtin.
-const DISTRIBUTION: &[&str] = &[
+pub(super) const DISTRIBUTION: &[&str] = &[
     "ratio",
     "nodes",
     "first",
@@ -109,6 +109,14 @@ pub(super) fn edge_mesh(s: &mut Session, a: &Args) -> R<Value> {
     }
     em.distribution = distribution(s, a)?;
     Ok(Value::EdgeMesh(em))
+}
+
+/// A straight edge mesh with the distribution of the named arguments.
+pub(super) fn distributed(s: &mut Session, a: &Args) -> R<EdgeMesh> {
+    Ok(EdgeMesh {
+        shape: Shape::Line,
+        distribution: distribution(s, a)?,
+    })
 }
 
 /// The distribution from the named arguments (uniform when none).

@@ -9,6 +9,7 @@ mod blockings;
 mod edges;
 mod math;
 mod shapes;
+mod surfaces;
 
 /// What a builtin is for (the README groups them so).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -21,6 +22,8 @@ pub enum Family {
     Math,
     /// Several blocks as one mesh, size fields, extrusion.
     Blocking,
+    /// Surfaces to project edges and faces onto.
+    Surface,
 }
 
 /// How a builtin runs: on evaluated arguments, or on the call itself
@@ -154,6 +157,48 @@ pub static BUILTINS: &[Builtin] = &[
         "points(\"file\", from = i, to = j)",
         "the points of a file (x y or x y z per row), rows from to to",
         edges::points
+    ),
+    builtin!(
+        "project",
+        Edge,
+        "project(S, first = h, …), project(p, S)",
+        "the straight edge projected onto surface S (any distribution); or the point of S nearest p",
+        surfaces::project
+    ),
+    builtin!(
+        "circle",
+        Surface,
+        "circle((x, y), r)",
+        "a circle to project 2D edges onto",
+        surfaces::analytic
+    ),
+    builtin!(
+        "plane",
+        Surface,
+        "plane(point, normal)",
+        "a plane (3D) or a line (2D points) to project onto",
+        surfaces::analytic
+    ),
+    builtin!(
+        "sphere",
+        Surface,
+        "sphere((x, y, z), r)",
+        "a sphere to project 3D edges and faces onto",
+        surfaces::analytic
+    ),
+    builtin!(
+        "cylinder",
+        Surface,
+        "cylinder(point, axis, r)",
+        "the infinite cylinder of radius r about the line through point along axis",
+        surfaces::analytic
+    ),
+    builtin!(
+        "surface",
+        Surface,
+        "surface(\"wall.stl\")",
+        "the triangles of an STL file (ASCII or binary), nearest points through a BVH",
+        surfaces::stl
     ),
     builtin!(
         "line",
