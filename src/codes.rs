@@ -222,7 +222,7 @@ pub const CODES: &[Code] = &[
     },
     Code {
         code: NETWORK_EDGE_MESH,
-        meaning: "a shared edge has an edge mesh on both sides",
+        meaning: "a shared edge has different edge meshes on its two sides",
     },
     Code {
         code: NO_DIVISIONS,

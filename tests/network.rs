@@ -106,6 +106,40 @@ fn shared_edges_are_meshed_once_and_match_both_sides() {
 }
 
 #[test]
+fn a_shared_edge_given_alike_from_both_sides_is_one_mesh() {
+    let pair = |b3: &str| {
+        let (_, dir, d) = run(&format!(
+            "block A = quad((0, 0), (1, 0), (1, 1), (0, 1)) divisions [4, 6, 4, 6]\n\
+             block B = quad((1, 0), (2, 0), (2, 1), (1, 1)) divisions [4, 6, 4, 6]\n\
+             edge A[1] = spline([(1.1, 0.5)], first = 0.05)\n\
+             {b3}\n\
+             let W = network(A, B)\n\
+             write W \"w.vtk\""
+        ));
+        (
+            d,
+            dir.path()
+                .join("w.vtk")
+                .exists()
+                .then(|| read_vtk(&dir.path().join("w.vtk"))),
+        )
+    };
+    // B walks the edge from (1, 1) to (1, 0): the same curve and sizes
+    let (d, both) = pair("edge B[3] = spline([(1.1, 0.5)], last = 0.05)");
+    assert!(d.is_empty(), "{d:?}");
+    let (d, one) = pair("");
+    assert!(d.is_empty(), "{d:?}");
+    assert_eq!(both, one);
+    // a different grading from the other side is the conflict
+    let (d, none) = pair("edge B[3] = spline([(1.1, 0.5)], first = 0.05)");
+    assert!(none.is_none());
+    assert!(
+        d.iter().any(|x| x.code == "blk::network-edge-mesh"),
+        "{d:?}"
+    );
+}
+
+#[test]
 fn plain_networks_are_smoothing_fixed_points() {
     // a parallelogram grid: every block vertex is already where the
     // energy wants it, so the whole network is a fixed point

@@ -321,6 +321,27 @@ fn faces_projected_onto_an_stl_cylinder_lie_on_its_facets() {
     assert!(on_facets < 1e-10, "{on_facets}");
     // f32 vertices: 1e-7 beyond the sagitta
     assert!(off <= sagitta + 1e-7, "{off} > {sagitta}");
+    // a blockMeshDict cannot carry an STL projection: refused, nothing made
+    let script = dir.path().join("bm.blk");
+    std::fs::write(
+        &script,
+        format!("{src}\nwrite mesh \"bm/system/blockMeshDict\"\n"),
+    )
+    .expect("script");
+    let out = common::blk()
+        .arg("run")
+        .arg(&script)
+        .arg("--out")
+        .arg(dir.path().join("bm-out"))
+        .output()
+        .expect("blk");
+    let err = common::stderr(&out);
+    assert!(!out.status.success());
+    assert!(
+        err.contains("blk::write") && err.contains("STL surface"),
+        "{err}"
+    );
+    assert!(!dir.path().join("bm-out/bm").exists());
 }
 
 #[test]

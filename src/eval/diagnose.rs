@@ -270,12 +270,12 @@ impl Session {
             }
             E::EdgeMeshConflict { a, b } => Diagnostic::error(
                 codes::NETWORK_EDGE_MESH,
-                format!("shared edge {} = {} has an edge mesh on both sides", edge(a), edge(b)),
+                format!("shared edge {} = {} has different edge meshes on its two sides", edge(a), edge(b)),
             )
             .label(st(a.block).def_span, format!("block {}", names[a.block]))
             .label(st(b.block).def_span, format!("block {}", names[b.block]))
             .label(use_span, "network used here")
-            .help("give the edge mesh on one side only; the other block uses it"),
+            .help("give the edge mesh on one side only (the other block uses it), or the same nodes from both sides: from its other end, a `first` size is the other side's `last`"),
             E::TJunction {
                 edge: er,
                 block,

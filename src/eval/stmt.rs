@@ -129,12 +129,17 @@ impl Session {
             (Some(t), Some(label)) => Some(self.checked_patch_type(&label.value, t)?),
             _ => None,
         };
-        let surface = match value {
-            Some(e) => Some((self.face_surface(e)?, e.span)),
-            None => None,
-        };
-        if let Some((surface, span)) = surface {
-            self.project_hex_face(&block, k, target.span, surface, span)?;
+        if let Some(e) = value {
+            // a face that cannot be projected leaves no block to mesh flat
+            let projected = self
+                .face_surface(e)
+                .and_then(|s| self.project_hex_face(&block, k, target.span, s, e.span));
+            if let Err(err) = projected {
+                // also when the surface's own statement failed (poisoned)
+                self.poison(&block);
+                self.hex_blocks.remove(name_key(&block));
+                return Err(err);
+            }
         }
         if let Some(label) = label {
             self.name_hex_face(&block, k, target.span, label)?;
@@ -227,7 +232,16 @@ impl Session {
             }
         };
         let mesh = match value {
-            Some(v) => Some(self.edge_mesh_value(v)?),
+            Some(v) => match self.edge_mesh_value(v) {
+                Ok(m) => Some(m),
+                Err(e) => {
+                    // the block would be meshed with another edge: it is
+                    // silenced, like a block whose refinement failed
+                    self.poison(&block);
+                    self.hex_blocks.remove(name_key(&block));
+                    return Err(e);
+                }
+            },
             None => None,
         };
         // `count n`, `>= n`, `<= n`: whole numbers >= 1
@@ -286,8 +300,10 @@ impl Session {
                 st.spec.corners.get(k),
                 st.spec.corners.get((k + 1) % st.spec.corners.len().max(1)),
             ) {
-                // a projection that cannot be made is this statement's error
+                // a projection that cannot be made is this statement's
+                // error, and leaves no block to mesh with a straight edge
                 if let Err(e) = m.shape.curve(a.extend(0.0), b.extend(0.0)) {
+                    self.poison(&block);
                     return Err(Diagnostic::error(codes::PROJECTION, format!("edge {block}[{k}]: {e}"))
                         .label(value.as_ref().map(|v| v.span).unwrap_or_default(), "cannot project this edge")
                         .help("put the edge's corners on the surface (project(p, S) gives the nearest point), and keep its chord off a circle's centre")

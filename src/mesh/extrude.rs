@@ -109,6 +109,8 @@ pub fn extrude_mesh(mesh: &Mesh, z: &[f64], caps: [Option<&str>; 2]) -> HexMesh 
         block_names: mesh.grids.iter().map(|g| g.name.clone()).collect(),
         block_vertex_count: mesh.block_vertex_count,
         boundary,
+        projected_sides: Vec::new(),
+        surfaces: Vec::new(),
     }
 }
 

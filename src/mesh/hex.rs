@@ -59,6 +59,11 @@ pub struct HexMesh {
     pub face_tags: Vec<FaceTag>,
     /// The name of each face tag; `None` = the default patch.
     pub face_tag_names: Vec<Option<String>>,
+    /// Sub-block faces projected onto surfaces: (grid, face index into
+    /// `HEX_FACES`, index into `surfaces`), so that a blockMeshDict can ask
+    /// blockMesh for the same projection.
+    pub projected_sides: Vec<(u32, u8, u32)>,
+    pub surfaces: Vec<crate::surface::Surface>,
 }
 
 /// Node ids of one sub-block, (k, j, i) order with i fastest; its cells are
@@ -245,6 +250,7 @@ pub fn fill_projected(
     let mut cells = Vec::with_capacity(blocking.elements() as usize);
     let mut cell_block = Vec::with_capacity(blocking.elements() as usize);
     let mut grids = Vec::with_capacity(blocking.hexes.len());
+    let mut projected_sides = Vec::new();
     for (hidx, hex) in blocking.hexes.iter().enumerate() {
         let (pos, mut ids) = hex_frame(hex, &faces);
         let g = Ijk::of(hex.dims);
@@ -253,6 +259,12 @@ pub fn fill_projected(
             nodes.push(x);
             boundary.push(false);
         });
+        for (f, face) in HEX_FACES.iter().enumerate() {
+            let key = face_key(face.0.map(|i| hex.corners[i]));
+            if let Some(&i) = projected.faces.get(&key) {
+                projected_sides.push((hidx as u32, f as u8, i as u32));
+            }
+        }
         let first_cell = cells.len();
         push_cells(g, &ids, &mut cells);
         cell_block.resize(cells.len(), hidx as u32);
@@ -274,6 +286,8 @@ pub fn fill_projected(
         grids,
         face_tags: Vec::new(),
         face_tag_names: Vec::new(),
+        projected_sides,
+        surfaces: projected.surfaces.clone(),
     })
 }
 

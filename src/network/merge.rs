@@ -133,7 +133,7 @@ fn curve(
     here: EdgeRef,
     external: &[Vec<u32>],
 ) -> Result<Curve, NetworkError> {
-    let definer = defining_edge(specs, list)?.unwrap_or(here);
+    let definer = defining_edge(specs, list, external)?.unwrap_or(here);
     let ds = &specs[definer.block];
     let (p, q) = (
         ds.corners[definer.edge],
@@ -173,18 +173,37 @@ fn curve(
 }
 
 /// The block edge whose edge mesh makes the curve (the one with a
-/// non-default edge mesh, if any); both blocks giving one is a conflict, and
-/// a shared edge is inside the mesh, so no boundary name can sit there.
+/// non-default edge mesh, if any); both blocks giving one is a conflict
+/// unless both give the same nodes (each walked from its own first corner),
+/// and a shared edge is inside the mesh, so no boundary name can sit there.
 fn defining_edge(
     specs: &[BlockSpec],
     list: &[(EdgeRef, bool)],
+    external: &[Vec<u32>],
 ) -> Result<Option<EdgeRef>, NetworkError> {
     let custom: Vec<EdgeRef> = list
         .iter()
         .map(|(r, _)| *r)
         .filter(|r| specs[r.block].edges[r.edge] != EdgeMesh::default())
         .collect();
-    if custom.len() == 2 {
+    let nodes = |r: EdgeRef| {
+        let s = &specs[r.block];
+        let (p, q) = (s.corners[r.edge], s.corners[(r.edge + 1) % s.corners.len()]);
+        s.edges[r.edge]
+            .nodes(p, q, external[r.block][r.edge])
+            .ok()
+            .map(|n| (n, (q - p).length()))
+    };
+    let same = |a: EdgeRef, b: EdgeRef| match (nodes(a), nodes(b)) {
+        (Some((x, len)), Some((y, _))) => {
+            x.len() == y.len()
+                && x.iter()
+                    .zip(y.iter().rev())
+                    .all(|(p, q)| (*p - *q).length() <= 1e-9 * len.max(f64::MIN_POSITIVE))
+        }
+        _ => false,
+    };
+    if custom.len() == 2 && !same(custom[0], custom[1]) {
         return Err(NetworkError::EdgeMeshConflict {
             a: custom[0],
             b: custom[1],

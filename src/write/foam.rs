@@ -146,6 +146,24 @@ fn conforming_pieces(m: &crate::mesh::Mesh) -> (Vec<Piece>, Vec<bool>) {
     }
 }
 
+/// Refuses, before any file or folder is made, a mesh whose blockMeshDict
+/// cannot say what blk did: faces projected onto an STL surface.
+pub fn check_block_mesh_dict(v: &MeshView) -> io::Result<()> {
+    let Cells::Hexes(h) = &v.cells else {
+        return Ok(());
+    };
+    let m = h.mesh;
+    for &(_, _, s) in &m.projected_sides {
+        if let Some(crate::surface::Surface::Triangles(t)) = m.surfaces.get(s as usize) {
+            return Err(io::Error::other(format!(
+                "a face is projected onto the STL surface {:?}, which a blockMeshDict cannot carry; write the polyMesh (…/constant/polyMesh) instead",
+                t.name
+            )));
+        }
+    }
+    Ok(())
+}
+
 /// OpenFOAM `blockMeshDict` of a mesh: 2D one cell thick (see
 /// [`write_2d`]), 3D as it is (see [`write_3d`]).
 pub fn write_block_mesh_dict(w: &mut dyn Write, v: &MeshView) -> io::Result<()> {
@@ -567,6 +585,7 @@ fn write_3d(w: &mut dyn Write, v: &MeshView, m: &crate::mesh::hex::HexMesh) -> i
         write_poly_line(w, a as usize, b as usize, p[1..p.len() - 1].iter().copied())?;
     }
     writeln!(w, ");")?;
+    write_projected_faces(w, m, &pieces, &piece_corners)?;
     let pm = super::polymesh::from_view(v, true).map_err(io::Error::other)?;
     let faces = piece_faces_3d(m, &pm, &pieces, &piece_corners);
     writeln!(w, "boundary\n(")?;
@@ -577,6 +596,99 @@ fn write_3d(w: &mut dyn Write, v: &MeshView, m: &crate::mesh::hex::HexMesh) -> i
     writeln!(w, ");")?;
     writeln!(w, "mergePatchPairs ();")?;
     Ok(())
+}
+
+/// blockMesh's `geometry` and `faces ( project (…) name )` for the piece
+/// faces on projected sub-block faces: blockMesh projects them itself (its
+/// own iterative placement, so its face nodes differ from blk's by a
+/// fraction of a cell). Faces on an STL are refused: blockMesh would need
+/// the file beside the dictionary.
+fn write_projected_faces(
+    w: &mut dyn Write,
+    m: &crate::mesh::hex::HexMesh,
+    pieces: &[Piece3],
+    piece_corners: &[[u32; 8]],
+) -> io::Result<()> {
+    use crate::blocking::hex::HEX_FACES;
+    use crate::surface::Surface;
+    if m.projected_sides.is_empty() {
+        return Ok(());
+    }
+    let v3 = |p: glam::DVec3| format!("({:?} {:?} {:?})", p.x, p.y, p.z);
+    let (lo, hi) = m.nodes.iter().fold(
+        (
+            glam::DVec3::splat(f64::INFINITY),
+            glam::DVec3::splat(f64::NEG_INFINITY),
+        ),
+        |(lo, hi), p| (lo.min(*p), hi.max(*p)),
+    );
+    writeln!(w, "geometry\n{{")?;
+    for (i, s) in m.surfaces.iter().enumerate() {
+        writeln!(w, "    surface{i}\n    {{")?;
+        match s {
+            Surface::Sphere { centre, radius } => writeln!(
+                w,
+                "        type sphere;\n        origin {};\n        radius {radius:?};",
+                v3(*centre)
+            )?,
+            Surface::Cylinder {
+                point,
+                axis,
+                radius,
+                ..
+            } => {
+                // a finite cylinder well past the mesh along the axis
+                let centre = 0.5 * (lo + hi);
+                let t = (centre - *point).dot(*axis);
+                let half = (hi - lo).length() + radius;
+                writeln!(
+                    w,
+                    "        type cylinder;\n        point1 {};\n        point2 {};\n        radius {radius:?};",
+                    v3(*point + (t - half) * *axis),
+                    v3(*point + (t + half) * *axis)
+                )?
+            }
+            Surface::Plane { point, normal, .. } => writeln!(
+                w,
+                "        type plane;\n        planeType pointAndNormal;\n        pointAndNormalDict\n        {{\n            point {};\n            normal {};\n        }}",
+                v3(*point),
+                v3(*normal)
+            )?,
+            Surface::Triangles(t) => {
+                return Err(io::Error::other(format!(
+                    "a face is projected onto the STL surface {:?}, which a blockMeshDict cannot carry; write the polyMesh (…/constant/polyMesh) instead",
+                    t.name
+                )))
+            }
+        }
+        writeln!(w, "    }}")?;
+    }
+    writeln!(w, "}}")?;
+    writeln!(w, "faces\n(")?;
+    for (p, c) in pieces.iter().zip(piece_corners) {
+        let g = &m.grids[p.grid];
+        for (f, face) in HEX_FACES.iter().enumerate() {
+            let (axis, side) = (face.1, face.2);
+            let at = if side == 0 { 0 } else { g.dims[axis] };
+            if p.r[axis][side as usize] != at {
+                continue;
+            }
+            let Some(&(_, _, surface)) = m
+                .projected_sides
+                .iter()
+                .find(|&&(grid, ff, _)| grid as usize == p.grid && ff as usize == f)
+            else {
+                continue;
+            };
+            let q = face.0.map(|i| c[i]);
+            writeln!(
+                w,
+                "    project ({} {} {} {}) surface{surface}",
+                q[0], q[1], q[2], q[3]
+            )?;
+        }
+    }
+    writeln!(w, ");")
 }
 
 /// The grid index of corner `c` (VTK order) of a piece.

@@ -221,6 +221,9 @@ pub fn write_view_partitioned(
     if let Some(parts) = partitions {
         return write_partitioned(target, format, encoding, v, parts).map(Some);
     }
+    if format == Format::Foam {
+        foam::check_block_mesh_dict(v)?;
+    }
     if format == Format::Foam && v.kind() == view::CellKind::Quad {
         // blockMesh would fail on the same cyclic or empty patches
         polymesh::from_view(v, true).map_err(io::Error::other)?;
