@@ -237,8 +237,8 @@ impl Patches2 {
         &self.list.patches
     }
     /// Boundary node pairs (sorted) → patch id.
-    pub fn side_map(&self, mesh: &Mesh) -> HashMap<(u32, u32), usize> {
-        let mut map = HashMap::new();
+    pub fn side_map(&self, mesh: &Mesh) -> crate::fast_hash::FastMap<(u32, u32), usize> {
+        let mut map = crate::fast_hash::FastMap::default();
         for (run, &p) in mesh.boundary.iter().zip(&self.run_patch) {
             for w in run.nodes.windows(2) {
                 map.insert((w[0].min(w[1]), w[0].max(w[1])), p);
@@ -277,19 +277,29 @@ pub fn patches_3d(
     face_tags: &[FaceTag],
     tag_names: &[Option<String>],
     names: &BoundaryNames,
-) -> (PatchList, HashMap<(u32, u8), usize>) {
-    let mut list = PatchList::default();
-    let tag_patch: Vec<usize> = tag_names
-        .iter()
-        .map(|n| list.id(names.patch(n.as_deref())))
-        .collect();
-    let mut map = HashMap::with_capacity(face_tags.len());
+) -> (PatchList, crate::fast_hash::FastMap<(u32, u8), usize>) {
+    let (list, tag_patch) = patch_list_3d(tag_names, names);
+    let mut map =
+        crate::fast_hash::FastMap::with_capacity_and_hasher(face_tags.len(), Default::default());
     for t in face_tags {
         if let Some(&p) = tag_patch.get(t.tag as usize) {
             map.insert((t.cell, t.face), p);
         }
     }
-    // the default patch last, for faces nobody labelled
-    list.id(names.default.clone());
     (list, map)
+}
+
+/// The patches of [`patches_3d`] alone (the default patch last, for
+/// faces nobody labelled) and the patch of each tag.
+pub fn patch_list_3d(
+    tag_names: &[Option<String>],
+    names: &BoundaryNames,
+) -> (PatchList, Vec<usize>) {
+    let mut list = PatchList::default();
+    let tag_patch: Vec<usize> = tag_names
+        .iter()
+        .map(|n| list.id(names.patch(n.as_deref())))
+        .collect();
+    list.id(names.default.clone());
+    (list, tag_patch)
 }

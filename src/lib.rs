@@ -14,6 +14,7 @@ pub mod divisions;
 pub mod edge_mesh;
 pub mod eval;
 pub mod exact;
+pub(crate) mod fast_hash;
 pub mod fmt;
 pub mod import;
 pub mod intervals;

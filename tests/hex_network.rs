@@ -455,3 +455,55 @@ fn two_templates_meeting_face_to_face_share_every_node_of_the_face() {
     }
     assert!(used.iter().all(|&u| u), "a node no cell uses");
 }
+
+#[test]
+fn grid_sides_the_fill_marks_outer_are_the_boundary() {
+    let (blocks, _) = sheared_grid(true);
+    let net = network(&blocks, None);
+    let m = net.mesh.as_ref().expect("mesh");
+    let uses = face_uses(m);
+    let mut outer_sides = 0;
+    for g in &m.grids {
+        for axis in 0..3 {
+            for high in [false, true] {
+                // the fine faces of this side, by their sorted node ids
+                let (e, f) = ((axis + 1) % 3, (axis + 2) % 3);
+                let at = if high { g.dims[axis] } else { 0 };
+                let mut all_once = true;
+                for x in 0..g.dims[e] {
+                    for y in 0..g.dims[f] {
+                        let corner = |dx: u32, dy: u32| {
+                            let mut idx = [0u32; 3];
+                            idx[axis] = at;
+                            idx[e] = x + dx;
+                            idx[f] = y + dy;
+                            g.node(idx[0], idx[1], idx[2])
+                        };
+                        let mut k = [corner(0, 0), corner(1, 0), corner(1, 1), corner(0, 1)];
+                        k.sort_unstable();
+                        all_once &= uses.get(&k) == Some(&1);
+                    }
+                }
+                assert_eq!(
+                    g.outer_side(axis, high),
+                    all_once,
+                    "{} {axis} {high}",
+                    g.name
+                );
+                outer_sides += usize::from(all_once);
+            }
+        }
+    }
+    // 2 × 2 × 2 blocks: 4 on each face of the box
+    assert_eq!(outer_sides, 24);
+    // the quality and the polyMesh's boundary do not depend on the flags
+    let mut unflagged = m.clone();
+    for g in &mut unflagged.grids {
+        g.outer = [false; 6];
+    }
+    let (q1, q2) = (
+        blkmesh::quality::hex::quality(m),
+        blkmesh::quality::hex::quality(&unflagged),
+    );
+    assert_eq!(format!("{q1:?}"), format!("{q2:?}"));
+}

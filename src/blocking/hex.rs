@@ -50,6 +50,10 @@ pub fn edge_axis(e: usize) -> usize {
 /// A face key: its four vertex ids, sorted.
 pub type FaceKey = [u32; 4];
 
+/// A hash map keyed by faces (sorted node or vertex quadruples), with the
+/// fast hash of [`crate::fast_hash`].
+pub type FaceMap<V> = crate::fast_hash::FastMap<FaceKey, V>;
+
 pub fn face_key(c: [VertexId; 4]) -> FaceKey {
     let mut k = [c[0].0, c[1].0, c[2].0, c[3].0];
     k.sort_unstable();

@@ -93,6 +93,7 @@ pub fn extrude_mesh(mesh: &Mesh, z: &[f64], caps: [Option<&str>; 2]) -> HexMesh 
                     g.name.clone()
                 },
                 dims: [a, b, 1],
+                outer: [false; 6],
                 nodes: ids,
                 first_cell: k * mesh.cells.len() + g.first_cell,
             });

@@ -74,9 +74,21 @@ pub struct HexGrid {
     pub dims: [u32; 3],
     pub nodes: Vec<u32>,
     pub first_cell: usize,
+    /// Sides known to lie on the mesh's outer boundary (no other grid
+    /// shares a face there), in `HEX_FACES` order: u = 0, u = c, t = 0,
+    /// t = b, s = 0, s = a. `false` means "may be shared": face matching
+    /// (quality, polyMesh) then looks at it; the fill sets them, so that
+    /// millions of boundary faces skip the matching.
+    pub outer: [bool; 6],
 }
 
 impl HexGrid {
+    /// Whether the side of local axis `axis` (0 = s, 1 = t, 2 = u) at its
+    /// high (`true`) or low end is known to be outer boundary.
+    pub fn outer_side(&self, axis: usize, high: bool) -> bool {
+        self.outer[2 * (2 - axis) + usize::from(high)]
+    }
+
     pub fn node(&self, i: u32, j: u32, k: u32) -> u32 {
         let [a, b, _] = self.dims;
         self.nodes[((k * (b + 1) + j) * (a + 1) + i) as usize]
@@ -241,6 +253,7 @@ pub fn fill_projected(
     let mut lines = edge_lines(&edges, positions, on_curve, &mut curve_ids, &mut nodes);
     project_face_edges(blocking, projected, &mut lines, &mut nodes);
     let (faces, boundary_faces) = face_grids(blocking, &lines, &surfaces, projected, &mut nodes)?;
+    let outer_faces: std::collections::BTreeSet<FaceKey> = boundary_faces.iter().copied().collect();
     let mut boundary = vec![false; nodes.len()];
     for key in &boundary_faces {
         for &id in &faces[key].ids {
@@ -268,11 +281,14 @@ pub fn fill_projected(
         let first_cell = cells.len();
         push_cells(g, &ids, &mut cells);
         cell_block.resize(cells.len(), hidx as u32);
+        let outer =
+            HEX_FACES.map(|face| outer_faces.contains(&face_key(face.0.map(|i| hex.corners[i]))));
         grids.push(HexGrid {
             name: hex.name.clone(),
             dims: hex.dims,
             nodes: ids,
             first_cell,
+            outer,
         });
     }
     boundary.resize(nodes.len(), false);

@@ -7,7 +7,6 @@
 use crate::blocking::hex::SIGN3;
 use crate::mesh::hex::HexMesh;
 use glam::DVec3;
-use std::collections::HashMap;
 
 /// The three edge neighbours of each corner, ordered so that their triple
 /// product is positive for a valid (right-handed) hex.
@@ -178,7 +177,7 @@ pub fn quality(mesh: &HexMesh) -> HexQuality {
     // inside each sub-block grid the neighbours are structural (grids in
     // parallel: min and max do not depend on the order); faces on sub-block
     // boundaries are matched through a (small) map
-    let mut seen: HashMap<[u32; 4], usize> = HashMap::new();
+    let mut seen: crate::blocking::hex::FaceMap<usize> = Default::default();
     let covered: usize = mesh
         .grids
         .iter()
@@ -240,16 +239,18 @@ pub fn quality(mesh: &HexMesh) -> HexQuality {
             for k in 0..c {
                 for j in 0..b {
                     for i in 0..a {
+                        // (face, on this side, its axis and end)
                         let outer = [
-                            (5, i + 1 == a),
-                            (3, j + 1 == b),
-                            (1, k + 1 == c),
-                            (4, i == 0),
-                            (2, j == 0),
-                            (0, k == 0),
+                            (5, i + 1 == a, 0, true),
+                            (3, j + 1 == b, 1, true),
+                            (1, k + 1 == c, 2, true),
+                            (4, i == 0, 0, false),
+                            (2, j == 0, 1, false),
+                            (0, k == 0, 2, false),
                         ];
-                        for (f, on) in outer {
-                            if on {
+                        for (f, on, axis, high) in outer {
+                            // a side on the outer boundary has no neighbour
+                            if on && !g.outer_side(axis, high) {
                                 match_face(&mut ext, at(i, j, k), f);
                             }
                         }

@@ -400,7 +400,7 @@ impl<'a> MeshView<'a> {
         match &self.cells {
             Cells::Quads(q) => crate::boundary::patches_2d(q.mesh, self.names).list.patches,
             Cells::Hexes(h) => {
-                crate::boundary::patches_3d(&h.mesh.face_tags, &h.mesh.face_tag_names, self.names)
+                crate::boundary::patch_list_3d(&h.mesh.face_tag_names, self.names)
                     .0
                     .patches
             }

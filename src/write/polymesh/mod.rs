@@ -305,7 +305,10 @@ fn from_quads(m: &crate::mesh::Mesh, names: &BoundaryNames) -> Result<PolyMesh, 
 pub fn boundary_of_hexes(m: &HexMesh, names: &BoundaryNames) -> Result<PolyMesh, PolyMeshError> {
     let (list, labels) = crate::boundary::patches_3d(&m.face_tags, &m.face_tag_names, names);
     let default = list.find(&names.default.name);
-    let faces_on = unpaired(m, &candidate_faces(m));
+    let (sure, maybe) = candidate_faces(m);
+    let mut faces_on = unpaired(m, &maybe);
+    faces_on.extend(sure);
+    faces_on.sort_unstable();
     let mut boundary: Vec<Vec<(usize, usize)>> = vec![Vec::new(); list.patches.len()];
     for (c, f) in faces_on {
         let p = labels
@@ -341,16 +344,20 @@ pub fn boundary_of_hexes(m: &HexMesh, names: &BoundaryNames) -> Result<PolyMesh,
     Ok(pm)
 }
 
-/// The (cell, local face) pairs that may lie on the boundary of a hex
-/// mesh: the faces on the sides of the sub-block grids, or every face
+/// The (cell, local face) pairs on the boundary of a hex mesh for sure
+/// (on grid sides the fill knows are outer), and those that may lie on
+/// it: the faces on the other sides of the sub-block grids, or every face
 /// when the grids do not cover all cells.
-fn candidate_faces(m: &HexMesh) -> Vec<(usize, usize)> {
+type Candidates = (Vec<(usize, usize)>, Vec<(usize, usize)>);
+
+fn candidate_faces(m: &HexMesh) -> Candidates {
     let covered: usize = m
         .grids
         .iter()
         .map(|g| g.dims.iter().map(|&d| d as usize).product::<usize>())
         .sum();
     let mut candidates: Vec<(usize, usize)> = Vec::new();
+    let mut sure: Vec<(usize, usize)> = Vec::new();
     if covered == m.cells.len() {
         for g in &m.grids {
             let [a, b, c] = g.dims.map(|d| d as usize);
@@ -361,15 +368,17 @@ fn candidate_faces(m: &HexMesh) -> Vec<(usize, usize)> {
                         // OUTWARD_FACES: z−, z+, then the sides over
                         // edges 0-1 (j = 0), 1-2 (i = a), 2-3 (j = b), 3-0 (i = 0)
                         let on = [
-                            (k == 0, 0),
-                            (k + 1 == c, 1),
-                            (j == 0, 2),
-                            (i + 1 == a, 3),
-                            (j + 1 == b, 4),
-                            (i == 0, 5),
+                            (k == 0, 0, g.outer_side(2, false)),
+                            (k + 1 == c, 1, g.outer_side(2, true)),
+                            (j == 0, 2, g.outer_side(1, false)),
+                            (i + 1 == a, 3, g.outer_side(0, true)),
+                            (j + 1 == b, 4, g.outer_side(1, true)),
+                            (i == 0, 5, g.outer_side(0, false)),
                         ];
-                        for (side, f) in on {
-                            if side {
+                        for (side, f, outer) in on {
+                            if side && outer {
+                                sure.push((at(i, j, k), f));
+                            } else if side {
                                 candidates.push((at(i, j, k), f));
                             }
                         }
@@ -380,7 +389,7 @@ fn candidate_faces(m: &HexMesh) -> Vec<(usize, usize)> {
     } else {
         candidates.extend((0..m.cells.len()).flat_map(|c| (0..6).map(move |f| (c, f))));
     }
-    candidates
+    (sure, candidates)
 }
 
 /// The candidates met once, sorted (a candidate met twice is a face
@@ -391,8 +400,11 @@ fn unpaired(m: &HexMesh, candidates: &[(usize, usize)]) -> Vec<(usize, usize)> {
         k.sort_unstable();
         k
     };
-    let mut open: std::collections::HashMap<[u32; 4], usize> =
-        std::collections::HashMap::with_capacity(candidates.len());
+    let mut open: crate::blocking::hex::FaceMap<usize> =
+        crate::blocking::hex::FaceMap::with_capacity_and_hasher(
+            candidates.len(),
+            Default::default(),
+        );
     let mut paired = vec![false; candidates.len()];
     for (x, &(c, f)) in candidates.iter().enumerate() {
         match open.remove(&key(c, f)) {

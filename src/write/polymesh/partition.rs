@@ -477,6 +477,7 @@ mod tests {
                 dims: [i1 - i0, b, c],
                 nodes,
                 first_cell,
+                outer: [false; 6],
             });
         }
         m
