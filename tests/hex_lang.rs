@@ -16,37 +16,8 @@ fn session(tag: &str) -> (Session, TempDir) {
 }
 
 fn read_vtk(path: &std::path::Path) -> (Vec<DVec3>, Vec<[usize; 8]>) {
-    let text = std::fs::read_to_string(path).unwrap();
-    let mut lines = text.lines();
-    let mut pts = Vec::new();
-    let mut cells = Vec::new();
-    while let Some(l) = lines.next() {
-        if let Some(n) = l.strip_prefix("POINTS ") {
-            let n: usize = n.split_whitespace().next().unwrap().parse().unwrap();
-            for _ in 0..n {
-                let v: Vec<f64> = lines
-                    .next()
-                    .unwrap()
-                    .split_whitespace()
-                    .map(|x| x.parse().unwrap())
-                    .collect();
-                pts.push(DVec3::new(v[0], v[1], v[2]));
-            }
-        } else if let Some(n) = l.strip_prefix("CELLS ") {
-            let n: usize = n.split_whitespace().next().unwrap().parse().unwrap();
-            for _ in 0..n {
-                let v: Vec<usize> = lines
-                    .next()
-                    .unwrap()
-                    .split_whitespace()
-                    .map(|x| x.parse().unwrap())
-                    .collect();
-                assert_eq!(v[0], 8);
-                cells.push([v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8]]);
-            }
-        }
-    }
-    (pts, cells)
+    let (pts, cells) = common::read_vtk_hexes(path);
+    (pts, cells.iter().map(|c| c.map(|x| x as usize)).collect())
 }
 
 /// Largest 3D smoothing move over interior nodes, relative to the mean edge.

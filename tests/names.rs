@@ -165,3 +165,47 @@ fn readme_lists_every_name() {
     let path = std::path::Path::new(ROOT).join("README.md");
     common::check_generated(&path, BEGIN, END, &tables(), "BLK_UPDATE_README");
 }
+
+/// One misspelt keyword, one diagnostic (with the keyword it most likely
+/// is), and no cascade: the statement it began or continued is silenced,
+/// with the name it binds.
+#[test]
+fn a_misspelt_keyword_is_one_diagnostic_that_names_the_keyword() {
+    let quad = "quad((0, 0), (1, 0), (1, 1), (0, 1))";
+    let cases = [
+        (format!("block B = {quad} divisons [4, 4, 4, 4]\nprint B\nwrite B \"b.vtk\"\n"), "divisons", "divisions"),
+        (format!("block B = {quad} divisions [4, 4, 4, 4]\nprnt B\n"), "prnt", "print"),
+        (format!("blok C = {quad}\nprint C\nrefine C with pair(choose = max_min_angle)\n"), "blok", "block"),
+        (format!("block B = {quad} divisions [4, 4, 4, 4]\nedge B[0] nmaed \"wall\"\nprint B\n"), "nmaed", "named"),
+        (format!("block B = {quad} divisions [6, 4, 6, 4]\nrefine B wiht pair(choose = max_min_angle)\n"), "wiht", "with"),
+        (format!("block B = {quad} divisions [4, 4, 4, 4]\nwirte B \"b.vtk\"\n"), "wirte", "write"),
+    ];
+    for (src, word, keyword) in &cases {
+        let dir = common::scratch("typo");
+        let mut s = blkmesh::eval::Session::new(blkmesh::eval::Options {
+            out_dir: dir.path().to_path_buf(),
+            ..Default::default()
+        });
+        let d = s.run_source(src);
+        assert_eq!(d.len(), 1, "{src}: {d:#?}");
+        assert_eq!(d[0].code, "blk::parse", "{src}");
+        assert!(
+            d[0].message.contains(&format!("`{word}`")),
+            "{src}: {}",
+            d[0].message
+        );
+        let help = d[0].help.clone().unwrap_or_default();
+        assert!(help.contains(&format!("`{keyword}`")), "{src}: {help}");
+        // nothing was written from a block whose statement was misspelt
+        assert!(!dir.path().join("b.vtk").exists(), "{src}");
+    }
+    // the four typos of a newcomer's first script: four diagnostics
+    let src = format!("block B = {quad} divisons [4, 4, 4, 4]\nprnt B\nblok C = {quad}\nprint C\nedge B[0] nmaed \"wall\"\n");
+    let mut s = blkmesh::eval::Session::new(Default::default());
+    assert_eq!(s.run_source(&src).len(), 4);
+    // a name that is not close to a keyword is still a bare value, and a
+    // variable called like a keyword's typo is not flagged when used alone
+    let mut s = blkmesh::eval::Session::new(Default::default());
+    let d = s.run_source("let prin = 3\nprint prin\n");
+    assert!(d.is_empty(), "{d:?}");
+}

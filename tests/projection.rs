@@ -12,53 +12,11 @@ use std::path::Path;
 
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
-/// Points and hexes of an ASCII legacy VTK file.
-fn read_vtk3(path: &Path) -> (Vec<DVec3>, Vec<[u32; 8]>) {
-    let text = std::fs::read_to_string(path).expect("vtk file");
-    let mut lines = text.lines();
-    let (mut nodes, mut cells) = (vec![], vec![]);
-    let numbers = |l: Option<&str>| -> Vec<f64> {
-        l.expect("truncated VTK file")
-            .split_whitespace()
-            .map(|x| x.parse().expect("a number"))
-            .collect()
-    };
-    while let Some(l) = lines.next() {
-        if let Some(n) = l.strip_prefix("POINTS ") {
-            let n: usize = n.split_whitespace().next().unwrap().parse().unwrap();
-            for _ in 0..n {
-                let v = numbers(lines.next());
-                nodes.push(DVec3::new(v[0], v[1], v[2]));
-            }
-        } else if let Some(n) = l.strip_prefix("CELLS ") {
-            let n: usize = n.split_whitespace().next().unwrap().parse().unwrap();
-            for _ in 0..n {
-                let v = numbers(lines.next());
-                assert_eq!(v[0], 8.0, "not a hex");
-                let mut c = [0u32; 8];
-                for (k, x) in v[1..9].iter().enumerate() {
-                    c[k] = *x as u32;
-                }
-                cells.push(c);
-            }
-        }
-    }
-    (nodes, cells)
-}
-
 /// The nodes on faces used by one hex only.
 fn boundary_nodes(cells: &[[u32; 8]]) -> Vec<u32> {
-    const FACES: [[usize; 4]; 6] = [
-        [0, 3, 2, 1],
-        [4, 5, 6, 7],
-        [0, 1, 5, 4],
-        [1, 2, 6, 5],
-        [2, 3, 7, 6],
-        [3, 0, 4, 7],
-    ];
     let mut uses: HashMap<[u32; 4], u32> = HashMap::new();
     for c in cells {
-        for f in FACES {
+        for f in blkmesh::mesh::hex::OUTWARD_FACES {
             let mut k = f.map(|i| c[i]);
             k.sort_unstable();
             *uses.entry(k).or_default() += 1;
@@ -78,7 +36,7 @@ fn boundary_nodes(cells: &[[u32; 8]]) -> Vec<u32> {
 fn mesh_of(dir: &Path, source: &str, what: &str) -> (Vec<DVec3>, Vec<[u32; 8]>) {
     let src = format!("{source}\nwrite {what} \"check.vtk\"\n");
     common::run_in(dir, "case", &src);
-    read_vtk3(&dir.join("check.vtk"))
+    common::read_vtk_hexes(&dir.join("check.vtk"))
 }
 
 fn script(name: &str) -> String {

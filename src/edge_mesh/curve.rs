@@ -279,13 +279,10 @@ impl EdgeCurve {
         let length = (b - a).length();
         let closest = match surface {
             Surface::Sphere { centre, .. } => Some(segment_distance(a - *centre, b - *centre)),
-            Surface::Cylinder { point, axis, .. } => {
-                let radial = |p: DVec3| {
-                    let d = p - *point;
-                    d - d.dot(*axis) * *axis
-                };
-                Some(segment_distance(radial(a), radial(b)))
-            }
+            Surface::Cylinder { point, axis, .. } => Some(segment_distance(
+                crate::surface::radial(*point, *axis, a),
+                crate::surface::radial(*point, *axis, b),
+            )),
             _ => None,
         };
         if let Some((d, at)) = closest {

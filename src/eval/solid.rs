@@ -404,6 +404,40 @@ impl Session {
         Ok(())
     }
 
+    /// The 3D block of a `face H[k] …` statement: not an extrusion (whose
+    /// faces come from its 2D block: `extruded` and `help` say so, with
+    /// `code`), and k one of its faces 0..5.
+    fn face_block(
+        &mut self,
+        block: &str,
+        k: usize,
+        target: Span,
+        code: &'static str,
+        extruded: &str,
+        help: &str,
+    ) -> R<&mut crate::build::solid::HexBlock> {
+        let b = self
+            .hex_blocks
+            .get_mut(name_key(block))
+            .ok_or(Fail::Poisoned)?;
+        if b.built.is_some() && b.refinement.is_none() && b.corners == [DVec3::ZERO; 8] {
+            return Err(Diagnostic::error(code, extruded.to_string())
+                .label(target, "a face of an extruded block")
+                .help(help.to_string())
+                .into());
+        }
+        if k >= 6 {
+            return Err(Diagnostic::error(
+                code,
+                format!("a hex block has faces 0..5, not {k}"),
+            )
+            .label(target, "no such face")
+            .help("faces 0..5 = x-min, x-max, y-min, y-max, z-min, z-max (VTK order, see docs/formats.md)")
+            .into());
+        }
+        Ok(b)
+    }
+
     /// `face H[k] named "…"`: names host face k (VTK order) of a 3D block.
     pub(super) fn name_hex_face(
         &mut self,
@@ -413,35 +447,19 @@ impl Session {
         label: &syntax::StrLit,
     ) -> R<()> {
         check_patch_name(&label.value, label.span)?;
-        let b = self
-            .hex_blocks
-            .get_mut(name_key(block))
-            .ok_or(Fail::Poisoned)?;
-        if b.built.is_some() && b.refinement.is_none() && b.corners == [DVec3::ZERO; 8] {
-            return Err(Diagnostic::error(
-                codes::FACE_NAME,
-                "an extruded block takes its face names from the 2D block",
-            )
-            .label(target, "faces of an extruded block")
-            .help("name the 2D block's edges before extruding, and the caps with extrude(…, back = \"…\", front = \"…\")")
-            .into());
-        }
-        if k >= 6 {
-            return Err(Diagnostic::error(
-                codes::FACE_NAME,
-                format!("a hex block has faces 0..5, not {k}"),
-            )
-            .label(target, "no such face")
-            .help("faces 0..5 = x-min, x-max, y-min, y-max, z-min, z-max (VTK order, see docs/formats.md)")
-            .into());
-        }
+        let b = self.face_block(
+            block,
+            k,
+            target,
+            codes::FACE_NAME,
+            "an extruded block takes its face names from the 2D block",
+            "name the 2D block's edges before extruding, and the caps with extrude(…, back = \"…\", front = \"…\")",
+        )?;
         b.face_names[k] = Some(label.value.clone());
         b.built = None;
         Ok(())
     }
 
-    /// `edge H[k] = graded(r) | nodes([...]) | line | arc((x, y, z))` on a
-    /// 3D block (edges in VTK order).
     /// The surface of `face H[k] = …`: a surface, or `project(S)`.
     pub(super) fn face_surface(&mut self, e: &Expr) -> R<crate::surface::Surface> {
         match self.expr(e)? {
@@ -473,30 +491,14 @@ impl Session {
         surface: crate::surface::Surface,
         span: Span,
     ) -> R<()> {
-        let b = self
-            .hex_blocks
-            .get_mut(name_key(block))
-            .ok_or(Fail::Poisoned)?;
-        if b.built.is_some() && b.refinement.is_none() && b.corners == [DVec3::ZERO; 8] {
-            return Err(Diagnostic::error(
-                codes::PROJECTION,
-                "an extruded block takes its faces from the 2D block",
-            )
-            .label(target, "a face of an extruded block")
-            .help(
-                "project the 2D block's edges before extruding: edge B[k] = project(circle(c, r))",
-            )
-            .into());
-        }
-        if k >= 6 {
-            return Err(Diagnostic::error(
-                codes::PROJECTION,
-                format!("a hex block has faces 0..5, not {k}"),
-            )
-            .label(target, "no such face")
-            .help("faces 0..5 = x-min, x-max, y-min, y-max, z-min, z-max (VTK order, see docs/formats.md)")
-            .into());
-        }
+        let b = self.face_block(
+            block,
+            k,
+            target,
+            codes::PROJECTION,
+            "an extruded block takes its faces from the 2D block",
+            "project the 2D block's edges before extruding: edge B[k] = project(circle(c, r))",
+        )?;
         if surface.is_planar() {
             return Err(Diagnostic::error(
                 codes::PROJECTION,
@@ -550,6 +552,8 @@ impl Session {
         Ok(())
     }
 
+    /// `edge H[k] = graded(r) | nodes([...]) | line | arc((x, y, z))` on a
+    /// 3D block (edges in VTK order).
     pub(super) fn hex_edge(
         &mut self,
         block: &str,

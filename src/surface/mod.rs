@@ -80,14 +80,12 @@ impl Surface {
                 radius,
                 ..
             } => {
-                let d = p - *point;
-                let along = d.dot(*axis) * *axis;
-                let radial = d - along;
+                let radial = radial(*point, *axis, p);
                 let len = radial.length();
                 if len <= 1e-12 * radius {
                     return Err(ProjectionError::Ambiguous(p));
                 }
-                Ok(*point + along + radial * (*radius / len))
+                Ok(p - radial + radial * (*radius / len))
             }
             Surface::Triangles(t) => Ok(t.nearest(p)),
         }
@@ -111,10 +109,8 @@ impl Surface {
                 radius,
                 ..
             } => {
-                let d = p - *point;
-                let radial = d - d.dot(*axis) * *axis;
                 let along = dp.dot(*axis) * *axis;
-                Some(along + *radius * unit_derivative(radial, dp - along))
+                Some(along + *radius * unit_derivative(radial(*point, *axis, p), dp - along))
             }
             Surface::Triangles(_) => None,
         }
@@ -130,10 +126,7 @@ impl Surface {
                 axis,
                 radius,
                 ..
-            } => {
-                let d = p - *point;
-                ((d - d.dot(*axis) * *axis).length() - radius).abs()
-            }
+            } => (radial(*point, *axis, p).length() - radius).abs(),
             Surface::Triangles(t) => (t.nearest(p) - p).length(),
         }
     }
@@ -166,6 +159,12 @@ impl Surface {
             Surface::Triangles(_) => "surface",
         }
     }
+}
+
+/// The part of `p − point` normal to the unit `axis`: from the axis to `p`.
+pub fn radial(point: DVec3, axis: DVec3, p: DVec3) -> DVec3 {
+    let d = p - point;
+    d - d.dot(axis) * axis
 }
 
 impl PartialEq for Surface {

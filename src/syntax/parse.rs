@@ -99,8 +99,41 @@ pub fn parse_program_at(source: &str, base: usize) -> (Program, Vec<Diagnostic>)
     let mut diags = Vec::new();
     let mut failed = Vec::new();
     let mut pos = 0;
+    // where the last statement that parsed began (a misspelt continuation
+    // word after it poisons the name it binds)
+    let mut last_start: Option<usize> = None;
     while pos <= source.len() {
         let rest = &source[pos..];
+        if let Some(t) = keyword_typo(source, pos) {
+            let span = Span::new(base + t.start, base + t.end);
+            let word = &source[t.start..t.end];
+            diags.push(
+                Diagnostic::error(codes::PARSE, format!("unknown word `{word}`"))
+                    .label(span, format!("did you mean `{}`?", t.keyword))
+                    .help(format!(
+                        "did you mean `{}`? ({})",
+                        t.keyword,
+                        if t.continuation {
+                            "it goes on the statement before it"
+                        } else {
+                            "statements begin with let, block, edge, face, boundary, refine, variants, constrain, print or write"
+                        }
+                    )),
+            );
+            let name = if t.continuation {
+                last_start.and_then(|s| target_name(&source[s..]))
+            } else {
+                target_name(&format!("{}{}", t.keyword, &source[t.end..]))
+            };
+            if let Some(name) = name {
+                failed.push((base + t.start, name));
+            }
+            match next_statement_start(source, t.end) {
+                Some(p) => pos = p,
+                None => break,
+            }
+            continue;
+        }
         match BlkParser::parse(Rule::next_stmt, rest) {
             Ok(mut pairs) => {
                 let Some(pair) = pairs.next() else { break };
@@ -108,6 +141,7 @@ pub fn parse_program_at(source: &str, base: usize) -> (Program, Vec<Diagnostic>)
                     break;
                 }
                 let end = pair.as_span().end();
+                last_start = Some(pos + pair.as_span().start());
                 stmts.push(lower_stmt(pair, base + pos));
                 pos += end;
             }
@@ -133,6 +167,80 @@ pub fn parse_program_at(source: &str, base: usize) -> (Program, Vec<Diagnostic>)
         }
     }
     (Program { stmts, failed }, diags)
+}
+
+/// A misspelt keyword where a statement begins (see [`keyword_typo`]).
+struct KeywordTypo {
+    start: usize,
+    end: usize,
+    keyword: &'static str,
+    /// A word that continues the statement before it on its line
+    /// (`divisions`, `named`, `with`, …), not one that begins a statement.
+    continuation: bool,
+}
+
+/// The statement at `pos` begins with a word close to a keyword and is
+/// followed, on its line, by a value or a name — two values side by side,
+/// which no expression is: `prnt B`, `blok C = …` at the start of a line
+/// (close to a statement keyword), or `divisons [4, 4, 4, 4]` left after a
+/// statement that ended on the same line (close to a continuation word).
+fn keyword_typo(source: &str, pos: usize) -> Option<KeywordTypo> {
+    // skip blanks, line breaks and comments
+    let mut p = pos;
+    loop {
+        let rest = &source[p..];
+        let trimmed = rest.trim_start();
+        p += rest.len() - trimmed.len();
+        if trimmed.starts_with('#') {
+            p += trimmed.find('\n').unwrap_or(trimmed.len());
+        } else {
+            break;
+        }
+    }
+    let rest = &source[p..];
+    if !rest.starts_with(|c: char| c.is_ascii_alphabetic() || c == '_') {
+        return None;
+    }
+    let len = rest
+        .find(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+        .unwrap_or(rest.len());
+    let word = &rest[..len];
+    if crate::names::is_keyword(word) {
+        return None;
+    }
+    let after = rest[len..].trim_start_matches([' ', '\t']);
+    let juxtaposed =
+        after.starts_with(|c: char| c.is_ascii_alphanumeric() || c == '_' || c == '"' || c == '[');
+    if !juxtaposed {
+        return None;
+    }
+    let line_start = source[..p].rfind('\n').map(|i| i + 1).unwrap_or(0);
+    let at_line_start = source[line_start..p].chars().all(|c| c == ' ' || c == '\t');
+    let keyword = if at_line_start {
+        // `[` after a name is an index, not a second value
+        if after.starts_with('[') {
+            return None;
+        }
+        crate::diag::did_you_mean(word, crate::names::statement_keywords())?
+    } else {
+        crate::diag::did_you_mean(
+            word,
+            crate::names::KEYWORDS
+                .iter()
+                .filter(|k| !k.starts_statement)
+                .map(|k| k.word),
+        )?
+    };
+    let keyword = crate::names::KEYWORDS
+        .iter()
+        .find(|k| k.word == keyword)?
+        .word;
+    Some(KeywordTypo {
+        start: p,
+        end: p + len,
+        keyword,
+        continuation: !at_line_start,
+    })
 }
 
 /// The name a statement binds or changes: `let x`, `block B`, `refine B`,
@@ -169,7 +277,7 @@ fn starts_statement_line(source: &str, at: usize) -> bool {
 }
 
 /// The start of the first line after `from` that begins with a statement
-/// keyword (error recovery).
+/// keyword, or with a misspelt one (error recovery).
 fn next_statement_start(source: &str, from: usize) -> Option<usize> {
     let mut line_start = source[from..].find('\n').map(|i| from + i + 1)?;
     loop {
@@ -180,7 +288,9 @@ fn next_statement_start(source: &str, from: usize) -> Option<usize> {
             .chars()
             .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
             .collect();
-        if crate::names::statement_keywords().any(|k| k == word) {
+        if crate::names::statement_keywords().any(|k| k == word)
+            || keyword_typo(source, line_start + indent).is_some_and(|t| !t.continuation)
+        {
             return Some(line_start + indent);
         }
         line_start += line.find('\n')? + 1;
@@ -265,6 +375,15 @@ fn parse_error(e: &pest::error::Error<Rule>, rest: &str, at: usize, offset: usiz
     );
     let mut d = Diagnostic::error(codes::PARSE, format!("expected {want}, found {}", found.0))
         .label(span, format!("expected {want} here"));
+    // a misspelt keyword where one was expected: name it
+    let word = found.0.trim_matches('`');
+    let keywords = expected
+        .iter()
+        .filter_map(|e| e.strip_prefix('`').and_then(|e| e.split('`').next()))
+        .filter(|k| crate::names::is_keyword(k));
+    if let Some(k) = crate::diag::did_you_mean(word, keywords).filter(|_| !word.is_empty()) {
+        return d.help(format!("did you mean `{k}`?"));
+    }
     d = d.help(match expected.first().copied() {
         Some("a point like (0, 1)") => "points are written (x, y)".to_string(),
         Some("`with`") => "write `refine B with pair(n = [...])`".to_string(),

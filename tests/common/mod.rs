@@ -101,6 +101,36 @@ pub fn read_vtk(path: &Path) -> (Vec<DVec2>, Vec<[u32; 4]>) {
     (nodes, cells)
 }
 
+/// Points and hexes of an ASCII legacy VTK file of a 3D mesh.
+pub fn read_vtk_hexes(path: &Path) -> (Vec<glam::DVec3>, Vec<[u32; 8]>) {
+    let text = std::fs::read_to_string(path).expect("vtk file");
+    let mut lines = text.lines();
+    let (mut nodes, mut cells) = (vec![], vec![]);
+    let numbers = |l: Option<&str>| -> Vec<f64> {
+        l.expect("truncated VTK file")
+            .split_whitespace()
+            .map(|x| x.parse().expect("a number"))
+            .collect()
+    };
+    while let Some(l) = lines.next() {
+        if let Some(n) = l.strip_prefix("POINTS ") {
+            let n: usize = n.split_whitespace().next().unwrap().parse().unwrap();
+            for _ in 0..n {
+                let v = numbers(lines.next());
+                nodes.push(glam::DVec3::new(v[0], v[1], v[2]));
+            }
+        } else if let Some(n) = l.strip_prefix("CELLS ") {
+            let n: usize = n.split_whitespace().next().unwrap().parse().unwrap();
+            for _ in 0..n {
+                let v = numbers(lines.next());
+                assert_eq!(v[0], 8.0, "not a hex");
+                cells.push(std::array::from_fn(|k| v[k + 1] as u32));
+            }
+        }
+    }
+    (nodes, cells)
+}
+
 /// A generated section of a document (`begin` … `end` markers) equals
 /// `text`; with the environment variable `update` set, it is rewritten
 /// instead.
