@@ -258,7 +258,7 @@ pub const CODES: &[Code] = &[
     },
     Code {
         code: POINTS_FILE,
-        meaning: "`points(\"file\")`: a point file that cannot be read, a line that is not a row of 2 or 3 numbers (with its line number), or a row index out of range",
+        meaning: "`points(\"file\")`: a point file that cannot be read (missing, not a regular file, larger than 16 MiB, not text), a line that is not a row of 2 or 3 numbers (with its line number), or a row index out of range",
     },
     Code {
         code: PROJECTION,

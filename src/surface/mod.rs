@@ -10,7 +10,7 @@ mod stl;
 use glam::DVec3;
 use std::sync::Arc;
 
-pub use stl::{StlError, TriSurface};
+pub use stl::{read_capped, Capped, StlError, TriSurface};
 
 /// A surface to project onto. `planar` surfaces are the 2D ones (given by
 /// 2D points: a circle, a line), for 2D blocks.

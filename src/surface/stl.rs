@@ -26,6 +26,37 @@ impl std::fmt::Debug for TriSurface {
     }
 }
 
+/// Why [`read_capped`] read nothing.
+#[derive(Debug)]
+pub enum Capped {
+    Io(String),
+    /// More than the cap: the bytes read before stopping.
+    TooLarge(u64),
+}
+
+/// The bytes of a regular file of at most `cap` bytes. A device, a pipe
+/// or a folder is refused (`/dev/zero` never ends), and a file that grows
+/// past the cap while it is read is cut off there and refused.
+pub fn read_capped(path: &Path, cap: u64) -> Result<Vec<u8>, Capped> {
+    use std::io::Read;
+    let meta = std::fs::metadata(path).map_err(|e| Capped::Io(e.to_string()))?;
+    if !meta.is_file() {
+        return Err(Capped::Io("it is not a regular file".to_string()));
+    }
+    if meta.len() > cap {
+        return Err(Capped::TooLarge(meta.len()));
+    }
+    let file = std::fs::File::open(path).map_err(|e| Capped::Io(e.to_string()))?;
+    let mut bytes = Vec::with_capacity(meta.len() as usize);
+    file.take(cap + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| Capped::Io(e.to_string()))?;
+    if bytes.len() as u64 > cap {
+        return Err(Capped::TooLarge(bytes.len() as u64));
+    }
+    Ok(bytes)
+}
+
 /// Why an STL file gives no surface.
 #[derive(Debug, Clone, PartialEq)]
 pub enum StlError {
@@ -56,13 +87,10 @@ impl std::fmt::Display for StlError {
 impl TriSurface {
     /// Reads `path` (named `name` in messages).
     pub fn read(path: &Path, name: &str) -> Result<TriSurface, StlError> {
-        let len = std::fs::metadata(path)
-            .map_err(|e| StlError::Read(e.to_string()))?
-            .len();
-        if len > MAX_STL_BYTES {
-            return Err(StlError::TooLarge(len));
-        }
-        let bytes = std::fs::read(path).map_err(|e| StlError::Read(e.to_string()))?;
+        let bytes = read_capped(path, MAX_STL_BYTES).map_err(|e| match e {
+            Capped::Io(e) => StlError::Read(e),
+            Capped::TooLarge(n) => StlError::TooLarge(n),
+        })?;
         Self::from_bytes(&bytes, name)
     }
 

@@ -419,10 +419,25 @@ pub(super) fn points(s: &mut Session, a: &Args) -> R<Value> {
             .help(help.to_string())
             .into()
     };
-    let text = std::fs::read_to_string(&path).map_err(|e| {
+    // a point file is text of at most the source size limit
+    let bytes =
+        crate::surface::read_capped(&path, crate::syntax::MAX_SOURCE_BYTES).map_err(|e| {
+            let why = match e {
+                crate::surface::Capped::Io(e) => e,
+                crate::surface::Capped::TooLarge(n) => format!(
+                    "it has {n} bytes, more than the {} read",
+                    crate::syntax::MAX_SOURCE_BYTES
+                ),
+            };
+            fail(
+                format!("cannot read the point file {}: {why}", path.display()),
+                "the file name is relative to the script's folder",
+            )
+        })?;
+    let text = String::from_utf8(bytes).map_err(|_| {
         fail(
-            format!("cannot read the point file {}: {e}", path.display()),
-            "the file name is relative to the script's folder",
+            format!("the point file {} is not text (UTF-8)", path.display()),
+            "each row is x y or x y z, as text",
         )
     })?;
     let rows = parse_point_file(&text).map_err(|(line, msg)| {
