@@ -206,15 +206,36 @@ fn rho(p: DVec3) -> f64 {
     p.truncate().length()
 }
 
+/// The boundary nodes of a cylinder3d mesh on its wall (the first cell
+/// off the wall is 0.01).
+fn cylinder_wall(nodes: &[DVec3], cells: &[[u32; 8]]) -> Vec<DVec3> {
+    boundary_nodes(cells)
+        .iter()
+        .map(|&i| nodes[i as usize])
+        .filter(|p| rho(*p) < 0.505)
+        .collect()
+}
+
+/// `src` with the points `let NAME = …` of `names` put on `surface` by
+/// `project(…, surface)`.
+fn projected_corners(mut src: String, names: &[&str], surface: &str) -> String {
+    for name in names {
+        let line = src
+            .lines()
+            .find(|l| l.starts_with(&format!("let {name} = ")))
+            .expect("corner")
+            .to_string();
+        let value = line.trim_start_matches(&format!("let {name} = "));
+        src = src.replace(&line, &format!("let {name} = project({value}, {surface})"));
+    }
+    src
+}
+
 #[test]
 fn every_wall_node_of_the_3d_cylinder_is_on_the_cylinder() {
     let dir = common::scratch("projection-cylinder3d");
     let (nodes, cells) = mesh_of(dir.path(), &script("cylinder3d.blk"), "mesh");
-    let wall: Vec<DVec3> = boundary_nodes(&cells)
-        .iter()
-        .map(|&i| nodes[i as usize])
-        .filter(|p| rho(*p) < 0.505)
-        .collect();
+    let wall = cylinder_wall(&nodes, &cells);
     // 4 blocks × 16 cells around, 7 node layers up
     assert_eq!(wall.len(), 4 * 16 * 7);
     let worst = wall
@@ -244,22 +265,9 @@ fn faces_projected_onto_an_stl_cylinder_lie_on_its_facets() {
     );
     assert!(src.contains("surface(\"wall.stl\")"));
     // the wall corners: the nearest points of the STL
-    let mut src = src;
-    for name in ["c0", "c1", "c2", "c3"] {
-        let line = src
-            .lines()
-            .find(|l| l.starts_with(&format!("let {name} = ")))
-            .expect("corner")
-            .to_string();
-        let value = line.trim_start_matches(&format!("let {name} = "));
-        src = src.replace(&line, &format!("let {name} = project({value}, wall)"));
-    }
+    let src = projected_corners(src, &["c0", "c1", "c2", "c3"], "wall");
     let (nodes, cells) = mesh_of(dir.path(), &src, "mesh");
-    let wall: Vec<DVec3> = boundary_nodes(&cells)
-        .iter()
-        .map(|&i| nodes[i as usize])
-        .filter(|p| rho(*p) < 0.505)
-        .collect();
+    let wall = cylinder_wall(&nodes, &cells);
     assert_eq!(wall.len(), 4 * 16 * 7);
     let on_facets = wall
         .iter()
@@ -307,22 +315,15 @@ fn a_ball_projected_onto_an_stl_sphere_with_projected_corners() {
     let dir = common::scratch("projection-stl-sphere");
     let tris = write_stl(&dir.path().join("ball.stl"), &icosphere(3));
     assert_eq!(tris.len(), 1280);
-    let mut src = script("sphere.blk").replace(
+    let src = script("sphere.blk").replace(
         "let ball = sphere((0, 0, 0), R)",
         "let ball = surface(\"ball.stl\")",
     );
     // the outer corners: the nearest points of the STL
-    for name in [
+    let outer = [
         "ommm", "ommp", "ompm", "ompp", "opmm", "opmp", "oppm", "oppp",
-    ] {
-        let line = src
-            .lines()
-            .find(|l| l.starts_with(&format!("let {name} = ")))
-            .expect("corner")
-            .to_string();
-        let value = line.trim_start_matches(&format!("let {name} = "));
-        src = src.replace(&line, &format!("let {name} = project({value}, ball)"));
-    }
+    ];
+    let src = projected_corners(src, &outer, "ball");
     let (nodes, cells) = mesh_of(dir.path(), &src, "mesh");
     let wall = boundary_nodes(&cells);
     assert_eq!(wall.len(), 602);
