@@ -155,13 +155,18 @@ pub fn check_block_mesh_dict(v: &MeshView) -> io::Result<()> {
     let m = h.mesh;
     for &(_, _, s) in &m.projected_sides {
         if let Some(crate::surface::Surface::Triangles(t)) = m.surfaces.get(s as usize) {
-            return Err(io::Error::other(format!(
-                "a face is projected onto the STL surface {:?}, which a blockMeshDict cannot carry; write the polyMesh (…/constant/polyMesh) instead",
-                t.name
-            )));
+            return Err(stl_refused(t));
         }
     }
     Ok(())
+}
+
+/// Why a face projected onto an STL is not written to a blockMeshDict.
+fn stl_refused(t: &crate::surface::TriSurface) -> io::Error {
+    io::Error::other(format!(
+        "a face is projected onto the STL surface {:?}, which a blockMeshDict cannot carry; write the polyMesh (…/constant/polyMesh) instead",
+        t.name
+    ))
 }
 
 /// OpenFOAM `blockMeshDict` of a mesh: 2D one cell thick (see
@@ -655,10 +660,7 @@ fn write_projected_faces(
                 v3(*normal)
             )?,
             Surface::Triangles(t) => {
-                return Err(io::Error::other(format!(
-                    "a face is projected onto the STL surface {:?}, which a blockMeshDict cannot carry; write the polyMesh (…/constant/polyMesh) instead",
-                    t.name
-                )))
+                return Err(stl_refused(t))
             }
         }
         writeln!(w, "    }}")?;

@@ -69,13 +69,13 @@ pub fn files_under(dir: &Path) -> Vec<PathBuf> {
         .collect()
 }
 
-/// Nodes and quads read back from an ASCII legacy VTK file we wrote (an
-/// independent reader: it knows only the file format).
-pub fn read_vtk(path: &Path) -> (Vec<DVec2>, Vec<[u32; 4]>) {
+/// The points (x, y, z) and cells of an ASCII legacy VTK file we wrote,
+/// each cell with `nodes` nodes (an independent reader: it knows only the
+/// file format).
+fn read_vtk_cells(path: &Path, nodes: usize) -> (Vec<[f64; 3]>, Vec<Vec<u32>>) {
     let text = std::fs::read_to_string(path).expect("vtk file");
     let mut lines = text.lines();
-    let mut nodes = vec![];
-    let mut cells = vec![];
+    let (mut points, mut cells) = (vec![], vec![]);
     let numbers = |l: Option<&str>| -> Vec<f64> {
         l.expect("truncated VTK file")
             .split_whitespace()
@@ -87,48 +87,39 @@ pub fn read_vtk(path: &Path) -> (Vec<DVec2>, Vec<[u32; 4]>) {
             let n: usize = n.split_whitespace().next().unwrap().parse().unwrap();
             for _ in 0..n {
                 let v = numbers(lines.next());
-                nodes.push(DVec2::new(v[0], v[1]));
+                points.push([v[0], v[1], v[2]]);
             }
         } else if let Some(n) = l.strip_prefix("CELLS ") {
             let n: usize = n.split_whitespace().next().unwrap().parse().unwrap();
             for _ in 0..n {
                 let v = numbers(lines.next());
-                assert_eq!(v[0], 4.0, "not a quad");
-                cells.push([v[1] as u32, v[2] as u32, v[3] as u32, v[4] as u32]);
+                assert_eq!(v[0], nodes as f64, "not a cell of {nodes} nodes");
+                cells.push(v[1..=nodes].iter().map(|&x| x as u32).collect());
             }
         }
     }
-    (nodes, cells)
+    (points, cells)
 }
 
-/// Points and hexes of an ASCII legacy VTK file of a 3D mesh.
+/// Nodes and quads of the ASCII legacy VTK of a 2D mesh.
+pub fn read_vtk(path: &Path) -> (Vec<DVec2>, Vec<[u32; 4]>) {
+    let (points, cells) = read_vtk_cells(path, 4);
+    (
+        points.iter().map(|p| DVec2::new(p[0], p[1])).collect(),
+        cells.iter().map(|c| [c[0], c[1], c[2], c[3]]).collect(),
+    )
+}
+
+/// Points and hexes of the ASCII legacy VTK of a 3D mesh.
 pub fn read_vtk_hexes(path: &Path) -> (Vec<glam::DVec3>, Vec<[u32; 8]>) {
-    let text = std::fs::read_to_string(path).expect("vtk file");
-    let mut lines = text.lines();
-    let (mut nodes, mut cells) = (vec![], vec![]);
-    let numbers = |l: Option<&str>| -> Vec<f64> {
-        l.expect("truncated VTK file")
-            .split_whitespace()
-            .map(|x| x.parse().expect("a number"))
-            .collect()
-    };
-    while let Some(l) = lines.next() {
-        if let Some(n) = l.strip_prefix("POINTS ") {
-            let n: usize = n.split_whitespace().next().unwrap().parse().unwrap();
-            for _ in 0..n {
-                let v = numbers(lines.next());
-                nodes.push(glam::DVec3::new(v[0], v[1], v[2]));
-            }
-        } else if let Some(n) = l.strip_prefix("CELLS ") {
-            let n: usize = n.split_whitespace().next().unwrap().parse().unwrap();
-            for _ in 0..n {
-                let v = numbers(lines.next());
-                assert_eq!(v[0], 8.0, "not a hex");
-                cells.push(std::array::from_fn(|k| v[k + 1] as u32));
-            }
-        }
-    }
-    (nodes, cells)
+    let (points, cells) = read_vtk_cells(path, 8);
+    (
+        points.iter().map(|p| glam::DVec3::from_array(*p)).collect(),
+        cells
+            .iter()
+            .map(|c| std::array::from_fn(|k| c[k]))
+            .collect(),
+    )
 }
 
 /// A generated section of a document (`begin` … `end` markers) equals
