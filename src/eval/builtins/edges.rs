@@ -442,7 +442,8 @@ pub(super) fn points(s: &mut Session, a: &Args) -> R<Value> {
     })?;
     let rows = parse_point_file(&text).map_err(|(line, msg)| {
         fail(
-            format!("{}, line {line}: {msg}", path.display()),
+            // the name as written: the label already points at it in the script
+            format!("`{file}`, line {line}: {msg}"),
             "each row is x y or x y z (separated by spaces, tabs, commas or semicolons); `#` starts a comment",
         )
     })?;
