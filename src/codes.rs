@@ -13,6 +13,7 @@ pub struct Code {
 pub const ARGUMENT: &str = "blk::argument";
 pub const ARITY: &str = "blk::arity";
 pub const BARE_EXPRESSION: &str = "blk::bare-expression";
+pub const BLOCK_ARRAY: &str = "blk::block-array";
 pub const CHORD_CONFLICT: &str = "blk::chord-conflict";
 pub const CLOCKWISE_BLOCK: &str = "blk::clockwise-block";
 pub const CONSTRAINT: &str = "blk::constraint";
@@ -29,6 +30,7 @@ pub const EXTRUDED_REFINE: &str = "blk::extruded-refine";
 pub const EXTRUSION: &str = "blk::extrusion";
 pub const FACE_NAME: &str = "blk::face-name";
 pub const FORMAT: &str = "blk::format";
+pub const FUNCTION: &str = "blk::function";
 pub const GAP: &str = "blk::gap";
 pub const IMPORT_EDGE_CONFLICT: &str = "blk::import-edge-conflict";
 pub const IMPORT_ENTRY: &str = "blk::import-entry";
@@ -43,13 +45,16 @@ pub const INTERVAL_INFEASIBLE: &str = "blk::interval-infeasible";
 pub const INTERVAL_TOO_LARGE: &str = "blk::interval-too-large";
 pub const INVERTED: &str = "blk::inverted";
 pub const INVERTED_ELEMENTS: &str = "blk::inverted-elements";
+pub const LOOP: &str = "blk::loop";
 pub const MEMBER: &str = "blk::member";
+pub const MODULE: &str = "blk::module";
 pub const NETWORK: &str = "blk::network";
 pub const NETWORK_EDGE_MESH: &str = "blk::network-edge-mesh";
 pub const NO_DIVISIONS: &str = "blk::no-divisions";
 pub const NON_MATCHING_EDGE: &str = "blk::non-matching-edge";
 pub const NUMBER: &str = "blk::number";
 pub const OVERLAP: &str = "blk::overlap";
+pub const PARAM: &str = "blk::param";
 pub const PARSE: &str = "blk::parse";
 pub const PARTITIONS: &str = "blk::partitions";
 pub const PATCH_TYPE: &str = "blk::patch-type";
@@ -57,7 +62,9 @@ pub const PATH: &str = "blk::path";
 pub const POINTS_FILE: &str = "blk::points-file";
 pub const PROJECTION: &str = "blk::projection";
 pub const RANGE: &str = "blk::range";
+pub const RECURSION: &str = "blk::recursion";
 pub const REPLICA: &str = "blk::replica";
+pub const SCALE: &str = "blk::scale";
 pub const SINGULAR_SYSTEM: &str = "blk::singular-system";
 pub const SIZE_FIELD: &str = "blk::size-field";
 pub const SURFACE: &str = "blk::surface";
@@ -91,6 +98,10 @@ pub const CODES: &[Code] = &[
     Code {
         code: BARE_EXPRESSION,
         meaning: "a value on its own line of a script does nothing (likely a typo)",
+    },
+    Code {
+        code: BLOCK_ARRAY,
+        meaning: "an element of a block array `W[i]` that is not defined, indices of different depths, or a name used both as a block and as a block array",
     },
     Code {
         code: CHORD_CONFLICT,
@@ -157,6 +168,10 @@ pub const CODES: &[Code] = &[
         meaning: "an unknown output format, or a mode (`ascii`, `binary`, `full`) the format lacks",
     },
     Code {
+        code: FUNCTION,
+        meaning: "a user function defined twice over a builtin or template name, with repeated parameters, or called with the wrong arguments",
+    },
+    Code {
         code: GAP,
         meaning: "corners of two network blocks are close but not equal: a gap",
     },
@@ -213,8 +228,16 @@ pub const CODES: &[Code] = &[
         meaning: "fine elements would be inverted or degenerate (strong curvature or grading)",
     },
     Code {
+        code: LOOP,
+        meaning: "a `for` loop over something that is not a range of whole numbers or a list, or with more than 100,000 iterations",
+    },
+    Code {
         code: MEMBER,
         meaning: "a value has no such member (`B.x`), or the member cannot be given yet",
+    },
+    Code {
+        code: MODULE,
+        meaning: "a `use`d module that cannot be read, is outside the project folder, uses itself (a cycle), or is not at the top level",
     },
     Code {
         code: NETWORK,
@@ -239,6 +262,10 @@ pub const CODES: &[Code] = &[
     Code {
         code: OVERLAP,
         meaning: "network blocks or blocking sub-blocks overlap, or meet from the same side",
+    },
+    Code {
+        code: PARAM,
+        meaning: "a `param` not at the top level, given twice, or a `--set`/`--sweep` value that names no param or does not parse",
     },
     Code {
         code: PARSE,
@@ -269,8 +296,16 @@ pub const CODES: &[Code] = &[
         meaning: "block corners outside the coordinate range blk computes in",
     },
     Code {
+        code: RECURSION,
+        meaning: "user function calls nest deeper than 64 (a function that calls itself never ends: the language has no conditions)",
+    },
+    Code {
         code: REPLICA,
         meaning: "`replica(A)` of a block without a template, not a neighbour, or of another kind",
+    },
+    Code {
+        code: SCALE,
+        meaning: "a `scale` that is not a positive finite number, or given twice",
     },
     Code {
         code: SINGULAR_SYSTEM,

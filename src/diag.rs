@@ -128,15 +128,25 @@ impl miette::Diagnostic for Diagnostic {
     }
 }
 
-/// The text spans point into: one file, or the pieces of a REPL session
-/// (every input and every `:load`ed file, one after another in one offset
-/// space, so that a label into an earlier input still finds its text). Each
-/// piece is shown under its own name with its own line numbers.
+/// The text spans point into: one file, or the pieces of a session (the
+/// script, each `use`d module, every REPL input and `:load`ed file, one
+/// after another in one offset space, so that a label into an earlier
+/// piece still finds its text). Each piece is shown under its own name with
+/// its own line numbers. Pieces are shared (`Arc`) in a persistent vector:
+/// cloning the sources — a session's, before each REPL input — copies no
+/// text.
 #[derive(Debug, Clone, Default)]
 pub struct Sources {
-    text: String,
-    /// (name, first byte) of each piece, in order.
-    pieces: Vec<(String, usize)>,
+    pieces: imbl::Vector<Piece>,
+    /// The offset the next piece starts at.
+    end: usize,
+}
+
+#[derive(Debug, Clone)]
+struct Piece {
+    name: std::sync::Arc<str>,
+    text: std::sync::Arc<str>,
+    start: usize,
 }
 
 impl Sources {
@@ -150,12 +160,17 @@ impl Sources {
     /// Appends a piece; returns the offset its spans start at. A piece
     /// ends with a newline, so the next one starts on a line of its own.
     pub fn push(&mut self, name: &str, text: &str) -> usize {
-        let base = self.text.len();
-        self.pieces.push((name.to_string(), base));
-        self.text.push_str(text);
+        let base = self.end;
+        let mut text = text.to_string();
         if !text.ends_with('\n') {
-            self.text.push('\n');
+            text.push('\n');
         }
+        self.end += text.len();
+        self.pieces.push_back(Piece {
+            name: name.into(),
+            text: text.into(),
+            start: base,
+        });
         base
     }
 
@@ -164,20 +179,32 @@ impl Sources {
         self.pieces.len()
     }
 
+    /// The source text under a span (within one piece).
+    pub fn text(&self, span: Span) -> Option<&str> {
+        let (_, text, start) = self.piece(span.start)?;
+        text.get(span.start - start..span.end.checked_sub(start)?)
+    }
+
+    /// The name and text of the piece that starts at `base`.
+    pub fn piece_at(&self, base: usize) -> Option<(&str, &str)> {
+        let i = self.pieces.binary_search_by_key(&base, |p| p.start).ok()?;
+        let p = &self.pieces[i];
+        Some((&p.name, &p.text))
+    }
+
     /// Name, text and first byte of the piece holding `offset` (a span at
     /// the very end belongs to the last piece).
     fn piece(&self, offset: usize) -> Option<(&str, &str, usize)> {
-        let i = self
-            .pieces
-            .partition_point(|(_, start)| *start <= offset)
-            .checked_sub(1)?;
-        let start = self.pieces[i].1;
-        let end = self.pieces.get(i + 1).map_or(self.text.len(), |p| p.1);
-        Some((&self.pieces[i].0, &self.text[start..end], start))
+        let i = match self.pieces.binary_search_by_key(&offset, |p| p.start) {
+            Ok(i) => i,
+            Err(i) => i.checked_sub(1)?,
+        };
+        let p = &self.pieces[i];
+        Some((&p.name, &p.text, p.start))
     }
 
     /// Name, line and column of a byte offset, within its piece.
-    fn locate(&self, offset: usize) -> (&str, usize, usize) {
+    pub fn locate(&self, offset: usize) -> (&str, usize, usize) {
         match self.piece(offset) {
             Some((name, text, start)) => {
                 let (line, col) = line_col(text, offset - start);

@@ -41,3 +41,27 @@ pub fn fmt_num(x: f64) -> String {
 pub fn fmt_point(p: DVec2) -> String {
     format!("({}, {})", fmt_num(p.x), fmt_num(p.y))
 }
+
+/// A count with thousands separators: `1,002,001`.
+pub fn thousands(n: u64) -> String {
+    let digits = n.to_string();
+    let mut out = String::with_capacity(digits.len() + digits.len() / 3);
+    for (i, c) in digits.chars().enumerate() {
+        if i > 0 && (digits.len() - i).is_multiple_of(3) {
+            out.push(',');
+        }
+        out.push(c);
+    }
+    out
+}
+
+#[cfg(test)]
+mod thousands_tests {
+    #[test]
+    fn groups_of_three() {
+        assert_eq!(super::thousands(0), "0");
+        assert_eq!(super::thousands(999), "999");
+        assert_eq!(super::thousands(1000), "1,000");
+        assert_eq!(super::thousands(1_002_001), "1,002,001");
+    }
+}

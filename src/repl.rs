@@ -3,7 +3,7 @@
 //! keywords and bound names; history in ~/.blk_history. With piped stdin
 //! it reads lines plainly (no prompt editing) so it can be scripted.
 
-use crate::diag::{self, Sources};
+use crate::diag;
 use crate::eval::{Options, Session, BUILTINS};
 use crate::names;
 use crate::syntax;
@@ -50,8 +50,8 @@ pub fn needs_more(input: &str) -> bool {
         match c {
             '#' => in_comment = true,
             '"' => in_str = true,
-            '(' | '[' => depth += 1,
-            ')' | ']' => depth -= 1,
+            '(' | '[' | '{' => depth += 1,
+            ')' | ']' | '}' => depth -= 1,
             _ => {}
         }
     }
@@ -129,17 +129,13 @@ impl Validator for BlkHelper {
 impl Helper for BlkHelper {}
 
 /// Evaluates one REPL input against the session; on failure the session
-/// is restored. The input joins `sources`, so later diagnostics can point
-/// back into it. Returns (output, rendered diagnostics).
-pub fn eval_input(
-    session: &mut Session,
-    sources: &mut Sources,
-    input: &str,
-    color: bool,
-) -> (String, String) {
+/// is restored. The input joins the session's sources (and stays there
+/// when the session is restored), so later diagnostics can point back
+/// into it. Returns (output, rendered diagnostics, whether it failed).
+pub fn eval_input(session: &mut Session, input: &str, color: bool) -> (String, String, bool) {
     let saved = session.clone();
-    let name = format!("<input {}>", sources.pieces() + 1);
-    let base = sources.push(&name, input);
+    let name = format!("<input {}>", session.sources.pieces() + 1);
+    let base = session.sources.push(&name, input);
     let (program, mut diags) = syntax::parse_program_at(input, base);
     if diags.is_empty() {
         for stmt in &program.stmts {
@@ -151,13 +147,25 @@ pub fn eval_input(
         }
     }
     let out = session.take_output();
-    if diags.iter().any(|d| d.severity == diag::Severity::Error) {
-        *session = saved;
+    let failed = diags.iter().any(|d| d.severity == diag::Severity::Error);
+    if failed {
+        restore(session, saved);
     }
     if diags.is_empty() {
-        return (out, String::new());
+        return (out, String::new(), false);
     }
-    (out, diag::render_sources(&diags, sources, color))
+    (
+        out,
+        diag::render_sources(&diags, &session.sources, color),
+        failed,
+    )
+}
+
+/// Puts back the session as it was, keeping the sources read since.
+fn restore(session: &mut Session, saved: Session) {
+    let sources = std::mem::take(&mut session.sources);
+    *session = saved;
+    session.sources = sources;
 }
 
 enum Action {
@@ -167,7 +175,6 @@ enum Action {
 
 fn command(
     session: &mut Session,
-    sources: &mut Sources,
     line: &str,
     color: bool,
     out: &mut dyn Write,
@@ -180,18 +187,21 @@ fn command(
         ":help" | ":h" => writeln!(out, "{HELP}")?,
         ":reset" => {
             *session = Session::new(session.options.clone());
-            *sources = Sources::default();
             writeln!(out, "session reset")?;
         }
         ":load" => match crate::syntax::read_source(std::path::Path::new(arg)) {
             Ok(src) => {
                 let saved = session.clone();
-                let base = sources.push(arg, &src);
+                let base = session.sources.push(arg, &src);
                 let diags = session.run_source_at(&src, base);
                 write!(out, "{}", session.take_output())?;
                 if diags.iter().any(|d| d.severity == diag::Severity::Error) {
-                    *session = saved;
-                    write!(out, "{}", diag::render_sources(&diags, sources, color))?;
+                    restore(session, saved);
+                    write!(
+                        out,
+                        "{}",
+                        diag::render_sources(&diags, &session.sources, color)
+                    )?;
                     writeln!(out, "{arg}: not loaded (the session is unchanged)")?;
                 } else {
                     writeln!(out, "loaded {arg}")?;
@@ -204,11 +214,12 @@ fn command(
     Ok(Action::Continue)
 }
 
-pub fn run(options: Options) -> Result<(), Box<dyn std::error::Error>> {
+/// Runs the REPL; `Ok(false)` when piped input had a statement that
+/// failed (the exit code is then 1, as for `blk run`).
+pub fn run(options: Options) -> Result<bool, Box<dyn std::error::Error>> {
     let mut session = Session::new(options);
-    let mut sources = Sources::default();
     if !std::io::stdin().is_terminal() {
-        return run_piped(&mut session, &mut sources);
+        return run_piped(&mut session);
     }
     let names = Rc::new(RefCell::new(Vec::new()));
     let mut ed: Editor<BlkHelper, rustyline::history::DefaultHistory> = Editor::new()?;
@@ -234,13 +245,11 @@ pub fn run(options: Options) -> Result<(), Box<dyn std::error::Error>> {
                 let _ = ed.add_history_entry(line.as_str());
                 if line.trim_start().starts_with(':') {
                     let mut so = std::io::stdout();
-                    if let Action::Quit =
-                        command(&mut session, &mut sources, &line, color, &mut so)?
-                    {
+                    if let Action::Quit = command(&mut session, &line, color, &mut so)? {
                         break;
                     }
                 } else {
-                    let (out, err) = eval_input(&mut session, &mut sources, &line, color);
+                    let (out, err, _) = eval_input(&mut session, &line, color);
                     std::io::stdout().write_all(out.as_bytes())?;
                     std::io::stderr().write_all(err.as_bytes())?;
                 }
@@ -254,14 +263,14 @@ pub fn run(options: Options) -> Result<(), Box<dyn std::error::Error>> {
     if let Some(h) = &history {
         let _ = ed.save_history(h);
     }
-    Ok(())
+    Ok(true)
 }
 
-/// Piped stdin: accumulate lines until brackets close, evaluate, print.
-fn run_piped(
-    session: &mut Session,
-    sources: &mut Sources,
-) -> Result<(), Box<dyn std::error::Error>> {
+/// Piped stdin: accumulate lines until brackets close, evaluate, print
+/// (values on stdout, diagnostics on stderr, as `blk run`). `Ok(false)`
+/// when an input failed.
+fn run_piped(session: &mut Session) -> Result<bool, Box<dyn std::error::Error>> {
+    let mut ok = true;
     let stdin = std::io::stdin();
     let mut so = std::io::stdout();
     let mut pending = String::new();
@@ -287,8 +296,8 @@ fn run_piped(
             }
         };
         if pending.is_empty() && line.trim_start().starts_with(':') {
-            if let Action::Quit = command(session, sources, &line, false, &mut so)? {
-                return Ok(());
+            if let Action::Quit = command(session, &line, false, &mut so)? {
+                return Ok(ok);
             }
             continue;
         }
@@ -301,20 +310,25 @@ fn run_piped(
             pending.clear();
             continue;
         }
-        let (out, err) = eval_input(session, sources, &pending, false);
-        // diagnostics go to stdout too in piped mode, so a transcript
-        // keeps errors next to the input that caused them (a closed
-        // stdout ends the session with an error instead of a panic)
-        so.write_all(out.as_bytes())?;
-        so.write_all(err.as_bytes())?;
-        so.flush()?;
+        ok &= piped_input(session, &pending)?;
         pending.clear();
     }
     if !pending.trim().is_empty() {
-        let (out, err) = eval_input(session, sources, &pending, false);
-        so.write_all(out.as_bytes())?;
-        so.write_all(err.as_bytes())?;
-        so.flush()?;
+        ok &= piped_input(session, &pending)?;
     }
-    Ok(())
+    Ok(ok)
+}
+
+/// One piped input: its output on stdout, its diagnostics on stderr (a
+/// closed stdout ends the session with an error instead of a panic);
+/// whether it succeeded.
+fn piped_input(session: &mut Session, input: &str) -> std::io::Result<bool> {
+    let (out, err, failed) = eval_input(session, input, false);
+    let mut so = std::io::stdout();
+    so.write_all(out.as_bytes())?;
+    so.flush()?;
+    let mut se = std::io::stderr();
+    se.write_all(err.as_bytes())?;
+    se.flush()?;
+    Ok(!failed)
 }

@@ -88,7 +88,14 @@ fn demo_writes_its_files() {
     }
 }
 
+/// Runs the piped REPL: stdout, then stderr (diagnostics), in one text;
+/// exit 0, or 1 when an input failed.
 fn repl(input: &str) -> String {
+    let (out, err, _) = repl_streams(input);
+    format!("{out}{err}")
+}
+
+fn repl_streams(input: &str) -> (String, String, i32) {
     let out = tmp("repl");
     let mut child = blk()
         .args(["repl", "--out", out.path().to_str().unwrap()])
@@ -104,12 +111,29 @@ fn repl(input: &str) -> String {
         .write_all(input.as_bytes())
         .unwrap();
     let o = child.wait_with_output().unwrap();
-    assert_eq!(o.status.code(), Some(0));
-    String::from_utf8_lossy(&o.stdout).to_string()
+    let code = o.status.code().unwrap_or(-1);
+    assert!(code == 0 || code == 1, "exit {code}");
+    (
+        String::from_utf8_lossy(&o.stdout).to_string(),
+        String::from_utf8_lossy(&o.stderr).to_string(),
+        code,
+    )
 }
 
 #[test]
 fn repl_prints_values_recovers_from_errors_and_continues_lines() {
+    let (stdout, _, code) = repl_streams(
+        "let a = 2 * 3\n\
+         let a = nope\n\
+         a\n",
+    );
+    // diagnostics on stderr, so stdout is the values: a kept its value
+    assert_eq!(
+        stdout.lines().collect::<Vec<_>>(),
+        ["a = 6", "6"],
+        "{stdout}"
+    );
+    assert_eq!(code, 1, "a failed input fails the piped session");
     let out = repl(
         "let a = 2 * 3\n\
          block B = quad((0, 0), (1, 0),\n  (1, 1), (0, 1))\n\
@@ -132,8 +156,6 @@ fn repl_prints_values_recovers_from_errors_and_continues_lines() {
     assert!(out.contains("83"), "{out}");
     // the failed `let a = nope` did not clobber a
     assert!(out.contains("unknown name `nope`"), "{out}");
-    let after = out.split("blk::unknown-name").nth(1).unwrap_or("");
-    assert!(after.contains("\n6\n"), "a kept its value: {out}");
     assert!(out.contains(":load FILE"), "{out}");
     assert!(out.contains("session reset"), "{out}");
     assert!(

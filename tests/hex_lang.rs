@@ -225,7 +225,10 @@ fn networks_extrude() {
     let (p, c) = read_vtk(&dir.path().join("e.vtk"));
     let out = s.take_output();
     assert_eq!(
-        out.trim().lines().last().unwrap().parse::<usize>().unwrap(),
+        // the printed count (the line before `wrote e.vtk …`)
+        out.lines()
+            .find_map(|l| l.trim().parse::<usize>().ok())
+            .unwrap(),
         c.len()
     );
     assert!(smoothing_move(&p, &c) < 1e-12);

@@ -127,6 +127,12 @@ fn every_volume_result_is_one_connected_labelled_mesh() {
         let e = e.expect("entry");
         std::fs::copy(e.path(), dir.join("data").join(e.file_name())).expect("copy");
     }
+    // and the modules they use
+    std::fs::create_dir_all(dir.join("lib")).expect("mkdir");
+    for e in std::fs::read_dir(Path::new(ROOT).join("scripts/lib")).expect("lib") {
+        let e = e.expect("entry");
+        std::fs::copy(e.path(), dir.join("lib").join(e.file_name())).expect("copy");
+    }
     let mut cases: Vec<(String, String)> = Vec::new();
     let entries = std::fs::read_dir(Path::new(ROOT).join("scripts")).expect("scripts");
     let mut paths: Vec<PathBuf> = entries

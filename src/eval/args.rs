@@ -79,7 +79,8 @@ impl Session {
         let mut named = BTreeMap::new();
         let mut diags = Vec::new();
         for a in &call.args {
-            match self.expr(&a.value) {
+            // a block array given to a function is the list of its blocks
+            match self.expr(&a.value).and_then(|v| self.as_list(v)) {
                 Ok(v) => match &a.name {
                     Some(n) => {
                         named.insert(n.name.clone(), (v, a.value.span, n.span));

@@ -339,6 +339,10 @@ impl Session {
             Value::EdgeMesh(m) => describe_edge_mesh(m),
             Value::Shape(c) => shape_text(c),
             Value::Block(name) => format!("block {name}"),
+            Value::Blocks(b, p) => {
+                let items = self.array_blocks(b, p)?;
+                self.show(&Value::List(items))?
+            }
             Value::Edge(b, k) => self.describe_edge(b, *k),
             Value::Variants(f) => family_table(f, usize::MAX),
             Value::Network(names) => format!("network({})", names.join(", ")),

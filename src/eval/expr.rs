@@ -159,6 +159,9 @@ impl Session {
                         .into()
                     }),
                     Value::HexBlock(name) if i < 12 => Ok(Value::Edge(name, i)),
+                    Value::Blocks(base, prefix) => {
+                        self.block_array_index(&base, &prefix, i, idx.span)
+                    }
                     Value::Block(name) => {
                         let sides = self
                             .blocks

@@ -6,6 +6,7 @@
 use crate::codes;
 mod args;
 mod builtins;
+mod control;
 mod describe;
 mod diagnose;
 mod expr;
@@ -22,7 +23,9 @@ mod value;
 
 pub use crate::fmt::{fmt_num, fmt_point};
 pub use builtins::{Builtin, Family as BuiltinFamily, BUILTINS};
+pub use control::{element_name, ParamInfo, MAX_CALL_DEPTH, MAX_ITERATIONS};
 pub use describe::family_table;
+pub use output::{fmt_bytes, WriteRecord};
 pub use refine::{MAX_COORDINATE, MIN_BLOCK_SIZE};
 pub use relations::relation_failures;
 pub use value::Value;
@@ -131,6 +134,18 @@ pub struct Options {
     pub check_only: bool,
     /// The script's folder: `points("file")` reads relative to it.
     pub source_dir: PathBuf,
+    /// The main script's folder: `use` reads no module outside it unless
+    /// `allow_outside_project`.
+    pub project_dir: PathBuf,
+    pub allow_outside_project: bool,
+    /// `--set name=value`: the value's text, for `param name = …`.
+    pub overrides: BTreeMap<String, String>,
+    /// The script being run (a module that uses it is a cycle).
+    pub script_file: Option<PathBuf>,
+    /// Name modules in diagnostics by `project_dir/…` (the CLI, whose
+    /// script name includes its folder) or by their path below it
+    /// (snapshots, whose script name is the bare file name).
+    pub module_names_with_project_dir: bool,
 }
 
 impl Default for Options {
@@ -140,6 +155,11 @@ impl Default for Options {
             allow_outside_out: false,
             check_only: false,
             source_dir: PathBuf::from("."),
+            project_dir: PathBuf::from("."),
+            allow_outside_project: false,
+            overrides: BTreeMap::new(),
+            script_file: None,
+            module_names_with_project_dir: true,
         }
     }
 }
@@ -173,6 +193,8 @@ pub struct Session {
     output: String,
     /// Files written so far (relative to the output directory).
     pub written: imbl::Vector<PathBuf>,
+    /// What each mesh `write` wrote (nodes, cells, bytes, quality).
+    pub writes: imbl::Vector<output::WriteRecord>,
     /// Element size of a network (by its block list): a number or a field.
     network_sizes: OrdMap<String, (Value, Span)>,
     /// Automatic transitions of a network: the size ratio that triggers one.
@@ -183,6 +205,34 @@ pub struct Session {
     pub boundary: crate::boundary::BoundaryNames,
     /// Where each name's type was given (for conflicts).
     patch_type_spans: OrdMap<String, Span>,
+    /// The text every span points into: the script, its modules, `--set`
+    /// values (and the REPL's inputs).
+    pub sources: crate::diag::Sources,
+    /// Names that outlive the loop or function body that binds them:
+    /// blocks, block arrays (see `control`).
+    global_names: imbl::OrdSet<Name>,
+    /// Block arrays by name (`block W[i] = …`).
+    block_arrays: OrdMap<Name, control::BlockArray>,
+    /// User functions (`fn f(a) = …`).
+    functions: OrdMap<Name, Rc<syntax::FnDef>>,
+    /// How deep user function calls nest now, and loops.
+    call_depth: usize,
+    loop_depth: usize,
+    /// Loop iterations and calls so far (the run's budget).
+    steps: usize,
+    /// The blocks defined by each running function call, innermost last.
+    defined: Vec<Vec<Value>>,
+    /// The script's params, in order.
+    pub params: imbl::Vector<ParamInfo>,
+    /// Every param statement's name, also of those whose value failed.
+    param_names: imbl::OrdSet<String>,
+    /// `scale x`: written coordinates are multiplied by x.
+    pub scale: Option<(f64, Span)>,
+    /// Modules run so far, and the ones running now (for cycles).
+    modules: imbl::Vector<PathBuf>,
+    module_stack: Vec<PathBuf>,
+    /// A `use` failed before its module ran: unknown names may be its.
+    missing_module: bool,
 }
 
 impl Session {
@@ -197,11 +247,26 @@ impl Session {
             options,
             output: String::new(),
             written: imbl::Vector::new(),
+            writes: imbl::Vector::new(),
             network_sizes: OrdMap::new(),
             network_transitions: OrdMap::new(),
             network_cache: OrdMap::new(),
             boundary: Default::default(),
             patch_type_spans: OrdMap::new(),
+            sources: Default::default(),
+            global_names: imbl::OrdSet::new(),
+            block_arrays: OrdMap::new(),
+            functions: OrdMap::new(),
+            call_depth: 0,
+            loop_depth: 0,
+            steps: 0,
+            defined: vec![],
+            params: imbl::Vector::new(),
+            param_names: imbl::OrdSet::new(),
+            scale: None,
+            modules: imbl::Vector::new(),
+            module_stack: vec![],
+            missing_module: false,
         };
         s.bindings.insert(
             "pi".into(),
@@ -255,22 +320,18 @@ impl Session {
         self.run_source_at(source, 0)
     }
 
+    /// Runs a whole script under its name: the source joins
+    /// [`Session::sources`], so diagnostics render against it.
+    pub fn run_named(&mut self, name: &str, source: &str) -> Vec<Diagnostic> {
+        let base = self.sources.push(name, source);
+        self.run_source_at(source, base)
+    }
+
     /// As [`Session::run_source`] for a source at byte `base` of the
     /// session's text (see [`syntax::parse_program_at`]).
     pub fn run_source_at(&mut self, source: &str, base: usize) -> Vec<Diagnostic> {
         let (program, mut diags) = syntax::parse_program_at(source, base);
-        let mut failed = program.failed.iter().peekable();
-        for stmt in &program.stmts {
-            // a statement that failed to parse poisons the name it targets
-            while let Some((pos, name)) = failed.peek() {
-                if *pos > stmt.span.start {
-                    break;
-                }
-                self.poison(name);
-                failed.next();
-            }
-            diags.extend(self.run_stmt(stmt, false));
-        }
+        diags.extend(self.run_program(&program));
         diags.sort_by_key(|d| d.primary_span().map(|s| s.start).unwrap_or(0));
         // one cause, one diagnostic: a failure met again by a later use (a
         // refinement that cannot be placed, read by `print` and `write`) is
@@ -285,6 +346,37 @@ impl Session {
             seen.insert((d.code, d.message.clone(), spans))
         });
         diags
+    }
+
+    /// Runs the statements of a parsed program (a script or a module).
+    fn run_program(&mut self, program: &syntax::Program) -> Vec<Diagnostic> {
+        let mut diags = vec![];
+        let mut failed = program.failed.iter().peekable();
+        for stmt in &program.stmts {
+            // a statement that failed to parse poisons the name it targets
+            while let Some((pos, name)) = failed.peek() {
+                if *pos > stmt.span.start {
+                    break;
+                }
+                self.poison(name);
+                failed.next();
+            }
+            diags.extend(self.run_stmt(stmt, false));
+        }
+        for (_, name) in failed {
+            self.poison(name);
+        }
+        diags
+    }
+
+    /// `--set` names that no `param` of the script took.
+    pub fn unused_overrides(&self) -> Vec<String> {
+        self.options
+            .overrides
+            .keys()
+            .filter(|k| !self.param_names.contains(*k))
+            .cloned()
+            .collect()
     }
 
     /// Runs one statement. `echo`: print the value of bindings and bare
@@ -320,6 +412,7 @@ impl Session {
             // flags (`network(…, apart = true)`) are the numbers 1 and 0
             None if name == "true" => Ok(Value::Number(1.0)),
             None if name == "false" => Ok(Value::Number(0.0)),
+            None if self.missing_module => Err(Fail::Poisoned),
             None => {
                 let cands: Vec<&str> = self.bindings.keys().map(|s| &**s).collect();
                 let mut d =

@@ -84,6 +84,89 @@ pub(super) fn partition_failure(
     )
 }
 
+/// What one `write` of a mesh wrote: the line printed after it, and a
+/// row of a `--sweep` summary.
+#[derive(Debug, Clone)]
+pub struct WriteRecord {
+    /// As written in the script.
+    pub path: String,
+    pub nodes: usize,
+    pub cells: usize,
+    /// `quads` or `hexes`.
+    pub cell_kind: &'static str,
+    /// The bytes on disk (every file of a polyMesh folder).
+    pub bytes: u64,
+    /// 2D: the element angle extremes (degrees) and the smallest scaled
+    /// Jacobian, when the mesh has its quality.
+    pub min_angle: Option<f64>,
+    pub max_angle: Option<f64>,
+    pub min_scaled_jacobian: Option<f64>,
+}
+
+impl WriteRecord {
+    fn of(view: &write::MeshView, path: &str, file: &std::path::Path) -> WriteRecord {
+        let quality = match &view.cells {
+            write::view::Cells::Quads(q) => q.quality,
+            write::view::Cells::Hexes(_) => None,
+        };
+        WriteRecord {
+            path: path.to_string(),
+            nodes: view.point_count(),
+            cells: view.cell_count(),
+            cell_kind: match view.kind() {
+                write::view::CellKind::Quad => "quads",
+                write::view::CellKind::Hex => "hexes",
+            },
+            bytes: bytes_on_disk(file),
+            min_angle: quality.map(|q| q.min_element_angle_deg),
+            max_angle: quality.map(|q| q.max_element_angle_deg),
+            min_scaled_jacobian: quality.map(|q| q.min_scaled_jacobian),
+        }
+    }
+
+    /// `wrote out/mesh.msh (1,002,001 nodes, 1,000,000 quads, 69.1 MB)`.
+    pub fn line(&self) -> String {
+        format!(
+            "wrote {} ({} nodes, {} {}, {})",
+            self.path,
+            crate::fmt::thousands(self.nodes as u64),
+            crate::fmt::thousands(self.cells as u64),
+            if self.cells == 1 {
+                &self.cell_kind
+                    [..self.cell_kind.len() - if self.cell_kind == "hexes" { 2 } else { 1 }]
+            } else {
+                self.cell_kind
+            },
+            fmt_bytes(self.bytes)
+        )
+    }
+}
+
+/// The size of a file, or of every file under a folder.
+fn bytes_on_disk(path: &std::path::Path) -> u64 {
+    match std::fs::metadata(path) {
+        Ok(m) if m.is_dir() => std::fs::read_dir(path)
+            .map(|d| d.flatten().map(|e| bytes_on_disk(&e.path())).sum::<u64>())
+            .unwrap_or(0),
+        Ok(m) => m.len(),
+        Err(_) => 0,
+    }
+}
+
+/// 512 B, 161 kB, 69.1 MB, 1.2 GB (powers of 1000, as `ls -h --si`).
+pub fn fmt_bytes(n: u64) -> String {
+    let x = n as f64;
+    if n < 1000 {
+        format!("{n} B")
+    } else if x < 1e6 {
+        format!("{:.0} kB", x / 1e3)
+    } else if x < 1e9 {
+        format!("{:.1} MB", x / 1e6)
+    } else {
+        format!("{:.1} GB", x / 1e9)
+    }
+}
+
 impl Session {
     pub(super) fn write_family(&mut self, fam: &Family, path: &syntax::StrLit) -> R<()> {
         let kind = write::family::FamilyFormat::from_path(&path.value).ok_or_else(|| {
@@ -184,6 +267,45 @@ impl Session {
         value: Option<Span>,
         io_help: &str,
     ) -> R<()> {
+        // `scale x`: the file gets the coordinates times x (a copy of the
+        // mesh; the session's own stays as the script gave it)
+        let (quads, quad_points, hexes, hex_points);
+        let scaled;
+        let view = match (self.scale.map(|s| s.0).filter(|s| *s != 1.0), &view.cells) {
+            (Some(k), write::view::Cells::Quads(q)) => {
+                let mut m = q.mesh.clone();
+                m.nodes.iter_mut().for_each(|p| *p *= k);
+                quads = m;
+                quad_points = q.positions.iter().map(|p| *p * k).collect::<Vec<_>>();
+                let mut v = view.clone();
+                if let write::view::Cells::Quads(q) = &mut v.cells {
+                    q.mesh = &quads;
+                    q.positions = &quad_points;
+                    for g in &mut q.grading {
+                        g.length *= k;
+                        g.first *= k;
+                        g.last *= k;
+                    }
+                }
+                scaled = v;
+                &scaled
+            }
+            (Some(k), write::view::Cells::Hexes(h)) => {
+                let mut m = h.mesh.clone();
+                m.nodes.iter_mut().for_each(|p| *p *= k);
+                m.surfaces = m.surfaces.iter().map(|s| s.scaled(k)).collect();
+                hexes = m;
+                hex_points = h.positions.iter().map(|p| *p * k).collect::<Vec<_>>();
+                let mut v = view.clone();
+                if let write::view::Cells::Hexes(h) = &mut v.cells {
+                    h.mesh = &hexes;
+                    h.positions = &hex_points;
+                }
+                scaled = v;
+                &scaled
+            }
+            _ => view,
+        };
         let report = write::write_view_partitioned(
             &t.file,
             t.format,
@@ -201,9 +323,12 @@ impl Session {
                 _ => write_failure_with(e, path, value, io_help),
             }
         })?;
+        let record = WriteRecord::of(view, &path.value, &t.file);
+        self.emit(&record.line());
         if let Some(r) = report {
             self.emit(&format!("wrote {}: {r}", path.value));
         }
+        self.writes.push_back(record);
         self.written.push_back(PathBuf::from(&path.value));
         Ok(())
     }

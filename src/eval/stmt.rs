@@ -7,10 +7,23 @@ impl Session {
         match &stmt.kind {
             StmtKind::Let { name, value } => self.let_stmt(name, value, echo),
             StmtKind::Block {
-                name,
+                target,
                 value,
                 divisions,
-            } => self.block_stmt(name, value, divisions, stmt.span, echo),
+            } => {
+                let name = match self.block_target(target, true) {
+                    Ok(n) => n,
+                    Err(e) => {
+                        // an element whose index failed: nothing to poison
+                        // but the whole array's later uses stay quiet
+                        if target.indices.is_empty() {
+                            self.poison(&target.name.name);
+                        }
+                        return Err(e);
+                    }
+                };
+                self.block_stmt(&name, value, divisions, stmt.span, echo)
+            }
             StmtKind::Face {
                 target,
                 value,
@@ -33,8 +46,14 @@ impl Session {
                 block,
                 template,
                 exact,
-            } => self.refine_stmt(block, template, *exact, stmt.span, echo),
-            StmtKind::Variants { block, template } => self.variants(block, template),
+            } => {
+                let block = self.block_target(block, false)?;
+                self.refine_stmt(&block, template, *exact, stmt.span, echo)
+            }
+            StmtKind::Variants { block, template } => {
+                let block = self.block_target(block, false)?;
+                self.variants(&block, template)
+            }
             StmtKind::Constrain {
                 lhs,
                 op,
@@ -49,6 +68,23 @@ impl Session {
                 partitions,
             } => self.write_stmt(value, path, mode, partitions.as_ref()),
             StmtKind::Expr(e) => self.expr_stmt(e, echo),
+            StmtKind::For { var, source, body } => self.for_stmt(var, source, body),
+            StmtKind::Fn(def) => {
+                let r = self.fn_stmt(def);
+                if r.is_err() {
+                    self.poison(&def.name.name);
+                }
+                r
+            }
+            StmtKind::Param { name, value } => {
+                let r = self.param_stmt(name, value, stmt.span);
+                if r.is_err() {
+                    self.poison(&name.name);
+                }
+                r
+            }
+            StmtKind::Use { path } => self.use_stmt(path, stmt.span),
+            StmtKind::Scale { value } => self.scale_stmt(value, stmt.span),
         }
     }
 
@@ -83,8 +119,17 @@ impl Session {
         echo: bool,
     ) -> R<()> {
         let r = self.define_block(&name.name, name.span, value, divisions.as_ref(), stmt_span);
+        // a block outlives the loop or function that defines it
+        self.global_names.insert(name.name.clone().into());
         match r {
             Ok(()) => {
+                if let Some(made) = self.defined.last_mut() {
+                    made.push(if self.hex_blocks.contains_key(name_key(&name.name)) {
+                        Value::HexBlock(name.name.clone())
+                    } else {
+                        Value::Block(name.name.clone())
+                    });
+                }
                 if echo {
                     let text = self.echo_block(&name.name);
                     self.emit(&text);
@@ -501,6 +546,12 @@ impl Session {
 
     /// A bare expression: shown in the REPL, an error in a script.
     fn expr_stmt(&mut self, e: &Expr, echo: bool) -> R<()> {
+        // a call of a script function is a statement: it defines blocks
+        if let ExprKind::Call(c) = &e.kind {
+            if !echo && self.functions.contains_key(c.func.name.as_str()) {
+                return self.expr(e).map(|_| ());
+            }
+        }
         if !echo {
             // in a script a value on its own does nothing: most likely
             // a typo such as `let x = 3 3`

@@ -33,6 +33,9 @@ pub enum Value {
     Solid(Rc<crate::build::solid::Solid>),
     /// A surface to project onto (`circle`, `sphere`, `surface("….stl")`, …).
     Surface(crate::surface::Surface),
+    /// A block array (`block W[i] = …`) by name, or the part of it under
+    /// the leading indices (`W[1]` of an array `W[i][j]`).
+    Blocks(Name, Vec<usize>),
 }
 
 impl Value {
@@ -52,6 +55,7 @@ impl Value {
             Value::Field(_) => "a field",
             Value::Point3(_) => "a 3D point",
             Value::Surface(_) => "a surface",
+            Value::Blocks(..) => "a block array",
             Value::HexShape(_) => "a hex block shape",
             Value::HexBlock(_) => "a 3D block",
             Value::Solid(_) => "a 3D mesh",

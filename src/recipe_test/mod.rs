@@ -80,6 +80,8 @@ pub struct RecipeResult {
     /// Diagnostics of a recipe that failed to run (or of a new recipe).
     pub diagnostics: Vec<Diagnostic>,
     pub source: String,
+    /// The text the diagnostics point into (the recipe and its modules).
+    pub sources: diag::Sources,
     /// A note that is neither a difference nor a diagnostic (I/O trouble,
     /// an unreadable snapshot, "snapshot written").
     pub note: Option<String>,
@@ -101,6 +103,7 @@ pub fn test_recipe(recipe: &Path, update: bool) -> RecipeResult {
         differences: vec![],
         diagnostics: vec![],
         source: String::new(),
+        sources: diag::Sources::default(),
         note: None,
     };
     let source = match crate::syntax::read_source(recipe) {
@@ -155,6 +158,7 @@ pub fn test_recipe(recipe: &Path, update: bool) -> RecipeResult {
     };
     if produced.failed() || status == Status::New {
         result.diagnostics = produced.diagnostics.clone();
+        result.sources = produced.sources.clone();
     }
     result.status = status;
     result.differences = differences;
@@ -332,7 +336,7 @@ pub fn results_text(results: &[RecipeResult], color: bool) -> String {
             let _ = writeln!(s, "  {}: {d}", r.recipe);
         }
         if !r.diagnostics.is_empty() && r.status != Status::Passed {
-            let rendered = diag::render(&r.diagnostics, &r.recipe, &r.source, color);
+            let rendered = diag::render_sources(&r.diagnostics, &r.sources, color);
             for line in rendered.lines() {
                 let _ = writeln!(s, "    {line}");
             }

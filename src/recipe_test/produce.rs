@@ -8,6 +8,8 @@ use super::*;
 pub struct Produced {
     pub snapshot: Snapshot,
     pub source: String,
+    /// The recipe and its modules, as the diagnostics' spans see them.
+    pub sources: crate::diag::Sources,
     /// All diagnostics (errors and warnings).
     pub diagnostics: Vec<Diagnostic>,
 }
@@ -89,8 +91,12 @@ pub fn produce(
         allow_outside_out: false,
         check_only: false,
         source_dir: source_dir.to_path_buf(),
+        project_dir: source_dir.to_path_buf(),
+        script_file: Some(source_dir.join(file_name)),
+        module_names_with_project_dir: false,
+        ..Options::default()
     });
-    let diags = session.run_source(source);
+    let diags = session.run_named(file_name, source);
     let printed: Vec<String> = session.take_output().lines().map(str::to_string).collect();
     let fails = diags.iter().any(|d| d.severity == Severity::Error);
     let mut blocks = Vec::new();
@@ -123,7 +129,7 @@ pub fn produce(
     if fails {
         printed = None;
         rendered = Some(
-            diag::render(&diags, file_name, source, false)
+            diag::render_sources(&diags, &session.sources, false)
                 .lines()
                 .map(str::to_string)
                 .collect(),
@@ -148,6 +154,7 @@ pub fn produce(
             files,
         },
         source: source.to_string(),
+        sources: session.sources.clone(),
         diagnostics: diags,
     })
 }

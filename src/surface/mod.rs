@@ -39,6 +39,41 @@ pub enum Surface {
     Triangles(Arc<TriSurface>),
 }
 
+impl Surface {
+    /// The surface with every coordinate multiplied by `k > 0` (a `scale`
+    /// at write time). Triangles keep their file's coordinates: no writer
+    /// puts them into a file.
+    pub fn scaled(&self, k: f64) -> Surface {
+        match self {
+            Surface::Plane {
+                point,
+                normal,
+                planar,
+            } => Surface::Plane {
+                point: *point * k,
+                normal: *normal,
+                planar: *planar,
+            },
+            Surface::Sphere { centre, radius } => Surface::Sphere {
+                centre: *centre * k,
+                radius: radius * k,
+            },
+            Surface::Cylinder {
+                point,
+                axis,
+                radius,
+                planar,
+            } => Surface::Cylinder {
+                point: *point * k,
+                axis: *axis,
+                radius: radius * k,
+                planar: *planar,
+            },
+            Surface::Triangles(t) => Surface::Triangles(t.clone()),
+        }
+    }
+}
+
 /// Why a point has no nearest point on a surface.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum ProjectionError {

@@ -53,7 +53,7 @@ pub enum StmtKind {
         value: Expr,
     },
     Block {
-        name: Ident,
+        target: BlockTarget,
         value: Expr,
         divisions: Option<Expr>,
     },
@@ -81,12 +81,12 @@ pub enum StmtKind {
         patch_type: Option<PatchTypeExpr>,
     },
     Refine {
-        block: Ident,
+        block: BlockTarget,
         template: Call,
         exact: bool,
     },
     Variants {
-        block: Ident,
+        block: BlockTarget,
         template: Call,
     },
     Constrain {
@@ -106,6 +106,67 @@ pub enum StmtKind {
         partitions: Option<Expr>,
     },
     Expr(Expr),
+    /// `for i in a..b { … }` or `for x in list { … }`.
+    For {
+        var: Ident,
+        source: ForSource,
+        body: Vec<Stmt>,
+    },
+    /// `fn f(a, b) = expr` or `fn f(a, b) { … }`.
+    Fn(std::rc::Rc<FnDef>),
+    /// `param h = 0.1`.
+    Param {
+        name: Ident,
+        value: Expr,
+    },
+    /// `use "lib/duct.blk"`.
+    Use {
+        path: StrLit,
+    },
+    /// `scale 0.001`.
+    Scale {
+        value: Expr,
+    },
+}
+
+/// A block named in a statement: `B`, or an element of a block array
+/// (`W[i]`, `W[i][j]`) whose indices are evaluated.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BlockTarget {
+    pub name: Ident,
+    pub indices: Vec<Expr>,
+    pub span: Span,
+}
+
+/// What a `for` loop runs over.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ForSource {
+    /// `a..b` (b excluded) or `a..=b`.
+    Range {
+        from: Expr,
+        to: Expr,
+        inclusive: bool,
+    },
+    /// The items of a list (or the blocks of a block array).
+    Each(Expr),
+}
+
+/// A user function.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FnDef {
+    pub name: Ident,
+    pub params: Vec<Ident>,
+    pub body: FnBody,
+    pub span: Span,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum FnBody {
+    /// `= expr`: the value.
+    Expr(Expr),
+    /// `{ … }`: statements; the value is the last one if it is a bare
+    /// expression, else the list of blocks the call defined.
+    Stmts(Vec<Stmt>),
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

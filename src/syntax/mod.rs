@@ -7,6 +7,6 @@ mod parse;
 
 pub use ast::*;
 pub use parse::{
-    max_source_bytes, parse_program, parse_program_at, read_source, set_max_source_bytes,
-    MAX_DEPTH, MAX_SOURCE_BYTES,
+    max_source_bytes, parse_expr_at, parse_program, parse_program_at, read_source,
+    set_max_source_bytes, MAX_DEPTH, MAX_SOURCE_BYTES,
 };

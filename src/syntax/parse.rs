@@ -63,13 +63,13 @@ fn too_deep(source: &str) -> Option<usize> {
             '"' => in_str = !in_str,
             _ if in_str => {}
             '#' => in_comment = true,
-            '(' | '[' => {
+            '(' | '[' | '{' => {
                 depth += 1;
                 if depth > MAX_DEPTH {
                     return Some(i);
                 }
             }
-            ')' | ']' => depth = depth.saturating_sub(1),
+            ')' | ']' | '}' => depth = depth.saturating_sub(1),
             _ => {}
         }
     }
@@ -116,7 +116,7 @@ pub fn parse_program_at(source: &str, base: usize) -> (Program, Vec<Diagnostic>)
                         if t.continuation {
                             "it goes on the statement before it"
                         } else {
-                            "statements begin with let, block, edge, face, boundary, refine, variants, constrain, print or write"
+                            "statements begin with let, block, edge, face, boundary, refine, variants, constrain, print, write, for, fn, param, use or scale"
                         }
                     )),
             );
@@ -155,6 +155,14 @@ pub fn parse_program_at(source: &str, base: usize) -> (Program, Vec<Diagnostic>)
                     failed.push((base + pos, name));
                 }
                 let err_at = pos + at;
+                // a loop or function body is skipped as a whole: its
+                // statements are not statements of the script
+                if let Some(end) = braced_statement_end(source, pos) {
+                    if end > err_at {
+                        pos = end;
+                        continue;
+                    }
+                }
                 if at > 0 && starts_statement_line(source, err_at) {
                     pos = err_at;
                     continue;
@@ -167,6 +175,25 @@ pub fn parse_program_at(source: &str, base: usize) -> (Program, Vec<Diagnostic>)
         }
     }
     (Program { stmts, failed }, diags)
+}
+
+/// One expression on its own (a `--set name=value` value), its spans from
+/// `base` on.
+pub fn parse_expr_at(source: &str, base: usize) -> Result<Expr, Diagnostic> {
+    match BlkParser::parse(Rule::expr_only, source) {
+        Ok(mut pairs) => {
+            let pair = pairs.next().expect("expr_only");
+            let e = pair.into_inner().next().expect("expression");
+            Ok(lower_expr(e, base))
+        }
+        Err(e) => {
+            let at = match e.location {
+                pest::error::InputLocation::Pos(p) => p,
+                pest::error::InputLocation::Span((s, _)) => s,
+            };
+            Err(parse_error(&e, source, at, base))
+        }
+    }
 }
 
 /// A misspelt keyword where a statement begins (see [`keyword_typo`]).
@@ -246,8 +273,7 @@ fn keyword_typo(source: &str, pos: usize) -> Option<KeywordTypo> {
 /// The name a statement binds or changes: `let x`, `block B`, `refine B`,
 /// `edge B[..]`, `variants B`.
 fn target_name(stmt: &str) -> Option<String> {
-    let mut words = stmt
-        .trim_start()
+    let mut words = skip_blank(stmt)
         .split(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
         .filter(|w| !w.is_empty());
     let kw = words.next()?;
@@ -258,6 +284,54 @@ fn target_name(stmt: &str) -> Option<String> {
         return None;
     }
     words.next().map(|w| w.to_string())
+}
+
+/// For a `for` or `fn` statement at `pos`: the byte after the `}` that
+/// closes its body (strings and comments skipped), if it is closed.
+fn braced_statement_end(source: &str, pos: usize) -> Option<usize> {
+    let rest = &source[pos..];
+    let start = pos + (rest.len() - skip_blank(rest).len());
+    let word: String = source[start..]
+        .chars()
+        .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
+        .collect();
+    if word != "for" && word != "fn" {
+        return None;
+    }
+    let (mut depth, mut in_str, mut in_comment) = (0usize, false, false);
+    for (i, c) in source[start..].char_indices() {
+        match c {
+            '\n' => {
+                in_comment = false;
+                in_str = false;
+            }
+            _ if in_comment => {}
+            '"' => in_str = !in_str,
+            _ if in_str => {}
+            '#' => in_comment = true,
+            '{' => depth += 1,
+            '}' if depth > 0 => {
+                depth -= 1;
+                if depth == 0 {
+                    return Some(start + i + 1);
+                }
+            }
+            _ => {}
+        }
+    }
+    None
+}
+
+/// `s` without its leading blanks and comments.
+fn skip_blank(mut s: &str) -> &str {
+    loop {
+        let t = s.trim_start_matches([' ', '\t', '\r', '\n', ';']);
+        if let Some(c) = t.strip_prefix('#') {
+            s = c.find('\n').map_or("", |i| &c[i..]);
+        } else {
+            return t;
+        }
+    }
 }
 
 /// Whether `at` is a statement keyword with only blanks before it on its line.
@@ -321,6 +395,12 @@ fn describe(rule: Rule) -> Option<&'static str> {
         Rule::write_mode => "`ascii` or `binary`",
         Rule::write_partitions | Rule::kw_partitions => "`partitions = n`",
         Rule::end_of_input => "the end of the script",
+        Rule::kw_in => "`in`",
+        Rule::range | Rule::range_op => "a range like 0..n",
+        Rule::body => "`{`",
+        Rule::rbrace => "`}`",
+        Rule::fn_value => "`= expression` or `{ statements }`",
+        Rule::block_target | Rule::target_index => "a block name like B or W[i]",
         Rule::let_stmt
         | Rule::block_stmt
         | Rule::edge_stmt
@@ -331,7 +411,12 @@ fn describe(rule: Rule) -> Option<&'static str> {
         | Rule::constrain_stmt
         | Rule::print_stmt
         | Rule::write_stmt
-        | Rule::expr_stmt => "a statement (let, block, edge, refine, constrain, print, write)",
+        | Rule::for_stmt
+        | Rule::fn_stmt
+        | Rule::param_stmt
+        | Rule::use_stmt
+        | Rule::scale_stmt
+        | Rule::expr_stmt => "a statement (let, block, edge, refine, constrain, print, write, for, fn)",
         Rule::add_op | Rule::mul_op => "an operator",
         Rule::arg | Rule::named_arg => "an argument",
         Rule::member => "`.name`",
@@ -440,13 +525,13 @@ fn lower_stmt(p: Pair<Rule>, off: usize) -> Stmt {
         }
         Rule::block_stmt => {
             it.next();
-            let name = ident(it.next().expect("block name"), off);
+            let target = lower_block_target(it.next().expect("block name"), off);
             let value = lower_expr(it.next().expect("block value"), off);
             let divisions = it
                 .next()
                 .map(|d| lower_expr(d.into_inner().nth(1).expect("divisions expr"), off));
             StmtKind::Block {
-                name,
+                target,
                 value,
                 divisions,
             }
@@ -480,7 +565,7 @@ fn lower_stmt(p: Pair<Rule>, off: usize) -> Stmt {
         Rule::boundary_stmt => lower_boundary_stmt(it, off),
         Rule::refine_stmt => {
             it.next();
-            let block = ident(it.next().expect("refine block"), off);
+            let block = lower_block_target(it.next().expect("refine block"), off);
             it.next(); // with
             let template = lower_call(it.next().expect("refine call"), off);
             let exact = it.next().is_some();
@@ -492,7 +577,7 @@ fn lower_stmt(p: Pair<Rule>, off: usize) -> Stmt {
         }
         Rule::variants_stmt => {
             it.next();
-            let block = ident(it.next().expect("variants block"), off);
+            let block = lower_block_target(it.next().expect("variants block"), off);
             it.next();
             let template = lower_call(it.next().expect("variants call"), off);
             StmtKind::Variants { block, template }
@@ -526,9 +611,94 @@ fn lower_stmt(p: Pair<Rule>, off: usize) -> Stmt {
                 partitions,
             }
         }
+        Rule::for_stmt => {
+            it.next(); // for
+            let var = ident(it.next().expect("loop variable"), off);
+            it.next(); // in
+            let src = it.next().expect("loop source");
+            let source = if src.as_rule() == Rule::range {
+                let mut jt = src.into_inner();
+                let from = lower_expr(jt.next().expect("range start"), off);
+                let inclusive = jt.next().expect("range op").as_str() == "..=";
+                let to = lower_expr(jt.next().expect("range end"), off);
+                ForSource::Range {
+                    from,
+                    to,
+                    inclusive,
+                }
+            } else {
+                ForSource::Each(lower_expr(src, off))
+            };
+            let body = lower_body(it.next().expect("loop body"), off);
+            StmtKind::For { var, source, body }
+        }
+        Rule::fn_stmt => {
+            it.next(); // fn
+            let name = ident(it.next().expect("function name"), off);
+            let mut params = vec![];
+            let mut body = None;
+            for q in it {
+                match q.as_rule() {
+                    Rule::ident => params.push(ident(q, off)),
+                    Rule::fn_value => {
+                        let e = q.into_inner().next().expect("function value");
+                        body = Some(FnBody::Expr(lower_expr(e, off)));
+                    }
+                    Rule::body => body = Some(FnBody::Stmts(lower_body(q, off))),
+                    _ => {}
+                }
+            }
+            StmtKind::Fn(std::rc::Rc::new(FnDef {
+                name,
+                params,
+                body: body.expect("function body"),
+                span: sp,
+            }))
+        }
+        Rule::param_stmt => {
+            it.next();
+            let name = ident(it.next().expect("param name"), off);
+            let value = lower_expr(it.next().expect("param value"), off);
+            StmtKind::Param { name, value }
+        }
+        Rule::use_stmt => {
+            it.next();
+            StmtKind::Use {
+                path: lower_str(it.next().expect("use path"), off),
+            }
+        }
+        Rule::scale_stmt => {
+            it.next();
+            StmtKind::Scale {
+                value: lower_expr(it.next().expect("scale value"), off),
+            }
+        }
         _ => StmtKind::Expr(lower_expr(it.next().expect("expr"), off)),
     };
     Stmt { kind, span: sp }
+}
+
+/// The statements of a `{ … }` body.
+fn lower_body(p: Pair<Rule>, off: usize) -> Vec<Stmt> {
+    p.into_inner()
+        .filter(|q| q.as_rule() != Rule::rbrace)
+        .map(|q| lower_stmt(q, off))
+        .collect()
+}
+
+/// `B`, `W[i]`, `W[i][j]`.
+fn lower_block_target(p: Pair<Rule>, off: usize) -> BlockTarget {
+    let sp = span(&p, off);
+    let mut it = p.into_inner();
+    let name = ident(it.next().expect("block name"), off);
+    let indices = it
+        .map(|q| lower_expr(q.into_inner().next().expect("index"), off))
+        .collect();
+    BlockTarget {
+        name,
+        indices,
+        span: sp,
+    }
 }
 
 /// `edge B[k] [= mesh] [named "…" [type …]] [count n] [>= n] [<= n]`.

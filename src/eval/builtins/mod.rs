@@ -338,6 +338,15 @@ impl Session {
     /// A call of a builtin function.
     pub(in crate::eval) fn call(&mut self, call: &Call) -> R<Value> {
         let name = call.func.name.as_str();
+        if let Some(def) = self.functions.get(name).cloned() {
+            return self.call_user(&def, call);
+        }
+        // a function whose definition failed: its calls stay quiet
+        if let Some(Binding::Poisoned) = self.bindings.get(name) {
+            if find(name).is_none() {
+                return Err(Fail::Poisoned);
+            }
+        }
         match find(name).map(|b| b.run) {
             Some(Run::Unevaluated(f)) => f(self, call),
             Some(Run::Values(f)) => {
@@ -347,6 +356,9 @@ impl Session {
             None => {
                 // the arguments' own errors first, as for a known function
                 self.call_args(call)?;
+                if self.missing_module {
+                    return Err(Fail::Poisoned);
+                }
                 Err(unknown_function(call))
             }
         }
