@@ -347,12 +347,15 @@ pub fn line_col(source: &str, offset: usize) -> (usize, usize) {
     (line, col)
 }
 
-/// "Did you mean …?" by edit distance (Levenshtein, over characters).
+/// "Did you mean …?" by edit distance (Levenshtein, over characters); a
+/// name of several `_`-words also matches a longer one that has each of its
+/// words nearly (`min_angel` → `min_block_angle`).
 pub fn did_you_mean<'a>(
     name: &str,
     candidates: impl IntoIterator<Item = &'a str>,
 ) -> Option<String> {
     let mut best: Option<(usize, &str)> = None;
+    let mut by_words: Option<(usize, &str)> = None;
     for c in candidates {
         // a swapped pair of letters is one edit (`nmaed` → `named`)
         let d = strsim::osa_distance(name, c);
@@ -360,13 +363,46 @@ pub fn did_you_mean<'a>(
         if d <= limit && best.is_none_or(|(bd, bc)| d < bd || (d == bd && c < bc)) {
             best = Some((d, c));
         }
+        if let Some(extra) = words_within(name, c) {
+            if by_words.is_none_or(|(be, bc)| extra < be || (extra == be && c < bc)) {
+                by_words = Some((extra, c));
+            }
+        }
     }
-    best.map(|(_, c)| c.to_string())
+    best.or(by_words).map(|(_, c)| c.to_string())
+}
+
+/// When every `_`-word of `name` (two or more) is within one edit of a
+/// word of `candidate`, in order: how many words `candidate` has more.
+fn words_within(name: &str, candidate: &str) -> Option<usize> {
+    let words: Vec<&str> = name.split('_').filter(|w| !w.is_empty()).collect();
+    if words.len() < 2 {
+        return None;
+    }
+    let theirs: Vec<&str> = candidate.split('_').collect();
+    let mut at = 0;
+    for w in &words {
+        let k = theirs[at..]
+            .iter()
+            .position(|t| strsim::osa_distance(w, t) <= usize::from(w.len() > 3))?;
+        at += k + 1;
+    }
+    Some(theirs.len() - words.len())
 }
 
 #[cfg(test)]
 mod tests {
     use super::line_col;
+
+    #[test]
+    fn did_you_mean_by_edits_and_by_words() {
+        let members = ["min_block_angle", "min_element_angle", "elements", "nodes"];
+        let m = |n: &str| super::did_you_mean(n, members.iter().copied());
+        assert_eq!(m("min_angel").as_deref(), Some("min_block_angle"));
+        assert_eq!(m("min_elem_angle").as_deref(), Some("min_element_angle"));
+        assert_eq!(m("elemnts").as_deref(), Some("elements"));
+        assert_eq!(m("max_size"), None);
+    }
 
     #[test]
     fn line_col_first_line() {

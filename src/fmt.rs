@@ -55,6 +55,12 @@ pub fn thousands(n: u64) -> String {
     out
 }
 
+/// `1 block`, `30 blocks`: a count with its noun (`plural` for every
+/// count but 1).
+pub fn count(n: usize, singular: &str, plural: &str) -> String {
+    format!("{n} {}", if n == 1 { singular } else { plural })
+}
+
 #[cfg(test)]
 mod thousands_tests {
     #[test]

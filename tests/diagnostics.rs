@@ -77,3 +77,72 @@ fn docs_list_every_code() {
     let path = Path::new(ROOT).join("docs/diagnostics.md");
     common::check_generated(&path, BEGIN, END, &table(), "BLK_UPDATE_DOCS");
 }
+
+/// Every fix a help line proposes as code parses: a template call
+/// (`quadtree(corner = 1)`, as `refine B with …`) and every backticked
+/// statement without a placeholder (`…`, `...`), in every error snapshot.
+#[test]
+fn suggested_fixes_parse() {
+    let mut checked = 0;
+    let templates: Vec<&str> = blkmesh::names::TEMPLATES.iter().map(|t| t.name).collect();
+    for path in common::files_under(&Path::new(ROOT).join("scripts/errors")) {
+        if !path.to_string_lossy().ends_with(".blk.snap") {
+            continue;
+        }
+        let text = std::fs::read_to_string(&path).expect("snapshot");
+        // the help text: from `help:` to the end of the diagnostic
+        let mut helps = String::new();
+        let mut in_help = false;
+        for line in text.lines() {
+            let l = line.trim_start_matches('|').trim();
+            if let Some(h) = l.strip_prefix("help:") {
+                in_help = true;
+                helps.push_str(h);
+                helps.push(' ');
+            } else if in_help && !l.is_empty() && !l.contains('×') && !l.starts_with("blk::") {
+                helps.push_str(l);
+                helps.push(' ');
+            } else {
+                in_help = false;
+                helps.push('\n');
+            }
+        }
+        let mut fixes: Vec<String> = vec![];
+        for t in &templates {
+            let mut rest = helps.as_str();
+            while let Some(at) = rest.find(&format!("{t}(")) {
+                let before = rest[..at].chars().last();
+                let tail = &rest[at..];
+                rest = &rest[at + t.len()..];
+                if before.is_some_and(|c| c.is_ascii_alphanumeric() || c == '_') {
+                    continue;
+                }
+                if let Some(end) = tail.find(')') {
+                    let call = &tail[..=end];
+                    if !call.contains('…') && !call.contains("...") && !call.contains('|') {
+                        fixes.push(format!("refine B with {call}"));
+                    }
+                }
+            }
+        }
+        for quoted in helps.split('`').skip(1).step_by(2) {
+            let first = quoted.split_whitespace().next().unwrap_or("");
+            let statement = blkmesh::names::statement_keywords().any(|k| k == first);
+            // a whole statement, not a keyword named in passing
+            let whole = quoted.split_whitespace().count() > 1;
+            if statement && whole && !quoted.contains('…') && !quoted.contains("...") {
+                fixes.push(quoted.to_string());
+            }
+        }
+        for f in fixes {
+            let (_, diags) = blkmesh::syntax::parse_program(&f);
+            assert!(
+                diags.is_empty(),
+                "{}: the suggested `{f}` does not parse: {diags:?}",
+                path.display()
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked >= 10, "only {checked} suggestions found");
+}

@@ -409,3 +409,110 @@ fn the_piped_repl_reports_on_stderr_and_fails_with_its_input() {
     let o = run("let a = 2\nprint a\n");
     assert_eq!(common::code(&o), 0, "{}", common::stderr(&o));
 }
+
+/// The project's docs cite only files it has: every `docs/…`, `scripts/…`,
+/// `src/…`, `tests/…`, `bench/…` or `grammar/…` path named in README.md,
+/// ARCHITECTURE.md and docs/*.md exists.
+#[test]
+fn the_docs_cite_files_the_repository_has() {
+    let mut docs = vec![
+        Path::new(ROOT).join("README.md"),
+        Path::new(ROOT).join("ARCHITECTURE.md"),
+    ];
+    for e in std::fs::read_dir(Path::new(ROOT).join("docs")).expect("docs") {
+        let p = e.expect("entry").path();
+        if p.extension().is_some_and(|x| x == "md") {
+            docs.push(p);
+        }
+    }
+    let mut cited = 0;
+    let mut missing = vec![];
+    for doc in &docs {
+        let text = std::fs::read_to_string(doc).expect("doc");
+        for root in [
+            "docs/", "scripts/", "src/", "tests/", "bench/", "grammar/", "fuzz/",
+        ] {
+            let mut rest = text.as_str();
+            while let Some(at) = rest.find(root) {
+                let before = rest[..at].chars().last();
+                let tail = &rest[at..];
+                rest = &rest[at + root.len()..];
+                // `../shared/` or `out/scripts/` are not repository paths
+                if before
+                    .is_some_and(|c| c.is_ascii_alphanumeric() || c == '/' || c == '.' || c == '_')
+                {
+                    continue;
+                }
+                let path: String = tail
+                    .chars()
+                    .take_while(|c| c.is_ascii_alphanumeric() || "/._-".contains(*c))
+                    .collect();
+                let path = path.trim_end_matches(['.', '/']);
+                // a file, not a pattern (`scripts/figNN.blk`) or a folder
+                // prefix in prose
+                let is_file = [
+                    ".md", ".blk", ".rs", ".pest", ".sh", ".py", ".dat", ".stl", ".toml",
+                ]
+                .iter()
+                .any(|x| path.ends_with(x));
+                if !is_file || path.contains("NN") {
+                    continue;
+                }
+                if !Path::new(ROOT).join(path).exists() {
+                    missing.push(format!("{} cites {path}", doc.display()));
+                }
+                cited += 1;
+            }
+        }
+    }
+    assert!(
+        missing.is_empty(),
+        "files the repository does not have:\n{}",
+        missing.join("\n")
+    );
+    assert!(cited > 20, "{cited} citations found");
+}
+
+/// The cascades: one cause, one diagnostic — and a size field is
+/// judged where it is used, not at the origin.
+#[test]
+fn one_cause_one_diagnostic_and_fields_where_they_are_used() {
+    let cases: &[(&str, &str)] = &[
+        // a misspelt member of a block that cannot be built yet: the typo
+        (
+            "block B = quad((0, 0), (1, 0), (1, 1), (0, 1))\nprint B.min_angel\n",
+            "did you mean `min_block_angle`?",
+        ),
+        // a `variants` that failed: its family is not asked for again
+        (
+            "block D = quad((0, 0), (1, 0), (1, 1), (0, 1)) divisions [2, 1, 2, 1]\nvariants D with pair()\nprint D.variants\n",
+            "blk::infeasible",
+        ),
+        // a module that is not there: what it would define stays quiet
+        (
+            "use \"nowhere.blk\"\nblock A = unit(0) divisions [1, 1, 1, 1]\nprint A\n",
+            "blk::module",
+        ),
+    ];
+    for (src, want) in cases {
+        let (ok, err) = common::run_script("lang-one", src);
+        assert!(!ok, "{src}");
+        assert_eq!(
+            err.matches("\n  × ").count() + usize::from(err.starts_with("  × ")),
+            1,
+            "{src}\n{err}"
+        );
+        assert!(err.contains(want), "{src}\n{err}");
+    }
+    // the field is negative at the origin, positive on the blocks
+    let dir = common::scratch("lang-field");
+    let out = common::run_in(
+        dir.path(),
+        "f",
+        "block B = quad((10, 0), (11, 0), (11, 1), (10, 1))\nblock C = quad((11, 0), (12, 0), (12, 1), (11, 1))\nlet n = network(B, C, size = field(0.01 * (x - 5)))\nprint n.elements\nprint network(B, size = 0.25)\n",
+    );
+    let first: usize = out.lines().next().expect("count").parse().expect("number");
+    assert!(first > 400, "{out}");
+    // plurals
+    assert!(out.contains("network of 1 block: B"), "{out}");
+}

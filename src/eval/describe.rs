@@ -5,12 +5,12 @@ use super::*;
 /// The variant family as a text table (at most `max_rows` rows).
 pub fn family_table(f: &Family, max_rows: usize) -> String {
     let mut s = format!(
-        "variants of {} with {} ({}), N = {}: {} variants, n_regular = {}\n",
+        "variants of {} with {} ({}), N = {}: {}, n_regular = {}\n",
         f.block,
         f.template,
         f.orientation,
         fmt_list(&f.external),
-        f.variants.len(),
+        crate::fmt::count(f.variants.len(), "variant", "variants"),
         f.n_regular
     );
     s.push_str("     #");
@@ -347,9 +347,9 @@ impl Session {
             Value::Variants(f) => family_table(f, usize::MAX),
             Value::Network(names) => format!("network({})", names.join(", ")),
             Value::UserBlocking(u) => format!(
-                "blocking of {} vertices and {} sub-blocks",
-                u.vertices.len(),
-                u.quads.len()
+                "blocking of {} and {}",
+                crate::fmt::count(u.vertices.len(), "vertex", "vertices"),
+                crate::fmt::count(u.quads.len(), "sub-block", "sub-blocks")
             ),
             Value::Field(_) => "field(…)".to_string(),
             Value::Point3(p) => format!("({}, {}, {})", fmt_num(p.x), fmt_num(p.y), fmt_num(p.z)),
@@ -451,10 +451,10 @@ impl Session {
     pub(super) fn describe_user_blocking(&mut self, u: &UserBlocking, span: Span) -> R<String> {
         let p = user_build(u, span, self.options.check_only)?;
         let mut s = format!(
-            "blocking: {} block vertices ({} solved), {} sub-blocks\n",
-            u.vertices.len(),
+            "blocking: {} ({} solved), {}\n",
+            crate::fmt::count(u.vertices.len(), "block vertex", "block vertices"),
             p.free,
-            u.quads.len()
+            crate::fmt::count(u.quads.len(), "sub-block", "sub-blocks")
         );
         s.push_str(&merged_summary(
             &p.blocking,
@@ -467,7 +467,11 @@ impl Session {
 
     pub(super) fn describe_network(&mut self, names: &[String], span: Span) -> R<String> {
         let net = self.network(names, span, false)?;
-        let mut s = format!("network of {} blocks: {}\n", names.len(), names.join(", "));
+        let mut s = format!(
+            "network of {}: {}\n",
+            crate::fmt::count(names.len(), "block", "blocks"),
+            names.join(", ")
+        );
         for (b, name) in names.iter().enumerate() {
             let built = &net.blocks[b];
             let tmpl = if built.template.name == "regular" {

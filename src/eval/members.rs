@@ -197,6 +197,8 @@ impl Session {
             "variants" => {
                 return match &st.variants {
                     Some(f) => Ok(Value::Variants(f.clone())),
+                    // the `variants` statement failed and said why
+                    None if self.failed_variants.contains(name) => Err(Fail::Poisoned),
                     None => Err(Diagnostic::error(
                         codes::MEMBER,
                         format!("block {name} has no variant family yet"),
@@ -204,9 +206,30 @@ impl Session {
                     .label(field_span, "no family")
                     .help(format!("run `variants {name} with pair()` first"))
                     .into()),
-                }
+                };
             }
             _ => {}
+        }
+        // a misspelt member is told before the block is built (whose own
+        // errors would only hide the typo)
+        let internal_name = field
+            .strip_prefix('n')
+            .is_some_and(|d| !d.is_empty() && d.bytes().all(|c| c.is_ascii_digit()));
+        let template = st
+            .spec
+            .refinement
+            .as_ref()
+            .map_or(&template::REGULAR, |r| r.template);
+        let template_name = template
+            .vertices
+            .iter()
+            .any(|(v, _)| v.split('=').any(|n| n == field))
+            || template.params.contains(&field);
+        // polygons and generated templates name their vertices otherwise:
+        // only quads of a known layout are checked early
+        let known_layout = st.spec.corners.len() == 4;
+        if known_layout && !BLOCK_MEMBERS.contains(&field) && !internal_name && !template_name {
+            return Err(no_member("a block", field, field_span, BLOCK_MEMBERS));
         }
         let needs_mesh = matches!(
             field,

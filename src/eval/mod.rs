@@ -233,6 +233,9 @@ pub struct Session {
     module_stack: Vec<PathBuf>,
     /// A `use` failed before its module ran: unknown names may be its.
     missing_module: bool,
+    /// Blocks whose last `variants` statement failed (`B.variants` stays
+    /// quiet).
+    failed_variants: imbl::OrdSet<String>,
 }
 
 impl Session {
@@ -267,6 +270,7 @@ impl Session {
             modules: imbl::Vector::new(),
             module_stack: vec![],
             missing_module: false,
+            failed_variants: imbl::OrdSet::new(),
         };
         s.bindings.insert(
             "pi".into(),

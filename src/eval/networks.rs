@@ -227,6 +227,32 @@ impl Session {
         )
     }
 
+    /// A field expression's names and types, checked once (at x = y = z =
+    /// 0, whatever the sign of the size there: the domain may be elsewhere).
+    pub(super) fn check_field(&mut self, expr: &Expr) -> R<()> {
+        let saved: Vec<(&str, Option<Binding>)> = ["x", "y", "z"]
+            .iter()
+            .map(|&k| (k, self.bindings.get(k).cloned()))
+            .collect();
+        for k in ["x", "y", "z"] {
+            self.bindings
+                .insert(Name::from(k), Binding::Value(Value::Number(0.0)));
+        }
+        let r = self.expr_value(expr);
+        for (k, v) in saved {
+            match v {
+                Some(v) => {
+                    self.bindings.insert(Name::from(k), v);
+                }
+                None => {
+                    self.bindings.remove(name_key(k));
+                }
+            }
+        }
+        let v = r?;
+        self.number(&v, expr.span).map(|_| ())
+    }
+
     /// Evaluates a field expression at a 3D point (x, y and z bound).
     pub(super) fn eval_field3(&mut self, expr: &Expr, p: glam::DVec3) -> R<f64> {
         let shown = format!("({}, {}, {})", fmt_num(p.x), fmt_num(p.y), fmt_num(p.z));

@@ -52,7 +52,13 @@ impl Session {
             }
             StmtKind::Variants { block, template } => {
                 let block = self.block_target(block, false)?;
-                self.variants(&block, template)
+                let r = self.variants(&block, template);
+                if r.is_err() {
+                    self.failed_variants.insert(block.name.clone());
+                } else {
+                    self.failed_variants.remove(&block.name);
+                }
+                r
             }
             StmtKind::Constrain {
                 lhs,

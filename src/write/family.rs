@@ -85,12 +85,12 @@ fn chart(w: &mut dyn Write, f: &Family) -> io::Result<()> {
     )?;
     writeln!(
         w,
-        r#"<text x="{:.1}" y="22" text-anchor="middle" font-size="14">{} on block {}, N = {:?}: {} variants</text>"#,
+        r#"<text x="{:.1}" y="22" text-anchor="middle" font-size="14">{} on block {}, N = {:?}: {}</text>"#,
         width / 2.0,
         f.template,
         f.block,
         f.external,
-        f.variants.len()
+        crate::fmt::count(f.variants.len(), "variant", "variants")
     )?;
     c.write_axes(w)?;
     c.write_curves(w, f)?;

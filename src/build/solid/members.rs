@@ -7,15 +7,23 @@ pub fn describe(s: &Solid) -> String {
     if !s.parts.is_empty() {
         return describe_network(s);
     }
+    let count = crate::fmt::count;
     let mut out = format!(
-        "block {} ({}): {} sub-blocks, {} hexes, {} nodes\n",
+        "block {} ({}): {}, {}, {}\n",
         s.name,
         s.template,
-        s.blocking.hexes.len(),
-        s.elements(),
-        s.nodes().map_or("?".to_string(), |n| n.to_string())
+        count(s.blocking.hexes.len(), "sub-block", "sub-blocks"),
+        count(s.elements() as usize, "hex", "hexes"),
+        s.nodes().map_or("? nodes".to_string(), |n| count(
+            n as usize, "node", "nodes"
+        ))
     );
-    out += &format!("  external N = {:?}\n", s.external);
+    // an extruded network has no 12 host edges: only its layer count
+    if s.template == "extrude(network)" && s.external.len() == 1 {
+        out += &format!("  layers {}\n", s.external[0]);
+    } else {
+        out += &format!("  external N = {:?}\n", s.external);
+    }
     if s.template.starts_with("pair3d") && s.internal.len() == 9 {
         if s.template != "pair3d" {
             out += "  (divisions and numbers of one part)\n";
@@ -61,8 +69,7 @@ pub fn describe(s: &Solid) -> String {
 
 /// A 3D network: its blocks with their numbers, counts and quality.
 fn describe_network(s: &Solid) -> String {
-    let plural =
-        |n: usize, one: &str, many: &str| format!("{n} {}", if n == 1 { one } else { many });
+    let plural = crate::fmt::count;
     let mut out = format!(
         "3D network of {}: {}, {} hexes, {} nodes\n",
         plural(s.parts.len(), "block", "blocks"),

@@ -290,8 +290,10 @@ fn add_block(v: &Value, sp: Span, names: &mut Vec<String>) -> R<()> {
 pub(super) fn field(s: &mut Session, call: &Call) -> R<Value> {
     match call.args.as_slice() {
         [a] if a.name.is_none() => {
-            // evaluate once at the origin to report errors here
-            s.eval_field(&a.value, DVec2::ZERO)?;
+            // evaluate once (x = y = z = 0) to report unknown names and
+            // type errors here; whether the size is positive is checked
+            // where the field is used, on the blocks' edges
+            s.check_field(&a.value)?;
             Ok(Value::Field(Rc::new(a.value.clone())))
         }
         _ => Err(
