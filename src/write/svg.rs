@@ -58,7 +58,8 @@ pub fn write_svg(w: &mut dyn Write, v: &MeshView, full: bool) -> io::Result<()> 
     writeln!(w, "<title>blkmesh block {}</title>", esc(v.name))?;
     writeln!(w, "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>")?;
     write_mesh_lines(w, m, &fr, draw_elements)?;
-    let edges = write_outlines(w, m, &fr)?;
+    let mut edges = write_outlines(w, m, &fr)?;
+    name_divisions(&mut edges, m, v);
     write_divisions(w, m, &fr, &edges)?;
     write_vertices(w, q, &fr)?;
     write_legend(w, m, &fr, draw_elements)?;
@@ -137,8 +138,42 @@ fn write_mesh_lines(w: &mut dyn Write, m: &Mesh, fr: &Frame, draw: bool) -> io::
     writeln!(w, "</g>")
 }
 
-/// Each blocking edge: its fine nodes (first occurrence) and division number.
-type EdgeNodes = BTreeMap<EdgeKey, (Vec<u32>, u32)>;
+/// Each blocking edge: its fine nodes (first occurrence), division number
+/// and label.
+type EdgeNodes = BTreeMap<EdgeKey, (Vec<u32>, u32, String)>;
+
+/// A single refined block's picture names its numbers: `n2 = 1` on every
+/// sub-block edge of the template's internal number n2 (docs/templates.md
+/// is drawn this way). Networks keep the plain numbers.
+fn name_divisions(edges: &mut EdgeNodes, m: &Mesh, v: &MeshView) {
+    let t = match crate::template::find(v.template) {
+        Some(t) => t,
+        None if v.template == "midpoint" && v.internal.len() >= 3 => {
+            crate::template::midpoint(v.internal.len())
+        }
+        None => return,
+    };
+    if v.internal.len() != t.params.len() {
+        return;
+    }
+    for g in &m.grids {
+        let Some(sb) = t.sub_blocks.iter().find(|s| s.name == g.name) else {
+            continue;
+        };
+        for k in 0..4 {
+            let param = sb.dims[k % 2];
+            // the grid's side must carry that number (a mirrored
+            // orientation may swap the sides)
+            if v.internal.get(param) != Some(&g.dims[k % 2]) {
+                continue;
+            }
+            let key = edge_key(g.corners[k], g.corners[(k + 1) % 4]);
+            if let Some(e) = edges.get_mut(&key) {
+                e.2 = format!("{} = {}", t.params[param], e.1);
+            }
+        }
+    }
+}
 
 /// Sub-block outlines along their fine nodes; returns the blocking edges.
 fn write_outlines(w: &mut dyn Write, m: &Mesh, fr: &Frame) -> io::Result<EdgeNodes> {
@@ -160,7 +195,7 @@ fn write_outlines(w: &mut dyn Write, m: &Mesh, fr: &Frame) -> io::Result<EdgeNod
             let key = edge_key(g.corners[k], g.corners[(k + 1) % 4]);
             edges
                 .entry(key)
-                .or_insert_with(|| (side.clone(), g.dims[k % 2]));
+                .or_insert_with(|| (side.clone(), g.dims[k % 2], g.dims[k % 2].to_string()));
             ring.extend_from_slice(&side[..side.len() - 1]);
         }
         let d: Vec<String> = ring
@@ -190,7 +225,7 @@ fn write_divisions(w: &mut dyn Write, m: &Mesh, fr: &Frame, edges: &EdgeNodes) -
         w,
         "<g id=\"divisions\" font-size=\"12\" fill=\"#1f4e9c\" text-anchor=\"middle\" dominant-baseline=\"central\" stroke=\"white\" stroke-width=\"3\" paint-order=\"stroke\">"
     )?;
-    for (nodes, n) in edges.values() {
+    for (nodes, _, label) in edges.values() {
         let k = nodes.len() / 2;
         let (p, q) = if nodes.len() % 2 == 1 {
             (pt(nodes[k]), pt(nodes[k]))
@@ -208,9 +243,10 @@ fn write_divisions(w: &mut dyn Write, m: &Mesh, fr: &Frame, edges: &EdgeNodes) -
         }
         writeln!(
             w,
-            "<text x=\"{}\" y=\"{}\">{n}</text>",
+            "<text x=\"{}\" y=\"{}\">{}</text>",
             f(mid.0 + 9.0 * nx),
-            f(mid.1 + 9.0 * ny)
+            f(mid.1 + 9.0 * ny),
+            esc(label)
         )?;
     }
     writeln!(w, "</g>")
