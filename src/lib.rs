@@ -24,6 +24,7 @@ pub mod network;
 pub mod quality;
 pub mod recipe_test;
 pub mod repl;
+pub mod serve;
 pub mod smoothing;
 pub mod solve;
 pub mod surface;

@@ -76,6 +76,17 @@ enum Command {
         #[arg(short = 'o', long = "output", value_name = "OUT")]
         output: Option<PathBuf>,
     },
+    /// A local page that redraws the mesh as the script is edited, in the
+    /// page or by another editor (docs/serve.md).
+    Serve {
+        file: PathBuf,
+        /// The port (0: any free one; the address is printed).
+        #[arg(long, default_value_t = 8470)]
+        port: u16,
+        /// The address to listen on: loopback only (127.0.0.1 or ::1).
+        #[arg(long, default_value = "127.0.0.1")]
+        bind: std::net::IpAddr,
+    },
     /// Interactive session.
     Repl {
         /// Output directory for `write` statements.
@@ -211,6 +222,21 @@ fn real_main() -> ExitCode {
             };
             run_source("demo.blk", DEMO, &run, PathBuf::from("."), None).0
         }
+        Command::Serve { file, port, bind } => {
+            let opts = blkmesh::serve::ServeOptions { file, bind, port };
+            let served = blkmesh::serve::run(opts, |addr| {
+                println!("blk serve: http://{addr}/ (Ctrl-C stops)");
+                use std::io::Write;
+                let _ = std::io::stdout().flush();
+            });
+            match served {
+                Ok(()) => ExitCode::SUCCESS,
+                Err(e) => {
+                    eprintln!("blk: {e}");
+                    ExitCode::from(2)
+                }
+            }
+        }
         Command::Repl { out } => match blkmesh::repl::run(Options {
             out_dir: out,
             ..Options::default()
@@ -242,6 +268,7 @@ impl RunConfig {
         Options {
             script_file: script.map(PathBuf::from),
             module_names_with_project_dir: true,
+            preview: false,
             out_dir: self.out.clone(),
             allow_outside_out: self.allow_outside_out,
             check_only: self.check,

@@ -3,12 +3,14 @@
 #   PyPI:   meshio, gmsh (Python API wheel, ships libgmsh.so), numpy,
 #           scikit-fem (module skfem; pulls in scipy) for tests/py/fem_convergence.py
 #   Debian: openfoam (blockMesh, checkMesh), openfoam-examples (the tutorials, read by
-#           tests/import.rs) + the X/GL runtime libs libgmsh needs
+#           tests/import.rs) + the X/GL runtime libs libgmsh needs; chromium
+#   npm:    web/package-lock.json (CodeMirror, esbuild, playwright-core)
 # Idempotent: every step is skipped when its result is already there.
 # Usage: bash scripts/ci/install-deps.sh        (as root, or with sudo available)
 # Env:   BLK_SKIP_OPENFOAM=1  skip the Debian openfoam package
 #        BLK_SKIP_FUZZ=1      skip g++ and cargo-fuzz (fuzz/run.sh)
 #        BLK_SKIP_PY=1        skip the Python packages
+#        BLK_SKIP_BROWSER=1   skip chromium and web/'s npm packages (tests/serve.rs)
 set -euo pipefail
 
 log() { printf '[install-deps] %s\n' "$*" >&2; }
@@ -100,6 +102,21 @@ if [ "${BLK_SKIP_OPENFOAM:-0}" != 1 ]; then
     || { log "blockMesh/checkMesh not found after install"; exit 1; }
   [ -f "${WM_PROJECT_DIR:-/nonexistent}/etc/controlDict" ] \
     || { log "WM_PROJECT_DIR=${WM_PROJECT_DIR:-<unset>} has no etc/controlDict"; exit 1; }
+fi
+
+# ---- the page of `blk serve` in a browser (tests/serve.rs) ----------------
+# Debian's chromium, and web/'s npm packages (CodeMirror to rebuild the
+# editor bundle, playwright-core to drive chromium) from package-lock.json.
+if [ "${BLK_SKIP_BROWSER:-0}" != 1 ]; then
+  apt_install_missing chromium
+  command -v node >/dev/null 2>&1 || apt_install_missing nodejs npm
+  WEB="$(cd "$(dirname "${BASH_SOURCE[0]}")/../../web" && pwd)"
+  if [ -d "$WEB/node_modules/playwright-core" ] && [ -d "$WEB/node_modules/esbuild" ]; then
+    log "web: node_modules already there"
+  else
+    log "npm ci (web/)"
+    (cd "$WEB" && npm ci --no-audit --no-fund --loglevel=error)
+  fi
 fi
 
 # ---- fuzzing (fuzz/run.sh): a C++ compiler builds libFuzzer; cargo-fuzz ---

@@ -14,6 +14,7 @@ mod members;
 mod networks;
 mod output;
 mod patches;
+mod preview;
 mod refine;
 mod relations;
 mod solid;
@@ -26,6 +27,7 @@ pub use builtins::{Builtin, Family as BuiltinFamily, BUILTINS};
 pub use control::{element_name, ParamInfo, MAX_CALL_DEPTH, MAX_ITERATIONS};
 pub use describe::family_table;
 pub use output::{fmt_bytes, WriteRecord};
+pub use preview::Preview;
 pub use refine::{MAX_COORDINATE, MIN_BLOCK_SIZE};
 pub use relations::relation_failures;
 pub use value::Value;
@@ -142,6 +144,9 @@ pub struct Options {
     pub overrides: BTreeMap<String, String>,
     /// The script being run (a module that uses it is a cycle).
     pub script_file: Option<PathBuf>,
+    /// `blk serve`: build every mesh, write no file; `write`s are recorded
+    /// for [`Session::preview`].
+    pub preview: bool,
     /// Name modules in diagnostics by `project_dir/…` (the CLI, whose
     /// script name includes its folder) or by their path below it
     /// (snapshots, whose script name is the bare file name).
@@ -159,6 +164,7 @@ impl Default for Options {
             allow_outside_project: false,
             overrides: BTreeMap::new(),
             script_file: None,
+            preview: false,
             module_names_with_project_dir: true,
         }
     }
@@ -236,6 +242,8 @@ pub struct Session {
     /// Blocks whose last `variants` statement failed (`B.variants` stays
     /// quiet).
     failed_variants: imbl::OrdSet<String>,
+    /// What `write`s would have written, in preview mode.
+    previewed: imbl::Vector<(Value, Span)>,
 }
 
 impl Session {
@@ -271,6 +279,7 @@ impl Session {
             module_stack: vec![],
             missing_module: false,
             failed_variants: imbl::OrdSet::new(),
+            previewed: imbl::Vector::new(),
         };
         s.bindings.insert(
             "pi".into(),

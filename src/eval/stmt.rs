@@ -507,6 +507,23 @@ impl Session {
             }
             None => None,
         };
+        if self.options.preview {
+            // checked as a write would be, recorded for the picture
+            if !matches!(v, Value::Variants(_)) {
+                self.write_target(path, mode.as_ref(), partitions)?;
+            }
+            if matches!(
+                v,
+                Value::Block(_)
+                    | Value::Network(_)
+                    | Value::UserBlocking(_)
+                    | Value::HexBlock(_)
+                    | Value::Solid(_)
+            ) {
+                self.previewed.push_back((v, value.span));
+            }
+            return Ok(());
+        }
         if let Value::Variants(f) = &v {
             if let Some((_, at)) = partitions {
                 let e = write::polymesh::PartitionError::Format {

@@ -1,0 +1,362 @@
+//! `blk serve FILE`: a local page that redraws the mesh as the script is
+//! edited, in the page or by another editor (docs/serve.md). Loopback
+//! only; everything the page needs is in the binary (`web/`: the page,
+//! and the CodeMirror bundle built from the npm registry by `npm run
+//! build`).
+//!
+//! Routes: `GET /` (the page), `/editor.js`, `/app.js`, `/app.css`;
+//! `GET /source` (the file); `POST /eval` (a text → the picture and the
+//! diagnostics as JSON); `POST /save` (the editor's text into the file);
+//! `GET /events` (server-sent events: the file changed on disk, with its
+//! new text and result).
+
+use crate::diag::{Diagnostic, Severity};
+use crate::eval::{Options, Session};
+use serde_json::{json, Value as Json};
+use std::io::Read;
+use std::net::IpAddr;
+use std::path::{Path, PathBuf};
+use std::sync::mpsc;
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+const PAGE: &str = include_str!("../../web/page/index.html");
+const APP_JS: &str = include_str!("../../web/page/app.js");
+const APP_CSS: &str = include_str!("../../web/page/app.css");
+const EDITOR_JS: &str = include_str!("../../web/dist/editor.js");
+
+/// Where and what to serve.
+pub struct ServeOptions {
+    pub file: PathBuf,
+    pub bind: IpAddr,
+    /// 0: any free port (the address is printed).
+    pub port: u16,
+}
+
+/// Why the server could not start.
+#[derive(Debug)]
+pub enum ServeError {
+    /// Not a loopback address: the page edits files, so it is never offered
+    /// to another machine.
+    NotLoopback(IpAddr),
+    Bind(String),
+    File(String),
+}
+
+impl std::fmt::Display for ServeError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ServeError::NotLoopback(a) => write!(
+                f,
+                "blk serve listens on loopback only (127.0.0.1 or ::1), not {a}: the page can change files"
+            ),
+            ServeError::Bind(e) => write!(f, "cannot listen: {e}"),
+            ServeError::File(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+/// The clients waiting for events.
+type Clients = Arc<Mutex<Vec<mpsc::Sender<String>>>>;
+
+/// Serves until the process ends. `ready` gets the bound address once the
+/// server listens (the CLI prints it).
+pub fn run(opts: ServeOptions, ready: impl FnOnce(std::net::SocketAddr)) -> Result<(), ServeError> {
+    if !opts.bind.is_loopback() {
+        return Err(ServeError::NotLoopback(opts.bind));
+    }
+    let file = std::fs::canonicalize(&opts.file)
+        .map_err(|e| ServeError::File(format!("cannot read {}: {e}", opts.file.display())))?;
+    crate::syntax::read_source(&file)
+        .map_err(|e| ServeError::File(format!("cannot read {}: {e}", file.display())))?;
+    let server = tiny_http::Server::http((opts.bind, opts.port))
+        .map_err(|e| ServeError::Bind(e.to_string()))?;
+    let addr = server
+        .server_addr()
+        .to_ip()
+        .ok_or_else(|| ServeError::Bind("not an IP address".into()))?;
+    let clients: Clients = Arc::default();
+    let _watcher = watch(&file, clients.clone());
+    ready(addr);
+    let shown_name = opts.file.display().to_string();
+    for request in server.incoming_requests() {
+        let (file, clients, name) = (file.clone(), clients.clone(), shown_name.clone());
+        std::thread::spawn(move || handle(request, &file, &name, &clients, addr.port()));
+    }
+    Ok(())
+}
+
+/// Watches the file's folder (editors save by renaming) and sends every
+/// change of the file, evaluated, to the clients.
+fn watch(file: &Path, clients: Clients) -> Option<notify::RecommendedWatcher> {
+    use notify::Watcher;
+    let (tx, rx) = mpsc::channel::<()>();
+    let target = file.to_path_buf();
+    let mut watcher = notify::recommended_watcher(move |ev: notify::Result<notify::Event>| {
+        if let Ok(ev) = ev {
+            if ev.paths.iter().any(|p| p.file_name() == target.file_name()) {
+                let _ = tx.send(());
+            }
+        }
+    })
+    .ok()?;
+    watcher
+        .watch(file.parent()?, notify::RecursiveMode::NonRecursive)
+        .ok()?;
+    let file = file.to_path_buf();
+    std::thread::spawn(move || {
+        let mut last = crate::syntax::read_source(&file).unwrap_or_default();
+        while rx.recv().is_ok() {
+            // one save is several events: let them settle
+            std::thread::sleep(Duration::from_millis(60));
+            while rx.try_recv().is_ok() {}
+            let Ok(text) = crate::syntax::read_source(&file) else {
+                continue;
+            };
+            if text == last {
+                continue;
+            }
+            last = text.clone();
+            let result = evaluate(&text, &file, &file.display().to_string());
+            let event = json!({"kind": "file", "text": text, "result": result}).to_string();
+            clients
+                .lock()
+                .map(|mut c| c.retain(|tx| tx.send(event.clone()).is_ok()))
+                .ok();
+        }
+    });
+    Some(watcher)
+}
+
+fn header(k: &str, v: &str) -> tiny_http::Header {
+    tiny_http::Header::from_bytes(k.as_bytes(), v.as_bytes()).expect("ASCII header")
+}
+
+fn reply(request: tiny_http::Request, status: u16, kind: &str, body: String) {
+    let r = tiny_http::Response::from_string(body)
+        .with_status_code(status)
+        .with_header(header("Content-Type", kind))
+        .with_header(header("Cache-Control", "no-store"));
+    let _ = request.respond(r);
+}
+
+/// A Host header other than this machine's loopback names is refused: a
+/// page elsewhere cannot reach the server by renaming itself (DNS
+/// rebinding).
+fn host_ok(request: &tiny_http::Request, port: u16) -> bool {
+    request
+        .headers()
+        .iter()
+        .find(|h| h.field.equiv("Host"))
+        .is_none_or(|h| {
+            let host = h.value.as_str();
+            ["127.0.0.1", "localhost", "[::1]"]
+                .iter()
+                .any(|name| host == *name || host == format!("{name}:{port}"))
+        })
+}
+
+fn handle(mut request: tiny_http::Request, file: &Path, name: &str, clients: &Clients, port: u16) {
+    use tiny_http::Method;
+    if !host_ok(&request, port) {
+        return reply(
+            request,
+            403,
+            "text/plain",
+            "blk serve answers on localhost only\n".into(),
+        );
+    }
+    let url = request.url().split('?').next().unwrap_or("").to_string();
+    match (request.method(), url.as_str()) {
+        (Method::Get, "/") => reply(request, 200, "text/html; charset=utf-8", page(name)),
+        (Method::Get, "/editor.js") => reply(request, 200, "text/javascript", EDITOR_JS.into()),
+        (Method::Get, "/app.js") => reply(request, 200, "text/javascript", APP_JS.into()),
+        (Method::Get, "/app.css") => reply(request, 200, "text/css", APP_CSS.into()),
+        (Method::Get, "/source") => match crate::syntax::read_source(file) {
+            Ok(text) => reply(
+                request,
+                200,
+                "application/json",
+                json!({"file": name, "text": text}).to_string(),
+            ),
+            Err(e) => reply(
+                request,
+                500,
+                "text/plain",
+                format!("cannot read {name}: {e}\n"),
+            ),
+        },
+        (Method::Post, "/eval") => match body(&mut request) {
+            Ok(text) => {
+                let result = evaluate(&text, file, name);
+                reply(request, 200, "application/json", result.to_string())
+            }
+            Err(e) => reply(request, 400, "text/plain", e),
+        },
+        (Method::Post, "/save") => match body(&mut request) {
+            Ok(text) => match crate::write::atomic_write(file, |w| w.write_all(text.as_bytes())) {
+                Ok(()) => reply(
+                    request,
+                    200,
+                    "application/json",
+                    json!({"saved": name}).to_string(),
+                ),
+                Err(e) => reply(
+                    request,
+                    500,
+                    "text/plain",
+                    format!("cannot save {name}: {e}\n"),
+                ),
+            },
+            Err(e) => reply(request, 400, "text/plain", e),
+        },
+        (Method::Get, "/events") => {
+            let (tx, rx) = mpsc::channel();
+            if let Ok(mut c) = clients.lock() {
+                c.push(tx);
+            }
+            // the response by hand: each event is written and flushed at
+            // once (a chunked body would wait for 8 KiB)
+            let mut w = request.into_writer();
+            let _ = stream_events(&mut *w, &rx);
+        }
+        _ => reply(request, 404, "text/plain", format!("no page {url}\n")),
+    }
+}
+
+/// A request body as text, at most the size of a script.
+fn body(request: &mut tiny_http::Request) -> Result<String, String> {
+    let limit = crate::syntax::max_source_bytes();
+    let mut text = String::new();
+    request
+        .as_reader()
+        .take(limit + 1)
+        .read_to_string(&mut text)
+        .map_err(|e| format!("the body is not text: {e}\n"))?;
+    if text.len() as u64 > limit {
+        return Err("the script is larger than a script may be\n".into());
+    }
+    Ok(text)
+}
+
+/// The events of one client as `text/event-stream`: each message a
+/// `data:` line, a comment every 15 s to keep the connection open; until
+/// the client goes away (a write fails) or the server stops.
+fn stream_events(w: &mut dyn std::io::Write, rx: &mpsc::Receiver<String>) -> std::io::Result<()> {
+    w.write_all(
+        b"HTTP/1.1 200 OK\r\nContent-Type: text/event-stream\r\nCache-Control: no-store\r\nConnection: close\r\n\r\n: connected\n\n",
+    )?;
+    w.flush()?;
+    loop {
+        let chunk = match rx.recv_timeout(Duration::from_secs(15)) {
+            Ok(msg) => format!("data: {msg}\n\n"),
+            Err(mpsc::RecvTimeoutError::Timeout) => ": ping\n\n".to_string(),
+            Err(mpsc::RecvTimeoutError::Disconnected) => return Ok(()),
+        };
+        w.write_all(chunk.as_bytes())?;
+        w.flush()?;
+    }
+}
+
+/// The page, with the language's words for the editor's highlighting.
+fn page(name: &str) -> String {
+    let names = json!({
+        "file": name,
+        "keywords": crate::names::KEYWORDS.iter().map(|k| k.word).collect::<Vec<_>>(),
+        "builtins": crate::eval::BUILTINS.iter().map(|b| b.name).collect::<Vec<_>>(),
+    });
+    // `</` cannot end the script element early
+    let names = names.to_string().replace("</", "<\\/");
+    PAGE.replace("{{NAMES}}", &names)
+        .replace("{{FILE}}", &html_escape(name))
+}
+
+fn html_escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// Runs a text as the file would run (its folder for relative paths and
+/// modules) in preview mode: every mesh built, no file written. The
+/// picture, what it shows, the counts, what `print` printed and the
+/// diagnostics (offsets in UTF-16 units, as the editor counts).
+pub fn evaluate(text: &str, file: &Path, name: &str) -> Json {
+    let dir = file
+        .parent()
+        .map_or_else(|| PathBuf::from("."), Path::to_path_buf);
+    let mut session = Session::new(Options {
+        out_dir: std::env::temp_dir(),
+        source_dir: dir.clone(),
+        project_dir: dir,
+        script_file: Some(file.to_path_buf()),
+        preview: true,
+        ..Options::default()
+    });
+    let t0 = Instant::now();
+    let diags = session.run_named(name, text);
+    let printed = session.take_output();
+    let failed = diags.iter().any(|d| d.severity == Severity::Error);
+    let preview = if failed {
+        crate::eval::Preview::default()
+    } else {
+        session.preview()
+    };
+    let ms = t0.elapsed().as_secs_f64() * 1e3;
+    json!({
+        "ok": !failed,
+        "shown": preview.shown,
+        "svg": preview.svg,
+        "nodes": preview.nodes,
+        "cells": preview.cells,
+        "cell_kind": preview.cell_kind,
+        "printed": printed,
+        "diagnostics": diags.iter().map(|d| diagnostic_json(d, text)).collect::<Vec<_>>(),
+        "rendered": crate::diag::render_sources(&diags, &session.sources, false),
+        "ms": (ms * 10.0).round() / 10.0,
+    })
+}
+
+/// A diagnostic at its primary span in the editor's text (a span in a
+/// module is shown at the start, naming the module).
+fn diagnostic_json(d: &Diagnostic, text: &str) -> Json {
+    let span = d.primary_span().unwrap_or_default();
+    let inside = span.end <= text.len();
+    let (from, to) = if inside {
+        (utf16_at(text, span.start), utf16_at(text, span.end))
+    } else {
+        (0, 0)
+    };
+    let mut message = format!("{}: {}", d.code, d.message);
+    if let Some(h) = &d.help {
+        message.push_str(&format!("\nhelp: {h}"));
+    }
+    json!({
+        "from": from,
+        "to": to.max(from),
+        "severity": match d.severity { Severity::Error => "error", Severity::Warning => "warning" },
+        "code": d.code,
+        "message": message,
+    })
+}
+
+/// The UTF-16 offset of byte `at` of `text`.
+fn utf16_at(text: &str, at: usize) -> usize {
+    let mut at = at.min(text.len());
+    while !text.is_char_boundary(at) {
+        at -= 1;
+    }
+    text[..at].encode_utf16().count()
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn offsets_count_utf16_units() {
+        assert_eq!(super::utf16_at("ab", 1), 1);
+        // `é` is two bytes and one unit, `😀` four bytes and two units
+        assert_eq!(super::utf16_at("é😀x", 6), 3);
+        assert_eq!(super::utf16_at("é😀x", 99), 4);
+    }
+}

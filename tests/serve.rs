@@ -1,0 +1,264 @@
+//! `blk serve` (docs/serve.md): the page's answers over HTTP, the loopback
+//! rule, and the page itself in a real browser (Debian chromium driven by
+//! playwright-core from `web/`, both installed by scripts/ci/install-deps.sh;
+//! `BLK_SKIP_BROWSER=1` skips the browser part, loudly). Screenshots go to
+//! `target/web-artefacts/`.
+
+mod common;
+
+use std::io::{BufRead, BufReader, Read, Write};
+use std::net::TcpStream;
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+
+const ROOT: &str = env!("CARGO_MANIFEST_DIR");
+
+/// A running `blk serve`, stopped when dropped.
+struct Server {
+    child: Child,
+    port: u16,
+}
+
+impl Drop for Server {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+fn serve(file: &Path) -> Server {
+    let mut child = common::blk()
+        .args(["serve", "--port", "0"])
+        .arg(file)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("blk serve");
+    let mut line = String::new();
+    BufReader::new(child.stdout.take().expect("stdout"))
+        .read_line(&mut line)
+        .expect("address line");
+    let port = line
+        .split("127.0.0.1:")
+        .nth(1)
+        .and_then(|r| r.split('/').next())
+        .and_then(|p| p.parse().ok())
+        .unwrap_or_else(|| panic!("no address in {line:?}"));
+    Server { child, port }
+}
+
+/// One HTTP/1.0 request: the body comes whole, not chunked, and the
+/// connection closes after it.
+fn http(port: u16, method: &str, path: &str, host: &str, body: &str) -> (u16, String) {
+    let mut s = TcpStream::connect(("127.0.0.1", port)).expect("connect");
+    write!(
+        s,
+        "{method} {path} HTTP/1.0\r\nHost: {host}\r\nConnection: close\r\nContent-Length: {}\r\n\r\n{body}",
+        body.len()
+    )
+    .expect("request");
+    let mut raw = String::new();
+    s.read_to_string(&mut raw).expect("response");
+    let status = raw[9..12].parse().expect("status");
+    let body = raw.split_once("\r\n\r\n").map_or("", |b| b.1).to_string();
+    (status, body)
+}
+
+/// The channel script with its module, in a scratch folder.
+fn channel_copy(dir: &Path) -> PathBuf {
+    std::fs::create_dir_all(dir.join("lib")).expect("lib");
+    std::fs::copy(
+        Path::new(ROOT).join("scripts/lib/columns.blk"),
+        dir.join("lib/columns.blk"),
+    )
+    .expect("module");
+    let file = dir.join("channel_loop.blk");
+    std::fs::copy(Path::new(ROOT).join("scripts/channel_loop.blk"), &file).expect("script");
+    file
+}
+
+/// The node count `blk run` reports for the script's network.
+fn nodes_by_blk_run(file: &Path, set: &[&str]) -> usize {
+    let out = common::scratch("serve-run");
+    let mut c = common::blk();
+    c.arg("run").arg(file).arg("--out").arg(out.path());
+    for s in set {
+        c.args(["--set", s]);
+    }
+    let o = c.output().expect("blk run");
+    assert!(o.status.success(), "{}", common::stderr(&o));
+    let text = common::stdout(&o);
+    let line = text
+        .lines()
+        .find(|l| l.starts_with("wrote channel_loop.vtu ("))
+        .expect("wrote line");
+    line["wrote channel_loop.vtu (".len()..]
+        .split(' ')
+        .next()
+        .expect("count")
+        .replace(',', "")
+        .parse()
+        .expect("number")
+}
+
+#[test]
+fn the_server_answers_with_pictures_and_diagnostics_and_only_on_loopback() {
+    let dir = common::scratch("serve-http");
+    let file = channel_copy(dir.path());
+    let want = nodes_by_blk_run(&file, &[]);
+    let server = serve(&file);
+    let (status, page) = http(server.port, "GET", "/", "127.0.0.1", "");
+    assert_eq!(status, 200);
+    assert!(page.contains("<script src=\"/editor.js\">"), "{page}");
+    assert!(
+        page.contains("\"keywords\":[\"let\""),
+        "the page carries the keywords"
+    );
+    let (status, js) = http(server.port, "GET", "/editor.js", "localhost", "");
+    assert_eq!(status, 200);
+    assert!(js.contains("BlkEditor"));
+    // the script as it is: the picture of the network and blk run's count
+    let text = std::fs::read_to_string(&file).expect("script");
+    let (status, body) = http(server.port, "POST", "/eval", "localhost", &text);
+    assert_eq!(status, 200);
+    let r: serde_json::Value = serde_json::from_str(&body).expect("json");
+    assert_eq!(r["ok"], true, "{r}");
+    assert_eq!(r["nodes"].as_u64(), Some(want as u64));
+    assert_eq!(r["shown"], "network of 30 blocks");
+    assert!(r["svg"].as_str().is_some_and(|s| s.starts_with("<svg")));
+    // preview mode writes nothing
+    assert!(!dir.path().join("channel_loop.vtu").exists());
+    assert!(!dir.path().join("case").exists());
+    // an error: code, message and the span in the editor's UTF-16 units
+    let bad = "# é😀\nprnt x\n";
+    let (_, body) = http(server.port, "POST", "/eval", "localhost", bad);
+    let r: serde_json::Value = serde_json::from_str(&body).expect("json");
+    assert_eq!(r["ok"], false);
+    let d = &r["diagnostics"][0];
+    assert_eq!(d["code"], "blk::parse");
+    assert_eq!(
+        (d["from"].as_u64(), d["to"].as_u64()),
+        (Some(6), Some(10)),
+        "{d}"
+    );
+    assert!(d["message"]
+        .as_str()
+        .is_some_and(|m| m.contains("did you mean `print`?")));
+    // another host name is refused (DNS rebinding), and so is a non-loopback bind
+    let (status, _) = http(server.port, "GET", "/", "evil.example", "");
+    assert_eq!(status, 403);
+    let o = common::blk()
+        .args(["serve", "--bind", "0.0.0.0"])
+        .arg(&file)
+        .output()
+        .expect("blk serve");
+    assert_eq!(common::code(&o), 2);
+    assert!(
+        common::stderr(&o).contains("loopback only"),
+        "{}",
+        common::stderr(&o)
+    );
+    // saving from the page writes the file
+    let edited = text.replace("param n = 16", "param n = 24");
+    let (status, _) = http(server.port, "POST", "/save", "localhost", &edited);
+    assert_eq!(status, 200);
+    assert_eq!(std::fs::read_to_string(&file).expect("saved"), edited);
+}
+
+#[test]
+fn the_page_redraws_in_a_real_browser() {
+    if std::env::var("BLK_SKIP_BROWSER").as_deref() == Ok("1") {
+        eprintln!("!!! BLK_SKIP_BROWSER=1: SKIPPING the browser test of blk serve !!!");
+        return;
+    }
+    let dir = common::scratch("serve-browser");
+    let file = channel_copy(dir.path());
+    let want = nodes_by_blk_run(&file, &[]);
+    let coarse = nodes_by_blk_run(&file, &["n=8"]);
+    let server = serve(&file);
+    let artefacts = Path::new(ROOT).join("target/web-artefacts");
+    std::fs::create_dir_all(&artefacts).expect("artefacts");
+    let o = Command::new("node")
+        .arg(Path::new(ROOT).join("tests/web/page.mjs"))
+        .arg(format!("http://127.0.0.1:{}/", server.port))
+        .arg(&file)
+        .arg(&artefacts)
+        .output()
+        .expect("node (installed by scripts/ci/install-deps.sh)");
+    let out = common::stdout(&o);
+    assert!(
+        o.status.success(),
+        "the page test failed:\n{}\n{out}",
+        common::stderr(&o)
+    );
+    let seen: serde_json::Value =
+        serde_json::from_str(out.lines().last().expect("json line")).expect("json");
+    // the first picture shows what blk run makes
+    assert_eq!(seen["first"]["nodes"].as_u64(), Some(want as u64), "{seen}");
+    assert!(seen["first"]["svg"].as_u64() > Some(10_000), "{seen}");
+    assert!(
+        seen["first"]["highlighted"].as_u64() > Some(50),
+        "no highlighting: {seen}"
+    );
+    // an edit in the page: the new block (3 × 3 elements, 16 nodes) drawn
+    assert_eq!(seen["edited"]["nodes"], 16, "{seen}");
+    assert_eq!(seen["edited"]["shown"], "block Extra", "{seen}");
+    // a typo: squiggle on it, message with the code and the fix, stale picture
+    assert_eq!(seen["error"]["squiggle"], "prnt", "{seen}");
+    assert_eq!(seen["error"]["stale"], true, "{seen}");
+    let tip = seen["error"]["tooltip"].as_str().unwrap_or("");
+    assert!(
+        tip.contains("blk::parse") && tip.contains("did you mean `print`?"),
+        "{tip}"
+    );
+    // a save by another editor: redrawn with the new number
+    assert_eq!(
+        seen["saved"]["nodes"].as_u64(),
+        Some(coarse as u64),
+        "{seen}"
+    );
+    // labels stay readable when zoomed, and switch off
+    let (a, b) = (
+        seen["zoom"]["before"].as_f64().unwrap_or(0.0),
+        seen["zoom"]["after"].as_f64().unwrap_or(0.0),
+    );
+    assert!(
+        a > 0.0 && (b - a).abs() < 0.25 * a,
+        "label height {a} → {b}"
+    );
+    assert_eq!(seen["labels_hidden"], true);
+    assert_eq!(seen["page_errors"], serde_json::json!([]), "{seen}");
+}
+
+/// The editor bundle in the binary is what `npm run build` makes of
+/// web/src/editor.js with the locked packages (esbuild is deterministic).
+#[test]
+fn the_embedded_editor_is_built_from_its_source() {
+    if std::env::var("BLK_SKIP_BROWSER").as_deref() == Ok("1") {
+        eprintln!("!!! BLK_SKIP_BROWSER=1: SKIPPING the editor bundle check !!!");
+        return;
+    }
+    let web = Path::new(ROOT).join("web");
+    let out = common::scratch("serve-bundle");
+    let bundle = out.path().join("editor.js");
+    let o = Command::new(web.join("node_modules/.bin/esbuild"))
+        .current_dir(&web)
+        .args([
+            "src/editor.js",
+            "--bundle",
+            "--minify",
+            "--format=iife",
+            "--global-name=BlkEditor",
+            "--legal-comments=eof",
+        ])
+        .arg(format!("--outfile={}", bundle.display()))
+        .output()
+        .expect("esbuild (npm ci in web/, by scripts/ci/install-deps.sh)");
+    assert!(o.status.success(), "{}", common::stderr(&o));
+    let made = std::fs::read(&bundle).expect("bundle");
+    let kept = std::fs::read(web.join("dist/editor.js")).expect("web/dist/editor.js");
+    assert!(
+        made == kept,
+        "web/dist/editor.js is out of date: run `npm run build` in web/"
+    );
+}

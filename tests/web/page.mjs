@@ -1,0 +1,83 @@
+// The page of `blk serve` in a real browser (Debian chromium through
+// playwright-core), run by tests/serve.rs:
+//   node tests/web/page.mjs URL FILE ARTEFACTS
+// FILE is the script the server serves (its folder is a scratch copy).
+// Prints one JSON line of what it saw; exits 1 on the first failed check.
+import { chromium } from "../../web/node_modules/playwright-core/index.mjs";
+import fs from "node:fs";
+
+const [url, file, artefacts] = process.argv.slice(2);
+const seen = {};
+const fail = (what) => { console.error("FAIL: " + what); console.log(JSON.stringify(seen)); process.exit(1); };
+const browser = await chromium.launch({
+  executablePath: process.env.BLK_CHROMIUM || "/usr/bin/chromium",
+  args: ["--no-sandbox", "--headless=new"],
+});
+try {
+  const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+  const errors = [];
+  page.on("pageerror", (e) => errors.push(String(e)));
+  await page.goto(url);
+  // the first picture: the script as it is on disk
+  await page.waitForSelector("#picture svg", { timeout: 20000 });
+  await page.waitForFunction(() => document.querySelector("#status").dataset.state === "ok");
+  seen.first = {
+    nodes: Number(await page.$eval("#stats", (e) => e.dataset.nodes)),
+    cells: Number(await page.$eval("#stats", (e) => e.dataset.cells)),
+    svg: (await page.$eval("#picture", (e) => e.innerHTML)).length,
+    highlighted: await page.$$eval(".cm-content span", (s) => s.length),
+  };
+  await page.screenshot({ path: `${artefacts}/first.png` });
+
+  // an edit in the page: the divisions double, the picture is redrawn
+  const before = await page.$eval("#picture", (e) => e.innerHTML);
+  await page.click(".cm-content");
+  await page.keyboard.press("Control+End");
+  await page.keyboard.type("\nblock Extra = quad((0, -2), (1, -2), (1, -1), (0, -1)) divisions [3, 3, 3, 3]\nwrite Extra \"extra.svg\"\n");
+  await page.waitForFunction((b) => document.querySelector("#picture").innerHTML !== b
+      && document.querySelector("#status").dataset.state === "ok", before, { timeout: 20000 });
+  seen.edited = {
+    nodes: Number(await page.$eval("#stats", (e) => e.dataset.nodes)),
+    shown: await page.$eval("#shown", (e) => e.textContent),
+  };
+  await page.screenshot({ path: `${artefacts}/edited.png` });
+
+  // an error: a squiggle at the span, the message on hover, the last
+  // good picture kept and marked stale
+  await page.keyboard.type("prnt Extra\n");
+  await page.waitForSelector(".cm-lintRange-error", { timeout: 20000 });
+  seen.error = {
+    stale: await page.$eval("#picture", (e) => e.classList.contains("stale")),
+    squiggle: await page.$eval(".cm-lintRange-error", (e) => e.textContent),
+    status: await page.$eval("#status", (e) => e.textContent),
+  };
+  await page.hover(".cm-lintRange-error");
+  await page.waitForSelector(".cm-tooltip-lint", { timeout: 10000 });
+  seen.error.tooltip = await page.$eval(".cm-tooltip-lint", (e) => e.textContent);
+  await page.screenshot({ path: `${artefacts}/error.png` });
+
+  // another editor saves the file: the page takes the new text and redraws
+  // (once the page's own edits are gone: unsaved edits win over the disk)
+  await page.evaluate(() => window.blkPage.editor.setText(window.blkPage.diskText()));
+  const disk = fs.readFileSync(file, "utf8").replace("param n = 16", "param n = 8");
+  fs.writeFileSync(file, disk);
+  await page.waitForFunction(() => document.querySelector(".cm-content").textContent.includes("param n = 8"), null, { timeout: 20000 });
+  await page.waitForFunction((n) => Number(document.querySelector("#stats").dataset.nodes) !== n
+      && document.querySelector("#status").dataset.state === "ok", seen.first.nodes, { timeout: 20000 });
+  seen.saved = { nodes: Number(await page.$eval("#stats", (e) => e.dataset.nodes)) };
+
+  // labels switch off; zooming keeps them readable (same size on screen)
+  const size0 = await page.$eval("#divisions text", (t) => t.getBoundingClientRect().height);
+  await page.mouse.move(1000, 400);
+  for (let i = 0; i < 5; i++) await page.mouse.wheel(0, -200);
+  await page.waitForTimeout(200);
+  const size1 = await page.$eval("#divisions text", (t) => t.getBoundingClientRect().height);
+  seen.zoom = { before: size0, after: size1 };
+  await page.click("[data-layer=divisions]");
+  seen.labels_hidden = await page.$eval("#divisions", (g) => getComputedStyle(g).display === "none");
+  await page.screenshot({ path: `${artefacts}/zoomed.png` });
+  seen.page_errors = errors;
+} finally {
+  await browser.close();
+}
+console.log(JSON.stringify(seen));

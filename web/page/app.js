@@ -1,0 +1,160 @@
+// The page of `blk serve`: the script on the left (BlkEditor, CodeMirror),
+// the mesh on the right, redrawn after every edit (debounced) and on every
+// save of the file by another editor (server-sent events). A broken edit
+// keeps the last good picture, marked stale.
+"use strict";
+const names = JSON.parse(document.getElementById("names").textContent);
+const picture = document.getElementById("picture");
+const status = document.getElementById("status");
+let diskText = null;     // the file's text as last read or saved
+let zoom = null;         // the viewBox the user chose, kept across redraws
+let natural = null;      // the picture's own viewBox
+let pending = null, running = false, again = false;
+
+const editor = BlkEditor.create(document.getElementById("editor"), "", {
+  keywords: names.keywords,
+  builtins: names.builtins,
+  onChange: () => schedule(),
+  onSave: save,
+});
+
+function schedule() {
+  clearTimeout(pending);
+  pending = setTimeout(evaluate, 250);
+}
+
+async function evaluate() {
+  if (running) { again = true; return; }
+  running = true;
+  status.dataset.state = "running";
+  status.textContent = "running…";
+  try {
+    const r = await fetch("/eval", { method: "POST", body: editor.text() });
+    show(await r.json());
+  } catch (e) {
+    status.dataset.state = "error";
+    status.textContent = "the server does not answer";
+  }
+  running = false;
+  if (again) { again = false; evaluate(); }
+}
+
+function show(result) {
+  editor.setDiagnostics(result.diagnostics);
+  const errors = result.diagnostics.filter((d) => d.severity === "error").length;
+  status.dataset.state = result.ok ? "ok" : "error";
+  status.textContent = result.ok
+    ? `ok in ${result.ms} ms`
+    : `${errors} error${errors === 1 ? "" : "s"}`;
+  document.getElementById("output").textContent = (result.printed || "") + (result.rendered || "");
+  if (!result.ok) {
+    picture.classList.add("stale");
+    return;
+  }
+  picture.classList.remove("stale");
+  const stats = document.getElementById("stats");
+  stats.dataset.nodes = result.nodes;
+  stats.dataset.cells = result.cells;
+  stats.textContent = result.cells ? `${result.nodes} nodes, ${result.cells} ${result.cell_kind}` : "";
+  document.getElementById("shown").textContent = result.shown;
+  if (result.svg) {
+    picture.innerHTML = result.svg;
+    const svg = picture.querySelector("svg");
+    svg.removeAttribute("width");
+    svg.removeAttribute("height");
+    const vb = svg.getAttribute("viewBox").split(" ").map(Number);
+    const same = natural && natural.every((x, i) => Math.abs(x - vb[i]) < 1e-9);
+    natural = vb;
+    if (!same) zoom = null;
+    apply();
+  } else {
+    picture.innerHTML = "";
+  }
+}
+
+/// The view box (pan and zoom) and label sizes that stay readable.
+function apply() {
+  const svg = picture.querySelector("svg");
+  if (!svg || !natural) return;
+  const vb = zoom || natural;
+  svg.setAttribute("viewBox", vb.join(" "));
+  const k = vb[2] / natural[2];          // < 1 when zoomed in
+  // labels and vertex markers keep their size on screen at any zoom
+  for (const [id, size] of [["divisions", 12], ["vertices", 11]]) {
+    const g = svg.querySelector("#" + id);
+    if (!g) continue;
+    g.querySelectorAll("text").forEach((t) => { t.style.fontSize = `${size * k}px`; });
+    g.querySelectorAll("circle, rect, polygon").forEach((m) => {
+      m.style.transformBox = "fill-box";
+      m.style.transformOrigin = "center";
+      m.style.transform = `scale(${k})`;
+    });
+  }
+  // the legend belongs to the whole picture: shown when it is whole
+  const legend = svg.querySelector("#legend");
+  if (legend) legend.style.visibility = k < 0.98 ? "hidden" : "";
+}
+
+picture.addEventListener("wheel", (e) => {
+  const svg = picture.querySelector("svg");
+  if (!svg || !natural) return;
+  e.preventDefault();
+  const vb = (zoom || natural).slice();
+  const r = svg.getBoundingClientRect();
+  const s = Math.min(r.width / vb[2], r.height / vb[3]);
+  const cx = vb[0] + (e.clientX - r.left - (r.width - vb[2] * s) / 2) / s;
+  const cy = vb[1] + (e.clientY - r.top - (r.height - vb[3] * s) / 2) / s;
+  const f = e.deltaY > 0 ? 1.2 : 1 / 1.2;
+  zoom = [cx - (cx - vb[0]) * f, cy - (cy - vb[1]) * f, vb[2] * f, vb[3] * f];
+  apply();
+}, { passive: false });
+
+let drag = null;
+picture.addEventListener("mousedown", (e) => { drag = { x: e.clientX, y: e.clientY, vb: (zoom || natural || []).slice() }; });
+window.addEventListener("mouseup", () => { drag = null; });
+window.addEventListener("mousemove", (e) => {
+  const svg = picture.querySelector("svg");
+  if (!drag || !svg || !natural) return;
+  const r = svg.getBoundingClientRect();
+  const s = Math.min(r.width / drag.vb[2], r.height / drag.vb[3]);
+  zoom = [drag.vb[0] - (e.clientX - drag.x) / s, drag.vb[1] - (e.clientY - drag.y) / s, drag.vb[2], drag.vb[3]];
+  apply();
+});
+picture.addEventListener("dblclick", () => { zoom = null; apply(); });
+document.getElementById("fit").addEventListener("click", () => { zoom = null; apply(); });
+
+for (const box of document.querySelectorAll("[data-layer]")) {
+  box.addEventListener("change", () => {
+    picture.classList.toggle("hide-" + box.dataset.layer, !box.checked);
+  });
+}
+
+async function save(text) {
+  const r = await fetch("/save", { method: "POST", body: text });
+  if (r.ok) { diskText = text; status.textContent = "saved"; }
+}
+
+async function start() {
+  const r = await fetch("/source");
+  const src = await r.json();
+  diskText = src.text;
+  editor.setText(src.text);
+  evaluate();
+  const events = new EventSource("/events");
+  events.onmessage = (m) => {
+    const ev = JSON.parse(m.data);
+    if (ev.kind !== "file") return;
+    // the editor's own unsaved edits win over the disk
+    if (editor.text() === diskText || editor.text() === ev.text) {
+      diskText = ev.text;
+      editor.setText(ev.text);
+      show(ev.result);
+    } else {
+      diskText = ev.text;
+      status.textContent = "the file changed on disk (your edits are kept)";
+    }
+  };
+}
+// for the browser tests (tests/web/page.mjs)
+window.blkPage = { editor, diskText: () => diskText };
+start();
