@@ -227,6 +227,35 @@ fn the_page_redraws_in_a_real_browser() {
         "label height {a} → {b}"
     );
     assert_eq!(seen["labels_hidden"], true);
+    // the variant table of N = [12, 6, 7, 11]: 120 rows (docs/design.md §3.3)
+    let v = &seen["variants"];
+    assert_eq!(v["rows"], 120, "{v}");
+    assert!(
+        v["head"]
+            .as_str()
+            .is_some_and(|h| h.contains("120 variants")),
+        "{v}"
+    );
+    let sorted: Vec<u64> = v["sorted"]
+        .as_array()
+        .map(|a| a.iter().filter_map(|x| x.as_u64()).collect())
+        .unwrap_or_default();
+    assert_eq!(sorted.len(), 120);
+    assert!(
+        sorted.windows(2).all(|w| w[0] <= w[1]),
+        "not sorted by elements: {sorted:?}"
+    );
+    // the paper's Fig. 8 row, drawn: 77 elements, 96 nodes
+    assert_eq!(
+        v["picked"]["line"], "refine B with pair(n = [4, 3, 1, 4, 3, 3], corner = 0)",
+        "{v}"
+    );
+    assert_eq!(
+        (v["picked"]["cells"].as_u64(), v["picked"]["nodes"].as_u64()),
+        (Some(77), Some(96)),
+        "{v}"
+    );
+    assert_eq!(v["inserted"], "ok", "{v}");
     assert_eq!(seen["page_errors"], serde_json::json!([]), "{seen}");
 }
 

@@ -19,6 +19,16 @@ pub struct Preview {
 }
 
 impl Session {
+    /// The variant families of the run (`variants B with …`), in block
+    /// order: the page's clickable tables.
+    pub fn families(&self) -> Vec<Rc<Family>> {
+        self.block_order
+            .iter()
+            .filter_map(|b| self.blocks.get(name_key(b)))
+            .filter_map(|st| st.variants.clone())
+            .collect()
+    }
+
     /// The picture of the run: the last 2D mesh written, else the last 2D
     /// block defined.
     pub fn preview(&mut self) -> Preview {

@@ -303,8 +303,10 @@ pub fn evaluate(text: &str, file: &Path, name: &str) -> Json {
     } else {
         session.preview()
     };
+    let families: Vec<Json> = session.families().iter().map(|f| family_json(f)).collect();
     let ms = t0.elapsed().as_secs_f64() * 1e3;
     json!({
+        "variants": families,
         "ok": !failed,
         "shown": preview.shown,
         "svg": preview.svg,
@@ -315,6 +317,52 @@ pub fn evaluate(text: &str, file: &Path, name: &str) -> Json {
         "diagnostics": diags.iter().map(|d| diagnostic_json(d, text)).collect::<Vec<_>>(),
         "rendered": crate::diag::render_sources(&diags, &session.sources, false),
         "ms": (ms * 10.0).round() / 10.0,
+    })
+}
+
+/// The most rows of a variant table the page gets (the best first, by the
+/// paper's measure, then the family's order).
+pub const MAX_VARIANT_ROWS: usize = 5000;
+
+/// A variant family for the page: what `refine` needs to take a row (the
+/// block, the template, its orientation) and the rows.
+fn family_json(f: &crate::build::Family) -> Json {
+    let mut order: Vec<usize> = (0..f.variants.len()).collect();
+    // the rows that matter most first, when there are more than are sent
+    order.sort_by(|&a, &b| {
+        let key = |i: usize| {
+            f.variants[i]
+                .min_block_angle_deg
+                .unwrap_or(f64::NEG_INFINITY)
+        };
+        key(b).total_cmp(&key(a)).then(a.cmp(&b))
+    });
+    order.truncate(MAX_VARIANT_ROWS);
+    order.sort_unstable();
+    let rows: Vec<Json> = order
+        .iter()
+        .map(|&i| {
+            let v = &f.variants[i];
+            json!({
+                "index": i + 1,
+                "n": v.internal,
+                "block_angle": v.min_block_angle_deg,
+                "min_angle": v.min_element_angle_deg,
+                "max_angle": v.max_element_angle_deg,
+                "elements": v.elements,
+                "size": v.size_ratio,
+            })
+        })
+        .collect();
+    json!({
+        "block": f.block,
+        "template": f.template,
+        "orientation": f.orientation,
+        "external": f.external,
+        "params": f.params,
+        "count": f.variants.len(),
+        "best": f.best.map(|b| b + 1),
+        "rows": rows,
     })
 }
 

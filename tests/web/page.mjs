@@ -76,6 +76,39 @@ try {
   await page.click("[data-layer=divisions]");
   seen.labels_hidden = await page.$eval("#divisions", (g) => getComputedStyle(g).display === "none");
   await page.screenshot({ path: `${artefacts}/zoomed.png` });
+  // a variant table: sorted by a column, a row drawn, its line inserted
+  await page.evaluate((t) => {
+    const v = window.blkPage.editor.view;
+    v.dispatch({ changes: { from: 0, to: v.state.doc.length, insert: t } });
+  }, "block B = quad((0, 0), (3, 0), (3, 2), (0, 2)) divisions [12, 6, 7, 11]\nvariants B with pair()\n");
+  await page.waitForSelector("#variants tr.row", { timeout: 20000 });
+  seen.variants = {
+    head: await page.$eval("#variant-head", (e) => e.textContent),
+    rows: await page.$$eval("#variants tr.row", (r) => r.length),
+  };
+  await page.click("#variants th[data-key=elements]");
+  seen.variants.sorted = await page.$$eval("#variants tr.row", (rows) =>
+    rows.map((r) => Number(r.children[r.children.length - 2].textContent)));
+  const cells = (r) => Array.from(r.children).map((c) => c.textContent);
+  const index = await page.$$eval("#variants tr.row", (rows) => {
+    const r = rows.find((r) => Array.from(r.children).slice(1, 7).map((c) => c.textContent).join(",") === "4,3,1,4,3,3");
+    return r ? r.dataset.index : null;
+  });
+  if (!index) fail("no row n = [4, 3, 1, 4, 3, 3]");
+  await page.click(`#variants tr.row[data-index="${index}"]`);
+  await page.waitForFunction(() => !document.querySelector("#variant-pick").hidden
+      && Number(document.querySelector("#stats").dataset.nodes) > 0, null, { timeout: 20000 });
+  seen.variants.picked = {
+    line: await page.$eval("#variant-line", (e) => e.textContent),
+    nodes: Number(await page.$eval("#stats", (e) => e.dataset.nodes)),
+    cells: Number(await page.$eval("#stats", (e) => e.dataset.cells)),
+  };
+  await page.screenshot({ path: `${artefacts}/variant.png` });
+  await page.click("#variant-insert");
+  await page.waitForFunction(() => document.querySelector(".cm-content").textContent.includes("refine B with pair(n = [4, 3, 1, 4, 3, 3]"), null, { timeout: 10000 });
+  await page.waitForFunction(() => document.querySelector("#status").dataset.state === "ok", null, { timeout: 20000 });
+  seen.variants.inserted = await page.$eval("#status", (e) => e.dataset.state);
+  void cells;
   seen.page_errors = errors;
 } finally {
   await browser.close();

@@ -39,8 +39,9 @@ async function evaluate() {
   if (again) { again = false; evaluate(); }
 }
 
-function show(result) {
+function show(result, keepTable) {
   editor.setDiagnostics(result.diagnostics);
+  if (!keepTable && result.ok) showVariants(result.variants || []);
   const errors = result.diagnostics.filter((d) => d.severity === "error").length;
   status.dataset.state = result.ok ? "ok" : "error";
   status.textContent = result.ok
@@ -155,6 +156,75 @@ async function start() {
     }
   };
 }
+// ---- variant tables: a row redraws the block with that internal vector
+let family = null, sortKey = "index", sortDir = "asc", chosen = null;
+
+function showVariants(families) {
+  const box = document.getElementById("variants");
+  family = families.length ? families[families.length - 1] : null;
+  box.hidden = !family;
+  document.getElementById("variant-pick").hidden = true;
+  chosen = null;
+  if (!family) return;
+  const f = family;
+  document.getElementById("variant-head").textContent =
+    `variants of ${f.block} with ${f.template} (${f.orientation}), N = [${f.external.join(", ")}]: ` +
+    `${f.count} variant${f.count === 1 ? "" : "s"}` +
+    (f.rows.length < f.count ? ` (the best ${f.rows.length} shown)` : "") + " — click a row to draw it";
+  drawTable();
+}
+
+function drawTable() {
+  const f = family;
+  const cols = [["index", "#"], ...f.params.map((p, i) => ["n" + i, p]),
+    ["block_angle", "block angle"], ["min_angle", "min element angle"],
+    ["max_angle", "max element angle"], ["elements", "elements"], ["size", "size"]];
+  const val = (r, k) => (k.startsWith("n") && k !== "n" && !isNaN(k.slice(1))) ? r.n[Number(k.slice(1))] : r[k];
+  const rows = f.rows.slice().sort((a, b) => {
+    const x = val(a, sortKey), y = val(b, sortKey);
+    const d = (x === null) - (y === null) || (x < y ? -1 : x > y ? 1 : 0);
+    return (sortDir === "asc" ? d : -d) || a.index - b.index;
+  });
+  const fmt = (x, k) => x === null || x === undefined ? "–"
+    : (typeof x === "number" && !Number.isInteger(x)) ? x.toFixed(k === "size" ? 3 : 2) : String(x);
+  const head = cols.map(([k, t]) => `<th data-key="${k}"${k === sortKey ? ` data-sort="${sortDir}"` : ""}>${t}</th>`).join("");
+  const body = rows.map((r) => `<tr class="row${r.index === f.best ? " best" : ""}${chosen === r.index ? " chosen" : ""}" data-index="${r.index}">` +
+    cols.map(([k]) => `<td>${fmt(val(r, k), k)}</td>`).join("") + "</tr>").join("");
+  const table = document.getElementById("variant-table");
+  table.innerHTML = `<table><thead><tr>${head}</tr></thead><tbody>${body}</tbody></table>`;
+  table.querySelectorAll("th").forEach((th) => th.addEventListener("click", () => {
+    const k = th.dataset.key;
+    sortDir = k === sortKey && sortDir === "asc" ? "desc" : "asc";
+    sortKey = k;
+    drawTable();
+  }));
+  table.querySelectorAll("tr.row").forEach((tr) => tr.addEventListener("click", () => pick(Number(tr.dataset.index))));
+}
+
+/// The block refined with one row's vector, drawn without changing the
+/// script; the line that does it is offered to insert.
+async function pick(index) {
+  const f = family;
+  const row = f.rows.find((r) => r.index === index);
+  if (!row) return;
+  chosen = index;
+  const line = `refine ${f.block} with ${f.template}(n = [${row.n.join(", ")}], ${f.orientation})`;
+  document.getElementById("variant-line").textContent = line;
+  document.getElementById("variant-pick").hidden = false;
+  drawTable();
+  const text = editor.text() + `\n${line}\nwrite ${f.block} "variant.svg"\n`;
+  const r = await fetch("/eval", { method: "POST", body: text });
+  const result = await r.json();
+  result.diagnostics = result.diagnostics.filter((d) => d.to <= editor.text().length);
+  show(result, true);
+}
+
+document.getElementById("variant-insert").addEventListener("click", () => {
+  const line = document.getElementById("variant-line").textContent;
+  const text = editor.text();
+  editor.view.dispatch({ changes: { from: text.length, insert: (text.endsWith("\n") ? "" : "\n") + line + "\n" } });
+});
+
 // for the browser tests (tests/web/page.mjs)
 window.blkPage = { editor, diskText: () => diskText };
 start();
