@@ -175,6 +175,26 @@ fn the_page_redraws_in_a_real_browser() {
     let file = channel_copy(dir.path());
     let want = nodes_by_blk_run(&file, &[]);
     let coarse = nodes_by_blk_run(&file, &["n=8"]);
+    // a 3D block with named faces, for the WebGL view
+    let solid = dir.path().join("solid.blk");
+    let solid_src = "block H = box((0, 0, 0), (2, 1, 1))\nrefine H with pair3d(n = [3, 2, 2, 2, 3, 2, 3], pattern = 4)\nface H[0] named \"inlet\" type patch\nface H[1] named \"outlet\" type patch\nface H[5] named \"lid\" type wall\n";
+    std::fs::write(&solid, format!("{solid_src}write H \"h.vtu\"\n")).expect("solid");
+    let solid_nodes = {
+        let out = common::scratch("serve-solid");
+        let text = common::run_file(&solid, out.path());
+        let line = text
+            .lines()
+            .find(|l| l.starts_with("wrote h.vtu ("))
+            .expect("wrote");
+        line["wrote h.vtu (".len()..]
+            .split(' ')
+            .next()
+            .expect("n")
+            .replace(',', "")
+            .parse::<u64>()
+            .expect("number")
+    };
+    std::fs::write(&solid, solid_src).expect("solid");
     let server = serve(&file);
     let artefacts = Path::new(ROOT).join("target/web-artefacts");
     std::fs::create_dir_all(&artefacts).expect("artefacts");
@@ -183,6 +203,7 @@ fn the_page_redraws_in_a_real_browser() {
         .arg(format!("http://127.0.0.1:{}/", server.port))
         .arg(&file)
         .arg(&artefacts)
+        .arg(&solid)
         .output()
         .expect("node (installed by scripts/ci/install-deps.sh)");
     let out = common::stdout(&o);
@@ -256,38 +277,63 @@ fn the_page_redraws_in_a_real_browser() {
         "{v}"
     );
     assert_eq!(v["inserted"], "ok", "{v}");
+    // the 3D view: blk run's node count, the named patches and the default one
+    let s = &seen["solid"];
+    assert_eq!(s["nodes"].as_u64(), Some(solid_nodes), "{s}");
+    let patches: Vec<&str> = s["patches"]
+        .as_array()
+        .map(|a| a.iter().filter_map(|p| p.as_str()).collect())
+        .unwrap_or_default();
+    for p in ["inlet", "outlet", "lid"] {
+        assert!(patches.contains(&p), "{patches:?}");
+    }
+    assert!(
+        patches.len() >= 4,
+        "the unnamed faces' default patch too: {patches:?}"
+    );
+    assert_eq!(s["turned"], true, "dragging did not turn the view: {s}");
+    assert_eq!(
+        s["clipped"], true,
+        "the clipping plane changed nothing: {s}"
+    );
     assert_eq!(seen["page_errors"], serde_json::json!([]), "{seen}");
 }
 
-/// The editor bundle in the binary is what `npm run build` makes of
-/// web/src/editor.js with the locked packages (esbuild is deterministic).
+/// The bundles in the binary are what `npm run build` makes of
+/// web/src/editor.js and viewer.js with the locked packages (esbuild is
+/// deterministic).
 #[test]
-fn the_embedded_editor_is_built_from_its_source() {
+fn the_embedded_bundles_are_built_from_their_sources() {
     if std::env::var("BLK_SKIP_BROWSER").as_deref() == Ok("1") {
         eprintln!("!!! BLK_SKIP_BROWSER=1: SKIPPING the editor bundle check !!!");
         return;
     }
     let web = Path::new(ROOT).join("web");
     let out = common::scratch("serve-bundle");
-    let bundle = out.path().join("editor.js");
-    let o = Command::new(web.join("node_modules/.bin/esbuild"))
-        .current_dir(&web)
-        .args([
-            "src/editor.js",
-            "--bundle",
-            "--minify",
-            "--format=iife",
-            "--global-name=BlkEditor",
-            "--legal-comments=eof",
-        ])
-        .arg(format!("--outfile={}", bundle.display()))
-        .output()
-        .expect("esbuild (npm ci in web/, by scripts/ci/install-deps.sh)");
-    assert!(o.status.success(), "{}", common::stderr(&o));
-    let made = std::fs::read(&bundle).expect("bundle");
-    let kept = std::fs::read(web.join("dist/editor.js")).expect("web/dist/editor.js");
-    assert!(
-        made == kept,
-        "web/dist/editor.js is out of date: run `npm run build` in web/"
-    );
+    for (source, global, kept) in [
+        ("src/editor.js", "BlkEditor", "dist/editor.js"),
+        ("src/viewer.js", "BlkViewer", "dist/viewer.js"),
+    ] {
+        let bundle = out.path().join(global);
+        let o = Command::new(web.join("node_modules/.bin/esbuild"))
+            .current_dir(&web)
+            .args([
+                source,
+                "--bundle",
+                "--minify",
+                "--format=iife",
+                &format!("--global-name={global}"),
+                "--legal-comments=eof",
+            ])
+            .arg(format!("--outfile={}", bundle.display()))
+            .output()
+            .expect("esbuild (npm ci in web/, by scripts/ci/install-deps.sh)");
+        assert!(o.status.success(), "{}", common::stderr(&o));
+        let made = std::fs::read(&bundle).expect("bundle");
+        let old = std::fs::read(web.join(kept)).expect("kept bundle");
+        assert!(
+            made == old,
+            "web/{kept} is out of date: run `npm run build` in web/"
+        );
+    }
 }

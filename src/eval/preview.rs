@@ -14,8 +14,80 @@ pub struct Preview {
     pub svg: Option<String>,
     pub nodes: usize,
     pub cells: usize,
-    /// `quads` (or `hexes` for a 3D mesh, not drawn yet).
+    /// `quads` or `hexes`.
     pub cell_kind: &'static str,
+    /// A 3D mesh's boundary, for the page's 3D view.
+    pub solid: Option<Boundary3d>,
+}
+
+/// A hex mesh's boundary as the 3D view draws it: the points it uses,
+/// its faces by patch, and the sub-block edges as node runs (those with 3
+/// or more than 4 sub-blocks around them apart: the singular edges).
+#[derive(Debug, Clone, Default)]
+pub struct Boundary3d {
+    /// x, y, z of each point used.
+    pub positions: Vec<f32>,
+    /// (name, OpenFOAM type, 4 point indices per face).
+    pub patches: Vec<(String, &'static str, Vec<u32>)>,
+    pub edges: Vec<Vec<u32>>,
+    pub singular: Vec<Vec<u32>>,
+}
+
+/// The 3D view's data of a hex mesh (its boundary faces as the writers
+/// label them).
+fn boundary_3d(
+    mesh: &crate::mesh::hex::HexMesh,
+    names: &crate::boundary::BoundaryNames,
+) -> Option<Boundary3d> {
+    let pm = write::polymesh::boundary_of_hexes(mesh, names).ok()?;
+    let mut out = Boundary3d::default();
+    let mut index: crate::fast_hash::FastMap<u32, u32> = Default::default();
+    let mut id = |n: u32, out: &mut Boundary3d| -> u32 {
+        *index.entry(n).or_insert_with(|| {
+            let p = mesh.nodes[n as usize];
+            out.positions.extend([p.x as f32, p.y as f32, p.z as f32]);
+            (out.positions.len() / 3 - 1) as u32
+        })
+    };
+    for (p, &(start, count)) in pm.ranges.iter().enumerate() {
+        let mut quads = Vec::with_capacity(4 * count);
+        for f in &pm.faces[start..start + count] {
+            for &n in f {
+                quads.push(id(n, &mut out));
+            }
+        }
+        out.patches
+            .push((pm.patches[p].name.clone(), pm.patches[p].kind.word(), quads));
+    }
+    // every sub-block edge once, with the number of sub-blocks around it
+    let mut runs: std::collections::BTreeMap<(u32, u32), (Vec<u32>, usize)> = Default::default();
+    for g in &mesh.grids {
+        let [a, b, c] = g.dims;
+        let mut edge = |run: Vec<u32>| {
+            let (s, e) = (run[0], run[run.len() - 1]);
+            runs.entry((s.min(e), s.max(e)))
+                .or_insert_with(|| (run, 0))
+                .1 += 1;
+        };
+        for (j, k) in [(0, 0), (b, 0), (0, c), (b, c)] {
+            edge((0..=a).map(|i| g.node(i, j, k)).collect());
+        }
+        for (i, k) in [(0, 0), (a, 0), (0, c), (a, c)] {
+            edge((0..=b).map(|j| g.node(i, j, k)).collect());
+        }
+        for (i, j) in [(0, 0), (a, 0), (0, b), (a, b)] {
+            edge((0..=c).map(|k| g.node(i, j, k)).collect());
+        }
+    }
+    for (_, (run, around)) in runs {
+        let ids: Vec<u32> = run.iter().map(|&n| id(n, &mut out)).collect();
+        if around == 3 || around > 4 {
+            out.singular.push(ids);
+        } else {
+            out.edges.push(ids);
+        }
+    }
+    Some(out)
 }
 
 impl Session {
@@ -34,12 +106,17 @@ impl Session {
     pub fn preview(&mut self) -> Preview {
         let mut candidates: Vec<(Value, Span)> = self.previewed.iter().cloned().collect();
         if candidates.is_empty() {
-            if let Some(b) = self.block_order.last() {
-                let v = if self.hex_blocks.contains_key(name_key(b)) {
-                    Value::HexBlock(b.clone())
-                } else {
-                    Value::Block(b.clone())
-                };
+            // the block defined last, 2D or 3D
+            let last_2d = self
+                .blocks
+                .iter()
+                .map(|(n, st)| (st.def_span.start, Value::Block(n.to_string())));
+            let last_3d = self
+                .hex_spans
+                .iter()
+                .filter(|(n, _)| self.hex_blocks.contains_key(&***n))
+                .map(|(n, sp)| (sp.start, Value::HexBlock(n.to_string())));
+            if let Some((_, v)) = last_2d.chain(last_3d).max_by_key(|(at, _)| *at) {
                 candidates.push((v, Span::default()));
             }
         }
@@ -85,6 +162,7 @@ impl Session {
                 nodes: view.point_count(),
                 cells: view.cell_count(),
                 cell_kind: "quads",
+                solid: None,
             })
         };
         match v {
@@ -128,12 +206,16 @@ impl Session {
             }
             Value::HexBlock(_) | Value::Solid(_) => {
                 let s = self.solid(v, span)?;
+                let Some(mesh) = s.mesh.as_ref() else {
+                    return Err(Fail::Poisoned);
+                };
                 Ok(Preview {
-                    shown: format!("{label}: the page draws 2D meshes; 3D is counted only"),
+                    shown: label,
                     svg: None,
-                    nodes: s.mesh.as_ref().map_or(0, |m| m.nodes.len()),
-                    cells: s.mesh.as_ref().map_or(0, |m| m.cells.len()),
+                    nodes: mesh.nodes.len(),
+                    cells: mesh.cells.len(),
                     cell_kind: "hexes",
+                    solid: boundary_3d(mesh, &boundary),
                 })
             }
             _ => Err(Fail::Poisoned),

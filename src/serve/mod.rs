@@ -24,6 +24,7 @@ const PAGE: &str = include_str!("../../web/page/index.html");
 const APP_JS: &str = include_str!("../../web/page/app.js");
 const APP_CSS: &str = include_str!("../../web/page/app.css");
 const EDITOR_JS: &str = include_str!("../../web/dist/editor.js");
+const VIEWER_JS: &str = include_str!("../../web/dist/viewer.js");
 
 /// Where and what to serve.
 pub struct ServeOptions {
@@ -170,6 +171,7 @@ fn handle(mut request: tiny_http::Request, file: &Path, name: &str, clients: &Cl
     match (request.method(), url.as_str()) {
         (Method::Get, "/") => reply(request, 200, "text/html; charset=utf-8", page(name)),
         (Method::Get, "/editor.js") => reply(request, 200, "text/javascript", EDITOR_JS.into()),
+        (Method::Get, "/viewer.js") => reply(request, 200, "text/javascript", VIEWER_JS.into()),
         (Method::Get, "/app.js") => reply(request, 200, "text/javascript", APP_JS.into()),
         (Method::Get, "/app.css") => reply(request, 200, "text/css", APP_CSS.into()),
         (Method::Get, "/source") => match crate::syntax::read_source(file) {
@@ -313,6 +315,12 @@ pub fn evaluate(text: &str, file: &Path, name: &str) -> Json {
         "nodes": preview.nodes,
         "cells": preview.cells,
         "cell_kind": preview.cell_kind,
+        "solid": preview.solid.map(|b| json!({
+            "positions": b.positions,
+            "patches": b.patches.iter().map(|(name, kind, quads)| json!({"name": name, "kind": kind, "quads": quads})).collect::<Vec<_>>(),
+            "edges": b.edges,
+            "singular": b.singular,
+        })),
         "printed": printed,
         "diagnostics": diags.iter().map(|d| diagnostic_json(d, text)).collect::<Vec<_>>(),
         "rendered": crate::diag::render_sources(&diags, &session.sources, false),

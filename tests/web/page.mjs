@@ -6,12 +6,13 @@
 import { chromium } from "../../web/node_modules/playwright-core/index.mjs";
 import fs from "node:fs";
 
-const [url, file, artefacts] = process.argv.slice(2);
+const [url, file, artefacts, solidScript] = process.argv.slice(2);
 const seen = {};
 const fail = (what) => { console.error("FAIL: " + what); console.log(JSON.stringify(seen)); process.exit(1); };
 const browser = await chromium.launch({
   executablePath: process.env.BLK_CHROMIUM || "/usr/bin/chromium",
-  args: ["--no-sandbox", "--headless=new"],
+  // WebGL without a GPU: SwiftShader
+  args: ["--no-sandbox", "--headless=new", "--use-angle=swiftshader", "--enable-unsafe-swiftshader"],
 });
 try {
   const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
@@ -109,6 +110,38 @@ try {
   await page.waitForFunction(() => document.querySelector("#status").dataset.state === "ok", null, { timeout: 20000 });
   seen.variants.inserted = await page.$eval("#status", (e) => e.dataset.state);
   void cells;
+
+  // a 3D mesh: the WebGL view of its boundary, coloured by patch; it turns
+  // with the mouse and the clipping plane cuts it
+  await page.evaluate((t) => {
+    const v = window.blkPage.editor.view;
+    v.dispatch({ changes: { from: 0, to: v.state.doc.length, insert: t } });
+  }, fs.readFileSync(solidScript, "utf8"));
+  await page.waitForFunction(() => !document.querySelector("#view3d").hidden
+      && document.querySelector("#status").dataset.state === "ok", null, { timeout: 30000 });
+  await page.waitForTimeout(300);
+  const pixels = () => page.$eval("#canvas3d canvas", (c) => c.toDataURL());
+  const blank = (url) => url.length;
+  const shot0 = await pixels();
+  seen.solid = {
+    nodes: Number(await page.$eval("#stats", (e) => e.dataset.nodes)),
+    cells: Number(await page.$eval("#stats", (e) => e.dataset.cells)),
+    patches: await page.$$eval("#legend3d .patch", (p) => p.map((x) => x.dataset.patch)),
+    png: blank(shot0),
+  };
+  await page.screenshot({ path: `${artefacts}/solid.png` });
+  const box = await page.$eval("#canvas3d canvas", (c) => { const r = c.getBoundingClientRect(); return [r.x + r.width / 2, r.y + r.height / 2]; });
+  await page.mouse.move(box[0], box[1]);
+  await page.mouse.down();
+  await page.mouse.move(box[0] + 120, box[1] + 40, { steps: 8 });
+  await page.mouse.up();
+  await page.waitForTimeout(200);
+  const shot1 = await pixels();
+  seen.solid.turned = shot1 !== shot0;
+  await page.click("#clip");
+  await page.waitForTimeout(200);
+  seen.solid.clipped = (await pixels()) !== shot1;
+  await page.screenshot({ path: `${artefacts}/solid-clipped.png` });
   seen.page_errors = errors;
 } finally {
   await browser.close();

@@ -48,16 +48,27 @@ function show(result, keepTable) {
     ? `ok in ${result.ms} ms`
     : `${errors} error${errors === 1 ? "" : "s"}`;
   document.getElementById("output").textContent = (result.printed || "") + (result.rendered || "");
+  const view3d = document.getElementById("view3d");
   if (!result.ok) {
     picture.classList.add("stale");
+    view3d.classList.add("stale");
     return;
   }
   picture.classList.remove("stale");
+  view3d.classList.remove("stale");
   const stats = document.getElementById("stats");
   stats.dataset.nodes = result.nodes;
   stats.dataset.cells = result.cells;
   stats.textContent = result.cells ? `${result.nodes} nodes, ${result.cells} ${result.cell_kind}` : "";
   document.getElementById("shown").textContent = result.shown;
+  view3d.hidden = !result.solid;
+  picture.hidden = !!result.solid;
+  if (result.solid) {
+    const legend = viewer().show(result.solid);
+    document.getElementById("legend3d").innerHTML = legend.map((p) =>
+      `<span class="patch" data-patch="${p.name}"><i style="background:${p.colour}"></i>${p.name} (${p.kind}, ${p.faces})</span>`).join("");
+    return;
+  }
   if (result.svg) {
     picture.innerHTML = result.svg;
     const svg = picture.querySelector("svg");
@@ -156,6 +167,20 @@ async function start() {
     }
   };
 }
+// ---- the 3D view (three.js), made when a 3D mesh is first shown
+let view3 = null;
+function viewer() {
+  if (!view3) {
+    view3 = BlkViewer.create(document.getElementById("canvas3d"));
+    const clip = document.getElementById("clip"), at = document.getElementById("clip-at");
+    const update = () => view3.setClip(clip.checked, Number(at.value));
+    clip.addEventListener("change", update);
+    at.addEventListener("input", update);
+    document.getElementById("fit3d").addEventListener("click", () => view3.fit());
+  }
+  return view3;
+}
+
 // ---- variant tables: a row redraws the block with that internal vector
 let family = null, sortKey = "index", sortDir = "asc", chosen = null;
 

@@ -1,0 +1,109 @@
+// The 3D view of `blk serve`: a hex mesh's boundary faces coloured by
+// patch, the sub-block edges (singular ones red), orbit controls and a
+// clipping plane. Bundled by `npm run build` into dist/viewer.js as the
+// global `BlkViewer`.
+import * as THREE from "three";
+import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
+
+const PALETTE = [0x4e79a7, 0xf28e2b, 0x59a14f, 0xe15759, 0x76b7b2, 0xedc948, 0xb07aa1, 0xff9da7, 0x9c755f, 0xbab0ac];
+
+export function create(container) {
+  const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  renderer.setPixelRatio(window.devicePixelRatio || 1);
+  renderer.localClippingEnabled = true;
+  renderer.setClearColor(0xfafafa);
+  container.appendChild(renderer.domElement);
+  const scene = new THREE.Scene();
+  const camera = new THREE.PerspectiveCamera(40, 1, 1e-3, 1e6);
+  const controls = new OrbitControls(camera, renderer.domElement);
+  scene.add(new THREE.AmbientLight(0xffffff, 0.55));
+  const sun = new THREE.DirectionalLight(0xffffff, 0.9);
+  camera.add(sun);
+  sun.position.set(1, 2, 3);
+  scene.add(camera);
+  const clip = new THREE.Plane(new THREE.Vector3(-1, 0, 0), 0);
+  let group = null, clipping = false, bounds = null, fitted = null;
+
+  function size() {
+    const w = container.clientWidth || 400, h = container.clientHeight || 300;
+    renderer.setSize(w, h, false);
+    renderer.domElement.style.width = "100%";
+    renderer.domElement.style.height = "100%";
+    camera.aspect = w / h;
+    camera.updateProjectionMatrix();
+  }
+  function render() { renderer.render(scene, camera); }
+  controls.addEventListener("change", render);
+  new ResizeObserver(() => { size(); render(); }).observe(container);
+
+  /// data: {positions: [x, y, z, …], patches: [{name, quads: [a, b, c, d, …]}],
+  /// edges: [[i, j, …], …], singular: [[…], …]}
+  function show(data) {
+    if (group) { scene.remove(group); group.traverse((o) => { o.geometry && o.geometry.dispose(); }); }
+    group = new THREE.Group();
+    const pos = new Float32Array(data.positions);
+    const legend = [];
+    data.patches.forEach((p, k) => {
+      const idx = [];
+      for (let q = 0; q + 3 < p.quads.length; q += 4) {
+        const [a, b, c, d] = p.quads.slice(q, q + 4);
+        idx.push(a, b, c, a, c, d);
+      }
+      const g = new THREE.BufferGeometry();
+      g.setAttribute("position", new THREE.BufferAttribute(pos, 3));
+      g.setIndex(idx);
+      g.computeVertexNormals();
+      const colour = PALETTE[k % PALETTE.length];
+      const m = new THREE.MeshLambertMaterial({
+        color: colour, side: THREE.DoubleSide, clippingPlanes: [clip],
+        polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1,
+      });
+      group.add(new THREE.Mesh(g, m));
+      legend.push({ name: p.name, kind: p.kind, faces: p.quads.length / 4, colour: "#" + colour.toString(16).padStart(6, "0") });
+    });
+    const lines = (runs, colour) => {
+      const seg = [];
+      for (const run of runs) for (let i = 0; i + 1 < run.length; i++) seg.push(run[i], run[i + 1]);
+      const g = new THREE.BufferGeometry();
+      g.setAttribute("position", new THREE.BufferAttribute(pos, 3));
+      g.setIndex(seg);
+      group.add(new THREE.LineSegments(g, new THREE.LineBasicMaterial({ color: colour, clippingPlanes: [clip] })));
+    };
+    lines(data.edges || [], 0x202020);
+    lines(data.singular || [], 0xd00000);
+    scene.add(group);
+    const box = new THREE.Box3().setFromBufferAttribute(new THREE.BufferAttribute(pos, 3));
+    const same = bounds && bounds.equals(box);
+    bounds = box;
+    if (!same) fit();
+    setClip(clipping, lastClip);
+    size();
+    render();
+    return legend;
+  }
+
+  function fit() {
+    if (!bounds) return;
+    const c = bounds.getCenter(new THREE.Vector3());
+    const r = Math.max(bounds.getSize(new THREE.Vector3()).length() / 2, 1e-9);
+    controls.target.copy(c);
+    camera.position.copy(c).add(new THREE.Vector3(1.2, 0.9, 1.6).normalize().multiplyScalar(r * 2.8));
+    camera.near = r / 100; camera.far = r * 100;
+    camera.updateProjectionMatrix();
+    controls.update();
+    fitted = true;
+    render();
+  }
+
+  let lastClip = 0.5;
+  /// The plane x = x0 + t (x1 − x0) cuts the mesh away on its +x side.
+  function setClip(on, t) {
+    clipping = on; lastClip = t;
+    if (!bounds) return;
+    const x = bounds.min.x + t * (bounds.max.x - bounds.min.x);
+    clip.constant = on ? x : 1e30;
+    render();
+  }
+  size();
+  return { show, fit, setClip, canvas: renderer.domElement, render };
+}
