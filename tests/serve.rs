@@ -248,6 +248,16 @@ fn the_page_redraws_in_a_real_browser() {
         "label height {a} → {b}"
     );
     assert_eq!(seen["labels_hidden"], true);
+    // each element names its sub-block and quality on hover; all coloured
+    let hover = seen["hover"].as_str().unwrap_or("");
+    assert!(
+        hover.starts_with("element ")
+            && hover.contains("of sub-block")
+            && hover.contains("scaled Jacobian"),
+        "{hover}"
+    );
+    assert!(seen["elements"].as_u64() > Some(100), "{seen}");
+    assert_eq!(seen["coloured"], seen["elements"], "{seen}");
     // the variant table of N = [12, 6, 7, 11]: 120 rows (docs/design.md §3.3)
     let v = &seen["variants"];
     assert_eq!(v["rows"], 120, "{v}");

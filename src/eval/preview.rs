@@ -153,7 +153,7 @@ impl Session {
         let label = self.label_of(v);
         let draw = |view: &write::MeshView| -> R<Preview> {
             let mut bytes = Vec::new();
-            write::svg::write_svg(&mut bytes, view, false).map_err(|e| {
+            write::svg::write_svg_with(&mut bytes, view, false, true).map_err(|e| {
                 Fail::from(Diagnostic::error(codes::WRITE, format!("cannot draw: {e}")))
             })?;
             Ok(Preview {

@@ -40,6 +40,14 @@ pub const MAX_DRAWN_ELEMENTS: usize = 20_000;
 
 /// The picture of a 2D mesh; hex meshes have none.
 pub fn write_svg(w: &mut dyn Write, v: &MeshView, full: bool) -> io::Result<()> {
+    write_svg_with(w, v, full, false)
+}
+
+/// As [`write_svg`]; `cells`: also a hidden layer `g#cells` with one
+/// polygon per element carrying its quality (`data-sj`, `data-min`,
+/// `data-max`, a `<title>`), for `blk serve`'s hover and colouring (up to
+/// [`MAX_DRAWN_ELEMENTS`] elements).
+pub fn write_svg_with(w: &mut dyn Write, v: &MeshView, full: bool, cells: bool) -> io::Result<()> {
     let Cells::Quads(q) = &v.cells else {
         return Err(io::Error::other("the SVG writer draws 2D blocks only"));
     };
@@ -57,6 +65,9 @@ pub fn write_svg(w: &mut dyn Write, v: &MeshView, full: bool) -> io::Result<()> 
     )?;
     writeln!(w, "<title>blkmesh block {}</title>", esc(v.name))?;
     writeln!(w, "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>")?;
+    if cells && m.cells.len() <= MAX_DRAWN_ELEMENTS {
+        write_cells(w, m, &fr)?;
+    }
     write_mesh_lines(w, m, &fr, draw_elements)?;
     let mut edges = write_outlines(w, m, &fr)?;
     name_divisions(&mut edges, m, v);
@@ -109,6 +120,46 @@ impl Frame {
     fn node(&self, m: &Mesh, n: u32) -> (f64, f64) {
         self.tx(m.nodes[n as usize])
     }
+}
+
+/// Every element as a polygon with its quality (see [`write_svg_with`]).
+fn write_cells(w: &mut dyn Write, m: &Mesh, fr: &Frame) -> io::Result<()> {
+    let sub_block = m.cell_sub_block();
+    writeln!(w, "<g id=\"cells\" fill=\"none\" stroke=\"none\">")?;
+    for (c, cell) in m.cells.iter().enumerate() {
+        let q = cell.map(|n| m.nodes[n as usize]);
+        let angles = crate::quality::corner_angles(q);
+        let (lo, hi) = angles
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+                (a.min(x), b.max(x))
+            });
+        let sj = crate::quality::scaled_jacobian(q);
+        let pts: Vec<String> = cell
+            .iter()
+            .map(|&n| {
+                let p = fr.node(m, n);
+                format!("{},{}", f(p.0), f(p.1))
+            })
+            .collect();
+        let grid = m
+            .grids
+            .get(sub_block.get(c).copied().unwrap_or(0) as usize)
+            .map_or("", |g| g.name.as_str());
+        writeln!(
+            w,
+            "<polygon points=\"{}\" data-sj=\"{:.4}\" data-min=\"{:.2}\" data-max=\"{:.2}\"><title>element {c} of sub-block {}: angles {:.1}°..{:.1}°, scaled Jacobian {:.3}</title></polygon>",
+            pts.join(" "),
+            sj,
+            lo,
+            hi,
+            esc(grid),
+            lo,
+            hi,
+            sj
+        )?;
+    }
+    writeln!(w, "</g>")
 }
 
 /// The fine mesh: every cell side once (none past the element limit).

@@ -77,6 +77,19 @@ try {
   await page.click("[data-layer=divisions]");
   seen.labels_hidden = await page.$eval("#divisions", (g) => getComputedStyle(g).display === "none");
   await page.screenshot({ path: `${artefacts}/zoomed.png` });
+  // an element's quality on hover, and the colouring by quality
+  await page.click("[data-layer=vertices]");
+  await page.dblclick("#picture");
+  const cells = await page.$$("#cells polygon");
+  if (!cells.length) fail("no element layer");
+  await cells[Math.floor(cells.length / 2)].hover({ force: true });
+  await page.waitForFunction(() => document.querySelector("#hover").textContent.length > 0, null, { timeout: 5000 });
+  seen.hover = await page.$eval("#hover", (e) => e.textContent);
+  await page.click("#by-quality");
+  seen.coloured = await page.$$eval("#cells polygon[fill]", (p) => p.length);
+  seen.elements = await page.$$eval("#cells polygon", (p) => p.length);
+  await page.screenshot({ path: `${artefacts}/quality.png` });
+
   // a variant table: sorted by a column, a row drawn, its line inserted
   await page.evaluate((t) => {
     const v = window.blkPage.editor.view;
@@ -90,7 +103,6 @@ try {
   await page.click("#variants th[data-key=elements]");
   seen.variants.sorted = await page.$$eval("#variants tr.row", (rows) =>
     rows.map((r) => Number(r.children[r.children.length - 2].textContent)));
-  const cells = (r) => Array.from(r.children).map((c) => c.textContent);
   const index = await page.$$eval("#variants tr.row", (rows) => {
     const r = rows.find((r) => Array.from(r.children).slice(1, 7).map((c) => c.textContent).join(",") === "4,3,1,4,3,3");
     return r ? r.dataset.index : null;
@@ -109,7 +121,6 @@ try {
   await page.waitForFunction(() => document.querySelector(".cm-content").textContent.includes("refine B with pair(n = [4, 3, 1, 4, 3, 3]"), null, { timeout: 10000 });
   await page.waitForFunction(() => document.querySelector("#status").dataset.state === "ok", null, { timeout: 20000 });
   seen.variants.inserted = await page.$eval("#status", (e) => e.dataset.state);
-  void cells;
 
   // a 3D mesh: the WebGL view of its boundary, coloured by patch; it turns
   // with the mouse and the clipping plane cuts it

@@ -79,6 +79,7 @@ function show(result, keepTable) {
     natural = vb;
     if (!same) zoom = null;
     apply();
+    colourCells();
   } else {
     picture.innerHTML = "";
   }
@@ -167,6 +168,27 @@ async function start() {
     }
   };
 }
+// ---- element quality: hover names the element, colour by scaled Jacobian
+const byQuality = document.getElementById("by-quality");
+function colourCells() {
+  const on = byQuality.checked;
+  picture.querySelectorAll("#cells polygon").forEach((p) => {
+    if (!on) { p.removeAttribute("fill"); return; }
+    const q = Math.max(0, Math.min(1, Number(p.dataset.sj)));
+    // red (0) → yellow (0.5) → green (1)
+    const r = q < 0.5 ? 220 : Math.round(220 * (1 - q) * 2);
+    const g = q < 0.5 ? Math.round(200 * q * 2) : 200;
+    p.setAttribute("fill", `rgb(${r},${g},60)`);
+    p.setAttribute("fill-opacity", "0.55");
+  });
+}
+byQuality.addEventListener("change", colourCells);
+picture.addEventListener("mouseover", (e) => {
+  const t = e.target.closest && e.target.closest("#cells polygon");
+  const title = t && t.querySelector("title");
+  document.getElementById("hover").textContent = title ? title.textContent : "";
+});
+
 // ---- the 3D view (three.js), made when a 3D mesh is first shown
 let view3 = null;
 function viewer() {
