@@ -8,5 +8,5 @@ mod parse;
 pub use ast::*;
 pub use parse::{
     max_source_bytes, parse_expr_at, parse_program, parse_program_at, read_source,
-    set_max_source_bytes, MAX_DEPTH, MAX_SOURCE_BYTES,
+    set_max_source_bytes, tokens, TokenKind, MAX_DEPTH, MAX_SOURCE_BYTES,
 };

@@ -177,6 +177,88 @@ pub fn parse_program_at(source: &str, base: usize) -> (Program, Vec<Diagnostic>)
     (Program { stmts, failed }, diags)
 }
 
+/// What a piece of a script is, as the grammar sees it (for editors'
+/// highlighting, checked against the grammar by `tests/editors.rs`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum TokenKind {
+    Keyword,
+    Number,
+    String,
+    /// The name of a called function.
+    Function,
+    /// A member after `.`.
+    Member,
+    Name,
+}
+
+/// The tokens of every statement that parses, in order: (byte start, byte
+/// end, kind). Comments and blanks are not tokens; a statement that does
+/// not parse ends the list.
+pub fn tokens(source: &str) -> Vec<(usize, usize, TokenKind)> {
+    let mut out = vec![];
+    let mut pos = 0;
+    while pos <= source.len() {
+        let Ok(mut pairs) = BlkParser::parse(Rule::next_stmt, &source[pos..]) else {
+            break;
+        };
+        let Some(pair) = pairs.next() else { break };
+        if pair.as_rule() == Rule::end_of_input {
+            break;
+        }
+        let end = pair.as_span().end();
+        for p in pair.into_inner().flatten() {
+            let kind = match p.as_rule() {
+                Rule::number => TokenKind::Number,
+                Rule::string => TokenKind::String,
+                Rule::member_name => TokenKind::Member,
+                Rule::callee => TokenKind::Function,
+                Rule::ident => TokenKind::Name,
+                Rule::write_mode
+                | Rule::kw_let
+                | Rule::kw_block
+                | Rule::kw_edge
+                | Rule::kw_face
+                | Rule::kw_boundary
+                | Rule::kw_default
+                | Rule::kw_type
+                | Rule::kw_refine
+                | Rule::kw_with
+                | Rule::kw_constrain
+                | Rule::kw_print
+                | Rule::kw_write
+                | Rule::kw_divisions
+                | Rule::kw_exact
+                | Rule::kw_named
+                | Rule::kw_count
+                | Rule::kw_variants
+                | Rule::kw_for
+                | Rule::kw_in
+                | Rule::kw_fn
+                | Rule::kw_param
+                | Rule::kw_use
+                | Rule::kw_scale => TokenKind::Keyword,
+                _ => continue,
+            };
+            let sp = p.as_span();
+            out.push((pos + sp.start(), pos + sp.end(), kind));
+        }
+        pos += end;
+    }
+    // a callee and its name are one token, a function (the callee comes
+    // first: a stable sort keeps it)
+    out.sort_by_key(|t| (t.0, t.1));
+    out.dedup_by(|later, first| later.0 == first.0 && later.1 == first.1);
+    // a name right before `(` names a function too: `fn f(…)`, and the
+    // patch type `cyclic("…")`
+    for t in &mut out {
+        if t.2 == TokenKind::Name && source[t.1..].starts_with('(') {
+            t.2 = TokenKind::Function;
+        }
+    }
+    out
+}
+
 /// One expression on its own (a `--set name=value` value), its spans from
 /// `base` on.
 pub fn parse_expr_at(source: &str, base: usize) -> Result<Expr, Diagnostic> {
