@@ -229,7 +229,7 @@ pub const CODES: &[Code] = &[
     },
     Code {
         code: LOOP,
-        meaning: "a `for` loop over something that is not a range of whole numbers or a list, or with more than 100,000 iterations",
+        meaning: "a `for` loop over something that is not a range of whole numbers or a list, or with more than 10,000 iterations",
     },
     Code {
         code: MEMBER,

@@ -11,10 +11,10 @@ use super::*;
 use crate::syntax::{BlockTarget, FnBody, FnDef, ForSource};
 
 /// The most iterations one `for` loop may run.
-pub const MAX_ITERATIONS: usize = 100_000;
+pub const MAX_ITERATIONS: usize = 10_000;
 /// The most loop iterations and function calls of a whole run (nested
 /// loops and functions that call themselves twice multiply).
-pub const MAX_STEPS: usize = 10_000_000;
+pub const MAX_STEPS: usize = 1_000_000;
 /// The deepest nesting of user function calls.
 pub const MAX_CALL_DEPTH: usize = 64;
 /// The largest index of a block array.
