@@ -488,6 +488,22 @@ fn one_cause_one_diagnostic_and_fields_where_they_are_used() {
             "block D = quad((0, 0), (1, 0), (1, 1), (0, 1)) divisions [2, 1, 2, 1]\nvariants D with pair()\nprint D.variants\n",
             "blk::infeasible",
         ),
+        // an infeasible pair: its relation, not also "opposite edges must match"
+        (
+            "block B = quad((0, 0), (1, 0), (1, 1), (0, 1)) divisions [4, 2, 4, 2]\nrefine B with pair(corner = 0)\nprint B\nwrite B \"b.vtk\"\n",
+            "blk::infeasible",
+        ),
+        // five numbers for six on a block without divisions: the count only
+        (
+            "block B = quad((0, 0), (1, 0), (1, 1), (0, 1))\nrefine B with pair(n = [4, 3, 1, 4, 3])\nprint B\n",
+            "blk::arity",
+        ),
+        // a pair3d whose numbers do not give the box's divisions: once,
+        // not again at every later print and write
+        (
+            "block H = box((0, 0, 0), (1, 1, 1)) divisions [4, 4, 4]\nrefine H with pair3d(n = [1, 1, 1, 1, 1, 1, 9])\nprint H\nwrite H \"h.vtu\"\nprint H.elements\n",
+            "blk::divisions-mismatch",
+        ),
         // a module that is not there: what it would define stays quiet
         (
             "use \"nowhere.blk\"\nblock A = unit(0) divisions [1, 1, 1, 1]\nprint A\n",

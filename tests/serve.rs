@@ -224,6 +224,11 @@ fn the_page_redraws_in_a_real_browser() {
     // an edit in the page: the new block (3 × 3 elements, 16 nodes) drawn
     assert_eq!(seen["edited"]["nodes"], 16, "{seen}");
     assert_eq!(seen["edited"]["shown"], "block Extra", "{seen}");
+    // a keystroke to a redrawn picture is measured (a benchmark, not a
+    // timed test: bench/serve.sh gives the numbers of the release build)
+    let r = &seen["redraw_ms"];
+    eprintln!("keystroke to redrawn picture: {r}");
+    assert!(r["median"].as_f64() > Some(0.0), "{r}");
     // a typo: squiggle on it, message with the code and the fix, stale picture
     assert_eq!(seen["error"]["squiggle"], "prnt", "{seen}");
     assert_eq!(seen["error"]["stale"], true, "{seen}");

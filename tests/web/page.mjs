@@ -43,10 +43,39 @@ try {
   };
   await page.screenshot({ path: `${artefacts}/edited.png` });
 
+  // a keystroke to a redrawn picture, in the browser (median of 9 edits
+  // of one digit: the first corner of block Extra moves down)
+  const times = [];
+  for (let i = 0; i < 9; i++) {
+    const t = await page.evaluate(async (k) => {
+      const v = window.blkPage.editor.view;
+      const text = v.state.doc.toString();
+      const at = text.lastIndexOf("quad((0, -") + "quad((0, -".length;
+      const t0 = performance.now();
+      const before = document.querySelector("#picture").innerHTML;
+      v.dispatch({ changes: { from: at, to: at + 1, insert: String(2 + (k % 3)) } });
+      while (document.querySelector("#picture").innerHTML === before
+             || document.querySelector("#status").dataset.state !== "ok") {
+        await new Promise((r) => setTimeout(r, 2));
+        if (performance.now() - t0 > 10000) return -1;
+      }
+      return [performance.now() - t0, window.blkPage.runMs()];
+    }, i);
+    times.push(t);
+  }
+  // the whole keystroke to picture, and the part that is not blk's run
+  const total = times.map((t) => t[0]).sort((a, b) => a - b);
+  const page_only = times.map((t) => t[0] - t[1]).sort((a, b) => a - b);
+  seen.redraw_ms = { median: total[4], max: total[8], run: times.map((t) => t[1]).sort((a, b) => a - b)[4], page: page_only[4] };
+
   // an error: a squiggle at the span, the message on hover, the last
   // good picture kept and marked stale
   await page.keyboard.type("prnt Extra\n");
-  await page.waitForSelector(".cm-lintRange-error", { timeout: 20000 });
+  // every key runs the script: wait for the run of the whole line
+  await page.waitForFunction(() => {
+    const s = document.querySelector(".cm-lintRange-error");
+    return s && s.textContent === "prnt" && document.querySelector("#status").dataset.state === "error";
+  }, null, { timeout: 20000 });
   seen.error = {
     stale: await page.$eval("#picture", (e) => e.classList.contains("stale")),
     squiggle: await page.$eval(".cm-lintRange-error", (e) => e.textContent),

@@ -18,9 +18,11 @@ const editor = BlkEditor.create(document.getElementById("editor"), "", {
   onSave: save,
 });
 
+/// An edit runs at once when no run is going on; edits made during a run
+/// are taken together by the next one (so typing never queues runs).
 function schedule() {
   clearTimeout(pending);
-  pending = setTimeout(evaluate, 250);
+  pending = setTimeout(evaluate, 0);
 }
 
 async function evaluate() {
@@ -39,7 +41,9 @@ async function evaluate() {
   if (again) { again = false; evaluate(); }
 }
 
+let lastMs = 0;
 function show(result, keepTable) {
+  lastMs = result.ms;
   editor.setDiagnostics(result.diagnostics);
   if (!keepTable && result.ok) showVariants(result.variants || []);
   const errors = result.diagnostics.filter((d) => d.severity === "error").length;
@@ -273,5 +277,5 @@ document.getElementById("variant-insert").addEventListener("click", () => {
 });
 
 // for the browser tests (tests/web/page.mjs)
-window.blkPage = { editor, diskText: () => diskText };
+window.blkPage = { editor, diskText: () => diskText, runMs: () => lastMs };
 start();
