@@ -87,6 +87,15 @@ enum Command {
         #[arg(long, default_value = "127.0.0.1")]
         bind: std::net::IpAddr,
     },
+    /// Lay scripts out regularly (blanks only: indentation by `{ }`, one
+    /// space after commas and around `=`; comments kept), in place.
+    Fmt {
+        /// Scripts to format.
+        files: Vec<PathBuf>,
+        /// Change nothing; exit 1 and name the files that are not formatted.
+        #[arg(long)]
+        check: bool,
+    },
     /// Interactive session.
     Repl {
         /// Output directory for `write` statements.
@@ -222,6 +231,7 @@ fn real_main() -> ExitCode {
             };
             run_source("demo.blk", DEMO, &run, PathBuf::from("."), None).0
         }
+        Command::Fmt { files, check } => fmt(&files, check),
         Command::Serve { file, port, bind } => {
             let opts = blkmesh::serve::ServeOptions { file, bind, port };
             let served = blkmesh::serve::run(opts, |addr| {
@@ -614,6 +624,43 @@ fn csv_field(v: &str) -> String {
     } else {
         v.to_string()
     }
+}
+
+/// `blk fmt`: each file formatted in place (atomically), or with `--check`
+/// only named when it is not formatted. Exit 0, 1 when a file is not
+/// formatted (`--check`) or cannot be (it does not parse), 2 on I/O.
+fn fmt(files: &[PathBuf], check: bool) -> ExitCode {
+    let mut code = 0u8;
+    for f in files {
+        let source = match blkmesh::syntax::read_source(f) {
+            Ok(s) => s,
+            Err(e) => {
+                eprintln!("blk: cannot read {}: {e}", f.display());
+                code = 2;
+                continue;
+            }
+        };
+        match blkmesh::syntax::format_source(&source) {
+            Ok(out) if out == source => {}
+            Ok(_) if check => {
+                println!("{}: not formatted", f.display());
+                code = code.max(1);
+            }
+            Ok(out) => {
+                if let Err(e) = blkmesh::write::atomic_write(f, |w| w.write_all(out.as_bytes())) {
+                    eprintln!("blk: cannot write {}: {e}", f.display());
+                    code = 2;
+                } else {
+                    println!("{}: formatted", f.display());
+                }
+            }
+            Err(e) => {
+                eprintln!("blk: {}: not formatted: {e}", f.display());
+                code = code.max(1);
+            }
+        }
+    }
+    ExitCode::from(code)
 }
 
 /// `blk import`: exit 0 with the script, 1 when the dict cannot be
