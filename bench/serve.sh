@@ -18,4 +18,4 @@ server=$!
 for _ in $(seq 50); do grep -q http "$dir/serve.log" 2>/dev/null && break; sleep 0.1; done
 url=$(grep -o 'http://[^ ]*' "$dir/serve.log")
 node tests/web/page.mjs "$url" "$dir/channel_loop.blk" "$dir/shots" "$dir/solid.blk" \
-  | python3 -c 'import json,sys; r=json.loads(sys.stdin.read().splitlines()[-1])["redraw_ms"]; print("keystroke to picture: median %.1f ms (blk run %.1f ms, page %.1f ms), slowest %.1f ms" % (r["median"], r["run"], r["page"], r["max"]))'
+  | python3 -c 'import json,sys; r=json.loads(sys.stdin.read().splitlines()[-1])["redraw_ms"]; print("keystroke to picture: median %.1f ms (blk run %.1f ms, page %.1f ms)" % (r["median"], r["run"], r["page"]))'
