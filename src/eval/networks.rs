@@ -230,15 +230,24 @@ impl Session {
     /// A field expression's names and types, checked once (at x = y = z =
     /// 0, whatever the sign of the size there: the domain may be elsewhere).
     pub(super) fn check_field(&mut self, expr: &Expr) -> R<()> {
-        let saved: Vec<(&str, Option<Binding>)> = ["x", "y", "z"]
+        let v = self.at_coordinates(&[("x", 0.0), ("y", 0.0), ("z", 0.0)], |s| {
+            s.expr_value(expr)
+        })?;
+        self.number(&v, expr.span).map(|_| ())
+    }
+
+    /// Runs `f` with the coordinates `at` bound (as numbers), then puts back
+    /// whatever those names were bound to before.
+    fn at_coordinates<T>(&mut self, at: &[(&str, f64)], f: impl FnOnce(&mut Self) -> T) -> T {
+        let saved: Vec<(&str, Option<Binding>)> = at
             .iter()
-            .map(|&k| (k, self.bindings.get(k).cloned()))
+            .map(|&(k, _)| (k, self.bindings.get(k).cloned()))
             .collect();
-        for k in ["x", "y", "z"] {
+        for &(k, x) in at {
             self.bindings
-                .insert(Name::from(k), Binding::Value(Value::Number(0.0)));
+                .insert(Name::from(k), Binding::Value(Value::Number(x)));
         }
-        let r = self.expr_value(expr);
+        let r = f(self);
         for (k, v) in saved {
             match v {
                 Some(v) => {
@@ -249,8 +258,7 @@ impl Session {
                 }
             }
         }
-        let v = r?;
-        self.number(&v, expr.span).map(|_| ())
+        r
     }
 
     /// Evaluates a field expression at a 3D point (x, y and z bound).
@@ -272,26 +280,7 @@ impl Session {
         shown: &str,
         form: &str,
     ) -> R<f64> {
-        let saved: Vec<(&str, Option<Binding>)> = at
-            .iter()
-            .map(|&(k, _)| (k, self.bindings.get(k).cloned()))
-            .collect();
-        for &(k, x) in at {
-            self.bindings
-                .insert(Name::from(k), Binding::Value(Value::Number(x)));
-        }
-        let r = self.expr(expr);
-        for (k, v) in saved {
-            match v {
-                Some(v) => {
-                    self.bindings.insert(Name::from(k), v);
-                }
-                None => {
-                    self.bindings.remove(name_key(k));
-                }
-            }
-        }
-        let v = r?;
+        let v = self.at_coordinates(at, |s| s.expr(expr))?;
         let h = self.number(&v, expr.span)?;
         if !(h.is_finite() && h > 0.0) {
             return Err(Diagnostic::error(
