@@ -43,10 +43,10 @@ pub fn write_svg(w: &mut dyn Write, v: &MeshView, full: bool) -> io::Result<()> 
     write_svg_with(w, v, full, false)
 }
 
-/// As [`write_svg`]; `cells`: also a hidden layer `g#cells` with one
-/// polygon per element carrying its quality (`data-sj`, `data-min`,
-/// `data-max`, a `<title>`), for `blk serve`'s hover and colouring (up to
-/// [`MAX_DRAWN_ELEMENTS`] elements).
+/// As [`write_svg`]; `cells`: also an invisible layer `g#cells` with one
+/// polygon per element carrying its quality (`data-q`: scaled Jacobian,
+/// smallest and largest angle) and sub-block (`data-s`), for `blk
+/// serve`'s hover and colouring (up to [`MAX_DRAWN_ELEMENTS`] elements).
 pub fn write_svg_with(w: &mut dyn Write, v: &MeshView, full: bool, cells: bool) -> io::Result<()> {
     let Cells::Quads(q) = &v.cells else {
         return Err(io::Error::other("the SVG writer draws 2D blocks only"));
@@ -146,17 +146,16 @@ fn write_cells(w: &mut dyn Write, m: &Mesh, fr: &Frame) -> io::Result<()> {
             .grids
             .get(sub_block.get(c).copied().unwrap_or(0) as usize)
             .map_or("", |g| g.name.as_str());
+        // the hover text is made by the page from these (a title per
+        // element would double the picture's size)
         writeln!(
             w,
-            "<polygon points=\"{}\" data-sj=\"{:.4}\" data-min=\"{:.2}\" data-max=\"{:.2}\"><title>element {c} of sub-block {}: angles {:.1}°..{:.1}°, scaled Jacobian {:.3}</title></polygon>",
+            "<polygon points=\"{}\" data-q=\"{:.3} {:.1} {:.1}\" data-s=\"{}\"/>",
             pts.join(" "),
             sj,
             lo,
             hi,
-            esc(grid),
-            lo,
-            hi,
-            sj
+            esc(grid)
         )?;
     }
     writeln!(w, "</g>")

@@ -52,13 +52,14 @@ try {
       const text = v.state.doc.toString();
       const at = text.lastIndexOf("quad((0, -") + "quad((0, -".length;
       const t0 = performance.now();
-      const before = document.querySelector("#picture").innerHTML;
       v.dispatch({ changes: { from: at, to: at + 1, insert: String(2 + (k % 3)) } });
-      while (document.querySelector("#picture").innerHTML === before
+      // until the page has put the new picture in (then one frame to paint)
+      while (window.blkPage.shownAt() < t0
              || document.querySelector("#status").dataset.state !== "ok") {
-        await new Promise((r) => setTimeout(r, 2));
-        if (performance.now() - t0 > 10000) return -1;
+        await new Promise((r) => setTimeout(r, 1));
+        if (performance.now() - t0 > 10000) return [-1, 0];
       }
+      await new Promise((r) => requestAnimationFrame(() => r()));
       return [performance.now() - t0, window.blkPage.runMs()];
     }, i);
     times.push(t);

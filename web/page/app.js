@@ -41,9 +41,13 @@ async function evaluate() {
   if (again) { again = false; evaluate(); }
 }
 
-let lastMs = 0;
+let lastMs = 0, shownAt = 0;
 function show(result, keepTable) {
   lastMs = result.ms;
+  try { showResult(result, keepTable); } finally { shownAt = performance.now(); }
+}
+
+function showResult(result, keepTable) {
   editor.setDiagnostics(result.diagnostics);
   if (!keepTable && result.ok) showVariants(result.variants || []);
   const errors = result.diagnostics.filter((d) => d.severity === "error").length;
@@ -178,7 +182,7 @@ function colourCells() {
   const on = byQuality.checked;
   picture.querySelectorAll("#cells polygon").forEach((p) => {
     if (!on) { p.removeAttribute("fill"); return; }
-    const q = Math.max(0, Math.min(1, Number(p.dataset.sj)));
+    const q = Math.max(0, Math.min(1, Number(p.dataset.q.split(" ")[0])));
     // red (0) → yellow (0.5) → green (1)
     const r = q < 0.5 ? 220 : Math.round(220 * (1 - q) * 2);
     const g = q < 0.5 ? Math.round(200 * q * 2) : 200;
@@ -189,8 +193,13 @@ function colourCells() {
 byQuality.addEventListener("change", colourCells);
 picture.addEventListener("mouseover", (e) => {
   const t = e.target.closest && e.target.closest("#cells polygon");
-  const title = t && t.querySelector("title");
-  document.getElementById("hover").textContent = title ? title.textContent : "";
+  let text = "";
+  if (t) {
+    const [sj, lo, hi] = t.dataset.q.split(" ");
+    const index = Array.prototype.indexOf.call(t.parentNode.children, t);
+    text = `element ${index} of sub-block ${t.dataset.s}: angles ${lo}°..${hi}°, scaled Jacobian ${sj}`;
+  }
+  document.getElementById("hover").textContent = text;
 });
 
 // ---- the 3D view (three.js), made when a 3D mesh is first shown
@@ -277,5 +286,5 @@ document.getElementById("variant-insert").addEventListener("click", () => {
 });
 
 // for the browser tests (tests/web/page.mjs)
-window.blkPage = { editor, diskText: () => diskText, runMs: () => lastMs };
+window.blkPage = { editor, diskText: () => diskText, runMs: () => lastMs, shownAt: () => shownAt };
 start();
