@@ -36,111 +36,258 @@ pub fn enumerate(
     bounds: Bounds,
     visit: &mut dyn FnMut(&[u32]) -> bool,
 ) {
-    let np = def.params.len();
-    let mut n = vec![0u32; np];
-    let mut set = vec![false; np];
-    for &(i, v) in def.fixed {
-        n[i] = v;
-        set[i] = true;
-    }
-    let edges: Vec<Vec<usize>> = def.external.iter().map(|t| t.to_vec()).collect();
-    let mut go = true;
-    dfs(&edges, ext, bounds.min, &mut n, &mut set, visit, &mut go);
+    let mut search = Search::new(def, ext, bounds);
+    search.node(visit);
 }
 
-fn dfs(
-    edges: &[Vec<usize>],
-    ext: &[u32],
+/// The same vectors as [`enumerate`], in the same order, cut into chunks
+/// by the value of the first internal number the search branches on. The
+/// cut depends only on the template and the numbers, never on the number
+/// of threads, so a result merged from the chunks in order is the same on
+/// every machine.
+pub struct Chunks<'a> {
+    root: Search<'a>,
+    cut: Cut,
+}
+
+enum Cut {
+    /// Nothing is feasible.
+    Empty,
+    /// Every number is forced: one vector.
+    One,
+    /// Number `i` takes each of `values`, a chunk each.
+    On { i: usize, values: Vec<u32> },
+}
+
+impl<'a> Chunks<'a> {
+    pub fn new(def: &'a TemplateDef, ext: &'a [u32], bounds: Bounds) -> Self {
+        let mut root = Search::new(def, ext, bounds);
+        let cut = if !root.propagate() {
+            Cut::Empty
+        } else {
+            match root.first_unset() {
+                None => Cut::One,
+                Some(i) => {
+                    let upper = root.upper(i);
+                    let values: Vec<u32> = (bounds.min as i64..=upper).map(|v| v as u32).collect();
+                    if values.is_empty() {
+                        Cut::Empty
+                    } else {
+                        Cut::On { i, values }
+                    }
+                }
+            }
+        };
+        Chunks { root, cut }
+    }
+
+    pub fn len(&self) -> usize {
+        match &self.cut {
+            Cut::Empty => 0,
+            Cut::One => 1,
+            Cut::On { values, .. } => values.len(),
+        }
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Visits chunks `range` in parallel, each with its own state from
+    /// `make`; the states come back in enumeration order.
+    pub fn run<S: Send>(
+        &self,
+        range: std::ops::Range<usize>,
+        make: &(dyn Fn() -> S + Sync),
+        visit: &(dyn Fn(&mut S, &[u32]) + Sync),
+    ) -> Vec<S> {
+        use rayon::prelude::*;
+        match &self.cut {
+            Cut::Empty => Vec::new(),
+            Cut::One => range
+                .map(|_| {
+                    let mut state = make();
+                    visit(&mut state, &self.root.n);
+                    state
+                })
+                .collect(),
+            Cut::On { i, values } => values[range]
+                .par_iter()
+                .map(|&v| {
+                    let mut sub = self.root.clone();
+                    sub.n[*i] = v;
+                    sub.set[*i] = true;
+                    let mut state = make();
+                    sub.node(&mut |n| {
+                        visit(&mut state, n);
+                        true
+                    });
+                    state
+                })
+                .collect(),
+        }
+    }
+}
+
+/// The depth-first search over internal numbers, with every buffer it
+/// needs allocated once (a choice visits millions of vectors).
+#[derive(Clone)]
+struct Search<'a> {
+    edges: &'a [&'a [usize]],
+    ext: &'a [u32],
     min: u32,
-    n: &mut Vec<u32>,
-    set: &mut Vec<bool>,
-    visit: &mut dyn FnMut(&[u32]) -> bool,
-    go: &mut bool,
-) {
-    if !*go {
-        return;
+    n: Vec<u32>,
+    set: Vec<bool>,
+    /// Per external edge: its number less the assigned terms, and how many
+    /// terms are unassigned (recomputed at every propagation step).
+    rem: Vec<i64>,
+    free: Vec<usize>,
+    /// Numbers set by propagation, undone when their node is left.
+    forced: Vec<usize>,
+    go: bool,
+}
+
+impl<'a> Search<'a> {
+    fn new(def: &'a TemplateDef, ext: &'a [u32], bounds: Bounds) -> Self {
+        let np = def.params.len();
+        let ne = def.external.len();
+        let mut search = Search {
+            edges: def.external,
+            ext,
+            min: bounds.min,
+            n: vec![0; np],
+            set: vec![false; np],
+            rem: vec![0; ne],
+            free: vec![0; ne],
+            forced: Vec::with_capacity(np),
+            go: true,
+        };
+        for &(i, v) in def.fixed {
+            search.n[i] = v;
+            search.set[i] = true;
+        }
+        search
     }
-    // propagate forced values; remember what we set to undo it
-    let mut forced: Vec<usize> = Vec::new();
-    let ok = loop {
-        let mut changed = false;
-        let mut bad = false;
-        let ne = edges.len();
-        let mut rem: Vec<i64> = vec![0; ne];
-        let mut unassigned: Vec<Vec<usize>> = vec![Vec::new(); ne];
-        for (k, e) in edges.iter().enumerate() {
-            let assigned: i64 = e.iter().filter(|&&i| set[i]).map(|&i| n[i] as i64).sum();
-            rem[k] = ext[k] as i64 - assigned;
-            unassigned[k] = e.iter().copied().filter(|&i| !set[i]).collect();
-            let need = unassigned[k].len() as i64 * min as i64;
-            if rem[k] < need {
-                bad = true;
-            }
-        }
-        if bad {
-            break false;
-        }
-        for a in 0..ne {
-            for b in a + 1..ne {
-                if !unassigned[a].is_empty() && unassigned[a] == unassigned[b] && rem[a] != rem[b] {
-                    bad = true;
+
+    fn unassigned(&self, k: usize) -> impl Iterator<Item = usize> + '_ {
+        self.edges[k].iter().copied().filter(|&i| !self.set[i])
+    }
+
+    /// Sets forced values (an edge with one unassigned term) until nothing
+    /// changes; false when the assigned numbers cannot be completed.
+    fn propagate(&mut self) -> bool {
+        let ne = self.edges.len();
+        loop {
+            for k in 0..ne {
+                let mut assigned = 0i64;
+                let mut free = 0usize;
+                for &i in self.edges[k] {
+                    if self.set[i] {
+                        assigned += self.n[i] as i64;
+                    } else {
+                        free += 1;
+                    }
+                }
+                self.rem[k] = self.ext[k] as i64 - assigned;
+                self.free[k] = free;
+                if self.rem[k] < free as i64 * self.min as i64 {
+                    return false;
                 }
             }
-            if unassigned[a].is_empty() && rem[a] != 0 {
-                bad = true;
-            }
-        }
-        if bad {
-            break false;
-        }
-        for k in 0..ne {
-            if unassigned[k].len() == 1 {
-                let i = unassigned[k][0];
-                if !set[i] {
-                    n[i] = rem[k] as u32;
-                    set[i] = true;
-                    forced.push(i);
-                    changed = true;
+            for a in 0..ne {
+                if self.free[a] == 0 {
+                    if self.rem[a] != 0 {
+                        return false;
+                    }
+                    continue;
+                }
+                for b in a + 1..ne {
+                    if self.free[a] == self.free[b]
+                        && self.rem[a] != self.rem[b]
+                        && self.unassigned(a).eq(self.unassigned(b))
+                    {
+                        return false;
+                    }
                 }
             }
-        }
-        if !changed {
-            break true;
-        }
-    };
-    if ok {
-        match (0..n.len()).find(|&i| !set[i]) {
-            None => {
-                if !visit(n) {
-                    *go = false;
+            let mut changed = false;
+            for k in 0..ne {
+                if self.free[k] == 1 {
+                    let first = self.unassigned(k).next();
+                    if let Some(i) = first {
+                        self.n[i] = self.rem[k] as u32;
+                        self.set[i] = true;
+                        self.forced.push(i);
+                        changed = true;
+                    }
                 }
             }
-            Some(i) => {
-                let upper = edges
-                    .iter()
-                    .enumerate()
-                    .filter(|(_, e)| e.contains(&i))
-                    .map(|(k, e)| {
-                        let assigned: i64 =
-                            e.iter().filter(|&&j| set[j]).map(|&j| n[j] as i64).sum();
-                        let others = e.iter().filter(|&&j| !set[j] && j != i).count() as i64;
-                        ext[k] as i64 - assigned - others * min as i64
-                    })
-                    .min()
-                    .unwrap_or(min as i64);
-                let mut v = min as i64;
-                while v <= upper && *go {
-                    n[i] = v as u32;
-                    set[i] = true;
-                    dfs(edges, ext, min, n, set, visit, go);
-                    set[i] = false;
-                    v += 1;
-                }
+            if !changed {
+                return true;
             }
         }
     }
-    for i in forced {
-        set[i] = false;
+
+    fn first_unset(&self) -> Option<usize> {
+        (0..self.n.len()).find(|&i| !self.set[i])
+    }
+
+    /// The largest value number `i` can take with the others at least `min`.
+    fn upper(&self, i: usize) -> i64 {
+        let mut upper: Option<i64> = None;
+        for (k, e) in self.edges.iter().enumerate() {
+            if !e.contains(&i) {
+                continue;
+            }
+            let mut assigned = 0i64;
+            let mut others = 0i64;
+            for &j in e.iter() {
+                if self.set[j] {
+                    assigned += self.n[j] as i64;
+                } else if j != i {
+                    others += 1;
+                }
+            }
+            let u = self.ext[k] as i64 - assigned - others * self.min as i64;
+            upper = Some(upper.map_or(u, |x| x.min(u)));
+        }
+        upper.unwrap_or(self.min as i64)
+    }
+
+    fn unforce(&mut self, mark: usize) {
+        while self.forced.len() > mark {
+            if let Some(i) = self.forced.pop() {
+                self.set[i] = false;
+            }
+        }
+    }
+
+    fn node(&mut self, visit: &mut dyn FnMut(&[u32]) -> bool) {
+        if !self.go {
+            return;
+        }
+        let mark = self.forced.len();
+        if self.propagate() {
+            match self.first_unset() {
+                None => {
+                    if !visit(&self.n) {
+                        self.go = false;
+                    }
+                }
+                Some(i) => {
+                    let upper = self.upper(i);
+                    let mut v = self.min as i64;
+                    while v <= upper && self.go {
+                        self.n[i] = v as u32;
+                        self.set[i] = true;
+                        self.node(visit);
+                        self.set[i] = false;
+                        v += 1;
+                    }
+                }
+            }
+        }
+        self.unforce(mark);
     }
 }
 
@@ -230,6 +377,35 @@ mod tests {
         assert!(v.contains(&vec![4, 3, 1, 4, 3, 3]));
         for n in &v {
             assert_eq!(PAIR.external_numbers(n), [12, 6, 7, 11]);
+        }
+    }
+
+    #[test]
+    fn chunks_give_the_vectors_of_enumerate_in_its_order() {
+        let five = crate::template::midpoint(5);
+        for (def, ext, min) in [
+            (&PAIR, vec![40, 18, 22, 36], 1),
+            (&PAIR, vec![14, 6, 7, 13], 0),
+            (&PAIR_APART, vec![12, 8, 7, 11], 1),
+            (&PAIR_APART, vec![12, 8, 7, 10], 1),
+            (five, vec![6, 7, 8, 6, 7], 1),
+        ] {
+            let bounds = Bounds { min };
+            let all = all_variants(def, &ext, bounds);
+            let chunks = Chunks::new(def, &ext, bounds);
+            let mut got = Vec::new();
+            // in uneven rounds, as a caller may take them
+            let mut start = 0;
+            while start < chunks.len() {
+                let end = (start + 3).min(chunks.len());
+                for part in chunks.run(start..end, &Vec::new, &|v: &mut Vec<Vec<u32>>, n| {
+                    v.push(n.to_vec())
+                }) {
+                    got.extend(part);
+                }
+                start = end;
+            }
+            assert_eq!(got, all, "{} {ext:?}", def.name);
         }
     }
 

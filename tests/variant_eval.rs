@@ -100,6 +100,18 @@ fn pair_all_variants_all_orientations() {
 }
 
 #[test]
+fn a_family_of_many_chunks_and_rounds_chooses_as_the_generic_path() {
+    // 6069 variants in 18 chunks (the first number the search branches on
+    // takes 18 values), so the later of the two rounds prunes by the
+    // first's best: the choice of every objective is still the generic
+    // path's, in every orientation
+    for orient in [Orientation::default(), Orientation::new(2, true, 4)] {
+        let ext = orient.to_block(&[40, 18, 22, 36]);
+        compare(&PAIR, ext, orient, true, 1);
+    }
+}
+
+#[test]
 fn zero_divisions_fall_back() {
     compare(&PAIR, vec![14, 6, 7, 13], Orientation::default(), true, 0);
 }

@@ -29,6 +29,8 @@ use glam::DVec2;
 pub const MAX_VERTICES: usize = 24;
 pub const MAX_FREE: usize = 8;
 pub const MAX_SUB_BLOCKS: usize = 16;
+/// Largest number of block sides (external numbers).
+pub const MAX_SIDES: usize = 8;
 
 const SIGN: [f64; 4] = [1.0, -1.0, 1.0, -1.0];
 
@@ -51,13 +53,19 @@ struct Sb {
     /// Internal-number indices of the two dims.
     dims: [u8; 2],
     touches_singular: bool,
+    /// The corners (0..4) with a free vertex, with its unknown index, and
+    /// the pinned corners, in corner order (the assembly's loops without a
+    /// test per corner).
+    free: [(u8, u8); 4],
+    nfree: u8,
+    pinned: [u8; 4],
+    npinned: u8,
 }
 
 /// Per template + orientation + curves precomputation and the reused
 /// workspace. Borrows the curves; cheap to create.
 pub struct VariantEvaluator<'a> {
     def: &'a TemplateDef,
-    orient: Orientation,
     curves: &'a [Curve],
     supported: bool,
     nv: usize,
@@ -70,6 +78,36 @@ pub struct VariantEvaluator<'a> {
     edges: [(u8, u8); 4 * MAX_SUB_BLOCKS],
     nedges: usize,
     positions: [DVec2; MAX_VERTICES],
+    /// How each pinned vertex finds its node (worked out once: the
+    /// orientation's index arithmetic is per template, not per variant).
+    pins: [Pin; MAX_VERTICES],
+    /// Block edge of each template edge.
+    block_edge: [u8; MAX_SIDES],
+    /// The (sub-block, bilinear corner) that ruled out the last variant in
+    /// [`Self::min_element_angle`].
+    killer: Option<(usize, usize)>,
+    /// The (sub-block, corner) of the last scored variant's block angle,
+    /// and the one that last ruled a variant out by it.
+    sharpest: (usize, usize),
+    block_killer: Option<(usize, usize)>,
+}
+
+/// Where a pinned template vertex lies: a block corner (the same node for
+/// every variant) or a node of block edge `edge` at the sum of `terms`,
+/// counted from the edge's end when `rev`; `start` and `end` are the nodes
+/// `Blocking::pinned` takes at the edge's two ends (the first of the sorted
+/// curve memberships), None where a curve lacks them.
+#[derive(Debug, Clone, Copy)]
+enum Pin {
+    Free,
+    Corner(Option<DVec2>),
+    Edge {
+        edge: u8,
+        rev: bool,
+        terms: &'static [usize],
+        start: Option<DVec2>,
+        end: Option<DVec2>,
+    },
 }
 
 impl<'a> VariantEvaluator<'a> {
@@ -78,7 +116,6 @@ impl<'a> VariantEvaluator<'a> {
         let nsb = def.sub_blocks.len();
         let mut ev = VariantEvaluator {
             def,
-            orient,
             curves,
             supported: false,
             nv,
@@ -88,13 +125,22 @@ impl<'a> VariantEvaluator<'a> {
                 corners: [0; 4],
                 dims: [0; 2],
                 touches_singular: false,
+                free: [(0, 0); 4],
+                nfree: 0,
+                pinned: [0; 4],
+                npinned: 0,
             }; MAX_SUB_BLOCKS],
             nsb,
             edges: [(0, 0); 4 * MAX_SUB_BLOCKS],
             nedges: 0,
             positions: [DVec2::ZERO; MAX_VERTICES],
+            pins: [Pin::Free; MAX_VERTICES],
+            block_edge: [0; MAX_SIDES],
+            killer: None,
+            sharpest: (0, 0),
+            block_killer: None,
         };
-        if nv > MAX_VERTICES || nsb > MAX_SUB_BLOCKS {
+        if nv > MAX_VERTICES || nsb > MAX_SUB_BLOCKS || def.external.len() > MAX_SIDES {
             return ev;
         }
         let index = |name: &str| def.vertices.iter().position(|(n, _)| *n == name);
@@ -114,7 +160,7 @@ impl<'a> VariantEvaluator<'a> {
             ev.sbs[s] = Sb {
                 corners: c,
                 dims,
-                touches_singular: false,
+                ..ev.sbs[s]
             };
             for k in 0..4 {
                 let (a, b) = (c[k].min(c[(k + 1) % 4]), c[k].max(c[(k + 1) % 4]));
@@ -135,6 +181,61 @@ impl<'a> VariantEvaluator<'a> {
             }
         }
         ev.nf = nf;
+        for sb in &mut ev.sbs[..nsb] {
+            for (j, &c) in sb.corners.iter().enumerate() {
+                let u = ev.unknown[c as usize];
+                if u == u8::MAX {
+                    sb.pinned[sb.npinned as usize] = j as u8;
+                    sb.npinned += 1;
+                } else {
+                    sb.free[sb.nfree as usize] = (j as u8, u);
+                    sb.nfree += 1;
+                }
+            }
+        }
+        let k = def.external.len();
+        for e in 0..k {
+            ev.block_edge[e] = orient.block_edge(e as u8).0;
+        }
+        let node = |curve: usize, last: bool| {
+            let c = curves.get(curve)?;
+            c.nodes
+                .get(if last { c.divisions() as usize } else { 0 })
+                .copied()
+        };
+        // the node at the start of block edge `be` as Blocking::pinned picks it
+        let start = |be: usize| {
+            let prev = (be + k - 1) % k;
+            if be < prev {
+                node(be, false)
+            } else {
+                node(prev, true)
+            }
+        };
+        let end = |be: usize| {
+            let next = (be + 1) % k;
+            if next < be {
+                node(next, false)
+            } else {
+                node(be, true)
+            }
+        };
+        for (i, (_, place)) in def.vertices.iter().enumerate() {
+            ev.pins[i] = match *place {
+                Place::Interior => Pin::Free,
+                Place::Corner(c) => Pin::Corner(start(orient.block_corner(c) as usize)),
+                Place::Edge(e, terms) => {
+                    let (be, rev) = orient.block_edge(e);
+                    Pin::Edge {
+                        edge: be,
+                        rev,
+                        terms,
+                        start: start(be as usize),
+                        end: end(be as usize),
+                    }
+                }
+            };
+        }
         // singular vertices: interior with valence ≠ 4 (topology is fixed
         // while every division number is ≥ 1)
         let mut valence = [0u32; MAX_VERTICES];
@@ -152,20 +253,6 @@ impl<'a> VariantEvaluator<'a> {
         ev
     }
 
-    /// Whether some sub-block corner at the last evaluated positions has a
-    /// cosine above `cos_max` (an angle below its acos). The corner element
-    /// of a bilinear fill has the sub-block's corner angle, so such a
-    /// variant's smallest element angle is below that angle too.
-    pub fn some_corner_sharper(&self, cos_max: f64) -> bool {
-        self.sbs[..self.nsb].iter().any(|sb| {
-            let q = sb.corners.map(|c| self.positions[c as usize]);
-            (0..4).any(|k| {
-                let (next, prev) = (q[(k + 1) % 4] - q[k], q[(k + 3) % 4] - q[k]);
-                next.dot(prev) > cos_max * next.length() * prev.length()
-            })
-        })
-    }
-
     /// (min, max) element corner angle of the bilinear fill of every
     /// sub-block at the positions of the last `Scored` evaluation of `n`.
     pub fn element_angle_range(&self, n: &[u32]) -> (f64, f64) {
@@ -181,6 +268,48 @@ impl<'a> VariantEvaluator<'a> {
         (min, max)
     }
 
+    /// The smallest element corner angle of the bilinear fill of every
+    /// sub-block at the last `Scored` evaluation of `n` (the minimum of
+    /// [`Self::element_angle_range`], with one `atan2` instead of sixteen
+    /// per sub-block) — or None as soon as some element corner is sharper
+    /// than `below` degrees (such a variant cannot win a choice whose best
+    /// so far is above it).
+    pub fn min_element_angle(&mut self, n: &[u32], below: f64) -> Option<f64> {
+        self.min_element_angle_cot(n, below, cot_of_degrees(below))
+    }
+
+    /// [`Self::min_element_angle`] with the cotangent of `below` given.
+    fn min_element_angle_cot(&mut self, n: &[u32], below: f64, cot_max: f64) -> Option<f64> {
+        let corners = |sb: &Sb| sb.corners.map(|c| self.positions[c as usize]);
+        let dims = |sb: &Sb| (n[sb.dims[0] as usize], n[sb.dims[1] as usize]);
+        let mut best: Option<(f64, f64)> = None;
+        let mut best_cot = f64::NEG_INFINITY;
+        for (s, sb) in self.sbs[..self.nsb].iter().enumerate() {
+            let (a, b) = dims(sb);
+            let (cross, dot) =
+                match quality::bilinear_sharpest_corner_below(corners(sb), a, b, cot_max) {
+                    quality::Sharpest::Corner(cross, dot) => (cross, dot),
+                    quality::Sharpest::Below(k) => {
+                        self.killer = Some((s, k));
+                        return None;
+                    }
+                    quality::Sharpest::NotConvex => {
+                        let lo = self.element_angle_range(n).0;
+                        return (lo >= below || below.is_nan()).then_some(lo);
+                    }
+                };
+            let cot = dot / cross;
+            if best.is_none() || cot > best_cot {
+                best_cot = cot;
+                best = Some((cross, dot));
+            }
+        }
+        Some(match best {
+            Some((cross, dot)) => f64::atan2(cross, dot).to_degrees(),
+            None => f64::INFINITY,
+        })
+    }
+
     /// Block-vertex positions of the last `Scored`/`Invalid` evaluation, in
     /// template vertex order (the generic path's order when no vertices
     /// merge).
@@ -190,64 +319,69 @@ impl<'a> VariantEvaluator<'a> {
 
     /// Pinned node of a boundary template vertex, chosen as
     /// `Blocking::pinned` does (first of its sorted curve memberships).
-    fn pin(&self, place: &Place, n: &[u32], ext: &[u32]) -> Option<DVec2> {
-        let k = ext.len();
-        let (curve, idx) = match *place {
-            Place::Corner(c) => {
-                let bc = self.orient.block_corner(c) as usize;
-                let prev = (bc + k - 1) % k;
-                if bc < prev {
-                    (bc, 0)
-                } else {
-                    (prev, ext[prev])
-                }
-            }
-            Place::Edge(e, terms) => {
-                let (be, rev) = self.orient.block_edge(e);
-                let be = be as usize;
-                let t: u32 = terms.iter().map(|&i| n[i]).sum();
-                let idx = if rev { ext[be].checked_sub(t)? } else { t };
+    fn pin(&self, pin: Pin, n: &[u32]) -> Option<DVec2> {
+        match pin {
+            Pin::Free => None,
+            Pin::Corner(p) => p,
+            Pin::Edge {
+                edge,
+                rev,
+                terms,
+                start,
+                end,
+            } => {
+                let curve = self.curves.get(edge as usize)?;
+                let count = curve.divisions();
+                let t = terms.iter().try_fold(0u32, |t, &i| t.checked_add(n[i]))?;
+                let idx = if rev { count.checked_sub(t)? } else { t };
                 if idx == 0 {
-                    let prev = (be + k - 1) % k;
-                    if be < prev {
-                        (be, 0)
-                    } else {
-                        (prev, ext[prev])
-                    }
-                } else if idx == ext[be] {
-                    let next = (be + 1) % k;
-                    if next < be {
-                        (next, 0)
-                    } else {
-                        (be, idx)
-                    }
+                    start
+                } else if idx == count {
+                    end
                 } else {
-                    (be, idx)
+                    curve.nodes.get(idx as usize).copied()
                 }
             }
-            Place::Interior => return None,
-        };
-        self.curves[curve].nodes.get(idx as usize).copied()
+        }
     }
 
     /// Evaluates one full internal vector (template labelling).
-    #[allow(clippy::needless_range_loop)] // dense triangular index loops
     pub fn evaluate(&mut self, n: &[u32]) -> Outcome {
+        match self.place(n) {
+            Ok(()) => self.check_and_score(),
+            Err(outcome) => outcome,
+        }
+    }
+
+    /// Solves the block-vertex positions of `n` (the first half of
+    /// [`Self::evaluate`]); Err with the outcome when it cannot.
+    #[allow(clippy::needless_range_loop)] // dense triangular index loops
+    fn place(&mut self, n: &[u32]) -> Result<(), Outcome> {
         let def = self.def;
         if !self.supported || n.len() != def.params.len() || n.contains(&0) {
-            return Outcome::Generic;
+            return Err(Outcome::Generic);
         }
-        let ext = self.orient.to_block(&def.external_numbers(n));
-        for (k, &e) in ext.iter().enumerate() {
-            if self.curves[k].divisions() != e {
-                return Outcome::Generic;
+        // block-order external numbers, without a heap vector
+        let sides = def.external.len();
+        let mut ext = [0u32; MAX_SIDES];
+        for (e, terms) in def.external.iter().enumerate() {
+            let t = terms.iter().try_fold(0u32, |t, &i| t.checked_add(n[i]));
+            match t {
+                Some(t) => ext[self.block_edge[e] as usize] = t,
+                None => return Err(Outcome::Generic),
             }
         }
-        for (i, (_, place)) in def.vertices.iter().enumerate() {
+        let ext = &ext[..sides];
+        for (k, &e) in ext.iter().enumerate() {
+            if self.curves.get(k).map(Curve::divisions) != Some(e) {
+                return Err(Outcome::Generic);
+            }
+        }
+        for i in 0..self.nv {
             if self.unknown[i] == u8::MAX {
-                match self.pin(place, n, &ext) {
+                match self.pin(self.pins[i], n) {
                     Some(p) => self.positions[i] = p,
-                    None => return Outcome::Generic,
+                    None => return Err(Outcome::Generic),
                 }
             }
         }
@@ -258,23 +392,15 @@ impl<'a> VariantEvaluator<'a> {
         for sb in &self.sbs[..self.nsb] {
             let w = 1.0 / (n[sb.dims[0] as usize] as f64 * n[sb.dims[1] as usize] as f64);
             let mut known = DVec2::ZERO;
-            for (j, &c) in sb.corners.iter().enumerate() {
-                if self.unknown[c as usize] == u8::MAX {
-                    known += SIGN[j] * self.positions[c as usize];
-                }
+            for &j in &sb.pinned[..sb.npinned as usize] {
+                known += SIGN[j as usize] * self.positions[sb.corners[j as usize] as usize];
             }
-            for (i, &ci) in sb.corners.iter().enumerate() {
-                let ui = self.unknown[ci as usize];
-                if ui == u8::MAX {
-                    continue;
+            let free = &sb.free[..sb.nfree as usize];
+            for &(i, ui) in free {
+                for &(j, uj) in free {
+                    a[ui as usize][uj as usize] += w * SIGN[i as usize] * SIGN[j as usize];
                 }
-                for (j, &cj) in sb.corners.iter().enumerate() {
-                    let uj = self.unknown[cj as usize];
-                    if uj != u8::MAX {
-                        a[ui as usize][uj as usize] += w * SIGN[i] * SIGN[j];
-                    }
-                }
-                rhs[ui as usize] -= w * SIGN[i] * known;
+                rhs[ui as usize] -= w * SIGN[i as usize] * known;
             }
         }
         // Cholesky A = L Lᵀ in place (lower triangle)
@@ -285,7 +411,7 @@ impl<'a> VariantEvaluator<'a> {
                 d -= a[j][k] * a[j][k];
             }
             if d.is_nan() || d <= 0.0 {
-                return Outcome::Invalid;
+                return Err(Outcome::Invalid);
             }
             let d = d.sqrt();
             a[j][j] = d;
@@ -301,7 +427,7 @@ impl<'a> VariantEvaluator<'a> {
         }
         // same near-singularity guard as solve::solve_positions
         if nf > 0 && dmin <= 1e-7 * dmax {
-            return Outcome::Invalid;
+            return Err(Outcome::Invalid);
         }
         let mut y = [DVec2::ZERO; MAX_FREE];
         for i in 0..nf {
@@ -324,12 +450,36 @@ impl<'a> VariantEvaluator<'a> {
                 self.positions[v] = y[u as usize];
             }
         }
-        self.check_and_score()
+        Ok(())
+    }
+
+    /// Whether the corner that ruled out an earlier variant is sharper
+    /// than `cot_max` (as a cotangent) at the positions just placed: the
+    /// block angle's corner for `max_min_angle`, the element corner for
+    /// `max_min_element_angle`. Neighbouring variants are alike, so one
+    /// corner rules out most of a run of them without a validity check or
+    /// a full score.
+    fn ruled_out(&self, objective: Objective, n: &[u32], cot_max: f64) -> bool {
+        let sharper = |(cross, dot): (f64, f64)| cross > 0.0 && dot / cross > cot_max;
+        match objective {
+            Objective::MaxMinAngle => self.block_killer.is_some_and(|(s, k)| {
+                let q = self.sbs[s].corners.map(|c| self.positions[c as usize]);
+                let (next, prev) = (q[(k + 1) % 4] - q[k], q[(k + 3) % 4] - q[k]);
+                sharper((next.perp_dot(prev), next.dot(prev)))
+            }),
+            Objective::MaxMinElementAngle => self.killer.is_some_and(|(s, k)| {
+                let sb = &self.sbs[s];
+                let q = sb.corners.map(|c| self.positions[c as usize]);
+                let (a, b) = (n[sb.dims[0] as usize], n[sb.dims[1] as usize]);
+                sharper(quality::bilinear_corner(q, a, b, k))
+            }),
+            Objective::MinElements => false,
+        }
     }
 
     /// `build::check_valid` and `quality::min_block_angle` on the solved
-    /// positions.
-    fn check_and_score(&self) -> Outcome {
+    /// positions; remembers the sharpest corner that counts.
+    fn check_and_score(&mut self) -> Outcome {
         let pos = &self.positions[..self.nv];
         let (lo, hi) = pos.iter().fold(
             (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
@@ -337,28 +487,53 @@ impl<'a> VariantEvaluator<'a> {
         );
         let diag = (hi - lo).length().max(f64::MIN_POSITIVE);
         let short = 1e-9 * diag;
+        // squared lengths where the squares are normal numbers (a 1e-90
+        // block's would underflow): the same test without a root per edge
+        let squares = short > 1e-150 && diag < 1e150;
+        let short2 = short * short;
         for &(a, b) in &self.edges[..self.nedges] {
-            if (pos[a as usize] - pos[b as usize]).length() <= short {
+            let d = pos[a as usize] - pos[b as usize];
+            let too_short = if squares {
+                d.length_squared() <= short2
+            } else {
+                d.length() <= short
+            };
+            if too_short {
                 return Outcome::Invalid;
             }
         }
-        let mut min = f64::INFINITY;
-        for sb in &self.sbs[..self.nsb] {
+        // the smallest angle of the sub-blocks that count has the largest
+        // cot = dot / cross (every corner is convex here); one atan2 for it
+        let mut best_cot = f64::NEG_INFINITY;
+        let mut best = (0.0, 0.0);
+        let mut any = false;
+        let mut sharpest = (0, 0);
+        for (s, sb) in self.sbs[..self.nsb].iter().enumerate() {
             let q = sb.corners.map(|c| pos[c as usize]);
             let area = 0.5 * (0..4).map(|k| q[k].perp_dot(q[(k + 1) % 4])).sum::<f64>();
             if area.is_nan() || area <= 0.0 {
                 return Outcome::Invalid;
             }
-            // a reflex or straight corner (what check_valid rejects, the
-            // same predicate); otherwise the smallest angle has the largest
-            // cot = dot / cross
-            let mut best_cot = f64::NEG_INFINITY;
-            let mut best = (0.0, 0.0);
             for k in 0..4 {
                 let next = q[(k + 1) % 4] - q[k];
                 let prev = q[(k + 3) % 4] - q[k];
                 let (cross, dot) = (next.perp_dot(prev), next.dot(prev));
-                if crate::quality::straight_or_reflex(next, prev) {
+                // a reflex or straight corner: what check_valid rejects
+                // (`quality::straight_or_reflex`), with the nearly-straight
+                // test of an obtuse corner on squares where they are normal
+                // numbers (no root per corner)
+                let bad = if cross > 0.0 && dot < 0.0 {
+                    let (a, b) = (next.length_squared(), prev.length_squared());
+                    if a > 1e-150 && b > 1e-150 && a < 1e150 && b < 1e150 {
+                        cross * cross
+                            <= crate::quality::STRAIGHT_SIN * crate::quality::STRAIGHT_SIN * a * b
+                    } else {
+                        crate::quality::straight_or_reflex(next, prev)
+                    }
+                } else {
+                    cross <= 0.0 && crate::quality::straight_or_reflex(next, prev)
+                };
+                if bad {
                     return Outcome::Invalid;
                 }
                 if sb.touches_singular {
@@ -367,18 +542,31 @@ impl<'a> VariantEvaluator<'a> {
                     } else {
                         f64::INFINITY
                     };
-                    if cot > best_cot {
+                    if !any || cot > best_cot {
                         best_cot = cot;
                         best = (cross, dot);
+                        any = true;
+                        sharpest = (s, k);
                     }
                 }
             }
-            if sb.touches_singular {
-                let ang = f64::atan2(best.0, best.1).to_degrees();
-                min = min.min(if ang < 0.0 { ang + 360.0 } else { ang });
-            }
         }
-        Outcome::Scored(min)
+        self.sharpest = sharpest;
+        if !any {
+            return Outcome::Scored(f64::INFINITY);
+        }
+        let ang = f64::atan2(best.0, best.1).to_degrees();
+        Outcome::Scored(if ang < 0.0 { ang + 360.0 } else { ang })
+    }
+}
+
+/// The cotangent of an angle in (0°, 180°); +∞ (nothing is sharper) for
+/// any other angle or NaN.
+fn cot_of_degrees(angle: f64) -> f64 {
+    if angle > 0.0 && angle < 180.0 {
+        1.0 / angle.to_radians().tan()
+    } else {
+        f64::INFINITY
     }
 }
 
@@ -477,75 +665,150 @@ pub fn choose_uncached(
     objective: Objective,
     min: u32,
 ) -> Result<(Vec<u32>, usize), BuildError> {
-    let mut ev = VariantEvaluator::new(def, orient, curves);
     let np = def.params.len();
-    let mut best_n = vec![0u32; np];
-    let mut best: Option<f64> = None;
-    let mut count = 0usize;
-    let mut last_err: Option<BuildError> = None;
-    let mut last_invalid: Option<Vec<u32>> = None;
-    divisions::enumerate(def, &orient.from_block(ext), Bounds { min }, &mut |n| {
-        count += 1;
+    let make = |floor: Option<f64>| Chunk {
+        ev: VariantEvaluator::new(def, orient, curves),
+        best_n: vec![0u32; np],
+        best: None,
+        floor,
+        below: (None, f64::INFINITY),
+        count: 0,
+        last_err: None,
+        last_invalid: None,
+    };
+    let visit = |c: &mut Chunk<'_>, n: &[u32]| c.visit(def, orient, curves, objective, n);
+    let template_ext = orient.from_block(ext);
+    let chunks = divisions::Chunks::new(def, &template_ext, Bounds { min });
+    // The chunks go in rounds of a fixed size: a round prunes by the best
+    // of the rounds before it (the same on every machine, whatever the
+    // threads did), so a late chunk does not start from nothing.
+    const ROUND: usize = 16;
+    let mut all = make(None);
+    let mut start = 0;
+    while start < chunks.len() {
+        let end = (start + ROUND).min(chunks.len());
+        let floor = all.best;
+        // merged in enumeration order with the rule each chunk used
+        for c in chunks.run(start..end, &|| make(floor), &visit) {
+            all.count += c.count;
+            if let Some(s) = c.best {
+                if all.best.is_none_or(|b| s > b + 1e-9) {
+                    all.best = Some(s);
+                    all.best_n = c.best_n;
+                }
+            }
+            if c.last_err.is_some() || c.last_invalid.is_some() {
+                all.last_err = c.last_err;
+                all.last_invalid = c.last_invalid;
+            }
+        }
+        start = end;
+    }
+    if all.best.is_some() {
+        return Ok((all.best_n, all.count));
+    }
+    if all.count == 0 {
+        return Err(BuildError::Infeasible {
+            external: ext.to_vec(),
+        });
+    }
+    if let Some(n) = all.last_invalid {
+        build::place(def, &n, orient, curves)?;
+    }
+    Err(all.last_err.unwrap_or(BuildError::Infeasible {
+        external: ext.to_vec(),
+    }))
+}
+
+/// The search state of one chunk of the variant space: its evaluator, its
+/// best variant so far and the last failure (the precise error is only
+/// needed when nothing is valid).
+struct Chunk<'a> {
+    ev: VariantEvaluator<'a>,
+    best_n: Vec<u32>,
+    best: Option<f64>,
+    /// The best of the chunks before this one's round: a variant that
+    /// cannot beat it is not worth placing (it prunes, never records).
+    floor: Option<f64>,
+    /// The last pruning bound (degrees) and its cotangent.
+    below: (Option<f64>, f64),
+    count: usize,
+    last_err: Option<BuildError>,
+    last_invalid: Option<Vec<u32>>,
+}
+
+impl Chunk<'_> {
+    fn visit(
+        &mut self,
+        def: &TemplateDef,
+        orient: Orientation,
+        curves: &[Curve],
+        objective: Objective,
+        n: &[u32],
+    ) {
+        self.count += 1;
+        let best = self.best;
+        let bound = match (best, self.floor) {
+            (Some(b), Some(f)) => Some(b.max(f)),
+            (b, f) => b.or(f),
+        };
         // the element count is known without placing: a variant that
         // cannot beat the best is not placed at all
         if objective == Objective::MinElements {
             let s = -(def.elements(n) as f64);
-            if best.is_some_and(|b| s <= b + 1e-9) {
-                return true;
+            if bound.is_some_and(|b| s <= b + 1e-9) {
+                return;
             }
         }
-        let s = match ev.evaluate(n) {
+        // a margin far above rounding: a variant ruled out is below the
+        // best by more than any tie
+        let below = bound.map(|b| b - 1e-6);
+        // the cotangent of the bound, worked out when the bound changes
+        if below != self.below.0 {
+            self.below = (below, below.map_or(f64::INFINITY, cot_of_degrees));
+        }
+        let cot_max = self.below.1;
+        let outcome = match self.ev.place(n) {
+            Ok(()) if self.ev.ruled_out(objective, n, cot_max) => return,
+            Ok(()) => self.ev.check_and_score(),
+            Err(outcome) => outcome,
+        };
+        let s = match outcome {
             Outcome::Scored(angle) => match objective {
-                Objective::MaxMinAngle => Some(angle),
-                // a sub-block corner sharper than the best so far (by a
-                // margin far above rounding) bounds this variant below it
-                Objective::MaxMinElementAngle
-                    if best
-                        .is_some_and(|b| ev.some_corner_sharper((b - 1e-6).to_radians().cos())) =>
-                {
-                    None
+                Objective::MaxMinAngle => {
+                    if below.is_some_and(|b| angle < b) {
+                        self.ev.block_killer = Some(self.ev.sharpest);
+                    }
+                    Some(angle)
                 }
-                Objective::MaxMinElementAngle => Some(ev.element_angle_range(n).0),
+                Objective::MaxMinElementAngle => {
+                    self.ev
+                        .min_element_angle_cot(n, below.unwrap_or(f64::NAN), cot_max)
+                }
                 Objective::MinElements => Some(-(def.elements(n) as f64)),
             },
             Outcome::Invalid => {
-                // the precise error is only needed if nothing is valid
-                match &mut last_invalid {
+                match &mut self.last_invalid {
                     Some(v) => v.copy_from_slice(n),
-                    None => last_invalid = Some(n.to_vec()),
+                    None => self.last_invalid = Some(n.to_vec()),
                 }
-                last_err = None;
+                self.last_err = None;
                 None
             }
             Outcome::Generic => match build::place(def, n, orient, curves) {
                 Ok(placed) => Some(build::score(def, n, &placed, objective)),
                 Err(e) => {
-                    last_err = Some(e);
-                    last_invalid = None;
+                    self.last_err = Some(e);
+                    self.last_invalid = None;
                     None
                 }
             },
         };
         if let Some(s) = s {
             if best.is_none_or(|b| s > b + 1e-9) {
-                best = Some(s);
-                best_n.copy_from_slice(n);
+                self.best = Some(s);
+                self.best_n.copy_from_slice(n);
             }
         }
-        true
-    });
-    if best.is_some() {
-        return Ok((best_n, count));
     }
-    if count == 0 {
-        return Err(BuildError::Infeasible {
-            external: ext.to_vec(),
-        });
-    }
-    if let Some(n) = last_invalid {
-        build::place(def, &n, orient, curves)?;
-    }
-    Err(last_err.unwrap_or(BuildError::Infeasible {
-        external: ext.to_vec(),
-    }))
 }

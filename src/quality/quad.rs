@@ -295,6 +295,89 @@ pub fn bilinear_angle_range(q: [DVec2; 4], a: u32, b: u32) -> (f64, f64) {
     (lo, hi)
 }
 
+/// The sharpest element corner of the bilinear fill — the corner of
+/// [`bilinear_angle_range`]'s minimum — as its (cross, dot) pair, found by
+/// comparing cotangents instead of taking an `atan2` per corner (a choice
+/// over millions of variants wants only the minimum). None when some of the
+/// sixteen corners is not strictly convex: there the angle wraps and only
+/// the range itself is right.
+pub fn bilinear_sharpest_corner(q: [DVec2; 4], a: u32, b: u32) -> Option<(f64, f64)> {
+    match bilinear_sharpest_corner_below(q, a, b, f64::INFINITY) {
+        Sharpest::Corner(cross, dot) => Some((cross, dot)),
+        _ => None,
+    }
+}
+
+/// What [`bilinear_sharpest_corner_below`] found.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Sharpest {
+    /// The sharpest corner's (cross, dot).
+    Corner(f64, f64),
+    /// Corner `k` of [`bilinear_corner`] is sharper than asked.
+    Below(usize),
+    /// Some corner is not strictly convex.
+    NotConvex,
+}
+
+/// Corner `k` (0..16) of the corners whose angles bound every element
+/// angle of the bilinear fill of `q` with a × b elements (see
+/// [`bilinear_angle_range`]), as (cross, dot) of its two sides: the
+/// sub-block's own four corners first, then the other ends of the four
+/// families' ranges (θ(i, j), or 180° − θ(i, j) by a negated dot).
+pub fn bilinear_corner(q: [DVec2; 4], a: u32, b: u32, k: usize) -> (f64, f64) {
+    let (a, b) = (a.max(1), b.max(1));
+    let (a1, b1) = (a - 1, b - 1);
+    let (i, j, flip) = match k {
+        0 => (0, 0, false),
+        1 => (a, b, false),
+        2 => (a, 0, true),
+        3 => (0, b, true),
+        4 => (0, b1, false),
+        5 => (a1, 0, false),
+        6 => (a1, b1, false),
+        7 => (1, 1, false),
+        8 => (1, b, false),
+        9 => (a, 1, false),
+        10 => (1, 0, true),
+        11 => (1, b1, true),
+        12 => (a, b1, true),
+        13 => (0, 1, true),
+        14 => (a1, 1, true),
+        _ => (a1, b, true),
+    };
+    let t = f64::from(j) / f64::from(b);
+    let s = f64::from(i) / f64::from(a);
+    let u = (1.0 - t) * (q[1] - q[0]) + t * (q[2] - q[3]);
+    let v = (1.0 - s) * (q[3] - q[0]) + s * (q[2] - q[1]);
+    let dot = u.dot(v);
+    (u.perp_dot(v), if flip { -dot } else { dot })
+}
+
+/// [`bilinear_sharpest_corner`] that gives up as soon as a corner's
+/// cotangent is above `cot_max` (an angle below acot(cot_max)).
+pub fn bilinear_sharpest_corner_below(q: [DVec2; 4], a: u32, b: u32, cot_max: f64) -> Sharpest {
+    let mut best: Option<(f64, f64)> = None;
+    let mut best_cot = f64::NEG_INFINITY;
+    for k in 0..16 {
+        let (cross, dot) = bilinear_corner(q, a, b, k);
+        if cross.is_nan() || dot.is_nan() || cross <= 0.0 {
+            return Sharpest::NotConvex;
+        }
+        let cot = dot / cross;
+        if cot > cot_max {
+            return Sharpest::Below(k);
+        }
+        if best.is_none() || cot > best_cot {
+            best_cot = cot;
+            best = Some((cross, dot));
+        }
+    }
+    match best {
+        Some((cross, dot)) => Sharpest::Corner(cross, dot),
+        None => Sharpest::NotConvex,
+    }
+}
+
 /// The straightforward element-by-element range (reference for tests).
 #[cfg(test)]
 fn bilinear_angle_range_naive(q: [DVec2; 4], a: u32, b: u32) -> (f64, f64) {
@@ -384,6 +467,14 @@ mod tests {
                 (lo - lo0).abs() < 1e-9 && (hi - hi0).abs() < 1e-9,
                 "{q:?} {a}x{b}: {lo} {hi} vs {lo0} {hi0}"
             );
+            // the sharpest corner by cotangents is the range's minimum
+            if let Some((cross, dot)) = bilinear_sharpest_corner(q, a, b) {
+                let sharpest = cross.atan2(dot).to_degrees();
+                assert!(
+                    (sharpest - lo0).abs() < 1e-9,
+                    "{q:?} {a}x{b}: {sharpest} vs {lo0}"
+                );
+            }
             tested += 1;
         }
     }
