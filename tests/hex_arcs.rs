@@ -46,8 +46,8 @@ fn structured_block_with_an_arc_edge() {
     );
     assert!(d.is_empty(), "{d:?}");
     let h = solid(&s, "H");
-    assert_eq!(h.quality.as_ref().expect("quality").inverted, 0);
-    assert!(h.quality.as_ref().expect("quality").min_scaled_jacobian > 0.0);
+    assert_eq!(h.quality().expect("quality").inverted, 0);
+    assert!(h.quality().expect("quality").min_scaled_jacobian > 0.0);
     let g = &h.mesh.as_ref().expect("mesh").grids[0];
     let edge: Vec<DVec3> = (0..=6)
         .map(|i| h.mesh.as_ref().expect("mesh").nodes[g.node(i, 0, 0) as usize])
@@ -55,7 +55,7 @@ fn structured_block_with_an_arc_edge() {
     let dev = max_radial_deviation(&edge);
     println!(
         "structured: max radial deviation {dev:e}, min SJ {}",
-        h.quality.as_ref().expect("quality").min_scaled_jacobian
+        h.quality().expect("quality").min_scaled_jacobian
     );
     assert!(dev < 1e-12, "{dev}");
     // 6 divisions: node 3 is the through-point (symmetric arc)
@@ -79,7 +79,7 @@ fn pair3d_block_with_a_graded_arc_edge() {
     );
     assert!(d.is_empty(), "{d:?}");
     let h = solid(&s, "H");
-    assert_eq!(h.quality.as_ref().expect("quality").inverted, 0);
+    assert_eq!(h.quality().expect("quality").inverted, 0);
     let curve = &h.blocking.curves[0].nodes;
     assert_eq!(curve.len() as u32, h.external[0] + 1);
     // every node of host edge 0 is a mesh node and on the circle
@@ -93,7 +93,7 @@ fn pair3d_block_with_a_graded_arc_edge() {
     println!(
         "pair3d: {} hexes, max radial deviation {dev:e}, min SJ {}",
         h.mesh.as_ref().expect("mesh").cells.len(),
-        h.quality.as_ref().expect("quality").min_scaled_jacobian
+        h.quality().expect("quality").min_scaled_jacobian
     );
     assert!(dev < 1e-12, "{dev}");
     // block vertices on edge 0 sit at the arc node with their index

@@ -339,8 +339,8 @@ fn a_pair3d_block_inside_a_network_keeps_its_refinement_local() {
             "a shared face left as boundary at {centre}"
         );
     }
-    let q = net.quality.as_ref().expect("quality");
-    assert_eq!(q.inverted, 0);
+    let (_, inverted) = net.jacobian.expect("quality");
+    assert_eq!(inverted, 0);
     let moved = blkmesh::quality::hex::max_smoothing_move(m) / m.mean_edge_length();
     eprintln!("pair3d in a network: smoothing moves a node by {moved:.2e} × h");
 }
@@ -406,7 +406,7 @@ fn an_eight_part_pattern_refines_one_block_and_leaves_its_neighbours_alone() {
     for p in &m.nodes {
         assert!(seen.insert(quantized(*p)), "duplicate node at {p}");
     }
-    assert_eq!(refined.quality.as_ref().expect("quality").inverted, 0);
+    assert_eq!(refined.jacobian.expect("quality").1, 0);
 }
 
 #[test]

@@ -170,7 +170,7 @@ fn compare_with_2d(template: &'static str, n: &[u32], orientation: Orientation, 
         worst <= 1e-12,
         "{what}: a 2D node is {worst:e} from the swept mesh"
     );
-    let q = s.quality.as_ref().expect("quality");
+    let q = s.quality().expect("quality");
     assert_eq!(q.inverted, 0, "{what}");
 }
 

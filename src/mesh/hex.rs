@@ -267,11 +267,8 @@ pub fn fill_projected(
     for (hidx, hex) in blocking.hexes.iter().enumerate() {
         let (pos, mut ids) = hex_frame(hex, &faces);
         let g = Ijk::of(hex.dims);
-        tfi_interior(g, &pos, |d, x| {
-            ids[d] = nodes.len() as u32;
-            nodes.push(x);
-            boundary.push(false);
-        });
+        tfi_interior(g, &pos, &mut nodes, &mut ids);
+        boundary.resize(nodes.len(), false);
         for (f, face) in HEX_FACES.iter().enumerate() {
             let key = face_key(face.0.map(|i| hex.corners[i]));
             if let Some(&i) = projected.faces.get(&key) {
@@ -686,12 +683,40 @@ fn hex_frame(hex: &Hex, faces: &FaceGrids) -> (Vec<DVec3>, Vec<u32>) {
 /// nodes from the nodes on its faces (`pos`), in (k, j, i) order: `emit`
 /// gets each node's index and point. Interior nodes only read face nodes,
 /// so `pos` is not updated.
-fn tfi_interior(g: Ijk, pos: &[DVec3], mut emit: impl FnMut(usize, DVec3)) {
+/// Appends the interior nodes of grid `g` to `nodes` in (k, j, i) order
+/// and sets their ids. The points are independent, so planes of them are
+/// computed in parallel straight into their places (the same values and
+/// order as one loop: the written bytes do not depend on the threads).
+fn tfi_interior(g: Ijk, pos: &[DVec3], nodes: &mut Vec<DVec3>, ids: &mut [u32]) {
+    use rayon::prelude::*;
     let [ia, ib, ic] = g.dims;
+    if ia < 2 || ib < 2 || ic < 2 {
+        return;
+    }
+    let (row, plane) = (ia - 1, (ia - 1) * (ib - 1));
+    let base = nodes.len();
+    nodes.resize(base + plane * (ic - 1), DVec3::ZERO);
+    let fill = |(kk, out): (usize, &mut [DVec3])| {
+        let k = kk + 1;
+        for (jj, line) in out.chunks_mut(row).enumerate() {
+            for (ii, x) in line.iter_mut().enumerate() {
+                *x = tfi_point(g, pos, ii + 1, jj + 1, k);
+            }
+        }
+    };
+    let interior = &mut nodes[base..];
+    // below a few planes' worth the threads cost more than they give
+    if interior.len() >= 1 << 15 {
+        interior.par_chunks_mut(plane).enumerate().for_each(fill);
+    } else {
+        interior.chunks_mut(plane).enumerate().for_each(fill);
+    }
+    let mut id = base as u32;
     for k in 1..ic {
         for j in 1..ib {
             for i in 1..ia {
-                emit(g.at(i, j, k), tfi_point(g, pos, i, j, k));
+                ids[g.at(i, j, k)] = id;
+                id += 1;
             }
         }
     }

@@ -25,7 +25,6 @@ use crate::blocking::VertexId;
 use crate::build::solid::{self, HexBlock, HexRefinement, LangError, Solid};
 use crate::edge_mesh::{Distribution, EdgeMesh, Shape};
 use crate::mesh::hex::HexMesh;
-use crate::quality::hex::HexQuality;
 use crate::union_find::UnionFind;
 use glam::DVec3;
 use std::collections::{BTreeMap, VecDeque};
@@ -185,7 +184,9 @@ pub struct HexNetwork {
     pub blocking: HexBlocking,
     pub positions: Vec<DVec3>,
     pub mesh: Option<HexMesh>,
-    pub quality: Option<HexQuality>,
+    /// The mesh's smallest scaled Jacobian and inverted count (none: the
+    /// build refuses them); the face measures are left to whoever asks.
+    pub jacobian: Option<(f64, usize)>,
 }
 
 /// What to build a 3D network with, besides its blocks.
@@ -295,10 +296,10 @@ pub fn build(
     let surfaces =
         surfaces::pin_shared_faces(blocks, &topo, &curves, &external, &shared_faces, &mut built)?;
     let merged = merge(blocks, &built, &topo, &curves, &surfaces);
-    let (mesh, quality) = if options.mesh {
+    let (mesh, jacobian) = if options.mesh {
         let refill = (options.fill == HexFill::BlockMesh).then_some((&topo, &curves[..]));
-        let (mesh, quality) = mesh_of(blocks, &built, &merged, &shared_faces, refill)?;
-        (Some(mesh), Some(quality))
+        let (mesh, jacobian) = mesh_of(blocks, &built, &merged, &shared_faces, refill)?;
+        (Some(mesh), Some(jacobian))
     } else {
         merged
             .blocking
@@ -318,7 +319,7 @@ pub fn build(
         blocking: merged.blocking,
         positions: merged.positions,
         mesh,
-        quality,
+        jacobian,
     })
 }
 
@@ -1172,7 +1173,7 @@ fn mesh_of(
     merged: &Merged,
     shared: &[(usize, usize, usize, usize)],
     blockmesh: Option<(&Topology, &[SharedCurve])>,
-) -> Result<(HexMesh, HexQuality), HexNetworkError> {
+) -> Result<(HexMesh, (f64, usize)), HexNetworkError> {
     let elements = merged.blocking.elements();
     if crate::blocking::check_size(elements).is_err() {
         return Err(HexNetworkError::TooLarge { elements });
@@ -1262,15 +1263,15 @@ fn mesh_of(
     }
     mesh.face_tags = tags;
     mesh.face_tag_names = names;
-    let quality = crate::quality::hex::quality(&mesh);
-    if quality.inverted > 0 {
+    let (min_sj, inverted) = crate::quality::hex::min_scaled_jacobian(&mesh);
+    if inverted > 0 {
         return Err(HexNetworkError::Inverted {
-            hexes: quality.inverted,
+            hexes: inverted,
             of: mesh.cells.len(),
-            min: quality.min_scaled_jacobian,
+            min: min_sj,
         });
     }
-    Ok((mesh, quality))
+    Ok((mesh, (min_sj, inverted)))
 }
 
 /// Refills the structured blocks by blockMesh's interpolation from their

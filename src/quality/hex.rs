@@ -169,8 +169,21 @@ fn centre(mesh: &HexMesh, c: &[u32; 8]) -> DVec3 {
 }
 
 pub fn quality(mesh: &HexMesh) -> HexQuality {
+    let (min_scaled_jacobian, inverted) = min_scaled_jacobian(mesh);
+    let (max_non_orthogonality, max_skewness) = face_quality(mesh);
+    HexQuality {
+        min_scaled_jacobian,
+        max_non_orthogonality,
+        max_skewness,
+        inverted,
+    }
+}
+
+/// The largest non-orthogonality (degrees) and skewness over the internal
+/// faces — the costly part of [`quality`] (every face and both its cells),
+/// which a build needs only when something asks for them.
+pub fn face_quality(mesh: &HexMesh) -> (f64, f64) {
     use rayon::prelude::*;
-    let (min_sj, inverted) = min_scaled_jacobian(mesh);
     // the largest non-orthogonality is the acos of the smallest cosine:
     // one acos at the end instead of one per face
     let mut ext = FaceExtremes::NONE;
@@ -259,12 +272,7 @@ pub fn quality(mesh: &HexMesh) -> HexQuality {
             }
         }
     }
-    HexQuality {
-        min_scaled_jacobian: min_sj,
-        max_non_orthogonality: ext.min_cos.acos().to_degrees(),
-        max_skewness: ext.max_skew,
-        inverted,
-    }
+    (ext.min_cos.acos().to_degrees(), ext.max_skew)
 }
 
 /// The 3D smoothing target of every interior node.

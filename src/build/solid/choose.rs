@@ -7,7 +7,7 @@ use crate::blocking::hex::structured;
 use crate::blocking::hex::HexBlocking;
 use crate::codes;
 use crate::mesh::hex::fill_projected;
-use crate::quality::hex::{quality, scaled_jacobian};
+use crate::quality::hex::{min_scaled_jacobian, scaled_jacobian};
 use crate::solve::hex::solve_positions;
 use crate::template::hex::{Pair3d, Pair3dError};
 use glam::DVec3;
@@ -174,7 +174,7 @@ fn finish(
             "this is a bug in the template data",
         ),
     };
-    let (mesh, quality) = if want_mesh {
+    let (mesh, jacobian) = if want_mesh {
         let mut projected = crate::mesh::hex::ProjectedFaces::default();
         crate::mesh::faces::add_projected_faces(
             &blocking,
@@ -187,14 +187,14 @@ fn finish(
             &mut projected,
         );
         let mesh = fill_projected(&blocking, &positions, &projected).map_err(inconsistent)?;
-        let quality = quality(&mesh);
-        if quality.inverted > 0 {
+        let (min_sj, inverted) = min_scaled_jacobian(&mesh);
+        if inverted > 0 {
             return Err(err(codes::INVERTED_ELEMENTS,
-                format!("{} of {} hexes are inverted (minimum scaled Jacobian {:.3}); nothing is written", quality.inverted, mesh.cells.len(), quality.min_scaled_jacobian),
+                format!("{} of {} hexes are inverted (minimum scaled Jacobian {:.3}); nothing is written", inverted, mesh.cells.len(), min_sj),
                 "move the block corners apart or choose other internal numbers (choose = max_min_jacobian)",
             ));
         }
-        (Some(mesh), Some(quality))
+        (Some(mesh), Some((min_sj, inverted)))
     } else {
         // the checks `fill` makes, without the mesh
         blocking.edges().map_err(inconsistent)?;
@@ -209,7 +209,8 @@ fn finish(
         blocking,
         positions,
         mesh,
-        quality,
+        jacobian,
+        faces: Default::default(),
         variants: labels.variants,
         extrusion: None,
         network: None,

@@ -3,7 +3,7 @@
 use super::{err, LangError, Solid};
 use crate::build::Built;
 use crate::codes;
-use crate::quality::hex::quality;
+use crate::quality::hex::min_scaled_jacobian;
 use glam::DVec3;
 
 /// The 2D source of an extrusion, as it was when `extrude` was called.
@@ -94,18 +94,18 @@ pub fn extrude(
                 .map(move |p| DVec3::new(p.x, p.y, zk))
         })
         .collect();
-    let (mesh, quality) = match sweep.mesh {
+    let (mesh, jacobian) = match sweep.mesh {
         Some(m2) if want_mesh => {
             let mesh = crate::mesh::extrude::extrude_mesh(m2, &z, caps.map(Some));
-            let quality = quality(&mesh);
-            if quality.inverted > 0 {
+            let (min_sj, inverted) = min_scaled_jacobian(&mesh);
+            if inverted > 0 {
                 return Err(err(
                     codes::INVERTED_ELEMENTS,
-                    format!("{} extruded hexes are inverted", quality.inverted),
+                    format!("{inverted} extruded hexes are inverted"),
                     "check the 2D block",
                 ));
             }
-            (Some(mesh), Some(quality))
+            (Some(mesh), Some((min_sj, inverted)))
         }
         None if want_mesh => {
             return Err(err(
@@ -126,7 +126,8 @@ pub fn extrude(
         blocking: hb,
         positions,
         mesh,
-        quality,
+        jacobian,
+        faces: Default::default(),
         variants: None,
         extrusion: None,
         network: None,

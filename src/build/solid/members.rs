@@ -58,7 +58,7 @@ pub fn describe(s: &Solid) -> String {
     } else if !interior.is_empty() {
         out += &format!("  interior block vertices: {}\n", interior.join(", "));
     }
-    if let Some(q) = &s.quality {
+    if let Some(q) = &s.quality() {
         out += &format!(
             "  quality: min scaled Jacobian {:.4}, max non-orthogonality {:.2}°, max skewness {:.3}",
             q.min_scaled_jacobian, q.max_non_orthogonality, q.max_skewness
@@ -87,7 +87,7 @@ fn describe_network(s: &Solid) -> String {
             out += &format!("  {name}: divisions {n:?}\n");
         }
     }
-    if let Some(q) = &s.quality {
+    if let Some(q) = &s.quality() {
         out += &format!(
             "  quality: min scaled Jacobian {:.4}, max non-orthogonality {:.2}°, max skewness {:.3}",
             q.min_scaled_jacobian, q.max_non_orthogonality, q.max_skewness
@@ -125,16 +125,16 @@ pub fn needs_mesh(field: &str) -> bool {
 /// A member of `s`; `None` for an unknown name, or for a quality member of a
 /// solid built without its mesh (see [`needs_mesh`]).
 pub fn member(s: &Solid, field: &str) -> Option<Member> {
-    let q = s.quality.as_ref();
+    let q = || s.quality();
     Some(match field {
         "elements" => Member::Num(s.elements() as f64),
         "nodes" => Member::Num(s.nodes()? as f64),
         "sub_blocks" => Member::Num(s.blocking.hexes.len() as f64),
         "N" => Member::List(s.external.iter().map(|&x| x as f64).collect()),
         "n" => Member::List(s.internal.iter().map(|&x| x as f64).collect()),
-        "min_scaled_jacobian" => Member::Num(q?.min_scaled_jacobian),
-        "max_non_orthogonality" => Member::Num(q?.max_non_orthogonality),
-        "max_skewness" => Member::Num(q?.max_skewness),
+        "min_scaled_jacobian" => Member::Num(s.jacobian?.0),
+        "max_non_orthogonality" => Member::Num(q()?.max_non_orthogonality),
+        "max_skewness" => Member::Num(q()?.max_skewness),
         f if f.starts_with('N') && f[1..].parse::<usize>().is_ok() => {
             let k: usize = f[1..].parse().ok()?;
             Member::Num(*s.external.get(k)? as f64)

@@ -84,10 +84,14 @@ pub struct Solid {
     pub internal: Vec<u32>,
     pub blocking: HexBlocking,
     pub positions: Vec<DVec3>,
-    /// The fine mesh and its quality; `None` under `blk check`, which never
-    /// builds a mesh (counts come from the blocking).
+    /// The fine mesh and its scaled-Jacobian extreme and inverted count
+    /// (the build refuses inverted hexes); `None` under `blk check`, which
+    /// never builds a mesh (counts come from the blocking).
     pub mesh: Option<HexMesh>,
-    pub quality: Option<HexQuality>,
+    pub jacobian: Option<(f64, usize)>,
+    /// The face measures of [`Solid::quality`], made the first time they
+    /// are asked for (a write alone does not need them).
+    pub faces: std::cell::OnceCell<(f64, f64)>,
     /// Feasible variants considered by `choose`.
     pub variants: Option<usize>,
     /// What an extrusion built without its mesh sweeps, so that a member
@@ -119,6 +123,21 @@ impl Solid {
     /// Hexes, from the blocking (equal to the mesh's cell count).
     pub fn elements(&self) -> u64 {
         self.blocking.elements()
+    }
+
+    /// The mesh's quality (None without a mesh); its face measures are
+    /// computed on the first call.
+    pub fn quality(&self) -> Option<HexQuality> {
+        let (mesh, (min_scaled_jacobian, inverted)) = (self.mesh.as_ref()?, self.jacobian?);
+        let &(max_non_orthogonality, max_skewness) = self
+            .faces
+            .get_or_init(|| crate::quality::hex::face_quality(mesh));
+        Some(HexQuality {
+            min_scaled_jacobian,
+            max_non_orthogonality,
+            max_skewness,
+            inverted,
+        })
     }
 
     /// Nodes of the mesh (a blocking with hanging block vertices, as an
