@@ -265,9 +265,9 @@ pub fn fill_projected(
     let mut grids = Vec::with_capacity(blocking.hexes.len());
     let mut projected_sides = Vec::new();
     for (hidx, hex) in blocking.hexes.iter().enumerate() {
-        let (pos, mut ids) = hex_frame(hex, &faces);
+        let (sides, mut ids) = hex_frame(hex, &faces);
         let g = Ijk::of(hex.dims);
-        tfi_interior(g, &pos, &mut nodes, &mut ids);
+        tfi_interior(g, &sides, &mut nodes, &mut ids);
         boundary.resize(nodes.len(), false);
         for (f, face) in HEX_FACES.iter().enumerate() {
             let key = face_key(face.0.map(|i| hex.corners[i]));
@@ -650,9 +650,79 @@ impl Ijk {
 
 /// Positions and ids of a hex's nodes on its six faces, copied from the
 /// face grids (interior: placeholders, `u32::MAX`).
-fn hex_frame(hex: &Hex, faces: &FaceGrids) -> (Vec<DVec3>, Vec<u32>) {
+/// The positions on the six sides of a sub-block grid, each side an array
+/// over its two other indices. A node on an edge or corner of the grid is
+/// in two or three of them, and every one holds the value written last (as
+/// one array of the whole grid would: the fill's values stay the same bytes
+/// — shared faces of a network can differ in the last bit). The six sides
+/// instead of the whole grid: at 10⁷ hexes a copy of the grid's positions
+/// was a third of the peak memory.
+struct GridSides {
+    dims: [usize; 3],
+    /// Sides i = 0, i = a, j = 0, j = b, k = 0, k = c.
+    sides: [Vec<DVec3>; 6],
+}
+
+impl GridSides {
+    fn new(dims: [usize; 3]) -> Self {
+        let [a, b, c] = dims;
+        let (jk, ik, ij) = ((b + 1) * (c + 1), (a + 1) * (c + 1), (a + 1) * (b + 1));
+        GridSides {
+            dims,
+            sides: [jk, jk, ik, ik, ij, ij].map(|n| vec![DVec3::ZERO; n]),
+        }
+    }
+
+    /// The sides through node (i, j, k) with the node's index in each.
+    fn places(
+        dims: [usize; 3],
+        i: usize,
+        j: usize,
+        k: usize,
+    ) -> impl Iterator<Item = (usize, usize)> {
+        let [a, b, c] = dims;
+        let jk = k * (b + 1) + j;
+        let ik = k * (a + 1) + i;
+        let ij = j * (a + 1) + i;
+        [
+            (i == 0, 0, jk),
+            (i == a, 1, jk),
+            (j == 0, 2, ik),
+            (j == b, 3, ik),
+            (k == 0, 4, ij),
+            (k == c, 5, ij),
+        ]
+        .into_iter()
+        .filter(|p| p.0)
+        .map(|p| (p.1, p.2))
+    }
+
+    fn set(&mut self, [i, j, k]: [usize; 3], x: DVec3) {
+        for (side, at) in Self::places(self.dims, i, j, k) {
+            self.sides[side][at] = x;
+        }
+    }
+
+    /// The node (i, j, k) on a side of the grid (the first side through it:
+    /// all hold the same value).
+    #[inline]
+    fn get(&self, i: usize, j: usize, k: usize) -> DVec3 {
+        let [a, b, c] = self.dims;
+        if i == 0 || i == a {
+            self.sides[usize::from(i == a && i != 0)][k * (b + 1) + j]
+        } else if j == 0 || j == b {
+            self.sides[2 + usize::from(j == b && j != 0)][k * (a + 1) + i]
+        } else if k == 0 || k == c {
+            self.sides[4 + usize::from(k == c && k != 0)][j * (a + 1) + i]
+        } else {
+            DVec3::NAN
+        }
+    }
+}
+
+fn hex_frame(hex: &Hex, faces: &FaceGrids) -> (GridSides, Vec<u32>) {
     let g = Ijk::of(hex.dims);
-    let mut pos = vec![DVec3::ZERO; g.len()];
+    let mut pos = GridSides::new(g.dims);
     let mut ids = vec![u32::MAX; g.len()];
     for face in HEX_FACES.iter() {
         let local = face.0.map(|i| hex.corners[i]);
@@ -671,7 +741,7 @@ fn hex_frame(hex: &Hex, faces: &FaceGrids) -> (Vec<DVec3>, Vec<u32>) {
                 ijk[face.3[0]] = ii as usize;
                 ijk[face.3[1]] = jj as usize;
                 let dst = g.at(ijk[0], ijk[1], ijk[2]);
-                pos[dst] = fg.pos[src];
+                pos.set(ijk, fg.pos[src]);
                 ids[dst] = fg.ids[src];
             }
         }
@@ -680,14 +750,11 @@ fn hex_frame(hex: &Hex, faces: &FaceGrids) -> (Vec<DVec3>, Vec<u32>) {
 }
 
 /// Trilinearly blended transfinite interpolation of the hex's interior
-/// nodes from the nodes on its faces (`pos`), in (k, j, i) order: `emit`
-/// gets each node's index and point. Interior nodes only read face nodes,
-/// so `pos` is not updated.
-/// Appends the interior nodes of grid `g` to `nodes` in (k, j, i) order
-/// and sets their ids. The points are independent, so planes of them are
-/// computed in parallel straight into their places (the same values and
-/// order as one loop: the written bytes do not depend on the threads).
-fn tfi_interior(g: Ijk, pos: &[DVec3], nodes: &mut Vec<DVec3>, ids: &mut [u32]) {
+/// nodes from the nodes on its sides, appended to `nodes` in (k, j, i)
+/// order with their ids set. The points are independent, so planes of them
+/// are computed in parallel straight into their places (the same values
+/// and order as one loop: the written bytes do not depend on the threads).
+fn tfi_interior(g: Ijk, sides: &GridSides, nodes: &mut Vec<DVec3>, ids: &mut [u32]) {
     use rayon::prelude::*;
     let [ia, ib, ic] = g.dims;
     if ia < 2 || ib < 2 || ic < 2 {
@@ -696,15 +763,15 @@ fn tfi_interior(g: Ijk, pos: &[DVec3], nodes: &mut Vec<DVec3>, ids: &mut [u32]) 
     let (row, plane) = (ia - 1, (ia - 1) * (ib - 1));
     let base = nodes.len();
     nodes.resize(base + plane * (ic - 1), DVec3::ZERO);
+    let interior = &mut nodes[base..];
     let fill = |(kk, out): (usize, &mut [DVec3])| {
         let k = kk + 1;
         for (jj, line) in out.chunks_mut(row).enumerate() {
             for (ii, x) in line.iter_mut().enumerate() {
-                *x = tfi_point(g, pos, ii + 1, jj + 1, k);
+                *x = tfi_point(g, sides, ii + 1, jj + 1, k);
             }
         }
     };
-    let interior = &mut nodes[base..];
     // below a few planes' worth the threads cost more than they give
     if interior.len() >= 1 << 15 {
         interior.par_chunks_mut(plane).enumerate().for_each(fill);
@@ -726,14 +793,14 @@ fn tfi_interior(g: Ijk, pos: &[DVec3], nodes: &mut Vec<DVec3>, ids: &mut [u32]) 
 /// corners, each term summed in a fixed order (the written bytes depend on
 /// it).
 #[inline]
-fn tfi_point(g: Ijk, pos: &[DVec3], i: usize, j: usize, k: usize) -> DVec3 {
+fn tfi_point(g: Ijk, sides: &GridSides, i: usize, j: usize, k: usize) -> DVec3 {
     let [ia, ib, ic] = g.dims;
     let (s, t, u) = (
         i as f64 / ia as f64,
         j as f64 / ib as f64,
         k as f64 / ic as f64,
     );
-    let p = |i, j, k| pos[g.at(i, j, k)];
+    let p = |i, j, k| sides.get(i, j, k);
     let faces_term = (1.0 - s) * p(0, j, k)
         + s * p(ia, j, k)
         + (1.0 - t) * p(i, 0, k)
