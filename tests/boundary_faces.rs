@@ -51,3 +51,76 @@ fn boundary_faces_equal_the_polymesh_boundary() {
         assert_eq!(b.ranges, shifted, "{name}");
     }
 }
+
+/// The polyMesh writer's structural neighbours (inside the sub-block
+/// grids, none on their known outer sides, matching only on the other
+/// sides) are the neighbours the general face matching finds, on the
+/// solids above and on every 3D script's blocks and networks.
+#[test]
+fn structural_face_neighbours_equal_the_general_matching() {
+    let (mut s, _dir) = common::session("nbrs");
+    assert!(s.run_source(SOLIDS).is_empty());
+    let mut checked = 0;
+    let mut networks = 0;
+    let mut check = |s: &blkmesh::eval::Session, what: &str| {
+        for (name, block) in &s.hex_blocks {
+            let Some(mesh) = block.built.as_ref().and_then(|b| b.mesh.as_ref()) else {
+                continue;
+            };
+            let general = polymesh::face_neighbours(&mesh.cells, mesh.nodes.len());
+            let structural = polymesh::hex_face_neighbours(mesh);
+            if let Some(i) = (0..general.len()).find(|&i| general[i] != structural[i]) {
+                panic!(
+                    "{what} {name}: cell {} face {}: {} vs {}",
+                    i / 6,
+                    i % 6,
+                    general[i],
+                    structural[i]
+                );
+            }
+            checked += 1;
+        }
+    };
+    check(&s, "solids");
+    for script in [
+        "channel3d",
+        "bend3d",
+        "refine3d",
+        "cylinder3d",
+        "sphere",
+        "formats3d",
+    ] {
+        let path = format!("{}/scripts/{script}.blk", env!("CARGO_MANIFEST_DIR"));
+        let (mut s, _dir) = common::session(script);
+        let source = std::fs::read_to_string(&path).expect("script");
+        let d = s.run_source(&source);
+        assert!(d.is_empty(), "{script}: {d:?}");
+        check(&s, script);
+        // the script's blocks as one network (its own network, for the
+        // scripts that make one): grids that meet on shared sides
+        let blocks: Vec<(&str, &blkmesh::build::solid::HexBlock)> = s
+            .hex_blocks
+            .iter()
+            .filter(|(_, b)| b.built.is_some())
+            .map(|(n, b)| (n.as_ref(), b))
+            .collect();
+        let options = blkmesh::network::hex::HexNetworkOptions {
+            mesh: true,
+            ..Default::default()
+        };
+        if let Ok(net) = blkmesh::network::hex::build(&blocks, &options) {
+            let mesh = net.mesh.as_ref().expect("a mesh");
+            let general = polymesh::face_neighbours(&mesh.cells, mesh.nodes.len());
+            assert_eq!(
+                general,
+                polymesh::hex_face_neighbours(mesh),
+                "{script} network"
+            );
+            networks += 1;
+        }
+    }
+    assert!(
+        checked >= 9 && networks >= 3,
+        "{checked} meshes, {networks} networks"
+    );
+}

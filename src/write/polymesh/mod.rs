@@ -47,7 +47,7 @@ pub struct PolyMesh {
 /// For every local face of every cell (index `6 c + f`), the cell on the
 /// other side, or `NONE` on the boundary. Faces are matched by their sorted
 /// node ids, bucketed by their smallest node (linear in the cell count).
-pub(crate) fn face_neighbours(cells: &[[u32; 8]], points: usize) -> Vec<u32> {
+pub fn face_neighbours(cells: &[[u32; 8]], points: usize) -> Vec<u32> {
     let nf = cells.len() * 6;
     let key = |i: usize| -> [u32; 4] {
         let c = &cells[i / 6];
@@ -84,6 +84,75 @@ pub(crate) fn face_neighbours(cells: &[[u32; 8]], points: usize) -> Vec<u32> {
                     break;
                 }
             }
+        }
+    }
+    nbr
+}
+
+/// [`face_neighbours`] of a hex mesh made of sub-block grids: inside a grid
+/// the neighbours are structural, a side the fill knows is outer has none,
+/// and only the faces on the other sides are matched by their sorted node
+/// ids — consecutive equal keys paired in face order, as the bucket search
+/// pairs them. (The 100³ box: 6M faces matched before, none now.) A mesh
+/// whose grids do not cover its cells takes the general matching.
+pub fn hex_face_neighbours(m: &crate::mesh::hex::HexMesh) -> Vec<u32> {
+    let n = m.cells.len();
+    let covered: usize = m
+        .grids
+        .iter()
+        .map(|g| g.dims.iter().map(|&d| d as usize).product::<usize>())
+        .sum();
+    if covered != n {
+        return face_neighbours(&m.cells, m.nodes.len());
+    }
+    let mut nbr = vec![NONE; 6 * n];
+    let mut open: Vec<u32> = Vec::new();
+    for g in &m.grids {
+        let [a, b, c] = g.dims.map(|d| d as usize);
+        let at = |i: usize, j: usize, k: usize| g.first_cell + (k * b + j) * a + i;
+        for k in 0..c {
+            for j in 0..b {
+                for i in 0..a {
+                    let ci = at(i, j, k);
+                    // (local face of OUTWARD_FACES — z−, z+, then the sides
+                    // over the bottom edges 0→1, 1→2, 2→3, 3→0 —, the
+                    // neighbour inside the grid, axis, high end)
+                    let sides = [
+                        (0, (k > 0).then(|| at(i, j, k.wrapping_sub(1))), 2, false),
+                        (1, (k + 1 < c).then(|| at(i, j, k + 1)), 2, true),
+                        (2, (j > 0).then(|| at(i, j.wrapping_sub(1), k)), 1, false),
+                        (3, (i + 1 < a).then(|| at(i + 1, j, k)), 0, true),
+                        (4, (j + 1 < b).then(|| at(i, j + 1, k)), 1, true),
+                        (5, (i > 0).then(|| at(i.wrapping_sub(1), j, k)), 0, false),
+                    ];
+                    for (f, inside, axis, high) in sides {
+                        match inside {
+                            Some(other) => nbr[6 * ci + f] = other as u32,
+                            None if !g.outer_side(axis, high) => open.push((6 * ci + f) as u32),
+                            None => {}
+                        }
+                    }
+                }
+            }
+        }
+    }
+    let key = |i: u32| -> [u32; 4] {
+        let c = &m.cells[i as usize / 6];
+        let mut k = OUTWARD_FACES[i as usize % 6].map(|j| c[j]);
+        k.sort_unstable();
+        k
+    };
+    let mut keyed: Vec<([u32; 4], u32)> = open.into_iter().map(|i| (key(i), i)).collect();
+    keyed.sort_unstable();
+    let mut x = 0;
+    while x + 1 < keyed.len() {
+        if keyed[x].0 == keyed[x + 1].0 {
+            let (fa, fb) = (keyed[x].1 as usize, keyed[x + 1].1 as usize);
+            nbr[fa] = (fb / 6) as u32;
+            nbr[fb] = (fa / 6) as u32;
+            x += 2;
+        } else {
+            x += 1;
         }
     }
     nbr
@@ -156,6 +225,19 @@ pub fn build(
     openfoam: bool,
 ) -> Result<PolyMesh, PolyMeshError> {
     let nbr = face_neighbours(cells, points.len());
+    build_from_neighbours(points, cells, nbr, patches, patch_of, openfoam)
+}
+
+/// [`build`] with the neighbour of every local face given
+/// ([`face_neighbours`] or [`hex_face_neighbours`]).
+fn build_from_neighbours(
+    points: Vec<DVec3>,
+    cells: &[[u32; 8]],
+    nbr: Vec<u32>,
+    patches: &[Patch],
+    patch_of: &dyn Fn(usize, usize) -> Option<usize>,
+    openfoam: bool,
+) -> Result<PolyMesh, PolyMeshError> {
     let mut faces = Vec::new();
     let mut owner = Vec::new();
     let mut neighbour = Vec::new();
@@ -437,9 +519,10 @@ fn from_hexes(
     let patch_of = |c: usize, f: usize| -> Option<usize> {
         labels.get(&(c as u32, f as u8)).copied().or(default)
     };
-    build(
+    build_from_neighbours(
         m.nodes.clone(),
         &m.cells,
+        hex_face_neighbours(m),
         &list.patches,
         &patch_of,
         openfoam,
