@@ -93,6 +93,21 @@ impl HexGrid {
         let [a, b, _] = self.dims;
         self.nodes[((k * (b + 1) + j) * (a + 1) + i) as usize]
     }
+
+    /// The index in the mesh of the grid's cell (i, j, k).
+    pub fn cell_at(&self, i: usize, j: usize, k: usize) -> usize {
+        let [a, b, _] = self.dims.map(|d| d as usize);
+        self.first_cell + (k * b + j) * a + i
+    }
+
+    /// Every cell of the grid as ([i, j, k], its index in the mesh), in
+    /// cell order.
+    pub fn cells(&self) -> impl Iterator<Item = ([usize; 3], usize)> + '_ {
+        let [a, b, c] = self.dims.map(|d| d as usize);
+        (0..c).flat_map(move |k| {
+            (0..b).flat_map(move |j| (0..a).map(move |i| ([i, j, k], self.cell_at(i, j, k))))
+        })
+    }
 }
 
 impl HexMesh {

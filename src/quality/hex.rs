@@ -248,25 +248,20 @@ pub fn face_quality(mesh: &HexMesh) -> (f64, f64) {
         // the grids' outer faces, in grid order: +s, +t, +u, −s, −t, −u
         for g in &mesh.grids {
             let [a, b, c] = g.dims.map(|d| d as usize);
-            let at = |i: usize, j: usize, k: usize| g.first_cell + (k * b + j) * a + i;
-            for k in 0..c {
-                for j in 0..b {
-                    for i in 0..a {
-                        // (face, on this side, its axis and end)
-                        let outer = [
-                            (5, i + 1 == a, 0, true),
-                            (3, j + 1 == b, 1, true),
-                            (1, k + 1 == c, 2, true),
-                            (4, i == 0, 0, false),
-                            (2, j == 0, 1, false),
-                            (0, k == 0, 2, false),
-                        ];
-                        for (f, on, axis, high) in outer {
-                            // a side on the outer boundary has no neighbour
-                            if on && !g.outer_side(axis, high) {
-                                match_face(&mut ext, at(i, j, k), f);
-                            }
-                        }
+            for ([i, j, k], ci) in g.cells() {
+                // (face, on this side, its axis and end)
+                let outer = [
+                    (5, i + 1 == a, 0, true),
+                    (3, j + 1 == b, 1, true),
+                    (1, k + 1 == c, 2, true),
+                    (4, i == 0, 0, false),
+                    (2, j == 0, 1, false),
+                    (0, k == 0, 2, false),
+                ];
+                for (f, on, axis, high) in outer {
+                    // a side on the outer boundary has no neighbour
+                    if on && !g.outer_side(axis, high) {
+                        match_face(&mut ext, ci, f);
                     }
                 }
             }

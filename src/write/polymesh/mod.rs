@@ -109,29 +109,38 @@ pub fn hex_face_neighbours(m: &crate::mesh::hex::HexMesh) -> Vec<u32> {
     let mut open: Vec<u32> = Vec::new();
     for g in &m.grids {
         let [a, b, c] = g.dims.map(|d| d as usize);
-        let at = |i: usize, j: usize, k: usize| g.first_cell + (k * b + j) * a + i;
-        for k in 0..c {
-            for j in 0..b {
-                for i in 0..a {
-                    let ci = at(i, j, k);
-                    // (local face of OUTWARD_FACES — z−, z+, then the sides
-                    // over the bottom edges 0→1, 1→2, 2→3, 3→0 —, the
-                    // neighbour inside the grid, axis, high end)
-                    let sides = [
-                        (0, (k > 0).then(|| at(i, j, k.wrapping_sub(1))), 2, false),
-                        (1, (k + 1 < c).then(|| at(i, j, k + 1)), 2, true),
-                        (2, (j > 0).then(|| at(i, j.wrapping_sub(1), k)), 1, false),
-                        (3, (i + 1 < a).then(|| at(i + 1, j, k)), 0, true),
-                        (4, (j + 1 < b).then(|| at(i, j + 1, k)), 1, true),
-                        (5, (i > 0).then(|| at(i.wrapping_sub(1), j, k)), 0, false),
-                    ];
-                    for (f, inside, axis, high) in sides {
-                        match inside {
-                            Some(other) => nbr[6 * ci + f] = other as u32,
-                            None if !g.outer_side(axis, high) => open.push((6 * ci + f) as u32),
-                            None => {}
-                        }
-                    }
+        for ([i, j, k], ci) in g.cells() {
+            // (local face of OUTWARD_FACES — z−, z+, then the sides over the
+            // bottom edges 0→1, 1→2, 2→3, 3→0 —, the neighbour inside the
+            // grid, axis, high end)
+            let sides = [
+                (
+                    0,
+                    (k > 0).then(|| g.cell_at(i, j, k.wrapping_sub(1))),
+                    2,
+                    false,
+                ),
+                (1, (k + 1 < c).then(|| g.cell_at(i, j, k + 1)), 2, true),
+                (
+                    2,
+                    (j > 0).then(|| g.cell_at(i, j.wrapping_sub(1), k)),
+                    1,
+                    false,
+                ),
+                (3, (i + 1 < a).then(|| g.cell_at(i + 1, j, k)), 0, true),
+                (4, (j + 1 < b).then(|| g.cell_at(i, j + 1, k)), 1, true),
+                (
+                    5,
+                    (i > 0).then(|| g.cell_at(i.wrapping_sub(1), j, k)),
+                    0,
+                    false,
+                ),
+            ];
+            for (f, inside, axis, high) in sides {
+                match inside {
+                    Some(other) => nbr[6 * ci + f] = other as u32,
+                    None if !g.outer_side(axis, high) => open.push((6 * ci + f) as u32),
+                    None => {}
                 }
             }
         }
@@ -443,27 +452,22 @@ fn candidate_faces(m: &HexMesh) -> Candidates {
     if covered == m.cells.len() {
         for g in &m.grids {
             let [a, b, c] = g.dims.map(|d| d as usize);
-            let at = |i: usize, j: usize, k: usize| g.first_cell + (k * b + j) * a + i;
-            for k in 0..c {
-                for j in 0..b {
-                    for i in 0..a {
-                        // OUTWARD_FACES: z−, z+, then the sides over
-                        // edges 0-1 (j = 0), 1-2 (i = a), 2-3 (j = b), 3-0 (i = 0)
-                        let on = [
-                            (k == 0, 0, g.outer_side(2, false)),
-                            (k + 1 == c, 1, g.outer_side(2, true)),
-                            (j == 0, 2, g.outer_side(1, false)),
-                            (i + 1 == a, 3, g.outer_side(0, true)),
-                            (j + 1 == b, 4, g.outer_side(1, true)),
-                            (i == 0, 5, g.outer_side(0, false)),
-                        ];
-                        for (side, f, outer) in on {
-                            if side && outer {
-                                sure.push((at(i, j, k), f));
-                            } else if side {
-                                candidates.push((at(i, j, k), f));
-                            }
-                        }
+            for ([i, j, k], ci) in g.cells() {
+                // OUTWARD_FACES: z−, z+, then the sides over
+                // edges 0-1 (j = 0), 1-2 (i = a), 2-3 (j = b), 3-0 (i = 0)
+                let on = [
+                    (k == 0, 0, g.outer_side(2, false)),
+                    (k + 1 == c, 1, g.outer_side(2, true)),
+                    (j == 0, 2, g.outer_side(1, false)),
+                    (i + 1 == a, 3, g.outer_side(0, true)),
+                    (j + 1 == b, 4, g.outer_side(1, true)),
+                    (i == 0, 5, g.outer_side(0, false)),
+                ];
+                for (side, f, outer) in on {
+                    if side && outer {
+                        sure.push((ci, f));
+                    } else if side {
+                        candidates.push((ci, f));
                     }
                 }
             }
