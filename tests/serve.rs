@@ -87,12 +87,17 @@ fn nodes_by_blk_run(file: &Path, set: &[&str]) -> usize {
     }
     let o = c.output().expect("blk run");
     assert!(o.status.success(), "{}", common::stderr(&o));
-    let text = common::stdout(&o);
+    wrote_nodes(&common::stdout(&o), "channel_loop.vtu") as usize
+}
+
+/// The node count of blk's `wrote FILE (N nodes, …)` line for `file`.
+fn wrote_nodes(text: &str, file: &str) -> u64 {
+    let head = format!("wrote {file} (");
     let line = text
         .lines()
-        .find(|l| l.starts_with("wrote channel_loop.vtu ("))
+        .find(|l| l.starts_with(&head))
         .expect("wrote line");
-    line["wrote channel_loop.vtu (".len()..]
+    line[head.len()..]
         .split(' ')
         .next()
         .expect("count")
@@ -181,18 +186,7 @@ fn the_page_redraws_in_a_real_browser() {
     std::fs::write(&solid, format!("{solid_src}write H \"h.vtu\"\n")).expect("solid");
     let solid_nodes = {
         let out = common::scratch("serve-solid");
-        let text = common::run_file(&solid, out.path());
-        let line = text
-            .lines()
-            .find(|l| l.starts_with("wrote h.vtu ("))
-            .expect("wrote");
-        line["wrote h.vtu (".len()..]
-            .split(' ')
-            .next()
-            .expect("n")
-            .replace(',', "")
-            .parse::<u64>()
-            .expect("number")
+        wrote_nodes(&common::run_file(&solid, out.path()), "h.vtu")
     };
     std::fs::write(&solid, solid_src).expect("solid");
     let server = serve(&file);

@@ -272,14 +272,9 @@ impl<'a> VariantEvaluator<'a> {
     /// sub-block at the last `Scored` evaluation of `n` (the minimum of
     /// [`Self::element_angle_range`], with one `atan2` instead of sixteen
     /// per sub-block) — or None as soon as some element corner is sharper
-    /// than `below` degrees (such a variant cannot win a choice whose best
-    /// so far is above it).
-    pub fn min_element_angle(&mut self, n: &[u32], below: f64) -> Option<f64> {
-        self.min_element_angle_cot(n, below, cot_of_degrees(below))
-    }
-
-    /// [`Self::min_element_angle`] with the cotangent of `below` given.
-    fn min_element_angle_cot(&mut self, n: &[u32], below: f64, cot_max: f64) -> Option<f64> {
+    /// than `below` degrees, whose cotangent `cot_max` is (such a variant
+    /// cannot win a choice whose best so far is above it).
+    pub fn min_element_angle(&mut self, n: &[u32], below: f64, cot_max: f64) -> Option<f64> {
         let corners = |sb: &Sb| sb.corners.map(|c| self.positions[c as usize]);
         let dims = |sb: &Sb| (n[sb.dims[0] as usize], n[sb.dims[1] as usize]);
         let mut best: Option<(f64, f64)> = None;
@@ -783,7 +778,7 @@ impl Chunk<'_> {
                 }
                 Objective::MaxMinElementAngle => {
                     self.ev
-                        .min_element_angle_cot(n, below.unwrap_or(f64::NAN), cot_max)
+                        .min_element_angle(n, below.unwrap_or(f64::NAN), cot_max)
                 }
                 Objective::MinElements => Some(-(def.elements(n) as f64)),
             },

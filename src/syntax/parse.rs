@@ -52,17 +52,9 @@ pub fn read_source(path: &std::path::Path) -> std::io::Result<String> {
 /// The first place where brackets nest deeper than [`MAX_DEPTH`]
 /// (strings and comments skipped).
 fn too_deep(source: &str) -> Option<usize> {
-    let (mut depth, mut in_str, mut in_comment) = (0usize, false, false);
-    for (i, c) in source.char_indices() {
+    let mut depth = 0usize;
+    for (i, c) in code_chars(source) {
         match c {
-            '\n' => {
-                in_comment = false;
-                in_str = false;
-            }
-            _ if in_comment => {}
-            '"' => in_str = !in_str,
-            _ if in_str => {}
-            '#' => in_comment = true,
             '(' | '[' | '{' => {
                 depth += 1;
                 if depth > MAX_DEPTH {
@@ -74,6 +66,30 @@ fn too_deep(source: &str) -> Option<usize> {
         }
     }
     None
+}
+
+/// The characters of `source` outside strings and comments (a string or a
+/// comment ends at the end of its line), with their byte offsets.
+fn code_chars(source: &str) -> impl Iterator<Item = (usize, char)> + '_ {
+    let (mut in_str, mut in_comment) = (false, false);
+    source.char_indices().filter(move |&(_, c)| match c {
+        '\n' => {
+            in_comment = false;
+            in_str = false;
+            false
+        }
+        _ if in_comment => false,
+        '"' => {
+            in_str = !in_str;
+            false
+        }
+        _ if in_str => false,
+        '#' => {
+            in_comment = true;
+            false
+        }
+        _ => true,
+    })
 }
 
 /// Parses a whole program; returns the statements that parsed and a
@@ -380,17 +396,9 @@ fn braced_statement_end(source: &str, pos: usize) -> Option<usize> {
     if word != "for" && word != "fn" {
         return None;
     }
-    let (mut depth, mut in_str, mut in_comment) = (0usize, false, false);
-    for (i, c) in source[start..].char_indices() {
+    let mut depth = 0usize;
+    for (i, c) in code_chars(&source[start..]) {
         match c {
-            '\n' => {
-                in_comment = false;
-                in_str = false;
-            }
-            _ if in_comment => {}
-            '"' => in_str = !in_str,
-            _ if in_str => {}
-            '#' => in_comment = true,
             '{' => depth += 1,
             '}' if depth > 0 => {
                 depth -= 1;
