@@ -336,7 +336,7 @@ fn bad_curves_and_sizes_are_diagnostics() {
             .arg(dir.path())
             .output()
             .expect("blk");
-        let err = common::stderr(&out);
+        let err = common::flowed(&common::stderr(&out));
         assert!(!out.status.success(), "case {i} passed:\n{src}");
         for w in *want {
             assert!(err.contains(w), "case {i}: no `{w}` in\n{err}");

@@ -211,7 +211,28 @@ pub fn run_script(tag: &str, source: &str) -> (bool, String) {
         .arg(dir.path())
         .output()
         .expect("blk");
-    (out.status.success(), stderr(&out))
+    (out.status.success(), flowed(&stderr(&out)))
+}
+
+/// A diagnostic's text with the lines miette wrapped at its fixed width
+/// joined again: where a message breaks depends on the length of the paths
+/// in it, so tests that look for words in it must not see the breaks.
+pub fn flowed(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for line in text.lines() {
+        let t = line.trim_start();
+        match t.strip_prefix('│') {
+            // a continuation line: only the gutter before the bar
+            Some(rest) if !out.is_empty() && line.len() > t.len() => {
+                out.pop();
+                out.push(' ');
+                out.push_str(rest.trim_start());
+            }
+            _ => out.push_str(line),
+        }
+        out.push('\n');
+    }
+    out
 }
 
 /// An axis-aligned hex block from `lo` to `hi`, with `[nx, ny, nz]` or no
