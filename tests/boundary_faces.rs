@@ -68,6 +68,11 @@ fn structural_face_neighbours_equal_the_general_matching() {
                 continue;
             };
             let general = polymesh::face_neighbours(&mesh.cells, mesh.nodes.len());
+            // the structural path, not the general matching's fallback
+            assert!(
+                polymesh::GridNeighbours::new(mesh).is_some(),
+                "{what} {name}"
+            );
             let structural = polymesh::hex_face_neighbours(mesh);
             if let Some(i) = (0..general.len()).find(|&i| general[i] != structural[i]) {
                 panic!(
@@ -110,6 +115,7 @@ fn structural_face_neighbours_equal_the_general_matching() {
         };
         if let Ok(net) = blkmesh::network::hex::build(&blocks, &options) {
             let mesh = net.mesh.as_ref().expect("a mesh");
+            assert!(polymesh::GridNeighbours::new(mesh).is_some(), "{script}");
             let general = polymesh::face_neighbours(&mesh.cells, mesh.nodes.len());
             assert_eq!(
                 general,
@@ -123,4 +129,52 @@ fn structural_face_neighbours_equal_the_general_matching() {
         checked >= 9 && networks >= 3,
         "{checked} meshes, {networks} networks"
     );
+}
+
+/// The polyMesh whose faces are generated as they are written (what
+/// `write … "constant/polyMesh"` uses for a hex mesh) gives the same bytes,
+/// file by file, ASCII and binary, as the polyMesh held in memory.
+#[test]
+fn streamed_polymesh_files_equal_the_held_ones() {
+    let (mut s, _dir) = common::session("streamed");
+    let source = format!(
+        "{SOLIDS}\nface K[1] named \"top\" type wall\nblock L = box((2, 0, 0), (3, 1, 1)) divisions [2, 3, 4]\nface L[1] named \"left\" type cyclic(\"right\")\nface L[0] named \"right\" type cyclic(\"left\")\nlet m = [K.elements, L.elements]\n"
+    );
+    let d = s.run_source(&source);
+    assert!(d.is_empty(), "{d:?}");
+    let mut compared = 0;
+    for name in ["H", "P", "K", "E", "F", "L"] {
+        let solid = s.hex_blocks[name].built.clone().expect(name);
+        let out = HexOutput {
+            name: &solid.name,
+            template: &solid.template,
+            external: &solid.external,
+            internal: &solid.internal,
+            mesh: solid.mesh.as_ref().expect("a mesh"),
+            blocking: &solid.blocking,
+            positions: &solid.positions,
+            names: &s.boundary,
+        };
+        let held = polymesh::from_view(&out.view(), true).expect("held");
+        let streamed = polymesh::GridPolyMesh::new(out.mesh, out.names, true)
+            .expect("grids cover the cells")
+            .expect("streamed");
+        assert_eq!(streamed.internal, held.neighbour.len(), "{name}");
+        for file in polymesh::FILES {
+            for binary in [false, true] {
+                let mut a = Vec::new();
+                let mut b = Vec::new();
+                polymesh::write_file(&mut a, &held, file, binary, "n").expect("held");
+                polymesh::write_file(&mut b, &streamed, file, binary, "n").expect("streamed");
+                assert!(a == b, "{name} {file} binary={binary}");
+                assert!(a.len() > 100, "{name} {file}");
+                if name == "L" && file == "boundary" {
+                    let text = String::from_utf8_lossy(&a);
+                    assert!(text.contains("neighbourPatch  right"), "{text}");
+                }
+                compared += 1;
+            }
+        }
+    }
+    assert_eq!(compared, 60);
 }

@@ -229,9 +229,9 @@ pub fn write_view_partitioned(
         polymesh::from_view(v, true).map_err(io::Error::other)?;
     }
     if format == Format::PolyMesh {
-        let pm = polymesh::from_view(v, true).map_err(io::Error::other)?;
         let note = format!("blkmesh {}", v.name);
-        return polymesh::write_dir(target, &pm, format.is_binary(encoding), &note).map(|()| None);
+        return polymesh::write_view_dir(target, v, format.is_binary(encoding), &note)
+            .map(|()| None);
     }
     let bar = progress_bar(target, v.cell_count());
     let mut staged = vec![stage(target, |w| match &bar {

@@ -2,7 +2,9 @@
 //! written with all of them renamed into place together.
 
 use super::processor::ProcessorMesh;
-use super::{PatchKind, PolyMesh};
+use super::{PatchKind, PolyMesh, NONE};
+use crate::boundary::Patch;
+use glam::DVec3;
 use std::io::{self, Write};
 
 /// The directory a file's header names (`location`).
@@ -24,25 +26,101 @@ impl Location {
 /// The five files of a polyMesh, in the order they are written.
 pub const FILES: [&str; 5] = ["points", "faces", "owner", "neighbour", "boundary"];
 
+/// What the five files are written from: a polyMesh held in memory
+/// ([`PolyMesh`]) or one whose faces are generated in order as they are
+/// written ([`super::GridPolyMesh`]).
+pub trait FaceLists {
+    fn points(&self) -> &[DVec3];
+    fn cell_count(&self) -> usize;
+    fn face_count(&self) -> usize;
+    fn internal_count(&self) -> usize;
+    fn patch_ranges(&self) -> (&[Patch], &[(usize, usize)]);
+    /// `visit(points, owner, neighbour)` for every face in order (the
+    /// neighbour `NONE` on the boundary), or only for the internal faces.
+    fn each_face<F: FnMut([u32; 4], u32, u32) -> io::Result<()>>(
+        &self,
+        internal_only: bool,
+        visit: F,
+    ) -> io::Result<()>;
+}
+
+impl FaceLists for PolyMesh {
+    fn points(&self) -> &[DVec3] {
+        &self.points
+    }
+    fn cell_count(&self) -> usize {
+        self.cells
+    }
+    fn face_count(&self) -> usize {
+        self.faces.len()
+    }
+    fn internal_count(&self) -> usize {
+        self.neighbour.len()
+    }
+    fn patch_ranges(&self) -> (&[Patch], &[(usize, usize)]) {
+        (&self.patches, &self.ranges)
+    }
+    fn each_face<F: FnMut([u32; 4], u32, u32) -> io::Result<()>>(
+        &self,
+        internal_only: bool,
+        mut visit: F,
+    ) -> io::Result<()> {
+        let n = if internal_only {
+            self.neighbour.len()
+        } else {
+            self.faces.len()
+        };
+        for (i, (&face, &owner)) in self.faces[..n].iter().zip(&self.owner).enumerate() {
+            visit(face, owner, self.neighbour.get(i).copied().unwrap_or(NONE))?;
+        }
+        Ok(())
+    }
+}
+
+impl FaceLists for super::GridPolyMesh<'_> {
+    fn points(&self) -> &[DVec3] {
+        self.points()
+    }
+    fn cell_count(&self) -> usize {
+        self.cells()
+    }
+    fn face_count(&self) -> usize {
+        self.faces()
+    }
+    fn internal_count(&self) -> usize {
+        self.internal
+    }
+    fn patch_ranges(&self) -> (&[Patch], &[(usize, usize)]) {
+        (&self.patches, &self.ranges)
+    }
+    fn each_face<F: FnMut([u32; 4], u32, u32) -> io::Result<()>>(
+        &self,
+        internal_only: bool,
+        visit: F,
+    ) -> io::Result<()> {
+        super::GridPolyMesh::each_face(self, internal_only, visit)
+    }
+}
+
 /// Writes polyMesh file `name` (one of [`FILES`]) of `mesh`.
-pub fn write_file(
+pub fn write_file<M: FaceLists>(
     w: &mut dyn Write,
-    mesh: &PolyMesh,
+    mesh: &M,
     name: &str,
     binary: bool,
     note: &str,
 ) -> io::Result<()> {
     use crate::write::Chunked;
-    let np = mesh.points.len();
-    let nf = mesh.faces.len();
-    let ni = mesh.neighbour.len();
+    let np = mesh.points().len();
+    let nf = mesh.face_count();
+    let ni = mesh.internal_count();
     match name {
         "points" => {
             header(w, "vectorField", "points", binary, note)?;
             write_count(w, np, binary)?;
             if binary {
                 let mut c = Chunked::new(w);
-                for p in &mesh.points {
+                for p in mesh.points() {
                     let mut rec = [0u8; 24];
                     rec[..8].copy_from_slice(&p.x.to_le_bytes());
                     rec[8..16].copy_from_slice(&p.y.to_le_bytes());
@@ -57,7 +135,7 @@ pub fn write_file(
                 let mut c = Chunked::new(w);
                 let mut line = Vec::with_capacity(80);
                 let mut f = ryu::Buffer::new();
-                for p in &mesh.points {
+                for p in mesh.points() {
                     line.clear();
                     line.push(b'(');
                     for (k, x) in [p.x, p.y, p.z].into_iter().enumerate() {
@@ -83,13 +161,13 @@ pub fn write_file(
             w.write_all(b")\n\n")?;
             write_count(w, 4 * nf, binary)?;
             let mut c = Chunked::new(w);
-            for f in &mesh.faces {
+            mesh.each_face(false, |f, _, _| {
                 let mut rec = [0u8; 16];
                 for (k, &v) in f.iter().enumerate() {
                     rec[4 * k..4 * k + 4].copy_from_slice(&(v as i32).to_le_bytes());
                 }
-                c.put(&rec)?;
-            }
+                c.put(&rec)
+            })?;
             c.finish()?;
         }
         "faces" => {
@@ -97,37 +175,36 @@ pub fn write_file(
             write_count(w, nf, binary)?;
             let mut c = Chunked::new(w);
             let mut num = itoa::Buffer::new();
-            for f in &mesh.faces {
+            mesh.each_face(false, |f, _, _| {
                 c.put(b"4(")?;
                 for (k, &v) in f.iter().enumerate() {
                     c.put_slice(num.format(v).as_bytes())?;
                     c.put(if k < 3 { b" " } else { b")" })?;
                 }
-                c.put(b"\n")?;
-            }
+                c.put(b"\n")
+            })?;
             c.finish()?;
         }
         "owner" | "neighbour" => {
-            let list = if name == "owner" {
-                &mesh.owner
-            } else {
-                &mesh.neighbour
-            };
+            let owners = name == "owner";
             let counts = format!(
                 "nPoints:{np}  nCells:{}  nFaces:{nf}  nInternalFaces:{ni}",
-                mesh.cells
+                mesh.cell_count()
             );
             header(w, "labelList", name, binary, &counts)?;
-            write_count(w, list.len(), binary)?;
-            if binary {
-                let mut c = Chunked::new(w);
-                for &x in list.iter() {
-                    c.put(&(x as i32).to_le_bytes())?;
+            write_count(w, if owners { nf } else { ni }, binary)?;
+            let mut c = Chunked::new(w);
+            let mut num = itoa::Buffer::new();
+            mesh.each_face(!owners, |_, owner, neighbour| {
+                let x = if owners { owner } else { neighbour };
+                if binary {
+                    c.put(&(x as i32).to_le_bytes())
+                } else {
+                    c.put_slice(num.format(x).as_bytes())?;
+                    c.put(b"\n")
                 }
-                c.finish()?;
-            } else {
-                write_text_labels(w, list.iter().copied())?;
-            }
+            })?;
+            c.finish()?;
         }
         _ => return write_boundary(w, mesh, None, note),
     }
@@ -216,16 +293,17 @@ pub fn write_labels(
 
 /// The `boundary` file: the patches of `mesh`, then, for a processor's
 /// mesh, its processor patches.
-fn write_boundary(
+fn write_boundary<M: FaceLists>(
     w: &mut dyn Write,
-    mesh: &PolyMesh,
+    mesh: &M,
     processor: Option<&ProcessorMesh>,
     note: &str,
 ) -> io::Result<()> {
     header(w, "polyBoundaryMesh", "boundary", false, note)?;
     let procs = processor.map_or(&[][..], |p| &p.processor_patches[..]);
-    writeln!(w, "{}\n(", mesh.patches.len() + procs.len())?;
-    for (patch, &(start, n)) in mesh.patches.iter().zip(&mesh.ranges) {
+    let (patches, ranges) = mesh.patch_ranges();
+    writeln!(w, "{}\n(", patches.len() + procs.len())?;
+    for (patch, &(start, n)) in patches.iter().zip(ranges) {
         writeln!(
             w,
             "    {}\n    {{\n        type            {};",
@@ -307,9 +385,9 @@ fn write_count(w: &mut dyn Write, n: usize, binary: bool) -> io::Result<()> {
 /// fresh temporary names first (created exclusively, random names) and are
 /// renamed only when all of them are complete, so a failure leaves neither
 /// partial files nor a polyMesh mixed from two runs.
-pub fn write_dir(
+pub fn write_dir<M: FaceLists>(
     dir: &std::path::Path,
-    mesh: &PolyMesh,
+    mesh: &M,
     binary: bool,
     note: &str,
 ) -> io::Result<()> {
@@ -318,9 +396,9 @@ pub fn write_dir(
 }
 
 /// Every file of `mesh` staged for the directory `dir` (see [`write_dir`]).
-pub fn stage_dir(
+pub fn stage_dir<M: FaceLists>(
     dir: &std::path::Path,
-    mesh: &PolyMesh,
+    mesh: &M,
     binary: bool,
     note: &str,
 ) -> io::Result<Vec<crate::write::Staged>> {

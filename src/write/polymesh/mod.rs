@@ -17,12 +17,14 @@ use glam::DVec3;
 mod checks;
 mod decomposed;
 mod files;
+mod grids;
 pub mod partition;
 pub mod processor;
 
 use checks::check_openfoam;
 pub use decomposed::{case_of, write_decomposed, DecompositionReport, PROCESSOR_FILES};
-pub use files::{write_dir, write_file, write_processor_file, FILES};
+pub use files::{write_dir, write_file, write_processor_file, FaceLists, FILES};
+pub use grids::{GridNeighbours, GridPolyMesh};
 pub use partition::{interface_faces, partition, Partition, PartitionError};
 
 pub use crate::mesh::hex::OUTWARD_FACES;
@@ -96,75 +98,10 @@ pub fn face_neighbours(cells: &[[u32; 8]], points: usize) -> Vec<u32> {
 /// pairs them. (The 100³ box: 6M faces matched before, none now.) A mesh
 /// whose grids do not cover its cells takes the general matching.
 pub fn hex_face_neighbours(m: &crate::mesh::hex::HexMesh) -> Vec<u32> {
-    let n = m.cells.len();
-    let covered: usize = m
-        .grids
-        .iter()
-        .map(|g| g.dims.iter().map(|&d| d as usize).product::<usize>())
-        .sum();
-    if covered != n {
-        return face_neighbours(&m.cells, m.nodes.len());
+    match GridNeighbours::new(m) {
+        Some(g) => g.collect(),
+        None => face_neighbours(&m.cells, m.nodes.len()),
     }
-    let mut nbr = vec![NONE; 6 * n];
-    let mut open: Vec<u32> = Vec::new();
-    for g in &m.grids {
-        let [a, b, c] = g.dims.map(|d| d as usize);
-        for ([i, j, k], ci) in g.cells() {
-            // (local face of OUTWARD_FACES — z−, z+, then the sides over the
-            // bottom edges 0→1, 1→2, 2→3, 3→0 —, the neighbour inside the
-            // grid, axis, high end)
-            let sides = [
-                (
-                    0,
-                    (k > 0).then(|| g.cell_at(i, j, k.wrapping_sub(1))),
-                    2,
-                    false,
-                ),
-                (1, (k + 1 < c).then(|| g.cell_at(i, j, k + 1)), 2, true),
-                (
-                    2,
-                    (j > 0).then(|| g.cell_at(i, j.wrapping_sub(1), k)),
-                    1,
-                    false,
-                ),
-                (3, (i + 1 < a).then(|| g.cell_at(i + 1, j, k)), 0, true),
-                (4, (j + 1 < b).then(|| g.cell_at(i, j + 1, k)), 1, true),
-                (
-                    5,
-                    (i > 0).then(|| g.cell_at(i.wrapping_sub(1), j, k)),
-                    0,
-                    false,
-                ),
-            ];
-            for (f, inside, axis, high) in sides {
-                match inside {
-                    Some(other) => nbr[6 * ci + f] = other as u32,
-                    None if !g.outer_side(axis, high) => open.push((6 * ci + f) as u32),
-                    None => {}
-                }
-            }
-        }
-    }
-    let key = |i: u32| -> [u32; 4] {
-        let c = &m.cells[i as usize / 6];
-        let mut k = OUTWARD_FACES[i as usize % 6].map(|j| c[j]);
-        k.sort_unstable();
-        k
-    };
-    let mut keyed: Vec<([u32; 4], u32)> = open.into_iter().map(|i| (key(i), i)).collect();
-    keyed.sort_unstable();
-    let mut x = 0;
-    while x + 1 < keyed.len() {
-        if keyed[x].0 == keyed[x + 1].0 {
-            let (fa, fb) = (keyed[x].1 as usize, keyed[x + 1].1 as usize);
-            nbr[fa] = (fb / 6) as u32;
-            nbr[fb] = (fa / 6) as u32;
-            x += 2;
-        } else {
-            x += 1;
-        }
-    }
-    nbr
 }
 
 /// Errors that make a polyMesh impossible to write as asked.
@@ -330,6 +267,25 @@ pub fn thickness_2d(nodes: &[glam::DVec2]) -> f64 {
 
 /// The patch of the caps of a 2D mesh written one cell thick.
 pub const CAPS: &str = "frontAndBack";
+
+/// Writes the polyMesh of a mesh into the directory `dir`: a hex mesh made
+/// of sub-block grids with its faces generated as they are written
+/// ([`GridPolyMesh`]), any other through [`from_view`] — the same bytes.
+pub fn write_view_dir(
+    dir: &std::path::Path,
+    v: &super::view::MeshView,
+    binary: bool,
+    note: &str,
+) -> std::io::Result<()> {
+    if let super::view::Cells::Hexes(h) = &v.cells {
+        if let Some(pm) = GridPolyMesh::new(h.mesh, v.names, true) {
+            let pm = pm.map_err(std::io::Error::other)?;
+            return write_dir(dir, &pm, binary, note);
+        }
+    }
+    let pm = from_view(v, true).map_err(std::io::Error::other)?;
+    write_dir(dir, &pm, binary, note)
+}
 
 /// The polyMesh of a mesh. A 2D mesh goes out one cell thick: node n at
 /// z = 0 is point n, at z = thickness point n + nodes; the caps form
