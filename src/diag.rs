@@ -45,6 +45,15 @@ pub struct Label {
     pub text: String,
 }
 
+/// A proposed edit that resolves a diagnostic: `span` of the source
+/// replaced by `replacement` (an editor's quick fix, `blk lsp`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Fix {
+    pub title: String,
+    pub span: Span,
+    pub replacement: String,
+}
+
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Diagnostic {
     pub severity: Severity,
@@ -53,6 +62,9 @@ pub struct Diagnostic {
     pub message: String,
     pub labels: Vec<Label>,
     pub help: Option<String>,
+    /// Edits that would resolve it, the likeliest first (the help line
+    /// says the same in words).
+    pub fixes: Vec<Fix>,
 }
 
 impl Diagnostic {
@@ -63,6 +75,7 @@ impl Diagnostic {
             message: message.into(),
             labels: vec![],
             help: None,
+            fixes: vec![],
         }
     }
     pub fn warning(code: &'static str, message: impl Into<String>) -> Diagnostic {
@@ -81,6 +94,25 @@ impl Diagnostic {
     pub fn help(mut self, help: impl Into<String>) -> Diagnostic {
         self.help = Some(help.into());
         self
+    }
+    /// Proposes replacing `span` by `replacement`.
+    pub fn fix(
+        mut self,
+        span: Span,
+        replacement: impl Into<String>,
+        title: impl Into<String>,
+    ) -> Diagnostic {
+        self.fixes.push(Fix {
+            title: title.into(),
+            span,
+            replacement: replacement.into(),
+        });
+        self
+    }
+    /// Proposes the word `word` for the misspelt one at `span`.
+    pub fn fix_word(self, span: Span, word: impl AsRef<str>) -> Diagnostic {
+        let word = word.as_ref();
+        self.fix(span, word, format!("change to `{word}`"))
     }
     /// The first labelled span (the primary location).
     pub fn primary_span(&self) -> Option<Span> {

@@ -18,6 +18,7 @@ pub(crate) mod fast_hash;
 pub mod fmt;
 pub mod import;
 pub mod intervals;
+pub mod lsp;
 pub mod mesh;
 pub mod names;
 pub mod network;

@@ -87,6 +87,10 @@ enum Command {
         #[arg(long, default_value = "127.0.0.1")]
         bind: std::net::IpAddr,
     },
+    /// A language server on standard input and output, for editors with an
+    /// LSP client: diagnostics, hover, definitions, completion, quick
+    /// fixes, formatting (docs/editors.md).
+    Lsp,
     /// Lay scripts out regularly (blanks only: indentation by `{ }`, one
     /// space after commas and around `=`; comments kept), in place.
     Fmt {
@@ -232,6 +236,13 @@ fn real_main() -> ExitCode {
             run_source("demo.blk", DEMO, &run, PathBuf::from("."), None).0
         }
         Command::Fmt { files, check } => fmt(&files, check),
+        Command::Lsp => match blkmesh::lsp::run() {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(e) => {
+                eprintln!("blk lsp: {e}");
+                ExitCode::from(2)
+            }
+        },
         Command::Serve { file, port, bind } => {
             let opts = blkmesh::serve::ServeOptions { file, bind, port };
             let served = blkmesh::serve::run(opts, |addr| {

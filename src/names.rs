@@ -14,51 +14,55 @@ pub struct Keyword {
     /// The statement binds or changes the name after the keyword (`let x`,
     /// `block B`, …): a statement that fails to parse poisons that name.
     pub binds_name: bool,
+    /// What it does, in a few words (editor hovers).
+    pub summary: &'static str,
 }
 
-const fn statement(word: &'static str, binds_name: bool) -> Keyword {
+const fn statement(word: &'static str, binds_name: bool, summary: &'static str) -> Keyword {
     Keyword {
         word,
         starts_statement: true,
         binds_name,
+        summary,
     }
 }
 
-const fn word(word: &'static str) -> Keyword {
+const fn word(word: &'static str, summary: &'static str) -> Keyword {
     Keyword {
         word,
         starts_statement: false,
         binds_name: false,
+        summary,
     }
 }
 
 /// Every keyword (the grammar's `keyword` rule lists the same words).
 pub const KEYWORDS: &[Keyword] = &[
-    statement("let", true),
-    statement("block", true),
-    statement("edge", true),
-    statement("face", false),
-    statement("boundary", false),
-    statement("refine", true),
-    statement("variants", true),
-    statement("constrain", false),
-    statement("print", false),
-    statement("write", false),
-    statement("for", false),
-    statement("fn", true),
-    statement("param", true),
-    statement("use", false),
-    statement("scale", false),
-    word("in"),
-    word("with"),
-    word("divisions"),
-    word("exact"),
-    word("named"),
-    word("count"),
-    word("type"),
-    word("default"),
-    word("ascii"),
-    word("binary"),
+    statement("let", true, "`let x = value`: binds a name to a value"),
+    statement("block", true, "`block B = quad(…) divisions [n0, n1, n2, n3]`: defines a block (2D `quad`/`polygon`, 3D `box`/`hex`/`extrude`)"),
+    statement("edge", true, "`edge B[k] = graded(…)`, `edge B[k] named \"wall\" type wall`, `edge B[k] count n`: an edge's mesh, name, patch type or division goal"),
+    statement("face", false, "`face H[k] named \"inlet\" type patch` or `= project(S)`: a 3D block face's name, type or projection"),
+    statement("boundary", false, "`boundary [default] \"name\" type …`: the patch type of a boundary name (or the default patch)"),
+    statement("refine", true, "`refine B with pair(…)`: refines a block with a template (its internal numbers given or chosen)"),
+    statement("variants", true, "`variants B with pair_apart(…)`: every internal-number vector of a template for the block, with its quality"),
+    statement("constrain", false, "`constrain B.N0 >= 8`: a hard relation between division numbers"),
+    statement("print", false, "`print v`: shows a value (a block's divisions, counts and quality)"),
+    statement("write", false, "`write B \"out.vtu\" [binary]`: writes a mesh (format from the extension)"),
+    statement("for", false, "`for i in 0..n { … }`: repeats statements over a range or a list"),
+    statement("fn", true, "`fn f(a, b) = expr` or `fn f(a) { … }`: a user function"),
+    statement("param", true, "`param h = 0.1`: a value that `--set h=…` or `--sweep` can change"),
+    statement("use", false, "`use \"lib/file.blk\"`: runs a module (relative to the script)"),
+    statement("scale", false, "`scale 0.001`: written coordinates are multiplied by it"),
+    word("in", "`for x in …`"),
+    word("with", "`refine B with template(…)`"),
+    word("divisions", "`divisions [n0, n1, …]`: the division number of each block edge"),
+    word("exact", "`refine B with … exact`: exact arithmetic for the block vertices"),
+    word("named", "`named \"name\"`: a boundary name for an edge or face"),
+    word("count", "`edge B[k] count n`: a soft goal for an edge's division number"),
+    word("type", "`type wall` (patch, wall, symmetryPlane, empty, cyclic(\"partner\"), …): a patch type"),
+    word("default", "`boundary default \"walls\"`: the patch of faces without a name"),
+    word("ascii", "`write … ascii`: text output"),
+    word("binary", "`write … binary`: binary output"),
 ];
 
 /// The words that begin a statement.

@@ -57,7 +57,7 @@ impl Args<'_> {
                 Diagnostic::error(codes::ARGUMENT, format!("`{name}` has no argument `{k}`"))
                     .label(*ns, "unknown argument");
             d = match did_you_mean(k, allowed.iter().copied()) {
-                Some(s) => d.help(format!("did you mean `{s}`?")),
+                Some(s) => d.help(format!("did you mean `{s}`?")).fix_word(*ns, s),
                 None if allowed.is_empty() => d.help(format!("`{name}` takes no named arguments")),
                 None => d.help(format!("`{name}` takes {}", allowed.join(", "))),
             };

@@ -478,7 +478,9 @@ impl Session {
                     Diagnostic::error(codes::FUNCTION, format!("`{fname}` has no parameter `{k}`"))
                         .label(*name_span, "unknown parameter");
                 d = match did_you_mean(k, def.params.iter().map(|p| p.name.as_str())) {
-                    Some(s) => d.help(format!("did you mean `{s}`? ({form})")),
+                    Some(s) => d
+                        .help(format!("did you mean `{s}`? ({form})"))
+                        .fix_word(*name_span, s),
                     None => d.help(format!("write {form}")),
                 };
                 return Err(d.into());

@@ -143,7 +143,7 @@ pub(super) fn no_member(what: &str, field: &str, span: Span, fields: &[&str]) ->
     let mut d = Diagnostic::error(codes::MEMBER, format!("{what} has no member `{field}`"))
         .label(span, "unknown member");
     d = match did_you_mean(field, fields.iter().copied()) {
-        Some(s) => d.help(format!("did you mean `{s}`?")),
+        Some(s) => d.help(format!("did you mean `{s}`?")).fix_word(span, s),
         None => d.help(format!("members: {}", fields.join(", "))),
     };
     d.into()
@@ -541,7 +541,11 @@ impl Session {
         )
         .label(call.span, diffs.join("; "));
         if let Some(s) = st.divisions_span {
-            d = d.label(s, "block divisions given here");
+            d = d.label(s, "block divisions given here").fix(
+                s,
+                fmt_list(&ext),
+                format!("change the block's divisions to {}", fmt_list(&ext)),
+            );
         }
         d.help(format!(
             "change n, drop it to let blk choose (`{}(choose = max_min_angle)`), or change the block's divisions to {}",
@@ -605,6 +609,15 @@ impl Session {
             divisions::nearest_feasible(def, o, &given, Bounds { min: 1 }, 6)
         {
             let list: Vec<String> = near.iter().take(4).map(|n| fmt_list(n)).collect();
+            if let Some(s) = st.divisions_span {
+                for n in &list {
+                    d = d.fix(
+                        s,
+                        n.clone(),
+                        format!("use the nearest feasible divisions {n}"),
+                    );
+                }
+            }
             help.push(format!(
                 "nearest feasible divisions for {}({o}) (total change {dist}): {}",
                 def.name,

@@ -3,7 +3,7 @@
 use super::*;
 
 /// The members of every 2D block (its vertices' names come on top).
-const BLOCK_MEMBERS: &[&str] = &[
+pub const BLOCK_MEMBERS: &[&str] = &[
     "N",
     "N0",
     "N1",

@@ -26,6 +26,7 @@ pub use crate::fmt::{fmt_num, fmt_point};
 pub use builtins::{Builtin, Family as BuiltinFamily, BUILTINS};
 pub use control::{element_name, ParamInfo, MAX_CALL_DEPTH, MAX_ITERATIONS};
 pub use describe::family_table;
+pub use members::BLOCK_MEMBERS;
 pub use output::{fmt_bytes, WriteRecord};
 pub use preview::Preview;
 pub use refine::{MAX_COORDINATE, MIN_BLOCK_SIZE};
@@ -438,7 +439,7 @@ impl Session {
                         .copied()
                         .chain(builtins::names().map(|n| n as &str)),
                 ) {
-                    Some(s) => d.help(format!("did you mean `{s}`?")),
+                    Some(s) => d.help(format!("did you mean `{s}`?")).fix_word(span, s),
                     None => d.help("define it first, e.g. `let x = 1` or `block B = quad(...)`"),
                 };
                 Err(d.into())

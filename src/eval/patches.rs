@@ -70,10 +70,12 @@ impl Session {
                 )
                 .label(t.word.span, "not a patch type");
                 d = match did_you_mean(&t.word.name, PatchKind::WORDS.iter().copied()) {
-                    Some(s) => d.help(format!(
-                        "did you mean `{s}`? types: {}",
-                        PatchKind::WORDS.join(", ")
-                    )),
+                    Some(s) => d
+                        .help(format!(
+                            "did you mean `{s}`? types: {}",
+                            PatchKind::WORDS.join(", ")
+                        ))
+                        .fix_word(t.word.span, s),
                     None => d.help(format!("types: {}", PatchKind::WORDS.join(", "))),
                 };
                 d

@@ -145,10 +145,12 @@ fn find_template(call: &Call, sides: usize) -> R<&'static TemplateDef> {
         )
         .label(call.func.span, "no such template");
         d = match did_you_mean(name, names.iter().copied()) {
-            Some(s) => d.help(format!(
-                "did you mean `{s}`? templates: {}",
-                names.join(", ")
-            )),
+            Some(s) => d
+                .help(format!(
+                    "did you mean `{s}`? templates: {}",
+                    names.join(", ")
+                ))
+                .fix_word(call.func.span, s),
             None => d.help(format!("templates: {}", names.join(", "))),
         };
         return Err(d.into());
@@ -210,7 +212,7 @@ fn unknown_template_arg(name: &str, arg: &str, span: Span) -> Fail {
     )
     .label(span, "unknown argument");
     d = match did_you_mean(arg, TEMPLATE_ARGS.iter().copied()) {
-        Some(s) => d.help(format!("did you mean `{s}`?")),
+        Some(s) => d.help(format!("did you mean `{s}`?")).fix_word(span, s),
         None => d.help(format!("arguments: {}", TEMPLATE_ARGS.join(", "))),
     };
     d.into()

@@ -248,12 +248,29 @@ pub fn diagnostics_json(diags: &[Diagnostic], source: &str) -> Json {
                         })
                     })
                     .collect();
+                let fixes: Vec<Json> = d
+                    .fixes
+                    .iter()
+                    .map(|f| {
+                        let (sl, sc) = diag::line_col(source, f.span.start);
+                        let (el, ec) = diag::line_col(source, f.span.end);
+                        json!({
+                            "title": f.title,
+                            "replacement": f.replacement,
+                            "start": {"line": sl, "column": sc},
+                            "end": {"line": el, "column": ec},
+                            "byte_start": f.span.start,
+                            "byte_end": f.span.end,
+                        })
+                    })
+                    .collect();
                 json!({
                     "severity": match d.severity { Severity::Error => "error", Severity::Warning => "warning" },
                     "code": d.code,
                     "message": d.message,
                     "help": d.help,
                     "labels": labels,
+                    "fixes": fixes,
                 })
             })
             .collect(),

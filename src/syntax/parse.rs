@@ -126,6 +126,7 @@ pub fn parse_program_at(source: &str, base: usize) -> (Program, Vec<Diagnostic>)
             diags.push(
                 Diagnostic::error(codes::PARSE, format!("unknown word `{word}`"))
                     .label(span, format!("did you mean `{}`?", t.keyword))
+                    .fix_word(span, t.keyword)
                     .help(format!(
                         "did you mean `{}`? ({})",
                         t.keyword,
@@ -557,7 +558,7 @@ fn parse_error(e: &pest::error::Error<Rule>, rest: &str, at: usize, offset: usiz
         .filter_map(|e| e.strip_prefix('`').and_then(|e| e.split('`').next()))
         .filter(|k| crate::names::is_keyword(k));
     if let Some(k) = crate::diag::did_you_mean(word, keywords).filter(|_| !word.is_empty()) {
-        return d.help(format!("did you mean `{k}`?"));
+        return d.help(format!("did you mean `{k}`?")).fix_word(span, k);
     }
     d = d.help(match expected.first().copied() {
         Some("a point like (0, 1)") => "points are written (x, y)".to_string(),

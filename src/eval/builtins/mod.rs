@@ -385,7 +385,9 @@ fn unknown_function(call: &Call) -> Fail {
     )
     .label(call.func.span, "no such function");
     d = match did_you_mean(name, names()) {
-        Some(s) => d.help(format!("did you mean `{s}`?")),
+        Some(s) => d
+            .help(format!("did you mean `{s}`?"))
+            .fix_word(call.func.span, s),
         None => d.help(format!(
             "functions: {}",
             names().collect::<Vec<_>>().join(", ")
