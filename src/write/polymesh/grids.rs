@@ -245,17 +245,26 @@ impl<'a> GridPolyMesh<'a> {
         mut visit: impl FnMut([u32; 4], u32, u32) -> Result<(), E>,
     ) -> Result<(), E> {
         let cells = &self.neighbours.mesh.cells;
-        let mut mine: Vec<(u32, usize)> = Vec::with_capacity(6);
         self.neighbours.each_cell(|c, nbr| {
-            mine.clear();
-            for (f, &n) in nbr.iter().enumerate() {
+            let mut mine = [(0u32, 0usize); 6];
+            let mut len = 0;
+            // inside a grid the higher neighbours i + 1, j + 1, k + 1 (faces
+            // 3, 4, 1) come in order when visited in this order
+            for f in [3, 4, 1, 0, 2, 5] {
+                let n = nbr[f];
                 if n != NONE && n as usize > c {
-                    mine.push((n, f));
+                    mine[len] = (n, f);
+                    len += 1;
                 }
             }
-            mine.sort_unstable();
-            for &(n, f) in &mine {
-                visit(OUTWARD_FACES[f].map(|j| cells[c][j]), c as u32, n)?;
+            let mine = &mut mine[..len];
+            if !mine.is_sorted() {
+                mine.sort_unstable();
+            }
+            let cell = &cells[c];
+            for &(n, f) in mine.iter() {
+                let [a, b, c2, d] = OUTWARD_FACES[f];
+                visit([cell[a], cell[b], cell[c2], cell[d]], c as u32, n)?;
             }
             Ok(())
         })?;
