@@ -13,8 +13,11 @@
 //! variables are substituted, rows split into independent components), then
 //! per component a depth-first branch and bound over LP relaxations solved
 //! by `microlp` (the maintained fork of `minilp`: sparse revised simplex
-//! with warm-started dual simplex for the branching constraints). `|x − g|` is modelled as `p + m` with
-//! `x − p + m = g`, `p, m ≥ 0`.
+//! with warm-started dual simplex for the branching constraints). The
+//! relaxation of `|x − g| / g` is its convex hull at the integers, written
+//! as pieces of `x` itself (`x = ⌊g⌋ − d + t + u`, see [`HullPieces`]) so
+//! that a goal adds no row; where `x`'s bounds cut into `[⌊g⌋, ⌈g⌉]` it is
+//! a variable above three lines instead ([`add_deviation`]).
 //!
 //! Tie rule (deterministic): by default the first optimum (within `1e-9`)
 //! met by the fixed depth-first search order wins: branch on the most
@@ -490,7 +493,7 @@ impl Sub<'_> {
         let Mode::Optimize(opts) = mode else {
             return Outcome::Solved(best, nodes, lower);
         };
-        if !opts.tie_break || devs.is_empty() {
+        if !opts.tie_break || !devs {
             return Outcome::Solved(best, nodes, lower);
         }
         // Phase 2: smallest Σ x among (near-)optimal vectors.
@@ -519,42 +522,76 @@ impl Sub<'_> {
     }
 
     /// The LP relaxation. Phase 1 (`cap == None`): minimise the deviation.
-    /// Phase 2: deviation ≤ cap, minimise Σ x.
-    fn build(
-        &self,
-        with_goals: bool,
-        cap: Option<f64>,
-    ) -> (microlp::Problem, Vec<Variable>, Vec<Variable>) {
+    /// Phase 2: deviation ≤ cap, minimise Σ x. Returns the LP, each
+    /// variable's form in it and whether any goal is costed.
+    fn build(&self, with_goals: bool, cap: Option<f64>) -> (Lp, Vec<XForm>, bool) {
         let mut lp = microlp::Problem::new(OptimizationDirection::Minimize);
         let mut local = BTreeMap::new();
         let x_cost = if cap.is_some() { 1.0 } else { 0.0 };
+        // phase 1: the deviation's constants; phase 2: Σ x's constants
+        let mut offset = 0.0;
+        // the deviation as terms (phase 2 caps it) and its constant part
+        let mut deviation: Vec<(Variable, f64)> = Vec::new();
+        let mut deviation_base = 0.0;
         // Each goal's slacks right after its variable (this order made
         // minilp's root solve about 3× faster than all slacks last).
         let mut xs = Vec::with_capacity(self.vars.len());
-        let mut devs = Vec::new();
+        let mut any_goal = false;
         for (k, &i) in self.vars.iter().enumerate() {
             local.insert(i, k);
+            let goal = self.goals[i].goal.filter(|_| with_goals);
+            if let Some(g) = goal {
+                assert!(g > 0.0, "goal of {} must be positive", self.goals[i].name);
+                any_goal = true;
+                if let Some(h) = hull_pieces(g, self.lo[i], self.hi[i]) {
+                    // x = ⌊g⌋ − d + t + u: no row of its own
+                    let costed = cap.is_none();
+                    let mut terms = Vec::with_capacity(3);
+                    for (sign, dev_cost, max) in h.pieces {
+                        let obj = if costed { dev_cost } else { sign * x_cost };
+                        terms.push((lp.add_var(obj, (0.0, max)), sign));
+                        deviation.push((terms[terms.len() - 1].0, dev_cost));
+                    }
+                    offset += if costed {
+                        h.base_deviation
+                    } else {
+                        x_cost * h.base
+                    };
+                    deviation_base += h.base_deviation;
+                    xs.push(XForm {
+                        base: h.base,
+                        terms,
+                    });
+                    continue;
+                }
+            }
             let l = self.lo[i].map_or(f64::NEG_INFINITY, |v| v as f64);
             let h = self.hi[i].map_or(f64::INFINITY, |v| v as f64);
             let x = lp.add_var(x_cost, (l, h));
-            xs.push(x);
-            if let (true, Some(g)) = (with_goals, self.goals[i].goal) {
-                assert!(g > 0.0, "goal of {} must be positive", self.goals[i].name);
-                devs.push(add_deviation(&mut lp, x, g, cap.is_none()));
+            if let Some(g) = goal {
+                let z = add_deviation(&mut lp, x, g, cap.is_none());
+                deviation.push((z, 1.0));
             }
+            xs.push(XForm {
+                base: 0.0,
+                terms: vec![(x, 1.0)],
+            });
         }
         if let Some(cap) = cap {
-            let expr: Vec<(Variable, f64)> = devs.iter().map(|&z| (z, 1.0)).collect();
-            lp.add_constraint(&expr[..], ComparisonOp::Le, cap);
+            lp.add_constraint(&deviation[..], ComparisonOp::Le, cap - deviation_base);
         }
         for &r in self.rows {
             let row = &self.all_rows[r];
-            let mut rhs = row.rhs;
+            let mut rhs = row.rhs as f64;
             let mut expr = Vec::new();
             for &(i, a) in &row.terms {
                 match self.fixed[i] {
-                    Some(v) => rhs -= a * v,
-                    None => expr.push((xs[local[&i]], a as f64)),
+                    Some(v) => rhs -= (a * v) as f64,
+                    None => {
+                        let x = &xs[local[&i]];
+                        rhs -= a as f64 * x.base;
+                        expr.extend(x.terms.iter().map(|&(v, c)| (v, c * a as f64)));
+                    }
                 }
             }
             let op = match row.rel {
@@ -562,10 +599,70 @@ impl Sub<'_> {
                 Relation::Le => ComparisonOp::Le,
                 Relation::Ge => ComparisonOp::Ge,
             };
-            lp.add_constraint(&expr[..], op, rhs as f64);
+            lp.add_constraint(&expr[..], op, rhs);
         }
-        (lp, xs, devs)
+        (Lp { lp, offset }, xs, any_goal)
     }
+}
+
+/// An LP and the constant its objective leaves out.
+struct Lp {
+    lp: microlp::Problem,
+    offset: f64,
+}
+
+/// A variable of the problem in the LP: `base + Σ c·v`.
+struct XForm {
+    base: f64,
+    terms: Vec<(Variable, f64)>,
+}
+
+impl XForm {
+    fn value(&self, s: &microlp::Solution) -> f64 {
+        self.base
+            + self
+                .terms
+                .iter()
+                .map(|&(v, c)| c * s.var_value(v))
+                .sum::<f64>()
+    }
+}
+
+/// The deviation `|x − g| / g` as pieces of `x` itself: `x = b − d + t + u`
+/// with `b = ⌊g⌋`, `d ≥ 0` costing `1/g` a unit (below `b`), `0 ≤ t ≤ 1` the
+/// chord to `⌈g⌉` (its slope), `u ≥ 0` costing `1/g` above `⌈g⌉`; the costs
+/// rise piece by piece, so an LP fills them in order and its value at every
+/// `x` is the convex hull of the deviation at the integers (the same
+/// relaxation as [`add_deviation`], without a row or an extra variable:
+/// about four times fewer rows). `None` when `x`'s bounds cut into
+/// `[⌊g⌋, ⌈g⌉]` (the rows of [`add_deviation`] are used then).
+struct HullPieces {
+    base: f64,
+    base_deviation: f64,
+    /// (sign in x, deviation per unit, upper bound) of d, t, u.
+    pieces: Vec<(f64, f64, f64)>,
+}
+
+fn hull_pieces(g: f64, lo: Option<i64>, hi: Option<i64>) -> Option<HullPieces> {
+    let b = g.floor();
+    let integer = b == g;
+    let top = if integer { b } else { b + 1.0 };
+    if lo.is_some_and(|l| l as f64 > b) || hi.is_some_and(|h| (h as f64) < top) {
+        return None;
+    }
+    let below = lo.map_or(f64::INFINITY, |l| b - l as f64);
+    let above = hi.map_or(f64::INFINITY, |h| h as f64 - top);
+    let base_deviation = (g - b) / g;
+    let mut pieces = vec![(-1.0, 1.0 / g, below)];
+    if !integer {
+        pieces.push((1.0, (top - g) / g - base_deviation, 1.0));
+    }
+    pieces.push((1.0, 1.0 / g, above));
+    Some(HullPieces {
+        base: b,
+        base_deviation,
+        pieces,
+    })
 }
 
 /// The deviation `|x − g| / g` of an integer `x` as an LP variable `z`:
@@ -607,17 +704,11 @@ const IIS_NODE_LIMIT: usize = 2_000;
 /// integer vector (feasibility test). A node whose bound is within `gap`
 /// (relative) of the best vector is not explored; the least such bound
 /// is the proven lower bound returned with the result.
-fn branch_and_bound(
-    lp: &microlp::Problem,
-    xs: &[Variable],
-    limit: usize,
-    first: bool,
-    gap: f64,
-) -> Bb {
+fn branch_and_bound(lp: &Lp, xs: &[XForm], limit: usize, first: bool, gap: f64) -> Bb {
     let mut nodes = 1;
     // No time or node limit is set, so every outcome that is not an error
     // holds a solution; any error (infeasible, unbounded) ends the branch.
-    let root = match lp.solve().map(microlp::SolveOutcome::into_solution) {
+    let root = match lp.lp.solve().map(microlp::SolveOutcome::into_solution) {
         Ok(Ok(s)) => s,
         _ => return Bb::Infeasible(nodes),
     };
@@ -625,7 +716,7 @@ fn branch_and_bound(
     let mut pruned_bound = f64::INFINITY;
     let mut stack = vec![root];
     while let Some(sol) = stack.pop() {
-        let obj = sol.objective();
+        let obj = sol.objective() + lp.offset;
         if let Some((_, b)) = &best {
             if obj >= b - 1e-9 {
                 continue;
@@ -637,18 +728,15 @@ fn branch_and_bound(
             }
         }
         let mut pick: Option<(usize, f64, f64)> = None; // (k, value, fractionality)
-        for (k, &x) in xs.iter().enumerate() {
-            let v = sol.var_value(x);
+        for (k, x) in xs.iter().enumerate() {
+            let v = x.value(&sol);
             let f = (v - v.round()).abs();
             if f > INT_TOL && pick.is_none_or(|p| f > p.2 + 1e-12) {
                 pick = Some((k, v, f));
             }
         }
         let Some((k, v, _)) = pick else {
-            let vals: Vec<i64> = xs
-                .iter()
-                .map(|&x| sol.var_value(x).round() as i64)
-                .collect();
+            let vals: Vec<i64> = xs.iter().map(|x| x.value(&sol).round() as i64).collect();
             best = Some((vals, obj));
             if first {
                 break;
@@ -661,10 +749,11 @@ fn branch_and_bound(
         let (fl, ce) = (v.floor(), v.ceil());
         let down_first = v - fl <= 0.5;
         let branch = |s: microlp::Solution, down: bool| {
+            let x = &xs[k];
             let child = if down {
-                s.add_constraint([(xs[k], 1.0)], ComparisonOp::Le, fl)
+                s.add_constraint(&x.terms[..], ComparisonOp::Le, fl - x.base)
             } else {
-                s.add_constraint([(xs[k], 1.0)], ComparisonOp::Ge, ce)
+                s.add_constraint(&x.terms[..], ComparisonOp::Ge, ce - x.base)
             };
             child.map(microlp::SolveOutcome::into_solution)
         };

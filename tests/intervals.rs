@@ -479,7 +479,9 @@ mod random_networks {
     const HI: i64 = 9;
 
     fn problem() -> impl Strategy<Value = Problem> {
-        let goals = prop::collection::vec(1.0f64..8.5, 3..=5);
+        // goals below the lower bound 1 and above the upper bound 9 too:
+        // their deviation is modelled by rows, the others by pieces of x
+        let goals = prop::collection::vec(0.3f64..9.7, 3..=5);
         (
             goals,
             prop::collection::vec((0u8..4, 0usize..5, 0usize..5, 0usize..5, 0usize..5), 1..=3),
