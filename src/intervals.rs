@@ -15,9 +15,9 @@
 //! by `microlp` (the maintained fork of `minilp`: sparse revised simplex
 //! with warm-started dual simplex for the branching constraints). The
 //! relaxation of `|x − g| / g` is its convex hull at the integers, written
-//! as pieces of `x` itself (`x = ⌊g⌋ − d + t + u`, see [`HullPieces`]) so
+//! as pieces of `x` itself (`x = ⌊g⌋ − d + t + u`, see `HullPieces`) so
 //! that a goal adds no row; where `x`'s bounds cut into `[⌊g⌋, ⌈g⌉]` it is
-//! a variable above three lines instead ([`add_deviation`]).
+//! a variable above three lines instead (`add_deviation`).
 //!
 //! Tie rule (deterministic): by default the first optimum (within `1e-9`)
 //! met by the fixed depth-first search order wins: branch on the most
