@@ -23,6 +23,146 @@ pub(super) struct WriteTarget {
     pub file: PathBuf,
     /// `partitions = n`, with the span of `n`.
     pub partitions: Option<(usize, Span)>,
+    pub picture: write::PictureOptions,
+}
+
+/// The `name = value` options of a `write` statement, evaluated.
+#[derive(Debug, Clone, Copy, Default)]
+pub(super) struct WriteOptions {
+    /// `partitions = n`, with the span of `n`.
+    pub partitions: Option<(usize, Span)>,
+    /// Picture options, with the span of the first one given.
+    pub picture: Option<(write::PictureOptions, Span)>,
+}
+
+/// The options `write` takes after the file (and mode).
+pub(super) const WRITE_OPTIONS: &[&str] = &[
+    "partitions",
+    "width",
+    "labels",
+    "colour",
+    "color",
+    "elements",
+];
+
+impl Session {
+    /// Evaluates a `write` statement's options.
+    pub(super) fn write_options(
+        &mut self,
+        partitions: Option<&Expr>,
+        options: &[(syntax::Ident, Expr)],
+    ) -> R<WriteOptions> {
+        let mut out = WriteOptions::default();
+        if let Some(e) = partitions {
+            let n = self.expr(e)?;
+            out.partitions = Some((partition_count(&n, e.span)?, e.span));
+        }
+        let mut seen: Vec<&str> = Vec::new();
+        let mut pic = write::PictureOptions::default();
+        let mut first: Option<Span> = None;
+        for (name, e) in options {
+            let key = if name.name == "color" {
+                "colour"
+            } else {
+                name.name.as_str()
+            };
+            if !WRITE_OPTIONS.contains(&key) {
+                let mut d = Diagnostic::error(
+                    codes::ARGUMENT,
+                    format!("`write` has no option `{}`", name.name),
+                )
+                .label(name.span, "unknown option");
+                d = match crate::diag::did_you_mean(&name.name, WRITE_OPTIONS.iter().copied()) {
+                    Some(s) => d
+                        .help(format!("did you mean `{s}`?"))
+                        .fix_word(name.span, s),
+                    None => d.help(format!("`write` takes {}", WRITE_OPTIONS.join(", "))),
+                };
+                return Err(d.into());
+            }
+            if seen.contains(&key) || (key == "partitions" && out.partitions.is_some()) {
+                return Err(Diagnostic::error(
+                    codes::ARGUMENT,
+                    format!("`{}` is given twice", name.name),
+                )
+                .label(name.span, "again")
+                .help("give each option once")
+                .into());
+            }
+            seen.push(key);
+            first.get_or_insert(name.span.join(e.span));
+            let v = self.expr(e)?;
+            let wrong = |want: &str| -> Fail {
+                Diagnostic::error(
+                    codes::ARGUMENT,
+                    format!("`{}` takes {want}, found {}", name.name, show_briefly(&v)),
+                )
+                .label(e.span, "not allowed here")
+                .help(format!("write e.g. `{}`", example_of(key)))
+                .into()
+            };
+            match (key, &v) {
+                ("width", Value::Number(x))
+                    if x.fract() == 0.0
+                        && (write::svg::WIDTH_RANGE.0..=write::svg::WIDTH_RANGE.1).contains(x) =>
+                {
+                    pic.width = *x
+                }
+                ("width", _) => {
+                    return Err(wrong(&format!(
+                        "a whole number of pixels from {} to {}",
+                        write::svg::WIDTH_RANGE.0,
+                        write::svg::WIDTH_RANGE.1
+                    )))
+                }
+                ("labels" | "elements", Value::Number(x)) if *x == 0.0 || *x == 1.0 => {
+                    if key == "labels" {
+                        pic.labels = *x == 1.0;
+                    } else {
+                        pic.elements = Some(*x == 1.0);
+                    }
+                }
+                ("labels" | "elements", _) => return Err(wrong("true or false")),
+                ("colour", Value::Str(s)) => match write::svg::Colour::from_word(s) {
+                    Some(c) => pic.colour = c,
+                    None => {
+                        return Err(wrong(&format!(
+                            "one of {}",
+                            write::svg::Colour::WORDS
+                                .iter()
+                                .map(|w| format!("\"{w}\""))
+                                .collect::<Vec<_>>()
+                                .join(", ")
+                        )))
+                    }
+                },
+                ("colour", _) => return Err(wrong("a word in quotes")),
+                // `partitions` given after another option
+                _ => out.partitions = Some((partition_count(&v, e.span)?, e.span)),
+            }
+        }
+        out.picture = first.map(|sp| (pic, sp));
+        Ok(out)
+    }
+}
+
+/// A value in a few words, for a wrong option.
+fn show_briefly(v: &Value) -> String {
+    match v {
+        Value::Number(x) => fmt_num(*x),
+        Value::Str(s) => format!("{s:?}"),
+        other => other.type_name().to_string(),
+    }
+}
+
+fn example_of(option: &str) -> &'static str {
+    match option {
+        "width" => "width = 1600",
+        "labels" => "labels = false",
+        "elements" => "elements = true",
+        "colour" => "colour = \"quality\"",
+        _ => "partitions = 4",
+    }
 }
 
 /// The `n` of `partitions = n`: a whole number from 1 on (whether the
@@ -201,8 +341,9 @@ impl Session {
         &self,
         path: &syntax::StrLit,
         mode: Option<&syntax::Ident>,
-        partitions: Option<(usize, Span)>,
+        options: WriteOptions,
     ) -> R<WriteTarget> {
+        let partitions = options.partitions;
         let format = write::Format::from_path(&path.value).map_err(|e| {
             Fail::from(
                 Diagnostic::error(codes::FORMAT, e.to_string())
@@ -249,11 +390,29 @@ impl Session {
                 return Err(partition_failure(&e, path, at));
             }
         }
+        let picture = match options.picture {
+            Some((_, at)) if !format.is_picture() => {
+                return Err(Diagnostic::error(
+                    codes::FORMAT,
+                    format!(
+                        "picture options are for .svg and .png pictures, not for {}",
+                        format.name()
+                    ),
+                )
+                .label(at, "a picture option")
+                .label(path.span, "not a picture")
+                .help("write the picture to \"….svg\" or \"….png\", or leave the options out")
+                .into());
+            }
+            Some((p, _)) => p,
+            None => write::PictureOptions::default(),
+        };
         Ok(WriteTarget {
             format,
             encoding,
             file: target,
             partitions,
+            picture,
         })
     }
 
@@ -306,6 +465,14 @@ impl Session {
             }
             _ => view,
         };
+        let mut pictured;
+        let view = if t.picture != write::PictureOptions::default() {
+            pictured = view.clone();
+            pictured.picture = t.picture;
+            &pictured
+        } else {
+            view
+        };
         let report = write::write_view_partitioned(
             &t.file,
             t.format,
@@ -339,9 +506,9 @@ impl Session {
         value_span: Span,
         path: &syntax::StrLit,
         mode: Option<&syntax::Ident>,
-        partitions: Option<(usize, Span)>,
+        options: WriteOptions,
     ) -> R<()> {
-        let t = self.write_target(path, mode, partitions)?;
+        let t = self.write_target(path, mode, options)?;
         if self.options.check_only {
             // still validate the block
             self.ensure_built(name, true)?;
@@ -368,9 +535,9 @@ impl Session {
         span: Span,
         path: &syntax::StrLit,
         mode: Option<&syntax::Ident>,
-        partitions: Option<(usize, Span)>,
+        options: WriteOptions,
     ) -> R<()> {
-        let t = self.write_target(path, mode, partitions)?;
+        let t = self.write_target(path, mode, options)?;
         let net = self.network(names, span, false)?;
         if self.options.check_only {
             return Ok(());

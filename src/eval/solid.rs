@@ -767,9 +767,9 @@ impl Session {
         span: Span,
         path: &syntax::StrLit,
         mode: Option<&syntax::Ident>,
-        partitions: Option<(usize, Span)>,
+        options: output::WriteOptions,
     ) -> R<()> {
-        let t = self.write_target(path, mode, partitions)?;
+        let t = self.write_target(path, mode, options)?;
         let s = self.solid(v, span)?;
         if self.options.check_only {
             return Ok(());

@@ -72,7 +72,8 @@ impl Session {
                 path,
                 mode,
                 partitions,
-            } => self.write_stmt(value, path, mode, partitions.as_ref()),
+                options,
+            } => self.write_stmt(value, path, mode, partitions.as_ref(), options),
             StmtKind::Expr(e) => self.expr_stmt(e, echo),
             StmtKind::For { var, source, body } => self.for_stmt(var, source, body),
             StmtKind::Fn(def) => {
@@ -498,19 +499,14 @@ impl Session {
         path: &syntax::StrLit,
         mode: &Option<syntax::Ident>,
         partitions: Option<&Expr>,
+        options: &[(syntax::Ident, Expr)],
     ) -> R<()> {
         let v = self.expr(value)?;
-        let partitions = match partitions {
-            Some(e) => {
-                let n = self.expr(e)?;
-                Some((output::partition_count(&n, e.span)?, e.span))
-            }
-            None => None,
-        };
+        let options = self.write_options(partitions, options)?;
         if self.options.preview {
             // checked as a write would be, recorded for the picture
             if !matches!(v, Value::Variants(_)) {
-                self.write_target(path, mode.as_ref(), partitions)?;
+                self.write_target(path, mode.as_ref(), options)?;
             }
             if matches!(
                 v,
@@ -525,20 +521,29 @@ impl Session {
             return Ok(());
         }
         if let Value::Variants(f) = &v {
-            if let Some((_, at)) = partitions {
+            if let Some((_, at)) = options.partitions {
                 let e = write::polymesh::PartitionError::Format {
                     format: "variant family".to_string(),
                 };
                 return Err(output::partition_failure(&e, path, at));
             }
+            if let Some((_, at)) = options.picture {
+                return Err(Diagnostic::error(
+                    codes::FORMAT,
+                    "picture options are for pictures of meshes, not for a variant family's chart",
+                )
+                .label(at, "a picture option")
+                .help("leave the options out: the chart has one layout")
+                .into());
+            }
             return self.write_family(f, path);
         }
         if let Value::Network(names) = &v {
-            return self.write_network(names, value.span, path, mode.as_ref(), partitions);
+            return self.write_network(names, value.span, path, mode.as_ref(), options);
         }
         if let Value::UserBlocking(u) = &v {
             let u = u.clone();
-            let t = self.write_target(path, mode.as_ref(), partitions)?;
+            let t = self.write_target(path, mode.as_ref(), options)?;
             let placed = user_build(&u, value.span, self.options.check_only)?;
             if self.options.check_only {
                 return Ok(());
@@ -553,7 +558,7 @@ impl Session {
             return self.write_merged(merged, &t, path);
         }
         if let Value::HexBlock(_) | Value::Solid(_) = &v {
-            return self.write_hex_block(&v, value.span, path, mode.as_ref(), partitions);
+            return self.write_hex_block(&v, value.span, path, mode.as_ref(), options);
         }
         let Value::Block(name) = v else {
             return Err(Diagnostic::error(
@@ -564,7 +569,7 @@ impl Session {
             .help("write a block defined with `block B = quad(...)`")
             .into());
         };
-        self.write_block(&name, value.span, path, mode.as_ref(), partitions)
+        self.write_block(&name, value.span, path, mode.as_ref(), options)
     }
 
     /// A bare expression: shown in the REPL, an error in a script.

@@ -104,6 +104,8 @@ pub enum StmtKind {
         mode: Option<Ident>,
         /// `partitions = n`.
         partitions: Option<Expr>,
+        /// The other `name = value` options (pictures: width, labels, …).
+        options: Vec<(Ident, Expr)>,
     },
     Expr(Expr),
     /// `for i in a..b { … }` or `for x in list { … }`.

@@ -484,7 +484,7 @@ fn describe(rule: Rule) -> Option<&'static str> {
         Rule::kw_default => "`default`",
         Rule::edge_limit | Rule::kw_count | Rule::limit_op => "`count n`, `>= n` or `<= n`",
         Rule::write_mode => "`ascii` or `binary`",
-        Rule::write_partitions | Rule::kw_partitions => "`partitions = n`",
+        Rule::write_option => "`partitions = n` or a picture option such as `width = 1600`",
         Rule::end_of_input => "the end of the script",
         Rule::kw_in => "`in`",
         Rule::range | Rule::range_op => "a range like 0..n",
@@ -686,12 +686,21 @@ fn lower_stmt(p: Pair<Rule>, off: usize) -> Stmt {
             let path = lower_str(it.next().expect("write path"), off);
             let mut mode = None;
             let mut partitions = None;
+            let mut options = Vec::new();
             for p in it {
                 match p.as_rule() {
                     Rule::write_mode => mode = Some(ident(p, off)),
                     _ => {
-                        let n = p.into_inner().nth(1).expect("partitions value");
-                        partitions = Some(lower_expr(n, off));
+                        let mut kv = p.into_inner();
+                        let name = ident(kv.next().expect("option name"), off);
+                        let v = lower_expr(kv.next().expect("option value"), off);
+                        // the first `partitions` is the decomposition; a
+                        // second one is a duplicate option, refused later
+                        if name.name == "partitions" && partitions.is_none() {
+                            partitions = Some(v);
+                        } else {
+                            options.push((name, v));
+                        }
                     }
                 }
             }
@@ -700,6 +709,7 @@ fn lower_stmt(p: Pair<Rule>, off: usize) -> Stmt {
                 path,
                 mode,
                 partitions,
+                options,
             }
         }
         Rule::for_stmt => {

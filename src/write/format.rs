@@ -14,6 +14,7 @@ pub enum Format {
     Foam,
     PolyMesh,
     Svg,
+    Png,
     Csv,
     Json,
 }
@@ -33,7 +34,7 @@ impl Encoding {
     pub fn checked(self, format: Format) -> Result<Encoding, String> {
         if self == Encoding::Binary && !format.has_binary() {
             Err(format!("the {} format has no binary form", format.name()))
-        } else if self == Encoding::Full && format != Format::Svg {
+        } else if self == Encoding::Full && !format.is_picture() {
             Err(format!(
                 "`full` is for SVG pictures (every element drawn), not for {}",
                 format.name()
@@ -151,6 +152,13 @@ pub const FORMATS: &[FormatInfo] = &[
         ".svg (picture of blocking and mesh)",
     ),
     info(
+        Format::Png,
+        Named::Extension("png"),
+        "PNG",
+        false,
+        ".png (the .svg picture as pixels)",
+    ),
+    info(
         Format::Csv,
         Named::Extension("csv"),
         "CSV",
@@ -210,6 +218,12 @@ impl Format {
         matches!(self, Format::PolyMesh | Format::Vtu)
     }
 
+    /// Whether the format is a picture (`.svg`, `.png`): picture options
+    /// and `full` apply.
+    pub fn is_picture(self) -> bool {
+        matches!(self, Format::Svg | Format::Png)
+    }
+
     /// Whether `encoding` means binary for this format.
     pub fn is_binary(self, encoding: Encoding) -> bool {
         match encoding {
@@ -235,6 +249,7 @@ mod tests {
             ("blockMeshDict", Format::Foam),
             ("case/system/blockMeshDict", Format::Foam),
             ("x.svg", Format::Svg),
+            ("x.png", Format::Png),
             ("x.csv", Format::Csv),
             ("x.json", Format::Json),
         ];

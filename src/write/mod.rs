@@ -15,6 +15,7 @@ pub mod json;
 pub mod msh;
 mod path;
 pub mod plot3d;
+pub mod png;
 pub mod polymesh;
 mod progress;
 pub mod pvtu;
@@ -28,6 +29,7 @@ pub(crate) use chunk::{Chunked, CHUNK};
 pub use format::{Encoding, Format, FormatInfo, Named, UnknownFormat, FORMATS};
 pub use path::{resolve_path, PathError};
 pub use progress::PROGRESS_ELEMENTS;
+pub use svg::{Colour, PictureOptions};
 pub use view::MeshView;
 
 use crate::boundary::BoundaryNames;
@@ -58,7 +60,7 @@ fn check_kinds(
 ) -> io::Result<()> {
     if matches!(
         format,
-        Format::PolyMesh | Format::Foam | Format::Json | Format::Svg | Format::Csv
+        Format::PolyMesh | Format::Foam | Format::Json | Format::Svg | Format::Png | Format::Csv
     ) {
         return Ok(());
     }
@@ -92,6 +94,7 @@ pub fn write_format(
         Format::Foam => foam::write_block_mesh_dict(w, v),
         Format::PolyMesh => Err(io::Error::other("a polyMesh is a directory")),
         Format::Svg => svg::write_svg(w, v, encoding == Encoding::Full),
+        Format::Png => png::write_png(w, v, encoding == Encoding::Full),
         Format::Csv => csv::write_nodes(w, v),
         Format::Json => json::write_summary(w, v),
     }

@@ -29,7 +29,61 @@ fn esc(s: &str) -> String {
         .replace('"', "&quot;")
 }
 
-const WIDTH: f64 = 800.0;
+/// The picture's width in pixels unless `width = …` asks otherwise.
+pub const WIDTH: f64 = 800.0;
+
+/// What a picture shows (`write B "x.svg" width = 1600, labels = false,
+/// colour = "quality", elements = true`; also `.png`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PictureOptions {
+    /// Pixels across.
+    pub width: f64,
+    /// Division numbers and block-vertex names.
+    pub labels: bool,
+    pub colour: Colour,
+    /// Every element line (`Some(true)`, as `full`), none (`Some(false)`),
+    /// or up to [`MAX_DRAWN_ELEMENTS`] elements (`None`).
+    pub elements: Option<bool>,
+}
+
+impl Default for PictureOptions {
+    fn default() -> Self {
+        PictureOptions {
+            width: WIDTH,
+            labels: true,
+            colour: Colour::None,
+            elements: None,
+        }
+    }
+}
+
+/// How the elements are filled.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Colour {
+    None,
+    /// By the element's scaled Jacobian: red at 0 (or below), yellow at
+    /// 0.5, blue at 1.
+    Quality,
+    /// One colour per sub-block.
+    SubBlock,
+}
+
+impl Colour {
+    /// The words `colour = "…"` takes.
+    pub const WORDS: &'static [&'static str] = &["none", "quality", "sub_block"];
+
+    pub fn from_word(w: &str) -> Option<Colour> {
+        match w {
+            "none" => Some(Colour::None),
+            "quality" => Some(Colour::Quality),
+            "sub_block" => Some(Colour::SubBlock),
+            _ => None,
+        }
+    }
+}
+
+/// The smallest and largest `width = …`.
+pub const WIDTH_RANGE: (f64, f64) = (200.0, 16000.0);
 const MARGIN: f64 = 50.0;
 const LEGEND: f64 = 40.0;
 
@@ -43,6 +97,34 @@ pub fn write_svg(w: &mut dyn Write, v: &MeshView, full: bool) -> io::Result<()> 
     write_svg_with(w, v, full, false)
 }
 
+/// The picture's colour of an element with scaled Jacobian `sj` (see
+/// [`Colour::Quality`]).
+pub fn quality_colour(sj: f64) -> (u8, u8, u8) {
+    let stops = [
+        (0.0, (215.0, 48.0, 39.0)),
+        (0.5, (254.0, 224.0, 139.0)),
+        (1.0, (69.0, 117.0, 180.0)),
+    ];
+    let t = if sj.is_finite() {
+        sj.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let (k, u) = if t <= 0.5 {
+        (0, t / 0.5)
+    } else {
+        (1, (t - 0.5) / 0.5)
+    };
+    let ((_, a), (_, b)) = (stops[k], stops[k + 1]);
+    let mix = |x: f64, y: f64| (x + (y - x) * u).round() as u8;
+    (mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
+}
+
+/// Light colours for sub-blocks, in turn.
+const SUB_BLOCK_COLOURS: [&str; 8] = [
+    "#a6cee3", "#b2df8a", "#fb9a99", "#fdbf6f", "#cab2d6", "#ffff99", "#8dd3c7", "#fccde5",
+];
+
 /// As [`write_svg`]; `cells`: also an invisible layer `g#cells` with one
 /// polygon per element carrying its quality (`data-q`: scaled Jacobian,
 /// smallest and largest angle) and sub-block (`data-s`), for `blk
@@ -52,8 +134,13 @@ pub fn write_svg_with(w: &mut dyn Write, v: &MeshView, full: bool, cells: bool) 
         return Err(io::Error::other("the SVG writer draws 2D blocks only"));
     };
     let m = q.mesh;
-    let draw_elements = full || m.cells.len() <= MAX_DRAWN_ELEMENTS;
-    let fr = Frame::of(&m.nodes);
+    let pic = v.picture;
+    let draw_elements = match (full, pic.elements) {
+        (true, _) | (_, Some(true)) => true,
+        (_, Some(false)) => false,
+        _ => m.cells.len() <= MAX_DRAWN_ELEMENTS,
+    };
+    let fr = Frame::of(&m.nodes, pic.width);
 
     writeln!(
         w,
@@ -68,12 +155,26 @@ pub fn write_svg_with(w: &mut dyn Write, v: &MeshView, full: bool, cells: bool) 
     if cells && m.cells.len() <= MAX_DRAWN_ELEMENTS {
         write_cells(w, m, &fr)?;
     }
+    // a fill is one polygon per element: drawn when the elements are
+    let filled = draw_elements && pic.colour != Colour::None;
+    if filled {
+        write_fill(w, m, &fr, pic.colour)?;
+    }
     write_mesh_lines(w, m, &fr, draw_elements)?;
     let mut edges = write_outlines(w, m, &fr)?;
-    name_divisions(&mut edges, m, v);
-    write_divisions(w, m, &fr, &edges)?;
-    write_vertices(w, q, &fr)?;
-    write_legend(w, m, &fr, draw_elements)?;
+    if pic.labels {
+        name_divisions(&mut edges, m, v);
+        write_divisions(w, m, &fr, &edges)?;
+    }
+    write_vertices(w, q, &fr, pic.labels)?;
+    let note = Note {
+        drawn: draw_elements,
+        asked_off: pic.elements == Some(false),
+        colour: pic.colour,
+        filled,
+        labels: pic.labels,
+    };
+    write_legend(w, m, &fr, note)?;
     writeln!(w, "</svg>")?;
     Ok(())
 }
@@ -89,7 +190,7 @@ struct Frame {
 }
 
 impl Frame {
-    fn of(nodes: &[DVec2]) -> Frame {
+    fn of(nodes: &[DVec2], width: f64) -> Frame {
         let (lo, hi) = nodes.iter().fold(
             (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
             |(lo, hi), p| (lo.min(*p), hi.max(*p)),
@@ -100,13 +201,14 @@ impl Frame {
             (DVec2::ZERO, DVec2::ONE)
         };
         let ext = (hi - lo).max(DVec2::splat(1e-300));
-        let scale = (WIDTH - 2.0 * MARGIN) / ext.x.max(ext.y);
+        let scale = (width - 2.0 * MARGIN) / ext.x.max(ext.y);
         Frame {
             lo,
             hi,
             scale,
-            height: (ext.y * scale + 2.0 * MARGIN + LEGEND).ceil(),
-            width: (ext.x * scale + 2.0 * MARGIN).ceil().max(420.0),
+            // (less a rounding error: the asked width, not one pixel more)
+            height: (ext.y * scale + 2.0 * MARGIN + LEGEND - 1e-6).ceil(),
+            width: (ext.x * scale + 2.0 * MARGIN - 1e-6).ceil().max(420.0),
         }
     }
 
@@ -157,6 +259,35 @@ fn write_cells(w: &mut dyn Write, m: &Mesh, fr: &Frame) -> io::Result<()> {
             hi,
             esc(grid)
         )?;
+    }
+    writeln!(w, "</g>")
+}
+
+/// Every element filled by its quality or its sub-block, under the lines.
+fn write_fill(w: &mut dyn Write, m: &Mesh, fr: &Frame, colour: Colour) -> io::Result<()> {
+    let sub_block = m.cell_sub_block();
+    writeln!(w, "<g id=\"fill\" stroke=\"none\">")?;
+    for (c, cell) in m.cells.iter().enumerate() {
+        let fill = match colour {
+            Colour::Quality => {
+                let (r, g, b) = quality_colour(crate::quality::scaled_jacobian(
+                    cell.map(|n| m.nodes[n as usize]),
+                ));
+                format!("#{r:02x}{g:02x}{b:02x}")
+            }
+            _ => {
+                let s = sub_block.get(c).copied().unwrap_or(0) as usize;
+                SUB_BLOCK_COLOURS[s % SUB_BLOCK_COLOURS.len()].to_string()
+            }
+        };
+        let pts: Vec<String> = cell
+            .iter()
+            .map(|&n| {
+                let p = fr.node(m, n);
+                format!("{},{}", f(p.0), f(p.1))
+            })
+            .collect();
+        writeln!(w, "<polygon points=\"{}\" fill=\"{fill}\"/>", pts.join(" "))?;
     }
     writeln!(w, "</g>")
 }
@@ -303,7 +434,7 @@ fn write_divisions(w: &mut dyn Write, m: &Mesh, fr: &Frame, edges: &EdgeNodes) -
 }
 
 /// Block vertices: markers (singular ones by valence) and names.
-fn write_vertices(w: &mut dyn Write, q: &Quads, fr: &Frame) -> io::Result<()> {
+fn write_vertices(w: &mut dyn Write, q: &Quads, fr: &Frame, names: bool) -> io::Result<()> {
     let val = q.blocking.valences();
     let singular: BTreeSet<u32> = q.blocking.singular_vertices().iter().map(|v| v.0).collect();
     writeln!(w, "<g id=\"vertices\">")?;
@@ -323,19 +454,32 @@ fn write_vertices(w: &mut dyn Write, q: &Quads, fr: &Frame) -> io::Result<()> {
                 f(y)
             )?;
         }
-        writeln!(
-            w,
-            "<text x=\"{}\" y=\"{}\" font-size=\"11\" fill=\"#b00020\" stroke=\"white\" stroke-width=\"3\" paint-order=\"stroke\">{}</text>",
-            f(x + 6.0),
-            f(y - 6.0),
-            esc(&v.name)
-        )?;
+        if names {
+            writeln!(
+                w,
+                "<text x=\"{}\" y=\"{}\" font-size=\"11\" fill=\"#b00020\" stroke=\"white\" stroke-width=\"3\" paint-order=\"stroke\">{}</text>",
+                f(x + 6.0),
+                f(y - 6.0),
+                esc(&v.name)
+            )?;
+        }
     }
     writeln!(w, "</g>")
 }
 
+/// What the legend says beyond the markers.
+struct Note {
+    drawn: bool,
+    /// `elements = false`: left out on request, not for size.
+    asked_off: bool,
+    colour: Colour,
+    filled: bool,
+    labels: bool,
+}
+
 /// The legend below the picture, and the note when element lines are left out.
-fn write_legend(w: &mut dyn Write, m: &Mesh, fr: &Frame, drawn: bool) -> io::Result<()> {
+fn write_legend(w: &mut dyn Write, m: &Mesh, fr: &Frame, note: Note) -> io::Result<()> {
+    let drawn = note.drawn;
     let ly = fr.height - LEGEND * 0.5;
     writeln!(
         w,
@@ -357,13 +501,42 @@ fn write_legend(w: &mut dyn Write, m: &Mesh, fr: &Frame, drawn: bool) -> io::Res
         )?;
         x += 175.0;
     }
-    writeln!(
-        w,
-        "<text x=\"{}\" y=\"{}\" fill=\"#1f4e9c\">n = divisions</text>",
-        f(x),
-        f(ly)
-    )?;
-    if !drawn {
+    if note.labels {
+        writeln!(
+            w,
+            "<text x=\"{}\" y=\"{}\" fill=\"#1f4e9c\">n = divisions</text>",
+            f(x),
+            f(ly)
+        )?;
+    }
+    if note.filled && note.colour == Colour::Quality {
+        // the colour scale: scaled Jacobian 0 … 1
+        let y = ly + 13.0;
+        for k in 0..=10 {
+            let (r, g, b) = quality_colour(k as f64 / 10.0);
+            writeln!(
+                w,
+                "<rect x=\"{}\" y=\"{}\" width=\"8\" height=\"6\" fill=\"#{r:02x}{g:02x}{b:02x}\"/>",
+                f(MARGIN + 8.0 * k as f64),
+                f(y - 3.0)
+            )?;
+        }
+        writeln!(
+            w,
+            "<text x=\"{}\" y=\"{}\" font-size=\"10\">colour: scaled Jacobian 0 (red) … 1 (blue)</text>",
+            f(MARGIN + 96.0),
+            f(y)
+        )?;
+    }
+    if note.asked_off {
+        writeln!(
+            w,
+            "<text x=\"{}\" y=\"{}\" fill=\"#8c1c1c\">{} elements: element lines not drawn (elements = false)</text>",
+            f(MARGIN),
+            f(MARGIN * 0.5),
+            m.cells.len()
+        )?;
+    } else if !drawn {
         writeln!(
             w,
             "<text x=\"{}\" y=\"{}\" fill=\"#8c1c1c\">{} elements: element lines not drawn (more than {}; write … \"x.svg\" full draws them)</text>",

@@ -76,6 +76,8 @@ pub struct MeshView<'a> {
     /// Patch types of names and the default patch.
     pub names: &'a BoundaryNames,
     pub cells: Cells<'a>,
+    /// What a picture (`.svg`, `.png`) shows; the other formats ignore it.
+    pub picture: super::svg::PictureOptions,
 }
 
 /// One sub-block: a structured grid of nodes whose cells are contiguous.
@@ -171,6 +173,7 @@ impl<'a> MeshView<'a> {
                 edges: mesh.boundary.iter().map(|b| b.name.as_str()).collect(),
                 grading: vec![],
             }),
+            picture: Default::default(),
         }
     }
 
@@ -198,6 +201,7 @@ impl<'a> MeshView<'a> {
                 edges: spec.edge_names.iter().map(String::as_str).collect(),
                 grading: spec.edge_cell_sizes(&built.external),
             }),
+            picture: Default::default(),
         }
     }
 
@@ -221,6 +225,7 @@ impl<'a> MeshView<'a> {
                 blocking,
                 positions,
             }),
+            picture: Default::default(),
         }
     }
 
