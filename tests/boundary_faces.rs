@@ -23,22 +23,30 @@ block F = extrude(network(B, C), layers = 3, back = "lo", front = "hi")
 let sizes = [H.elements, P.elements, K.elements, E.elements, F.elements]
 "#;
 
+/// What the writers take of a built 3D block.
+fn output<'a>(
+    solid: &'a blkmesh::build::solid::Solid,
+    names: &'a blkmesh::boundary::BoundaryNames,
+) -> HexOutput<'a> {
+    HexOutput {
+        name: &solid.name,
+        template: &solid.template,
+        external: &solid.external,
+        internal: &solid.internal,
+        mesh: solid.mesh.as_ref().expect("a mesh"),
+        blocking: &solid.blocking,
+        positions: &solid.positions,
+        names,
+    }
+}
+
 #[test]
 fn boundary_faces_equal_the_polymesh_boundary() {
     let (mut s, _dir) = common::session("bfaces");
     assert!(s.run_source(SOLIDS).is_empty());
     for name in ["H", "P", "K", "E", "F"] {
         let solid = s.hex_blocks[name].built.clone().expect("built");
-        let out = HexOutput {
-            name: &solid.name,
-            template: &solid.template,
-            external: &solid.external,
-            internal: &solid.internal,
-            mesh: solid.mesh.as_ref().expect("a mesh"),
-            blocking: &solid.blocking,
-            positions: &solid.positions,
-            names: &s.boundary,
-        };
+        let out = output(&solid, &s.boundary);
         let full = polymesh::from_view(&out.view(), false).expect("full");
         let b = polymesh::boundary_of_hexes(out.mesh, out.names).expect("boundary");
         let first = full.neighbour.len();
@@ -145,16 +153,7 @@ fn streamed_polymesh_files_equal_the_held_ones() {
     let mut compared = 0;
     for name in ["H", "P", "K", "E", "F", "L"] {
         let solid = s.hex_blocks[name].built.clone().expect(name);
-        let out = HexOutput {
-            name: &solid.name,
-            template: &solid.template,
-            external: &solid.external,
-            internal: &solid.internal,
-            mesh: solid.mesh.as_ref().expect("a mesh"),
-            blocking: &solid.blocking,
-            positions: &solid.positions,
-            names: &s.boundary,
-        };
+        let out = output(&solid, &s.boundary);
         let held = polymesh::from_view(&out.view(), true).expect("held");
         let streamed = polymesh::GridPolyMesh::new(out.mesh, out.names, true)
             .expect("grids cover the cells")

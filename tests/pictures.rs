@@ -9,18 +9,7 @@ use blkmesh::write::svg::quality_colour;
 
 /// Runs a script in a fresh folder; the folder and the outcome.
 fn run(src: &str) -> (tempfile::TempDir, bool, String) {
-    let dir = common::scratch("pictures");
-    let path = dir.path().join("case.blk");
-    std::fs::write(&path, src).expect("script");
-    let out = common::blk()
-        .arg("run")
-        .arg(&path)
-        .arg("--out")
-        .arg(dir.path())
-        .output()
-        .expect("blk");
-    let err = common::flowed(&common::stderr(&out));
-    (dir, out.status.success(), err)
+    common::run_script_kept("pictures", src)
 }
 
 fn read(dir: &tempfile::TempDir, file: &str) -> String {

@@ -222,6 +222,18 @@ impl Frame {
     fn node(&self, m: &Mesh, n: u32) -> (f64, f64) {
         self.tx(m.nodes[n as usize])
     }
+
+    /// The `points` of an element's polygon.
+    fn points(&self, m: &Mesh, cell: &[u32; 4]) -> String {
+        let pts: Vec<String> = cell
+            .iter()
+            .map(|&n| {
+                let p = self.node(m, n);
+                format!("{},{}", f(p.0), f(p.1))
+            })
+            .collect();
+        pts.join(" ")
+    }
 }
 
 /// Every element as a polygon with its quality (see [`write_svg_with`]).
@@ -237,13 +249,6 @@ fn write_cells(w: &mut dyn Write, m: &Mesh, fr: &Frame) -> io::Result<()> {
                 (a.min(x), b.max(x))
             });
         let sj = crate::quality::scaled_jacobian(q);
-        let pts: Vec<String> = cell
-            .iter()
-            .map(|&n| {
-                let p = fr.node(m, n);
-                format!("{},{}", f(p.0), f(p.1))
-            })
-            .collect();
         let grid = m
             .grids
             .get(sub_block.get(c).copied().unwrap_or(0) as usize)
@@ -253,7 +258,7 @@ fn write_cells(w: &mut dyn Write, m: &Mesh, fr: &Frame) -> io::Result<()> {
         writeln!(
             w,
             "<polygon points=\"{}\" data-q=\"{:.3} {:.1} {:.1}\" data-s=\"{}\"/>",
-            pts.join(" "),
+            fr.points(m, cell),
             sj,
             lo,
             hi,
@@ -280,14 +285,11 @@ fn write_fill(w: &mut dyn Write, m: &Mesh, fr: &Frame, colour: Colour) -> io::Re
                 SUB_BLOCK_COLOURS[s % SUB_BLOCK_COLOURS.len()].to_string()
             }
         };
-        let pts: Vec<String> = cell
-            .iter()
-            .map(|&n| {
-                let p = fr.node(m, n);
-                format!("{},{}", f(p.0), f(p.1))
-            })
-            .collect();
-        writeln!(w, "<polygon points=\"{}\" fill=\"{fill}\"/>", pts.join(" "))?;
+        writeln!(
+            w,
+            "<polygon points=\"{}\" fill=\"{fill}\"/>",
+            fr.points(m, cell)
+        )?;
     }
     writeln!(w, "</g>")
 }

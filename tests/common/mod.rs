@@ -201,6 +201,12 @@ pub fn run_in(dir: &Path, name: &str, source: &str) -> String {
 /// Runs `source` as a script with `blk run` in a scratch folder: whether it
 /// succeeded, and its stderr.
 pub fn run_script(tag: &str, source: &str) -> (bool, String) {
+    let (_dir, ok, err) = run_script_kept(tag, source);
+    (ok, err)
+}
+
+/// [`run_script`], keeping the folder (and what the script wrote there).
+pub fn run_script_kept(tag: &str, source: &str) -> (TempDir, bool, String) {
     let dir = scratch(tag);
     let path = dir.path().join("case.blk");
     std::fs::write(&path, source).expect("script");
@@ -211,7 +217,8 @@ pub fn run_script(tag: &str, source: &str) -> (bool, String) {
         .arg(dir.path())
         .output()
         .expect("blk");
-    (out.status.success(), flowed(&stderr(&out)))
+    let ok = out.status.success();
+    (dir, ok, flowed(&stderr(&out)))
 }
 
 /// A diagnostic's text with the lines miette wrapped at its fixed width
