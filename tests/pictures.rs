@@ -192,6 +192,12 @@ fn bad_picture_options_are_coded_diagnostics() {
             "blk::format",
             "chart",
         ),
+        // a square at 16000 pixels would be 256 million pixels of PNG
+        (
+            "write S \"a.png\" width = 16000\n",
+            "blk::argument",
+            "give a smaller `width`",
+        ),
     ];
     for (line, code, words) in cases {
         let src = if line.contains("variants") {
@@ -206,6 +212,15 @@ fn bad_picture_options_are_coded_diagnostics() {
         assert!(err.contains(code) && err.contains(words), "{src}\n{err}");
         assert!(err.contains("help:"), "{err}");
         // nothing written
-        assert!(!dir.path().join("a.svg").exists() && !dir.path().join("a.vtu").exists());
+        for f in ["a.svg", "a.vtu", "a.png"] {
+            assert!(!dir.path().join(f).exists(), "{f}");
+        }
+        // nor a temporary file left behind
+        let left: Vec<String> = std::fs::read_dir(dir.path())
+            .expect("folder")
+            .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+            .filter(|n| n != "case.blk")
+            .collect();
+        assert!(left.is_empty(), "{left:?}");
     }
 }

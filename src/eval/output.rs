@@ -481,6 +481,16 @@ impl Session {
             t.partitions.map(|p| p.0),
         )
         .map_err(|e| {
+            if let Some(big) = e.get_ref().and_then(|r| r.downcast_ref::<write::png::TooLarge>()) {
+                return Fail::from(
+                    Diagnostic::error(codes::ARGUMENT, format!("cannot write {}: {big}", path.value))
+                        .label(path.span, "too many pixels")
+                        .help(format!(
+                            "give a smaller `width` (this one makes {} pixels across); nothing was written",
+                            big.width
+                        )),
+                );
+            }
             match (
                 e.get_ref()
                     .and_then(|r| r.downcast_ref::<write::polymesh::PartitionError>()),

@@ -8,6 +8,31 @@ use resvg::{tiny_skia, usvg};
 use std::io::{self, Write};
 use std::sync::Arc;
 
+/// The most pixels a PNG may have (200 MB of RGBA while it is drawn):
+/// `width = 16000` on a square block would ask for 256 million.
+pub const MAX_PIXELS: u64 = 50_000_000;
+
+/// A PNG of more than [`MAX_PIXELS`] pixels was asked for.
+#[derive(Debug)]
+pub struct TooLarge {
+    pub width: u32,
+    pub height: u32,
+}
+
+impl std::fmt::Display for TooLarge {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "a picture of {} × {} pixels is more than a PNG may have ({} million)",
+            self.width,
+            self.height,
+            MAX_PIXELS / 1_000_000
+        )
+    }
+}
+
+impl std::error::Error for TooLarge {}
+
 /// The font every label is drawn in.
 const FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
 
@@ -38,6 +63,13 @@ pub fn render(svg: &[u8]) -> io::Result<Vec<u8>> {
     let tree = usvg::Tree::from_data(svg, &options, &resolvers)
         .map_err(|e| io::Error::other(format!("the picture could not be read back: {e}")))?;
     let size = tree.size().to_int_size();
+    let pixels = u64::from(size.width()) * u64::from(size.height());
+    if pixels > MAX_PIXELS {
+        return Err(io::Error::other(TooLarge {
+            width: size.width(),
+            height: size.height(),
+        }));
+    }
     let mut pixmap = tiny_skia::Pixmap::new(size.width(), size.height()).ok_or_else(|| {
         io::Error::other(format!(
             "a picture of {} × {} pixels is too large",
