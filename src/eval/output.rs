@@ -47,16 +47,8 @@ pub(super) const WRITE_OPTIONS: &[&str] = &[
 
 impl Session {
     /// Evaluates a `write` statement's options.
-    pub(super) fn write_options(
-        &mut self,
-        partitions: Option<&Expr>,
-        options: &[(syntax::Ident, Expr)],
-    ) -> R<WriteOptions> {
+    pub(super) fn write_options(&mut self, options: &[(syntax::Ident, Expr)]) -> R<WriteOptions> {
         let mut out = WriteOptions::default();
-        if let Some(e) = partitions {
-            let n = self.expr(e)?;
-            out.partitions = Some((partition_count(&n, e.span)?, e.span));
-        }
         let mut seen: Vec<&str> = Vec::new();
         let mut pic = write::PictureOptions::default();
         let mut first: Option<Span> = None;
@@ -80,7 +72,7 @@ impl Session {
                 };
                 return Err(d.into());
             }
-            if seen.contains(&key) || (key == "partitions" && out.partitions.is_some()) {
+            if seen.contains(&key) {
                 return Err(Diagnostic::error(
                     codes::ARGUMENT,
                     format!("`{}` is given twice", name.name),
@@ -90,8 +82,12 @@ impl Session {
                 .into());
             }
             seen.push(key);
-            first.get_or_insert(name.span.join(e.span));
             let v = self.expr(e)?;
+            if key == "partitions" {
+                out.partitions = Some((partition_count(&v, e.span)?, e.span));
+                continue;
+            }
+            first.get_or_insert(name.span.join(e.span));
             let wrong = |want: &str| -> Fail {
                 Diagnostic::error(
                     codes::ARGUMENT,
@@ -136,9 +132,7 @@ impl Session {
                         )))
                     }
                 },
-                ("colour", _) => return Err(wrong("a word in quotes")),
-                // `partitions` given after another option
-                _ => out.partitions = Some((partition_count(&v, e.span)?, e.span)),
+                _ => return Err(wrong("a word in quotes")),
             }
         }
         out.picture = first.map(|sp| (pic, sp));

@@ -71,9 +71,8 @@ impl Session {
                 value,
                 path,
                 mode,
-                partitions,
                 options,
-            } => self.write_stmt(value, path, mode, partitions.as_ref(), options),
+            } => self.write_stmt(value, path, mode, options),
             StmtKind::Expr(e) => self.expr_stmt(e, echo),
             StmtKind::For { var, source, body } => self.for_stmt(var, source, body),
             StmtKind::Fn(def) => {
@@ -498,11 +497,10 @@ impl Session {
         value: &Expr,
         path: &syntax::StrLit,
         mode: &Option<syntax::Ident>,
-        partitions: Option<&Expr>,
         options: &[(syntax::Ident, Expr)],
     ) -> R<()> {
         let v = self.expr(value)?;
-        let options = self.write_options(partitions, options)?;
+        let options = self.write_options(options)?;
         if self.options.preview {
             // checked as a write would be, recorded for the picture
             if !matches!(v, Value::Variants(_)) {

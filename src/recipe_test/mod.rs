@@ -228,6 +228,18 @@ fn walk(dir: &Path, out: &mut Vec<PathBuf>) -> std::io::Result<()> {
 
 // ---------------------------------------------------------------- reports
 
+/// `fields` followed by a span of `source`: 1-based line and column of
+/// both ends, and bytes.
+fn with_span(mut fields: Json, source: &str, span: crate::diag::Span) -> Json {
+    let (sl, sc) = diag::line_col(source, span.start);
+    let (el, ec) = diag::line_col(source, span.end);
+    fields["start"] = json!({"line": sl, "column": sc});
+    fields["end"] = json!({"line": el, "column": ec});
+    fields["byte_start"] = json!(span.start);
+    fields["byte_end"] = json!(span.end);
+    fields
+}
+
 pub fn diagnostics_json(diags: &[Diagnostic], source: &str) -> Json {
     Json::Array(
         diags
@@ -236,32 +248,14 @@ pub fn diagnostics_json(diags: &[Diagnostic], source: &str) -> Json {
                 let labels: Vec<Json> = d
                     .labels
                     .iter()
-                    .map(|l| {
-                        let (sl, sc) = diag::line_col(source, l.span.start);
-                        let (el, ec) = diag::line_col(source, l.span.end);
-                        json!({
-                            "text": l.text,
-                            "start": {"line": sl, "column": sc},
-                            "end": {"line": el, "column": ec},
-                            "byte_start": l.span.start,
-                            "byte_end": l.span.end,
-                        })
-                    })
+                    .map(|l| with_span(json!({"text": l.text}), source, l.span))
                     .collect();
                 let fixes: Vec<Json> = d
                     .fixes
                     .iter()
                     .map(|f| {
-                        let (sl, sc) = diag::line_col(source, f.span.start);
-                        let (el, ec) = diag::line_col(source, f.span.end);
-                        json!({
-                            "title": f.title,
-                            "replacement": f.replacement,
-                            "start": {"line": sl, "column": sc},
-                            "end": {"line": el, "column": ec},
-                            "byte_start": f.span.start,
-                            "byte_end": f.span.end,
-                        })
+                        let fields = json!({"title": f.title, "replacement": f.replacement});
+                        with_span(fields, source, f.span)
                     })
                     .collect();
                 json!({

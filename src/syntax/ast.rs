@@ -102,9 +102,8 @@ pub enum StmtKind {
         value: Expr,
         path: StrLit,
         mode: Option<Ident>,
-        /// `partitions = n`.
-        partitions: Option<Expr>,
-        /// The other `name = value` options (pictures: width, labels, …).
+        /// The `name = value` options: `partitions = n`, and for pictures
+        /// width, labels, colour, elements.
         options: Vec<(Ident, Expr)>,
     },
     Expr(Expr),

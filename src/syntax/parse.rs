@@ -685,7 +685,6 @@ fn lower_stmt(p: Pair<Rule>, off: usize) -> Stmt {
             let value = lower_expr(it.next().expect("write value"), off);
             let path = lower_str(it.next().expect("write path"), off);
             let mut mode = None;
-            let mut partitions = None;
             let mut options = Vec::new();
             for p in it {
                 match p.as_rule() {
@@ -694,13 +693,7 @@ fn lower_stmt(p: Pair<Rule>, off: usize) -> Stmt {
                         let mut kv = p.into_inner();
                         let name = ident(kv.next().expect("option name"), off);
                         let v = lower_expr(kv.next().expect("option value"), off);
-                        // the first `partitions` is the decomposition; a
-                        // second one is a duplicate option, refused later
-                        if name.name == "partitions" && partitions.is_none() {
-                            partitions = Some(v);
-                        } else {
-                            options.push((name, v));
-                        }
+                        options.push((name, v));
                     }
                 }
             }
@@ -708,7 +701,6 @@ fn lower_stmt(p: Pair<Rule>, off: usize) -> Stmt {
                 value,
                 path,
                 mode,
-                partitions,
                 options,
             }
         }

@@ -223,9 +223,9 @@ impl Frame {
         self.tx(m.nodes[n as usize])
     }
 
-    /// The `points` of an element's polygon.
-    fn points(&self, m: &Mesh, cell: &[u32; 4]) -> String {
-        let pts: Vec<String> = cell
+    /// The `points` of a polygon through mesh nodes.
+    fn points(&self, m: &Mesh, nodes: &[u32]) -> String {
+        let pts: Vec<String> = nodes
             .iter()
             .map(|&n| {
                 let p = self.node(m, n);
@@ -381,17 +381,10 @@ fn write_outlines(w: &mut dyn Write, m: &Mesh, fr: &Frame) -> io::Result<EdgeNod
                 .or_insert_with(|| (side.clone(), g.dims[k % 2], g.dims[k % 2].to_string()));
             ring.extend_from_slice(&side[..side.len() - 1]);
         }
-        let d: Vec<String> = ring
-            .iter()
-            .map(|&n| {
-                let p = fr.node(m, n);
-                format!("{},{}", f(p.0), f(p.1))
-            })
-            .collect();
         writeln!(
             w,
             "<polygon points=\"{}\"><title>{}</title></polygon>",
-            d.join(" "),
+            fr.points(m, &ring),
             esc(&g.name)
         )?;
     }

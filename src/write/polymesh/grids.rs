@@ -124,7 +124,7 @@ impl<'a> GridNeighbours<'a> {
 /// cell is at that side: (axis, high end). OUTWARD_FACES is z−, z+, then
 /// the sides over the bottom edges 0→1 (j = 0), 1→2 (i = a), 2→3 (j = b),
 /// 3→0 (i = 0).
-const SIDE_OF_FACE: [(usize, bool); 6] = [
+pub(super) const SIDE_OF_FACE: [(usize, bool); 6] = [
     (2, false),
     (2, true),
     (1, false),
@@ -134,7 +134,7 @@ const SIDE_OF_FACE: [(usize, bool); 6] = [
 ];
 
 /// The neighbour inside the grid across each local face of cell (i, j, k).
-fn inside_neighbours(g: &HexGrid, [i, j, k]: [usize; 3]) -> [Option<usize>; 6] {
+pub(super) fn inside_neighbours(g: &HexGrid, [i, j, k]: [usize; 3]) -> [Option<usize>; 6] {
     let [a, b, c] = g.dims.map(|d| d as usize);
     [
         (k > 0).then(|| g.cell_at(i, j, k.wrapping_sub(1))),

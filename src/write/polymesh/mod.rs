@@ -407,23 +407,14 @@ fn candidate_faces(m: &HexMesh) -> Candidates {
     let mut sure: Vec<(usize, usize)> = Vec::new();
     if covered == m.cells.len() {
         for g in &m.grids {
-            let [a, b, c] = g.dims.map(|d| d as usize);
-            for ([i, j, k], ci) in g.cells() {
-                // OUTWARD_FACES: z−, z+, then the sides over
-                // edges 0-1 (j = 0), 1-2 (i = a), 2-3 (j = b), 3-0 (i = 0)
-                let on = [
-                    (k == 0, 0, g.outer_side(2, false)),
-                    (k + 1 == c, 1, g.outer_side(2, true)),
-                    (j == 0, 2, g.outer_side(1, false)),
-                    (i + 1 == a, 3, g.outer_side(0, true)),
-                    (j + 1 == b, 4, g.outer_side(1, true)),
-                    (i == 0, 5, g.outer_side(0, false)),
-                ];
-                for (side, f, outer) in on {
-                    if side && outer {
-                        sure.push((ci, f));
-                    } else if side {
-                        candidates.push((ci, f));
+            for (ijk, ci) in g.cells() {
+                // a face without a neighbour inside the grid is on its side
+                for (f, inside) in grids::inside_neighbours(g, ijk).into_iter().enumerate() {
+                    let (axis, high) = grids::SIDE_OF_FACE[f];
+                    match inside {
+                        Some(_) => {}
+                        None if g.outer_side(axis, high) => sure.push((ci, f)),
+                        None => candidates.push((ci, f)),
                     }
                 }
             }
