@@ -23,6 +23,7 @@ pub mod mesh;
 pub mod names;
 pub mod network;
 pub mod quality;
+pub mod read;
 pub mod recipe_test;
 pub mod repl;
 pub mod serve;

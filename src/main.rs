@@ -87,6 +87,18 @@ enum Command {
         #[arg(long, default_value = "127.0.0.1")]
         bind: std::net::IpAddr,
     },
+    /// The local page for a finished mesh file (.vtu, .vtk, .msh; written
+    /// by blk or any other tool), redrawn whenever the file changes: a 2D
+    /// mesh with its blocks found, a hex mesh in 3D (docs/serve.md).
+    View {
+        file: PathBuf,
+        /// The port (0: any free one; the address is printed).
+        #[arg(long, default_value_t = 8470)]
+        port: u16,
+        /// The address to listen on: loopback only (127.0.0.1 or ::1).
+        #[arg(long, default_value = "127.0.0.1")]
+        bind: std::net::IpAddr,
+    },
     /// A language server on standard input and output, for editors with an
     /// LSP client: diagnostics, hover, definitions, completion, quick
     /// fixes, formatting (docs/editors.md).
@@ -243,21 +255,8 @@ fn real_main() -> ExitCode {
                 ExitCode::from(2)
             }
         },
-        Command::Serve { file, port, bind } => {
-            let opts = blkmesh::serve::ServeOptions { file, bind, port };
-            let served = blkmesh::serve::run(opts, |addr| {
-                println!("blk serve: http://{addr}/ (Ctrl-C stops)");
-                use std::io::Write;
-                let _ = std::io::stdout().flush();
-            });
-            match served {
-                Ok(()) => ExitCode::SUCCESS,
-                Err(e) => {
-                    eprintln!("blk: {e}");
-                    ExitCode::from(2)
-                }
-            }
-        }
+        Command::Serve { file, port, bind } => serve(file, port, bind, false),
+        Command::View { file, port, bind } => serve(file, port, bind, true),
         Command::Repl { out } => match blkmesh::repl::run(Options {
             out_dir: out,
             ..Options::default()
@@ -788,6 +787,29 @@ fn stdout(text: &str) -> Result<(), ExitCode> {
         Err(e) => {
             eprintln!("blk: cannot write to standard output: {e}");
             Err(ExitCode::from(2))
+        }
+    }
+}
+
+/// `blk serve` (a script) and `blk view` (a mesh file).
+fn serve(file: PathBuf, port: u16, bind: std::net::IpAddr, view: bool) -> ExitCode {
+    let opts = blkmesh::serve::ServeOptions {
+        file,
+        bind,
+        port,
+        view,
+    };
+    let what = if view { "view" } else { "serve" };
+    let served = blkmesh::serve::run(opts, |addr| {
+        println!("blk {what}: http://{addr}/ (Ctrl-C stops)");
+        use std::io::Write;
+        let _ = std::io::stdout().flush();
+    });
+    match served {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("blk: {e}");
+            ExitCode::from(2)
         }
     }
 }

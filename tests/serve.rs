@@ -27,8 +27,13 @@ impl Drop for Server {
 }
 
 fn serve(file: &Path) -> Server {
+    start("serve", file)
+}
+
+/// `blk serve` or `blk view` on any free port.
+fn start(command: &str, file: &Path) -> Server {
     let mut child = common::blk()
-        .args(["serve", "--port", "0"])
+        .args([command, "--port", "0"])
         .arg(file)
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
@@ -345,4 +350,195 @@ fn the_embedded_bundles_are_built_from_their_sources() {
             "web/{kept} is out of date: run `npm run build` in web/"
         );
     }
+}
+
+/// The first server-sent event (its `data:` JSON), waiting at most 20 s.
+fn next_event(port: u16, trigger: impl FnOnce()) -> serde_json::Value {
+    let mut s = TcpStream::connect(("127.0.0.1", port)).expect("connect");
+    write!(s, "GET /events HTTP/1.0\r\nHost: 127.0.0.1\r\n\r\n").expect("request");
+    s.set_read_timeout(Some(std::time::Duration::from_secs(20)))
+        .expect("timeout");
+    let mut r = BufReader::new(s);
+    let mut line = String::new();
+    // the connection is open once the comment arrives
+    while !line.starts_with(": connected") {
+        line.clear();
+        assert!(r.read_line(&mut line).expect("events") > 0, "events closed");
+    }
+    trigger();
+    loop {
+        line.clear();
+        assert!(r.read_line(&mut line).expect("an event within 20 s") > 0);
+        if let Some(data) = line.strip_prefix("data: ") {
+            return serde_json::from_str(data).expect("event json");
+        }
+    }
+}
+
+#[test]
+fn blk_view_shows_a_mesh_file_and_redraws_when_it_is_rewritten() {
+    let dir = common::scratch("view-http");
+    let file = channel_copy(dir.path());
+    std::fs::write(
+        &file,
+        std::fs::read_to_string(&file)
+            .unwrap()
+            .replace(".vtu\"", ".msh\""),
+    )
+    .unwrap();
+    let run = |set: &[&str]| -> u64 {
+        let mut c = common::blk();
+        c.arg("run").arg(&file).arg("--out").arg(dir.path());
+        for s in set {
+            c.args(["--set", s]);
+        }
+        let o = c.output().expect("blk run");
+        assert!(o.status.success(), "{}", common::stderr(&o));
+        wrote_nodes(&common::stdout(&o), "channel_loop.msh")
+    };
+    let fine = run(&[]);
+    let mesh = dir.path().join("channel_loop.msh");
+    let server = start("view", &mesh);
+    let (status, page) = http(server.port, "GET", "/", "127.0.0.1", "");
+    assert_eq!(status, 200);
+    assert!(page.contains("<b>blk view</b>") && page.contains("\"view\":true"));
+    let (status, body) = http(server.port, "POST", "/eval", "127.0.0.1", "");
+    assert_eq!(status, 200);
+    let v: serde_json::Value = serde_json::from_str(&body).expect("json");
+    assert_eq!(v["ok"], true, "{v}");
+    assert_eq!(v["nodes"].as_u64(), Some(fine));
+    assert_eq!(v["cell_kind"], "quads");
+    let shown = v["shown"].as_str().unwrap();
+    assert!(
+        shown.contains("blocks found") && shown.contains("singular vertices"),
+        "{shown}"
+    );
+    let svg = v["svg"].as_str().unwrap();
+    assert!(
+        svg.starts_with("<svg") && svg.contains("data-q="),
+        "the elements with their quality"
+    );
+    // the page changes no file
+    let (status, _) = http(server.port, "POST", "/save", "127.0.0.1", "x");
+    assert_eq!(status, 403);
+    // blk run writes the file again (atomically, by renaming): redrawn
+    let mut coarse = 0;
+    let event = next_event(server.port, || coarse = run(&["n=8"]));
+    assert_ne!(coarse, fine);
+    assert_eq!(event["result"]["nodes"].as_u64(), Some(coarse), "{event}");
+    // a broken file: an error, the page keeps its picture
+    let event = next_event(server.port, || {
+        std::fs::write(&mesh, "$MeshFormat\n9.9 0 8\n").unwrap()
+    });
+    assert_eq!(event["result"]["ok"], false);
+    let message = event["result"]["diagnostics"][0]["message"]
+        .as_str()
+        .unwrap();
+    assert!(
+        message.contains("blk::mesh-file") && message.contains("9.9"),
+        "{message}"
+    );
+    // a hex mesh: the boundary for the 3D view
+    let hex = dir.path().join("h.vtu");
+    let script = dir.path().join("h.blk");
+    std::fs::write(&script, "block H = box((0, 0, 0), (2, 1, 1))\nrefine H with pair3d(n = [3, 2, 2, 2, 3, 2, 3])\nwrite H \"h.vtu\"\n").unwrap();
+    let nodes = wrote_nodes(&common::run_file(&script, dir.path()), "h.vtu");
+    let server = start("view", &hex);
+    let (_, body) = http(server.port, "POST", "/eval", "127.0.0.1", "");
+    let v: serde_json::Value = serde_json::from_str(&body).expect("json");
+    assert_eq!(v["nodes"].as_u64(), Some(nodes));
+    assert_eq!(v["cell_kind"], "hexes");
+    let solid = &v["solid"];
+    let faces: usize = solid["patches"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["quads"].as_array().unwrap().len() / 4)
+        .sum();
+    assert!(faces > 0);
+    assert!(
+        !solid["singular"].as_array().unwrap().is_empty(),
+        "pair3d has singular edges"
+    );
+    // a file blk view cannot show is said at once
+    let text = dir.path().join("notes.txt");
+    std::fs::write(&text, "hello").unwrap();
+    let o = common::blk()
+        .args(["view", "--port", "0"])
+        .arg(&text)
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        common::stderr(&o).contains(".vtu, .vtk and .msh"),
+        "{}",
+        common::stderr(&o)
+    );
+}
+
+#[test]
+fn blk_view_in_a_real_browser() {
+    if std::env::var("BLK_SKIP_BROWSER").as_deref() == Ok("1") {
+        eprintln!("!!! BLK_SKIP_BROWSER=1: SKIPPING the browser test of blk view !!!");
+        return;
+    }
+    let dir = common::scratch("view-browser");
+    let script = dir.path().join("m.blk");
+    std::fs::write(
+        &script,
+        "block B = quad((0, 0), (2, 0), (2, 1.5), (0, 1)) divisions [12, 7, 9, 10]\nrefine B with pair(choose = max_min_angle)\nwrite B \"b.msh\"\nblock H = box((0, 0, 0), (2, 1, 1))\nrefine H with pair3d(n = [3, 2, 2, 2, 3, 2, 3])\nface H[0] named \"inlet\" type patch\nwrite H \"h.msh\"\n",
+    )
+    .unwrap();
+    let out = common::run_file(&script, dir.path());
+    let (flat_nodes, hex_nodes) = (wrote_nodes(&out, "b.msh"), wrote_nodes(&out, "h.msh"));
+    let flat = start("view", &dir.path().join("b.msh"));
+    let solid = start("view", &dir.path().join("h.msh"));
+    let artefacts = Path::new(ROOT).join("target/web-artefacts");
+    std::fs::create_dir_all(&artefacts).expect("artefacts");
+    let o = Command::new("node")
+        .arg(Path::new(ROOT).join("tests/web/view.mjs"))
+        .arg(format!("http://127.0.0.1:{}/", flat.port))
+        .arg(format!("http://127.0.0.1:{}/", solid.port))
+        .arg(&artefacts)
+        .output()
+        .expect("node (installed by scripts/ci/install-deps.sh)");
+    let out = common::stdout(&o);
+    assert!(
+        o.status.success(),
+        "the view test failed:\n{}\n{out}",
+        common::stderr(&o)
+    );
+    let seen: serde_json::Value =
+        serde_json::from_str(out.lines().last().expect("json line")).expect("json");
+    let f = &seen["flat"];
+    assert_eq!(f["nodes"].as_u64(), Some(flat_nodes), "{seen}");
+    assert_eq!(f["editor_hidden"], true, "{seen}");
+    assert!(
+        f["title"].as_str().unwrap().starts_with("blk view"),
+        "{seen}"
+    );
+    assert!(
+        f["shown"].as_str().unwrap().contains("2 singular vertices"),
+        "{seen}"
+    );
+    assert!(f["vertices"].as_u64() >= Some(2), "{seen}");
+    assert!(
+        f["picture_width"].as_f64() > Some(900.0),
+        "the picture takes the page: {seen}"
+    );
+    assert!(
+        f["hover"].as_str().unwrap().contains("scaled Jacobian"),
+        "{seen}"
+    );
+    assert_eq!(f["coloured"], f["cells"], "{seen}");
+    let s = &seen["solid"];
+    assert_eq!(s["nodes"].as_u64(), Some(hex_nodes), "{seen}");
+    let patches: Vec<&str> = s["patches"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p.as_str().unwrap())
+        .collect();
+    assert!(patches.contains(&"inlet"), "{seen}");
+    assert!(s["drawn"].as_u64() > Some(10_000), "{seen}");
 }

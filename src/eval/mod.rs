@@ -28,7 +28,7 @@ pub use control::{element_name, ParamInfo, MAX_CALL_DEPTH, MAX_ITERATIONS};
 pub use describe::family_table;
 pub use members::BLOCK_MEMBERS;
 pub use output::{fmt_bytes, WriteRecord};
-pub use preview::Preview;
+pub use preview::{Boundary3d, Preview};
 pub use refine::{MAX_COORDINATE, MIN_BLOCK_SIZE};
 pub use relations::relation_failures;
 pub use value::Value;

@@ -32,6 +32,8 @@ pub struct ServeOptions {
     pub bind: IpAddr,
     /// 0: any free port (the address is printed).
     pub port: u16,
+    /// `blk view`: the file is a mesh to show, not a script to edit.
+    pub view: bool,
 }
 
 /// Why the server could not start.
@@ -68,8 +70,15 @@ pub fn run(opts: ServeOptions, ready: impl FnOnce(std::net::SocketAddr)) -> Resu
     }
     let file = std::fs::canonicalize(&opts.file)
         .map_err(|e| ServeError::File(format!("cannot read {}: {e}", opts.file.display())))?;
-    crate::syntax::read_source(&file)
-        .map_err(|e| ServeError::File(format!("cannot read {}: {e}", file.display())))?;
+    let mode = if opts.view { Mode::View } else { Mode::Script };
+    if mode == Mode::View {
+        // a file that cannot be shown is said at once (later changes are
+        // shown on the page)
+        crate::read::read_mesh(&file).map_err(|e| ServeError::File(e.to_string()))?;
+    } else {
+        crate::syntax::read_source(&file)
+            .map_err(|e| ServeError::File(format!("cannot read {}: {e}", file.display())))?;
+    }
     let server = tiny_http::Server::http((opts.bind, opts.port))
         .map_err(|e| ServeError::Bind(e.to_string()))?;
     let addr = server
@@ -77,19 +86,34 @@ pub fn run(opts: ServeOptions, ready: impl FnOnce(std::net::SocketAddr)) -> Resu
         .to_ip()
         .ok_or_else(|| ServeError::Bind("not an IP address".into()))?;
     let clients: Clients = Arc::default();
-    let _watcher = watch(&file, clients.clone());
-    ready(addr);
     let shown_name = opts.file.display().to_string();
+    let _watcher = watch(&file, &shown_name, mode, clients.clone());
+    ready(addr);
     for request in server.incoming_requests() {
         let (file, clients, name) = (file.clone(), clients.clone(), shown_name.clone());
-        std::thread::spawn(move || handle(request, &file, &name, &clients, addr.port()));
+        let port = addr.port();
+        std::thread::spawn(move || handle(request, &file, &name, mode, &clients, port));
     }
     Ok(())
 }
 
-/// Watches the file's folder (editors save by renaming) and sends every
-/// change of the file, evaluated, to the clients.
-fn watch(file: &Path, clients: Clients) -> Option<notify::RecommendedWatcher> {
+/// What is served: a script to edit (`blk serve`) or a mesh file to show
+/// (`blk view`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Mode {
+    Script,
+    View,
+}
+
+/// Watches the file's folder (editors save by renaming, and so does blk
+/// when it writes a mesh) and sends every change of the file, evaluated,
+/// to the clients.
+fn watch(
+    file: &Path,
+    name: &str,
+    mode: Mode,
+    clients: Clients,
+) -> Option<notify::RecommendedWatcher> {
     use notify::Watcher;
     let (tx, rx) = mpsc::channel::<()>();
     let target = file.to_path_buf();
@@ -105,21 +129,31 @@ fn watch(file: &Path, clients: Clients) -> Option<notify::RecommendedWatcher> {
         .watch(file.parent()?, notify::RecursiveMode::NonRecursive)
         .ok()?;
     let file = file.to_path_buf();
+    let name = name.to_string();
     std::thread::spawn(move || {
-        let mut last = crate::syntax::read_source(&file).unwrap_or_default();
+        // what the file was: its text (a script) or its bytes (a mesh)
+        let state = |file: &Path| std::fs::read(file).ok();
+        let mut last = state(&file);
         while rx.recv().is_ok() {
             // one save is several events: let them settle
             std::thread::sleep(Duration::from_millis(60));
             while rx.try_recv().is_ok() {}
-            let Ok(text) = crate::syntax::read_source(&file) else {
-                continue;
-            };
-            if text == last {
+            let now = state(&file);
+            if now.is_none() || now == last {
                 continue;
             }
-            last = text.clone();
-            let result = evaluate(&text, &file, &file.display().to_string());
-            let event = json!({"kind": "file", "text": text, "result": result}).to_string();
+            last = now;
+            let event = match mode {
+                Mode::Script => {
+                    let Ok(text) = crate::syntax::read_source(&file) else {
+                        continue;
+                    };
+                    let result = evaluate(&text, &file, &name);
+                    json!({"kind": "file", "text": text, "result": result})
+                }
+                Mode::View => json!({"kind": "file", "text": "", "result": view(&file, &name)}),
+            }
+            .to_string();
             clients
                 .lock()
                 .map(|mut c| c.retain(|tx| tx.send(event.clone()).is_ok()))
@@ -157,7 +191,14 @@ fn host_ok(request: &tiny_http::Request, port: u16) -> bool {
         })
 }
 
-fn handle(mut request: tiny_http::Request, file: &Path, name: &str, clients: &Clients, port: u16) {
+fn handle(
+    mut request: tiny_http::Request,
+    file: &Path,
+    name: &str,
+    mode: Mode,
+    clients: &Clients,
+    port: u16,
+) {
     use tiny_http::Method;
     if !host_ok(&request, port) {
         return reply(
@@ -169,7 +210,25 @@ fn handle(mut request: tiny_http::Request, file: &Path, name: &str, clients: &Cl
     }
     let url = request.url().split('?').next().unwrap_or("").to_string();
     match (request.method(), url.as_str()) {
-        (Method::Get, "/") => reply(request, 200, "text/html; charset=utf-8", page(name)),
+        (Method::Get, "/") => reply(request, 200, "text/html; charset=utf-8", page(name, mode)),
+        (Method::Get, "/source") if mode == Mode::View => reply(
+            request,
+            200,
+            "application/json",
+            json!({"file": name, "text": ""}).to_string(),
+        ),
+        (Method::Post, "/eval") if mode == Mode::View => reply(
+            request,
+            200,
+            "application/json",
+            view(file, name).to_string(),
+        ),
+        (Method::Post, "/save") if mode == Mode::View => reply(
+            request,
+            403,
+            "text/plain",
+            "blk view does not change the mesh file\n".into(),
+        ),
         (Method::Get, "/editor.js") => reply(request, 200, "text/javascript", EDITOR_JS.into()),
         (Method::Get, "/viewer.js") => reply(request, 200, "text/javascript", VIEWER_JS.into()),
         (Method::Get, "/app.js") => reply(request, 200, "text/javascript", APP_JS.into()),
@@ -261,15 +320,21 @@ fn stream_events(w: &mut dyn std::io::Write, rx: &mpsc::Receiver<String>) -> std
 }
 
 /// The page, with the language's words for the editor's highlighting.
-fn page(name: &str) -> String {
+fn page(name: &str, mode: Mode) -> String {
     let names = json!({
         "file": name,
+        "view": mode == Mode::View,
         "keywords": crate::names::KEYWORDS.iter().map(|k| k.word).collect::<Vec<_>>(),
         "builtins": crate::eval::BUILTINS.iter().map(|b| b.name).collect::<Vec<_>>(),
     });
     // `</` cannot end the script element early
     let names = names.to_string().replace("</", "<\\/");
+    let title = match mode {
+        Mode::Script => "blk serve",
+        Mode::View => "blk view",
+    };
     PAGE.replace("{{NAMES}}", &names)
+        .replace("{{TITLE}}", title)
         .replace("{{FILE}}", &html_escape(name))
 }
 
@@ -325,6 +390,97 @@ pub fn evaluate(text: &str, file: &Path, name: &str) -> Json {
         "diagnostics": diags.iter().map(|d| diagnostic_json(d, text)).collect::<Vec<_>>(),
         "rendered": crate::diag::render_sources(&diags, &session.sources, false),
         "ms": (ms * 10.0).round() / 10.0,
+    })
+}
+
+/// The code of a mesh file `blk view` cannot show (the page's one
+/// diagnostic; scripts never give it).
+pub const MESH_FILE: &str = "blk::mesh-file";
+
+/// A mesh file for the page, in [`evaluate`]'s form: a 2D mesh drawn as
+/// `write … ".svg"` draws a script's (its blocks found from the quads), a
+/// hex mesh's boundary for the 3D view; a file that cannot be read is one
+/// error diagnostic (the page keeps the last picture, marked stale).
+pub fn view(file: &Path, name: &str) -> Json {
+    let t0 = Instant::now();
+    let shown = crate::read::read_mesh(file).and_then(|mesh| view_of(&mesh, name));
+    let ms = (t0.elapsed().as_secs_f64() * 1e4).round() / 10.0;
+    let mut out = match shown {
+        Ok(p) => json!({
+            "ok": true,
+            "shown": p.shown,
+            "svg": p.svg,
+            "nodes": p.nodes,
+            "cells": p.cells,
+            "cell_kind": p.cell_kind,
+            "solid": p.solid.map(|b| json!({
+                "positions": b.positions,
+                "patches": b.patches.iter().map(|(name, kind, quads)| json!({"name": name, "kind": kind, "quads": quads})).collect::<Vec<_>>(),
+                "edges": b.edges,
+                "singular": b.singular,
+            })),
+            "diagnostics": [],
+            "rendered": "",
+        }),
+        Err(e) => json!({
+            "ok": false,
+            "shown": "",
+            "diagnostics": [{"from": 0, "to": 0, "severity": "error", "code": MESH_FILE, "message": format!("{}: {e}", MESH_FILE)}],
+            "rendered": format!("{name}: {e}\n"),
+        }),
+    };
+    out["variants"] = json!([]);
+    out["printed"] = json!("");
+    out["ms"] = json!(ms);
+    out
+}
+
+/// The picture of a mesh read from a file.
+fn view_of(
+    mesh: &crate::read::FileMesh,
+    name: &str,
+) -> Result<crate::eval::Preview, crate::read::ReadError> {
+    if mesh.dimension() == 3 {
+        let solid = crate::read::structure::boundary_3d(mesh)?;
+        return Ok(crate::eval::Preview {
+            shown: format!("{name} (hexes)"),
+            svg: None,
+            nodes: mesh.points.len(),
+            cells: mesh.hexes.len(),
+            cell_kind: "hexes",
+            solid: Some(solid),
+        });
+    }
+    let blocks = crate::read::structure::blocks_2d(mesh)?;
+    let names = crate::boundary::BoundaryNames::default();
+    let view = crate::write::MeshView::quads(
+        name,
+        &blocks.mesh,
+        &blocks.blocking,
+        &blocks.positions,
+        &names,
+    );
+    let mut bytes = Vec::new();
+    crate::write::svg::write_svg_with(&mut bytes, &view, false, true)
+        .map_err(|e| crate::read::ReadError(format!("cannot draw: {e}")))?;
+    let singular = blocks.blocking.singular_vertices().len();
+    Ok(crate::eval::Preview {
+        shown: format!(
+            "{name}: {} found, {} (in {}{})",
+            crate::fmt::count(blocks.mesh.grids.len(), "block", "blocks"),
+            crate::fmt::count(singular, "singular vertex", "singular vertices"),
+            blocks.axes,
+            if blocks.turned {
+                "; clockwise quads turned"
+            } else {
+                ""
+            }
+        ),
+        svg: Some(String::from_utf8_lossy(&bytes).into_owned()),
+        nodes: blocks.mesh.nodes.len(),
+        cells: blocks.mesh.cells.len(),
+        cell_kind: "quads",
+        solid: None,
     })
 }
 

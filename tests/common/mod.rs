@@ -257,3 +257,23 @@ pub fn hex_box(lo: [f64; 3], hi: [f64; 3], n: Option<[u32; 3]>) -> blkmesh::buil
         built: None,
     }
 }
+
+/// Whether meshio and gmsh's Python API can be used; panics when they are
+/// missing, unless BLK_SKIP_READERS=1 asks to skip (said loudly).
+pub fn third_party_readers() -> bool {
+    if std::env::var("BLK_SKIP_READERS").as_deref() == Ok("1") {
+        eprintln!("!!! BLK_SKIP_READERS=1: SKIPPING a test that needs meshio and gmsh !!!");
+        return false;
+    }
+    let ok = Command::new(python())
+        .args(["-c", "import meshio, gmsh, numpy"])
+        .status()
+        .is_ok_and(|s| s.success());
+    assert!(
+        ok,
+        "{} cannot import meshio/gmsh/numpy: run `bash scripts/ci/install-deps.sh` \
+         (or set BLK_SKIP_READERS=1 to skip)",
+        python()
+    );
+    true
+}

@@ -53,7 +53,7 @@ function showResult(result, keepTable) {
   const errors = result.diagnostics.filter((d) => d.severity === "error").length;
   status.dataset.state = result.ok ? "ok" : "error";
   status.textContent = result.ok
-    ? `ok in ${result.ms} ms`
+    ? `${names.view ? "read" : "ok"} in ${result.ms} ms`
     : `${errors} error${errors === 1 ? "" : "s"}`;
   document.getElementById("output").textContent = (result.printed || "") + (result.rendered || "");
   const view3d = document.getElementById("view3d");
@@ -156,6 +156,17 @@ async function save(text) {
 }
 
 async function start() {
+  if (names.view) {
+    // `blk view`: a mesh file, no script; redrawn when the file changes
+    document.body.classList.add("view");
+    evaluate();
+    const events = new EventSource("/events");
+    events.onmessage = (m) => {
+      const ev = JSON.parse(m.data);
+      if (ev.kind === "file") show(ev.result);
+    };
+    return;
+  }
   const r = await fetch("/source");
   const src = await r.json();
   diskText = src.text;
