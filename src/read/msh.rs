@@ -47,7 +47,7 @@ fn nodes_of(ty: i64) -> Option<usize> {
 struct Raw {
     points: Vec<DVec3>,
     /// Node tag → index.
-    tags: HashMap<i64, u32>,
+    tags: crate::fast_hash::FastMap<i64, u32>,
     /// (element type, physical tag or 0, node tags), of the kinds kept.
     elements: Vec<(i64, i64, Vec<i64>)>,
     others: BTreeMap<&'static str, usize>,

@@ -23,6 +23,7 @@ use super::{bad, FileMesh, ReadError};
 use crate::blocking::{BlockVertex, Blocking, Curve, CurveId, SubBlock, VertexId};
 use crate::mesh::{BoundaryEdge, Mesh, SubBlockGrid};
 use glam::{DVec2, DVec3};
+use crate::fast_hash::FastMap;
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 
 /// A 2D quad mesh with its found blocks: what [`crate::write::MeshView::quads`] takes.
@@ -37,8 +38,69 @@ pub struct Blocks2d {
     pub turned: bool,
 }
 
-/// Quads per edge, both sides: the cells and their side index.
-type EdgeCells = HashMap<(u32, u32), ([(u32, u8); 2], u8)>;
+/// The sides of the quads, each once: an id per (smaller, larger) node
+/// pair, the quads on each (with their side index) and each quad's four.
+struct Sides {
+    id: FastMap<(u32, u32), u32>,
+    cells: Vec<([(u32, u8); 2], u8)>,
+    of_cell: Vec<[u32; 4]>,
+}
+
+impl Sides {
+    fn new(cells: &[[u32; 4]]) -> Result<Sides, ReadError> {
+        let mut sides = Sides {
+            id: FastMap::default(),
+            cells: Vec::with_capacity(cells.len() * 2 + 4),
+            of_cell: Vec::with_capacity(cells.len()),
+        };
+        sides.id.reserve(cells.len() * 2 + 4);
+        for (ci, c) in cells.iter().enumerate() {
+            let mut mine = [0u32; 4];
+            for (s, slot) in mine.iter_mut().enumerate() {
+                let next = sides.cells.len() as u32;
+                let e = *sides.id.entry(key(c[s], c[(s + 1) % 4])).or_insert(next);
+                if e == next {
+                    sides.cells.push(([(0, 0); 2], 0));
+                }
+                let on = &mut sides.cells[e as usize];
+                if on.1 >= 2 {
+                    return bad("an edge is shared by more than two quads: not a 2D mesh");
+                }
+                on.0[on.1 as usize] = (ci as u32, s as u8);
+                on.1 += 1;
+                *slot = e;
+            }
+            sides.of_cell.push(mine);
+        }
+        Ok(sides)
+    }
+    fn get(&self, a: u32, b: u32) -> Option<u32> {
+        self.id.get(&key(a, b)).copied()
+    }
+    fn is_boundary(&self, e: u32) -> bool {
+        self.cells[e as usize].1 == 1
+    }
+}
+
+/// The cut sides, by side id.
+struct Cut {
+    is: Vec<bool>,
+    count: usize,
+}
+
+impl Cut {
+    /// Cuts the side from a to b; false if it was cut (or is no side).
+    fn insert(&mut self, sides: &Sides, a: u32, b: u32) -> bool {
+        match sides.get(a, b) {
+            Some(e) if !self.is[e as usize] => {
+                self.is[e as usize] = true;
+                self.count += 1;
+                true
+            }
+            _ => false,
+        }
+    }
+}
 
 fn key(a: u32, b: u32) -> (u32, u32) {
     (a.min(b), a.max(b))
@@ -95,25 +157,13 @@ pub fn blocks_2d(file: &FileMesh) -> Result<Blocks2d, ReadError> {
             c.reverse();
         }
     }
-    for c in &cells {
-        let distinct: BTreeSet<u32> = c.iter().copied().collect();
-        if distinct.len() != 4 {
-            return bad("a quad uses one point twice");
-        }
+    if cells
+        .iter()
+        .any(|c| (0..4).any(|i| (i + 1..4).any(|j| c[i] == c[j])))
+    {
+        return bad("a quad uses one point twice");
     }
-    let mut edges: EdgeCells = HashMap::with_capacity(cells.len() * 2 + 4);
-    for (ci, c) in cells.iter().enumerate() {
-        for s in 0..4 {
-            let e = edges
-                .entry(key(c[s], c[(s + 1) % 4]))
-                .or_insert(([(0, 0); 2], 0));
-            if e.1 >= 2 {
-                return bad("an edge is shared by more than two quads: not a 2D mesh");
-            }
-            e.0[e.1 as usize] = (ci as u32, s as u8);
-            e.1 += 1;
-        }
-    }
+    let sides = Sides::new(&cells)?;
     // the boundary's names (from the file's lines)
     let mut line_name: HashMap<(u32, u32), &str> = HashMap::new();
     for (l, name) in file.lines.iter().zip(&file.line_names) {
@@ -124,7 +174,7 @@ pub fn blocks_2d(file: &FileMesh) -> Result<Blocks2d, ReadError> {
             }
         }
     }
-    let topo = Topology::new(&cells, nodes.len(), &edges);
+    let topo = Topology::new(&cells, nodes.len(), &sides);
     let mut sources: BTreeSet<u32> = BTreeSet::new();
     for n in 0..nodes.len() as u32 {
         let val = topo.valence(n);
@@ -134,46 +184,46 @@ pub fn blocks_2d(file: &FileMesh) -> Result<Blocks2d, ReadError> {
         }
     }
     // boundary nodes where the name changes
-    let mut boundary_names: HashMap<u32, BTreeSet<&str>> = HashMap::new();
-    for (k, e) in &edges {
-        if e.1 == 1 {
-            let name = line_name.get(k).copied().unwrap_or("");
-            boundary_names.entry(k.0).or_default().insert(name);
-            boundary_names.entry(k.1).or_default().insert(name);
+    if !line_name.is_empty() {
+        let mut boundary_names: BTreeMap<u32, BTreeSet<&str>> = BTreeMap::new();
+        for (k, &e) in &sides.id {
+            if sides.is_boundary(e) {
+                let name = line_name.get(k).copied().unwrap_or("");
+                boundary_names.entry(k.0).or_default().insert(name);
+                boundary_names.entry(k.1).or_default().insert(name);
+            }
         }
+        sources.extend(
+            boundary_names
+                .iter()
+                .filter(|(_, s)| s.len() > 1)
+                .map(|(n, _)| *n),
+        );
     }
-    sources.extend(
-        boundary_names
-            .iter()
-            .filter(|(_, s)| s.len() > 1)
-            .map(|(n, _)| *n),
-    );
-    let mut cut: BTreeSet<(u32, u32)> = edges
-        .iter()
-        .filter(|(_, e)| e.1 == 1)
-        .map(|(k, _)| *k)
-        .collect();
+    let is: Vec<bool> = sides.cells.iter().map(|c| c.1 == 1).collect();
+    let count = is.iter().filter(|&&b| b).count();
+    let mut cut = Cut { is, count };
     for &s in &sources {
-        topo.trace_from(s, &mut cut);
+        topo.trace_from(s, &sides, &mut cut);
     }
     for _round in 0..256 {
-        match regions(&cells, &edges, &cut) {
+        match regions(&cells, &sides, &cut) {
             Ok(grids) => {
                 return Ok(assemble(
-                    nodes, &cells, grids, &edges, &line_name, axes, turned,
+                    nodes, &cells, grids, &sides, &line_name, axes, turned,
                 ));
             }
             Err(candidates) => {
                 // more grid lines from a node of the region that is not a
                 // grid (or from a side's middle): the first that cuts more
-                let before = cut.len();
+                let before = cut.count;
                 for n in candidates {
-                    topo.trace_from(n, &mut cut);
-                    if cut.len() > before {
+                    topo.trace_from(n, &sides, &mut cut);
+                    if cut.count > before {
                         break;
                     }
                 }
-                if cut.len() == before {
+                if cut.count == before {
                     break;
                 }
             }
@@ -192,7 +242,7 @@ struct Topology<'a> {
 }
 
 impl<'a> Topology<'a> {
-    fn new(cells: &'a [[u32; 4]], nodes: usize, edges: &EdgeCells) -> Self {
+    fn new(cells: &'a [[u32; 4]], nodes: usize, sides: &Sides) -> Self {
         let mut count = vec![0usize; nodes + 1];
         for c in cells {
             for &n in c {
@@ -212,10 +262,12 @@ impl<'a> Topology<'a> {
             }
         }
         let mut boundary = vec![false; nodes];
-        for (k, e) in edges {
-            if e.1 == 1 {
-                boundary[k.0 as usize] = true;
-                boundary[k.1 as usize] = true;
+        for (c, ids) in cells.iter().zip(&sides.of_cell) {
+            for s in 0..4 {
+                if sides.is_boundary(ids[s]) {
+                    boundary[c[s] as usize] = true;
+                    boundary[c[(s + 1) % 4] as usize] = true;
+                }
             }
         }
         Topology {
@@ -264,11 +316,11 @@ impl<'a> Topology<'a> {
         (rest.len() == 1).then(|| rest[0])
     }
     /// Cuts along every grid line leaving node s into the interior.
-    fn trace_from(&self, s: u32, cut: &mut BTreeSet<(u32, u32)>) {
+    fn trace_from(&self, s: u32, sides: &Sides, cut: &mut Cut) {
         for first in self.neighbours(s) {
             let (mut a, mut b) = (s, first);
             let mut steps = 0usize;
-            while cut.insert(key(a, b)) {
+            while cut.insert(sides, a, b) {
                 steps += 1;
                 let regular = !self.boundary[b as usize] && self.valence(b) == 4;
                 if !regular || steps > self.cells.len() * 4 {
@@ -293,17 +345,16 @@ struct Grid {
 /// Err(nodes): a region that is not, and the nodes to cut it further from.
 fn regions(
     cells: &[[u32; 4]],
-    edges: &EdgeCells,
-    cut: &BTreeSet<(u32, u32)>,
+    sides: &Sides,
+    cut: &Cut,
 ) -> Result<Vec<Grid>, Vec<u32>> {
     let across = |c: u32, s: usize| -> Option<u32> {
-        let q = cells[c as usize];
-        let k = key(q[s], q[(s + 1) % 4]);
-        if cut.contains(&k) {
+        let e = sides.of_cell[c as usize][s];
+        if cut.is[e as usize] {
             return None;
         }
-        let e = edges.get(&k)?;
-        (0..e.1 as usize).map(|i| e.0[i].0).find(|&o| o != c)
+        let on = &sides.cells[e as usize];
+        (0..on.1 as usize).map(|i| on.0[i].0).find(|&o| o != c)
     };
     let mut region = vec![u32::MAX; cells.len()];
     let mut grids = Vec::new();
@@ -452,21 +503,26 @@ fn grid_of(
             *slot == n
         }
     };
-    let mut seen = BTreeSet::new();
+    let mut seen = Vec::with_capacity(members.len());
     for (j, row) in rows.iter().enumerate() {
         for (i, (c, q)) in row.iter().enumerate() {
             let ok = set(i, j, q[0])
                 && set(i + 1, j, q[1])
                 && set(i + 1, j + 1, q[2])
                 && set(i, j + 1, q[3]);
-            if !ok || !seen.insert(*c) {
+            if !ok {
                 return None;
             }
+            seen.push(*c);
         }
     }
-    // a grid's nodes are distinct (a strip closed on itself is not a grid)
-    let distinct: BTreeSet<u32> = nodes.iter().copied().collect();
-    if distinct.len() != nodes.len() {
+    // each quad once, and a grid's nodes distinct (a strip closed on
+    // itself is not a grid)
+    let all_distinct = |mut v: Vec<u32>| {
+        v.sort_unstable();
+        v.windows(2).all(|w| w[0] != w[1])
+    };
+    if !all_distinct(seen) || !all_distinct(nodes.clone()) {
         return None;
     }
     Some(Grid {
@@ -481,7 +537,7 @@ fn assemble(
     nodes: Vec<DVec2>,
     cells: &[[u32; 4]],
     grids: Vec<Grid>,
-    edges: &EdgeCells,
+    sides: &Sides,
     line_name: &HashMap<(u32, u32), &str>,
     axes: &'static str,
     turned: bool,
@@ -539,7 +595,7 @@ fn assemble(
         for path in grid_sides(g) {
             let on_boundary = path
                 .windows(2)
-                .all(|p| edges.get(&key(p[0], p[1])).is_some_and(|e| e.1 == 1));
+                .all(|p| sides.get(p[0], p[1]).is_some_and(|e| sides.is_boundary(e)));
             if on_boundary {
                 let (a, b) = (path[0], path[path.len() - 1]);
                 runs.entry(key(renumber[a as usize], renumber[b as usize]))
