@@ -194,12 +194,10 @@ fn the_blocks_of_a_2d_mesh_are_found_with_the_scripts_singular_vertices() {
         let want = singular_of_quads(&file);
         assert!(!want.is_empty(), "{tag}: a case with singular vertices");
         assert_eq!(singular_found(&found), want, "{tag}");
-        if tag != "cylinder" {
-            // the script's own report agrees (a network's summary does not
-            // see the 5-valent corners of the cylinder's O-grid, which lie
-            // on shared block edges)
-            assert_eq!(singular_of_report(&report), want, "{tag}: report");
-        }
+        // and the script's own report agrees (the cylinder's 5-valent O-grid
+        // corners lie on shared block edges, the channel's template
+        // vertices on shared edges are regular)
+        assert_eq!(singular_of_report(&report), want, "{tag}: report");
         // every quad once, in grids whose cells are the file's quads
         assert_eq!(found.mesh.cells.len(), file.quads.len());
         let cells: BTreeSet<[u32; 4]> = found

@@ -194,10 +194,66 @@ impl Blocking {
 
     /// Interior vertices whose valence is not 4: the mesh singularities.
     pub fn singular_vertices(&self) -> Vec<VertexId> {
+        self.singular_valences()
+            .into_iter()
+            .map(|(v, _)| v)
+            .collect()
+    }
+
+    /// The singular vertices with their valence: the number of elements
+    /// around them in the mesh. A vertex on the outer boundary is never
+    /// singular; one on a network's shared block edges only (curves marked
+    /// `interior`) is inside the mesh, and counts too (the corner of an
+    /// O-grid in a Cartesian network has 5) — there a sub-block of the
+    /// neighbour whose side runs past the vertex puts two elements at it,
+    /// which the blocking's edges do not show.
+    pub fn singular_valences(&self) -> Vec<(VertexId, u32)> {
         let val = self.valences();
+        let outer = |i: usize| {
+            self.vertices[i].on_curves.iter().any(|(c, _)| {
+                self.curves
+                    .get(c.0 as usize)
+                    .is_none_or(|curve| !curve.interior)
+            })
+        };
+        let on_shared: Vec<usize> = (0..self.vertices.len())
+            .filter(|&i| self.vertices[i].is_boundary() && !outer(i))
+            .collect();
+        let mut around = vec![0u32; self.vertices.len()];
+        if !on_shared.is_empty() {
+            for sb in &self.sub_blocks {
+                for &c in &sb.corners {
+                    around[c.0 as usize] += 1;
+                }
+                for k in 0..4 {
+                    let (a, b) = sb.side(k);
+                    let Some((curve, ia, ib)) = self.shared_curve(a, b) else {
+                        continue;
+                    };
+                    let (lo, hi) = (ia.min(ib), ia.max(ib));
+                    for &v in &on_shared {
+                        let inside = self.vertices[v]
+                            .on_curves
+                            .iter()
+                            .any(|&(c, i)| c == curve && lo < i && i < hi);
+                        if inside {
+                            around[v] += 2;
+                        }
+                    }
+                }
+            }
+        }
         (0..self.vertices.len())
-            .filter(|&i| !self.vertices[i].is_boundary() && val[i] != 4)
-            .map(|i| VertexId(i as u32))
+            .filter_map(|i| {
+                let n = if !self.vertices[i].is_boundary() {
+                    val[i]
+                } else if outer(i) {
+                    return None;
+                } else {
+                    around[i]
+                };
+                (n != 4).then_some((VertexId(i as u32), n))
+            })
             .collect()
     }
 

@@ -42,11 +42,10 @@ pub struct Built {
 
 impl Built {
     pub fn singular(&self) -> Vec<(VertexId, u32, DVec2)> {
-        let val = self.blocking.valences();
         self.blocking
-            .singular_vertices()
+            .singular_valences()
             .into_iter()
-            .map(|v| (v, val[v.0 as usize], self.positions[v.0 as usize]))
+            .map(|(v, valence)| (v, valence, self.positions[v.0 as usize]))
             .collect()
     }
     pub fn elements(&self) -> u64 {

@@ -74,15 +74,14 @@ pub(super) fn merged_summary(
         blocking.elements(),
         mesh.map(|m| m.nodes.len()).unwrap_or(0)
     );
-    let val = blocking.valences();
     let sing: Vec<String> = blocking
-        .singular_vertices()
+        .singular_valences()
         .iter()
-        .map(|v| {
+        .map(|&(v, valence)| {
             format!(
                 "{} ({}-valent) at {}",
-                blocking.vertex(*v).name,
-                val[v.0 as usize],
+                blocking.vertex(v).name,
+                valence,
                 fmt_point(positions[v.0 as usize])
             )
         })

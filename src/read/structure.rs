@@ -21,9 +21,9 @@
 
 use super::{bad, FileMesh, ReadError};
 use crate::blocking::{BlockVertex, Blocking, Curve, CurveId, SubBlock, VertexId};
+use crate::fast_hash::FastMap;
 use crate::mesh::{BoundaryEdge, Mesh, SubBlockGrid};
 use glam::{DVec2, DVec3};
-use crate::fast_hash::FastMap;
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 
 /// A 2D quad mesh with its found blocks: what [`crate::write::MeshView::quads`] takes.
@@ -343,11 +343,7 @@ struct Grid {
 
 /// Splits the quads into regions at the cut sides; each must be a grid.
 /// Err(nodes): a region that is not, and the nodes to cut it further from.
-fn regions(
-    cells: &[[u32; 4]],
-    sides: &Sides,
-    cut: &Cut,
-) -> Result<Vec<Grid>, Vec<u32>> {
+fn regions(cells: &[[u32; 4]], sides: &Sides, cut: &Cut) -> Result<Vec<Grid>, Vec<u32>> {
     let across = |c: u32, s: usize| -> Option<u32> {
         let e = sides.of_cell[c as usize][s];
         if cut.is[e as usize] {

@@ -34,11 +34,11 @@ fn summary_2d(v: &MeshView, q: &Quads) -> Value {
         })
         .collect();
     let singular: Vec<Value> = b
-        .singular_vertices()
+        .singular_valences()
         .into_iter()
-        .map(|s| {
+        .map(|(s, valence)| {
             let p = q.positions[s.0 as usize];
-            json!({"name": b.vertex(s).name, "valence": val[s.0 as usize], "pos": [p.x, p.y]})
+            json!({"name": b.vertex(s).name, "valence": valence, "pos": [p.x, p.y]})
         })
         .collect();
     let sub_blocks: Vec<Value> = b

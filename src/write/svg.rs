@@ -430,8 +430,12 @@ fn write_divisions(w: &mut dyn Write, m: &Mesh, fr: &Frame, edges: &EdgeNodes) -
 
 /// Block vertices: markers (singular ones by valence) and names.
 fn write_vertices(w: &mut dyn Write, q: &Quads, fr: &Frame, names: bool) -> io::Result<()> {
-    let val = q.blocking.valences();
-    let singular: BTreeSet<u32> = q.blocking.singular_vertices().iter().map(|v| v.0).collect();
+    let mut val = q.blocking.valences();
+    let mut singular: BTreeSet<u32> = BTreeSet::new();
+    for (v, valence) in q.blocking.singular_valences() {
+        val[v.0 as usize] = valence;
+        singular.insert(v.0);
+    }
     writeln!(w, "<g id=\"vertices\">")?;
     for (i, v) in q.blocking.vertices.iter().enumerate() {
         let Some(&p) = q.positions.get(i) else {
