@@ -100,3 +100,93 @@ fn every_script_highlights_as_the_grammar_parses_it() {
     let r: serde_json::Value = serde_json::from_str(out.trim()).expect("json");
     assert!(r["checked"].as_u64() > Some(5_000), "{r}");
 }
+
+/// A node's byte range → (the pattern that captured it, the capture name).
+type Captures = std::collections::BTreeMap<(usize, usize), (usize, String)>;
+
+/// The first capture of each node range by pattern order (as editors
+/// resolve overlapping highlight patterns).
+fn tree_sitter_highlights(
+    parser: &mut tree_sitter::Parser,
+    query: &tree_sitter::Query,
+    text: &str,
+) -> (bool, Captures) {
+    use tree_sitter::StreamingIterator;
+    let tree = parser.parse(text, None).expect("a tree");
+    let mut cursor = tree_sitter::QueryCursor::new();
+    let mut first = Captures::new();
+    let mut matches = cursor.matches(query, tree.root_node(), text.as_bytes());
+    while let Some(m) = matches.next() {
+        for (index, name) in query.capture_names().iter().enumerate() {
+            for node in m.nodes_for_capture_index(index as u32) {
+                let range = (node.start_byte(), node.end_byte());
+                let e = first
+                    .entry(range)
+                    .or_insert((m.pattern_index, name.to_string()));
+                if m.pattern_index < e.0 {
+                    *e = (m.pattern_index, name.to_string());
+                }
+            }
+        }
+    }
+    (tree.root_node().has_error(), first)
+}
+
+#[test]
+fn the_tree_sitter_grammar_parses_every_script_and_highlights_as_pest_does() {
+    use blkmesh::syntax::TokenKind;
+    let language = tree_sitter::Language::new(tree_sitter_blk::LANGUAGE);
+    let mut parser = tree_sitter::Parser::new();
+    parser.set_language(&language).expect("the grammar's ABI");
+    let query = tree_sitter::Query::new(&language, tree_sitter_blk::HIGHLIGHTS_QUERY)
+        .expect("the highlight query compiles");
+    let (mut scripts, mut checked, mut rejected) = (0, 0, 0);
+    for p in common::files_under(&Path::new(ROOT).join("scripts")) {
+        if p.extension().is_none_or(|e| e != "blk") {
+            continue;
+        }
+        if p.components().any(|c| c.as_os_str() == "hostile") {
+            // limits (nesting depth, size), not syntax
+            continue;
+        }
+        let text = std::fs::read_to_string(&p).expect("script");
+        let (_, diags) = blkmesh::syntax::parse_program(&text);
+        if !diags.is_empty() {
+            // a fixture of a parse error: tree-sitter must see one too
+            let (error, _) = tree_sitter_highlights(&mut parser, &query, &text);
+            assert!(
+                error,
+                "{}: pest rejects it, tree-sitter does not",
+                p.display()
+            );
+            rejected += 1;
+            continue;
+        }
+        scripts += 1;
+        let (error, captures) = tree_sitter_highlights(&mut parser, &query, &text);
+        assert!(!error, "{}: an ERROR or MISSING node", p.display());
+        for (s, e, kind) in blkmesh::syntax::tokens(&text) {
+            let want: &[&str] = match kind {
+                TokenKind::Keyword => &["keyword"],
+                TokenKind::Number => &["number"],
+                TokenKind::String => &["string"],
+                TokenKind::Function => &["function"],
+                TokenKind::Member => &["property"],
+                TokenKind::Name => &["variable", "variable.parameter"],
+            };
+            let got = captures.get(&(s, e)).map(|c| c.1.as_str());
+            assert!(
+                got.is_some_and(|g| want.contains(&g)),
+                "{}: `{}` at byte {s} is {kind:?} to pest, {got:?} to tree-sitter",
+                p.display(),
+                &text[s..e]
+            );
+            checked += 1;
+        }
+    }
+    eprintln!("tree-sitter: {scripts} scripts, {checked} tokens agree, {rejected} parse-error fixtures rejected");
+    assert!(
+        scripts > 60 && checked > 5_000 && rejected > 5,
+        "{scripts} scripts, {checked} tokens, {rejected} rejected"
+    );
+}
