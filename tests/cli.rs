@@ -348,7 +348,12 @@ fn large_svg_pictures_draw_the_blocking_unless_full() {
     let lines = |f: &str| {
         let t = std::fs::read_to_string(dir.join(f)).unwrap();
         (
-            t.matches("<line ").count(),
+            // the mesh layer's path: one `M … L …` segment per cell side
+            t.find("<g id=\"mesh\"").map_or(0, |at| {
+                t[at..at + t[at..].find("</g>").unwrap()]
+                    .matches('M')
+                    .count()
+            }),
             t.contains("element lines not drawn"),
         )
     };

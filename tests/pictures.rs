@@ -90,10 +90,16 @@ fn svg_options_change_what_is_drawn() {
     let bare = read(&dir, "bare.svg");
     let mesh_layer = &bare[bare.find("<g id=\"mesh\"").expect("mesh layer")..];
     assert!(mesh_layer[..mesh_layer.find("</g>").expect("end")]
-        .find("<line")
+        .find("<path")
         .is_none());
     assert!(bare.contains("element lines not drawn (elements = false)"));
-    assert!(plain.matches("<line").count() > 100);
+    let plain_mesh = &plain[plain.find("<g id=\"mesh\"").expect("mesh layer")..];
+    assert!(
+        plain_mesh[..plain_mesh.find("</g>").expect("end")]
+            .matches('M')
+            .count()
+            > 100
+    );
 }
 
 #[test]

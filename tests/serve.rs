@@ -415,9 +415,33 @@ fn blk_view_shows_a_mesh_file_and_redraws_when_it_is_rewritten() {
     );
     let svg = v["svg"].as_str().unwrap();
     assert!(
-        svg.starts_with("<svg") && svg.contains("data-q="),
-        "the elements with their quality"
+        svg.starts_with("<svg") && svg.contains("<g id=\"mesh\""),
+        "the mesh drawn"
     );
+    // the elements for hover and colouring: 4 corners, 3 qualities and a
+    // sub-block each, inside the picture
+    let e = &v["elements"];
+    let cells = v["cells"].as_u64().unwrap() as usize;
+    assert_eq!(e["corners"].as_array().unwrap().len(), 8 * cells);
+    assert_eq!(e["quality"].as_array().unwrap().len(), 3 * cells);
+    assert_eq!(e["sub_block"].as_array().unwrap().len(), cells);
+    let blocks = e["sub_blocks"].as_array().unwrap().len();
+    assert!(e["sub_block"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .all(|s| (s.as_u64().unwrap() as usize) < blocks));
+    for q in e["quality"].as_array().unwrap().chunks(3) {
+        let (sj, lo, hi) = (
+            q[0].as_f64().unwrap(),
+            q[1].as_f64().unwrap(),
+            q[2].as_f64().unwrap(),
+        );
+        assert!(
+            (0.0..=1.0).contains(&sj) && 0.0 < lo && lo <= hi && hi < 180.0,
+            "{q:?}"
+        );
+    }
     // the page changes no file
     let (status, _) = http(server.port, "POST", "/save", "127.0.0.1", "x");
     assert_eq!(status, 403);

@@ -221,6 +221,16 @@ impl Blocking {
             .collect();
         let mut around = vec![0u32; self.vertices.len()];
         if !on_shared.is_empty() {
+            // the shared vertices of each curve, by their node index on it
+            let mut by_curve: BTreeMap<CurveId, Vec<(u32, usize)>> = BTreeMap::new();
+            for &v in &on_shared {
+                for &(c, i) in &self.vertices[v].on_curves {
+                    by_curve.entry(c).or_default().push((i, v));
+                }
+            }
+            for list in by_curve.values_mut() {
+                list.sort_unstable();
+            }
             for sb in &self.sub_blocks {
                 for &c in &sb.corners {
                     around[c.0 as usize] += 1;
@@ -230,15 +240,13 @@ impl Blocking {
                     let Some((curve, ia, ib)) = self.shared_curve(a, b) else {
                         continue;
                     };
+                    let Some(list) = by_curve.get(&curve) else {
+                        continue;
+                    };
                     let (lo, hi) = (ia.min(ib), ia.max(ib));
-                    for &v in &on_shared {
-                        let inside = self.vertices[v]
-                            .on_curves
-                            .iter()
-                            .any(|&(c, i)| c == curve && lo < i && i < hi);
-                        if inside {
-                            around[v] += 2;
-                        }
+                    let from = list.partition_point(|&(i, _)| i <= lo);
+                    for &(_, v) in list[from..].iter().take_while(|&&(i, _)| i < hi) {
+                        around[v] += 2;
                     }
                 }
             }

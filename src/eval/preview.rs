@@ -18,6 +18,8 @@ pub struct Preview {
     pub cell_kind: &'static str,
     /// A 3D mesh's boundary, for the page's 3D view.
     pub solid: Option<Boundary3d>,
+    /// The picture's elements, for hover and colouring.
+    pub elements: Option<write::svg::PictureCells>,
 }
 
 /// A hex mesh's boundary as the 3D view draws it: the points it uses,
@@ -153,7 +155,7 @@ impl Session {
         let label = self.label_of(v);
         let draw = |view: &write::MeshView| -> R<Preview> {
             let mut bytes = Vec::new();
-            write::svg::write_svg_with(&mut bytes, view, false, true).map_err(|e| {
+            write::svg::write_svg(&mut bytes, view, false).map_err(|e| {
                 Fail::from(Diagnostic::error(codes::WRITE, format!("cannot draw: {e}")))
             })?;
             Ok(Preview {
@@ -163,6 +165,7 @@ impl Session {
                 cells: view.cell_count(),
                 cell_kind: "quads",
                 solid: None,
+                elements: write::svg::picture_cells(view),
             })
         };
         match v {
@@ -216,6 +219,7 @@ impl Session {
                     cells: mesh.cells.len(),
                     cell_kind: "hexes",
                     solid: boundary_3d(mesh, &boundary),
+                    elements: None,
                 })
             }
             _ => Err(Fail::Poisoned),

@@ -163,16 +163,25 @@ fn watch(
     Some(watcher)
 }
 
-fn header(k: &str, v: &str) -> tiny_http::Header {
-    tiny_http::Header::from_bytes(k.as_bytes(), v.as_bytes()).expect("ASCII header")
-}
-
 fn reply(request: tiny_http::Request, status: u16, kind: &str, body: String) {
-    let r = tiny_http::Response::from_string(body)
-        .with_status_code(status)
-        .with_header(header("Content-Type", kind))
-        .with_header(header("Cache-Control", "no-store"));
-    let _ = request.respond(r);
+    // the whole response in one write: headers and body written apart
+    // wait for the browser's delayed acknowledgement of the first part
+    // (Nagle's algorithm), 40 ms on every small answer
+    let reason = match status {
+        200 => "OK",
+        400 => "Bad Request",
+        403 => "Forbidden",
+        404 => "Not Found",
+        _ => "Internal Server Error",
+    };
+    let mut bytes = format!(
+        "HTTP/1.1 {status} {reason}\r\nContent-Type: {kind}\r\nContent-Length: {}\r\nCache-Control: no-store\r\nConnection: close\r\n\r\n",
+        body.len()
+    )
+    .into_bytes();
+    bytes.extend_from_slice(body.as_bytes());
+    let mut w = request.into_writer();
+    let _ = w.write_all(&bytes).and_then(|()| w.flush());
 }
 
 /// A Host header other than this machine's loopback names is refused: a
@@ -380,6 +389,7 @@ pub fn evaluate(text: &str, file: &Path, name: &str) -> Json {
         "nodes": preview.nodes,
         "cells": preview.cells,
         "cell_kind": preview.cell_kind,
+        "elements": preview.elements.as_ref().map(cells_json),
         "solid": preview.solid.map(|b| json!({
             "positions": b.positions,
             "patches": b.patches.iter().map(|(name, kind, quads)| json!({"name": name, "kind": kind, "quads": quads})).collect::<Vec<_>>(),
@@ -413,6 +423,7 @@ pub fn view(file: &Path, name: &str) -> Json {
             "nodes": p.nodes,
             "cells": p.cells,
             "cell_kind": p.cell_kind,
+            "elements": p.elements.as_ref().map(cells_json),
             "solid": p.solid.map(|b| json!({
                 "positions": b.positions,
                 "patches": b.patches.iter().map(|(name, kind, quads)| json!({"name": name, "kind": kind, "quads": quads})).collect::<Vec<_>>(),
@@ -449,6 +460,7 @@ fn view_of(
             cells: mesh.hexes.len(),
             cell_kind: "hexes",
             solid: Some(solid),
+            elements: None,
         });
     }
     let blocks = crate::read::structure::blocks_2d(mesh)?;
@@ -461,7 +473,7 @@ fn view_of(
         &names,
     );
     let mut bytes = Vec::new();
-    crate::write::svg::write_svg_with(&mut bytes, &view, false, true)
+    crate::write::svg::write_svg(&mut bytes, &view, false)
         .map_err(|e| crate::read::ReadError(format!("cannot draw: {e}")))?;
     let singular = blocks.blocking.singular_vertices().len();
     Ok(crate::eval::Preview {
@@ -481,6 +493,20 @@ fn view_of(
         cells: blocks.mesh.cells.len(),
         cell_kind: "quads",
         solid: None,
+        elements: crate::write::svg::picture_cells(&view),
+    })
+}
+
+/// A picture's elements for the page: corners (8 numbers each, the SVG's
+/// pixels to 0.01), quality (scaled Jacobian to 0.001, angles to 0.1°) and
+/// sub-block, as flat arrays.
+fn cells_json(c: &crate::write::svg::PictureCells) -> Json {
+    let round = |x: f32, k: f32| Json::from(((x * k).round() / k) as f64);
+    json!({
+        "corners": c.corners.iter().map(|&x| round(x, 100.0)).collect::<Vec<_>>(),
+        "quality": c.quality.iter().flat_map(|q| [round(q[0], 1000.0), round(q[1], 10.0), round(q[2], 10.0)]).collect::<Vec<_>>(),
+        "sub_block": c.sub_block,
+        "sub_blocks": c.sub_blocks,
     })
 }
 

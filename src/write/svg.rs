@@ -13,13 +13,42 @@ use glam::DVec2;
 use std::collections::{BTreeMap, BTreeSet};
 use std::io::{self, Write};
 
+/// `x` with two decimals, as `{:.2}` writes it, `-0.00` as `0.00`.
 fn f(x: f64) -> String {
-    let s = format!("{x:.2}");
+    let s = fixed(x, 2);
     if s == "-0.00" {
         "0.00".to_string()
     } else {
         s
     }
+}
+
+/// `x` with `d` decimals (at most 6), the same text as `format!("{x:.d$}")`.
+/// The exact formatting is slow (a picture has a million numbers), so the
+/// common case rounds x·10^d to an integer; a value within 1e-6 of a tie
+/// (where the product's rounding error could decide) takes the formatter.
+pub(crate) fn fixed(x: f64, d: usize) -> String {
+    const SCALE: [f64; 7] = [1.0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6];
+    let Some(&scale) = SCALE.get(d) else {
+        return format!("{x:.d$}");
+    };
+    let y = x * scale;
+    if y.abs() < 1e15 && ((y - y.trunc()).abs() - 0.5).abs() > 1e-6 {
+        let n = y.round() as i64;
+        let sign = if n < 0 || (n == 0 && x.is_sign_negative()) {
+            "-"
+        } else {
+            ""
+        };
+        let n = n.unsigned_abs();
+        let unit = scale as u64;
+        return if d == 0 {
+            format!("{sign}{n}")
+        } else {
+            format!("{sign}{}.{:0d$}", n / unit, n % unit)
+        };
+    }
+    format!("{x:.d$}")
 }
 
 fn esc(s: &str) -> String {
@@ -92,11 +121,6 @@ const LEGEND: f64 = 40.0;
 /// million lines make a file no viewer shows usefully. `full` draws all.
 pub const MAX_DRAWN_ELEMENTS: usize = 20_000;
 
-/// The picture of a 2D mesh; hex meshes have none.
-pub fn write_svg(w: &mut dyn Write, v: &MeshView, full: bool) -> io::Result<()> {
-    write_svg_with(w, v, full, false)
-}
-
 /// The picture's colour of an element with scaled Jacobian `sj` (see
 /// [`Colour::Quality`]).
 pub fn quality_colour(sj: f64) -> (u8, u8, u8) {
@@ -125,11 +149,8 @@ const SUB_BLOCK_COLOURS: [&str; 8] = [
     "#a6cee3", "#b2df8a", "#fb9a99", "#fdbf6f", "#cab2d6", "#ffff99", "#8dd3c7", "#fccde5",
 ];
 
-/// As [`write_svg`]; `cells`: also an invisible layer `g#cells` with one
-/// polygon per element carrying its quality (`data-q`: scaled Jacobian,
-/// smallest and largest angle) and sub-block (`data-s`), for `blk
-/// serve`'s hover and colouring (up to [`MAX_DRAWN_ELEMENTS`] elements).
-pub fn write_svg_with(w: &mut dyn Write, v: &MeshView, full: bool, cells: bool) -> io::Result<()> {
+/// The picture of a 2D mesh; hex meshes have none.
+pub fn write_svg(w: &mut dyn Write, v: &MeshView, full: bool) -> io::Result<()> {
     let Cells::Quads(q) = &v.cells else {
         return Err(io::Error::other("the SVG writer draws 2D blocks only"));
     };
@@ -152,9 +173,6 @@ pub fn write_svg_with(w: &mut dyn Write, v: &MeshView, full: bool, cells: bool) 
     )?;
     writeln!(w, "<title>blkmesh block {}</title>", esc(v.name))?;
     writeln!(w, "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>")?;
-    if cells && m.cells.len() <= MAX_DRAWN_ELEMENTS {
-        write_cells(w, m, &fr)?;
-    }
     // a fill is one polygon per element: drawn when the elements are
     let filled = draw_elements && pic.colour != Colour::None;
     if filled {
@@ -236,36 +254,56 @@ impl Frame {
     }
 }
 
-/// Every element as a polygon with its quality (see [`write_svg_with`]).
-fn write_cells(w: &mut dyn Write, m: &Mesh, fr: &Frame) -> io::Result<()> {
-    let sub_block = m.cell_sub_block();
-    writeln!(w, "<g id=\"cells\" fill=\"none\" stroke=\"none\">")?;
-    for (c, cell) in m.cells.iter().enumerate() {
-        let q = cell.map(|n| m.nodes[n as usize]);
-        let angles = crate::quality::corner_angles(q);
-        let (lo, hi) = angles
+/// The elements of a picture for `blk serve`'s hover and colouring: each
+/// quad's corners in the picture's own coordinates (its `viewBox`), its
+/// quality and sub-block. Sent beside the SVG (as data, not thousands of
+/// hidden polygons, which cost the browser half its redraw); up to
+/// [`MAX_DRAWN_ELEMENTS`] elements, else none.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct PictureCells {
+    /// x, y of the 4 corners of each element (8 numbers), in pixels.
+    pub corners: Vec<f32>,
+    /// Scaled Jacobian, smallest and largest corner angle (degrees).
+    pub quality: Vec<[f32; 3]>,
+    /// Index into `sub_blocks` of each element.
+    pub sub_block: Vec<u32>,
+    pub sub_blocks: Vec<String>,
+}
+
+/// [`PictureCells`] of a 2D view, in the frame `write_svg` draws it in.
+pub fn picture_cells(v: &MeshView) -> Option<PictureCells> {
+    let Cells::Quads(q) = &v.cells else {
+        return None;
+    };
+    let m = q.mesh;
+    if m.cells.len() > MAX_DRAWN_ELEMENTS {
+        return None;
+    }
+    let fr = Frame::of(&m.nodes, v.picture.width);
+    let mut out = PictureCells {
+        corners: Vec::with_capacity(8 * m.cells.len()),
+        quality: Vec::with_capacity(m.cells.len()),
+        sub_block: m.cell_sub_block(),
+        sub_blocks: m.grids.iter().map(|g| g.name.clone()).collect(),
+    };
+    for cell in &m.cells {
+        let p = cell.map(|n| m.nodes[n as usize]);
+        for &n in cell {
+            let (x, y) = fr.node(m, n);
+            out.corners.extend([x as f32, y as f32]);
+        }
+        let (lo, hi) = crate::quality::corner_angles(p)
             .iter()
             .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
                 (a.min(x), b.max(x))
             });
-        let sj = crate::quality::scaled_jacobian(q);
-        let grid = m
-            .grids
-            .get(sub_block.get(c).copied().unwrap_or(0) as usize)
-            .map_or("", |g| g.name.as_str());
-        // the hover text is made by the page from these (a title per
-        // element would double the picture's size)
-        writeln!(
-            w,
-            "<polygon points=\"{}\" data-q=\"{:.3} {:.1} {:.1}\" data-s=\"{}\"/>",
-            fr.points(m, cell),
-            sj,
-            lo,
-            hi,
-            esc(grid)
-        )?;
+        out.quality.push([
+            crate::quality::scaled_jacobian(p) as f32,
+            lo as f32,
+            hi as f32,
+        ]);
     }
-    writeln!(w, "</g>")
+    Some(out)
 }
 
 /// Every element filled by its quality or its sub-block, under the lines.
@@ -307,16 +345,19 @@ fn write_mesh_lines(w: &mut dyn Write, m: &Mesh, fr: &Frame, draw: bool) -> io::
         w,
         "<g id=\"mesh\" stroke=\"#8c8c8c\" stroke-width=\"0.6\" fill=\"none\">"
     )?;
-    for (a, b) in sides {
-        let (pa, pb) = (fr.node(m, a), fr.node(m, b));
-        writeln!(
-            w,
-            "<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\"/>",
-            f(pa.0),
-            f(pa.1),
-            f(pb.0),
-            f(pb.1)
-        )?;
+    // one path of `M x y L x y` segments, a line of text per 64 sides:
+    // a browser parses and styles one element where it would style
+    // thousands of `<line>`s (the page of `blk serve` redraws on every key)
+    if !sides.is_empty() {
+        write!(w, "<path d=\"")?;
+        for (k, &(a, b)) in sides.iter().enumerate() {
+            let (pa, pb) = (fr.node(m, a), fr.node(m, b));
+            if k > 0 {
+                w.write_all(if k % 64 == 0 { b"\n" } else { b" " })?;
+            }
+            write!(w, "M{} {}L{} {}", f(pa.0), f(pa.1), f(pb.0), f(pb.1))?;
+        }
+        writeln!(w, "\"/>")?;
     }
     writeln!(w, "</g>")
 }
@@ -571,5 +612,32 @@ fn marker(x: f64, y: f64, valence: u32) -> String {
             f(x - 7.0),
             f(y)
         ),
+    }
+}
+
+#[cfg(test)]
+mod two_decimals {
+    #[test]
+    fn the_fast_path_writes_what_format_writes() {
+        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+        for k in 0..400_000 {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            let u = (seed >> 11) as f64 / (1u64 << 53) as f64;
+            let x = match k % 5 {
+                0 => (u - 0.5) * 2000.0,
+                1 => (u - 0.5) * 0.1,
+                // ties and near-ties: n / 200, n / 2000
+                2 => ((u * 4e5).round() - 2e5) / 200.0,
+                3 => ((u * 4e5).round() - 2e5) / 2000.0,
+                _ => (u - 0.5) * 1e7,
+            };
+            for d in 0..4 {
+                assert_eq!(super::fixed(x, d), format!("{x:.d$}"), "{x:?} {d}");
+            }
+        }
+        assert_eq!(super::fixed(-0.0001, 3), "-0.000");
+        assert_eq!(super::f(-0.001), "0.00");
     }
 }

@@ -43,31 +43,11 @@ try {
   };
   await page.screenshot({ path: `${artefacts}/edited.png` });
 
-  // a keystroke to a redrawn picture, in the browser (median of 9 edits
-  // of one digit: the first corner of block Extra moves down)
-  const times = [];
-  for (let i = 0; i < 9; i++) {
-    const t = await page.evaluate(async (k) => {
-      const v = window.blkPage.editor.view;
-      const text = v.state.doc.toString();
-      const at = text.lastIndexOf("quad((0, -") + "quad((0, -".length;
-      const t0 = performance.now();
-      v.dispatch({ changes: { from: at, to: at + 1, insert: String(2 + (k % 3)) } });
-      // until the page has put the new picture in (then one frame to paint)
-      while (window.blkPage.shownAt() < t0
-             || document.querySelector("#status").dataset.state !== "ok") {
-        await new Promise((r) => setTimeout(r, 1));
-        if (performance.now() - t0 > 10000) return [-1, 0];
-      }
-      await new Promise((r) => requestAnimationFrame(() => r()));
-      return [performance.now() - t0, window.blkPage.runMs()];
-    }, i);
-    times.push(t);
-  }
-  // the whole keystroke to picture, and the part that is not blk's run
-  const total = times.map((t) => t[0]).sort((a, b) => a - b);
-  const page_only = times.map((t) => t[0] - t[1]).sort((a, b) => a - b);
-  seen.redraw_ms = { median: total[4], max: total[8], run: times.map((t) => t[1]).sort((a, b) => a - b)[4], page: page_only[4] };
+  // a keystroke to a redrawn picture: the small block Extra (9 elements);
+  // bench/serve.sh times the whole channel with tests/web/keystroke.mjs
+  // (this browser draws through SwiftShader for the WebGL view, which
+  // makes rastering a picture of thousands of elements ~5× slower)
+  seen.redraw_ms = await timeEdits(page, "quad((0, -", 2);
 
   // an error: a squiggle at the span, the message on hover, the last
   // good picture kept and marked stale
@@ -110,14 +90,15 @@ try {
   // an element's quality on hover, and the colouring by quality
   await page.click("[data-layer=vertices]");
   await page.dblclick("#picture");
-  const cells = await page.$$("#cells polygon");
-  if (!cells.length) fail("no element layer");
-  await cells[Math.floor(cells.length / 2)].hover({ force: true });
+  const count = await page.evaluate(() => window.blkPage.elements() ? window.blkPage.elements().quality.length / 3 : 0);
+  if (!count) fail("no elements for hovering");
+  const [hx, hy] = await page.evaluate((i) => window.blkPage.elementCentre(i), Math.floor(count / 2));
+  await page.mouse.move(hx, hy);
   await page.waitForFunction(() => document.querySelector("#hover").textContent.length > 0, null, { timeout: 5000 });
   seen.hover = await page.$eval("#hover", (e) => e.textContent);
   await page.click("#by-quality");
-  seen.coloured = await page.$$eval("#cells polygon[fill]", (p) => p.length);
-  seen.elements = await page.$$eval("#cells polygon", (p) => p.length);
+  seen.coloured = await page.$$eval("#quality-fill path", (p) => p.reduce((n, e) => n + Number(e.dataset.elements), 0));
+  seen.elements = count;
   await page.screenshot({ path: `${artefacts}/quality.png` });
 
   // a variant table: sorted by a column, a row drawn, its line inserted
@@ -188,3 +169,32 @@ try {
   await browser.close();
 }
 console.log(JSON.stringify(seen));
+
+/// Nine one-digit edits of the digit `base` after `prefix` (to base + 1,
+/// base + 2, base, … in turn: the last puts it back), each timed from the editor change until the page has put the new
+/// picture in and painted a frame: the median and largest whole time,
+/// blk's run, and the page's part (request, JSON, SVG, drawing).
+async function timeEdits(page, prefix, base) {
+  const times = [];
+  for (let i = 0; i < 9; i++) {
+    const t = await page.evaluate(async ([k, prefix, base]) => {
+      const v = window.blkPage.editor.view;
+      const text = v.state.doc.toString();
+      const at = text.lastIndexOf(prefix) + prefix.length;
+      const t0 = performance.now();
+      v.dispatch({ changes: { from: at, to: at + 1, insert: String(base + ((k + 1) % 3)) } });
+      // until the page has put the new picture in (then one frame to paint)
+      while (window.blkPage.shownAt() < t0
+             || document.querySelector("#status").dataset.state !== "ok") {
+        await new Promise((r) => setTimeout(r, 1));
+        if (performance.now() - t0 > 10000) return [-1, 0];
+      }
+      await new Promise((r) => requestAnimationFrame(() => r()));
+      return [performance.now() - t0, window.blkPage.runMs()];
+    }, [i, prefix, base]);
+    times.push(t);
+  }
+  const total = times.map((t) => t[0]).sort((a, b) => a - b);
+  const page_only = times.map((t) => t[0] - t[1]).sort((a, b) => a - b);
+  return { median: total[4], max: total[8], run: times.map((t) => t[1]).sort((a, b) => a - b)[4], page: page_only[4] };
+}

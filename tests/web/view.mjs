@@ -28,13 +28,14 @@ try {
     vertices: await page.$$eval("#vertices circle, #vertices rect, #vertices polygon", (m) => m.length),
     picture_width: await page.$eval("#picture svg", (s) => s.getBoundingClientRect().width),
   };
-  const cells = await page.$$("#cells polygon");
-  if (!cells.length) fail("no element layer");
-  await cells[Math.floor(cells.length / 2)].hover({ force: true });
+  const count = await page.evaluate(() => window.blkPage.elements() ? window.blkPage.elements().quality.length / 3 : 0);
+  if (!count) fail("no elements for hovering");
+  const [hx, hy] = await page.evaluate((i) => window.blkPage.elementCentre(i), Math.floor(count / 2));
+  await page.mouse.move(hx, hy);
   await page.waitForFunction(() => document.querySelector("#hover").textContent.length > 0, null, { timeout: 5000 });
   seen.flat.hover = await page.$eval("#hover", (e) => e.textContent);
   await page.click("#by-quality");
-  seen.flat.coloured = await page.$$eval("#cells polygon[fill]", (p) => p.length);
+  seen.flat.coloured = await page.$$eval("#quality-fill path", (p) => p.reduce((n, e) => n + Number(e.dataset.elements), 0));
   await page.screenshot({ path: `${artefacts}/view-2d.png` });
 
   await page.goto(url3);

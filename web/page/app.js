@@ -87,9 +87,10 @@ function showResult(result, keepTable) {
     natural = vb;
     if (!same) zoom = null;
     apply();
-    colourCells();
+    setElements(result.elements);
   } else {
     picture.innerHTML = "";
+    setElements(null);
   }
 }
 
@@ -188,27 +189,99 @@ async function start() {
   };
 }
 // ---- element quality: hover names the element, colour by scaled Jacobian
+// The elements come beside the SVG as data (corners in the picture's
+// pixels, quality, sub-block): hidden polygons for them cost the browser
+// half of every redraw.
+let elements = null;
 const byQuality = document.getElementById("by-quality");
+function setElements(e) {
+  elements = e || null;
+  if (elements) {
+    // buckets over the picture, to find the element under the cursor
+    const c = elements.corners, n = c.length / 8;
+    let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+    for (let i = 0; i < c.length; i += 2) {
+      x0 = Math.min(x0, c[i]); x1 = Math.max(x1, c[i]);
+      y0 = Math.min(y0, c[i + 1]); y1 = Math.max(y1, c[i + 1]);
+    }
+    const k = Math.max(1, Math.ceil(Math.sqrt(n / 4)));
+    const w = (x1 - x0) / k || 1, h = (y1 - y0) / k || 1;
+    const buckets = Array.from({ length: k * k }, () => []);
+    const at = (v, lo, size) => Math.min(k - 1, Math.max(0, Math.floor((v - lo) / size)));
+    for (let e = 0; e < n; e++) {
+      let a = Infinity, b = Infinity, p = -Infinity, q = -Infinity;
+      for (let j = 0; j < 4; j++) {
+        const x = c[8 * e + 2 * j], y = c[8 * e + 2 * j + 1];
+        a = Math.min(a, x); p = Math.max(p, x); b = Math.min(b, y); q = Math.max(q, y);
+      }
+      for (let i = at(a, x0, w); i <= at(p, x0, w); i++)
+        for (let j = at(b, y0, h); j <= at(q, y0, h); j++) buckets[j * k + i].push(e);
+    }
+    elements.grid = { x0, y0, w, h, k, buckets, at };
+  }
+  colourCells();
+}
+/// The element whose quad holds (x, y) (picture pixels), or -1.
+function elementAt(x, y) {
+  if (!elements) return -1;
+  const g = elements.grid, c = elements.corners;
+  for (const e of g.buckets[g.at(y, g.y0, g.h) * g.k + g.at(x, g.x0, g.w)]) {
+    let inside = false;
+    for (let j = 0, i = 3; j < 4; i = j++) {
+      const xi = c[8 * e + 2 * i], yi = c[8 * e + 2 * i + 1];
+      const xj = c[8 * e + 2 * j], yj = c[8 * e + 2 * j + 1];
+      if ((yi > y) !== (yj > y) && x < ((xj - xi) * (y - yi)) / (yj - yi) + xi) inside = !inside;
+    }
+    if (inside) return e;
+  }
+  return -1;
+}
+/// Colour by quality: one path per colour step under the mesh lines (a
+/// handful of elements instead of one per element).
 function colourCells() {
-  const on = byQuality.checked;
-  picture.querySelectorAll("#cells polygon").forEach((p) => {
-    if (!on) { p.removeAttribute("fill"); return; }
-    const q = Math.max(0, Math.min(1, Number(p.dataset.q.split(" ")[0])));
+  const svg = picture.querySelector("svg");
+  if (!svg) return;
+  const old = svg.querySelector("#quality-fill");
+  if (old) old.remove();
+  if (!byQuality.checked || !elements) return;
+  const steps = 20, d = Array(steps + 1).fill(""), count = Array(steps + 1).fill(0);
+  const c = elements.corners, n = c.length / 8;
+  for (let e = 0; e < n; e++) {
+    const q = Math.max(0, Math.min(1, elements.quality[3 * e]));
+    const s = Math.round(q * steps);
+    d[s] += `M${c[8 * e]} ${c[8 * e + 1]}L${c[8 * e + 2]} ${c[8 * e + 3]}L${c[8 * e + 4]} ${c[8 * e + 5]}L${c[8 * e + 6]} ${c[8 * e + 7]}Z`;
+    count[s]++;
+  }
+  const ns = "http://www.w3.org/2000/svg";
+  const group = document.createElementNS(ns, "g");
+  group.id = "quality-fill";
+  group.setAttribute("fill-opacity", "0.55");
+  d.forEach((path, s) => {
+    if (!path) return;
     // red (0) → yellow (0.5) → green (1)
+    const q = s / steps;
     const r = q < 0.5 ? 220 : Math.round(220 * (1 - q) * 2);
     const g = q < 0.5 ? Math.round(200 * q * 2) : 200;
+    const p = document.createElementNS(ns, "path");
+    p.setAttribute("d", path);
     p.setAttribute("fill", `rgb(${r},${g},60)`);
-    p.setAttribute("fill-opacity", "0.55");
+    p.dataset.elements = count[s];
+    group.appendChild(p);
   });
+  svg.insertBefore(group, svg.querySelector("#mesh") || null);
 }
 byQuality.addEventListener("change", colourCells);
-picture.addEventListener("mouseover", (e) => {
-  const t = e.target.closest && e.target.closest("#cells polygon");
+picture.addEventListener("mousemove", (e) => {
+  const svg = picture.querySelector("svg");
   let text = "";
-  if (t) {
-    const [sj, lo, hi] = t.dataset.q.split(" ");
-    const index = Array.prototype.indexOf.call(t.parentNode.children, t);
-    text = `element ${index} of sub-block ${t.dataset.s}: angles ${lo}°..${hi}°, scaled Jacobian ${sj}`;
+  if (svg && elements) {
+    const pt = new DOMPoint(e.clientX, e.clientY).matrixTransform(svg.getScreenCTM().inverse());
+    const i = elementAt(pt.x, pt.y);
+    if (i >= 0) {
+      const [sj, lo, hi] = elements.quality.slice(3 * i, 3 * i + 3);
+      text = `element ${i} of sub-block ${elements.sub_blocks[elements.sub_block[i]]}: `
+        + `angles ${lo.toFixed(1)}°..${hi.toFixed(1)}°, scaled Jacobian ${sj.toFixed(3)}`;
+    }
   }
   document.getElementById("hover").textContent = text;
 });
@@ -297,5 +370,16 @@ document.getElementById("variant-insert").addEventListener("click", () => {
 });
 
 // for the browser tests (tests/web/page.mjs)
-window.blkPage = { editor, diskText: () => diskText, runMs: () => lastMs, shownAt: () => shownAt };
+window.blkPage = {
+  editor, diskText: () => diskText, runMs: () => lastMs, shownAt: () => shownAt,
+  elements: () => elements,
+  /// the centre of element i on screen (for tests that hover it)
+  elementCentre: (i) => {
+    const svg = picture.querySelector("svg"), c = elements.corners, m = svg.getScreenCTM();
+    let x = 0, y = 0;
+    for (let j = 0; j < 4; j++) { x += c[8 * i + 2 * j] / 4; y += c[8 * i + 2 * j + 1] / 4; }
+    const p = new DOMPoint(x, y).matrixTransform(m);
+    return [p.x, p.y];
+  },
+};
 start();
