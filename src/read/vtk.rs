@@ -26,18 +26,21 @@ impl<'a> Cursor<'a> {
     fn start_binary(&mut self) {
         self.text.line();
     }
-    fn numbers(&mut self, n: usize, ty: &str) -> Result<Vec<f64>, ReadError> {
+    /// `n` values of type `ty`: binary (big-endian) or words.
+    fn values<T: std::str::FromStr>(
+        &mut self,
+        n: usize,
+        ty: &str,
+        binary: impl Fn(&mut Bytes, usize, bool) -> Result<T, ReadError>,
+    ) -> Result<Vec<T>, ReadError> {
         let size = type_size(ty)?;
+        let signed = !ty.starts_with("unsigned") && !ty.contains("uint");
         let mut out = Vec::with_capacity(capacity(n, self.text.left(), 1));
         if self.binary {
             self.start_binary();
             let mut b = Bytes::new(self.text.rest(), true);
             for _ in 0..n {
-                out.push(match ty {
-                    "float" => b.f32()? as f64,
-                    "double" => b.f64()?,
-                    _ => b.int(size, !ty.starts_with("unsigned") && !ty.contains("uint"))? as f64,
-                });
+                out.push(binary(&mut b, size, signed)?);
             }
             self.text.at += b.at;
         } else {
@@ -45,32 +48,27 @@ impl<'a> Cursor<'a> {
                 let w = self.word()?;
                 out.push(
                     w.parse()
-                        .map_err(|_| ReadError(format!("`{w}` is not a number")))?,
+                        .map_err(|_| ReadError(format!("`{w}` is not a {ty} number")))?,
                 );
             }
         }
         Ok(out)
     }
+    fn numbers(&mut self, n: usize, ty: &str) -> Result<Vec<f64>, ReadError> {
+        let float = ty == "float";
+        let double = ty == "double";
+        self.values(n, ty, |b, size, signed| {
+            if float {
+                Ok(b.f32()? as f64)
+            } else if double {
+                b.f64()
+            } else {
+                Ok(b.int(size, signed)? as f64)
+            }
+        })
+    }
     fn ints(&mut self, n: usize, ty: &str) -> Result<Vec<i64>, ReadError> {
-        let size = type_size(ty)?;
-        let mut out = Vec::with_capacity(capacity(n, self.text.left(), 1));
-        if self.binary {
-            self.start_binary();
-            let mut b = Bytes::new(self.text.rest(), true);
-            for _ in 0..n {
-                out.push(b.int(size, !ty.starts_with("unsigned") && !ty.contains("uint"))?);
-            }
-            self.text.at += b.at;
-        } else {
-            for _ in 0..n {
-                let w = self.word()?;
-                out.push(
-                    w.parse()
-                        .map_err(|_| ReadError(format!("`{w}` is not an integer")))?,
-                );
-            }
-        }
-        Ok(out)
+        self.values(n, ty, |b, size, signed| b.int(size, signed))
     }
 }
 

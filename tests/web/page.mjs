@@ -3,17 +3,13 @@
 //   node tests/web/page.mjs URL FILE ARTEFACTS
 // FILE is the script the server serves (its folder is a scratch copy).
 // Prints one JSON line of what it saw; exits 1 on the first failed check.
-import { chromium } from "../../web/node_modules/playwright-core/index.mjs";
 import fs from "node:fs";
+import { launch, timeEdits } from "./browser.mjs";
 
 const [url, file, artefacts, solidScript] = process.argv.slice(2);
 const seen = {};
 const fail = (what) => { console.error("FAIL: " + what); console.log(JSON.stringify(seen)); process.exit(1); };
-const browser = await chromium.launch({
-  executablePath: process.env.BLK_CHROMIUM || "/usr/bin/chromium",
-  // WebGL without a GPU: SwiftShader
-  args: ["--no-sandbox", "--headless=new", "--use-angle=swiftshader", "--enable-unsafe-swiftshader"],
-});
+const browser = await launch({ webgl: true });
 try {
   const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
   const errors = [];
@@ -170,31 +166,3 @@ try {
 }
 console.log(JSON.stringify(seen));
 
-/// Nine one-digit edits of the digit `base` after `prefix` (to base + 1,
-/// base + 2, base, … in turn: the last puts it back), each timed from the editor change until the page has put the new
-/// picture in and painted a frame: the median and largest whole time,
-/// blk's run, and the page's part (request, JSON, SVG, drawing).
-async function timeEdits(page, prefix, base) {
-  const times = [];
-  for (let i = 0; i < 9; i++) {
-    const t = await page.evaluate(async ([k, prefix, base]) => {
-      const v = window.blkPage.editor.view;
-      const text = v.state.doc.toString();
-      const at = text.lastIndexOf(prefix) + prefix.length;
-      const t0 = performance.now();
-      v.dispatch({ changes: { from: at, to: at + 1, insert: String(base + ((k + 1) % 3)) } });
-      // until the page has put the new picture in (then one frame to paint)
-      while (window.blkPage.shownAt() < t0
-             || document.querySelector("#status").dataset.state !== "ok") {
-        await new Promise((r) => setTimeout(r, 1));
-        if (performance.now() - t0 > 10000) return [-1, 0];
-      }
-      await new Promise((r) => requestAnimationFrame(() => r()));
-      return [performance.now() - t0, window.blkPage.runMs()];
-    }, [i, prefix, base]);
-    times.push(t);
-  }
-  const total = times.map((t) => t[0]).sort((a, b) => a - b);
-  const page_only = times.map((t) => t[0] - t[1]).sort((a, b) => a - b);
-  return { median: total[4], max: total[8], run: times.map((t) => t[1]).sort((a, b) => a - b)[4], page: page_only[4] };
-}

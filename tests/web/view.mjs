@@ -2,15 +2,12 @@
 //   node tests/web/view.mjs URL2D URL3D ARTEFACTS
 // URL2D serves a 2D mesh file, URL3D a hex mesh file. Prints one JSON line
 // of what it saw; exits 1 on the first failed check.
-import { chromium } from "../../web/node_modules/playwright-core/index.mjs";
+import { launch } from "./browser.mjs";
 
 const [url2, url3, artefacts] = process.argv.slice(2);
 const seen = {};
 const fail = (what) => { console.error("FAIL: " + what); console.log(JSON.stringify(seen)); process.exit(1); };
-const browser = await chromium.launch({
-  executablePath: process.env.BLK_CHROMIUM || "/usr/bin/chromium",
-  args: ["--no-sandbox", "--headless=new", "--use-angle=swiftshader", "--enable-unsafe-swiftshader"],
-});
+const browser = await launch({ webgl: true });
 try {
   const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
   const errors = [];
