@@ -14,6 +14,12 @@ use std::path::PathBuf;
 /// `tests/` that exercises the underlying error, where there is one).
 const UNREACHABLE: &[(&str, &str)] = &[
     (
+        "blk::mesh-file",
+        "the page's diagnostic of a mesh file `blk view` cannot read (src/serve/mod.rs): no \
+         script gives it; tests/serve.rs rewrites a viewed file with a bad version and checks \
+         the code, and tests/view.rs the reader's messages",
+    ),
+    (
         "blk::exact",
         "the exact fine-level solve (SSOR-PCG on the topological smoothing matrix, SPD with \
          diagonal >= 1) converges far within its 100,000 iterations for any mesh under the \

@@ -602,13 +602,13 @@ fn curves_hash(curves: &[Curve]) -> (u64, u64) {
     (a.finish(), b.finish())
 }
 
-thread_local! {
-    /// Choices made in this thread: a block is built when it is refined,
-    /// again inside every network it joins and again when it is written,
-    /// and the choice is the costly part; it is the same every time.
-    static CHOICES: std::cell::RefCell<std::collections::HashMap<ChoiceKey, (Vec<u32>, usize)>> =
-        std::cell::RefCell::new(std::collections::HashMap::new());
-}
+/// Choices made in this process: a block is built when it is refined,
+/// again inside every network it joins and again when it is written, and
+/// `blk serve` runs the script again on every key (each request on its own
+/// thread); the choice is the costly part and the same every time.
+static CHOICES: std::sync::LazyLock<
+    std::sync::Mutex<std::collections::HashMap<ChoiceKey, (Vec<u32>, usize)>>,
+> = std::sync::LazyLock::new(Default::default);
 
 /// Bound on remembered choices (the memo is cleared when it is reached).
 const MAX_CHOICES: usize = 4096;
@@ -633,17 +633,19 @@ pub fn choose(
         min,
         curves: curves_hash(curves),
     };
-    if let Some(hit) = CHOICES.with(|m| m.borrow().get(&key).cloned()) {
+    let remembered = |key: &ChoiceKey| CHOICES.lock().ok().and_then(|m| m.get(key).cloned());
+    if let Some(hit) = remembered(&key) {
         return Ok(hit);
     }
+    // computed without the lock held: two threads may both compute one
+    // choice; they find the same
     let result = choose_uncached(def, orient, ext, curves, objective, min)?;
-    CHOICES.with(|m| {
-        let mut m = m.borrow_mut();
+    if let Ok(mut m) = CHOICES.lock() {
         if m.len() >= MAX_CHOICES {
             m.clear();
         }
         m.insert(key, result.clone());
-    });
+    }
     Ok(result)
 }
 
