@@ -10,8 +10,9 @@ const browser = await launch({ webgl: false });
 try {
   const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
   await page.goto(url);
-  await page.waitForSelector("#picture svg", { timeout: 20000 });
-  await page.waitForFunction(() => document.querySelector("#status").dataset.state === "ok");
+  // a 2D picture or the 3D view
+  await page.waitForFunction(() => document.querySelector("#status").dataset.state === "ok",
+    null, { timeout: 20000 });
   console.log(JSON.stringify(await timeEdits(page, prefix, Number(digit))));
 } finally {
   await browser.close();
