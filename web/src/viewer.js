@@ -24,8 +24,13 @@ export function create(container) {
   const clip = new THREE.Plane(new THREE.Vector3(-1, 0, 0), 0);
   let group = null, clipping = false, bounds = null, fitted = null;
 
+  let shape = "";
+  /// The canvas to the container's size (a resize clears the drawing
+  /// buffer: only when the size changed).
   function size() {
     const w = container.clientWidth || 400, h = container.clientHeight || 300;
+    if (shape === `${w}x${h}`) return;
+    shape = `${w}x${h}`;
     renderer.setSize(w, h, false);
     renderer.domElement.style.width = "100%";
     renderer.domElement.style.height = "100%";
@@ -33,7 +38,8 @@ export function create(container) {
     camera.updateProjectionMatrix();
   }
   function render() { renderer.render(scene, camera); }
-  controls.addEventListener("change", render);
+  let quiet = false;   // placing the camera for a show that renders itself
+  controls.addEventListener("change", () => { if (!quiet) render(); });
   new ResizeObserver(() => { size(); render(); }).observe(container);
 
   /// data: {positions: [x, y, z, …], patches: [{name, quads: [a, b, c, d, …]}],
@@ -44,14 +50,14 @@ export function create(container) {
     const pos = new Float32Array(data.positions);
     const legend = [];
     data.patches.forEach((p, k) => {
-      const idx = [];
-      for (let q = 0; q + 3 < p.quads.length; q += 4) {
-        const [a, b, c, d] = p.quads.slice(q, q + 4);
-        idx.push(a, b, c, a, c, d);
+      const quads = p.quads, idx = new Uint32Array((quads.length >> 2) * 6);
+      for (let q = 0, i = 0; q + 3 < quads.length; q += 4, i += 6) {
+        idx[i] = quads[q]; idx[i + 1] = quads[q + 1]; idx[i + 2] = quads[q + 2];
+        idx[i + 3] = quads[q]; idx[i + 4] = quads[q + 2]; idx[i + 5] = quads[q + 3];
       }
       const g = new THREE.BufferGeometry();
       g.setAttribute("position", new THREE.BufferAttribute(pos, 3));
-      g.setIndex(idx);
+      g.setIndex(new THREE.BufferAttribute(idx, 1));
       g.computeVertexNormals();
       const colour = PALETTE[k % PALETTE.length];
       const m = new THREE.MeshLambertMaterial({
@@ -75,14 +81,16 @@ export function create(container) {
     const box = new THREE.Box3().setFromBufferAttribute(new THREE.BufferAttribute(pos, 3));
     const same = bounds && bounds.equals(box);
     bounds = box;
-    if (!same) fit();
-    setClip(clipping, lastClip);
+    // one frame per show (each costs a whole raster in software GL)
+    if (!same) place();
+    placeClip(clipping, lastClip);
     size();
     render();
     return legend;
   }
 
-  function fit() {
+  function fit() { place(); render(); }
+  function place() {
     if (!bounds) return;
     const c = bounds.getCenter(new THREE.Vector3());
     const r = Math.max(bounds.getSize(new THREE.Vector3()).length() / 2, 1e-9);
@@ -90,19 +98,20 @@ export function create(container) {
     camera.position.copy(c).add(new THREE.Vector3(1.2, 0.9, 1.6).normalize().multiplyScalar(r * 2.8));
     camera.near = r / 100; camera.far = r * 100;
     camera.updateProjectionMatrix();
+    quiet = true;
     controls.update();
+    quiet = false;
     fitted = true;
-    render();
   }
 
   let lastClip = 0.5;
   /// The plane x = x0 + t (x1 − x0) cuts the mesh away on its +x side.
-  function setClip(on, t) {
+  function setClip(on, t) { placeClip(on, t); render(); }
+  function placeClip(on, t) {
     clipping = on; lastClip = t;
     if (!bounds) return;
     const x = bounds.min.x + t * (bounds.max.x - bounds.min.x);
     clip.constant = on ? x : 1e30;
-    render();
   }
   size();
   return { show, fit, setClip, canvas: renderer.domElement, render };
