@@ -606,9 +606,11 @@ fn curves_hash(curves: &[Curve]) -> (u64, u64) {
 /// again inside every network it joins and again when it is written, and
 /// `blk serve` runs the script again on every key (each request on its own
 /// thread); the choice is the costly part and the same every time.
-static CHOICES: std::sync::LazyLock<
-    std::sync::Mutex<std::collections::HashMap<ChoiceKey, (Vec<u32>, usize)>>,
-> = std::sync::LazyLock::new(Default::default);
+static CHOICES: std::sync::LazyLock<std::sync::Mutex<Choices>> =
+    std::sync::LazyLock::new(Default::default);
+
+/// The remembered choices: the internal numbers and the variant count.
+type Choices = std::collections::HashMap<ChoiceKey, (Vec<u32>, usize)>;
 
 /// Bound on remembered choices (the memo is cleared when it is reached).
 const MAX_CHOICES: usize = 4096;
