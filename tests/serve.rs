@@ -473,12 +473,28 @@ fn blk_view_shows_a_mesh_file_and_redraws_when_it_is_rewritten() {
     assert_eq!(v["nodes"].as_u64(), Some(nodes));
     assert_eq!(v["cell_kind"], "hexes");
     let solid = &v["solid"];
-    let faces: usize = solid["patches"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|p| p["quads"].as_array().unwrap().len() / 4)
-        .sum();
+    // points and quads as base64 of little-endian f32 / u32
+    let decode = |s: &serde_json::Value| blkmesh::read::vtu::base64(s.as_str().unwrap()).unwrap();
+    let points = solid["points"].as_u64().unwrap() as usize;
+    let xyz: Vec<f32> = decode(&solid["positions"])
+        .chunks_exact(4)
+        .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+        .collect();
+    assert_eq!(xyz.len(), 3 * points);
+    // the box (0, 0, 0)–(2, 1, 1): its boundary points on its faces
+    assert!(xyz.chunks(3).all(|p| (0.0..=2.0).contains(&p[0])
+        && (0.0..=1.0).contains(&p[1])
+        && (0.0..=1.0).contains(&p[2])));
+    let mut faces = 0;
+    for p in solid["patches"].as_array().unwrap() {
+        let quads: Vec<u32> = decode(&p["quads"])
+            .chunks_exact(4)
+            .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+            .collect();
+        assert_eq!(quads.len(), 4 * p["faces"].as_u64().unwrap() as usize);
+        assert!(quads.iter().all(|&q| (q as usize) < points));
+        faces += quads.len() / 4;
+    }
     assert!(faces > 0);
     assert!(
         !solid["singular"].as_array().unwrap().is_empty(),

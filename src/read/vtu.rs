@@ -315,7 +315,7 @@ fn unpack(data: &[u8], enc: &Encoding) -> Result<Vec<u8>, ReadError> {
 
 /// Base64 text decoded, padding allowed between parts (VTK encodes an
 /// array's header and its data one after the other).
-fn base64(text: &str) -> Result<Vec<u8>, ReadError> {
+pub fn base64(text: &str) -> Result<Vec<u8>, ReadError> {
     fn value(c: u8) -> Option<u32> {
         Some(match c {
             b'A'..=b'Z' => c - b'A',

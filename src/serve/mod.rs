@@ -390,12 +390,7 @@ pub fn evaluate(text: &str, file: &Path, name: &str) -> Json {
         "cells": preview.cells,
         "cell_kind": preview.cell_kind,
         "elements": preview.elements.as_ref().map(cells_json),
-        "solid": preview.solid.map(|b| json!({
-            "positions": b.positions,
-            "patches": b.patches.iter().map(|(name, kind, quads)| json!({"name": name, "kind": kind, "quads": quads})).collect::<Vec<_>>(),
-            "edges": b.edges,
-            "singular": b.singular,
-        })),
+        "solid": preview.solid.as_ref().map(solid_json),
         "printed": printed,
         "diagnostics": diags.iter().map(|d| diagnostic_json(d, text)).collect::<Vec<_>>(),
         "rendered": crate::diag::render_sources(&diags, &session.sources, false),
@@ -424,12 +419,7 @@ pub fn view(file: &Path, name: &str) -> Json {
             "cells": p.cells,
             "cell_kind": p.cell_kind,
             "elements": p.elements.as_ref().map(cells_json),
-            "solid": p.solid.map(|b| json!({
-                "positions": b.positions,
-                "patches": b.patches.iter().map(|(name, kind, quads)| json!({"name": name, "kind": kind, "quads": quads})).collect::<Vec<_>>(),
-                "edges": b.edges,
-                "singular": b.singular,
-            })),
+            "solid": p.solid.as_ref().map(solid_json),
             "diagnostics": [],
             "rendered": "",
         }),
@@ -495,6 +485,46 @@ fn view_of(
         solid: None,
         elements: crate::write::svg::picture_cells(&view),
     })
+}
+
+/// A hex mesh's boundary for the 3D view: the points (little-endian f32)
+/// and each patch's quads (little-endian u32 point indices) as base64, so
+/// that the page decodes arrays instead of parsing 10⁵ JSON numbers; the
+/// edge runs as lists.
+fn solid_json(b: &crate::eval::Boundary3d) -> Json {
+    let f32s: Vec<u8> = b.positions.iter().flat_map(|x| x.to_le_bytes()).collect();
+    json!({
+        "positions": base64(&f32s),
+        "points": b.positions.len() / 3,
+        "patches": b.patches.iter().map(|(name, kind, quads)| {
+            let u32s: Vec<u8> = quads.iter().flat_map(|x| x.to_le_bytes()).collect();
+            json!({"name": name, "kind": kind, "faces": quads.len() / 4, "quads": base64(&u32s)})
+        }).collect::<Vec<_>>(),
+        "edges": b.edges,
+        "singular": b.singular,
+    })
+}
+
+/// Standard base64 with padding.
+fn base64(bytes: &[u8]) -> String {
+    const ABC: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    let mut out = String::with_capacity(bytes.len().div_ceil(3) * 4);
+    for chunk in bytes.chunks(3) {
+        let b = [
+            chunk[0],
+            *chunk.get(1).unwrap_or(&0),
+            *chunk.get(2).unwrap_or(&0),
+        ];
+        let v = (u32::from(b[0]) << 16) | (u32::from(b[1]) << 8) | u32::from(b[2]);
+        for k in 0..4 {
+            if k <= chunk.len() {
+                out.push(ABC[((v >> (18 - 6 * k)) & 63) as usize] as char);
+            } else {
+                out.push('=');
+            }
+        }
+    }
+    out
 }
 
 /// A picture's elements for the page: corners (8 numbers each, the SVG's
@@ -590,6 +620,15 @@ fn utf16_at(text: &str, at: usize) -> usize {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn base64_as_the_standard_says() {
+        assert_eq!(super::base64(b""), "");
+        assert_eq!(super::base64(b"f"), "Zg==");
+        assert_eq!(super::base64(b"fo"), "Zm8=");
+        assert_eq!(super::base64(b"foo"), "Zm9v");
+        assert_eq!(super::base64(b"foobar"), "Zm9vYmFy");
+    }
+
     #[test]
     fn offsets_count_utf16_units() {
         assert_eq!(super::utf16_at("ab", 1), 1);

@@ -72,7 +72,7 @@ function showResult(result, keepTable) {
   view3d.hidden = !result.solid;
   picture.hidden = !!result.solid;
   if (result.solid) {
-    const legend = viewer().show(result.solid);
+    const legend = viewer().show(decodeSolid(result.solid));
     document.getElementById("legend3d").innerHTML = legend.map((p) =>
       `<span class="patch" data-patch="${p.name}"><i style="background:${p.colour}"></i>${p.name} (${p.kind}, ${p.faces})</span>`).join("");
     return;
@@ -92,6 +92,21 @@ function showResult(result, keepTable) {
     picture.innerHTML = "";
     setElements(null);
   }
+}
+
+/// A 3D boundary's arrays from their base64 (little-endian f32 points,
+/// u32 quads): decoding beats parsing 10⁵ JSON numbers.
+function decodeSolid(solid) {
+  const bytes = (b64) => {
+    const s = atob(b64), out = new Uint8Array(s.length);
+    for (let i = 0; i < s.length; i++) out[i] = s.charCodeAt(i);
+    return out.buffer;
+  };
+  return {
+    ...solid,
+    positions: new Float32Array(bytes(solid.positions)),
+    patches: solid.patches.map((p) => ({ ...p, quads: new Uint32Array(bytes(p.quads)) })),
+  };
 }
 
 /// The view box (pan and zoom) and label sizes that stay readable.
