@@ -381,20 +381,30 @@ pub fn evaluate(text: &str, file: &Path, name: &str) -> Json {
     };
     let families: Vec<Json> = session.families().iter().map(|f| family_json(f)).collect();
     let ms = t0.elapsed().as_secs_f64() * 1e3;
+    let mut out = preview_json(&preview);
+    out["variants"] = json!(families);
+    out["ok"] = json!(!failed);
+    out["printed"] = json!(printed);
+    out["diagnostics"] = json!(diags
+        .iter()
+        .map(|d| diagnostic_json(d, text))
+        .collect::<Vec<_>>());
+    out["rendered"] = json!(crate::diag::render_sources(&diags, &session.sources, false));
+    out["ms"] = json!((ms * 10.0).round() / 10.0);
+    out
+}
+
+/// What a picture is, for the page (a script's run and a viewed file
+/// alike): what it shows, the SVG or the 3D boundary, counts, elements.
+fn preview_json(p: &crate::eval::Preview) -> Json {
     json!({
-        "variants": families,
-        "ok": !failed,
-        "shown": preview.shown,
-        "svg": preview.svg,
-        "nodes": preview.nodes,
-        "cells": preview.cells,
-        "cell_kind": preview.cell_kind,
-        "elements": preview.elements.as_ref().map(cells_json),
-        "solid": preview.solid.as_ref().map(solid_json),
-        "printed": printed,
-        "diagnostics": diags.iter().map(|d| diagnostic_json(d, text)).collect::<Vec<_>>(),
-        "rendered": crate::diag::render_sources(&diags, &session.sources, false),
-        "ms": (ms * 10.0).round() / 10.0,
+        "shown": p.shown,
+        "svg": p.svg,
+        "nodes": p.nodes,
+        "cells": p.cells,
+        "cell_kind": p.cell_kind,
+        "elements": p.elements.as_ref().map(cells_json),
+        "solid": p.solid.as_ref().map(solid_json),
     })
 }
 
@@ -411,18 +421,13 @@ pub fn view(file: &Path, name: &str) -> Json {
     let shown = crate::read::read_mesh(file).and_then(|mesh| view_of(&mesh, name));
     let ms = (t0.elapsed().as_secs_f64() * 1e4).round() / 10.0;
     let mut out = match shown {
-        Ok(p) => json!({
-            "ok": true,
-            "shown": p.shown,
-            "svg": p.svg,
-            "nodes": p.nodes,
-            "cells": p.cells,
-            "cell_kind": p.cell_kind,
-            "elements": p.elements.as_ref().map(cells_json),
-            "solid": p.solid.as_ref().map(solid_json),
-            "diagnostics": [],
-            "rendered": "",
-        }),
+        Ok(p) => {
+            let mut out = preview_json(&p);
+            out["ok"] = json!(true);
+            out["diagnostics"] = json!([]);
+            out["rendered"] = json!("");
+            out
+        }
         Err(e) => json!({
             "ok": false,
             "shown": "",
