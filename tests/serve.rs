@@ -55,18 +55,37 @@ fn start(command: &str, file: &Path) -> Server {
 /// One HTTP/1.0 request: the body comes whole, not chunked, and the
 /// connection closes after it.
 fn http(port: u16, method: &str, path: &str, host: &str, body: &str) -> (u16, String) {
+    let (status, body) = http_bytes(port, method, path, host, "", body);
+    (status, String::from_utf8(body).expect("a text answer"))
+}
+
+/// [`http`] with more header lines (each ending in CRLF), the answer as
+/// bytes.
+fn http_bytes(
+    port: u16,
+    method: &str,
+    path: &str,
+    host: &str,
+    headers: &str,
+    body: &str,
+) -> (u16, Vec<u8>) {
     let mut s = TcpStream::connect(("127.0.0.1", port)).expect("connect");
     write!(
         s,
-        "{method} {path} HTTP/1.0\r\nHost: {host}\r\nConnection: close\r\nContent-Length: {}\r\n\r\n{body}",
+        "{method} {path} HTTP/1.0\r\nHost: {host}\r\n{headers}Connection: close\r\nContent-Length: {}\r\n\r\n{body}",
         body.len()
     )
     .expect("request");
-    let mut raw = String::new();
-    s.read_to_string(&mut raw).expect("response");
-    let status = raw[9..12].parse().expect("status");
-    let body = raw.split_once("\r\n\r\n").map_or("", |b| b.1).to_string();
-    (status, body)
+    let mut raw = Vec::new();
+    s.read_to_end(&mut raw).expect("response");
+    let status = String::from_utf8_lossy(&raw[9..12])
+        .parse()
+        .expect("status");
+    let start = raw
+        .windows(4)
+        .position(|w| w == b"\r\n\r\n")
+        .map_or(raw.len(), |i| i + 4);
+    (status, raw[start..].to_vec())
 }
 
 /// The channel script with its module, in a scratch folder.
@@ -473,9 +492,11 @@ fn blk_view_shows_a_mesh_file_and_redraws_when_it_is_rewritten() {
     assert_eq!(v["nodes"].as_u64(), Some(nodes));
     assert_eq!(v["cell_kind"], "hexes");
     let solid = &v["solid"];
-    // points and quads as base64 of little-endian f32 / u32
+    // points and quads as base64 of little-endian f32 / u16 (fewer than
+    // 65,536 points)
     let decode = |s: &serde_json::Value| blkmesh::read::vtu::base64(s.as_str().unwrap()).unwrap();
     let points = solid["points"].as_u64().unwrap() as usize;
+    assert_eq!(solid["index"], "u16");
     let xyz: Vec<f32> = decode(&solid["positions"])
         .chunks_exact(4)
         .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
@@ -485,21 +506,57 @@ fn blk_view_shows_a_mesh_file_and_redraws_when_it_is_rewritten() {
     assert!(xyz.chunks(3).all(|p| (0.0..=2.0).contains(&p[0])
         && (0.0..=1.0).contains(&p[1])
         && (0.0..=1.0).contains(&p[2])));
+    let u16s = |b: &[u8]| -> Vec<u32> {
+        b.chunks_exact(2)
+            .map(|b| u32::from(u16::from_le_bytes([b[0], b[1]])))
+            .collect()
+    };
     let mut faces = 0;
+    let mut all_quads = Vec::new();
     for p in solid["patches"].as_array().unwrap() {
-        let quads: Vec<u32> = decode(&p["quads"])
-            .chunks_exact(4)
-            .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
-            .collect();
+        let quads = u16s(&decode(&p["quads"]));
         assert_eq!(quads.len(), 4 * p["faces"].as_u64().unwrap() as usize);
         assert!(quads.iter().all(|&q| (q as usize) < points));
         faces += quads.len() / 4;
+        all_quads.push(quads);
     }
     assert!(faces > 0);
     assert!(
         !solid["singular"].as_array().unwrap().is_empty(),
         "pair3d has singular edges"
     );
+    // the page's form: the JSON's length, the JSON, the arrays raw at
+    // offsets a multiple of 4 from their start; the same values
+    let (status, frame) = http_bytes(
+        server.port,
+        "POST",
+        "/eval",
+        "127.0.0.1",
+        "Accept: application/x-blk-result\r\n",
+        "",
+    );
+    assert_eq!(status, 200);
+    let n = u32::from_le_bytes(frame[..4].try_into().unwrap()) as usize;
+    let head: serde_json::Value = serde_json::from_slice(&frame[4..4 + n]).expect("json");
+    let arrays = &frame[(4 + n).next_multiple_of(4)..];
+    let slice = |a: &serde_json::Value| {
+        let at = a["at"].as_u64().unwrap() as usize;
+        assert_eq!(at % 4, 0, "{a}");
+        &arrays[at..at + a["bytes"].as_u64().unwrap() as usize]
+    };
+    assert_eq!(head["nodes"], v["nodes"]);
+    assert_eq!(
+        slice(&head["solid"]["positions"]),
+        decode(&solid["positions"])
+    );
+    let framed: Vec<Vec<u32>> = head["solid"]["patches"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| u16s(slice(&p["quads"])))
+        .collect();
+    assert_eq!(framed, all_quads);
+    assert_eq!(head["solid"]["singular"], solid["singular"]);
     // a file blk view cannot show is said at once
     let text = dir.path().join("notes.txt");
     std::fs::write(&text, "hello").unwrap();

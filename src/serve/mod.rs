@@ -148,10 +148,14 @@ fn watch(
                     let Ok(text) = crate::syntax::read_source(&file) else {
                         continue;
                     };
-                    let result = evaluate(&text, &file, &name);
+                    let result = evaluate(&text, &file, &name, &mut Arrays::Base64);
                     json!({"kind": "file", "text": text, "result": result})
                 }
-                Mode::View => json!({"kind": "file", "text": "", "result": view(&file, &name)}),
+                Mode::View => json!({
+                    "kind": "file",
+                    "text": "",
+                    "result": view(&file, &name, &mut Arrays::Base64)
+                }),
             }
             .to_string();
             clients
@@ -164,6 +168,10 @@ fn watch(
 }
 
 fn reply(request: tiny_http::Request, status: u16, kind: &str, body: String) {
+    reply_bytes(request, status, kind, body.into_bytes());
+}
+
+fn reply_bytes(request: tiny_http::Request, status: u16, kind: &str, body: Vec<u8>) {
     // the whole response in one write: headers and body written apart
     // wait for the browser's delayed acknowledgement of the first part
     // (Nagle's algorithm), 40 ms on every small answer
@@ -179,9 +187,69 @@ fn reply(request: tiny_http::Request, status: u16, kind: &str, body: String) {
         body.len()
     )
     .into_bytes();
-    bytes.extend_from_slice(body.as_bytes());
+    bytes.extend_from_slice(&body);
     let mut w = request.into_writer();
     let _ = w.write_all(&bytes).and_then(|()| w.flush());
+}
+
+/// Where a 3D boundary's arrays go in a result: inline as base64 (the
+/// server-sent events are text), or raw after the result's JSON when the
+/// page asks for that (`Accept: application/x-blk-result`): a third fewer
+/// bytes to receive and nothing to decode.
+pub enum Arrays {
+    Base64,
+    Appended(Vec<u8>),
+}
+
+/// The binary form of a result: the JSON's length (u32, little-endian),
+/// the JSON, zeros to a multiple of 4 bytes, then the arrays, each at a
+/// multiple of 4 bytes from there (`{"at": offset, "bytes": length}` in
+/// the JSON), so that the page views them in place.
+const RESULT_FRAME: &str = "application/x-blk-result";
+
+impl Arrays {
+    fn asked(request: &tiny_http::Request) -> Arrays {
+        let binary = request
+            .headers()
+            .iter()
+            .any(|h| h.field.equiv("Accept") && h.value.as_str().contains(RESULT_FRAME));
+        if binary {
+            Arrays::Appended(Vec::new())
+        } else {
+            Arrays::Base64
+        }
+    }
+
+    /// One array's bytes, as its JSON stands for them.
+    fn put(&mut self, bytes: &[u8]) -> Json {
+        match self {
+            Arrays::Base64 => json!(base64(bytes)),
+            Arrays::Appended(all) => {
+                let at = all.len();
+                all.extend_from_slice(bytes);
+                all.resize(all.len().next_multiple_of(4), 0);
+                json!({"at": at, "bytes": bytes.len()})
+            }
+        }
+    }
+}
+
+/// A result as JSON, or in the binary frame when its arrays were kept
+/// apart.
+fn reply_result(request: tiny_http::Request, result: &Json, arrays: Arrays) {
+    let text = result.to_string();
+    let Arrays::Appended(tail) = arrays else {
+        return reply(request, 200, "application/json", text);
+    };
+    let Ok(n) = u32::try_from(text.len()) else {
+        return reply(request, 500, "text/plain", "result too large\n".into());
+    };
+    let mut body = Vec::with_capacity(8 + text.len() + tail.len());
+    body.extend_from_slice(&n.to_le_bytes());
+    body.extend_from_slice(text.as_bytes());
+    body.resize(body.len().next_multiple_of(4), 0);
+    body.extend_from_slice(&tail);
+    reply_bytes(request, 200, RESULT_FRAME, body);
 }
 
 /// A Host header other than this machine's loopback names is refused: a
@@ -226,12 +294,11 @@ fn handle(
             "application/json",
             json!({"file": name, "text": ""}).to_string(),
         ),
-        (Method::Post, "/eval") if mode == Mode::View => reply(
-            request,
-            200,
-            "application/json",
-            view(file, name).to_string(),
-        ),
+        (Method::Post, "/eval") if mode == Mode::View => {
+            let mut arrays = Arrays::asked(&request);
+            let result = view(file, name, &mut arrays);
+            reply_result(request, &result, arrays);
+        }
         (Method::Post, "/save") if mode == Mode::View => reply(
             request,
             403,
@@ -258,8 +325,9 @@ fn handle(
         },
         (Method::Post, "/eval") => match body(&mut request) {
             Ok(text) => {
-                let result = evaluate(&text, file, name);
-                reply(request, 200, "application/json", result.to_string())
+                let mut arrays = Arrays::asked(&request);
+                let result = evaluate(&text, file, name, &mut arrays);
+                reply_result(request, &result, arrays);
             }
             Err(e) => reply(request, 400, "text/plain", e),
         },
@@ -358,7 +426,7 @@ fn html_escape(s: &str) -> String {
 /// modules) in preview mode: every mesh built, no file written. The
 /// picture, what it shows, the counts, what `print` printed and the
 /// diagnostics (offsets in UTF-16 units, as the editor counts).
-pub fn evaluate(text: &str, file: &Path, name: &str) -> Json {
+pub fn evaluate(text: &str, file: &Path, name: &str, arrays: &mut Arrays) -> Json {
     let dir = file
         .parent()
         .map_or_else(|| PathBuf::from("."), Path::to_path_buf);
@@ -381,7 +449,7 @@ pub fn evaluate(text: &str, file: &Path, name: &str) -> Json {
     };
     let families: Vec<Json> = session.families().iter().map(|f| family_json(f)).collect();
     let ms = t0.elapsed().as_secs_f64() * 1e3;
-    let mut out = preview_json(&preview);
+    let mut out = preview_json(&preview, arrays);
     out["variants"] = json!(families);
     out["ok"] = json!(!failed);
     out["printed"] = json!(printed);
@@ -396,7 +464,7 @@ pub fn evaluate(text: &str, file: &Path, name: &str) -> Json {
 
 /// What a picture is, for the page (a script's run and a viewed file
 /// alike): what it shows, the SVG or the 3D boundary, counts, elements.
-fn preview_json(p: &crate::eval::Preview) -> Json {
+fn preview_json(p: &crate::eval::Preview, arrays: &mut Arrays) -> Json {
     json!({
         "shown": p.shown,
         "svg": p.svg,
@@ -404,7 +472,7 @@ fn preview_json(p: &crate::eval::Preview) -> Json {
         "cells": p.cells,
         "cell_kind": p.cell_kind,
         "elements": p.elements.as_ref().map(cells_json),
-        "solid": p.solid.as_ref().map(solid_json),
+        "solid": p.solid.as_ref().map(|b| solid_json(b, arrays)),
     })
 }
 
@@ -416,13 +484,13 @@ pub const MESH_FILE: &str = "blk::mesh-file";
 /// `write … ".svg"` draws a script's (its blocks found from the quads), a
 /// hex mesh's boundary for the 3D view; a file that cannot be read is one
 /// error diagnostic (the page keeps the last picture, marked stale).
-pub fn view(file: &Path, name: &str) -> Json {
+pub fn view(file: &Path, name: &str, arrays: &mut Arrays) -> Json {
     let t0 = Instant::now();
     let shown = crate::read::read_mesh(file).and_then(|mesh| view_of(&mesh, name));
     let ms = (t0.elapsed().as_secs_f64() * 1e4).round() / 10.0;
     let mut out = match shown {
         Ok(p) => {
-            let mut out = preview_json(&p);
+            let mut out = preview_json(&p, arrays);
             out["ok"] = json!(true);
             out["diagnostics"] = json!([]);
             out["rendered"] = json!("");
@@ -493,17 +561,30 @@ fn view_of(
 }
 
 /// A hex mesh's boundary for the 3D view: the points (little-endian f32)
-/// and each patch's quads (little-endian u32 point indices) as base64, so
-/// that the page decodes arrays instead of parsing 10⁵ JSON numbers; the
-/// edge runs as lists.
-fn solid_json(b: &crate::eval::Boundary3d) -> Json {
+/// and each patch's quads (little-endian point indices: u16 when there are
+/// fewer than 65,536 points, else u32) as arrays, so that the page views
+/// or decodes them instead of parsing 10⁵ JSON numbers; the edge runs as
+/// lists.
+fn solid_json(b: &crate::eval::Boundary3d, arrays: &mut Arrays) -> Json {
     let f32s: Vec<u8> = b.positions.iter().flat_map(|x| x.to_le_bytes()).collect();
+    let narrow = b.positions.len() / 3 <= usize::from(u16::MAX);
+    let indices = |quads: &[u32]| -> Vec<u8> {
+        if narrow {
+            // every index is below the point count, so it fits
+            quads
+                .iter()
+                .flat_map(|&x| (x as u16).to_le_bytes())
+                .collect()
+        } else {
+            quads.iter().flat_map(|x| x.to_le_bytes()).collect()
+        }
+    };
     json!({
-        "positions": base64(&f32s),
+        "positions": arrays.put(&f32s),
         "points": b.positions.len() / 3,
+        "index": if narrow { "u16" } else { "u32" },
         "patches": b.patches.iter().map(|(name, kind, quads)| {
-            let u32s: Vec<u8> = quads.iter().flat_map(|x| x.to_le_bytes()).collect();
-            json!({"name": name, "kind": kind, "faces": quads.len() / 4, "quads": base64(&u32s)})
+            json!({"name": name, "kind": kind, "faces": quads.len() / 4, "quads": arrays.put(&indices(quads))})
         }).collect::<Vec<_>>(),
         "edges": b.edges,
         "singular": b.singular,

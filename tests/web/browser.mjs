@@ -31,6 +31,14 @@ export async function timeEdits(page, prefix, base) {
         if (performance.now() - t0 > 10000) return [-1, 0];
       }
       await new Promise((r) => requestAnimationFrame(() => r()));
+      // the 3D view: until its frame is rastered (reading a pixel waits
+      // for the GL commands; a frame in software GL is not done at once)
+      const view3d = document.querySelector("#view3d");
+      const canvas = view3d && !view3d.hidden && view3d.querySelector("canvas");
+      if (canvas) {
+        const gl = canvas.getContext("webgl2");
+        gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
+      }
       return [performance.now() - t0, window.blkPage.runMs()];
     }, [i, prefix, base]));
   }

@@ -31,8 +31,9 @@ async function evaluate() {
   status.dataset.state = "running";
   status.textContent = "running…";
   try {
-    const r = await fetch("/eval", { method: "POST", body: editor.text() });
-    show(await r.json());
+    show(await result(await fetch("/eval", {
+      method: "POST", body: editor.text(), headers: { Accept: RESULT_FRAME },
+    })));
   } catch (e) {
     status.dataset.state = "error";
     status.textContent = "the server does not answer";
@@ -94,18 +95,36 @@ function showResult(result, keepTable) {
   }
 }
 
-/// A 3D boundary's arrays from their base64 (little-endian f32 points,
-/// u32 quads): decoding beats parsing 10⁵ JSON numbers.
+/// A result from its answer: JSON, or the binary frame (the JSON's length
+/// as u32, the JSON, zeros to a multiple of 4, then the 3D boundary's
+/// arrays, which the JSON names by offset: viewed in place, not decoded).
+const RESULT_FRAME = "application/x-blk-result";
+async function result(r) {
+  if (!(r.headers.get("Content-Type") || "").startsWith(RESULT_FRAME)) return r.json();
+  const buf = await r.arrayBuffer();
+  const n = new DataView(buf).getUint32(0, true);
+  const out = JSON.parse(new TextDecoder().decode(new Uint8Array(buf, 4, n)));
+  if (out.solid) out.solid.arrays = { buf, base: 4 + n + ((4 - (n % 4)) % 4) };
+  return out;
+}
+
+/// A 3D boundary's typed arrays (f32 points, u16 or u32 quads): views of
+/// the binary frame, or decoded from base64 (a server-sent event's result).
 function decodeSolid(solid) {
-  const bytes = (b64) => {
-    const s = atob(b64), out = new Uint8Array(s.length);
+  const Index = solid.index === "u32" ? Uint32Array : Uint16Array;
+  const array = (a, Type) => {
+    if (typeof a !== "string") {
+      const { buf, base } = solid.arrays;
+      return new Type(buf, base + a.at, a.bytes / Type.BYTES_PER_ELEMENT);
+    }
+    const s = atob(a), out = new Uint8Array(s.length);
     for (let i = 0; i < s.length; i++) out[i] = s.charCodeAt(i);
-    return out.buffer;
+    return new Type(out.buffer);
   };
   return {
     ...solid,
-    positions: new Float32Array(bytes(solid.positions)),
-    patches: solid.patches.map((p) => ({ ...p, quads: new Uint32Array(bytes(p.quads)) })),
+    positions: array(solid.positions, Float32Array),
+    patches: solid.patches.map((p) => ({ ...p, quads: array(p.quads, Index) })),
   };
 }
 
