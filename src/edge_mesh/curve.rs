@@ -386,30 +386,68 @@ impl EdgeCurve {
                 (p.x, p.y)
             })
             .collect();
-        let cross = |a: (f64, f64), b: (f64, f64), c: (f64, f64)| {
-            (b.0 - a.0) * (c.1 - a.1) - (b.1 - a.1) * (c.0 - a.0)
-        };
-        for i in 0..n {
-            for j in i + 2..n {
-                if i == 0 && j == n - 1 && pts[0] == pts[n] {
-                    continue;
-                }
-                let (p, q, r, s) = (pts[i], pts[i + 1], pts[j], pts[j + 1]);
-                let d1 = cross(p, q, r);
-                let d2 = cross(p, q, s);
-                let d3 = cross(r, s, p);
-                let d4 = cross(r, s, q);
-                if d1 * d2 < 0.0 && d3 * d4 < 0.0 {
-                    let at = |k: usize| (lo + (hi - lo) * k as f64 / n as f64) as usize;
-                    return Err(PathError::SelfIntersecting {
-                        first: at(i),
-                        second: at(j),
-                    });
-                }
-            }
+        if let Some((i, j)) = first_crossing(&pts) {
+            let at = |k: usize| (lo + (hi - lo) * k as f64 / n as f64) as usize;
+            return Err(PathError::SelfIntersecting {
+                first: at(i),
+                second: at(j),
+            });
         }
         Ok(())
     }
+}
+
+/// The first pair of segments (i < j, in that order) of a polyline in the
+/// plane that cross each other (touching and neighbours do not count; nor
+/// the first and the last of a closed one).
+fn first_crossing(pts: &[(f64, f64)]) -> Option<(usize, usize)> {
+    let n = pts.len() - 1;
+    let cross = |a: (f64, f64), b: (f64, f64), c: (f64, f64)| {
+        (b.0 - a.0) * (c.1 - a.1) - (b.1 - a.1) * (c.0 - a.0)
+    };
+    // a sweep along the longer side of the bounding box: only segments
+    // whose extents overlap along it are compared (an airfoil's 2,048
+    // segments: a few thousand pairs instead of two million)
+    let (lo_x, hi_x, lo_y, hi_y) = pts.iter().fold(
+        (
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        ),
+        |b, p| (b.0.min(p.0), b.1.max(p.0), b.2.min(p.1), b.3.max(p.1)),
+    );
+    let along = |p: (f64, f64)| if hi_x - lo_x >= hi_y - lo_y { p.0 } else { p.1 };
+    let extent = |i: usize| {
+        let (a, b) = (along(pts[i]), along(pts[i + 1]));
+        (a.min(b), a.max(b))
+    };
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by(|&a, &b| extent(a).0.total_cmp(&extent(b).0).then(a.cmp(&b)));
+    // the first crossing pair in (i, j) order, as a scan of all pairs
+    // would find it: the message names the same parameters
+    let mut first: Option<(usize, usize)> = None;
+    for (k, &a) in order.iter().enumerate() {
+        let end = extent(a).1;
+        for &b in &order[k + 1..] {
+            if extent(b).0 > end {
+                break;
+            }
+            let (i, j) = (a.min(b), a.max(b));
+            if j < i + 2 || (i == 0 && j == n - 1 && pts[0] == pts[n]) {
+                continue;
+            }
+            let (p, q, r, s) = (pts[i], pts[i + 1], pts[j], pts[j + 1]);
+            let d1 = cross(p, q, r);
+            let d2 = cross(p, q, s);
+            let d3 = cross(r, s, p);
+            let d4 = cross(r, s, q);
+            if d1 * d2 < 0.0 && d3 * d4 < 0.0 && first.is_none_or(|f| (i, j) < f) {
+                first = Some((i, j));
+            }
+        }
+    }
+    first
 }
 
 impl Geom {
@@ -919,5 +957,72 @@ mod tests {
             EdgeCurve::path(PathKind::Polyline, loopy, true),
             Err(PathError::SelfIntersecting { .. })
         ));
+    }
+
+    /// The sweep finds the crossing a scan of every pair of segments finds
+    /// first, or none when it finds none: random polylines of 3–40 points,
+    /// closed ones among them.
+    #[test]
+    fn crossing_sweep_equals_every_pair() {
+        let cross = |a: (f64, f64), b: (f64, f64), c: (f64, f64)| {
+            (b.0 - a.0) * (c.1 - a.1) - (b.1 - a.1) * (c.0 - a.0)
+        };
+        let every_pair = |pts: &[(f64, f64)]| {
+            let n = pts.len() - 1;
+            for i in 0..n {
+                for j in i + 2..n {
+                    if i == 0 && j == n - 1 && pts[0] == pts[n] {
+                        continue;
+                    }
+                    let (p, q, r, s) = (pts[i], pts[i + 1], pts[j], pts[j + 1]);
+                    if cross(p, q, r) * cross(p, q, s) < 0.0
+                        && cross(r, s, p) * cross(r, s, q) < 0.0
+                    {
+                        return Some((i, j));
+                    }
+                }
+            }
+            None
+        };
+        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut crossing, mut plain) = (0, 0);
+        for case in 0..400 {
+            let n = 3 + case % 38;
+            // a walk to the right with some steps back: crossings or not
+            let mut x = 0.0;
+            let mut pts: Vec<DVec3> = (0..n)
+                .map(|_| {
+                    x += next() - if case % 3 == 0 { 0.1 } else { 0.45 };
+                    DVec3::new(x, next() * 2.0 - 1.0, 0.0)
+                })
+                .collect();
+            if case % 5 == 0 {
+                pts.push(pts[0]);
+            }
+            let flat: Vec<(f64, f64)> = pts.iter().map(|p| (p.x, p.y)).collect();
+            let expected = every_pair(&flat);
+            assert_eq!(first_crossing(&flat), expected, "{flat:?}");
+            if expected.is_some() {
+                crossing += 1;
+            } else {
+                plain += 1;
+            }
+            // and through a curve: an error exactly when some pair crosses
+            let checked = EdgeCurve::path(PathKind::Polyline, pts, true);
+            assert_eq!(
+                matches!(checked, Err(PathError::SelfIntersecting { .. })),
+                expected.is_some()
+            );
+        }
+        assert!(
+            crossing > 100 && plain > 50,
+            "{crossing} crossing, {plain} not"
+        );
     }
 }
