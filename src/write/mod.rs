@@ -25,7 +25,7 @@ pub mod vtk;
 pub mod vtu;
 
 pub use atomic::{atomic_write, commit, stage, Staged};
-pub(crate) use chunk::{Chunked, CHUNK};
+pub(crate) use chunk::Chunked;
 pub use format::{Encoding, Format, FormatInfo, Named, UnknownFormat, FORMATS};
 pub use path::{resolve_path, PathError};
 pub use progress::PROGRESS_ELEMENTS;

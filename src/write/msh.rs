@@ -43,18 +43,8 @@ struct Writer<'w> {
 }
 
 /// Decimal digits of `x`, appended.
-fn push_u64(out: &mut Vec<u8>, mut x: u64) {
-    let mut digits = [0u8; 20];
-    let mut i = digits.len();
-    loop {
-        i -= 1;
-        digits[i] = b'0' + (x % 10) as u8;
-        x /= 10;
-        if x == 0 {
-            break;
-        }
-    }
-    out.extend_from_slice(&digits[i..]);
+fn push_u64(out: &mut Vec<u8>, x: u64) {
+    out.extend_from_slice(itoa::Buffer::new().format(x).as_bytes());
 }
 
 impl Writer<'_> {
@@ -120,8 +110,8 @@ impl Writer<'_> {
             return c.finish();
         }
         self.ascii_rows(1..=np, push_u64)?;
-        let mut f = ryu::Buffer::new();
         self.ascii_rows(points, |b, p| {
+            let mut f = ryu::Buffer::new();
             for (k, v) in p.iter().enumerate() {
                 if k > 0 {
                     b.push(b' ');
@@ -130,24 +120,52 @@ impl Writer<'_> {
             }
         })
     }
-    /// ASCII rows, one per item, collected into chunks of
-    /// [`super::CHUNK`] bytes before each write (the bulk sections: node
-    /// tags, coordinates, elements).
-    fn ascii_rows<T>(
+    /// ASCII rows, one per item, formatted in batches on the worker
+    /// threads (formatting numbers is most of an ASCII writer's time) and
+    /// written in order while the next batches are formatted: the same
+    /// bytes as one thread would write.
+    fn ascii_rows<T: Send>(
         &mut self,
         items: impl Iterator<Item = T>,
-        mut row: impl FnMut(&mut Vec<u8>, T),
+        row: impl Fn(&mut Vec<u8>, T) + Sync,
     ) -> io::Result<()> {
-        let mut buf: Vec<u8> = Vec::with_capacity(super::CHUNK + 256);
-        for item in items {
-            row(&mut buf, item);
-            buf.push(b'\n');
-            if buf.len() >= super::CHUNK {
-                self.w.write_all(&buf)?;
-                buf.clear();
+        use rayon::prelude::*;
+        // rows per batch (0.25–2.4 MB of text: most batches go past the
+        // file's buffer without a copy), batches formatted together
+        const ROWS: usize = 32_768;
+        let threads = rayon::current_num_threads().max(1);
+        let format = |batch: Vec<T>| {
+            // room for the longest row (three shortest f64s) at once
+            let mut buf = Vec::with_capacity(batch.len() * 80);
+            for item in batch {
+                row(&mut buf, item);
+                buf.push(b'\n');
             }
+            buf
+        };
+        let mut items = items.peekable();
+        let mut take_group = || -> Vec<Vec<T>> {
+            (0..2 * threads)
+                .map(|_| items.by_ref().take(ROWS).collect::<Vec<T>>())
+                .filter(|b| !b.is_empty())
+                .collect()
+        };
+        let mut done: Vec<Vec<u8>> = Vec::new();
+        loop {
+            let group = take_group();
+            if group.is_empty() {
+                break;
+            }
+            // the writer stays on this thread (it need not be Send)
+            let w = &mut *self.w;
+            let mut next = Vec::new();
+            rayon::in_place_scope(|scope| {
+                scope.spawn(|_| next = group.into_par_iter().map(&format).collect());
+                done.iter().try_for_each(|b| w.write_all(b))
+            })?;
+            done = next;
         }
-        self.w.write_all(&buf)
+        done.iter().try_for_each(|b| self.w.write_all(b))
     }
     /// Ends an ASCII line (no-op in binary).
     fn eol(&mut self) -> io::Result<()> {
