@@ -89,10 +89,11 @@ export function create(container) {
       const g = new THREE.BufferGeometry();
       g.setAttribute("position", position);
       g.setIndex(new THREE.BufferAttribute(idx, 1));
-      g.computeVertexNormals();
       const colour = PALETTE[k % PALETTE.length];
       const m = new THREE.MeshLambertMaterial({
-        color: colour, side: THREE.DoubleSide, clippingPlanes: [clip],
+        // flat: each face lit by its own plane (the cells show, and no
+        // vertex normals to compute on every redraw)
+        color: colour, side: THREE.FrontSide, flatShading: true, clippingPlanes: [clip],
         polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1,
       });
       group.add(new THREE.Mesh(g, m));
@@ -144,6 +145,10 @@ export function create(container) {
   function setClip(on, t) { placeClip(on, t); render(); }
   function placeClip(on, t) {
     clipping = on; lastClip = t;
+    // the boundary faces point out: from outside only their front sides
+    // can be seen (culling the rest saves a third of a software-GL
+    // frame); a cut shows the far side's insides too
+    if (group) group.traverse((o) => { if (o.isMesh) o.material.side = on ? THREE.DoubleSide : THREE.FrontSide; });
     if (!bounds) return;
     const x = bounds.min.x + t * (bounds.max.x - bounds.min.x);
     clip.constant = on ? x : 1e30;
