@@ -174,12 +174,10 @@ pub fn write_file<M: FaceLists>(
             header(w, "faceList", "faces", binary, note)?;
             write_count(w, nf, binary)?;
             let mut c = Chunked::new(w);
-            let mut num = itoa::Buffer::new();
             mesh.each_face(false, |f, _, _| {
                 c.put(b"4(")?;
                 for (k, &v) in f.iter().enumerate() {
-                    c.put_slice(num.format(v).as_bytes())?;
-                    c.put(if k < 3 { b" " } else { b")" })?;
+                    c.put_label(u64::from(v), if k < 3 { b' ' } else { b')' })?;
                 }
                 c.put(b"\n")
             })?;
@@ -194,14 +192,12 @@ pub fn write_file<M: FaceLists>(
             header(w, "labelList", name, binary, &counts)?;
             write_count(w, if owners { nf } else { ni }, binary)?;
             let mut c = Chunked::new(w);
-            let mut num = itoa::Buffer::new();
             mesh.each_face(!owners, |_, owner, neighbour| {
                 let x = if owners { owner } else { neighbour };
                 if binary {
                     c.put(&(x as i32).to_le_bytes())
                 } else {
-                    c.put_slice(num.format(x).as_bytes())?;
-                    c.put(b"\n")
+                    c.put_label(u64::from(x), b'\n')
                 }
             })?;
             c.finish()?;
@@ -385,7 +381,7 @@ fn write_count(w: &mut dyn Write, n: usize, binary: bool) -> io::Result<()> {
 /// fresh temporary names first (created exclusively, random names) and are
 /// renamed only when all of them are complete, so a failure leaves neither
 /// partial files nor a polyMesh mixed from two runs.
-pub fn write_dir<M: FaceLists>(
+pub fn write_dir<M: FaceLists + Sync>(
     dir: &std::path::Path,
     mesh: &M,
     binary: bool,
@@ -396,19 +392,22 @@ pub fn write_dir<M: FaceLists>(
 }
 
 /// Every file of `mesh` staged for the directory `dir` (see [`write_dir`]).
-pub fn stage_dir<M: FaceLists>(
+pub fn stage_dir<M: FaceLists + Sync>(
     dir: &std::path::Path,
     mesh: &M,
     binary: bool,
     note: &str,
 ) -> io::Result<Vec<crate::write::Staged>> {
-    let mut staged = Vec::with_capacity(FILES.len());
-    for name in FILES {
-        staged.push(crate::write::stage(&dir.join(name), |w| {
-            write_file(w, mesh, name, binary, note)
-        })?);
-    }
-    Ok(staged)
+    use rayon::prelude::*;
+    // the files at once on the worker threads (formatting the points'
+    // floats and the faces' labels is most of an ASCII polyMesh's time);
+    // each file's bytes are what one thread writes
+    FILES
+        .par_iter()
+        .map(|&name| {
+            crate::write::stage(&dir.join(name), |w| write_file(w, mesh, name, binary, note))
+        })
+        .collect()
 }
 
 /// Zones of an earlier mesh in polyMesh directory `dir` would index the
