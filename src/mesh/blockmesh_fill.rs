@@ -52,54 +52,62 @@ pub fn fill(
     points: &[Vec<DVec3>; 12],
     weights: &[Vec<f64>; 12],
 ) -> Vec<DVec3> {
+    use rayon::prelude::*;
     let [ni, nj, nk] = dims;
-    let mut out = Vec::with_capacity((ni + 1) * (nj + 1) * (nk + 1));
+    let plane = (ni + 1) * (nj + 1);
+    let mut out = vec![DVec3::ZERO; plane * (nk + 1)];
     let c = corners;
-    for k in 0..=nk {
-        for j in 0..=nj {
-            for i in 0..=ni {
-                let w = |e: usize| weights[e][[i, i, i, i, j, j, j, j, k, k, k, k][e]];
-                let at = |e: usize| points[e][[i, i, i, i, j, j, j, j, k, k, k, k][e]];
-                let (w0, w1, w2, w3) = (w(0), w(1), w(2), w(3));
-                let (w4, w5, w6, w7) = (w(4), w(5), w(6), w(7));
-                let (w8, w9, w10, w11) = (w(8), w(9), w(10), w(11));
-                let norm = |a: [f64; 4]| {
-                    let s = a[0] + a[1] + a[2] + a[3];
-                    a.map(|x| x / s)
-                };
-                let wx = norm([
-                    (1.0 - w0) * (1.0 - w4) * (1.0 - w8) + w0 * (1.0 - w5) * (1.0 - w9),
-                    (1.0 - w1) * w4 * (1.0 - w11) + w1 * w5 * (1.0 - w10),
-                    (1.0 - w2) * w7 * w11 + w2 * w6 * w10,
-                    (1.0 - w3) * (1.0 - w7) * w8 + w3 * (1.0 - w6) * w9,
-                ]);
-                let wy = norm([
-                    (1.0 - w4) * (1.0 - w0) * (1.0 - w8) + w4 * (1.0 - w1) * (1.0 - w11),
-                    (1.0 - w5) * w0 * (1.0 - w9) + w5 * w1 * (1.0 - w10),
-                    (1.0 - w6) * w3 * w9 + w6 * w2 * w10,
-                    (1.0 - w7) * (1.0 - w3) * w8 + w7 * (1.0 - w2) * w11,
-                ]);
-                let wz = norm([
-                    (1.0 - w8) * (1.0 - w0) * (1.0 - w4) + w8 * (1.0 - w3) * (1.0 - w7),
-                    (1.0 - w9) * w0 * (1.0 - w5) + w9 * w3 * (1.0 - w6),
-                    (1.0 - w10) * w1 * w5 + w10 * w2 * w6,
-                    (1.0 - w11) * (1.0 - w1) * w4 + w11 * (1.0 - w2) * w7,
-                ]);
-                let weight = [
-                    wx[0], wx[1], wx[2], wx[3], wy[0], wy[1], wy[2], wy[3], wz[0], wz[1], wz[2],
-                    wz[3],
-                ];
-                let mut base = DVec3::ZERO;
-                let mut correction = DVec3::ZERO;
-                for (e, &(a, b)) in BLOCKMESH_EDGES.iter().enumerate() {
-                    let chord = c[a] + (c[b] - c[a]) * w(e);
-                    base += weight[e] * chord;
-                    correction += weight[e] * (at(e) - chord);
+    // the k-planes on the worker threads: every point on its own, so the
+    // same bits in any order
+    out.par_chunks_mut(plane)
+        .enumerate()
+        .for_each(|(k, layer)| {
+            let mut at_point = 0;
+            for j in 0..=nj {
+                for i in 0..=ni {
+                    let w = |e: usize| weights[e][[i, i, i, i, j, j, j, j, k, k, k, k][e]];
+                    let at = |e: usize| points[e][[i, i, i, i, j, j, j, j, k, k, k, k][e]];
+                    let (w0, w1, w2, w3) = (w(0), w(1), w(2), w(3));
+                    let (w4, w5, w6, w7) = (w(4), w(5), w(6), w(7));
+                    let (w8, w9, w10, w11) = (w(8), w(9), w(10), w(11));
+                    let norm = |a: [f64; 4]| {
+                        let s = a[0] + a[1] + a[2] + a[3];
+                        a.map(|x| x / s)
+                    };
+                    let wx = norm([
+                        (1.0 - w0) * (1.0 - w4) * (1.0 - w8) + w0 * (1.0 - w5) * (1.0 - w9),
+                        (1.0 - w1) * w4 * (1.0 - w11) + w1 * w5 * (1.0 - w10),
+                        (1.0 - w2) * w7 * w11 + w2 * w6 * w10,
+                        (1.0 - w3) * (1.0 - w7) * w8 + w3 * (1.0 - w6) * w9,
+                    ]);
+                    let wy = norm([
+                        (1.0 - w4) * (1.0 - w0) * (1.0 - w8) + w4 * (1.0 - w1) * (1.0 - w11),
+                        (1.0 - w5) * w0 * (1.0 - w9) + w5 * w1 * (1.0 - w10),
+                        (1.0 - w6) * w3 * w9 + w6 * w2 * w10,
+                        (1.0 - w7) * (1.0 - w3) * w8 + w7 * (1.0 - w2) * w11,
+                    ]);
+                    let wz = norm([
+                        (1.0 - w8) * (1.0 - w0) * (1.0 - w4) + w8 * (1.0 - w3) * (1.0 - w7),
+                        (1.0 - w9) * w0 * (1.0 - w5) + w9 * w3 * (1.0 - w6),
+                        (1.0 - w10) * w1 * w5 + w10 * w2 * w6,
+                        (1.0 - w11) * (1.0 - w1) * w4 + w11 * (1.0 - w2) * w7,
+                    ]);
+                    let weight = [
+                        wx[0], wx[1], wx[2], wx[3], wy[0], wy[1], wy[2], wy[3], wz[0], wz[1],
+                        wz[2], wz[3],
+                    ];
+                    let mut base = DVec3::ZERO;
+                    let mut correction = DVec3::ZERO;
+                    for (e, &(a, b)) in BLOCKMESH_EDGES.iter().enumerate() {
+                        let chord = c[a] + (c[b] - c[a]) * w(e);
+                        base += weight[e] * chord;
+                        correction += weight[e] * (at(e) - chord);
+                    }
+                    layer[at_point] = base / 3.0 + correction;
+                    at_point += 1;
                 }
-                out.push(base / 3.0 + correction);
             }
-        }
-    }
+        });
     out
 }
 
