@@ -89,6 +89,7 @@ function showResult(result, keepTable) {
     if (!same) zoom = null;
     apply();
     setElements(result.elements);
+    hoverAfterFrame();
   } else {
     picture.innerHTML = "";
     setElements(null);
@@ -135,17 +136,11 @@ function apply() {
   const vb = zoom || natural;
   svg.setAttribute("viewBox", vb.join(" "));
   const k = vb[2] / natural[2];          // < 1 when zoomed in
-  // labels and vertex markers keep their size on screen at any zoom
-  for (const [id, size] of [["divisions", 12], ["vertices", 11]]) {
-    const g = svg.querySelector("#" + id);
-    if (!g) continue;
-    g.querySelectorAll("text").forEach((t) => { t.style.fontSize = `${size * k}px`; });
-    g.querySelectorAll("circle, rect, polygon").forEach((m) => {
-      m.style.transformBox = "fill-box";
-      m.style.transformOrigin = "center";
-      m.style.transform = `scale(${k})`;
-    });
-  }
+  // labels and vertex markers keep their size on screen at any zoom: one
+  // variable on the picture that app.css's rules scale them by (a style
+  // on each of hundreds of labels made every redraw restyle them all)
+  svg.style.setProperty("--k", String(k));
+  svg.classList.toggle("zoomed", Math.abs(k - 1) > 1e-9);
   // the legend belongs to the whole picture: shown when it is whole
   const legend = svg.querySelector("#legend");
   if (legend) legend.style.visibility = k < 0.98 ? "hidden" : "";
@@ -305,11 +300,22 @@ function colourCells() {
   svg.insertBefore(group, svg.querySelector("#mesh") || null);
 }
 byQuality.addEventListener("change", colourCells);
+// The cursor over the picture, and what is under it. The browser sends a
+// mouse move after a layout even when the mouse stays put: those are
+// skipped (each asked for the picture's layout at once and rewrote the
+// line), and a redraw brings the line up to date once its frame is out.
+let cursor = null;
 picture.addEventListener("mousemove", (e) => {
+  if (cursor && cursor.x === e.clientX && cursor.y === e.clientY) return;
+  cursor = { x: e.clientX, y: e.clientY };
+  hover();
+});
+picture.addEventListener("mouseleave", () => { cursor = null; hover(); });
+function hover() {
   const svg = picture.querySelector("svg");
   let text = "";
-  if (svg && elements) {
-    const pt = new DOMPoint(e.clientX, e.clientY).matrixTransform(svg.getScreenCTM().inverse());
+  if (svg && elements && cursor) {
+    const pt = new DOMPoint(cursor.x, cursor.y).matrixTransform(svg.getScreenCTM().inverse());
     const i = elementAt(pt.x, pt.y);
     if (i >= 0) {
       const [sj, lo, hi] = elements.quality.slice(3 * i, 3 * i + 3);
@@ -317,8 +323,12 @@ picture.addEventListener("mousemove", (e) => {
         + `angles ${lo.toFixed(1)}°..${hi.toFixed(1)}°, scaled Jacobian ${sj.toFixed(3)}`;
     }
   }
-  document.getElementById("hover").textContent = text;
-});
+  const line = document.getElementById("hover");
+  if (line.textContent !== text) line.textContent = text;
+}
+function hoverAfterFrame() {
+  if (cursor) requestAnimationFrame(() => setTimeout(hover, 0));
+}
 
 // ---- the 3D view (three.js), made when a 3D mesh is first shown
 let view3 = null;
