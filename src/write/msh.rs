@@ -42,9 +42,11 @@ struct Writer<'w> {
     line: Vec<u8>,
 }
 
-/// Decimal digits of `x`, appended.
+/// Decimal digits of `x`, appended (the polyMesh writer's label writer,
+/// its end byte taken off again).
 fn push_u64(out: &mut Vec<u8>, x: u64) {
-    out.extend_from_slice(itoa::Buffer::new().format(x).as_bytes());
+    super::chunk::push_label(out, x, b' ');
+    out.pop();
 }
 
 impl Writer<'_> {
@@ -126,7 +128,7 @@ impl Writer<'_> {
     /// bytes as one thread would write.
     fn ascii_rows<T: Send>(
         &mut self,
-        items: impl Iterator<Item = T>,
+        mut items: impl Iterator<Item = T>,
         row: impl Fn(&mut Vec<u8>, T) + Sync,
     ) -> io::Result<()> {
         use rayon::prelude::*;
@@ -143,7 +145,6 @@ impl Writer<'_> {
             }
             buf
         };
-        let mut items = items.peekable();
         let mut take_group = || -> Vec<Vec<T>> {
             (0..2 * threads)
                 .map(|_| items.by_ref().take(ROWS).collect::<Vec<T>>())
